@@ -1,0 +1,59 @@
+"""symstab: exact and certified stability analysis of linear dynamical systems.
+
+>>> import symstab
+>>> symstab.routh("s^3 + 3s^2 + 3s + 1").verdict.name
+'ASYMPTOTICALLY_STABLE'
+"""
+
+from .algebraic import charpoly, conditions, hurwitz, inertia, region, routh, stability
+from .errors import (
+    DegenerateError,
+    InputError,
+    MatrixShapeError,
+    NotPolynomialError,
+    ParseError,
+    PrecisionError,
+    SymstabError,
+    VariableError,
+)
+from .models import Polynomial
+from .parse import as_polynomial, parse_expr
+from .results import (
+    Conditions,
+    HurwitzMatrix,
+    Inertia,
+    Region2D,
+    RouthEvent,
+    RouthTable,
+    Verdict,
+)
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "charpoly",
+    "routh",
+    "hurwitz",
+    "inertia",
+    "stability",
+    "conditions",
+    "region",
+    "parse_expr",
+    "as_polynomial",
+    "Polynomial",
+    "Verdict",
+    "Inertia",
+    "RouthTable",
+    "RouthEvent",
+    "HurwitzMatrix",
+    "Conditions",
+    "Region2D",
+    "SymstabError",
+    "ParseError",
+    "InputError",
+    "NotPolynomialError",
+    "VariableError",
+    "DegenerateError",
+    "MatrixShapeError",
+    "PrecisionError",
+]

@@ -1,0 +1,71 @@
+"""Errors: one base class, each subclass also a matching built-in exception.
+
+Every error carries the offending input as an attribute so that callers (and the
+command line) can report it without parsing the message.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+__all__ = [
+    "SymstabError",
+    "ParseError",
+    "InputError",
+    "NotPolynomialError",
+    "VariableError",
+    "DegenerateError",
+    "MatrixShapeError",
+    "PrecisionError",
+]
+
+
+class SymstabError(Exception):
+    """Base class of every error raised by symstab."""
+
+    def __init__(self, message: str, *, value: Any = None) -> None:
+        super().__init__(message)
+        self.value = value
+
+
+class ParseError(SymstabError, ValueError):
+    """A string that the strict grammar does not accept.
+
+    Attributes
+    ----------
+    text : str
+        The whole input.
+    position : int
+        0-based index of the offending character.
+    """
+
+    def __init__(self, message: str, *, text: str, position: int) -> None:
+        pointer = f"{text}\n{' ' * position}^"
+        super().__init__(f"{message} at position {position}\n{pointer}", value=text)
+        self.text = text
+        self.position = position
+        self.reason = message
+
+
+class InputError(SymstabError, ValueError):
+    """Input of an unsupported kind or value (NaN, infinity, empty, …)."""
+
+
+class NotPolynomialError(InputError):
+    """The expression is not a polynomial in the characteristic variable."""
+
+
+class VariableError(InputError):
+    """The characteristic variable cannot be determined, or is not present."""
+
+
+class DegenerateError(InputError):
+    """A zero polynomial, a constant, or a leading coefficient that vanishes."""
+
+
+class MatrixShapeError(InputError):
+    """A matrix that is not square, or ragged nested lists."""
+
+
+class PrecisionError(SymstabError, ArithmeticError):
+    """A numeric answer could not be certified within the precision cap."""

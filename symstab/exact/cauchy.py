@@ -1,0 +1,149 @@
+"""Exact inertia of real polynomials without a Routh table.
+
+The roots of p that are symmetric about the origin (in particular every root on
+the imaginary axis) are those of g = gcd(p(λ), p(−λ)); g is even or odd,
+g = λ^k B(λ²), and its imaginary-axis roots are λ = 0 (k times) and ±i√|μ| for the
+negative real roots μ of B, counted exactly by Sturm sequences.  The rest, q = p/g,
+has coprime u(ω) = Re q(iω), v(ω) = Im q(iω), and its right-half-plane count follows
+from the Cauchy index of v/u (even degree) or u/v (odd degree), computed from the
+sign variations of a Sturm sequence at ±∞.
+
+All arithmetic is in QQ through :class:`sympy.Poly` (python-flint underneath when
+installed).  A certified ball-arithmetic Routh pass (:mod:`.balls`) decides the
+regular cases first.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from fractions import Fraction
+
+import sympy as sp
+
+from ..results import Inertia
+from .balls import routh_right_count
+
+__all__ = ["inertia_of_coefficients", "axis_roots", "cauchy_inertia"]
+
+_W = sp.Dummy("w")
+
+
+def _sign_at_infinity(p: sp.Poly, negative: bool) -> int:
+    lc = p.LC()
+    s = 1 if lc > 0 else -1
+    return -s if negative and p.degree() % 2 else s
+
+
+def _variations(signs: Sequence[int]) -> int:
+    nz = [s for s in signs if s]
+    return sum(1 for a, b in zip(nz, nz[1:], strict=False) if a != b)
+
+
+def cauchy_index(num: sp.Poly, den: sp.Poly) -> int:
+    """Cauchy index of num/den over (−∞, +∞) from a Sturm sequence.
+
+    Examples
+    --------
+    >>> w = sp.Symbol("w")
+    >>> cauchy_index(sp.Poly(1, w), sp.Poly(w, w))
+    1
+    """
+    chain = [den, num]
+    while not chain[-1].is_zero:
+        chain.append(-chain[-2].rem(chain[-1]))
+    chain.pop()
+    low = _variations([_sign_at_infinity(p, True) for p in chain])
+    high = _variations([_sign_at_infinity(p, False) for p in chain])
+    return low - high
+
+
+def _real_imag_parts(q: sp.Poly) -> tuple[sp.Poly, sp.Poly]:
+    """u(ω), v(ω) with q(iω) = u + i v, for q with rational coefficients."""
+    coeffs = q.all_coeffs()[::-1]  # a_0, a_1, ...
+    u = [0] * len(coeffs)
+    v = [0] * len(coeffs)
+    for k, a in enumerate(coeffs):
+        sign = 1 if k % 4 in (0, 1) else -1
+        (u if k % 2 == 0 else v)[k] = sign * a
+    return (sp.Poly(u[::-1], _W, domain=sp.QQ), sp.Poly(v[::-1], _W, domain=sp.QQ))
+
+
+def axis_roots(g: sp.Poly) -> tuple[int, int, bool]:
+    """For an even or odd polynomial g: (imaginary count, pairs off the axis, simple).
+
+    ``pairs`` counts pairs {r, −r} with r off the imaginary axis (one left root,
+    one right root each); ``simple`` says whether every imaginary-axis root is
+    simple.
+    """
+    x = g.gen
+    k = 0
+    coeffs = g.all_coeffs()
+    while coeffs and coeffs[-1] == 0:
+        coeffs.pop()
+        k += 1
+    even = coeffs[::-1][0::2][::-1]  # B(μ) with h(λ) = B(λ²)
+    B = sp.Poly(even, x, domain=sp.QQ)
+    imaginary, simple = k, k <= 1
+    for factor, mult in B.sqf_list()[1]:
+        negative = factor.count_roots(None, 0)
+        imaginary += 2 * mult * negative
+        if negative and mult > 1:
+            simple = False
+    pairs = B.degree() - (imaginary - k) // 2
+    return imaginary, pairs, simple
+
+
+def cauchy_inertia(p: sp.Poly) -> tuple[Inertia, bool]:
+    """Exact inertia of p (rational coefficients) and whether its axis roots are simple.
+
+    Examples
+    --------
+    >>> x = sp.Symbol("x")
+    >>> cauchy_inertia(sp.Poly((x**2 + 1) * (x - 2) * (x + 3), x))
+    (Inertia(left=1, imaginary=2, right=1), True)
+    """
+    x = p.gen
+    g = p.gcd(sp.Poly(p.as_expr().subs(x, -x), x, domain=sp.QQ))
+    imaginary, pairs, simple = (0, 0, True) if g.degree() == 0 else axis_roots(g)
+    q = p.quo(g)
+    m = q.degree()
+    if m == 0:
+        return Inertia(pairs, imaginary, pairs), simple
+    u, v = _real_imag_parts(q)
+    diff = -cauchy_index(v, u) if m % 2 == 0 else cauchy_index(u, v)  # = left − right
+    right = (m - diff) // 2
+    return Inertia(pairs + m - right, imaginary, pairs + right), simple
+
+
+def _integer_coefficients(coeffs: Sequence) -> list[int]:
+    fracs = [Fraction(int(r.p), int(r.q)) for r in map(sp.Rational, coeffs)]
+    lcm = math.lcm(*[f.denominator for f in fracs])
+    return [int(f * lcm) for f in fracs]
+
+
+def inertia_of_coefficients(coeffs: Sequence, *, method: str = "auto",
+                            use_flint: bool | None = None) -> tuple[Inertia, bool]:
+    """Exact inertia of a polynomial with rational coefficients, highest degree first.
+
+    ``method="auto"`` tries the certified ball Routh pass and falls back to
+    :func:`cauchy_inertia`; ``"cauchy"`` goes straight to the exact method.
+    """
+    ints = _integer_coefficients(coeffs)
+    n = len(ints) - 1
+    if method == "auto" and ints[-1] != 0:
+        size = max(abs(c).bit_length() for c in ints)
+        found = routh_right_count(ints, max_bits=max(4096, 16 * (size + n)),
+                                  use_flint=use_flint)
+        if found is not None:
+            right = found[0]
+            return Inertia(n - right, 0, right), True
+    return cauchy_inertia(sp.Poly(ints, sp.Dummy("x"), domain=sp.QQ))
+
+
+def verdict_of(p) -> "Verdict":
+    """The exact verdict for a numeric :class:`~symstab.models.Polynomial`."""
+    from ..results import verdict_from_inertia
+
+    inertia, simple = inertia_of_coefficients(p.coeffs)
+    return verdict_from_inertia(inertia, simple)

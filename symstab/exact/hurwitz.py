@@ -1,0 +1,64 @@
+"""Hurwitz matrices and their leading principal minors (P3), fraction-free.
+
+The minors Δ1..Δn are the pivots of the fraction-free Routh recursion
+(:func:`.routh.ff_rows`); when one of them vanishes identically the remaining ones are
+computed as determinants over the coefficient domain (sympy ``DomainMatrix``).
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+from sympy.polys.matrices import DomainMatrix
+
+from ..models import Polynomial
+from ..results import HurwitzMatrix, Verdict
+
+__all__ = ["hurwitz_matrix", "hurwitz_minors", "hurwitz_table"]
+
+
+def hurwitz_matrix(coeffs: list) -> list[list]:
+    """The n × n Hurwitz matrix of coefficients given highest degree first.
+
+    Row i, column j holds a_{n−(2j−i+1)} (zero outside 0..n).
+
+    Examples
+    --------
+    >>> hurwitz_matrix([1, 2, 3, 4])
+    [[2, 4, 0], [1, 3, 0], [0, 2, 4]]
+    """
+    n = len(coeffs) - 1
+    zero = coeffs[0] * 0
+    return [[coeffs[2 * j - i + 1] if 0 <= 2 * j - i + 1 <= n else zero for j in range(n)]
+            for i in range(n)]
+
+
+def hurwitz_minors(p: Polynomial, ff_rows_: list[list] | None = None) -> list[sp.Expr]:
+    """Δ1..Δn of p as sympy expressions (of p's own coefficients)."""
+    from .routh import ff_rows
+
+    ring, coeffs = p.domain, list(p.domain_coeffs)
+    rows, regular = (ff_rows_, True) if ff_rows_ is not None else ff_rows(coeffs, ring)
+    n = p.degree
+    minors = [rows[i][0] for i in range(1, len(rows))]
+    if not regular or len(minors) < n:
+        H = DomainMatrix(hurwitz_matrix(coeffs), (n, n), ring)
+        for k in range(len(minors) + 1, n + 1):
+            minors.append(H[:k, :k].det())
+    return [ring.to_sympy(m) for m in minors[:n]]
+
+
+def hurwitz_table(p: Polynomial) -> HurwitzMatrix:
+    """The :class:`HurwitzMatrix` of p; see :func:`symstab.hurwitz`."""
+    minors = hurwitz_minors(p)
+    matrix = sp.ImmutableMatrix(hurwitz_matrix(list(p.coeffs)))
+    verdict = None
+    if p.is_numeric:
+        sign = 1 if p.coeffs[0] > 0 else -1
+        signs = [sign ** (k + 1) * m for k, m in enumerate(minors)]
+        if all(s > 0 for s in signs):
+            verdict = Verdict.ASYMPTOTICALLY_STABLE
+        else:  # marginal or unstable: Hurwitz minors cannot tell; exact inertia can
+            from .cauchy import verdict_of
+
+            verdict = verdict_of(p)
+    return HurwitzMatrix(p, matrix, tuple(minors), verdict)

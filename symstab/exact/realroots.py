@@ -1,0 +1,179 @@
+"""Exact real roots of integer polynomials, with certified isolating intervals.
+
+With python-flint, each irreducible factor (``fmpz_poly.factor``) is isolated by
+``complex_roots`` (certified balls; real roots come with an exact zero imaginary
+part); the balls are turned into rational intervals, checked by exact sign
+evaluation, and handed to sympy's ``CRootOf`` so that the endpoints are exact
+algebraic numbers without sympy isolating them again.  Without python-flint,
+sympy's own isolation is used (same answers, slower on large coefficients).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+
+import sympy as sp
+
+from .balls import HAVE_FLINT
+
+__all__ = ["RealRoot", "real_roots"]
+
+
+@dataclass(frozen=True)
+class RealRoot:
+    """A real root: its exact value and a rational isolating interval (lo, hi)."""
+
+    value: sp.Expr
+    lo: Fraction
+    hi: Fraction
+
+
+def _sign_at(coeffs: list[int], x: Fraction) -> int:
+    """Exact sign of the polynomial (highest degree first) at a rational x."""
+    num, den = x.numerator, x.denominator
+    acc = 0
+    scale = 1
+    for c in coeffs:  # homogeneous Horner: acc = Σ c_k num^(n-k) den^k
+        acc = acc * num + c * scale
+        scale *= den
+    return (acc > 0) - (acc < 0)
+
+
+def _interval_from_ball(ball, coeffs: list[int]) -> tuple[Fraction, Fraction]:
+    mid = _arb_to_fraction(ball.mid())
+    rad = _arb_to_fraction(ball.rad())
+    rad = max(rad * 2, Fraction(1, 2**60))
+    lo, hi = mid - rad, mid + rad
+    while _sign_at(coeffs, lo) * _sign_at(coeffs, hi) >= 0:
+        rad *= 2
+        lo, hi = mid - rad, mid + rad
+    if lo < 0 < hi:  # sympy's intervals must not contain 0 (never a root here)
+        lo, hi = (lo, Fraction(0)) if _sign_at(coeffs, lo) * _sign_at(coeffs, 0) < 0 \
+            else (Fraction(0), hi)
+    return lo, hi
+
+
+def _arb_to_fraction(x) -> Fraction:
+    man, exp = x.man_exp()
+    man, exp = int(man), int(exp)
+    return Fraction(man * 2**exp) if exp >= 0 else Fraction(man, 2**-exp)
+
+
+def _inject(root: sp.Expr, intervals: list[tuple[Fraction, Fraction]]) -> None:
+    from sympy.polys import rootoftools
+    from sympy.polys.rootisolation import RealInterval
+
+    if not isinstance(root, sp.CRootOf) or root.poly in rootoftools._reals_cache:
+        return
+    dom = sp.ZZ
+    f = root.poly.rep.to_list()
+    QQ = sp.QQ
+    rootoftools._reals_cache[root.poly] = [
+        RealInterval((QQ(lo.numerator, lo.denominator), QQ(hi.numerator, hi.denominator)),
+                     f, dom) for lo, hi in intervals]
+
+
+def _crootof(expr: sp.Expr, x: sp.Symbol, index: int) -> sp.Expr:
+    """CRootOf of an irreducible integer polynomial, without sympy's rescaling."""
+    from sympy.polys.rootoftools import ComplexRootOf
+
+    try:
+        return ComplexRootOf._new(sp.PurePoly(expr, x, domain=sp.ZZ), index)
+    except Exception:  # pragma: no cover - sympy internals changed: public route
+        return sp.CRootOf(expr, x, index)
+
+
+def _flint_roots(poly: sp.Poly) -> list[RealRoot]:
+    import flint
+
+    x = poly.gen
+    out: list[RealRoot] = []
+    ints = [int(c) for c in poly.all_coeffs()]
+    _, factors = flint.fmpz_poly(ints[::-1]).factor()
+    for f, _ in factors:
+        coeffs = [int(c) for c in f.coeffs()][::-1]
+        if coeffs[0] < 0:
+            coeffs = [-c for c in coeffs]
+        if len(coeffs) == 2:
+            r = Fraction(-coeffs[1], coeffs[0])
+            out.append(RealRoot(sp.Rational(r.numerator, r.denominator), r, r))
+            continue
+        balls = [r for r, _ in f.complex_roots() if r.imag == 0]
+        intervals = sorted((_interval_from_ball(b.real, coeffs) for b in balls))
+        expr = sp.Add(*[c * x ** (len(coeffs) - 1 - k) for k, c in enumerate(coeffs)])
+        quadratic = sorted(sp.roots(expr, x), key=lambda r: sp.N(r)) if len(coeffs) == 3 else []
+        for i, (lo, hi) in enumerate(intervals):
+            if quadratic:
+                out.append(RealRoot(quadratic[i], lo, hi))
+                continue
+            root = _crootof(expr, x, i)
+            _inject(root, intervals)
+            out.append(RealRoot(root, lo, hi))
+    return out
+
+
+def _sympy_roots(poly: sp.Poly) -> list[RealRoot]:
+    out = []
+    for (a, b), _ in poly.intervals():
+        out.append((Fraction(int(a.p), int(a.q)), Fraction(int(b.p), int(b.q))))
+    values = poly.real_roots(multiple=True)
+    distinct = []
+    for v in values:
+        if not distinct or distinct[-1] != v:
+            distinct.append(v)
+    return [RealRoot(v, lo, hi) for v, (lo, hi) in zip(distinct, out, strict=True)]
+
+
+def _separate(roots: list[RealRoot], coeffs_of) -> list[RealRoot]:
+    """Sort and bisect until consecutive intervals are disjoint."""
+    roots = sorted(roots, key=lambda r: r.lo)
+    changed = True
+    while changed:
+        changed = False
+        for i in range(len(roots) - 1):
+            a, b = roots[i], roots[i + 1]
+            if a.hi >= b.lo:
+                roots[i], roots[i + 1] = _halve(a, coeffs_of), _halve(b, coeffs_of)
+                changed = True
+        roots.sort(key=lambda r: r.lo)
+    return roots
+
+
+def _halve(r: RealRoot, coeffs_of) -> RealRoot:
+    if r.lo == r.hi:
+        return r
+    coeffs = coeffs_of(r.value)
+    mid = (r.lo + r.hi) / 2
+    s = _sign_at(coeffs, mid)
+    if s == 0:
+        return RealRoot(r.value, mid, mid)
+    if s * _sign_at(coeffs, r.lo) < 0:
+        return RealRoot(r.value, r.lo, mid)
+    return RealRoot(r.value, mid, r.hi)
+
+
+def real_roots(poly: sp.Poly) -> list[RealRoot]:
+    """Distinct real roots of a polynomial with integer coefficients, ascending.
+
+    Intervals are pairwise disjoint, so any rational between ``roots[i].hi`` and
+    ``roots[i+1].lo`` separates the two roots.
+
+    Examples
+    --------
+    >>> x = sp.Symbol("x")
+    >>> [r.value for r in real_roots(sp.Poly((x**2 - 2) * (x - 1), x))]
+    [-sqrt(2), 1, sqrt(2)]
+    """
+    if poly.degree() <= 0:
+        return []
+    poly = poly.sqf_part()
+    roots = _flint_roots(poly) if HAVE_FLINT else _sympy_roots(poly)
+
+    def coeffs_of(value: sp.Expr) -> list[int]:
+        if isinstance(value, sp.CRootOf):
+            return [int(c) for c in value.poly.all_coeffs()]
+        q = sp.Rational(value)
+        return [int(q.q), -int(q.p)]
+
+    return _separate(roots, coeffs_of)

@@ -1,0 +1,135 @@
+"""Stability conditions (Liénard–Chipart) and exact parameter regions.
+
+Conditions: for a_n > 0, p is Hurwitz stable iff a_0, a_2, a_4, … > 0 and
+Δ_{n−1}, Δ_{n−3}, … > 0 (Liénard–Chipart).  Each such quantity is homogeneous of
+degree d in the coefficients; multiplying it by a_n when d is odd makes the same
+list valid for either sign of a_n.
+
+Regions in one parameter K: a boundary of the stable set can only be at a real zero
+of a_0(K) (a root at λ = 0), of Δ_{n−1}(K) (by Orlando's formula Δ_{n−1} is, up to a
+power of a_n, the product of λ_i + λ_j over pairs, so it vanishes when a root pair
+crosses the imaginary axis) or of a_n(K) (the degree drops).  None of these points is
+itself stable (a stable polynomial has a_0 a_n > 0 and Δ_{n−1} ≠ 0; points where the
+degree drops are excluded), so the region is the union of the open intervals between
+consecutive real zeros whose rational sample point is stable by exact inertia.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..errors import InputError
+from ..models import Polynomial
+from ..results import Conditions
+from .cauchy import inertia_of_coefficients
+from .domain import integral_coefficients, simplified
+from .realroots import real_roots
+
+__all__ = ["conditions_from_minors", "region_1d", "real_roots_of", "boundary_polynomials"]
+
+
+def conditions_from_minors(p: Polynomial, minors: list[sp.Expr]) -> Conditions:
+    """Liénard–Chipart conditions of p from its Hurwitz minors Δ1..Δn."""
+    n = p.degree
+    an = p.coeffs[0]
+    items: list[tuple[str, sp.Expr, int]] = []
+    for k in range(0, n, 2):  # a_0, a_2, …, below a_n
+        items.append((f"a{k}", p.coeffs[n - k], 1))
+    for k in range(n - 1, 0, -2):
+        items.append((f"minor {k}", minors[k - 1], k))
+    if an.is_positive or an.is_negative:
+        sign = 1 if an.is_positive else -1
+        scaled = [(kind, f * sign**d) for kind, f, d in items]
+    else:
+        scaled = [(kind, f * an if d % 2 else f) for kind, f, d in items]
+    factors: list[sp.Expr] = []
+    kinds: list[str] = []
+    for kind, f in scaled:
+        g = simplified(sp.expand(f), p.params)
+        if g.is_Number:
+            if g > 0:
+                continue
+            return Conditions(p, (sp.Integer(0),), (kind,))
+        if g not in factors:
+            factors.append(g)
+            kinds.append(kind)
+    return Conditions(p, tuple(factors), tuple(kinds))
+
+
+def real_roots_of(f: sp.Expr, x: sp.Symbol) -> list[sp.Expr]:
+    """Exact distinct real roots (Rational, radicals or CRootOf) of a polynomial, sorted."""
+    poly = sp.Poly(f, x)
+    if poly.degree() <= 0:
+        return []
+    _, poly = poly.clear_denoms(convert=True)
+    return [r.value for r in real_roots(poly)]
+
+
+def boundary_polynomials(p: Polynomial) -> dict[str, sp.Expr]:
+    """a_0, a_n and Δ_{n−1} of p as polynomials in its parameters (denominators cleared)."""
+    from .routh import ff_rows
+
+    ic = integral_coefficients(p)
+    ring = ic.ring
+    rows, regular = ff_rows(ic.coeffs, ring)
+    n = p.degree
+    if n == 1:
+        delta = ring.one
+    elif len(rows) >= n and (regular or len(rows) > n - 1):
+        delta = rows[n - 1][0]
+    else:
+        from sympy.polys.matrices import DomainMatrix
+
+        from .hurwitz import hurwitz_matrix
+
+        H = DomainMatrix(hurwitz_matrix(list(ic.coeffs)), (n, n), ring)
+        delta = H[: n - 1, : n - 1].det()
+    to = ring.to_sympy
+    return {"a0": to(ic.coeffs[-1]), "delta": to(delta), "an": to(ic.coeffs[0])}
+
+
+def _sample_points(poly: sp.Poly) -> tuple[list[sp.Expr], list[sp.Rational]]:
+    """Sorted distinct real roots of poly and one rational point in each gap."""
+    roots = real_roots(poly)
+    if not roots:
+        return [], [sp.Integer(0)]
+    q = lambda f: sp.Rational(f.numerator, f.denominator)  # noqa: E731
+    samples = [sp.floor(q(roots[0].lo)) - 1]
+    samples += [(q(a.hi) + q(b.lo)) / 2 for a, b in zip(roots, roots[1:], strict=False)]
+    samples.append(sp.ceiling(q(roots[-1].hi)) + 1)
+    return [r.value for r in roots], samples
+
+
+def _is_stable_at(p: Polynomial, param: sp.Symbol, value: sp.Rational) -> bool:
+    coeffs = [sp.Rational(c.subs(param, value)) for c in p.coeffs]
+    if coeffs[0] == 0:
+        return False
+    inertia, _ = inertia_of_coefficients(coeffs)
+    return inertia.left == p.degree
+
+
+def region_1d(p: Polynomial, param: sp.Symbol) -> sp.Set:
+    """Exact set of values of ``param`` for which p is asymptotically stable."""
+    others = [s for s in p.params if s != param]
+    if others:
+        names = ", ".join(s.name for s in others)
+        raise InputError(f"region in {param} needs the other parameters fixed ({names}); "
+                         "give them with at=", value=p)
+    if param not in p.params:
+        from .cauchy import verdict_of
+        from ..results import Verdict
+
+        stable = verdict_of(p) is Verdict.ASYMPTOTICALLY_STABLE
+        return sp.S.Reals if stable else sp.S.EmptySet
+    bounds = boundary_polynomials(p)
+    if bounds["a0"] == 0 or bounds["delta"] == 0:
+        return sp.S.EmptySet
+    product = sp.Poly(1, param)
+    for f in bounds.values():
+        product = product.lcm(sp.Poly(f, param))
+    roots, samples = _sample_points(product.sqf_part())
+    edges = [sp.S.NegativeInfinity, *roots, sp.S.Infinity]
+    pieces = [sp.Interval.open(edges[i], edges[i + 1])
+              for i, s in enumerate(samples) if _is_stable_at(p, param, s)]
+    return sp.Union(*pieces) if pieces else sp.S.EmptySet
+

@@ -1,0 +1,482 @@
+"""Input layer: a strict grammar for strings, and coercion of every accepted input.
+
+Strings are tokenised and parsed by a small recursive-descent parser that builds
+sympy objects with sympy's constructors only; nothing the user types reaches
+``eval``, ``sympify`` or ``parse_expr``.  The grammar::
+
+    expr    := term (("+" | "-") term)*
+    term    := unary (("*" | "/" | <implicit>) unary)*
+    unary   := ("+" | "-") unary | power
+    power   := primary (("^" | "**") unary)?
+    primary := NUMBER | NAME | FUNC "(" expr ")" | "(" expr ")"
+
+``NUMBER`` is an integer, a decimal or scientific literal (read exactly, ``0.1`` is
+1/10); ``a/b`` is ordinary division.  ``FUNC`` is one of exp, sin, cos, sqrt;
+``e^(x)`` means exp(x).  Implicit multiplication: ``2s``, ``3 s^2``, ``2(s+1)``,
+``(s+1)(s+2)``.  Greek letters λ, τ, ω may be typed as ``lambda``, ``tau``,
+``omega`` too; ``pi`` is π.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from fractions import Fraction
+from numbers import Integral, Rational as _RationalNumber, Real
+
+import sympy as sp
+
+from .models import Polynomial
+from .errors import (
+    DegenerateError,
+    InputError,
+    MatrixShapeError,
+    NotPolynomialError,
+    ParseError,
+    VariableError,
+)
+
+__all__ = ["parse_expr", "as_polynomial", "as_expr", "as_symbol", "as_matrix", "coerce_number", "Parsed"]
+
+MAX_LENGTH = 100_000
+MAX_EXPONENT = 10_000
+_FUNCTIONS = {"exp": sp.exp, "sin": sp.sin, "cos": sp.cos, "sqrt": sp.sqrt}
+_ALIASES = {"λ": "lambda", "τ": "tau", "ω": "omega", "ε": "epsilon", "μ": "mu"}
+_TOKEN = re.compile(
+    r"""
+    (?P<ws>\s+)
+  | (?P<number>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)
+  | (?P<name>[^\W\d]\w*)
+  | (?P<op>\*\*|[-+*/^(),])
+    """,
+    re.VERBOSE,
+)
+
+
+@dataclass(frozen=True)
+class Parsed:
+    """A parsed expression and whether decimal literals were read exactly."""
+
+    expr: sp.Expr
+    had_decimals: bool
+
+
+@dataclass(frozen=True)
+class _Token:
+    kind: str
+    text: str
+    pos: int
+
+
+def _tokenize(text: str) -> list[_Token]:
+    tokens: list[_Token] = []
+    pos = 0
+    while pos < len(text):
+        m = _TOKEN.match(text, pos)
+        if m is None:
+            raise ParseError(f"unexpected character {text[pos]!r}", text=text, position=pos)
+        kind = m.lastgroup or ""
+        if kind != "ws":
+            tokens.append(_Token(kind, m.group(), pos))
+        pos = m.end()
+    tokens.append(_Token("end", "", len(text)))
+    return tokens
+
+
+def symbol(name: str) -> sp.Symbol:
+    """The symbol for a user-typed name (``λ`` and ``lambda`` are the same)."""
+    return sp.Symbol(_ALIASES.get(name, name))
+
+
+class _Parser:
+    def __init__(self, text: str) -> None:
+        self.text = text
+        self.tokens = _tokenize(text)
+        self.i = 0
+        self.had_decimals = False
+
+    # -- helpers -----------------------------------------------------------
+    @property
+    def tok(self) -> _Token:
+        return self.tokens[self.i]
+
+    def error(self, message: str, tok: _Token | None = None) -> ParseError:
+        tok = tok or self.tok
+        shown = tok.text or "end of input"
+        return ParseError(f"{message} (found {shown!r})", text=self.text, position=tok.pos)
+
+    def accept(self, *texts: str) -> _Token | None:
+        if self.tok.kind == "op" and self.tok.text in texts:
+            self.i += 1
+            return self.tokens[self.i - 1]
+        return None
+
+    def expect(self, text: str) -> None:
+        if not self.accept(text):
+            raise self.error(f"expected {text!r}")
+
+    # -- grammar -----------------------------------------------------------
+    def parse(self) -> sp.Expr:
+        if self.tok.kind == "end":
+            raise ParseError("empty expression", text=self.text, position=0)
+        expr = self.expr()
+        if self.tok.kind != "end":
+            raise self.error("unexpected text")
+        return expr
+
+    def expr(self) -> sp.Expr:
+        terms = [self.term()]
+        while (op := self.accept("+", "-")) is not None:
+            term = self.term()
+            terms.append(term if op.text == "+" else -term)
+        return sp.Add(*terms)
+
+    def _starts_primary(self) -> bool:
+        tok = self.tok
+        return tok.kind in ("name", "number") or (tok.kind == "op" and tok.text == "(")
+
+    def term(self) -> sp.Expr:
+        value = self.unary()
+        while True:
+            if (op := self.accept("*", "/")) is not None:
+                rhs = self.unary()
+                if op.text == "/":
+                    if rhs == 0:
+                        raise self.error("division by zero", op)
+                    rhs = sp.Pow(rhs, -1)
+                value = sp.Mul(value, rhs)
+            elif self._starts_primary():
+                if self.tok.kind == "number" and self.tokens[self.i - 1].kind == "number":
+                    raise self.error("two numbers in a row")
+                value = sp.Mul(value, self.power())
+            else:
+                return value
+
+    def unary(self) -> sp.Expr:
+        if self.accept("-"):
+            return -self.unary()
+        if self.accept("+"):
+            return self.unary()
+        return self.power()
+
+    def power(self) -> sp.Expr:
+        base = self.primary()
+        op = self.tok
+        if self.accept("^", "**"):
+            exponent = self.unary()
+            return self._pow(base, exponent, op)
+        return base
+
+    def _pow(self, base: sp.Expr, exponent: sp.Expr, op: _Token) -> sp.Expr:
+        if base == sp.E:
+            return sp.exp(exponent)
+        if exponent.is_Number and abs(exponent) > MAX_EXPONENT:
+            raise self.error(f"exponent larger than {MAX_EXPONENT}", op)
+        if exponent.is_Number and base.is_Number and abs(base) != 1:
+            if abs(exponent) * math.log2(max(2, abs(float(base)))) > 4 * MAX_EXPONENT:
+                raise self.error("number too large", op)
+        if base == 0 and exponent.is_Number and exponent < 0:
+            raise self.error("division by zero", op)
+        return sp.Pow(base, exponent)
+
+    def primary(self) -> sp.Expr:
+        tok = self.tok
+        if tok.kind == "number":
+            self.i += 1
+            return self._number(tok)
+        if tok.kind == "name":
+            self.i += 1
+            return self._name(tok)
+        if self.accept("("):
+            value = self.expr()
+            self.expect(")")
+            return value
+        raise self.error("expected a number, a name or '('")
+
+    def _number(self, tok: _Token) -> sp.Expr:
+        if not re.fullmatch(r"\d+", tok.text):
+            self.had_decimals = True
+        value = Fraction(tok.text)
+        if abs(value.numerator).bit_length() > 4 * MAX_EXPONENT:
+            raise self.error("number too large", tok)
+        return sp.Rational(value.numerator, value.denominator)
+
+    def _name(self, tok: _Token) -> sp.Expr:
+        name = tok.text
+        if name in _FUNCTIONS:
+            if not self.accept("("):
+                raise self.error(f"expected '(' after {name}")
+            arg = self.expr()
+            self.expect(")")
+            if name == "sqrt" and arg.is_Number and arg < 0:
+                raise self.error("square root of a negative number", tok)
+            return _FUNCTIONS[name](arg)
+        if name == "e":
+            return sp.E
+        if name == "pi":
+            return sp.pi
+        return symbol(name)
+
+
+def parse_expr(text: str) -> Parsed:
+    """Parse a string with the strict grammar of this module.
+
+    Parameters
+    ----------
+    text : str
+        For example ``"s^3 + 2s^2 + 3 s + K"`` or ``"λ^2 + 0.5λ + exp(-λ τ)"``.
+
+    Returns
+    -------
+    Parsed
+        The sympy expression and whether decimal literals occurred.
+
+    Raises
+    ------
+    ParseError
+        With the position and the offending text.
+
+    Examples
+    --------
+    >>> parse_expr("2s^2 + 3(s + 1)").expr
+    2*s**2 + 3*s + 3
+    >>> parse_expr("0.5 λ + e^(-λ τ)").expr
+    0.5*lambda + exp(-lambda*tau)
+    """
+    if not isinstance(text, str):
+        raise InputError(f"expected a string, got {type(text).__name__}", value=text)
+    if len(text) > MAX_LENGTH:
+        raise ParseError(f"input longer than {MAX_LENGTH} characters", text=text[:40], position=0)
+    parser = _Parser(text)
+    return Parsed(parser.parse(), parser.had_decimals)
+
+
+def coerce_number(x: object) -> tuple[sp.Expr, bool]:
+    """One coefficient as an exact sympy object, and whether it was a float.
+
+    Floats become the exact binary rational they hold (``Rational(x)``); decimal
+    strings are read exactly.  NaN and infinities are refused.
+
+    Examples
+    --------
+    >>> coerce_number(0.5)
+    (1/2, True)
+    >>> coerce_number("3/4")
+    (3/4, False)
+    """
+    if isinstance(x, bool):
+        raise InputError(f"a boolean is not a coefficient: {x!r}", value=x)
+    if isinstance(x, Integral):
+        return sp.Integer(int(x)), False
+    if isinstance(x, Fraction | _RationalNumber) and not isinstance(x, sp.Basic):
+        return sp.Rational(int(x.numerator), int(x.denominator)), False
+    if isinstance(x, Real) and not isinstance(x, sp.Basic):
+        value = float(x)
+        if not math.isfinite(value):
+            raise InputError(f"coefficient is not finite: {x!r}", value=x)
+        return sp.Rational(value), True
+    if isinstance(x, str):
+        parsed = parse_expr(x)
+        return parsed.expr, parsed.had_decimals
+    if isinstance(x, sp.Basic):
+        return _from_sympy(x)
+    raise InputError(f"unsupported coefficient {x!r} of type {type(x).__name__}", value=x)
+
+
+def _from_sympy(x: sp.Basic) -> tuple[sp.Expr, bool]:
+    if not isinstance(x, sp.Expr):
+        raise InputError(f"not an expression: {x!r}", value=x)
+    if x.has(sp.nan, sp.oo, -sp.oo, sp.zoo):
+        raise InputError(f"expression contains NaN or infinity: {x}", value=x)
+    floats = x.atoms(sp.Float)
+    if not floats:
+        return x, False
+    return x.xreplace({f: sp.Rational(f) for f in floats}), True
+
+
+def as_expr(obj: object) -> tuple[sp.Expr, bool]:
+    """Any accepted scalar input (string, sympy object, number) as an exact expression."""
+    if isinstance(obj, sp.Poly):
+        return _from_sympy(obj.as_expr())
+    return coerce_number(obj)
+
+
+def as_symbol(var: str | sp.Symbol) -> sp.Symbol:
+    """A user's variable name as a symbol (``"λ"`` → ``lambda``)."""
+    if isinstance(var, sp.Symbol):
+        return var
+    if isinstance(var, str) and re.fullmatch(r"[^\W\d]\w*", var):
+        return symbol(var)
+    raise VariableError(f"not a variable name: {var!r}", value=var)
+
+
+def as_matrix(A: object) -> tuple[sp.Matrix, bool]:
+    """A square matrix from a sympy Matrix, nested sequences or a numpy array."""
+    if isinstance(A, str):
+        raise InputError("a matrix is given as a sympy Matrix, nested lists or an array, "
+                         "or on the command line as rows separated by ';'", value=A)
+    if isinstance(A, sp.MatrixBase):
+        rows = A.tolist()
+    elif hasattr(A, "tolist"):
+        rows = A.tolist()
+    elif isinstance(A, Sequence):
+        rows = [list(r) if isinstance(r, Iterable) and not isinstance(r, str) else r for r in A]
+    else:
+        raise InputError(f"not a matrix: {A!r}", value=A)
+    if not rows or not all(isinstance(r, list) for r in rows):
+        raise MatrixShapeError("a matrix needs at least one row, each a sequence", value=A)
+    n = len(rows)
+    if any(len(r) != n for r in rows):
+        lengths = sorted({len(r) for r in rows})
+        raise MatrixShapeError(f"matrix is not square: {n} rows of lengths {lengths}", value=A)
+    floats = False
+    entries = []
+    for r in rows:
+        for x in r:
+            value, was_float = coerce_number(x)
+            floats |= was_float
+            entries.append(value)
+    return sp.Matrix(n, n, entries), floats
+
+
+def substitute(expr: sp.Expr, at: Mapping[object, object] | None) -> tuple[sp.Expr, bool]:
+    """Replace parameters by values (names or symbols as keys)."""
+    if not at:
+        return expr, False
+    floats = False
+    mapping = {}
+    for key, value in at.items():
+        number, was_float = coerce_number(value)
+        floats |= was_float
+        mapping[as_symbol(key) if isinstance(key, str) else key] = number
+    return expr.xreplace(mapping), floats
+
+
+def _free_symbols(expr: sp.Expr) -> set[sp.Symbol]:
+    return {s for s in expr.free_symbols if isinstance(s, sp.Symbol)}
+
+
+def _choose_var(expr: sp.Expr, var: str | sp.Symbol | None) -> sp.Symbol:
+    symbols = _free_symbols(expr)
+    if var is not None:
+        v = as_symbol(var)
+        if v not in symbols and v.name not in {s.name for s in symbols}:
+            raise VariableError(f"variable {v} does not occur in {expr}", value=expr)
+        return next(s for s in symbols if s.name == v.name)
+    if not symbols:
+        raise DegenerateError(f"{expr} is a constant, not a characteristic polynomial",
+                              value=expr)
+    if len(symbols) > 1:
+        names = ", ".join(sorted(s.name for s in symbols))
+        raise VariableError(f"several candidate variables ({names}); name one with var=",
+                            value=expr)
+    return symbols.pop()
+
+
+def _check_coefficients(coeffs: Sequence[sp.Expr], var: sp.Symbol) -> tuple[sp.Symbol, ...]:
+    params: set[sp.Symbol] = set()
+    for c in coeffs:
+        if c.has(sp.nan, sp.oo, -sp.oo, sp.zoo):
+            raise InputError(f"coefficient is not finite: {c}", value=c)
+        if var in c.free_symbols:
+            raise NotPolynomialError(f"coefficient {c} depends on {var}", value=c)
+        if not c.is_rational_function():
+            raise NotPolynomialError(
+                f"coefficient {c} is not a rational function of parameters "
+                "(numbers must be rational; floats are read exactly)", value=c)
+        params |= _free_symbols(c)
+    return tuple(sorted(params, key=lambda s: s.name))
+
+
+def _lead_trim(coeffs: list[sp.Expr], from_list: bool) -> list[sp.Expr]:
+    coeffs = [sp.cancel(c) if not c.is_Number else c for c in coeffs]
+    if all(c == 0 for c in coeffs):
+        raise DegenerateError("the zero polynomial has no stability", value=coeffs)
+    if coeffs[0] == 0:
+        if from_list:
+            raise DegenerateError("leading coefficient is zero (coefficients are highest "
+                                  "degree first)", value=coeffs)
+        while coeffs[0] == 0:
+            coeffs.pop(0)
+    if len(coeffs) < 2:
+        raise DegenerateError(f"{coeffs[0]} is a constant, not a characteristic polynomial",
+                              value=coeffs)
+    return coeffs
+
+
+def as_polynomial(p: object, var: str | sp.Symbol | None = None, *,
+                  at: Mapping[object, object] | None = None) -> Polynomial:
+    """Coerce any accepted input to a :class:`~symstab.models.Polynomial`.
+
+    Parameters
+    ----------
+    p : str, sympy.Expr, sympy.Poly, Polynomial or sequence
+        A string in the grammar of :func:`parse_expr`, a sympy object, or coefficients
+        **highest degree first** (ints, Fractions, floats, decimal strings, sympy
+        numbers or expressions in parameters).
+    var : str or sympy.Symbol, optional
+        The characteristic variable; inferred when the input has exactly one free
+        symbol; ``"lambda"`` for coefficient sequences.
+    at : mapping, optional
+        Values for parameters, substituted before anything else.
+
+    Raises
+    ------
+    ParseError, NotPolynomialError, VariableError, DegenerateError, InputError
+
+    Examples
+    --------
+    >>> as_polynomial("s^2 + 2s + 1").coeffs
+    (1, 2, 1)
+    >>> as_polynomial([1, 0.5, 3]).floats_converted
+    True
+    """
+    if isinstance(p, Polynomial):
+        if var is None and not at:
+            return p
+        p = p.as_expr() if var is not None else p
+        if isinstance(p, Polynomial):
+            return _from_coefficients(list(p.coeffs), p.var, at, p.floats_converted)
+    if isinstance(p, str | sp.Basic):
+        expr, floats = as_expr(p)
+        return _from_expression(expr, var, at, floats)
+    if isinstance(p, Iterable):
+        items = list(p)
+        if not items:
+            raise InputError("empty coefficient list", value=p)
+        values = [coerce_number(c) for c in items]
+        floats = any(f for _, f in values)
+        v = as_symbol(var) if var is not None else sp.Symbol("lambda")
+        return _from_coefficients([c for c, _ in values], v, at, floats)
+    raise InputError(f"cannot read a polynomial from {type(p).__name__}: {p!r}", value=p)
+
+
+def _from_expression(expr: sp.Expr, var, at, floats: bool) -> Polynomial:
+    if expr == 0:
+        raise DegenerateError("the zero polynomial has no stability", value=expr)
+    probe = substitute(expr, at)[0] if at else expr
+    v = _choose_var(probe, var)
+    if not expr.is_polynomial(v):
+        raise NotPolynomialError(f"{expr} is not a polynomial in {v}", value=expr)
+    try:
+        coeffs = sp.Poly(expr, v).all_coeffs()
+    except sp.PolynomialError as exc:  # pragma: no cover - guarded by is_polynomial
+        raise NotPolynomialError(f"{expr} is not a polynomial in {v}", value=expr) from exc
+    return _from_coefficients(coeffs, v, at, floats, from_list=False)
+
+
+def _from_coefficients(coeffs: list, var: sp.Symbol, at, floats: bool,
+                       from_list: bool = True) -> Polynomial:
+    lead_before = coeffs[0] if coeffs else None
+    if at:
+        pairs = [substitute(c, at) for c in coeffs]
+        coeffs = [c for c, _ in pairs]
+        floats |= any(f for _, f in pairs)
+        if lead_before is not None and lead_before != 0 and sp.cancel(coeffs[0]) == 0:
+            raise DegenerateError(f"leading coefficient {lead_before} vanishes at {dict(at)}",
+                                  value=lead_before)
+    params = _check_coefficients(coeffs, var)
+    coeffs = _lead_trim(list(coeffs), from_list)
+    return Polynomial(tuple(coeffs), var, params, floats)

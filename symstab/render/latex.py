@@ -1,0 +1,97 @@
+r"""LaTeX views of results: booktabs tables, bmatrix matrices.
+
+Every fragment compiles in a document that loads ``amsmath`` and ``booktabs``
+(see :func:`document`).
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+__all__ = ["render", "render_inline", "document"]
+
+
+def _l(x) -> str:
+    return sp.latex(x)
+
+
+def _var(t) -> str:
+    return sp.latex(t.polynomial.var)
+
+
+def _routh(t) -> str:
+    width = max(len(r) for r in t.rows)
+    eps_rows = {e.power for e in t.special if e.kind == "zero_pivot"}
+    zero_rows = {e.power for e in t.special if e.kind == "zero_row"}
+    lines = [r"\begin{tabular}{l" + "c" * width + "}", r"\toprule"]
+    for k, row in zip(t.powers, t.rows, strict=True):
+        cells = [f"${_l(c)}$" for c in row] + [""] * (width - len(row))
+        mark = r"^{\ast}" if k in eps_rows else r"^{\prime}" if k in zero_rows else ""
+        lines.append(f"${_var(t)}^{{{k}}}{mark}$ & " + " & ".join(cells) + r" \\")
+    lines.append(r"\bottomrule")
+    lines.append(r"\end{tabular}")
+    notes = []
+    if eps_rows:
+        notes.append(r"$^{\ast}$ zero pivot replaced by $\varepsilon \to 0^{+}$")
+    if zero_rows:
+        notes.append(r"$^{\prime}$ row of zeros replaced by the derivative of the "
+                     r"auxiliary polynomial")
+    if t.verdict is not None:
+        notes.append(f"verdict: {t.verdict}")
+    if t.conditions is not None:
+        notes.append("stable iff " + ", ".join(f"${_l(f)} > 0$" for f in t.conditions.factors))
+    return "\n".join(lines + [r"\\ " + n for n in notes])
+
+
+def _hurwitz(h) -> str:
+    mat = _l(h.matrix).replace(r"\left[\begin{matrix}", r"\begin{bmatrix}").replace(
+        r"\end{matrix}\right]", r"\end{bmatrix}")
+    minors = r",\quad ".join(rf"\Delta_{{{k}}} = {_l(d)}" for k, d in
+                             enumerate(h.minors, start=1))
+    out = rf"$H = {mat}$" + "\n\n" + rf"${minors}$"
+    if h.verdict is not None:
+        out += f"\n\nverdict: {h.verdict}"
+    return out
+
+
+def _conditions(c) -> str:
+    body = r" \\ ".join(f"{_l(f)} > 0" for f in c.factors)
+    return r"\begin{gather*}" + "\n" + body + "\n" + r"\end{gather*}"
+
+
+def _region2d(r) -> str:
+    k1, k2 = r.params
+    lines = [r"\begin{tabular}{lllr}", r"\toprule",
+             f"${_l(k1)}$ & ${_l(k2)}$ & sample & right \\\\", r"\midrule"]
+    for c in r.cells:
+        lines.append(f"$({_l(c.k1[0])}, {_l(c.k1[1])})$ & $({_l(c.k2[0])}, {_l(c.k2[1])})$ & "
+                     f"$({_l(c.sample[0])}, {_l(c.sample[1])})$ & {c.right} \\\\")
+    lines += [r"\bottomrule", r"\end{tabular}"]
+    return "\n".join(lines)
+
+
+def render(obj) -> str:
+    """The LaTeX fragment of a result object (or a sympy Set)."""
+    if isinstance(obj, sp.Basic):
+        return f"${_l(obj)}$"
+    kind = type(obj).__name__
+    return {"RouthTable": _routh, "HurwitzMatrix": _hurwitz, "Conditions": _conditions,
+            "Region2D": _region2d}[kind](obj)
+
+
+def render_inline(obj) -> str:
+    """For notebooks: the LaTeX of the result in math mode where it is math."""
+    kind = type(obj).__name__
+    if kind == "Conditions":
+        return "$" + r",\ ".join(f"{_l(f)} > 0" for f in obj.factors) + "$"
+    if kind == "HurwitzMatrix":
+        return "$" + _l(obj.matrix) + "$"
+    return render(obj)
+
+
+def document(*fragments: str) -> str:
+    """A complete LaTeX document holding the fragments (for papers and tests)."""
+    body = "\n\n\\bigskip\n\n".join(fragments)
+    return ("\\documentclass{article}\n\\usepackage{amsmath}\n\\usepackage{booktabs}\n"
+            "\\usepackage[margin=1cm,landscape]{geometry}\n"
+            "\\begin{document}\n" + body + "\n\\end{document}\n")

@@ -1,0 +1,92 @@
+"""Plain-text views of results: aligned tables."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+__all__ = ["render", "table"]
+
+
+def table(header: list[str] | None, rows: list[list[str]]) -> str:
+    """Align string cells in columns (left-aligned, two spaces apart)."""
+    allrows = ([header] if header else []) + rows
+    width = max(len(r) for r in allrows)
+    cells = [r + [""] * (width - len(r)) for r in allrows]
+    sizes = [max(len(r[j]) for r in cells) for j in range(width)]
+    lines = ["  ".join(c.ljust(s) for c, s in zip(r, sizes, strict=True)).rstrip()
+             for r in cells]
+    if header:
+        lines.insert(1, "  ".join("-" * s for s in sizes))
+    return "\n".join(lines)
+
+
+def _s(x) -> str:
+    return sp.sstr(x)
+
+
+def _routh(t) -> str:
+    var = t.polynomial.var
+    rows = [[f"{var}^{k}", *(_s(c) for c in row)] for k, row in zip(t.powers, t.rows,
+                                                                     strict=True)]
+    out = [f"Routh table of {t.polynomial}", table(None, rows)]
+    for e in t.special:
+        what = ("zero pivot replaced by epsilon -> 0+" if e.kind == "zero_pivot"
+                else f"row of zeros: derivative of auxiliary polynomial {e.auxiliary}")
+        out.append(f"row {var}^{e.power}: {what}")
+    out.extend(_summary(t))
+    return "\n".join(out)
+
+
+def _summary(t) -> list[str]:
+    lines = []
+    if t.inertia is not None:
+        lines.append(f"roots: {t.inertia}")
+    if t.verdict is not None:
+        lines.append(f"verdict: {t.verdict}")
+    if getattr(t, "conditions", None) is not None:
+        lines.append("stable iff: " + ", ".join(f"{_s(f)} > 0" for f in t.conditions.factors))
+    if getattr(t, "degenerate_values", ()):
+        vals = ", ".join(_s(v) for v in t.degenerate_values)
+        lines.append(f"table not valid where a pivot vanishes: {vals}")
+    elif getattr(t, "degenerate", ()):
+        lines.append("table not valid where any of these vanishes: "
+                     + ", ".join(_s(d) for d in t.degenerate))
+    if t.polynomial.floats_converted:
+        lines.append("note: floats were read as the exact rationals they hold")
+    return lines
+
+
+def _hurwitz(h) -> str:
+    m = h.matrix
+    rows = [[_s(m[i, j]) for j in range(m.cols)] for i in range(m.rows)]
+    minors = [[f"D{k}", _s(d)] for k, d in enumerate(h.minors, start=1)]
+    out = [f"Hurwitz matrix of {h.polynomial}", table(None, rows), "leading minors:",
+           table(None, minors)]
+    if h.verdict is not None:
+        out.append(f"verdict: {h.verdict}")
+    return "\n".join(out)
+
+
+def _conditions(c) -> str:
+    lines = [f"stable iff all of ({c.polynomial}):"]
+    lines += [f"  {_s(f)} > 0    [{k}]" for f, k in zip(c.factors, c.kinds, strict=False)]
+    return "\n".join(lines)
+
+
+def _region2d(r) -> str:
+    k1, k2 = r.params
+    lines = [f"stability region of {r.polynomial} in ({k1}, {k2}) over {r.bounds}",
+             "boundary curves:"]
+    lines += [f"  {name}: {_s(f)} = 0" for name, f in r.boundaries]
+    rows = [[f"{_s(c.k1[0])}..{_s(c.k1[1])}", f"{_s(c.k2[0])}..{_s(c.k2[1])}",
+             f"({_s(c.sample[0])}, {_s(c.sample[1])})", str(c.right),
+             "stable" if c.stable else ""] for c in r.cells]
+    lines.append(table([str(k1), str(k2), "sample", "right", ""], rows))
+    return "\n".join(lines)
+
+
+def render(obj) -> str:
+    """The readable text view of a result object."""
+    kind = type(obj).__name__
+    return {"RouthTable": _routh, "HurwitzMatrix": _hurwitz, "Conditions": _conditions,
+            "Region2D": _region2d}[kind](obj)

@@ -1,0 +1,289 @@
+"""Results: the verdict, inertia and one frozen dataclass per criterion.
+
+Results hold exact data (sympy objects, integers) and never recompute; rendering
+(text, LaTeX, JSON, plots) lives in :mod:`symstab.render` and reads them.
+This module imports no engine.
+"""
+
+from __future__ import annotations
+
+import enum
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+import sympy as sp
+
+from .models import Polynomial
+
+__all__ = [
+    "Verdict",
+    "Inertia",
+    "RouthEvent",
+    "RouthTable",
+    "HurwitzMatrix",
+    "Conditions",
+    "Region2D",
+    "RegionCell",
+]
+
+
+class Verdict(enum.Enum):
+    """Stability of a linear system.
+
+    ``MARGINALLY_STABLE``: no root with Re > 0, some on the boundary, each simple (scalar
+    equation) or semisimple (matrix); Lyapunov stable but not asymptotically.
+    ``UNSTABLE``: a root with Re > 0 or a repeated boundary root.
+    """
+
+    ASYMPTOTICALLY_STABLE = "asymptotically stable"
+    MARGINALLY_STABLE = "marginally stable"
+    UNSTABLE = "unstable"
+
+    def __str__(self) -> str:
+        return self.value
+
+
+@dataclass(frozen=True)
+class Inertia:
+    """Root counts with multiplicity: (left, imaginary, right); they add up to the degree.
+
+    Examples
+    --------
+    >>> Inertia(2, 0, 1).degree
+    3
+    >>> left, imaginary, right = Inertia(2, 0, 1)
+    """
+
+    left: int
+    imaginary: int
+    right: int
+
+    def __iter__(self) -> Iterator[int]:
+        return iter((self.left, self.imaginary, self.right))
+
+    @property
+    def degree(self) -> int:
+        return self.left + self.imaginary + self.right
+
+    def to_dict(self) -> dict[str, int]:
+        return {"left": self.left, "imaginary": self.imaginary, "right": self.right}
+
+    def __str__(self) -> str:
+        return f"left {self.left}, imaginary {self.imaginary}, right {self.right}"
+
+
+def verdict_from_inertia(inertia: Inertia, axis_simple: bool) -> Verdict:
+    """The verdict for a root count, given whether the boundary roots are simple."""
+    if inertia.right:
+        return Verdict.UNSTABLE
+    if not inertia.imaginary:
+        return Verdict.ASYMPTOTICALLY_STABLE
+    return Verdict.MARGINALLY_STABLE if axis_simple else Verdict.UNSTABLE
+
+
+class _Rendered:
+    """Mixin: text, LaTeX, notebook and JSON views that read the stored fields."""
+
+    def to_latex(self) -> str:
+        from .render import latex
+
+        return latex.render(self)
+
+    def _repr_latex_(self) -> str:
+        from .render import latex
+
+        return latex.render_inline(self)
+
+    def __str__(self) -> str:
+        from .render import text
+
+        return text.render(self)
+
+    def to_dict(self) -> dict[str, Any]:
+        from .render import jsonable
+
+        return jsonable.render(self)
+
+
+@dataclass(frozen=True)
+class RouthEvent:
+    """A special case met while building a Routh table.
+
+    ``kind`` is ``"zero_pivot"`` (a zero first entry in a non-zero row, replaced by ε)
+    or ``"zero_row"`` (a row of zeros, replaced by the derivative of the auxiliary
+    polynomial ``auxiliary`` formed from the row above). ``power`` is the row label k
+    of λ^k.
+    """
+
+    kind: Literal["zero_pivot", "zero_row"]
+    power: int
+    auxiliary: sp.Expr | None = None
+
+
+@dataclass(frozen=True, repr=False)
+class RouthTable(_Rendered):
+    """The Routh table of a polynomial (P2).
+
+    Attributes
+    ----------
+    polynomial : Polynomial
+    rows : tuple of tuple of sympy.Expr
+        Row k (from 0) is the row of λ^(n−k); entries may contain ``epsilon``.
+    epsilon : sympy.Symbol or None
+        The symbol ε when the ε-method was used; signs are taken as ε → 0+.
+    special : tuple of RouthEvent
+    inertia : Inertia or None
+        Exact root counts (numeric coefficients only).
+    verdict : Verdict or None
+        None when the answer depends on parameters: see ``conditions``.
+    conditions : Conditions or None
+        For symbolic coefficients: the necessary and sufficient conditions.
+    degenerate : tuple of sympy.Expr
+        Polynomials in the parameters whose zeros make a pivot vanish; the symbolic
+        table is valid only away from them.
+    degenerate_values : tuple of sympy.Expr
+        For one parameter: the real values where a pivot vanishes.
+    """
+
+    polynomial: Polynomial
+    rows: tuple[tuple[sp.Expr, ...], ...]
+    epsilon: sp.Symbol | None = None
+    special: tuple[RouthEvent, ...] = ()
+    inertia: Inertia | None = None
+    verdict: Verdict | None = None
+    conditions: Conditions | None = None
+    degenerate: tuple[sp.Expr, ...] = ()
+    degenerate_values: tuple[sp.Expr, ...] = ()
+
+    @property
+    def first_column(self) -> tuple[sp.Expr, ...]:
+        return tuple(row[0] for row in self.rows)
+
+    @property
+    def powers(self) -> tuple[int, ...]:
+        n = self.polynomial.degree
+        return tuple(range(n, -1, -1))
+
+    def __repr__(self) -> str:
+        return f"RouthTable({self.polynomial}, verdict={self.verdict})"
+
+
+@dataclass(frozen=True, repr=False)
+class HurwitzMatrix(_Rendered):
+    """The Hurwitz matrix and its leading principal minors Δ1..Δn (P3)."""
+
+    polynomial: Polynomial
+    matrix: sp.ImmutableMatrix
+    minors: tuple[sp.Expr, ...]
+    verdict: Verdict | None = None
+
+    def __repr__(self) -> str:
+        return f"HurwitzMatrix({self.polynomial}, verdict={self.verdict})"
+
+
+@dataclass(frozen=True, repr=False)
+class Conditions(_Rendered):
+    """Necessary and sufficient stability conditions: every factor must be positive.
+
+    Iterating gives the inequalities ``factor > 0``; the zero sets of the factors are
+    the stability boundaries. ``kinds`` says where each one comes from
+    (``"coefficient"`` or ``"minor k"``).
+    """
+
+    polynomial: Polynomial
+    factors: tuple[sp.Expr, ...]
+    kinds: tuple[str, ...] = ()
+
+    @property
+    def inequalities(self) -> tuple[sp.Basic, ...]:
+        return tuple(sp.StrictGreaterThan(f, 0) for f in self.factors)
+
+    def __iter__(self) -> Iterator[sp.Basic]:
+        return iter(self.inequalities)
+
+    def __len__(self) -> int:
+        return len(self.factors)
+
+    def __getitem__(self, i: int) -> sp.Basic:
+        return self.inequalities[i]
+
+    def as_boolean(self) -> sp.Basic:
+        """The conjunction of all inequalities as a sympy boolean."""
+        return sp.And(*self.inequalities)
+
+    def __repr__(self) -> str:
+        return f"Conditions({', '.join(str(i) for i in self.inequalities)})"
+
+
+@dataclass(frozen=True)
+class RegionCell:
+    """One cell of a two-parameter decomposition.
+
+    ``k1`` is an open interval (or a point) of the first parameter, ``between`` the
+    indices of the boundary roots in k2 below and above the cell on that strip (None
+    for ±∞), ``sample`` a rational point inside, ``right`` the certified number of
+    right-half-plane roots there.
+    """
+
+    k1: tuple[sp.Expr, sp.Expr]
+    k2: tuple[sp.Expr, sp.Expr]
+    sample: tuple[sp.Rational, sp.Rational]
+    right: int
+    stable: bool
+
+
+@dataclass(frozen=True, repr=False)
+class Region2D(_Rendered):
+    """A two-parameter stability region (D-decomposition).
+
+    Attributes
+    ----------
+    polynomial : Polynomial
+    params : (Symbol, Symbol)
+    bounds : ((lo, hi), (lo, hi))
+    boundaries : tuple of (str, sympy.Expr)
+        The exact boundary curves: ``("a0", a_0)``, ``("delta", Δ_{n−1})``,
+        ``("an", a_n)``; each is zero on its curve.
+    cells : tuple of RegionCell
+        A cylindrical decomposition of the box along the curves, each cell with its
+        certified right-half-plane root count at a rational sample point.
+    conditions : Conditions
+        Used by :meth:`grid` for a fast vectorised view.
+    """
+
+    polynomial: Polynomial
+    params: tuple[sp.Symbol, sp.Symbol]
+    bounds: tuple[tuple[sp.Rational, sp.Rational], tuple[sp.Rational, sp.Rational]]
+    boundaries: tuple[tuple[str, sp.Expr], ...]
+    cells: tuple[RegionCell, ...] = field(default_factory=tuple)
+    conditions: Conditions | None = None
+
+    def grid(self, n: int = 200):
+        """Stable mask on an n × n grid over the bounds (numpy, vectorised).
+
+        Returns ``(k1, k2, stable)`` arrays of shape (n, n), ``stable[i, j]`` at
+        ``(k1[i, j], k2[i, j])``.  A view for plotting: points within rounding of a
+        boundary may be misclassified; the cells are the certified answer.
+        """
+        import numpy as np
+
+        (a, b), (c, d) = self.bounds
+        x = np.linspace(float(a), float(b), n)
+        y = np.linspace(float(c), float(d), n)
+        k1, k2 = np.meshgrid(x, y, indexing="ij")
+        stable = np.ones_like(k1, dtype=bool)
+        assert self.conditions is not None
+        for factor in self.conditions.factors:
+            f = sp.lambdify(self.params, factor, "numpy")
+            stable &= np.broadcast_to(np.asarray(f(k1, k2), dtype=float) > 0, k1.shape)
+        return k1, k2, stable
+
+    def plot(self, ax=None, n: int = 200):
+        """Draw the grid view, the boundary curves and the cell labels."""
+        from .render import plots
+
+        return plots.region2d(self, ax=ax, n=n)
+
+    def __repr__(self) -> str:
+        return f"Region2D({self.polynomial}, params={self.params}, cells={len(self.cells)})"
