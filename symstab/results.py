@@ -59,6 +59,10 @@ class Inertia:
     imaginary: int
     right: int
 
+    def __post_init__(self) -> None:
+        for name in ("left", "imaginary", "right"):
+            object.__setattr__(self, name, int(getattr(self, name)))
+
     def __iter__(self) -> Iterator[int]:
         return iter((self.left, self.imaginary, self.right))
 

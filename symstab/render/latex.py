@@ -26,7 +26,7 @@ def _routh(t) -> str:
     lines = [r"\begin{tabular}{l" + "c" * width + "}", r"\toprule"]
     for k, row in zip(t.powers, t.rows, strict=True):
         cells = [f"${_l(c)}$" for c in row] + [""] * (width - len(row))
-        mark = r"^{\ast}" if k in eps_rows else r"^{\prime}" if k in zero_rows else ""
+        mark = r"{}^{\ast}" if k in eps_rows else r"{}^{\prime}" if k in zero_rows else ""
         lines.append(f"${_var(t)}^{{{k}}}{mark}$ & " + " & ".join(cells) + r" \\")
     lines.append(r"\bottomrule")
     lines.append(r"\end{tabular}")
@@ -40,7 +40,7 @@ def _routh(t) -> str:
         notes.append(f"verdict: {t.verdict}")
     if t.conditions is not None:
         notes.append("stable iff " + ", ".join(f"${_l(f)} > 0$" for f in t.conditions.factors))
-    return "\n".join(lines + [r"\\ " + n for n in notes])
+    return "\n".join(lines) + "".join("\n\n" + n for n in notes)
 
 
 def _hurwitz(h) -> str:

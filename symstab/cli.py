@@ -1,0 +1,156 @@
+"""The command line: ``symstab <command> INPUT [options]`` over the public functions.
+
+Exit status 0 on success, 2 on bad input with a one-line message on stderr.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+
+import sympy as sp
+
+from . import algebraic
+from .errors import InputError, SymstabError
+from .parse import parse_expr
+from .render import jsonable
+
+__all__ = ["main"]
+
+POLY_COMMANDS = ("routh", "hurwitz", "inertia", "conditions", "region")
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str):  # one line, status 2
+        self.exit(2, f"symstab: error: {message}\n")
+
+
+def _matrix(text: str) -> list[list[sp.Expr]]:
+    """Rows separated by ';', entries by ',' (or blanks when no comma): '0 1; -2 -3'."""
+    body = text.strip().removeprefix("[").removesuffix("]")
+    rows = [r.strip().strip("[]") for r in body.replace("],", ";").split(";") if r.strip()]
+    out = []
+    for r in rows:
+        cells = r.split(",") if "," in r else r.split()
+        out.append([parse_expr(c).expr for c in cells if c.strip()])
+    if not out:
+        raise InputError("empty matrix", value=text)
+    return out
+
+
+def _values(pairs: Sequence[str] | None) -> dict[str, str] | None:
+    if not pairs:
+        return None
+    out = {}
+    for item in pairs:
+        name, sep, value = item.partition("=")
+        if not sep or not name.strip():
+            raise InputError(f"--at takes NAME=VALUE, got {item!r}", value=item)
+        out[name.strip()] = value.strip()
+    return out
+
+
+def _emit(result, args) -> None:
+    if args.json:
+        data = result.to_dict() if hasattr(result, "to_dict") else jsonable.value(result)
+        print(json.dumps(data, indent=2))
+    elif args.latex:
+        print(result.to_latex() if hasattr(result, "to_latex") else f"${sp.latex(result)}$")
+    else:
+        print(result)
+
+
+def _run(args) -> None:
+    at = _values(args.at)
+    if args.command == "charpoly":
+        poly = algebraic.charpoly(_matrix(args.input), var=args.var or "lambda")
+        expr = poly.as_expr()
+        if args.json:
+            print(json.dumps({"charpoly": sp.sstr(expr),
+                              "coefficients": [sp.sstr(c) for c in poly.all_coeffs()]}))
+        else:
+            print(f"${sp.latex(expr)}$" if args.latex else sp.sstr(expr))
+        return
+    if args.command == "stability":
+        text = args.input
+        system = _matrix(text) if ";" in text or text.strip().startswith("[") else text
+        result = algebraic.stability(system, args.var, at=at)
+        if isinstance(result, algebraic.Verdict):
+            print(json.dumps({"verdict": result.name.lower()}) if args.json else result)
+        else:
+            _emit(result, args)
+        return
+    if args.command == "region":
+        params = args.param.split(",") if args.param else None
+        if params and len(params) == 2:
+            bounds = None
+            if args.bounds:
+                lo1, hi1, lo2, hi2 = (parse_expr(b).expr for b in args.bounds.split(","))
+                bounds = ((lo1, hi1), (lo2, hi2))
+            result = algebraic.region(args.input, args.var, params, at=at, bounds=bounds)
+            _emit(result, args)
+            if args.plot:
+                _save_plot(result, args.plot)
+            return
+        result = algebraic.region(args.input, args.var, params[0] if params else None, at=at)
+        if args.json:
+            print(json.dumps({"region": sp.sstr(result)}))
+        else:
+            print(f"${sp.latex(result)}$" if args.latex else sp.sstr(result))
+        return
+    func = getattr(algebraic, args.command)
+    result = func(args.input, args.var, at=at)
+    if args.command == "inertia":
+        print(json.dumps(result.to_dict()) if args.json else result)
+        return
+    _emit(result, args)
+
+
+def _save_plot(result, path: str) -> None:
+    ax = result.plot()
+    ax.figure.savefig(path, dpi=120, bbox_inches="tight")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="symstab", description="Exact stability analysis of linear systems.")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    for name in ("charpoly", "stability", *POLY_COMMANDS):
+        cmd = sub.add_parser(name, help=f"{name} of a polynomial"
+                             if name not in ("charpoly",) else "det(A - lambda E) of a matrix")
+        cmd.add_argument("input", help="polynomial, or matrix rows separated by ';'")
+        cmd.add_argument("--var", help="characteristic variable")
+        cmd.add_argument("--at", action="append", metavar="NAME=VALUE",
+                         help="substitute a parameter value (repeatable)")
+        out = cmd.add_mutually_exclusive_group()
+        out.add_argument("--json", action="store_true", help="JSON output (to_dict)")
+        out.add_argument("--latex", action="store_true", help="LaTeX output")
+        if name == "region":
+            cmd.add_argument("--param", help="parameter, or two separated by a comma")
+            cmd.add_argument("--bounds", help="k1lo,k1hi,k2lo,k2hi for two parameters")
+            cmd.add_argument("--plot", metavar="FILE", help="save a figure (two parameters)")
+    paper = sub.add_parser("paper", help="reproduce the paper's examples")
+    paper.add_argument("--out", default="paper-output", help="output folder")
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``symstab`` command; returns the exit status."""
+    args = build_parser().parse_args(argv)
+    try:
+        if args.command == "paper":
+            from .paper import run
+
+            run(args.out)
+        else:
+            _run(args)
+    except SymstabError as exc:
+        message = " ".join(str(exc).split("\n")[:1])
+        print(f"symstab: error: {type(exc).__name__}: {message}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
