@@ -10,7 +10,7 @@ import sympy as sp
 from .errors import InputError, VariableError
 from .exact.cauchy import inertia_of_coefficients
 from .exact.charpoly import charpoly_coefficients, matrix_verdict
-from .exact.hurwitz import hurwitz_minors, hurwitz_table
+from .exact.hurwitz import hurwitz_table
 from .exact.regions import conditions_from_minors, region_1d
 from .exact.routh import routh_table
 from .models import Polynomial
@@ -214,7 +214,7 @@ def _is_matrix(x: object) -> bool:
     if isinstance(x, sp.MatrixBase):
         return True
     if hasattr(x, "ndim"):
-        return getattr(x, "ndim") == 2
+        return x.ndim == 2
     if isinstance(x, Sequence) and not isinstance(x, str) and x:
         return all(isinstance(r, Sequence) and not isinstance(r, str) for r in x)
     return False
@@ -252,7 +252,7 @@ def conditions(p: object, var: str | sp.Symbol | None = None,
         if extra:
             raise VariableError(f"parameters {sorted(extra)} are not among {sorted(wanted)}; "
                                 "fix them with at=", value=p)
-    return conditions_from_minors(poly, hurwitz_minors(poly))
+    return conditions_from_minors(poly)
 
 
 def region(p: object, var: str | sp.Symbol | None = None,

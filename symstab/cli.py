@@ -109,8 +109,11 @@ def _run(args) -> None:
 
 
 def _save_plot(result, path: str) -> None:
-    ax = result.plot()
-    ax.figure.savefig(path, dpi=120, bbox_inches="tight")
+    from .render import plots
+
+    if not plots.available():
+        raise InputError("--plot needs matplotlib: pip install 'symstab[plot]'", value=path)
+    plots.save(result, path)
 
 
 def build_parser() -> argparse.ArgumentParser:

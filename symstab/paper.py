@@ -83,13 +83,10 @@ def run(out: str | Path = "paper-output", *, echo=print) -> dict[str, str]:
 
 
 def _figure(result, path: Path, echo) -> None:
-    try:
-        import matplotlib
+    from .render import plots
 
-        matplotlib.use("Agg")
-    except ImportError:
+    if not plots.available():
         echo("(matplotlib not installed: figures skipped; pip install symstab[plot])")
         return
-    ax = result.plot()
-    ax.figure.savefig(path, dpi=110, bbox_inches="tight")
+    plots.save(result, path)
     echo(f"figure: {path}")

@@ -24,11 +24,11 @@ import re
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
-from numbers import Integral, Rational as _RationalNumber, Real
+from numbers import Integral, Real
+from numbers import Rational as _RationalNumber
 
 import sympy as sp
 
-from .models import Polynomial
 from .errors import (
     DegenerateError,
     InputError,
@@ -37,8 +37,10 @@ from .errors import (
     ParseError,
     VariableError,
 )
+from .models import Polynomial
 
-__all__ = ["parse_expr", "as_polynomial", "as_expr", "as_symbol", "as_matrix", "coerce_number", "Parsed"]
+__all__ = ["parse_expr", "as_polynomial", "as_expr", "as_symbol", "as_matrix", "coerce_number",
+           "Parsed"]
 
 MAX_LENGTH = 100_000
 MAX_EXPONENT = 10_000

@@ -21,7 +21,7 @@ from fractions import Fraction
 
 import sympy as sp
 
-from ..results import Inertia
+from ..results import Inertia, Verdict, verdict_from_inertia
 from .balls import routh_right_count
 
 __all__ = ["inertia_of_coefficients", "axis_roots", "cauchy_inertia"]
@@ -141,9 +141,7 @@ def inertia_of_coefficients(coeffs: Sequence, *, method: str = "auto",
     return cauchy_inertia(sp.Poly(ints, sp.Dummy("x"), domain=sp.QQ))
 
 
-def verdict_of(p) -> "Verdict":
+def verdict_of(p) -> Verdict:
     """The exact verdict for a numeric :class:`~symstab.models.Polynomial`."""
-    from ..results import verdict_from_inertia
-
     inertia, simple = inertia_of_coefficients(p.coeffs)
     return verdict_from_inertia(inertia, simple)

@@ -77,34 +77,82 @@ def _lowest_sign(poly) -> int:
     return 1 if coeff > 0 else -1
 
 
-FACTOR_TERMS = 300
+FACTOR_TERMS = 40
 
 
-def factors_of(expr: sp.Expr, params) -> list[sp.Expr]:
-    """Irreducible factors of a polynomial in the parameters (content dropped).
+def ring_factors(f, ring: Domain) -> list[sp.Expr]:
+    """Irreducible factors (as expressions) of an element of a polynomial ring.
 
-    Polynomials with more than ``FACTOR_TERMS`` terms are returned whole:
-    multivariate factorisation of the generic Hurwitz minors costs more than the
-    table itself, and they are irreducible.
+    Polynomials with more than ``FACTOR_TERMS`` terms are returned whole (primitive
+    part): multivariate factorisation of large generic Hurwitz minors costs far more
+    than the table itself, and they are irreducible.
     """
-    if not params or expr.is_Number:
-        return [expr]
-    poly = sp.Poly(expr, *params)
-    if len(poly.terms()) > FACTOR_TERMS:
-        return [poly.primitive()[1].as_expr()]
-    return [f.as_expr() for f, _ in poly.factor_list()[1]]
+    if not ring.is_PolynomialRing or f.is_ground:
+        return [ring.to_sympy(f)]
+    if not ring.domain.is_ZZ:
+        _, f = f.clear_denoms()
+    prim = f.primitive()[1]
+    if len(prim.terms()) > FACTOR_TERMS:
+        return [prim.as_expr()]
+    return [g.as_expr() for g, _ in prim.factor_list()[1]]
 
 
-def simplified(expr: sp.Expr, params) -> sp.Expr:
-    """A condition's factor in a compact form: factored when small, content removed."""
-    if expr.is_Number or not params:
-        return sp.sign(expr) if expr.is_Number else expr
-    poly = sp.Poly(expr, *params)
-    content, prim = poly.primitive()
+def simplified(f, ring: Domain) -> sp.Expr:
+    """A condition's factor (a ring element) as a compact expression.
+
+    The positive content is dropped; the sign kept; factored when it has at most
+    ``FACTOR_TERMS`` terms.  Numbers become their sign (−1, 0 or 1).
+    """
+    if not ring.is_PolynomialRing:
+        return sp.sign(ring.to_sympy(f))
+    if f.is_ground:
+        return sp.sign(ring.to_sympy(f))
+    content, prim = f.primitive()
     sign = 1 if content > 0 else -1
     if len(prim.terms()) > FACTOR_TERMS:
-        return sign * prim.as_expr()
+        return (prim * sign).as_expr()
     c, factors = prim.factor_list()
-    sign = sign * (1 if c > 0 else -1)
-    out = sp.Mul(*[f.as_expr() ** e for f, e in factors])
-    return (sign * out).as_content_primitive()[1] if sign < 0 else out
+    sign *= 1 if c > 0 else -1
+    out = sp.Mul(*[g.as_expr() ** e for g, e in factors])
+    if sign < 0:
+        neg = [g for g, e in factors if e % 2]
+        if len(neg) == 1:  # put the sign into the single odd factor: 6 - K, not -(K - 6)
+            return sp.Mul(*[(-g if g is neg[0] else g).as_expr() ** e for g, e in factors])
+        return -out
+    return out
+
+
+class _FlintPolyRing:
+    """ZZ[params] as python-flint ``fmpz_mpoly`` (same answers, far faster division)."""
+
+    def __init__(self, ring: Domain) -> None:
+        import flint
+
+        self.sympy_ring = ring
+        names = tuple(str(g) for g in ring.symbols)
+        self.ctx = flint.fmpz_mpoly_ctx.get(names, "lex")
+        self.zero = self.ctx.from_dict({})
+        self.one = self.ctx.from_dict({(0,) * len(names): 1})
+
+    def is_zero(self, x) -> bool:
+        return x.is_zero()
+
+    def exquo(self, a, b):
+        return a / b
+
+    def convert(self, x):
+        return self.ctx.from_dict({m: int(c) for m, c in x.items()})
+
+    def back(self, x):
+        ring = self.sympy_ring.ring
+        return ring.from_dict({m: ring.domain(int(c)) for m, c in x.to_dict().items()})
+
+
+def fast_ring(ring: Domain):
+    """(arithmetic ring, to-fast, from-fast) for fraction-free tables over ``ring``."""
+    from .balls import HAVE_FLINT
+
+    if HAVE_FLINT and ring.is_PolynomialRing and ring.domain.is_ZZ:
+        fr = _FlintPolyRing(ring)
+        return fr, fr.convert, fr.back
+    return ring, (lambda x: x), (lambda x: x)

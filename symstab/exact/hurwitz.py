@@ -32,19 +32,30 @@ def hurwitz_matrix(coeffs: list) -> list[list]:
             for i in range(n)]
 
 
-def hurwitz_minors(p: Polynomial, ff_rows_: list[list] | None = None) -> list[sp.Expr]:
-    """Δ1..Δn of p as sympy expressions (of p's own coefficients)."""
+def ring_minors(coeffs, ring) -> list:
+    """Δ1..Δn as elements of ``ring`` (fraction-free recursion, determinants as fallback)."""
+    from .domain import fast_ring
     from .routh import ff_rows
 
-    ring, coeffs = p.domain, list(p.domain_coeffs)
-    rows, regular = (ff_rows_, True) if ff_rows_ is not None else ff_rows(coeffs, ring)
-    n = p.degree
-    minors = [rows[i][0] for i in range(1, len(rows))]
+    n = len(coeffs) - 1
+    fast, to, back = fast_ring(ring)
+    rows, regular = ff_rows([to(c) for c in coeffs], fast)
+    minors = [back(rows[i][0]) for i in range(1, len(rows))]
     if not regular or len(minors) < n:
-        H = DomainMatrix(hurwitz_matrix(coeffs), (n, n), ring)
+        H = DomainMatrix(hurwitz_matrix(list(coeffs)), (n, n), ring)
         for k in range(len(minors) + 1, n + 1):
             minors.append(H[:k, :k].det())
-    return [ring.to_sympy(m) for m in minors[:n]]
+    return minors[:n]
+
+
+def hurwitz_minors(p: Polynomial, ff_rows_: list[list] | None = None) -> list[sp.Expr]:
+    """Δ1..Δn of p as sympy expressions (of p's own coefficients)."""
+    ring = p.domain
+    if ff_rows_ is not None and len(ff_rows_) == p.degree + 1:
+        minors = [ff_rows_[i][0] for i in range(1, p.degree + 1)]
+    else:
+        minors = ring_minors(p.domain_coeffs, ring)
+    return [ring.to_sympy(m) for m in minors]
 
 
 def hurwitz_table(p: Polynomial) -> HurwitzMatrix:

@@ -100,9 +100,10 @@ def _flint_roots(poly: sp.Poly) -> list[RealRoot]:
             out.append(RealRoot(sp.Rational(r.numerator, r.denominator), r, r))
             continue
         balls = [r for r, _ in f.complex_roots() if r.imag == 0]
-        intervals = sorted((_interval_from_ball(b.real, coeffs) for b in balls))
+        intervals = sorted(_interval_from_ball(b.real, coeffs) for b in balls)
         expr = sp.Add(*[c * x ** (len(coeffs) - 1 - k) for k, c in enumerate(coeffs)])
-        quadratic = sorted(sp.roots(expr, x), key=lambda r: sp.N(r)) if len(coeffs) == 3 else []
+        quadratic = (sorted((r for r in sp.roots(expr, x) if r.is_real), key=sp.N)
+                     if len(coeffs) == 3 else [])
         for i, (lo, hi) in enumerate(intervals):
             if quadratic:
                 out.append(RealRoot(quadratic[i], lo, hi))

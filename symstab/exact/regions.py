@@ -28,32 +28,50 @@ from .realroots import real_roots
 __all__ = ["conditions_from_minors", "region_1d", "real_roots_of", "boundary_polynomials"]
 
 
-def conditions_from_minors(p: Polynomial, minors: list[sp.Expr]) -> Conditions:
-    """Liénard–Chipart conditions of p from its Hurwitz minors Δ1..Δn."""
+def conditions_from_minors(p: Polynomial) -> Conditions:
+    """Liénard–Chipart conditions of p, computed in ZZ or ZZ[params]."""
+    from .hurwitz import ring_minors
+
+    ic = integral_coefficients(p)
+    ring = ic.ring
     n = p.degree
-    an = p.coeffs[0]
-    items: list[tuple[str, sp.Expr, int]] = []
+    deltas = ring_minors(ic.coeffs, ring)
+    items: list[tuple[str, object, int]] = []
     for k in range(0, n, 2):  # a_0, a_2, …, below a_n
-        items.append((f"a{k}", p.coeffs[n - k], 1))
+        items.append((f"a{k}", ic.coeffs[n - k], 1))
     for k in range(n - 1, 0, -2):
-        items.append((f"minor {k}", minors[k - 1], k))
-    if an.is_positive or an.is_negative:
-        sign = 1 if an.is_positive else -1
+        items.append((f"minor {k}", deltas[k - 1], k))
+    an = ic.coeffs[0]
+    an_expr = ring.to_sympy(an)
+    if an_expr.is_positive or an_expr.is_negative:
+        sign = ring.one if an_expr.is_positive else -ring.one
         scaled = [(kind, f * sign**d) for kind, f, d in items]
     else:
         scaled = [(kind, f * an if d % 2 else f) for kind, f, d in items]
     factors: list[sp.Expr] = []
     kinds: list[str] = []
     for kind, f in scaled:
-        g = simplified(sp.expand(f), p.params)
+        g = simplified(f, ring)
         if g.is_Number:
             if g > 0:
                 continue
             return Conditions(p, (sp.Integer(0),), (kind,))
+        g = _assume_positive(g, p)
+        if g is sp.true:
+            continue
         if g not in factors:
             factors.append(g)
             kinds.append(kind)
     return Conditions(p, tuple(factors), tuple(kinds))
+
+
+def _assume_positive(g: sp.Expr, p: Polynomial) -> sp.Expr:
+    """Drop factors that the user declared positive (``Symbol(..., positive=True)``)."""
+    if g.is_Mul:
+        kept = [f for f in g.args if not f.is_positive]
+        if len(kept) < len(g.args):
+            return sp.Mul(*kept) if kept else sp.true
+    return sp.true if g.is_positive else g
 
 
 def real_roots_of(f: sp.Expr, x: sp.Symbol) -> list[sp.Expr]:
@@ -116,8 +134,8 @@ def region_1d(p: Polynomial, param: sp.Symbol) -> sp.Set:
         raise InputError(f"region in {param} needs the other parameters fixed ({names}); "
                          "give them with at=", value=p)
     if param not in p.params:
-        from .cauchy import verdict_of
         from ..results import Verdict
+        from .cauchy import verdict_of
 
         stable = verdict_of(p) is Verdict.ASYMPTOTICALLY_STABLE
         return sp.S.Reals if stable else sp.S.EmptySet

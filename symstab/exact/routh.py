@@ -24,7 +24,7 @@ from sympy.polys.domains import Domain
 from ..models import Polynomial
 from ..results import Inertia, RouthEvent, RouthTable, verdict_from_inertia
 from .cauchy import axis_roots
-from .domain import factors_of, limit_sign
+from .domain import FACTOR_TERMS, fast_ring, limit_sign, ring_factors
 
 __all__ = ["routh_table", "ff_rows"]
 
@@ -61,7 +61,7 @@ def ff_rows(coeffs, ring: Domain) -> tuple[list[list], bool]:
             a = prev[j + 1] if j + 1 < len(prev) else zero
             b = cur[j + 1] if j + 1 < len(cur) else zero
             value = cur[0] * a - prev[0] * b
-            nxt.append(value if d == ring.one else ring.exquo(value, d))
+            nxt.append(ring.exquo(value, d) if i >= 3 else value)
         rows.append(nxt)
         if ring.is_zero(nxt[0]):
             return rows, False
@@ -73,7 +73,6 @@ class _FieldTable:
     rows: list[list]
     domain: Domain
     events: list[RouthEvent]
-    first_auxiliary: tuple[int, list] | None  # (power, coefficients) of the first zero row
 
 
 def _field_routh(coeffs, field: Domain, var: sp.Symbol) -> _FieldTable:
@@ -81,7 +80,6 @@ def _field_routh(coeffs, field: Domain, var: sp.Symbol) -> _FieldTable:
     domain = field
     rows = list(_split(coeffs))
     events: list[RouthEvent] = []
-    first_aux = None
     for i in range(1, n + 1):
         cur, prev = rows[i], rows[i - 1]
         power = n - i
@@ -89,8 +87,6 @@ def _field_routh(coeffs, field: Domain, var: sp.Symbol) -> _FieldTable:
             m = power + 1
             aux = sp.Add(*[domain.to_sympy(c) * var ** (m - 2 * j) for j, c in enumerate(prev)])
             events.append(RouthEvent("zero_row", power, aux))
-            if first_aux is None:
-                first_aux = (m, list(prev))
             cur = [domain.convert(m - 2 * j) * c for j, c in enumerate(prev) if m - 2 * j > 0]
             cur += [domain.zero] * (power // 2 + 1 - len(cur))
             rows[i] = cur
@@ -99,9 +95,6 @@ def _field_routh(coeffs, field: Domain, var: sp.Symbol) -> _FieldTable:
                 domain = field.unify(sp.QQ.frac_field(EPSILON))
                 rows = [[domain.convert_from(c, field) for c in r] for r in rows]
                 cur, prev = rows[i], rows[i - 1]
-                if first_aux is not None:
-                    first_aux = (first_aux[0], [domain.convert_from(c, field)
-                                                for c in first_aux[1]])
             cur[0] = domain.convert(EPSILON)
             events.append(RouthEvent("zero_pivot", power))
         if i == n:
@@ -113,47 +106,55 @@ def _field_routh(coeffs, field: Domain, var: sp.Symbol) -> _FieldTable:
             b = cur[j + 1] if j + 1 < len(cur) else domain.zero
             nxt.append(domain.quo(cur[0] * a - prev[0] * b, cur[0]))
         rows.append(nxt)
-    return _FieldTable(rows, domain, events, first_aux)
+    return _FieldTable(rows, domain, events)
 
 
-def _axis_count(table: _FieldTable, var: sp.Symbol) -> tuple[int, bool]:
-    if table.first_auxiliary is None:
-        return 0, True
-    m, coeffs = table.first_auxiliary
-    values = [table.domain.to_sympy(c) for c in coeffs]
-    if table.domain.is_FractionField:  # limit ε → 0 of the direction of the coefficients
-        orders = [_order(v) for v in values]
-        low = min(o for o in orders if o is not None)
-        values = [sp.limit(v / EPSILON**low, EPSILON, 0, "+") if o == low else 0
-                  for v, o in zip(values, orders, strict=True)]
-    full = [0] * (m + 1)
-    for j, v in enumerate(values):
-        full[2 * j] = v
-    imaginary, _pairs, simple = axis_roots(sp.Poly(full, var, domain=sp.QQ))
-    return imaginary, simple
+def _right_from_table(coeffs, var: sp.Symbol) -> int:
+    """Sign changes in the first column of the (ε-method) table of coefficients in QQ."""
+    ft = _field_routh([sp.QQ.convert(c) for c in coeffs], sp.QQ, var)
+    signs = [limit_sign(row[0], ft.domain) for row in ft.rows]
+    return sum(1 for a, b in zip(signs, signs[1:], strict=False) if a != b)
 
 
-def _order(v: sp.Expr) -> int | None:
-    if v == 0:
-        return None
-    num, den = sp.fraction(sp.cancel(v))
-    low = lambda e: min(m[0] for m in sp.Poly(e, EPSILON).monoms())  # noqa: E731
-    return low(num) - low(den)
+def _special_inertia(p: Polynomial) -> tuple[Inertia, bool]:
+    """Exact inertia of a numeric polynomial whose table needed a special case.
+
+    The ε-method alone miscounts when p has imaginary-axis roots (for
+    (λ − 2)(λ + 1)²(λ² + 1) it never meets a row of zeros and reports no axis root),
+    and sign changes below a row of zeros miscount when the auxiliary polynomial has
+    repeated roots.  So p is split as g·q with g = gcd(p(λ), p(−λ)) — the auxiliary
+    polynomial of the first zero row when there is one: g holds the axis roots (counted
+    by Sturm sequences in ω²) and the pairs {r, −r} (one right root each), and q has no
+    roots symmetric about 0, where the table with the ε-method counts exactly.
+    """
+    x = p.var
+    poly = sp.Poly(p.coeffs, x, domain=sp.QQ)
+    g = poly.gcd(sp.Poly(poly.as_expr().subs(x, -x), x, domain=sp.QQ))
+    if g.degree() == 0:
+        right, imaginary, pairs, simple = _right_from_table(poly.all_coeffs(), x), 0, 0, True
+    else:
+        imaginary, pairs, simple = axis_roots(g)
+        q = poly.quo(g)
+        right = pairs + (_right_from_table(q.all_coeffs(), x) if q.degree() > 0 else 0)
+    return Inertia(p.degree - right - imaginary, imaginary, right), simple
 
 
 def _textbook_rows(ring: Domain, rows: list[list]) -> tuple[tuple[sp.Expr, ...], ...]:
     to = ring.to_sympy
     out = [tuple(to(c) for c in rows[0]), tuple(to(c) for c in rows[1])]
+    small = ring.is_Numerical or all(len(c.terms()) <= FACTOR_TERMS for r in rows for c in r)
     for i in range(2, len(rows)):
         scale = to(rows[i - 1][0])
-        out.append(tuple(sp.cancel(to(c) / scale) for c in rows[i]))
+        out.append(tuple(sp.cancel(to(c) / scale) if small else to(c) / scale for c in rows[i]))
     return tuple(out)
 
 
 def routh_table(p: Polynomial) -> RouthTable:
     """The Routh table of a :class:`Polynomial`; see :func:`symstab.routh`."""
     ring, coeffs = p.domain, p.domain_coeffs
-    rows, regular = ff_rows(coeffs, ring)
+    fast, to, back = fast_ring(ring)
+    rows, regular = ff_rows([to(c) for c in coeffs], fast)
+    rows = [[back(c) for c in row] for row in rows]
     if regular and p.is_numeric:
         table = _textbook_rows(ring, rows)
         signs = [1 if row[0] > 0 else -1 for row in table]
@@ -168,28 +169,26 @@ def routh_table(p: Polynomial) -> RouthTable:
     eps = EPSILON if ft.domain is not field else None
     if not p.is_numeric:
         return _symbolic_table(p, table, None, ft.events, eps)
-    signs = [limit_sign(row[0], ft.domain) for row in ft.rows]
-    right = sum(1 for a, b in zip(signs, signs[1:], strict=False) if a != b)
-    imaginary, simple = _axis_count(ft, p.var)
-    inertia = Inertia(p.degree - right - imaginary, imaginary, right)
+    inertia, simple = _special_inertia(p)
     return RouthTable(p, table, eps, tuple(ft.events), inertia,
                       verdict_from_inertia(inertia, simple))
 
 
 def _symbolic_table(p: Polynomial, table, ff, events=(), eps=None) -> RouthTable:
-    from .hurwitz import hurwitz_minors
+    from .hurwitz import ring_minors
     from .regions import conditions_from_minors, real_roots_of
 
-    minors = hurwitz_minors(p, ff)
-    conds = conditions_from_minors(p, minors)
-    degenerate = []
-    for m in minors[:-1]:
-        for f in factors_of(m, p.params):
+    ring = p.domain
+    pivots = [r[0] for r in ff[1:-1]] if ff is not None else \
+        ring_minors(p.domain_coeffs, ring)[:-1]
+    degenerate: list[sp.Expr] = []
+    for m in pivots:
+        for f in ring_factors(m, ring):
             if f.free_symbols and f not in degenerate:
                 degenerate.append(f)
     values: tuple = ()
     if len(p.params) == 1:
         values = tuple(sorted({r for f in degenerate for r in real_roots_of(f, p.params[0])},
                               key=lambda r: float(r)))
-    return RouthTable(p, table, eps, tuple(events), conditions=conds,
+    return RouthTable(p, table, eps, tuple(events), conditions=conditions_from_minors(p),
                       degenerate=tuple(degenerate), degenerate_values=values)

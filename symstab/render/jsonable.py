@@ -28,7 +28,7 @@ def value(x: Any) -> Any:
     if isinstance(x, list | tuple):
         return [value(v) for v in x]
     if dataclasses.is_dataclass(x):
-        return render(x)
+        return x.to_dict() if hasattr(x, "to_dict") else render(x)
     return str(x)
 
 

@@ -2,7 +2,25 @@
 
 from __future__ import annotations
 
-__all__ = ["region2d"]
+__all__ = ["region2d", "save", "available"]
+
+
+def available() -> bool:
+    """Whether matplotlib can be imported (the ``plot`` extra)."""
+    try:
+        import matplotlib  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def save(result, path, **kwargs) -> None:
+    """Draw ``result.plot`` on a standalone figure (no pyplot, no GUI) and save it."""
+    from matplotlib.figure import Figure
+
+    ax = Figure(figsize=(6, 5)).add_subplot()
+    result.plot(ax=ax, **kwargs)
+    ax.figure.savefig(path, dpi=120, bbox_inches="tight")
 
 
 def _axes(ax):

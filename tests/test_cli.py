@@ -1,0 +1,110 @@
+"""Every CLI command, in-process; bad input gives one line on stderr and status 2."""
+
+import json
+
+import pytest
+
+from symstab.cli import main
+
+
+def run(capsys, *argv):
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_routh(capsys):
+    code, out, _ = run(capsys, "routh", "s^5 + 2s^4 + 2s^3 + 4s^2 + 11s + 10")
+    assert code == 0 and "verdict: unstable" in out and "epsilon" in out
+
+
+def test_routh_json_and_latex(capsys):
+    code, out, _ = run(capsys, "routh", "s^2 + 2s + 3", "--json")
+    assert code == 0 and json.loads(out)["verdict"] == "asymptotically_stable"
+    code, out, _ = run(capsys, "routh", "s^2 + 2s + 3", "--latex")
+    assert code == 0 and "\\toprule" in out
+
+
+def test_hurwitz(capsys):
+    code, out, _ = run(capsys, "hurwitz", "s^3 + 3s^2 + 3s + 1")
+    assert code == 0 and "D3  8" in out
+    code, out, _ = run(capsys, "hurwitz", "s^3 + 3s^2 + 3s + 1", "--latex")
+    assert "bmatrix" in out
+
+
+def test_charpoly(capsys):
+    code, out, _ = run(capsys, "charpoly", "0 1; -2 -3")
+    assert code == 0 and out.strip() == "lambda**2 + 3*lambda + 2"
+    code, out, _ = run(capsys, "charpoly", "[[0, 1], [-2, -3]]", "--var", "s", "--json")
+    assert json.loads(out)["coefficients"] == ["1", "3", "2"]
+
+
+def test_inertia(capsys):
+    code, out, _ = run(capsys, "inertia", "(s^2 + 1)(s - 2)", "--json")
+    assert code == 0 and json.loads(out) == {"left": 0, "imaginary": 2, "right": 1}
+
+
+def test_stability(capsys):
+    assert run(capsys, "stability", "0 1; -1 0")[1].strip() == "marginally stable"
+    code, out, _ = run(capsys, "stability", "s^2 + a s + 1", "--var", "s")
+    assert code == 0 and "a > 0" in out
+
+
+def test_conditions(capsys):
+    code, out, _ = run(capsys, "conditions", "s^3 + 3s^2 + 2s + K", "--var", "s")
+    assert code == 0 and "6 - K > 0" in out
+
+
+def test_region(capsys, tmp_path):
+    code, out, _ = run(capsys, "region", "s^3 + 3s^2 + 3s + 1 + K", "--var", "s",
+                       "--param", "K")
+    assert code == 0 and out.strip() == "Interval.open(-1, 8)"
+    code, out, _ = run(capsys, "region", "s^3 + 3s^2 + 3s + 1 + K", "--var", "s",
+                       "--param", "K", "--json")
+    assert json.loads(out) == {"region": "Interval.open(-1, 8)"}
+    code, out, _ = run(capsys, "region", "s^3 + a s^2 + b s + 1", "--var", "s",
+                       "--param", "a,b", "--bounds=-1,4,-1,4")
+    assert code == 0 and "stable" in out
+    pytest.importorskip("matplotlib")
+    png = tmp_path / "r.png"
+    code, _, _ = run(capsys, "region", "s^3 + a s^2 + b s + 1", "--var", "s",
+                     "--param", "a,b", "--plot", str(png))
+    assert code == 0 and png.exists()
+
+
+def test_at_option(capsys):
+    code, out, _ = run(capsys, "routh", "s^3 + 3s^2 + 2s + K", "--var", "s", "--at", "K=7")
+    assert code == 0 and "verdict: unstable" in out
+
+
+@pytest.mark.parametrize("argv", [
+    ["routh", ""],
+    ["routh", "s^2 + @"],
+    ["routh", "1/s"],
+    ["routh", "s + K"],
+    ["routh", "3"],
+    ["inertia", "s^2 + K", "--var", "s"],
+    ["charpoly", "1 2 3; 4 5 6"],
+    ["charpoly", "1 2; 3"],
+    ["routh", "(K-1) s^2 + s + 1", "--var", "s", "--at", "K=1"],
+    ["routh", "s + 1", "--at", "oops"],
+    ["region", "s^2 + a s + K", "--var", "s", "--param", "K"],
+])
+def test_bad_input_one_line_status_2(capsys, argv):
+    code, out, err = run(capsys, *argv)
+    assert code == 2
+    assert err.count("\n") == 1 and err.startswith("symstab: error:")
+    assert "Traceback" not in err
+
+
+def test_unknown_command_is_status_2(capsys):
+    with pytest.raises(SystemExit) as info:
+        main(["nonsense"])
+    assert info.value.code == 2
+
+
+def test_paper(capsys, tmp_path):
+    code, out, _ = run(capsys, "paper", "--out", str(tmp_path))
+    assert code == 0
+    assert "Interval.open(-1, 8)" in out and "zero pivot" in out
+    assert (tmp_path / "paper.tex").exists()

@@ -1,0 +1,45 @@
+"""Every LaTeX output compiles with pdflatex."""
+
+import shutil
+import subprocess
+
+import pytest
+import sympy as sp
+
+import symstab
+from symstab.paper import run
+from symstab.render.latex import document
+
+
+def _compile(tmp_path, body: str, in_ci: bool) -> None:
+    if shutil.which("pdflatex") is None:
+        if in_ci:
+            pytest.fail("pdflatex missing in CI (.ci/run installs texlive)")
+        pytest.skip("pdflatex not installed")
+    tex = tmp_path / "doc.tex"
+    tex.write_text(body, encoding="utf-8")
+    result = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error",
+                             tex.name], cwd=tmp_path, capture_output=True, text=True,
+                            timeout=120)
+    assert result.returncode == 0, result.stdout[-2000:]
+    assert (tmp_path / "doc.pdf").exists()
+
+
+def test_all_results_compile(tmp_path, in_ci):
+    fragments = [
+        symstab.routh("s^5 + 2s^4 + 2s^3 + 4s^2 + 11s + 10").to_latex(),
+        symstab.routh("s^5 + 7s^4 + 6s^3 + 42s^2 + 8s + 56").to_latex(),
+        symstab.routh("s^3 + 3s^2 + 2s + K", var="s").to_latex(),
+        symstab.hurwitz("a3 s^3 + a2 s^2 + a1 s + a0", var="s").to_latex(),
+        symstab.conditions("s^4 + a s^3 + b s^2 + s + 1", var="s").to_latex(),
+        symstab.region("s^3 + a s^2 + b s + 1", "s", ("a", "b"),
+                       bounds=((-1, 4), (-1, 4))).to_latex(),
+        f"${sp.latex(symstab.region('s^2 + (2 - K^2) s + K', 's', 'K'))}$",
+        symstab.routh("s^3 + 3s^2 + 2s + K", var="s")._repr_latex_(),
+    ]
+    _compile(tmp_path, document(*fragments), in_ci)
+
+
+def test_paper_document_compiles(tmp_path, in_ci):
+    run(tmp_path, echo=lambda *a: None)
+    _compile(tmp_path, (tmp_path / "paper.tex").read_text(), in_ci)

@@ -1,0 +1,45 @@
+"""Imports run one way (DESIGN.md): exact/ never imports numeric/, results.py no engine,
+nothing but render/ imports matplotlib, and importing symstab loads no matplotlib."""
+
+import ast
+import subprocess
+import sys
+from pathlib import Path
+
+PACKAGE = Path(__file__).resolve().parents[1] / "symstab"
+
+
+def imports_of(path: Path) -> set[str]:
+    tree = ast.parse(path.read_text())
+    names = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            names |= {a.name for a in node.names}
+        elif isinstance(node, ast.ImportFrom):
+            base = "." * node.level + (node.module or "")
+            names.add(base)
+            names |= {f"{base}.{a.name}" for a in node.names}
+    return names
+
+
+def test_exact_never_imports_numeric():
+    for path in (PACKAGE / "exact").glob("*.py"):
+        assert not any("numeric" in n for n in imports_of(path)), path
+
+
+def test_results_import_no_engine():
+    names = imports_of(PACKAGE / "results.py")
+    assert not any(n.startswith(("..exact", ".exact", ".numeric", "..numeric")) for n in names)
+
+
+def test_only_render_imports_matplotlib():
+    for path in PACKAGE.rglob("*.py"):
+        if "render" in path.parts:
+            continue
+        assert not any("matplotlib" in n for n in imports_of(path)), path
+
+
+def test_import_is_light():
+    code = "import sys, symstab; print('matplotlib' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert out.stdout.strip() == "False"
