@@ -145,7 +145,8 @@ def bench_inertia(degrees, no_flint_max):
             t, (inert, _) = timed(inertia_of_coefficients, c)
             t_nf = None
             if n <= no_flint_max:
-                t_nf, (inert_nf, _) = timed(lambda v: inertia_of_coefficients(v, use_flint=False), c)
+                t_nf, (inert_nf, _) = timed(
+                    lambda v: inertia_of_coefficients(v, use_flint=False), c)
                 assert inert_nf == inert
             t_np, r_np = timed(numpy_right, c)
             nf = f"{t_nf:.3f}s" if t_nf is not None else "-"
