@@ -152,7 +152,7 @@ def bench_inertia(degrees, no_flint_max):
             nf = f"{t_nf:.3f}s" if t_nf is not None else "-"
             flag = " overflow" if r_np is None else "" if r_np == inert.right else " WRONG"
             print(f"{name:>10} {n:>5} {bits:>6} {t:>8.3f}s {nf:>9} {t_np:>11.4f}s "
-                  f"{r_np:>8} {inert.right:>7}{flag}")
+                  f"{str(r_np):>8} {inert.right:>7}{flag}")
     print("sympy root isolation (count_roots / all_roots) for comparison:")
     for n in (20, 40):
         c = stable_product(n, rng)

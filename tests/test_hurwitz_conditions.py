@@ -185,3 +185,18 @@ def test_region2d_plot(tmp_path):
     assert ax.get_xlabel() == "$a$"
     ax.figure.savefig(tmp_path / "r.png")
     assert (tmp_path / "r.png").stat().st_size > 1000
+
+
+def test_same_answers_without_flint(monkeypatch):
+    """The pure-sympy paths (root isolation, rings) give the same regions and tables."""
+    import symstab.exact.balls as balls
+    import symstab.exact.realroots as realroots
+
+    with_flint = (symstab.region("s^2 + (2 - K^2) s + K", "s", "K"),
+                  symstab.conditions("a3 s^3 + a2 s^2 + a1 s + a0", var="s").factors)
+    monkeypatch.setattr(realroots, "HAVE_FLINT", False)
+    monkeypatch.setattr(balls, "HAVE_FLINT", False)
+    without = (symstab.region("s^2 + (2 - K^2) s + K", "s", "K"),
+               symstab.conditions("a3 s^3 + a2 s^2 + a1 s + a0", var="s").factors)
+    assert with_flint == without
+    assert symstab.inertia("s^5 + 2s^4 + 2s^3 + 4s^2 + 11s + 10") == symstab.Inertia(3, 0, 2)

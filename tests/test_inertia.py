@@ -44,15 +44,19 @@ def test_random_coefficients_against_root_isolation(coeffs):
     assert routh == auto == cauchy == oracle
 
 
-@settings(max_examples=100)
-@given(st.lists(st.integers(-50, 50), min_size=2, max_size=10).filter(lambda c: c[0] != 0))
-def test_sympy_root_isolation_oracle(coeffs):
-    x = sp.Symbol("x")
-    p = sp.Poly(coeffs, x)
-    roots = p.all_roots()
-    signs = [sp.sign(sp.re(r).evalf(50)) for r in roots]
-    assume(all(s != 0 for s in signs))
-    expected = (signs.count(-1), 0, signs.count(1))
+@settings(max_examples=150)
+@given(st.lists(st.integers(-50, 50), min_size=2, max_size=16).filter(lambda c: c[0] != 0))
+def test_mpmath_roots_oracle(coeffs):
+    """A second, uncertified oracle: mpmath roots at 60 digits, kept when clearly off-axis."""
+    import mpmath
+
+    with mpmath.workdps(60):
+        try:
+            roots, err = mpmath.polyroots(coeffs, maxsteps=400, extraprec=400, error=True)
+        except mpmath.libmp.NoConvergence:
+            assume(False)
+        assume(err < 1e-30 and all(abs(r.real) > 1e-20 for r in roots))
+        expected = (sum(r.real < 0 for r in roots), 0, sum(r.real > 0 for r in roots))
     assert tuple(symstab.inertia(coeffs, method="cauchy")) == expected
 
 
