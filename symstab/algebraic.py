@@ -241,7 +241,7 @@ def conditions(p: object, var: str | sp.Symbol | None = None,
     Examples
     --------
     >>> conditions("a3 s^3 + a2 s^2 + a1 s + a0", var="s").factors
-    (a0*a3, a2*a3, a1*a2 - a0*a3)
+    (a0*a3, a2*a3, -a0*a3 + a1*a2)
     >>> conditions("s^3 + 3s^2 + 3s + 1 + K", var="s").factors
     (K + 1, 8 - K)
     """

@@ -245,7 +245,7 @@ def parse_expr(text: str) -> Parsed:
     >>> parse_expr("2s^2 + 3(s + 1)").expr
     2*s**2 + 3*s + 3
     >>> parse_expr("0.5 λ + e^(-λ τ)").expr
-    0.5*lambda + exp(-lambda*tau)
+    lambda/2 + exp(-lambda*tau)
     """
     if not isinstance(text, str):
         raise InputError(f"expected a string, got {type(text).__name__}", value=text)
