@@ -117,13 +117,22 @@ def routh_right_count(coeffs: Sequence[int], *, max_bits: int,
     signs_at = _signs_flint if flint_ok else _signs_mpmath
     n = len(coeffs) - 1
     bits = 128
-    while bits <= max_bits:
+    best, best_bits = -1, bits
+    while True:
         signs, done = signs_at(coeffs, bits)
         if done:
             right = sum(1 for a, b in zip(signs, signs[1:], strict=False) if a != b)
             return right, bits
+        if len(signs) > best:
+            best, best_bits = len(signs), bits
+        elif bits >= 8 * best_bits:  # no progress over 8x the precision: an exact zero
+            break
+        if bits >= max_bits:
+            break
         # The precision lost per row is nearly constant: extrapolate from the rows
-        # that were certified, with a margin, and by at least a quarter.
-        rows = max(len(signs) - 1, 1)
-        bits = max(bits + bits // 4, int(1.1 * bits * n / rows) + 128)
+        # that were certified (when there are enough of them), with a margin, by at
+        # least a quarter, and never beyond the cap.
+        rows = len(signs) - 1
+        guess = int(1.1 * bits * n / rows) + 128 if rows >= 8 else 4 * bits
+        bits = min(max_bits, max(bits + bits // 4, guess))
     return None

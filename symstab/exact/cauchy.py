@@ -94,8 +94,13 @@ def axis_roots(g: sp.Poly) -> tuple[int, int, bool]:
     return imaginary, pairs, simple
 
 
-def cauchy_inertia(p: sp.Poly) -> tuple[Inertia, bool]:
+def cauchy_inertia(p: sp.Poly, *, use_balls: bool = False,
+                   use_flint: bool | None = None) -> tuple[Inertia, bool]:
     """Exact inertia of p (rational coefficients) and whether its axis roots are simple.
+
+    With ``use_balls``, the part q = p/g without symmetric roots is first counted by
+    the certified ball Routh pass (it rarely has a zero pivot), and by the Cauchy
+    index only where that pass cannot certify.
 
     Examples
     --------
@@ -110,9 +115,18 @@ def cauchy_inertia(p: sp.Poly) -> tuple[Inertia, bool]:
     m = q.degree()
     if m == 0:
         return Inertia(pairs, imaginary, pairs), simple
-    u, v = _real_imag_parts(q)
-    diff = -cauchy_index(v, u) if m % 2 == 0 else cauchy_index(u, v)  # = left − right
-    right = (m - diff) // 2
+    found = None
+    if use_balls and g.degree() > 0:
+        ints = _integer_coefficients(q.all_coeffs())
+        size = max(abs(c).bit_length() for c in ints)
+        found = routh_right_count(ints, max_bits=max(4096, 16 * (size + m)),
+                                  use_flint=use_flint)
+    if found is not None:
+        right = found[0]
+    else:
+        u, v = _real_imag_parts(q)
+        diff = -cauchy_index(v, u) if m % 2 == 0 else cauchy_index(u, v)  # left − right
+        right = (m - diff) // 2
     return Inertia(pairs + m - right, imaginary, pairs + right), simple
 
 
@@ -138,7 +152,8 @@ def inertia_of_coefficients(coeffs: Sequence, *, method: str = "auto",
         if found is not None:
             right = found[0]
             return Inertia(n - right, 0, right), True
-    return cauchy_inertia(sp.Poly(ints, sp.Dummy("x"), domain=sp.QQ))
+    return cauchy_inertia(sp.Poly(ints, sp.Dummy("x"), domain=sp.QQ),
+                          use_balls=method == "auto", use_flint=use_flint)
 
 
 def verdict_of(p) -> Verdict:
