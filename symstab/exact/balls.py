@@ -117,16 +117,18 @@ def routh_right_count(coeffs: Sequence[int], *, max_bits: int,
     signs_at = _signs_flint if flint_ok else _signs_mpmath
     n = len(coeffs) - 1
     bits = 128
-    best, best_bits = -1, bits
+    best, stalls = -1, 0
     while True:
         signs, done = signs_at(coeffs, bits)
         if done:
             right = sum(1 for a, b in zip(signs, signs[1:], strict=False) if a != b)
             return right, bits
         if len(signs) > best:
-            best, best_bits = len(signs), bits
-        elif bits >= 8 * best_bits:  # no progress over 8x the precision: an exact zero
-            break
+            best, stalls = len(signs), 0
+        else:  # no new row certified although precision rose: likely an exact zero
+            stalls += 1
+            if stalls >= 2:
+                break
         if bits >= max_bits:
             break
         # The precision lost per row is nearly constant: extrapolate from the rows
@@ -134,5 +136,5 @@ def routh_right_count(coeffs: Sequence[int], *, max_bits: int,
         # least a quarter, and never beyond the cap.
         rows = len(signs) - 1
         guess = int(1.1 * bits * n / rows) + 128 if rows >= 8 else 4 * bits
-        bits = min(max_bits, max(bits + bits // 4, guess))
+        bits = min(max_bits, max(bits + bits // 4, guess, 2 * bits if stalls else 0))
     return None
