@@ -15,7 +15,8 @@ from sympy.polys.domains import Domain
 
 from ..models import Polynomial
 
-__all__ = ["IntegralCoefficients", "integral_coefficients", "limit_sign"]
+__all__ = ["IntegralCoefficients", "integral_coefficients", "limit_sign", "ring_factors",
+           "simplified", "fast_ring", "FACTOR_TERMS"]
 
 
 @dataclass(frozen=True)
@@ -25,9 +26,6 @@ class IntegralCoefficients:
     ring: Domain
     coeffs: tuple
     params: tuple[sp.Symbol, ...]
-
-    def to_expr(self, x) -> sp.Expr:
-        return self.ring.to_sympy(x)
 
 
 def integral_coefficients(p: Polynomial) -> IntegralCoefficients:

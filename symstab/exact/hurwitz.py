@@ -48,14 +48,9 @@ def ring_minors(coeffs, ring) -> list:
     return minors[:n]
 
 
-def hurwitz_minors(p: Polynomial, ff_rows_: list[list] | None = None) -> list[sp.Expr]:
+def hurwitz_minors(p: Polynomial) -> list[sp.Expr]:
     """Δ1..Δn of p as sympy expressions (of p's own coefficients)."""
-    ring = p.domain
-    if ff_rows_ is not None and len(ff_rows_) == p.degree + 1:
-        minors = [ff_rows_[i][0] for i in range(1, p.degree + 1)]
-    else:
-        minors = ring_minors(p.domain_coeffs, ring)
-    return [ring.to_sympy(m) for m in minors]
+    return [p.domain.to_sympy(m) for m in ring_minors(p.domain_coeffs, p.domain)]
 
 
 def hurwitz_table(p: Polynomial) -> HurwitzMatrix:
