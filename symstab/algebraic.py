@@ -257,7 +257,8 @@ def conditions(p: object, var: str | sp.Symbol | None = None,
 
 def region(p: object, var: str | sp.Symbol | None = None,
            param: str | sp.Symbol | Sequence[str | sp.Symbol] | None = None, *,
-           at: Values = None, bounds=None) -> sp.Set | Region2D:
+           at: Values = None, bounds: Sequence[Sequence[object]] | None = None
+           ) -> sp.Set | Region2D:
     """The exact set of parameter values giving asymptotic stability.
 
     Parameters

@@ -424,6 +424,11 @@ def as_polynomial(p: object, var: str | sp.Symbol | None = None, *,
     at : mapping, optional
         Values for parameters, substituted before anything else.
 
+    Returns
+    -------
+    Polynomial
+        Exact coefficients, highest degree first, the variable and the parameters.
+
     Raises
     ------
     ParseError, NotPolynomialError, VariableError, DegenerateError, InputError
