@@ -9,6 +9,7 @@ for the ε-method) is used only where a special case needs it.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import sympy as sp
 from sympy.polys.domains import Domain
@@ -78,6 +79,20 @@ def _lowest_sign(poly) -> int:
 FACTOR_TERMS = 40
 
 
+def expr_of(ring: Domain, x) -> sp.Expr:
+    """``ring.to_sympy(x)``, memoised for polynomial rings (the same minors are shown in
+    the table, the pivot list and the conditions; building large sympy expressions is
+    the dominant cost of a symbolic table)."""
+    if ring.is_PolynomialRing:
+        return _expr_cached(ring, frozenset(x.items()))
+    return ring.to_sympy(x)
+
+
+@lru_cache(maxsize=2048)
+def _expr_cached(ring: Domain, items: frozenset) -> sp.Expr:
+    return ring.to_sympy(ring.ring.from_dict(dict(items)))
+
+
 def ring_factors(f, ring: Domain) -> list[sp.Expr]:
     """Irreducible factors (as expressions) of an element of a polynomial ring.
 
@@ -91,7 +106,7 @@ def ring_factors(f, ring: Domain) -> list[sp.Expr]:
         _, f = f.clear_denoms()
     prim = f.primitive()[1]
     if len(prim.terms()) > FACTOR_TERMS:
-        return [prim.as_expr()]
+        return [expr_of(ring, prim)]
     return [g.as_expr() for g, _ in prim.factor_list()[1]]
 
 
@@ -108,7 +123,7 @@ def simplified(f, ring: Domain) -> sp.Expr:
     content, prim = f.primitive()
     sign = 1 if content > 0 else -1
     if len(prim.terms()) > FACTOR_TERMS:
-        return (prim * sign).as_expr()
+        return expr_of(ring, prim * sign)
     c, factors = prim.factor_list()
     sign *= 1 if c > 0 else -1
     out = sp.Mul(*[g.as_expr() ** e for g, e in factors])

@@ -43,15 +43,15 @@ def conditions_from_minors(p: Polynomial) -> Conditions:
         items.append((f"minor {k}", deltas[k - 1], k))
     an = ic.coeffs[0]
     an_expr = ring.to_sympy(an)
-    if an_expr.is_positive or an_expr.is_negative:
-        sign = ring.one if an_expr.is_positive else -ring.one
-        scaled = [(kind, f * sign**d) for kind, f, d in items]
-    else:
-        scaled = [(kind, f * an if d % 2 else f) for kind, f, d in items]
+    known = an_expr.is_positive or an_expr.is_negative
+    sign = ring.one if an_expr.is_positive or not known else -ring.one
+    an_factor = simplified(an, ring)  # an_expr up to a positive constant
     factors: list[sp.Expr] = []
     kinds: list[str] = []
-    for kind, f in scaled:
-        g = simplified(f, ring)
+    for kind, f, d in items:
+        g = simplified(f * sign**d, ring)
+        if not known and d % 2:  # either sign of a_n: multiply odd-degree items by a_n
+            g = an_factor * g
         if g.is_Number:
             if g > 0:
                 continue

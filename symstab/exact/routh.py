@@ -24,7 +24,7 @@ from sympy.polys.domains import Domain
 from ..models import Polynomial
 from ..results import Inertia, RouthEvent, RouthTable, verdict_from_inertia
 from .cauchy import axis_roots
-from .domain import FACTOR_TERMS, fast_ring, limit_sign, ring_factors
+from .domain import FACTOR_TERMS, expr_of, fast_ring, limit_sign, ring_factors
 
 __all__ = ["routh_table", "ff_rows"]
 
@@ -140,7 +140,9 @@ def _special_inertia(p: Polynomial) -> tuple[Inertia, bool]:
 
 
 def _textbook_rows(ring: Domain, rows: list[list]) -> tuple[tuple[sp.Expr, ...], ...]:
-    to = ring.to_sympy
+    def to(x):
+        return expr_of(ring, x)
+
     out = [tuple(to(c) for c in rows[0]), tuple(to(c) for c in rows[1])]
     small = ring.is_Numerical or all(len(c.terms()) <= FACTOR_TERMS for r in rows for c in r)
     for i in range(2, len(rows)):
