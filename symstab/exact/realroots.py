@@ -17,7 +17,7 @@ import sympy as sp
 
 from .balls import HAVE_FLINT
 
-__all__ = ["RealRoot", "real_roots"]
+__all__ = ["RealRoot", "real_roots", "gaps"]
 
 
 @dataclass(frozen=True)
@@ -178,3 +178,40 @@ def real_roots(poly: sp.Poly) -> list[RealRoot]:
         return [int(q.q), -int(q.p)]
 
     return _separate(roots, coeffs_of)
+
+
+def _q(f: Fraction) -> sp.Rational:
+    return sp.Rational(f.numerator, f.denominator)
+
+
+def gaps(roots: list[RealRoot], lo=None, hi=None) -> list[tuple]:
+    """(left, right, rational sample) for each gap between lo, the roots and hi.
+
+    ``roots`` as returned by :func:`real_roots` (disjoint, ascending); ``lo``/``hi``
+    rational bounds, or None for −∞/+∞.
+
+    Examples
+    --------
+    >>> x = sp.Symbol("x")
+    >>> [g[2] for g in gaps(real_roots(sp.Poly(x**2 - 4, x)))]
+    [-3, 0, 3]
+    """
+    left = sp.S.NegativeInfinity if lo is None else lo
+    right = sp.S.Infinity if hi is None else hi
+    edges = [left, *(r.value for r in roots), right]
+    if not roots:
+        sample = sp.Integer(0) if lo is None and hi is None else \
+            (lo + hi) / 2 if lo is not None and hi is not None else \
+            (lo + 1 if lo is not None else hi - 1)
+        return [(left, right, sample)]
+    lows = [lo, *(_q(r.hi) for r in roots)]
+    highs = [*(_q(r.lo) for r in roots), hi]
+    samples = []
+    for a, b in zip(lows, highs, strict=True):
+        if a is None:
+            samples.append(sp.floor(b) - 1)
+        elif b is None:
+            samples.append(sp.ceiling(a) + 1)
+        else:
+            samples.append((a + b) / 2)
+    return [(edges[i], edges[i + 1], samples[i]) for i in range(len(samples))]

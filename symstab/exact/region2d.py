@@ -24,7 +24,7 @@ from ..models import Polynomial
 from ..parse import coerce_number
 from ..results import Region2D, RegionCell
 from .cauchy import inertia_of_coefficients
-from .realroots import real_roots
+from .realroots import gaps, real_roots
 from .regions import boundary_polynomials, conditions_from_minors
 
 __all__ = ["region_2d"]
@@ -65,14 +65,6 @@ def _roots_in(poly_exprs, x: sp.Symbol, lo: sp.Rational, hi: sp.Rational) -> lis
             (r.lo == r.hi and lo < _rational(r.lo) < hi)]
 
 
-def _gaps(roots, lo: sp.Rational, hi: sp.Rational) -> list[tuple]:
-    """(left, right, rational sample) for each gap between lo, the roots and hi."""
-    edges = [lo, *(r.value for r in roots), hi]
-    lows = [lo, *(_rational(r.hi) for r in roots)]
-    highs = [*(_rational(r.lo) for r in roots), hi]
-    return [(edges[i], edges[i + 1], (lows[i] + highs[i]) / 2) for i in range(len(lows))]
-
-
 def _inertia_at(p: Polynomial, at: dict):
     coeffs = [sp.Rational(c.xreplace(at)) for c in p.coeffs]
     if coeffs[0] == 0:
@@ -108,11 +100,11 @@ def region_2d(p: Polynomial, params: tuple[sp.Symbol, sp.Symbol], bounds=None) -
         projection.append(sp.resultant(f.as_expr(), g.as_expr(), k2))
     projection = [e for e in projection if sp.sympify(e).free_symbols]
     (lo1, hi1), (lo2, hi2) = box
-    strips = _gaps(_roots_in(projection, k1, lo1, hi1), lo1, hi1)
+    strips = gaps(_roots_in(projection, k1, lo1, hi1), lo1, hi1)
     cells = []
     for left, right, s1 in strips:
         on_line = [f.as_expr().subs(k1, s1) for f in factors]
-        for low, high, s2 in _gaps(_roots_in(on_line, k2, lo2, hi2), lo2, hi2):
+        for low, high, s2 in gaps(_roots_in(on_line, k2, lo2, hi2), lo2, hi2):
             inertia = _inertia_at(p, {k1: s1, k2: s2})
             if inertia is None:  # the degree drops on this whole cell
                 continue

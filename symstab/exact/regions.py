@@ -23,7 +23,7 @@ from ..models import Polynomial
 from ..results import Conditions
 from .cauchy import inertia_of_coefficients
 from .domain import integral_coefficients, simplified
-from .realroots import real_roots
+from .realroots import gaps, real_roots
 
 __all__ = ["conditions_from_minors", "region_1d", "real_roots_of", "boundary_polynomials"]
 
@@ -106,18 +106,6 @@ def boundary_polynomials(p: Polynomial) -> dict[str, sp.Expr]:
     return {"a0": to(ic.coeffs[-1]), "delta": to(delta), "an": to(ic.coeffs[0])}
 
 
-def _sample_points(poly: sp.Poly) -> tuple[list[sp.Expr], list[sp.Rational]]:
-    """Sorted distinct real roots of poly and one rational point in each gap."""
-    roots = real_roots(poly)
-    if not roots:
-        return [], [sp.Integer(0)]
-    q = lambda f: sp.Rational(f.numerator, f.denominator)  # noqa: E731
-    samples = [sp.floor(q(roots[0].lo)) - 1]
-    samples += [(q(a.hi) + q(b.lo)) / 2 for a, b in zip(roots, roots[1:], strict=False)]
-    samples.append(sp.ceiling(q(roots[-1].hi)) + 1)
-    return [r.value for r in roots], samples
-
-
 def _is_stable_at(p: Polynomial, param: sp.Symbol, value: sp.Rational) -> bool:
     coeffs = [sp.Rational(c.subs(param, value)) for c in p.coeffs]
     if coeffs[0] == 0:
@@ -145,9 +133,8 @@ def region_1d(p: Polynomial, param: sp.Symbol) -> sp.Set:
     product = sp.Poly(1, param)
     for f in bounds.values():
         product = product.lcm(sp.Poly(f, param))
-    roots, samples = _sample_points(product.sqf_part())
-    edges = [sp.S.NegativeInfinity, *roots, sp.S.Infinity]
-    pieces = [sp.Interval.open(edges[i], edges[i + 1])
-              for i, s in enumerate(samples) if _is_stable_at(p, param, s)]
+    pieces = [sp.Interval.open(left, right)
+              for left, right, sample in gaps(real_roots(product.sqf_part()))
+              if _is_stable_at(p, param, sample)]
     return sp.Union(*pieces) if pieces else sp.S.EmptySet
 
