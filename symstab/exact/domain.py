@@ -93,6 +93,15 @@ def _expr_cached(ring: Domain, items: frozenset) -> sp.Expr:
     return ring.to_sympy(ring.ring.from_dict(dict(items)))
 
 
+def _factor_list(f, ring: Domain):
+    """``f.factor_list()`` in ZZ[params], by python-flint's ``fmpz_mpoly`` when installed."""
+    fast, to, back = fast_ring(ring)
+    if fast is ring:
+        return f.factor_list()
+    content, factors = to(f).factor()
+    return int(content), [(back(g), int(e)) for g, e in factors]
+
+
 def ring_factors(f, ring: Domain) -> list[sp.Expr]:
     """Irreducible factors (as expressions) of an element of a polynomial ring.
 
@@ -107,7 +116,7 @@ def ring_factors(f, ring: Domain) -> list[sp.Expr]:
     prim = f.primitive()[1]
     if len(prim.terms()) > FACTOR_TERMS:
         return [expr_of(ring, prim)]
-    return [g.as_expr() for g, _ in prim.factor_list()[1]]
+    return [g.as_expr() for g, _ in _factor_list(prim, ring)[1]]
 
 
 def simplified(f, ring: Domain) -> sp.Expr:
@@ -124,7 +133,7 @@ def simplified(f, ring: Domain) -> sp.Expr:
     sign = 1 if content > 0 else -1
     if len(prim.terms()) > FACTOR_TERMS:
         return expr_of(ring, prim * sign)
-    c, factors = prim.factor_list()
+    c, factors = _factor_list(prim, ring)
     sign *= 1 if c > 0 else -1
     out = sp.Mul(*[g.as_expr() ** e for g, e in factors])
     if sign < 0:

@@ -67,6 +67,8 @@ def conditions_from_minors(p: Polynomial) -> Conditions:
 
 def _assume_positive(g: sp.Expr, p: Polynomial) -> sp.Expr:
     """Drop factors that the user declared positive (``Symbol(..., positive=True)``)."""
+    if not any(s.is_positive or s.is_negative for s in p.params):
+        return g  # nothing declared: skip the (costly) assumption queries
     if g.is_Mul:
         kept = [f for f in g.args if not f.is_positive]
         if len(kept) < len(g.args):
