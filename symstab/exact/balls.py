@@ -87,7 +87,7 @@ def _signs_mpmath(coeffs: Sequence[int], bits: int) -> tuple[list[int], bool]:
         return signs, True
 
 
-def routh_right_count(coeffs: Sequence[int], *, max_bits: int,
+def routh_right_count(coeffs: Sequence[int], *, max_bits: int | None = None,
                       use_flint: bool | None = None) -> tuple[int, int] | None:
     """Right-half-plane root count from a certified regular Routh table.
 
@@ -95,8 +95,9 @@ def routh_right_count(coeffs: Sequence[int], *, max_bits: int,
     ----------
     coeffs : sequence of int
         Integer coefficients, **highest degree first**.
-    max_bits : int
-        Precision cap; beyond it, give up (None).
+    max_bits : int, optional
+        Precision cap; beyond it, give up (None).  Default: 16 bits per coefficient bit
+        and per degree, at least 4096.
     use_flint : bool, optional
         Force or forbid python-flint (default: use it when installed).
 
@@ -116,6 +117,8 @@ def routh_right_count(coeffs: Sequence[int], *, max_bits: int,
     flint_ok = HAVE_FLINT if use_flint is None else (use_flint and HAVE_FLINT)
     signs_at = _signs_flint if flint_ok else _signs_mpmath
     n = len(coeffs) - 1
+    if max_bits is None:
+        max_bits = max(4096, 16 * (max(abs(c).bit_length() for c in coeffs) + n))
     bits = 128
     best, stalls = -1, 0
     while True:

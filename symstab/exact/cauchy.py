@@ -94,6 +94,20 @@ def axis_roots(g: sp.Poly) -> tuple[int, int, bool]:
     return imaginary, pairs, simple
 
 
+def symmetric_split(p: sp.Poly) -> tuple[int, int, bool, sp.Poly]:
+    """Split p = g·q with g = gcd(p(λ), p(−λ)): (imaginary, pairs, simple) of g, and q.
+
+    g holds every imaginary-axis root of p (with multiplicity) and the pairs {r, −r}
+    off the axis (one right root each); q has no two roots symmetric about 0.
+    """
+    x = p.gen
+    g = p.gcd(sp.Poly(p.as_expr().subs(x, -x), x, domain=sp.QQ))
+    if g.degree() == 0:
+        return 0, 0, True, p
+    imaginary, pairs, simple = axis_roots(g)
+    return imaginary, pairs, simple, p.quo(g)
+
+
 def cauchy_inertia(p: sp.Poly, *, use_balls: bool = False,
                    use_flint: bool | None = None) -> tuple[Inertia, bool]:
     """Exact inertia of p (rational coefficients) and whether its axis roots are simple.
@@ -108,19 +122,13 @@ def cauchy_inertia(p: sp.Poly, *, use_balls: bool = False,
     >>> cauchy_inertia(sp.Poly((x**2 + 1) * (x - 2) * (x + 3), x))
     (Inertia(left=1, imaginary=2, right=1), True)
     """
-    x = p.gen
-    g = p.gcd(sp.Poly(p.as_expr().subs(x, -x), x, domain=sp.QQ))
-    imaginary, pairs, simple = (0, 0, True) if g.degree() == 0 else axis_roots(g)
-    q = p.quo(g)
+    imaginary, pairs, simple, q = symmetric_split(p)
     m = q.degree()
     if m == 0:
         return Inertia(pairs, imaginary, pairs), simple
     found = None
-    if use_balls and g.degree() > 0:
-        ints = _integer_coefficients(q.all_coeffs())
-        size = max(abs(c).bit_length() for c in ints)
-        found = routh_right_count(ints, max_bits=max(4096, 16 * (size + m)),
-                                  use_flint=use_flint)
+    if use_balls and m < p.degree():
+        found = routh_right_count(_integer_coefficients(q.all_coeffs()), use_flint=use_flint)
     if found is not None:
         right = found[0]
     else:
@@ -146,9 +154,7 @@ def inertia_of_coefficients(coeffs: Sequence, *, method: str = "auto",
     ints = _integer_coefficients(coeffs)
     n = len(ints) - 1
     if method == "auto" and ints[-1] != 0:
-        size = max(abs(c).bit_length() for c in ints)
-        found = routh_right_count(ints, max_bits=max(4096, 16 * (size + n)),
-                                  use_flint=use_flint)
+        found = routh_right_count(ints, use_flint=use_flint)
         if found is not None:
             right = found[0]
             return Inertia(n - right, 0, right), True

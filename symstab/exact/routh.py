@@ -23,7 +23,7 @@ from sympy.polys.domains import Domain
 
 from ..models import Polynomial
 from ..results import Inertia, RouthEvent, RouthTable, verdict_from_inertia
-from .cauchy import axis_roots
+from .cauchy import symmetric_split
 from .domain import FACTOR_TERMS, expr_of, fast_ring, limit_sign, ring_factors
 
 __all__ = ["routh_table", "ff_rows"]
@@ -109,15 +109,14 @@ def _field_routh(coeffs, field: Domain, var: sp.Symbol) -> _FieldTable:
     return _FieldTable(rows, domain, events)
 
 
-def _right_from_table(coeffs, var: sp.Symbol) -> int:
-    """Sign changes in the first column of the (ε-method) table of coefficients in QQ."""
-    ft = _field_routh([sp.QQ.convert(c) for c in coeffs], sp.QQ, var)
+def _right_from_table(ft: _FieldTable) -> int:
+    """Sign changes in the first column of an (ε-method) table."""
     signs = [limit_sign(row[0], ft.domain) for row in ft.rows]
     return sum(1 for a, b in zip(signs, signs[1:], strict=False) if a != b)
 
 
-def _special_inertia(p: Polynomial) -> tuple[Inertia, bool]:
-    """Exact inertia of a numeric polynomial whose table needed a special case.
+def _special_inertia(p: Polynomial, ft: _FieldTable) -> tuple[Inertia, bool]:
+    """Exact inertia of a numeric polynomial whose table ``ft`` needed a special case.
 
     The ε-method alone miscounts when p has imaginary-axis roots (for
     (λ − 2)(λ + 1)²(λ² + 1) it never meets a row of zeros and reports no axis root),
@@ -128,14 +127,14 @@ def _special_inertia(p: Polynomial) -> tuple[Inertia, bool]:
     roots symmetric about 0, where the table with the ε-method counts exactly.
     """
     x = p.var
-    poly = sp.Poly(p.coeffs, x, domain=sp.QQ)
-    g = poly.gcd(sp.Poly(poly.as_expr().subs(x, -x), x, domain=sp.QQ))
-    if g.degree() == 0:
-        right, imaginary, pairs, simple = _right_from_table(poly.all_coeffs(), x), 0, 0, True
+    imaginary, pairs, simple, q = symmetric_split(sp.Poly(p.coeffs, x, domain=sp.QQ))
+    if q.degree() == p.degree:  # nothing split off: ft is already q's table
+        right = _right_from_table(ft)
+    elif q.degree() > 0:
+        qt = _field_routh([sp.QQ.convert(c) for c in q.all_coeffs()], sp.QQ, x)
+        right = pairs + _right_from_table(qt)
     else:
-        imaginary, pairs, simple = axis_roots(g)
-        q = poly.quo(g)
-        right = pairs + (_right_from_table(q.all_coeffs(), x) if q.degree() > 0 else 0)
+        right = pairs
     return Inertia(p.degree - right - imaginary, imaginary, right), simple
 
 
@@ -171,7 +170,7 @@ def routh_table(p: Polynomial) -> RouthTable:
     eps = EPSILON if ft.domain is not field else None
     if not p.is_numeric:
         return _symbolic_table(p, table, None, ft.events, eps)
-    inertia, simple = _special_inertia(p)
+    inertia, simple = _special_inertia(p, ft)
     return RouthTable(p, table, eps, tuple(ft.events), inertia,
                       verdict_from_inertia(inertia, simple))
 
