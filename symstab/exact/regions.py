@@ -87,23 +87,12 @@ def real_roots_of(f: sp.Expr, x: sp.Symbol) -> list[sp.Expr]:
 
 def boundary_polynomials(p: Polynomial) -> dict[str, sp.Expr]:
     """a_0, a_n and Δ_{n−1} of p as polynomials in its parameters (denominators cleared)."""
-    from .routh import ff_rows
+    from .hurwitz import ring_minors
 
     ic = integral_coefficients(p)
     ring = ic.ring
-    rows, regular = ff_rows(ic.coeffs, ring)
     n = p.degree
-    if n == 1:
-        delta = ring.one
-    elif len(rows) >= n and (regular or len(rows) > n - 1):
-        delta = rows[n - 1][0]
-    else:
-        from sympy.polys.matrices import DomainMatrix
-
-        from .hurwitz import hurwitz_matrix
-
-        H = DomainMatrix(hurwitz_matrix(list(ic.coeffs)), (n, n), ring)
-        delta = H[: n - 1, : n - 1].det()
+    delta = ring.one if n == 1 else ring_minors(ic.coeffs, ring)[n - 2]
     to = ring.to_sympy
     return {"a0": to(ic.coeffs[-1]), "delta": to(delta), "an": to(ic.coeffs[0])}
 
