@@ -11,7 +11,7 @@ from .errors import InputError, VariableError
 from .exact.cauchy import inertia_of_coefficients
 from .exact.charpoly import charpoly_coefficients, matrix_verdict
 from .exact.hurwitz import hurwitz_table
-from .exact.regions import conditions_from_minors, region_1d
+from .exact.regions import lienard_chipart, region_1d
 from .exact.routh import routh_table
 from .models import Polynomial
 from .parse import as_matrix, as_polynomial, as_symbol
@@ -252,7 +252,7 @@ def conditions(p: object, var: str | sp.Symbol | None = None,
         if extra:
             raise VariableError(f"parameters {sorted(extra)} are not among {sorted(wanted)}; "
                                 "fix them with at=", value=p)
-    return conditions_from_minors(poly)
+    return lienard_chipart(poly)
 
 
 def region(p: object, var: str | sp.Symbol | None = None,

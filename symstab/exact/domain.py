@@ -125,9 +125,7 @@ def simplified(f, ring: Domain) -> sp.Expr:
     The positive content is dropped; the sign kept; factored when it has at most
     ``FACTOR_TERMS`` terms.  Numbers become their sign (−1, 0 or 1).
     """
-    if not ring.is_PolynomialRing:
-        return sp.sign(ring.to_sympy(f))
-    if f.is_ground:
+    if not ring.is_PolynomialRing or f.is_ground:
         return sp.sign(ring.to_sympy(f))
     content, prim = f.primitive()
     sign = 1 if content > 0 else -1

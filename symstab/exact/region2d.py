@@ -25,7 +25,7 @@ from ..parse import coerce_number
 from ..results import Region2D, RegionCell
 from .cauchy import inertia_of_coefficients
 from .realroots import gaps, real_roots
-from .regions import boundary_polynomials, conditions_from_minors
+from .regions import boundary_polynomials, lienard_chipart
 
 __all__ = ["region_2d"]
 
@@ -110,6 +110,6 @@ def region_2d(p: Polynomial, params: tuple[sp.Symbol, sp.Symbol], bounds=None) -
                 continue
             cells.append(RegionCell((left, right), (low, high), (s1, s2), inertia.right,
                                     inertia.left == p.degree))
-    conds = conditions_from_minors(p)
+    conds = lienard_chipart(p)
     named = tuple((name, expr) for name, expr in curves.items() if sp.sympify(expr).free_symbols)
     return Region2D(p, (k1, k2), box, named, tuple(cells), conds)

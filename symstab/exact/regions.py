@@ -25,10 +25,10 @@ from .cauchy import inertia_of_coefficients
 from .domain import integral_coefficients, simplified
 from .realroots import gaps, real_roots
 
-__all__ = ["conditions_from_minors", "region_1d", "real_roots_of", "boundary_polynomials"]
+__all__ = ["lienard_chipart", "region_1d", "real_roots_of", "boundary_polynomials"]
 
 
-def conditions_from_minors(p: Polynomial) -> Conditions:
+def lienard_chipart(p: Polynomial) -> Conditions:
     """Liénard–Chipart conditions of p, computed in ZZ or ZZ[params]."""
     from .hurwitz import ring_minors
 

@@ -177,7 +177,7 @@ def routh_table(p: Polynomial) -> RouthTable:
 
 def _symbolic_table(p: Polynomial, table, ff, events=(), eps=None) -> RouthTable:
     from .hurwitz import ring_minors
-    from .regions import conditions_from_minors, real_roots_of
+    from .regions import lienard_chipart, real_roots_of
 
     ring = p.domain
     pivots = [r[0] for r in ff[1:-1]] if ff is not None else \
@@ -191,5 +191,5 @@ def _symbolic_table(p: Polynomial, table, ff, events=(), eps=None) -> RouthTable
     if len(p.params) == 1:
         values = tuple(sorted({r for f in degenerate for r in real_roots_of(f, p.params[0])},
                               key=lambda r: float(r)))
-    return RouthTable(p, table, eps, tuple(events), conditions=conditions_from_minors(p),
+    return RouthTable(p, table, eps, tuple(events), conditions=lienard_chipart(p),
                       degenerate=tuple(degenerate), degenerate_values=values)
