@@ -131,3 +131,24 @@ def test_at_substitutes_values():
 @pytest.mark.parametrize("text", ["s^4 + 2s^3 + 3s^2 + 4s + 5", "s^6 + s^5 + 3s^4 + 2s^3 + s + 1"])
 def test_routh_agrees_with_hurwitz(text):
     assert symstab.routh(text).verdict is symstab.hurwitz(text).verdict
+
+
+_MONOMIALS = st.dictionaries(
+    st.tuples(*[st.integers(0, 3)] * 5),
+    st.fractions(min_value=-9, max_value=9, max_denominator=4).filter(lambda q: q != 0),
+    max_size=15)
+
+
+@settings(max_examples=300)
+@given(_MONOMIALS, st.sampled_from([sp.ZZ, sp.QQ]))
+def test_fast_expression_builder_is_sympys_canonical_form(terms, ground):
+    """poly_expr assembles canonical Mul/Add with _from_args; it must equal as_expr exactly
+    (same args, same hash), or cached expressions and conditions would compare unequal."""
+    from symstab.exact.domain import poly_expr
+
+    ring = ground[sp.symbols("a b c d e")].ring
+    if ground.is_ZZ:
+        terms = {m: int(q.numerator) for m, q in terms.items()}
+    x = ring.from_dict({m: ground.convert(sp.Rational(str(q))) for m, q in terms.items()})
+    fast, ref = poly_expr(ring.symbols, x.items(), ground), x.as_expr()
+    assert fast == ref and hash(fast) == hash(ref) and sp.srepr(fast) == sp.srepr(ref)

@@ -28,14 +28,19 @@ from .realroots import gaps, real_roots
 __all__ = ["lienard_chipart", "region_1d", "real_roots_of", "boundary_polynomials"]
 
 
-def lienard_chipart(p: Polynomial) -> Conditions:
-    """Liénard–Chipart conditions of p, computed in ZZ or ZZ[params]."""
+def lienard_chipart(p: Polynomial, minors: list | None = None) -> Conditions:
+    """Liénard–Chipart conditions of p, computed in ZZ or ZZ[params].
+
+    ``minors``: Δ1..Δn of ``p.domain_coeffs`` in ``p.domain`` when the caller already has
+    them (a regular symbolic Routh table); used when that ring is already integral.
+    """
     from .hurwitz import ring_minors
 
     ic = integral_coefficients(p)
     ring = ic.ring
     n = p.degree
-    deltas = ring_minors(ic.coeffs, ring)
+    reuse = minors is not None and ring == p.domain and tuple(ic.coeffs) == tuple(p.domain_coeffs)
+    deltas = list(minors) if reuse else ring_minors(ic.coeffs, ring)
     items: list[tuple[str, object, int]] = []
     for k in range(0, n, 2):  # a_0, a_2, …, below a_n
         items.append((f"a{k}", ic.coeffs[n - k], 1))

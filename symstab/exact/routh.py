@@ -191,5 +191,6 @@ def _symbolic_table(p: Polynomial, table, ff, events=(), eps=None) -> RouthTable
     if len(p.params) == 1:
         values = tuple(sorted({r for f in degenerate for r in real_roots_of(f, p.params[0])},
                               key=lambda r: float(r)))
-    return RouthTable(p, table, eps, tuple(events), conditions=lienard_chipart(p),
+    minors = [r[0] for r in ff[1:]] if ff is not None else None
+    return RouthTable(p, table, eps, tuple(events), conditions=lienard_chipart(p, minors),
                       degenerate=tuple(degenerate), degenerate_values=values)
