@@ -16,12 +16,16 @@ from .errors import (
     SymstabError,
     VariableError,
 )
+from .frequency import interlacing, mikhailov
 from .models import Polynomial
 from .parse import as_polynomial, parse_expr
 from .results import (
+    ArgumentCertificate,
     Conditions,
     HurwitzMatrix,
     Inertia,
+    Interlacing,
+    Mikhailov,
     Region2D,
     RouthEvent,
     RouthTable,
@@ -38,6 +42,8 @@ __all__ = [
     "stability",
     "conditions",
     "region",
+    "mikhailov",
+    "interlacing",
     "parse_expr",
     "as_polynomial",
     "Polynomial",
@@ -48,6 +54,9 @@ __all__ = [
     "HurwitzMatrix",
     "Conditions",
     "Region2D",
+    "Mikhailov",
+    "Interlacing",
+    "ArgumentCertificate",
     "SymstabError",
     "ParseError",
     "InputError",

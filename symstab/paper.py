@@ -2,7 +2,8 @@
 
 Algebraic criteria (P1–P3): a matrix and its det(A − λE), Routh and Hurwitz verdicts
 (with both special cases of the Routh table), symbolic conditions and parameter
-regions; every table is also written as LaTeX, and collected in ``paper.tex``.
+regions.  Frequency criteria (P4–P6, P9): the finite hodographs of Fig. 1, interlacing,
+the ODE (3).  Every table is also written as LaTeX, and collected in ``paper.tex``.
 """
 
 from __future__ import annotations
@@ -11,10 +12,10 @@ from pathlib import Path
 
 import sympy as sp
 
-from . import algebraic
+from . import algebraic, frequency
 from .render.latex import document
 
-__all__ = ["run", "EXAMPLES"]
+__all__ = ["run", "EXAMPLES", "FIG1"]
 
 # A 4 × 4 system dx/dt = A x (stable) and polynomials from the textbook cases.
 MATRIX = [[-2, 1, 0, 0], [0, -1, 1, 0], [1, 0, -3, 1], [0, 2, 0, -4]]
@@ -27,6 +28,8 @@ PARAMETRIC = "λ^3 + 3λ^2 + 2λ + K"
 REGION = "λ^3 + 3λ^2 + 3λ + 1 + K"
 GENERIC_CUBIC = "a3 λ^3 + a2 λ^2 + a1 λ + a0"
 TWO_PARAMETERS = ("λ^3 + a λ^2 + b λ + 1", ("a", "b"), ((-1, 5), (-1, 5)))
+# Fig. 1: two 5th-order equations differing only in a_5 (stable iff 0 < a_5 < 80√5 − 175).
+FIG1 = ([1, 5, 10, 10, 5, 1], [4, 5, 10, 10, 5, 1])
 
 
 def _section(title: str) -> str:
@@ -75,6 +78,22 @@ def run(out: str | Path = "paper-output", *, echo=print) -> dict[str, str]:
     latex["region2d"] = reg2.to_latex()
     _figure(reg2, folder / "region2d.png", echo)
 
+    echo(_section("P4-P6, P9. Mikhailov: finite hodographs (Fig. 1), interlacing, ODE (3)"))
+    fig1 = []
+    for i, coeffs in enumerate(FIG1):
+        r = frequency.mikhailov(coeffs)
+        ode = frequency.mikhailov(coeffs, method="ode")
+        echo(f"\n-- Fig. 1{'ab'[i]}: a_5 = {coeffs[0]}")
+        echo(str(r))
+        echo(f"ODE (3): m = {ode.certificate.turns[0]:.9f} .. {ode.certificate.turns[1]:.9f}"
+             f" -> {ode.turns} (agrees: {ode.turns == r.turns})")
+        inter = frequency.interlacing(coeffs)
+        echo(str(inter))
+        latex[f"mikhailov_{i}"] = r.to_latex()
+        latex[f"interlacing_{i}"] = inter.to_latex()
+        fig1.append(r)
+    _figure(fig1, folder / "fig1_mikhailov.png", echo)
+
     for name, body in latex.items():
         (folder / f"{name}.tex").write_text(body + "\n", encoding="utf-8")
     (folder / "paper.tex").write_text(document(*latex.values()), encoding="utf-8")
@@ -88,5 +107,8 @@ def _figure(result, path: Path, echo) -> None:
     if not plots.available():
         echo("(matplotlib not installed: figures skipped; pip install symstab[plot])")
         return
-    plots.save(result, path)
+    if isinstance(result, list):
+        plots.save_row(result, path)
+    else:
+        plots.save(result, path)
     echo(f"figure: {path}")

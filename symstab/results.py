@@ -25,6 +25,9 @@ __all__ = [
     "Conditions",
     "Region2D",
     "RegionCell",
+    "ArgumentCertificate",
+    "Mikhailov",
+    "Interlacing",
 ]
 
 
@@ -291,3 +294,149 @@ class Region2D(_Rendered):
 
     def __repr__(self) -> str:
         return f"Region2D({self.polynomial}, params={self.params}, cells={len(self.cells)})"
+
+
+@dataclass(frozen=True, repr=False)
+class ArgumentCertificate(_Rendered):
+    """How a certified argument increment Φ was obtained.
+
+    Attributes
+    ----------
+    quarters : int
+        The exact part of Φ in units of π/2 (the chart switches of the pieces).
+    turns : (float, float)
+        An enclosure of 2Φ/π: ``quarters`` plus the atan terms at the two ends of the
+        path (both exactly 0 for a polynomial on the finitized axis).
+    exact : bool
+        Whether the end terms vanish exactly, so that Φ = quarters·π/2 exactly.
+    bits : int
+        The working precision that certified every piece.
+    backend : str
+        ``"flint"`` (python-flint balls) or ``"mpmath"`` (mpmath intervals).
+    pieces : tuple of (lo, hi, chart, sign)
+        The parameter intervals (exact dyadic rationals); on each the real part
+        (``chart="u"``) or the imaginary part (``"v"``) has the certified ``sign``.
+    evaluations : int
+        Enclosures computed (including those of discarded lower-precision passes).
+    method : str
+        ``"certified"`` for this engine; ``"ode"`` for the paper's ODE (3), where
+        ``turns`` is the integrated value ± its estimated error.
+    """
+
+    quarters: int
+    turns: tuple[float, float]
+    exact: bool
+    bits: int
+    backend: str
+    pieces: tuple = field(default=(), compare=False)
+    evaluations: int = 0
+    method: str = "certified"
+
+    @property
+    def nearest(self) -> int:
+        """The integer nearest to the middle of ``turns``."""
+        return round((self.turns[0] + self.turns[1]) / 2)
+
+    @property
+    def margin(self) -> float:
+        """Distance (in turns, units of π/2) from the enclosure to the nearest *wrong*
+        integer: 1.0 for an exact count, > 0.5 needed by the paper's ODE rule."""
+        if self.exact:
+            return 1.0
+        k = self.nearest
+        return min(self.turns[0] - (k - 1), (k + 1) - self.turns[1])
+
+    def __repr__(self) -> str:
+        return (f"ArgumentCertificate(quarters={self.quarters}, exact={self.exact}, "
+                f"pieces={len(self.pieces)}, bits={self.bits}, backend={self.backend!r})")
+
+
+@dataclass(frozen=True, repr=False)
+class Mikhailov(_Rendered):
+    """Mikhailov's criterion (P4, P6): the argument increment of f(iω), ω ∈ [0, ∞).
+
+    Attributes
+    ----------
+    polynomial : Polynomial
+    n : int
+        The degree.
+    angle : sympy.Expr or None
+        Φ = m·π/2 (exact); None when f has a zero on the imaginary axis.
+    turns : int or None
+        m = 2Φ/π, the number of quadrants passed (counter-clockwise positive).
+    right : int
+        Roots with Re λ > 0: (n − m)/2, or from exact inertia when ``on_axis``.
+    verdict : Verdict
+    on_axis : tuple of sympy.Expr
+        The frequencies ω ≥ 0 with f(iω) = 0 (exact), where the hodograph passes
+        through the origin and no count is defined.
+    method : str
+        ``"certified"``, ``"ode"`` or ``"exact"`` (Cauchy index).
+    certificate : ArgumentCertificate or None
+    finitized : bool
+        Whether the drawing uses g(t) = (1 − t)^n f(i t/(1 − t)) (P6).
+    samples : (t, g(t)) and (ω, f(iω)) numpy arrays for drawing
+    """
+
+    polynomial: Polynomial
+    n: int
+    angle: sp.Expr | None
+    turns: int | None
+    right: int
+    verdict: Verdict
+    on_axis: tuple[sp.Expr, ...] = ()
+    method: str = "certified"
+    certificate: ArgumentCertificate | None = None
+    finitized: bool = True
+    samples: dict = field(default_factory=dict, compare=False)
+
+    def plot(self, ax=None, *, finitized: bool | None = None):
+        """The hodograph with the origin marked and the turn count shown."""
+        from .render import plots
+
+        return plots.mikhailov(self, ax=ax,
+                               finitized=self.finitized if finitized is None else finitized)
+
+    def __repr__(self) -> str:
+        return (f"Mikhailov({self.polynomial}, turns={self.turns}, right={self.right}, "
+                f"verdict={self.verdict.name})")
+
+
+@dataclass(frozen=True, repr=False)
+class Interlacing(_Rendered):
+    """The interlacing form of Mikhailov's criterion (P5, Hermite–Biehler).
+
+    f(iω) = u(ω) + i·v(ω); f (with a_n > 0) is asymptotically stable iff a_0·a_1 > 0
+    and the non-negative roots of u and v are real, simple and alternate,
+    0 = ω_0 < ω_1 < … < ω_{n−1}, n of them in all.
+
+    Attributes
+    ----------
+    polynomial : Polynomial
+    u, v : sympy.Expr
+        Real and imaginary parts of f(iω) as polynomials in ``omega``.
+    u_roots, v_roots : tuple of sympy.Expr
+        Their distinct non-negative real roots, exact, ascending.
+    alternate : bool
+        Whether the roots alternate as required (n in all, starting with v's root 0).
+    verdict : Verdict
+        Asymptotically stable exactly when ``alternate`` and a_0·a_1 > 0; otherwise
+        the exact verdict (marginal or unstable) from exact inertia.
+    """
+
+    polynomial: Polynomial
+    u: sp.Expr
+    v: sp.Expr
+    u_roots: tuple[sp.Expr, ...]
+    v_roots: tuple[sp.Expr, ...]
+    alternate: bool
+    verdict: Verdict
+
+    @property
+    def sequence(self) -> tuple[tuple[str, sp.Expr], ...]:
+        """All roots ascending, each labelled ``"u"`` or ``"v"``."""
+        both = [("u", r) for r in self.u_roots] + [("v", r) for r in self.v_roots]
+        return tuple(sorted(both, key=lambda x: (x[1], x[0])))
+
+    def __repr__(self) -> str:
+        return f"Interlacing({self.polynomial}, alternate={self.alternate})"

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import enum
+from fractions import Fraction
 from typing import Any
 
 import sympy as sp
@@ -23,6 +24,8 @@ def value(x: Any) -> Any:
         return [[value(c) for c in x.row(i)] for i in range(x.rows)]
     if isinstance(x, sp.Basic):
         return sp.sstr(x)
+    if isinstance(x, Fraction):
+        return str(x)
     if isinstance(x, dict):
         return {str(k): value(v) for k, v in x.items()}
     if isinstance(x, list | tuple):
@@ -36,6 +39,8 @@ def render(obj: Any) -> dict[str, Any]:
     """Every dataclass field of a result, JSON-safe; the polynomial as a string."""
     out: dict[str, Any] = {"type": type(obj).__name__}
     for f in dataclasses.fields(obj):
+        if f.name == "samples":  # drawing data (numpy arrays), not part of the answer
+            continue
         v = getattr(obj, f.name)
         if type(v).__name__ == "Polynomial":
             out[f.name] = {"expr": str(v), "var": str(v.var),

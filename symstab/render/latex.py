@@ -70,13 +70,57 @@ def _region2d(r) -> str:
     return "\n".join(lines)
 
 
+def _certificate_rows(c) -> list[str]:
+    if c.method == "ode":
+        return [rf"method & ODE (3), {c.bits} bits \\",
+                rf"$m$ & ${c.turns[0]:.6g} \ldots {c.turns[1]:.6g}$ \\",
+                rf"margin & {c.margin:.3g} \\"]
+    return [rf"method & certified ({c.backend} balls, {c.bits} bits) \\",
+            rf"quarter turns & {c.quarters}{' (exact)' if c.exact else ''} \\",
+            rf"pieces & {len(c.pieces)} \\",
+            rf"enclosures & {c.evaluations} \\",
+            rf"margin & {c.margin:.3g} \\"]
+
+
+def _certificate(c) -> str:
+    return "\n".join([r"\begin{tabular}{ll}", r"\toprule", *_certificate_rows(c),
+                      r"\bottomrule", r"\end{tabular}"])
+
+
+def _mikhailov(m) -> str:
+    rows = [rf"polynomial & ${_l(m.polynomial.as_expr())}$ \\", rf"degree $n$ & {m.n} \\"]
+    if m.on_axis:
+        rows.append(r"zeros on the axis & $\omega = "
+                    + ", ".join(_l(w) for w in m.on_axis) + r"$ \\")
+    else:
+        rows += [rf"$\Delta \arg f(i\omega)$ & ${_l(m.angle)}$ \\",
+                 rf"$m$ & {m.turns} \\", rf"right-half-plane roots & {m.right} \\"]
+    if m.certificate is not None:
+        rows += _certificate_rows(m.certificate)
+    rows.append(rf"verdict & {m.verdict} \\")
+    return "\n".join([r"\begin{tabular}{ll}", r"\toprule", *rows, r"\bottomrule",
+                      r"\end{tabular}"])
+
+
+def _interlacing(r) -> str:
+    lines = [r"\begin{tabular}{lll}", r"\toprule", r"part & root $\omega$ & value \\",
+             r"\midrule"]
+    for lab, w in r.sequence:
+        lines.append(rf"${lab}$ & ${_l(w)}$ & {float(w):.6g} \\")
+    lines += [r"\bottomrule", r"\end{tabular}"]
+    head = rf"$u(\omega) = {_l(r.u)}$, \quad $v(\omega) = {_l(r.v)}$"
+    tail = f"roots alternate: {'yes' if r.alternate else 'no'}; verdict: {r.verdict}"
+    return head + "\n\n" + "\n".join(lines) + "\n\n" + tail
+
+
 def render(obj) -> str:
     """The LaTeX fragment of a result object (or a sympy Set)."""
     if isinstance(obj, sp.Basic):
         return f"${_l(obj)}$"
     kind = type(obj).__name__
     return {"RouthTable": _routh, "HurwitzMatrix": _hurwitz, "Conditions": _conditions,
-            "Region2D": _region2d}[kind](obj)
+            "Region2D": _region2d, "Mikhailov": _mikhailov, "Interlacing": _interlacing,
+            "ArgumentCertificate": _certificate}[kind](obj)
 
 
 def render_inline(obj) -> str:

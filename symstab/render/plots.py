@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-__all__ = ["region2d", "save", "available"]
+__all__ = ["region2d", "mikhailov", "hodograph", "save", "save_row", "available"]
 
 
 def available() -> bool:
@@ -21,6 +21,16 @@ def save(result, path, **kwargs) -> None:
     ax = Figure(figsize=(6, 5)).add_subplot()
     result.plot(ax=ax, **kwargs)
     ax.figure.savefig(path, dpi=120, bbox_inches="tight")
+
+
+def save_row(results, path, **kwargs) -> None:
+    """Several results side by side (e.g. the paper's Fig. 1 pair) in one image."""
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(6 * len(results), 5))
+    for k, result in enumerate(results):
+        result.plot(ax=fig.add_subplot(1, len(results), k + 1), **kwargs)
+    fig.savefig(path, dpi=120, bbox_inches="tight")
 
 
 def _axes(ax):
@@ -53,4 +63,42 @@ def region2d(r, ax=None, n: int = 200):
     ax.set_xlabel(f"${sp.latex(r.params[0])}$")
     ax.set_ylabel(f"${sp.latex(r.params[1])}$")
     ax.set_title("right-half-plane roots per cell (0: stable)")
+    return ax
+
+
+def hodograph(ax, z, *, label: str | None = None, arrows: int = 6, color: str = "C0") -> None:
+    """A complex curve z (numpy array) with direction arrows along it."""
+    import numpy as np
+
+    ax.plot(z.real, z.imag, color=color, lw=1.2, label=label)
+    if len(z) < 3:
+        return
+    for k in np.linspace(0, len(z) - 2, arrows + 2, dtype=int)[1:-1]:
+        ax.annotate("", xy=(z[k + 1].real, z[k + 1].imag), xytext=(z[k].real, z[k].imag),
+                    arrowprops={"arrowstyle": "->", "color": color, "lw": 1.2})
+
+
+def _origin(ax) -> None:
+    ax.axhline(0, color="0.6", lw=0.6)
+    ax.axvline(0, color="0.6", lw=0.6)
+    ax.plot([0], [0], "k+", ms=10, mew=1.5)
+
+
+def mikhailov(m, ax=None, *, finitized: bool = True):
+    """Mikhailov's hodograph: the finite spiral g(t) (P6) or f(iω) over [0, ω_max]."""
+    ax = _axes(ax)
+    z = m.samples["g"] if finitized else m.samples["f"]
+    name = "(1-t)^n f(it/(1-t))" if finitized else "f(i omega)"
+    hodograph(ax, z, label=name)
+    ax.plot([z[0].real], [z[0].imag], "o", color="C0", ms=4)
+    _origin(ax)
+    if m.turns is not None:
+        way = "counter-clockwise" if m.turns > 0 else "clockwise" if m.turns < 0 else "none"
+        ax.set_title(f"m = {m.turns} quadrants ({way}), n = {m.n}: "
+                     f"{m.right} right-half-plane roots")
+    else:
+        ax.set_title("passes through 0: roots on the imaginary axis")
+    ax.set_xlabel("Re")
+    ax.set_ylabel("Im")
+    ax.legend(loc="best", fontsize=8)
     return ax

@@ -85,8 +85,42 @@ def _region2d(r) -> str:
     return "\n".join(lines)
 
 
+def _certificate(c) -> str:
+    if c.method == "ode":
+        return (f"ODE (3) at {c.bits} bits: m = {c.turns[0]:.6g} .. {c.turns[1]:.6g} "
+                f"(margin {c.margin:.3g} to the nearest wrong integer)")
+    kind = "exact" if c.exact else f"m in [{c.turns[0]:.17g}, {c.turns[1]:.17g}]"
+    return (f"certified ({kind}): {c.quarters} quarter turns over {len(c.pieces)} pieces, "
+            f"{c.bits}-bit {c.backend} balls, {c.evaluations} enclosures, "
+            f"margin {c.margin:.3g}")
+
+
+def _mikhailov(m) -> str:
+    out = [f"Mikhailov hodograph of {m.polynomial} (degree {m.n})"]
+    if m.on_axis:
+        out.append("f(i omega) = 0 at omega = " + ", ".join(_s(w) for w in m.on_axis)
+                   + ": roots on the imaginary axis, the hodograph passes through 0")
+    else:
+        way = ", counter-clockwise" if m.turns > 0 else ", clockwise" if m.turns < 0 else ""
+        out.append(f"argument increment: {_s(m.angle)}  (m = {m.turns} quadrants{way})")
+        out.append(f"right-half-plane roots: (n - m)/2 = {m.right}")
+    if m.certificate is not None:
+        out.append(_certificate(m.certificate))
+    out.append(f"verdict: {m.verdict}")
+    return "\n".join(out)
+
+
+def _interlacing(r) -> str:
+    rows = [[lab, _s(w), f"{float(w):.6g}"] for lab, w in r.sequence]
+    out = [f"interlacing (P5) for {r.polynomial}", f"u(omega) = {_s(r.u)}",
+           f"v(omega) = {_s(r.v)}", table(["part", "root", "value"], rows),
+           f"roots alternate: {'yes' if r.alternate else 'no'}", f"verdict: {r.verdict}"]
+    return "\n".join(out)
+
+
 def render(obj) -> str:
     """The readable text view of a result object."""
     kind = type(obj).__name__
     return {"RouthTable": _routh, "HurwitzMatrix": _hurwitz, "Conditions": _conditions,
-            "Region2D": _region2d}[kind](obj)
+            "Region2D": _region2d, "Mikhailov": _mikhailov, "Interlacing": _interlacing,
+            "ArgumentCertificate": _certificate}[kind](obj)

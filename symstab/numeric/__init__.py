@@ -1,0 +1,1 @@
+"""Certified numeric engines (mpmath intervals, python-flint balls, numpy for drawing)."""

@@ -1,0 +1,209 @@
+"""Two interchangeable real-ball backends for the certified engines.
+
+python-flint's ``arb`` (polynomials are ``arb_poly``, evaluated in C) when installed,
+mpmath's ``iv`` intervals otherwise.  The engines are written once against this small
+interface; a sign is *certified* only when the ball excludes zero, so both backends give
+the same integer answers (they may need different subdivisions to get there).
+
+Precision is set inside :func:`backend` (a context manager that restores the previous
+global precision of the library on exit), never left changed.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
+from fractions import Fraction
+
+try:  # optional: python-flint
+    import flint
+
+    HAVE_FLINT = True
+except ImportError:  # pragma: no cover - exercised in the no-flint CI job
+    flint = None
+    HAVE_FLINT = False
+
+__all__ = ["HAVE_FLINT", "Backend", "backend"]
+
+
+class Backend:
+    """Ball arithmetic at a fixed precision (``bits``); see :func:`backend`."""
+
+    name = "abstract"
+
+    def __init__(self, bits: int) -> None:
+        self.bits = bits
+
+    # The methods below are implemented by both backends.
+    def num(self, q: Fraction):  # pragma: no cover - interface
+        raise NotImplementedError
+
+    def hull(self, lo: Fraction, hi: Fraction):  # pragma: no cover - interface
+        raise NotImplementedError
+
+    def poly(self, coeffs: Sequence[Fraction]):  # pragma: no cover - interface
+        """A polynomial from exact coefficients, **lowest degree first**."""
+        raise NotImplementedError
+
+    def peval(self, p, x):  # pragma: no cover - interface
+        raise NotImplementedError
+
+    def sign(self, x) -> int:  # pragma: no cover - interface
+        """+1 or −1 when certain, 0 when the ball contains zero."""
+        raise NotImplementedError
+
+    def is_zero(self, x) -> bool:  # pragma: no cover - interface
+        """Whether the ball is exactly the number 0."""
+        raise NotImplementedError
+
+    def atan(self, x):  # pragma: no cover - interface
+        raise NotImplementedError
+
+    def cos(self, x):  # pragma: no cover - interface
+        raise NotImplementedError
+
+    def sin(self, x):  # pragma: no cover - interface
+        raise NotImplementedError
+
+    def pi(self):  # pragma: no cover - interface
+        raise NotImplementedError
+
+    def bounds(self, x) -> tuple[float, float]:  # pragma: no cover - interface
+        """Floats lo ≤ x ≤ hi (outward by one ulp, for reports only)."""
+        raise NotImplementedError
+
+    def resolution(self, x) -> tuple[float, float]:
+        """(a float lower bound of |x|, the ball's radius) — to tell rounding from a
+        genuinely small value when deciding whether to raise precision."""
+        lo, hi = self.bounds(x)
+        low = 0.0 if lo <= 0 <= hi else min(abs(lo), abs(hi))
+        return low, (hi - lo) / 2
+
+    def magnitude(self, x) -> float:
+        """A float upper bound of |x|."""
+        lo, hi = self.bounds(x)
+        return max(abs(lo), abs(hi))
+
+
+class _Flint(Backend):
+    name = "flint"
+
+    def num(self, q: Fraction):
+        return flint.arb(flint.fmpq(q.numerator, q.denominator))
+
+    def hull(self, lo: Fraction, hi: Fraction):
+        return self.num(lo).union(self.num(hi))
+
+    def poly(self, coeffs):
+        return flint.arb_poly([flint.fmpq(c.numerator, c.denominator) for c in coeffs])
+
+    def peval(self, p, x):
+        return p(x)
+
+    def sign(self, x) -> int:
+        if x > 0:
+            return 1
+        if x < 0:
+            return -1
+        return 0
+
+    def is_zero(self, x) -> bool:
+        return x.is_zero()
+
+    def atan(self, x):
+        return x.atan()
+
+    def cos(self, x):
+        return x.cos()
+
+    def sin(self, x):
+        return x.sin()
+
+    def pi(self):
+        return flint.arb.pi()
+
+    def bounds(self, x) -> tuple[float, float]:
+        import math
+
+        lo, hi = float(x.lower()), float(x.upper())
+        return math.nextafter(lo, -math.inf), math.nextafter(hi, math.inf)
+
+
+class _Mpmath(Backend):
+    name = "mpmath"
+
+    def __init__(self, bits: int) -> None:
+        from mpmath import iv
+
+        super().__init__(bits)
+        self.iv = iv
+
+    def num(self, q: Fraction):
+        iv = self.iv
+        return iv.mpf(q.numerator) / iv.mpf(q.denominator)
+
+    def hull(self, lo: Fraction, hi: Fraction):
+        a, b = self.num(lo), self.num(hi)
+        return self.iv.mpf([a.a, b.b])
+
+    def poly(self, coeffs):
+        return [self.num(Fraction(c)) for c in coeffs]
+
+    def peval(self, p, x):
+        acc = p[-1] if p else self.iv.mpf(0)
+        for c in reversed(p[:-1]):
+            acc = acc * x + c
+        return acc
+
+    def sign(self, x) -> int:
+        if x.a > 0:
+            return 1
+        if x.b < 0:
+            return -1
+        return 0
+
+    def is_zero(self, x) -> bool:
+        return x.a == 0 and x.b == 0
+
+    def atan(self, x):
+        return self.iv.atan2(x, self.iv.mpf(1))
+
+    def cos(self, x):
+        return self.iv.cos(x)
+
+    def sin(self, x):
+        return self.iv.sin(x)
+
+    def pi(self):
+        return self.iv.pi
+
+    def bounds(self, x) -> tuple[float, float]:
+        import math
+
+        return (math.nextafter(float(x.a), -math.inf), math.nextafter(float(x.b), math.inf))
+
+
+@contextmanager
+def backend(bits: int, use_flint: bool | None = None) -> Iterator[Backend]:
+    """A :class:`Backend` at ``bits`` of working precision (flint when available, unless
+    ``use_flint=False``); the library's global precision is restored on exit."""
+    if use_flint is None:
+        use_flint = HAVE_FLINT
+    if use_flint and not HAVE_FLINT:
+        use_flint = False
+    if use_flint:
+        old = flint.ctx.prec
+        flint.ctx.prec = bits
+        try:
+            yield _Flint(bits)
+        finally:
+            flint.ctx.prec = old
+    else:
+        from mpmath import iv
+
+        old = iv.prec
+        iv.prec = bits
+        try:
+            yield _Mpmath(bits)
+        finally:
+            iv.prec = old
