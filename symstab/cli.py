@@ -12,7 +12,7 @@ from collections.abc import Sequence
 
 import sympy as sp
 
-from . import algebraic
+from . import algebraic, frequency
 from .errors import InputError, SymstabError
 from .parse import parse_expr
 from .render import jsonable
@@ -20,6 +20,7 @@ from .render import jsonable
 __all__ = ["main"]
 
 POLY_COMMANDS = ("routh", "hurwitz", "inertia", "conditions", "region")
+FREQUENCY_COMMANDS = ("mikhailov", "interlacing")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -100,12 +101,26 @@ def _run(args) -> None:
         else:
             print(f"${sp.latex(result)}$" if args.latex else sp.sstr(result))
         return
+    if args.command in FREQUENCY_COMMANDS:
+        _frequency(args, at)
+        return
     func = getattr(algebraic, args.command)
     result = func(args.input, args.var, at=at)
     if args.command == "inertia":
         print(json.dumps(result.to_dict()) if args.json else result)
         return
     _emit(result, args)
+
+
+def _frequency(args, at) -> None:
+    if args.command == "mikhailov":
+        result = frequency.mikhailov(args.input, args.var, at=at, method=args.method,
+                                     dps=args.dps, finitized=not args.raw)
+    else:
+        result = frequency.interlacing(args.input, args.var, at=at)
+    _emit(result, args)
+    if getattr(args, "plot", None):
+        _save_plot(result, args.plot)
 
 
 def _save_plot(result, path: str) -> None:
@@ -119,7 +134,7 @@ def _save_plot(result, path: str) -> None:
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="symstab", description="Exact stability analysis of linear systems.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    for name in ("charpoly", "stability", *POLY_COMMANDS):
+    for name in ("charpoly", "stability", *POLY_COMMANDS, *FREQUENCY_COMMANDS):
         cmd = sub.add_parser(name, help=f"{name} of a polynomial"
                              if name not in ("charpoly",) else "det(A - lambda E) of a matrix")
         cmd.add_argument("input", help="polynomial, or matrix rows separated by ';'")
@@ -133,6 +148,13 @@ def build_parser() -> argparse.ArgumentParser:
             cmd.add_argument("--param", help="parameter, or two separated by a comma")
             cmd.add_argument("--bounds", help="k1lo,k1hi,k2lo,k2hi for two parameters")
             cmd.add_argument("--plot", metavar="FILE", help="save a figure (two parameters)")
+        if name == "mikhailov":
+            cmd.add_argument("--method", default="auto",
+                             choices=("auto", "certified", "ode", "exact"))
+            cmd.add_argument("--dps", type=int, help="digits for --method ode")
+            cmd.add_argument("--raw", action="store_true",
+                             help="draw f(i omega) instead of the finite spiral")
+            cmd.add_argument("--plot", metavar="FILE", help="save the hodograph")
     paper = sub.add_parser("paper", help="reproduce the paper's examples")
     paper.add_argument("--out", default="paper-output", help="output folder")
     return parser

@@ -89,12 +89,32 @@ def test_at_option(capsys):
     ["routh", "(K-1) s^2 + s + 1", "--var", "s", "--at", "K=1"],
     ["routh", "s + 1", "--at", "oops"],
     ["region", "s^2 + a s + K", "--var", "s", "--param", "K"],
+    ["mikhailov", "s^2 + k s + 1", "--var", "s"],
+    ["interlacing", "s^(1/2) + 1"],
 ])
 def test_bad_input_one_line_status_2(capsys, argv):
     code, out, err = run(capsys, *argv)
     assert code == 2
     assert err.count("\n") == 1 and err.startswith("symstab: error:")
     assert "Traceback" not in err
+
+
+def test_mikhailov(capsys, tmp_path):
+    code, out, _ = run(capsys, "mikhailov", "s^5 + 5s^4 + 10s^3 + 10s^2 + 5s + 1")
+    assert code == 0 and "m = 5 quadrants" in out and "asymptotically stable" in out
+    code, out, _ = run(capsys, "mikhailov", "s^3 - s + 1", "--json")
+    data = json.loads(out)
+    assert data["right"] == 2 and data["certificate"]["exact"] is True
+    code, out, _ = run(capsys, "mikhailov", "s^2 + 2s + 1", "--latex", "--method", "exact")
+    assert code == 0 and "\\toprule" in out
+    png = tmp_path / "h.png"
+    code, out, _ = run(capsys, "mikhailov", "s^3 + 2s^2 + 2s + 1", "--raw", "--plot", str(png))
+    assert code == 0 and png.stat().st_size > 1000
+
+
+def test_interlacing(capsys):
+    code, out, _ = run(capsys, "interlacing", "s^3 + 2 s^2 + 3 s + 1")
+    assert code == 0 and "roots alternate: yes" in out and "sqrt(3)" in out
 
 
 def test_unknown_command_is_status_2(capsys):
@@ -108,3 +128,5 @@ def test_paper(capsys, tmp_path):
     assert code == 0
     assert "Interval.open(-1, 8)" in out and "zero pivot" in out
     assert (tmp_path / "paper.tex").exists()
+    assert "Fig. 1a" in out and "agrees: True" in out
+    assert (tmp_path / "mikhailov_0.tex").exists() and (tmp_path / "fig1_mikhailov.png").exists()

@@ -36,6 +36,11 @@ def test_all_results_compile(tmp_path, in_ci):
                        bounds=((-1, 4), (-1, 4))).to_latex(),
         f"${sp.latex(symstab.region('s^2 + (2 - K^2) s + K', 's', 'K'))}$",
         symstab.routh("s^3 + 3s^2 + 2s + K", var="s")._repr_latex_(),
+        symstab.mikhailov("s^3 + 3s^2 + 3s + 1").to_latex(),
+        symstab.mikhailov("(s^2 + 2)(s + 1)").to_latex(),
+        symstab.mikhailov("s^2 + s + 1", method="ode").to_latex(),
+        symstab.mikhailov("s^2 + s + 1").certificate.to_latex(),
+        symstab.interlacing("s^4 + 10s^3 + 35s^2 + 50s + 24").to_latex(),
     ]
     _compile(tmp_path, document(*fragments), in_ci)
 
