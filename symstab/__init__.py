@@ -16,8 +16,8 @@ from .errors import (
     SymstabError,
     VariableError,
 )
-from .frequency import interlacing, mikhailov
-from .models import Polynomial
+from .frequency import interlacing, mikhailov, nyquist
+from .models import Polynomial, TransferFunction
 from .parse import as_polynomial, parse_expr
 from .results import (
     ArgumentCertificate,
@@ -26,6 +26,7 @@ from .results import (
     Inertia,
     Interlacing,
     Mikhailov,
+    Nyquist,
     Region2D,
     RouthEvent,
     RouthTable,
@@ -44,6 +45,7 @@ __all__ = [
     "region",
     "mikhailov",
     "interlacing",
+    "nyquist",
     "parse_expr",
     "as_polynomial",
     "Polynomial",
@@ -57,6 +59,8 @@ __all__ = [
     "Mikhailov",
     "Interlacing",
     "ArgumentCertificate",
+    "Nyquist",
+    "TransferFunction",
     "SymstabError",
     "ParseError",
     "InputError",

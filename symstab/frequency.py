@@ -15,20 +15,32 @@ from typing import Literal
 import numpy as np
 import sympy as sp
 
-from .errors import InputError, PrecisionError
+from .errors import DegenerateError, InputError, PrecisionError
 from .exact.cauchy import inertia_of_coefficients, verdict_of
 from .exact.realroots import real_roots
-from .models import Polynomial
+from .models import Polynomial, TransferFunction
 from .numeric.argument import (
+    Chain,
+    PolynomialPath,
+    QuasiAxisPath,
     _axis_parts,
     argument_increment,
     finitized_axis,
     finitized_polynomial,
+    imaginary_axis,
 )
-from .parse import as_polynomial
-from .results import ArgumentCertificate, Interlacing, Mikhailov, Verdict, verdict_from_inertia
+from .numeric.intervals import backend
+from .parse import as_polynomial, as_transfer_function, coerce_number
+from .results import (
+    ArgumentCertificate,
+    Interlacing,
+    Mikhailov,
+    Nyquist,
+    Verdict,
+    verdict_from_inertia,
+)
 
-__all__ = ["mikhailov", "interlacing"]
+__all__ = ["mikhailov", "interlacing", "nyquist"]
 
 OMEGA = sp.Symbol("omega", real=True)
 Values = Mapping[object, object] | None
@@ -79,7 +91,7 @@ def axis_frequencies(p: Polynomial) -> tuple[sp.Expr, ...]:
 
 def _samples(path, pieces, count: int = 800) -> tuple[np.ndarray, np.ndarray]:
     """Parameter points: every piece end, each piece refined, ≥ ``count`` in all."""
-    edges = sorted({float(a) for a, _, _, _ in pieces} | {float(pieces[-1][1])})
+    edges = sorted({float(a) for a, _, _, _ in pieces} | {float(b) for _, b, _, _ in pieces})
     per = max(2, count // max(1, len(edges) - 1))
     t = np.unique(np.concatenate([np.linspace(a, b, per) for a, b in zip(edges, edges[1:],
                                                                        strict=False)]))
@@ -93,6 +105,29 @@ def _raw_samples(p: Polynomial, omega_max: float | None, count: int = 800):
         omega_max = min(omega_max, 1e6)
     w = np.linspace(0.0, omega_max, count)
     return w, np.polyval(coeffs, 1j * w)
+
+
+def _polynomial_count(coeffs: list[Fraction], use_flint) -> ArgumentCertificate:
+    """Certified m for a polynomial (coefficients highest first) on the finitized axis.
+
+    arg p = Σ m_i·arg p_i for the square-free factorisation p = c·Π p_i^(m_i) (exact,
+    over QQ), so each factor is counted separately: a repeated root near the axis is
+    then a simple one, instead of a flat zero of order m that rounding cannot resolve.
+    """
+    x = sp.Dummy("x")
+    poly = sp.Poly([sp.Rational(c.numerator, c.denominator) for c in coeffs], x, domain=sp.QQ)
+    _, factors = poly.sqf_list()
+    if len(factors) == 1 and factors[0][1] == 1:
+        return argument_increment(finitized_axis(coeffs), use_flint=use_flint)
+    certs = [(argument_increment(finitized_axis([Fraction(int(c.p), int(c.q))
+                                                 for c in f.all_coeffs()]),
+                                 use_flint=use_flint), m) for f, m in factors if f.degree() > 0]
+    quarters = sum(m * c.quarters for c, m in certs)
+    return ArgumentCertificate(
+        quarters=quarters, turns=(float(quarters), float(quarters)), exact=True,
+        bits=max(c.bits for c, _ in certs), backend=certs[0][0].backend,
+        pieces=tuple(p for c, _ in certs for p in c.pieces),
+        evaluations=sum(c.evaluations for c, _ in certs))
 
 
 def _ode_turns(p: Polynomial, dps: int) -> tuple[float, float]:
@@ -205,13 +240,13 @@ def mikhailov(f: object, var: str | sp.Symbol | None = None, *, finitized: bool 
         cert = _ode_certificate(p, dps)
         m = cert.quarters
     else:
-        cert = argument_increment(fin, use_flint=use_flint)
+        cert = _polynomial_count(coeffs, use_flint)
         assert cert.exact
         m = cert.quarters
     if (n - m) % 2 or not -n <= m <= n:  # cannot happen for a correct count
         raise PrecisionError(f"inconsistent count m = {m} for degree {n}", value=m)
     pieces = cert.pieces if cert is not None and cert.pieces else \
-        argument_increment(fin, use_flint=use_flint).pieces
+        _polynomial_count(coeffs, use_flint).pieces
     t, g = _samples(fin, pieces)
     samples.update(t=t, g=g)
     right = (n - m) // 2
@@ -264,3 +299,220 @@ def interlacing(p: object, var: str | sp.Symbol | None = None, *,
         verdict = verdict_of(q)
     return Interlacing(q, u.as_expr(), v.as_expr(), tuple(r.value for r in ur),
                        tuple(r.value for r in vr), alternate, verdict)
+
+
+def _poly_of(coeffs, var) -> Polynomial:
+    return Polynomial(tuple(sp.Rational(c) for c in coeffs), var)
+
+
+def _padded_sum(a: list[Fraction], b: list[Fraction]) -> list[Fraction]:
+    n = max(len(a), len(b))
+    a = [Fraction(0)] * (n - len(a)) + a
+    b = [Fraction(0)] * (n - len(b)) + b
+    out = [x + y for x, y in zip(a, b, strict=True)]
+    while len(out) > 1 and out[0] == 0:
+        out.pop(0)
+    return out
+
+
+def _reversed_axis(coeffs: list[Fraction]) -> PolynomialPath:
+    """h(μ) = Σ a_k i^k μ^(n−k) = p(iω)/ω^n with μ = 1/ω (coefficients highest first)."""
+    n = len(coeffs) - 1
+    a = list(reversed(coeffs))
+    hu, hv = [Fraction(0)] * (n + 1), [Fraction(0)] * (n + 1)
+    for k, c in enumerate(a):
+        sign = 1 if k % 4 in (0, 1) else -1
+        (hu if k % 2 == 0 else hv)[n - k] += sign * c
+    return PolynomialPath(hu, hv)
+
+
+def _cut_frequency(M: list[Fraction], KN: list[Fraction]) -> Fraction:
+    """A rational Ω ≥ 1 with |K·N(iω)| < |M(iω)| for every ω ≥ Ω (deg N < deg M): past
+    the largest positive root of |M(iω)|² − |K N(iω)|², isolated exactly."""
+    mu, mv = _axis_parts(M)
+    nu, nv = _axis_parts(KN)
+    def sq(p, q):
+        P = sp.Poly([sp.Rational(x.numerator, x.denominator) for x in reversed(p)], OMEGA)
+        Q = sp.Poly([sp.Rational(x.numerator, x.denominator) for x in reversed(q)], OMEGA)
+        return P**2 + Q**2
+    h = sq(mu, mv) - sq(nu, nv)
+    roots = _nonnegative_roots(h)
+    top = max((r.hi for r in roots), default=Fraction(0))
+    import math
+
+    return max(Fraction(1), Fraction(math.ceil(top * 17) + 1, 16))  # a short rational
+
+
+def _delay_count(M: list[Fraction], KN: list[Fraction], tau: Fraction, use_flint):
+    """Certified m = 2Φ/π of M(iω) + K N(iω) e^{−iωτ}, ω ∈ [0, ∞), with the exact tail."""
+    omega = _cut_frequency(M, KN)
+    head = argument_increment(QuasiAxisPath([(M, 0), (KN, tau)]), 0, omega,
+                              use_flint=use_flint)
+    tail = argument_increment(Chain([(_reversed_axis(M), 0, 1 / omega, True)]),
+                              use_flint=use_flint)
+    with backend(head.bits, use_flint) as B:  # principal Arg(1 + r), r = K N e^{−iΩτ}/M
+        a, b = QuasiAxisPath([(KN, tau)]).value(B, omega)
+        c, d = imaginary_axis(M).value(B, omega)
+        den = c * c + d * d
+        re, im = 1 + (a * c + b * d) / den, (b * c - a * d) / den
+        assert B.sign(re) > 0
+        lo, hi = B.bounds(B.atan(im / re) * 2 / B.pi())
+    import math
+
+    turns = (math.nextafter(head.turns[0] + tail.turns[0] - hi, -math.inf),
+             math.nextafter(head.turns[1] + tail.turns[1] - lo, math.inf))
+    cert = ArgumentCertificate(quarters=head.quarters + tail.quarters, turns=turns, exact=False,
+                               bits=max(head.bits, tail.bits), backend=head.backend,
+                               pieces=head.pieces + tail.pieces,
+                               evaluations=head.evaluations + tail.evaluations + 1)
+    return cert, omega
+
+
+def _refined(poly: sp.Poly, r, ctx):
+    """The root in the isolating interval of r, to ctx's precision (bracketed solver)."""
+    if r.lo == r.hi:
+        return ctx.mpf(r.lo.numerator) / r.lo.denominator
+    coeffs = [ctx.mpf(int(c)) for c in _integer_poly(poly).all_coeffs()]
+    lo = ctx.mpf(r.lo.numerator) / r.lo.denominator
+    hi = ctx.mpf(r.hi.numerator) / r.hi.denominator
+    return ctx.findroot(lambda w: ctx.polyval(coeffs, w), (lo, hi), solver="anderson")
+
+
+def _closed_loop_axis_check(M, KN, tau) -> None:
+    """With a delay, closed-loop roots on the axis can only sit where |M| = |K N|; if
+    one is there to 45 digits the count is undefined: say so instead of guessing."""
+    import mpmath
+
+    mu, mv = _axis_parts(M)
+    nu, nv = _axis_parts(KN)
+    def sq(p, q):
+        P = sp.Poly([sp.Rational(x.numerator, x.denominator) for x in reversed(p)], OMEGA)
+        Q = sp.Poly([sp.Rational(x.numerator, x.denominator) for x in reversed(q)], OMEGA)
+        return P**2 + Q**2
+    ctx = mpmath.mp.clone()
+    ctx.dps = 60
+    h = sq(mu, mv) - sq(nu, nv)
+    m_c = [ctx.mpf(c.numerator) / c.denominator for c in M]
+    n_c = [ctx.mpf(c.numerator) / c.denominator for c in KN]
+    t = ctx.mpf(tau.numerator) / tau.denominator
+    for r in _nonnegative_roots(h):
+        w = _refined(h, r, ctx)
+        scale = abs(ctx.polyval(m_c, 1j * w))
+        f = ctx.polyval(m_c, 1j * w) + ctx.polyval(n_c, 1j * w) * ctx.exp(-1j * w * t)
+        if abs(f) < ctx.mpf(10) ** -45 * (1 + scale):
+            raise PrecisionError(
+                f"the closed loop has a root on the imaginary axis at omega = "
+                f"{ctx.nstr(w, 15)} (|f| < 1e-45 there): the delay is critical and the "
+                "Nyquist plot passes through -1", value=r.value)
+
+
+def _nyquist_samples(tf: TransferFunction, K, count: int = 1500) -> dict:
+    num = [float(c) for c in tf.num]
+    den = [float(c) for c in tf.den]
+    tau = float(tf.delay)
+    def W(w):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            z = float(K) * np.polyval(num, 1j * w) / np.polyval(den, 1j * w) \
+                * np.exp(-1j * w * tau)
+        z[~np.isfinite(z) | (np.abs(z) > 1e6)] = np.nan
+        return z
+    roots = np.abs(np.roots(den)) if len(den) > 1 else np.array([1.0])
+    lo = max(1e-3 * max(roots.min(initial=1.0), 1e-6), 1e-6)
+    hi = 1e3 * max(roots.max(initial=1.0), 1.0)
+    w = np.logspace(np.log10(lo), np.log10(hi), count)
+    t = np.linspace(0.0, 1.0, count, endpoint=False)
+    wt = t / (1 - t)
+    return {"omega": w, "W": W(w), "t": t, "Wt": W(wt)}
+
+
+def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
+            delay: object = 0, use_flint: bool | None = None) -> Nyquist:
+    """Nyquist's criterion (P13) for K·W(λ)·e^{−λτ} in a unit negative-feedback loop.
+
+    The closed loop is asymptotically stable iff the Nyquist plot encircles −1
+    counter-clockwise k times (ω from −∞ to ∞; k/2 times for ω ≥ 0), k the number of
+    open-loop poles in the right half-plane.  Here: k by exact inertia of M; the
+    closed-loop count Z by the certified argument increment of M + K·N·e^{−λτ} along
+    the imaginary axis (finitized for a polynomial; with an exact tail past Ω for a
+    delay); encirclements = k − Z, the increment of arg(1 + K W e^{−λτ}) =
+    arg(M + K N e^{−λτ}) − arg M along the contour, M's part being exact.
+
+    Parameters
+    ----------
+    W : str, sympy expression, (num, den) pair, python-control or sympy TransferFunction
+        The open loop N/M (coefficient pairs **highest degree first**), proper; an
+        exact delay factor ``exp(-tau s)`` may be part of an expression.
+    var : str or Symbol, optional
+        The Laplace variable when an expression has several symbols.
+    gain : number
+        K (exact; floats are read as the binary rationals they hold).
+    delay : number
+        An extra delay τ ≥ 0: the loop is K·W(λ)·e^{−λτ}, no Padé approximation.
+    use_flint : bool, optional
+        Force or forbid python-flint balls (same answers).
+
+    Returns
+    -------
+    Nyquist
+        ``open_loop_right`` k, ``encirclements``, ``closed_loop_right`` Z, ``verdict``.
+
+    Examples
+    --------
+    >>> r = nyquist("2 exp(-10 s)/(s + 1)")
+    >>> r.open_loop_right, r.encirclements, r.closed_loop_right, r.verdict.name
+    (0, -6, 6, 'UNSTABLE')
+    >>> r = nyquist("(s + 0.5)/((s^2 + 1)(s + 2))")
+    >>> r.open_loop_axis, r.indentation, r.closed_loop_right
+    ((1,), 'right', 0)
+    """
+    tf = as_transfer_function(W, var, delay=delay)
+    K, _ = coerce_number(gain)
+    if not K.is_Rational:
+        raise InputError(f"gain must be a number, got {gain!r}", value=gain)
+    Kf = Fraction(int(K.p), int(K.q))
+    M = [Fraction(int(c.p), int(c.q)) for c in tf.den]
+    KN = [Kf * Fraction(int(c.p), int(c.q)) for c in tf.num]
+    x = tf.var
+    den = _poly_of(M, x)
+    inertia_m, _ = inertia_of_coefficients(den.coeffs)
+    k = inertia_m.right
+    open_axis = axis_frequencies(den)
+    tau = Fraction(int(tf.delay.p), int(tf.delay.q))
+    samples = _nyquist_samples(tf, K)
+    omega_cut = None
+    if tau == 0:
+        CL = _padded_sum(M, KN)
+        if len(CL) < len(M):
+            raise DegenerateError(f"the closed loop loses its leading term at K = {K} "
+                                  "(K·N cancels the leading coefficient of M)", value=gain)
+        if len(CL) < 2:
+            raise DegenerateError("the closed loop is a constant", value=W)
+        cl = _poly_of(CL, x)
+        cl_axis = axis_frequencies(cl)
+        if cl_axis:
+            inertia, simple = inertia_of_coefficients(cl.coeffs)
+            return Nyquist(tf, K, k, open_axis, None, inertia.right, cl_axis,
+                           verdict_from_inertia(inertia, simple), None, None, samples)
+        cert = _polynomial_count(CL, use_flint)
+        m, n = cert.quarters, len(CL) - 1
+    else:
+        if Fraction(M[-1]) + KN[-1] == 0:
+            return Nyquist(tf, K, k, open_axis, None, None, (sp.Integer(0),),
+                           _delay_zero_verdict(), None, None, samples)
+        _closed_loop_axis_check(M, KN, tau)
+        cert, omega = _delay_count(M, KN, tau, use_flint)
+        omega_cut = sp.Rational(omega.numerator, omega.denominator)
+        n = len(M) - 1
+        m = cert.nearest
+        if cert.margin <= 0 or (n - m) % 2:
+            raise PrecisionError(f"the closed-loop count is not certain (m in {cert.turns})",
+                                 value=cert.turns)
+    Z = (n - m) // 2
+    verdict = Verdict.ASYMPTOTICALLY_STABLE if Z == 0 else Verdict.UNSTABLE
+    return Nyquist(tf, K, k, open_axis, k - Z, Z, (), verdict, cert, omega_cut, samples)
+
+
+def _delay_zero_verdict() -> Verdict:
+    raise PrecisionError("the closed loop has the root λ = 0 (M(0) + K N(0) = 0); with a "
+                         "delay the rest of the count is left to the delay module",
+                         value=0)

@@ -12,7 +12,7 @@ from functools import cached_property
 import sympy as sp
 from sympy.polys.domains import Domain
 
-__all__ = ["Polynomial"]
+__all__ = ["Polynomial", "TransferFunction"]
 
 
 @dataclass(frozen=True)
@@ -70,6 +70,41 @@ class Polynomial:
     def as_poly(self) -> sp.Poly:
         """The polynomial as a :class:`sympy.Poly` in :attr:`var`."""
         return sp.Poly(self.as_expr(), self.var)
+
+    def __str__(self) -> str:
+        return str(self.as_expr())
+
+
+@dataclass(frozen=True)
+class TransferFunction:
+    """An open loop W(λ) = N(λ)/M(λ) · e^{−λτ} with exact rational coefficients.
+
+    Attributes
+    ----------
+    num, den : tuple of sympy.Rational
+        Coefficients of N and M, **highest degree first**; deg N ≤ deg M (< when
+        τ > 0), M's leading coefficient non-zero.
+    var : sympy.Symbol
+    delay : sympy.Rational
+        τ ≥ 0 of an exact delay factor e^{−λτ} (no Padé approximation).
+    floats_converted : bool
+        True when floats were replaced by the exact binary rationals they hold.
+    """
+
+    num: tuple[sp.Rational, ...]
+    den: tuple[sp.Rational, ...]
+    var: sp.Symbol
+    delay: sp.Rational = sp.Integer(0)
+    floats_converted: bool = False
+
+    def as_expr(self) -> sp.Expr:
+        """W as a sympy expression."""
+        x = self.var
+
+        def poly(c):
+            return sp.Add(*[a * x ** (len(c) - 1 - k) for k, a in enumerate(c)])
+        w = poly(self.num) / poly(self.den)
+        return w * sp.exp(-self.delay * x) if self.delay else w
 
     def __str__(self) -> str:
         return str(self.as_expr())

@@ -37,10 +37,10 @@ from .errors import (
     ParseError,
     VariableError,
 )
-from .models import Polynomial
+from .models import Polynomial, TransferFunction
 
 __all__ = ["parse_expr", "as_polynomial", "as_expr", "as_symbol", "as_matrix", "coerce_number",
-           "Parsed"]
+           "Parsed", "as_transfer_function"]
 
 MAX_LENGTH = 100_000
 MAX_EXPONENT = 10_000
@@ -487,3 +487,118 @@ def _from_coefficients(coeffs: list, var: sp.Symbol, at, floats: bool,
     params = _check_coefficients(coeffs, var)
     coeffs = _lead_trim(list(coeffs), from_list)
     return Polynomial(tuple(coeffs), var, params, floats)
+
+
+def _numeric_coefficients(items, what: str, value) -> tuple[list[sp.Rational], bool]:
+    out, floats = [], False
+    for c in items:
+        q, was_float = coerce_number(c)
+        floats |= was_float
+        if not q.is_Rational:
+            raise InputError(f"{what} coefficient {q} is not a number", value=value)
+        out.append(q)
+    while len(out) > 1 and out[0] == 0:
+        out.pop(0)
+    if not out:
+        raise InputError(f"empty {what}", value=value)
+    return out, floats
+
+
+def _split_delay(expr: sp.Expr, x: sp.Symbol, value) -> tuple[sp.Expr, sp.Rational]:
+    """expr = rest · e^{−τx}: the polynomial rest and τ (exp factors only)."""
+    tau = sp.Integer(0)
+    rest = []
+    for f in sp.Mul.make_args(sp.powsimp(expr, combine="exp")):
+        base, e = f.as_base_exp()
+        if isinstance(base, sp.exp) or base is sp.E:
+            arg = (base.args[0] if isinstance(base, sp.exp) else sp.Integer(1)) * e
+            c = sp.expand(arg).coeff(x)
+            if sp.expand(arg - c * x) != 0 or not c.is_Rational:
+                raise InputError(f"{f} is not a delay factor exp(-tau {x}) with a numeric "
+                                 "tau", value=value)
+            tau -= c
+        else:
+            rest.append(f)
+    return sp.Mul(*rest), tau
+
+
+def as_transfer_function(W: object, var: str | sp.Symbol | None = None, *,
+                         delay: object = 0) -> TransferFunction:
+    """Coerce an open loop to a :class:`~symstab.models.TransferFunction`.
+
+    Parameters
+    ----------
+    W : str, sympy expression, (num, den) pair, python-control or sympy TransferFunction
+        Coefficient pairs are **highest degree first**.  An expression may carry an
+        exact delay factor ``exp(-tau s)`` (``e^(-10 s)``) with a numeric tau.
+    var : str or Symbol, optional
+        The Laplace variable when an expression has several symbols.
+    delay : number
+        An extra delay τ ≥ 0 (multiplies W by e^{−λτ}).
+
+    Returns
+    -------
+    TransferFunction
+
+    Examples
+    --------
+    >>> as_transfer_function("2 exp(-10 s)/(s + 1)").delay
+    10
+    >>> as_transfer_function(([1], [1, 3, 2])).den
+    (1, 3, 2)
+    """
+    extra, floats = coerce_number(delay)
+    if not extra.is_Rational or extra < 0:
+        raise InputError(f"delay must be a number >= 0, got {delay!r}", value=delay)
+    kind = type(W).__module__
+    x = as_symbol(var) if var is not None else sp.Symbol("lambda")
+    if kind.startswith("control") and hasattr(W, "num") and hasattr(W, "den"):
+        if getattr(W, "dt", 0) not in (0, None):
+            raise InputError("a discrete-time python-control system (dt != 0)", value=W)
+        if len(W.num) != 1 or len(W.num[0]) != 1:
+            raise InputError("only single-input single-output systems", value=W)
+        num, den = list(W.num[0][0]), list(W.den[0][0])
+        tau = sp.Integer(0)
+    elif kind.startswith("sympy.physics.control"):
+        x = W.var
+        num = sp.Poly(W.num, x).all_coeffs()
+        den = sp.Poly(W.den, x).all_coeffs()
+        tau = sp.Integer(0)
+    elif isinstance(W, str | sp.Basic):
+        expr, f = as_expr(W)
+        floats |= f
+        n_expr, d_expr = sp.fraction(sp.together(expr))
+        probe = sp.Mul(n_expr, d_expr).replace(lambda e: isinstance(e, sp.exp),
+                                               lambda e: sp.Integer(1))
+        x = _choose_var(probe, var)
+        n_expr, tau_n = _split_delay(n_expr, x, W)
+        d_expr, tau_d = _split_delay(d_expr, x, W)
+        tau = tau_n - tau_d
+        for part in (n_expr, d_expr):
+            if not part.is_polynomial(x):
+                raise NotPolynomialError(f"{part} is not a polynomial in {x}", value=W)
+        num = sp.Poly(n_expr, x).all_coeffs()
+        den = sp.Poly(d_expr, x).all_coeffs()
+    elif isinstance(W, Sequence) and len(W) == 2 and all(
+            isinstance(c, Iterable) and not isinstance(c, str) for c in W):
+        num, den = list(W[0]), list(W[1])
+        tau = sp.Integer(0)
+    else:
+        raise InputError("an open loop is an expression, a (num, den) pair of coefficient "
+                         "lists, or a python-control / sympy TransferFunction", value=W)
+    num, f1 = _numeric_coefficients(num, "numerator", W)
+    den, f2 = _numeric_coefficients(den, "denominator", W)
+    if all(c == 0 for c in den):
+        raise DegenerateError("the denominator is zero", value=W)
+    if all(c == 0 for c in num):
+        raise DegenerateError("the open loop is zero", value=W)
+    tau = tau + extra
+    if tau < 0:
+        raise InputError("a negative delay (an advance) is not causal", value=W)
+    if len(num) > len(den) or (tau > 0 and len(num) == len(den)):
+        what = "improper" if len(num) > len(den) else "biproper with a delay (neutral)"
+        raise InputError(f"open loop is {what}: need deg N < deg M (or <= without delay)",
+                         value=W)
+    if len(den) < 2:
+        raise DegenerateError("the denominator has no roots: nothing to analyse", value=W)
+    return TransferFunction(tuple(num), tuple(den), x, tau, floats or f1 or f2)

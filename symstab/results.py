@@ -28,6 +28,7 @@ __all__ = [
     "ArgumentCertificate",
     "Mikhailov",
     "Interlacing",
+    "Nyquist",
 ]
 
 
@@ -440,3 +441,62 @@ class Interlacing(_Rendered):
 
     def __repr__(self) -> str:
         return f"Interlacing({self.polynomial}, alternate={self.alternate})"
+
+
+@dataclass(frozen=True, repr=False)
+class Nyquist(_Rendered):
+    """Nyquist's criterion (P13) for the loop K·W(λ)·e^{−λτ} closed by unit feedback.
+
+    Attributes
+    ----------
+    open_loop : TransferFunction
+    gain : sympy.Rational
+    open_loop_right : int
+        k: open-loop poles with Re λ > 0 (exact inertia of M).
+    open_loop_axis : tuple of sympy.Expr
+        Frequencies ω ≥ 0 of open-loop poles on the imaginary axis (exact).  The
+        Nyquist contour passes them by small semicircles to the *right*, so they count
+        as left-half-plane poles (not in k).
+    encirclements : int or None
+        Counter-clockwise encirclements of −1 by K·W(iω)e^{−iωτ}, ω from −∞ to ∞
+        (along the indented contour): k − Z.  None when the plot passes through −1.
+    closed_loop_right : int or None
+        Z: closed-loop roots (of M + K·N·e^{−λτ}) with Re λ > 0.
+    closed_loop_axis : tuple of sympy.Expr
+        Frequencies ω ≥ 0 of closed-loop roots on the axis (the plot passes through −1).
+    verdict : Verdict
+        Of the closed loop: marginal (not unstable) when its only boundary roots are
+        simple axis roots.
+    certificate : ArgumentCertificate or None
+        Of the closed-loop count (certified argument increment).
+    omega_cut : sympy.Rational or None
+        With a delay: the frequency Ω beyond which |K·N(iω)| < |M(iω)|, so that the rest
+        of the increment is M's plus a principal value (the exact tail).
+    samples : ω, t and K·W values for drawing
+    """
+
+    open_loop: Any
+    gain: sp.Expr
+    open_loop_right: int
+    open_loop_axis: tuple[sp.Expr, ...]
+    encirclements: int | None
+    closed_loop_right: int | None
+    closed_loop_axis: tuple[sp.Expr, ...]
+    verdict: Verdict
+    certificate: ArgumentCertificate | None = None
+    omega_cut: sp.Expr | None = None
+    samples: dict = field(default_factory=dict, compare=False)
+
+    @property
+    def indentation(self) -> str:
+        return "right" if self.open_loop_axis else "none"
+
+    def plot(self, ax=None, *, finitized: bool = False):
+        """The Nyquist diagram with −1 marked and arrows for direction."""
+        from .render import plots
+
+        return plots.nyquist(self, ax=ax, finitized=finitized)
+
+    def __repr__(self) -> str:
+        return (f"Nyquist({self.open_loop}, gain={self.gain}, k={self.open_loop_right}, "
+                f"encirclements={self.encirclements}, Z={self.closed_loop_right})")

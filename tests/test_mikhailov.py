@@ -158,3 +158,14 @@ def test_renderings(tmp_path):
     json.dumps(r.to_dict())
     json.dumps(symstab.interlacing("s^2 + s + 1").to_dict())
     mpmath.mp.dps = 15  # the ODE method must not have changed the global context
+
+
+def test_flat_cluster_of_roots_near_the_axis_is_resolved():
+    """A 5-fold pair 1e-4 off the axis: the full Taylor form (not the square-free split)
+    certifies it directly, with either backend."""
+    x = sp.Symbol("x")
+    p = sp.Poly((x**2 + sp.Rational(2, 10**4) * x + 1) ** 5 * (x + 1), x)
+    coeffs = [Fraction(int(a.p), int(a.q)) for a in p.all_coeffs()]
+    for use_flint in BACKENDS:
+        cert = argument_increment(finitized_axis(coeffs), use_flint=use_flint)
+        assert cert.quarters == 11 and cert.bits <= 212

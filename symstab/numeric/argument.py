@@ -33,9 +33,8 @@ from ..errors import PrecisionError
 from ..results import ArgumentCertificate
 from .intervals import Backend, backend
 
-__all__ = ["PolynomialPath", "Chain", "FinitizedAxis", "finitized_axis", "imaginary_axis",
-           "finitized_polynomial",
-           "argument_increment"]
+__all__ = ["PolynomialPath", "QuasiAxisPath", "Chain", "FinitizedAxis", "finitized_axis",
+           "imaginary_axis", "finitized_polynomial", "argument_increment"]
 
 
 class PolynomialPath:
@@ -67,6 +66,22 @@ class PolynomialPath:
         return (B.peval(u, x) + B.peval(du, whole) * dev,
                 B.peval(v, x) + B.peval(dv, whole) * dev)
 
+    def enclose_taylor(self, B: Backend, lo: Fraction, hi: Fraction):
+        """Boxes by the full Taylor form b_0 + Σ b_j·[−r, r]^j (b_j = u^(j)(c)/j!): tight
+        even at a near-multiple zero, where the mean-value form needs tiny pieces."""
+        u, v, _, _ = self._polys(B)
+        c, r = (lo + hi) / 2, (hi - lo) / 2
+        x = B.num(c)
+        out = []
+        for p in (u, v):
+            b = B.taylor(p, x)
+            acc = b[0]
+            for j in range(1, len(b)):
+                h = B.hull(-r ** j, r ** j) if j % 2 else B.hull(Fraction(0), r ** j)
+                acc = acc + b[j] * h
+            out.append(acc)
+        return out[0], out[1]
+
     def floats(self, t: np.ndarray) -> np.ndarray:
         """f(γ(t)) in double precision (for drawing only)."""
         u = np.polynomial.polynomial.polyval(t, [float(c) for c in self.u])
@@ -87,6 +102,70 @@ def _axis_parts(coeffs: Sequence) -> tuple[list[Fraction], list[Fraction]]:
 def imaginary_axis(coeffs: Sequence) -> PolynomialPath:
     """p(iω), ω ∈ [0, ∞), for coefficients highest degree first."""
     return PolynomialPath(*_axis_parts(coeffs))
+
+
+class QuasiAxisPath:
+    """f(iω) = Σ_j P_j(iω) e^{−iωτ_j} for ω on an interval: exact polynomials P_j
+    (coefficients highest degree first) and exact delays τ_j ≥ 0.
+
+    With Pu + i·Pv = P(iω) and e^{−iωτ} = cos ωτ − i sin ωτ:
+    u = Σ Pu cos + Pv sin, v = Σ Pv cos − Pu sin, and for the mean-value boxes
+    u' = Σ (Pu' + τPv) cos + (Pv' − τPu) sin, v' = Σ (Pv' − τPu) cos − (Pu' + τPv) sin.
+    """
+
+    def __init__(self, terms: Sequence[tuple[Sequence, object]]) -> None:
+        self.terms = []
+        for coeffs, tau in terms:
+            pu, pv = _axis_parts(coeffs)
+            tau = Fraction(tau)
+            du = [k * c for k, c in enumerate(pu)][1:] or [Fraction(0)]
+            dv = [k * c for k, c in enumerate(pv)][1:] or [Fraction(0)]
+            self.terms.append((pu, pv, du, dv, tau))
+        self._cache: dict = {}
+
+    def _polys(self, B: Backend):
+        key = (B.name, B.bits)
+        if key not in self._cache:
+            self._cache[key] = [(tuple(B.poly(c) for c in t[:4]), B.num(t[4]), t[4])
+                                for t in self.terms]
+        return self._cache[key]
+
+    def _eval(self, B: Backend, x, derivative: bool):
+        u = v = B.num(Fraction(0))
+        for (pu, pv, du, dv), tau, exact_tau in self._polys(B):
+            a, b = B.peval(pu, x), B.peval(pv, x)
+            if exact_tau:
+                c, s = B.cos(x * tau), B.sin(x * tau)
+            if derivative:
+                da, db = B.peval(du, x), B.peval(dv, x)
+                if exact_tau:
+                    p, q = da + tau * b, db - tau * a
+                    u, v = u + p * c + q * s, v + q * c - p * s
+                else:
+                    u, v = u + da, v + db
+            elif exact_tau:
+                u, v = u + a * c + b * s, v + b * c - a * s
+            else:
+                u, v = u + a, v + b
+        return u, v
+
+    def value(self, B: Backend, t: Fraction):
+        return self._eval(B, B.num(t), False)
+
+    def enclose(self, B: Backend, lo: Fraction, hi: Fraction):
+        c, r = (lo + hi) / 2, (hi - lo) / 2
+        u0, v0 = self._eval(B, B.num(c), False)
+        du, dv = self._eval(B, B.hull(lo, hi), True)
+        dev = B.hull(-r, r)
+        return u0 + du * dev, v0 + dv * dev
+
+    def floats(self, w: np.ndarray) -> np.ndarray:
+        out = np.zeros_like(w, dtype=complex)
+        for pu, pv, _, _, tau in self.terms:
+            p = (np.polynomial.polynomial.polyval(w, [float(c) for c in pu])
+                 + 1j * np.polynomial.polynomial.polyval(w, [float(c) for c in pv]))
+            out += p * np.exp(-1j * w * float(tau))
+        return out
 
 
 class Chain:
@@ -162,7 +241,13 @@ _BASE = {("u", 1): 0, ("u", -1): 2, ("v", 1): 1, ("v", -1): -1}
 
 
 def _subdivide(path, B: Backend, a: Fraction, b: Fraction, max_pieces: int):
+    """Bisect [a, b] into certified pieces.  Raises _Unresolved (to raise precision)
+    when a piece falls below the minimal width, when a point value is lost in rounding,
+    or when the work at this precision exceeds a budget that grows with the precision
+    (rounding-limited enclosures would otherwise need ever more, ever smaller pieces)."""
     min_width = (b - a) / 2 ** max(B.bits - 12, 20)
+    budget = 2000 * B.bits // 53
+    taylor = getattr(path, "enclose_taylor", None)
     stack = [(a, b)]
     pieces: list[tuple[Fraction, Fraction, str, int]] = []
     evaluations = 0
@@ -172,16 +257,19 @@ def _subdivide(path, B: Backend, a: Fraction, b: Fraction, max_pieces: int):
         U, V = path.enclose(B, lo, hi)
         evaluations += 1
         su, sv = B.sign(U), B.sign(V)
+        if not (su or sv) and taylor is not None and hi - lo < (b - a) / 64:
+            U, V = taylor(B, lo, hi)
+            evaluations += 1
+            su, sv = B.sign(U), B.sign(V)
         if su or sv:
             if not (su if chart == "u" else sv):  # keep the chart while it works
                 chart = "v" if chart == "u" else "u"
             pieces.append((lo, hi, chart, su if chart == "u" else sv))
-            if len(pieces) > max_pieces:
-                raise PrecisionError(f"more than {max_pieces} pieces needed on the path",
-                                     value=B.bits)
+            if len(pieces) > max_pieces:  # rounding-limited: more precision, fewer pieces
+                raise _Unresolved(lo, evaluations)
             continue
         mid = (lo + hi) / 2
-        if hi - lo < min_width:
+        if hi - lo < min_width or evaluations > budget + 4 * len(pieces):
             raise _Unresolved(lo, evaluations)
         u0, v0 = path.value(B, mid)
         evaluations += 1
@@ -219,7 +307,7 @@ def _chain_pieces(chain: Chain, B: Backend, max_pieces: int):
 
 def argument_increment(path, a=None, b=None, *, bits: int = 53, max_bits: int = 1024,
                        use_flint: bool | None = None,
-                       max_pieces: int = 200_000) -> ArgumentCertificate:
+                       max_pieces: int = 20_000) -> ArgumentCertificate:
     """Certified increment of arg f along a path: f(γ(t)) for t from a to b, or a
     :class:`Chain` of segments (such as :func:`finitized_axis`).
 
@@ -237,7 +325,7 @@ def argument_increment(path, a=None, b=None, *, bits: int = 53, max_bits: int = 
     use_flint : bool or None
         Force or forbid python-flint (default: use it when installed).
     max_pieces : int
-        Safety cap on the number of pieces of one segment.
+        Pieces of one segment allowed at one precision before it is raised.
 
     Returns
     -------

@@ -48,6 +48,10 @@ class Backend:
     def peval(self, p, x):  # pragma: no cover - interface
         raise NotImplementedError
 
+    def taylor(self, p, c) -> list:  # pragma: no cover - interface
+        """Balls of p^(j)(c)/j!, j = 0 … deg p (the coefficients of p(c + h) in h)."""
+        raise NotImplementedError
+
     def sign(self, x) -> int:  # pragma: no cover - interface
         """+1 or −1 when certain, 0 when the ball contains zero."""
         raise NotImplementedError
@@ -99,6 +103,9 @@ class _Flint(Backend):
 
     def peval(self, p, x):
         return p(x)
+
+    def taylor(self, p, c) -> list:
+        return p(flint.arb_poly([c, 1])).coeffs()
 
     def sign(self, x) -> int:
         if x > 0:
@@ -154,6 +161,14 @@ class _Mpmath(Backend):
         for c in reversed(p[:-1]):
             acc = acc * x + c
         return acc
+
+    def taylor(self, p, c) -> list:
+        b = list(p)
+        d = len(b)
+        for i in range(d - 1):  # repeated synthetic division by (x − c)
+            for j in range(d - 2, i - 1, -1):
+                b[j] = b[j] + c * b[j + 1]
+        return b
 
     def sign(self, x) -> int:
         if x.a > 0:

@@ -113,6 +113,28 @@ def _interlacing(r) -> str:
     return head + "\n\n" + "\n".join(lines) + "\n\n" + tail
 
 
+def _nyquist(r) -> str:
+    rows = [rf"open loop & ${_l(r.gain * r.open_loop.as_expr())}$ \\",
+            rf"open-loop right-half-plane poles $k$ & {r.open_loop_right} \\"]
+    if r.open_loop_axis:
+        rows.append(r"axis poles (indented to the right) & $\omega = "
+                    + ", ".join(_l(w) for w in r.open_loop_axis) + r"$ \\")
+    if r.closed_loop_axis:
+        rows.append(r"closed-loop axis roots & $\omega = "
+                    + ", ".join(_l(w) for w in r.closed_loop_axis) + r"$ \\")
+    else:
+        rows.append(rf"encirclements of $-1$ (ccw) & {r.encirclements} \\")
+    if r.closed_loop_right is not None:
+        rows.append(rf"closed-loop right-half-plane roots $Z$ & {r.closed_loop_right} \\")
+    if r.omega_cut is not None:
+        rows.append(rf"exact tail past $\Omega$ & ${_l(r.omega_cut)}$ \\")
+    if r.certificate is not None:
+        rows += _certificate_rows(r.certificate)
+    rows.append(rf"verdict & {r.verdict} \\")
+    return "\n".join([r"\begin{tabular}{ll}", r"\toprule", *rows, r"\bottomrule",
+                      r"\end{tabular}"])
+
+
 def render(obj) -> str:
     """The LaTeX fragment of a result object (or a sympy Set)."""
     if isinstance(obj, sp.Basic):
@@ -120,7 +142,7 @@ def render(obj) -> str:
     kind = type(obj).__name__
     return {"RouthTable": _routh, "HurwitzMatrix": _hurwitz, "Conditions": _conditions,
             "Region2D": _region2d, "Mikhailov": _mikhailov, "Interlacing": _interlacing,
-            "ArgumentCertificate": _certificate}[kind](obj)
+            "ArgumentCertificate": _certificate, "Nyquist": _nyquist}[kind](obj)
 
 
 def render_inline(obj) -> str:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-__all__ = ["region2d", "mikhailov", "hodograph", "save", "save_row", "available"]
+__all__ = ["region2d", "mikhailov", "nyquist", "hodograph", "save", "save_row", "available"]
 
 
 def available() -> bool:
@@ -98,6 +98,30 @@ def mikhailov(m, ax=None, *, finitized: bool = True):
                      f"{m.right} right-half-plane roots")
     else:
         ax.set_title("passes through 0: roots on the imaginary axis")
+    ax.set_xlabel("Re")
+    ax.set_ylabel("Im")
+    ax.legend(loc="best", fontsize=8)
+    return ax
+
+
+def nyquist(r, ax=None, *, finitized: bool = False):
+    """The Nyquist diagram K·W(iω)e^{−iωτ}: ω ≥ 0 solid, ω ≤ 0 (the mirror) dashed,
+    −1 marked; sampled in ω log-spaced, or in t with ω = t/(1 − t) (the paper's view)."""
+    import numpy as np
+
+    ax = _axes(ax)
+    z = r.samples["Wt"] if finitized else r.samples["W"]
+    hodograph(ax, z, label="omega >= 0")
+    mirror = np.conj(z[::-1])
+    ax.plot(mirror.real, mirror.imag, "--", color="C0", lw=0.8, alpha=0.7, label="omega <= 0")
+    ax.plot([-1], [0], "rx", ms=9, mew=2, label="-1")
+    ax.axhline(0, color="0.6", lw=0.6)
+    ax.axvline(0, color="0.6", lw=0.6)
+    if r.encirclements is not None:
+        ax.set_title(f"k = {r.open_loop_right}, encirclements of -1 = {r.encirclements} "
+                     f"(ccw), closed loop: Z = {r.closed_loop_right} ({r.verdict})")
+    else:
+        ax.set_title(f"passes through -1: closed-loop roots on the axis ({r.verdict})")
     ax.set_xlabel("Re")
     ax.set_ylabel("Im")
     ax.legend(loc="best", fontsize=8)

@@ -118,9 +118,35 @@ def _interlacing(r) -> str:
     return "\n".join(out)
 
 
+def _nyquist(r) -> str:
+    tf = r.open_loop
+    loop = f"{_s(r.gain)}*({tf})" if r.gain != 1 else str(tf)
+    out = [f"Nyquist criterion for the loop {loop} (unit negative feedback)",
+           f"open-loop poles in the right half-plane: k = {r.open_loop_right}"]
+    if r.open_loop_axis:
+        out.append("open-loop poles on the axis at omega = "
+                   + ", ".join(_s(w) for w in r.open_loop_axis)
+                   + ": passed by semicircles to the right (counted as left)")
+    if r.closed_loop_axis:
+        out.append("closed-loop roots on the axis at omega = "
+                   + ", ".join(_s(w) for w in r.closed_loop_axis)
+                   + ": the plot passes through -1")
+    else:
+        out.append(f"counter-clockwise encirclements of -1: {r.encirclements}"
+                   f" (needed for stability: {r.open_loop_right})")
+    if r.closed_loop_right is not None:
+        out.append(f"closed-loop roots in the right half-plane: Z = {r.closed_loop_right}")
+    if r.omega_cut is not None:
+        out.append(f"exact tail past omega = {_s(r.omega_cut)} (|K N| < |M| there)")
+    if r.certificate is not None:
+        out.append(_certificate(r.certificate))
+    out.append(f"verdict (closed loop): {r.verdict}")
+    return "\n".join(out)
+
+
 def render(obj) -> str:
     """The readable text view of a result object."""
     kind = type(obj).__name__
     return {"RouthTable": _routh, "HurwitzMatrix": _hurwitz, "Conditions": _conditions,
             "Region2D": _region2d, "Mikhailov": _mikhailov, "Interlacing": _interlacing,
-            "ArgumentCertificate": _certificate}[kind](obj)
+            "ArgumentCertificate": _certificate, "Nyquist": _nyquist}[kind](obj)
