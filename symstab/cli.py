@@ -20,7 +20,7 @@ from .render import jsonable
 __all__ = ["main"]
 
 POLY_COMMANDS = ("routh", "hurwitz", "inertia", "conditions", "region")
-FREQUENCY_COMMANDS = ("mikhailov", "interlacing")
+FREQUENCY_COMMANDS = ("mikhailov", "interlacing", "nyquist")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -116,6 +116,10 @@ def _frequency(args, at) -> None:
     if args.command == "mikhailov":
         result = frequency.mikhailov(args.input, args.var, at=at, method=args.method,
                                      dps=args.dps, finitized=not args.raw)
+    elif args.command == "nyquist":
+        if at:
+            raise InputError("nyquist takes numeric open loops (no --at)", value=at)
+        result = frequency.nyquist(args.input, args.var, gain=args.gain, delay=args.delay)
     else:
         result = frequency.interlacing(args.input, args.var, at=at)
     _emit(result, args)
@@ -155,6 +159,10 @@ def build_parser() -> argparse.ArgumentParser:
             cmd.add_argument("--raw", action="store_true",
                              help="draw f(i omega) instead of the finite spiral")
             cmd.add_argument("--plot", metavar="FILE", help="save the hodograph")
+        if name == "nyquist":
+            cmd.add_argument("--gain", default="1", help="loop gain K (exact)")
+            cmd.add_argument("--delay", default="0", help="delay tau >= 0 (exact)")
+            cmd.add_argument("--plot", metavar="FILE", help="save the Nyquist diagram")
     paper = sub.add_parser("paper", help="reproduce the paper's examples")
     paper.add_argument("--out", default="paper-output", help="output folder")
     return parser

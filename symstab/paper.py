@@ -2,8 +2,9 @@
 
 Algebraic criteria (P1–P3): a matrix and its det(A − λE), Routh and Hurwitz verdicts
 (with both special cases of the Routh table), symbolic conditions and parameter
-regions.  Frequency criteria (P4–P6, P9): the finite hodographs of Fig. 1, interlacing,
-the ODE (3).  Every table is also written as LaTeX, and collected in ``paper.tex``.
+regions.  Frequency criteria (P4–P6, P9, P13): the finite hodographs of Fig. 1,
+interlacing, the ODE (3), the Nyquist pair of Fig. 5 (k = 4) and the finitization timing.
+Every table is also written as LaTeX, and collected in ``paper.tex``.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ import sympy as sp
 from . import algebraic, frequency
 from .render.latex import document
 
-__all__ = ["run", "EXAMPLES", "FIG1"]
+__all__ = ["run", "EXAMPLES", "FIG1", "FIG5", "finitization_timing"]
 
 # A 4 × 4 system dx/dt = A x (stable) and polynomials from the textbook cases.
 MATRIX = [[-2, 1, 0, 0], [0, -1, 1, 0], [1, 0, -3, 1], [0, 2, 0, -4]]
@@ -30,6 +31,10 @@ GENERIC_CUBIC = "a3 λ^3 + a2 λ^2 + a1 λ + a0"
 TWO_PARAMETERS = ("λ^3 + a λ^2 + b λ + 1", ("a", "b"), ((-1, 5), (-1, 5)))
 # Fig. 1: two 5th-order equations differing only in a_5 (stable iff 0 < a_5 < 80√5 − 175).
 FIG1 = ([1, 5, 10, 10, 5, 1], [4, 5, 10, 10, 5, 1])
+# Fig. 5: an open loop with k = 4 right-half-plane poles, M = (λ²−2λ+2)(λ²−λ+3)(λ+1);
+# N chosen so that M + N = (λ+1)(λ+2)(λ+3)(λ+4)(λ+5): stable at K = 1, unstable at K = 1/10.
+FIG5 = ("(17λ^4 + 81λ^3 + 226λ^2 + 276λ + 114)/(λ^5 - 2λ^4 + 4λ^3 - λ^2 - 2λ + 6)",
+        (1, sp.Rational(1, 10)))
 
 
 def _section(title: str) -> str:
@@ -94,6 +99,23 @@ def run(out: str | Path = "paper-output", *, echo=print) -> dict[str, str]:
         fig1.append(r)
     _figure(fig1, folder / "fig1_mikhailov.png", echo)
 
+    echo(_section("P13. Nyquist with finitization (Fig. 5, k = 4)"))
+    fig5 = []
+    for i, gain in enumerate(FIG5[1]):
+        r = frequency.nyquist(FIG5[0], gain=gain)
+        echo(f"\n-- Fig. 5{'ab'[i]}: K = {gain}")
+        echo(str(r))
+        latex[f"nyquist_{i}"] = r.to_latex()
+        fig5.append(r)
+    _figure(fig5, folder / "fig5_nyquist.png", echo, finitized=True)
+    echo("\nThe paper's timing claim (omega in [0, 1000]: 0.875 s; t in [0, 1): 0.016 s):")
+    for line in finitization_timing(FIG5[0]):
+        echo("  " + line)
+    delayed = frequency.nyquist("2 exp(-10 λ)/(λ + 1)")
+    echo("\n-- exact delay, no Pade: 2 e^(-10 λ)/(λ + 1)")
+    echo(str(delayed))
+    latex["nyquist_delay"] = delayed.to_latex()
+
     for name, body in latex.items():
         (folder / f"{name}.tex").write_text(body + "\n", encoding="utf-8")
     (folder / "paper.tex").write_text(document(*latex.values()), encoding="utf-8")
@@ -101,14 +123,69 @@ def run(out: str | Path = "paper-output", *, echo=print) -> dict[str, str]:
     return latex
 
 
-def _figure(result, path: Path, echo) -> None:
+def finitization_timing(W: str, tolerance: float = 0.01) -> list[str]:
+    """Points and time to draw the Nyquist curve of W to a given smoothness, sampled
+    uniformly in ω ∈ [0, 1000] (the paper's baseline), log-spaced in ω ∈ [1e-3, 1e3],
+    and uniformly in t ∈ [0, 1) with ω = t/(1 − t).
+
+    Smooth means: no step between consecutive points longer than ``tolerance`` times
+    the curve's extent.  The number of points is doubled from 16 until that holds.
+    """
+    import time
+
+    import numpy as np
+
+    from .parse import as_transfer_function
+
+    tf = as_transfer_function(W)
+    num = np.array([float(c) for c in tf.num])
+    den = np.array([float(c) for c in tf.den])
+
+    def curve(w):
+        return np.polyval(num, 1j * w) / np.polyval(den, 1j * w)
+
+    grids = {
+        "uniform omega in [0, 1000]": lambda n: np.linspace(0.0, 1000.0, n),
+        "log omega in [1e-3, 1e3]": lambda n: np.concatenate(
+            [[0.0], np.logspace(-3, 3, n - 1)]),
+        "uniform t in [0, 1)": lambda n: (lambda t: t / (1 - t))(
+            np.linspace(0.0, 1.0, n, endpoint=False)),
+    }
+    extent = np.ptp(curve(np.linspace(0, 50, 200001)).real)
+    out, base, counts = [], None, []
+    for name, grid in grids.items():
+        n = 16
+        while True:
+            z = curve(grid(n))
+            if np.max(np.abs(np.diff(z))) <= tolerance * extent or n > 2**24:
+                break
+            n *= 2
+        t0 = time.perf_counter()
+        for _ in range(20):
+            curve(grid(n))
+        dt = (time.perf_counter() - t0) / 20
+        base = base or (n, dt)
+        counts.append((n, dt))
+        out.append(f"{name:28s} {n:9d} points  {dt * 1e3:8.3f} ms  "
+                   f"({base[0] / n:5.1f}x fewer points than uniform omega)")
+    (nu, tu), (nl, tl), (nt, tt) = counts
+    out.append(f"Uniform t vs uniform omega: {nu / nt:.0f}x fewer points, {tu / tt:.0f}x less "
+               f"time; vs log-spaced omega: {nl / nt:.0f}x fewer points, {tl / tt:.1f}x less "
+               "time (point counts found by doubling, so ratios are powers of 2).")
+    out.append("The gain is a point-count effect: uniform omega spends its points at large "
+               "omega where the curve hardly moves; a log-spaced grid already removes most "
+               "of it, leaving a small factor for the finitized grid.")
+    return out
+
+
+def _figure(result, path: Path, echo, **kwargs) -> None:
     from .render import plots
 
     if not plots.available():
         echo("(matplotlib not installed: figures skipped; pip install symstab[plot])")
         return
     if isinstance(result, list):
-        plots.save_row(result, path)
+        plots.save_row(result, path, **kwargs)
     else:
-        plots.save(result, path)
+        plots.save(result, path, **kwargs)
     echo(f"figure: {path}")

@@ -91,6 +91,9 @@ def test_at_option(capsys):
     ["region", "s^2 + a s + K", "--var", "s", "--param", "K"],
     ["mikhailov", "s^2 + k s + 1", "--var", "s"],
     ["interlacing", "s^(1/2) + 1"],
+    ["nyquist", "s^2/(s + 1)"],
+    ["nyquist", "1/(s + 1)", "--delay", "-2"],
+    ["nyquist", "1/(s + 1)", "--gain", "pi"],
 ])
 def test_bad_input_one_line_status_2(capsys, argv):
     code, out, err = run(capsys, *argv)
@@ -117,6 +120,18 @@ def test_interlacing(capsys):
     assert code == 0 and "roots alternate: yes" in out and "sqrt(3)" in out
 
 
+def test_nyquist(capsys, tmp_path):
+    code, out, _ = run(capsys, "nyquist", "2/(s + 1)", "--delay", "10")
+    assert code == 0 and "Z = 6" in out
+    code, out, _ = run(capsys, "nyquist", "1/(s - 1)", "--gain", "2", "--json")
+    data = json.loads(out)
+    assert data["encirclements"] == 1 and data["verdict"] == "asymptotically_stable"
+    png = tmp_path / "n.png"
+    code, out, _ = run(capsys, "nyquist", "(s + 0.5)/((s^2 + 1)(s + 2))", "--plot", str(png),
+                       "--latex")
+    assert code == 0 and "indented" in out and png.stat().st_size > 1000
+
+
 def test_unknown_command_is_status_2(capsys):
     with pytest.raises(SystemExit) as info:
         main(["nonsense"])
@@ -130,3 +145,5 @@ def test_paper(capsys, tmp_path):
     assert (tmp_path / "paper.tex").exists()
     assert "Fig. 1a" in out and "agrees: True" in out
     assert (tmp_path / "mikhailov_0.tex").exists() and (tmp_path / "fig1_mikhailov.png").exists()
+    assert "Fig. 5a" in out and "k = 4" in out and "Uniform t vs uniform omega" in out
+    assert (tmp_path / "fig5_nyquist.png").exists() and (tmp_path / "nyquist_1.tex").exists()
