@@ -94,8 +94,8 @@ def mikhailov(m, ax=None, *, finitized: bool = True):
     _origin(ax)
     if m.turns is not None:
         way = "counter-clockwise" if m.turns > 0 else "clockwise" if m.turns < 0 else "none"
-        ax.set_title(f"m = {m.turns} quadrants ({way}), n = {m.n}: "
-                     f"{m.right} right-half-plane roots")
+        ax.set_title(f"m = {m.turns} quadrants ({way}), n = {m.n}\n"
+                     f"{m.right} right-half-plane roots", fontsize=10)
     else:
         ax.set_title("passes through 0: roots on the imaginary axis")
     ax.set_xlabel("Re")
@@ -118,8 +118,8 @@ def nyquist(r, ax=None, *, finitized: bool = False):
     ax.axhline(0, color="0.6", lw=0.6)
     ax.axvline(0, color="0.6", lw=0.6)
     if r.encirclements is not None:
-        ax.set_title(f"k = {r.open_loop_right}, encirclements of -1 = {r.encirclements} "
-                     f"(ccw), closed loop: Z = {r.closed_loop_right} ({r.verdict})")
+        ax.set_title(f"k = {r.open_loop_right}, encirclements of -1 = {r.encirclements} (ccw)\n"
+                     f"closed loop: Z = {r.closed_loop_right} ({r.verdict})", fontsize=10)
     else:
         ax.set_title(f"passes through -1: closed-loop roots on the axis ({r.verdict})")
     ax.set_xlabel("Re")
