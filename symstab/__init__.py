@@ -16,7 +16,7 @@ from .errors import (
     SymstabError,
     VariableError,
 )
-from .frequency import interlacing, mikhailov, nyquist
+from .frequency import interlacing, margins, mikhailov, nyquist
 from .models import Polynomial, TransferFunction
 from .parse import as_polynomial, parse_expr
 from .results import (
@@ -25,6 +25,7 @@ from .results import (
     HurwitzMatrix,
     Inertia,
     Interlacing,
+    Margins,
     Mikhailov,
     Nyquist,
     Region2D,
@@ -46,6 +47,7 @@ __all__ = [
     "mikhailov",
     "interlacing",
     "nyquist",
+    "margins",
     "parse_expr",
     "as_polynomial",
     "Polynomial",
@@ -60,6 +62,7 @@ __all__ = [
     "Interlacing",
     "ArgumentCertificate",
     "Nyquist",
+    "Margins",
     "TransferFunction",
     "SymstabError",
     "ParseError",

@@ -20,7 +20,7 @@ from .render import jsonable
 __all__ = ["main"]
 
 POLY_COMMANDS = ("routh", "hurwitz", "inertia", "conditions", "region")
-FREQUENCY_COMMANDS = ("mikhailov", "interlacing", "nyquist")
+FREQUENCY_COMMANDS = ("mikhailov", "interlacing", "nyquist", "margins")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -120,6 +120,11 @@ def _frequency(args, at) -> None:
         if at:
             raise InputError("nyquist takes numeric open loops (no --at)", value=at)
         result = frequency.nyquist(args.input, args.var, gain=args.gain, delay=args.delay)
+    elif args.command == "margins":
+        if at:
+            raise InputError("margins takes numeric open loops (no --at)", value=at)
+        result = frequency.margins(args.input, args.var, gain=args.gain, delay=args.delay,
+                                   digits=args.digits)
     else:
         result = frequency.interlacing(args.input, args.var, at=at)
     _emit(result, args)
@@ -159,10 +164,13 @@ def build_parser() -> argparse.ArgumentParser:
             cmd.add_argument("--raw", action="store_true",
                              help="draw f(i omega) instead of the finite spiral")
             cmd.add_argument("--plot", metavar="FILE", help="save the hodograph")
-        if name == "nyquist":
+        if name in ("nyquist", "margins"):
             cmd.add_argument("--gain", default="1", help="loop gain K (exact)")
             cmd.add_argument("--delay", default="0", help="delay tau >= 0 (exact)")
+        if name == "nyquist":
             cmd.add_argument("--plot", metavar="FILE", help="save the Nyquist diagram")
+        if name == "margins":
+            cmd.add_argument("--digits", type=int, default=15, help="digits of crossovers")
     paper = sub.add_parser("paper", help="reproduce the paper's examples")
     paper.add_argument("--out", default="paper-output", help="output folder")
     return parser

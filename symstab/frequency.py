@@ -34,13 +34,14 @@ from .parse import as_polynomial, as_transfer_function, coerce_number
 from .results import (
     ArgumentCertificate,
     Interlacing,
+    Margins,
     Mikhailov,
     Nyquist,
     Verdict,
     verdict_from_inertia,
 )
 
-__all__ = ["mikhailov", "interlacing", "nyquist"]
+__all__ = ["mikhailov", "interlacing", "nyquist", "margins"]
 
 OMEGA = sp.Symbol("omega", real=True)
 Values = Mapping[object, object] | None
@@ -369,13 +370,27 @@ def _delay_count(M: list[Fraction], KN: list[Fraction], tau: Fraction, use_flint
 
 
 def _refined(poly: sp.Poly, r, ctx):
-    """The root in the isolating interval of r, to ctx's precision (bracketed solver)."""
-    if r.lo == r.hi:
-        return ctx.mpf(r.lo.numerator) / r.lo.denominator
-    coeffs = [ctx.mpf(int(c)) for c in _integer_poly(poly).all_coeffs()]
-    lo = ctx.mpf(r.lo.numerator) / r.lo.denominator
-    hi = ctx.mpf(r.hi.numerator) / r.hi.denominator
-    return ctx.findroot(lambda w: ctx.polyval(coeffs, w), (lo, hi), solver="anderson")
+    """The root in the isolating interval of r to ctx's precision, by exact bisection
+    (integer sign evaluations: certified, never a non-converging iteration)."""
+    from .exact.realroots import _sign_at
+
+    lo, hi = r.lo, r.hi
+    if lo != hi:
+        coeffs = [int(c) for c in _integer_poly(poly).sqf_part().all_coeffs()]
+        s_lo = _sign_at(coeffs, lo)
+        eps = Fraction(1, 2 ** (ctx.prec + 8)) * max(1, abs(lo))
+        while hi - lo > eps:
+            mid = (lo + hi) / 2
+            s_mid = _sign_at(coeffs, mid)
+            if s_mid == 0:
+                lo = hi = mid
+                break
+            if s_mid == s_lo:
+                lo = mid
+            else:
+                hi = mid
+    mid = (lo + hi) / 2
+    return ctx.mpf(mid.numerator) / mid.denominator
 
 
 def _closed_loop_axis_check(M, KN, tau) -> None:
@@ -516,3 +531,174 @@ def _delay_zero_verdict() -> Verdict:
     raise PrecisionError("the closed loop has the root λ = 0 (M(0) + K N(0) = 0); with a "
                          "delay the rest of the count is left to the delay module",
                          value=0)
+
+
+def _qpoly(coeffs: list[Fraction]) -> sp.Poly:
+    """An exact polynomial in ω from coefficients lowest degree first."""
+    return sp.Poly([sp.Rational(x.numerator, x.denominator) for x in reversed(coeffs)], OMEGA,
+                   domain=sp.QQ)
+
+
+def _lowest_sign(q: sp.Poly) -> int:
+    c = next(c for c in reversed(q.all_coeffs()) if c != 0)
+    return 1 if c > 0 else -1
+
+
+class _Phase:
+    """The continuous phase of P(iω) for ω > 0, P real (coefficients highest first).
+
+    P = A·P0 with A(λ) = i^d·G(−iλ), G = gcd(Re P(iω), Im P(iω)) (the axis roots):
+    A(iω) = i^d·G(ω) has phase dπ/2 + arg sign G(0+) and gains +π at each positive root
+    of G passed (the contour goes round it on the right); P0 has no axis root and its
+    phase is arg P0(0) plus the certified increment of the engine.
+    """
+
+    def __init__(self, coeffs: list[Fraction], use_flint) -> None:
+        self.use_flint = use_flint
+        u, v = _axis_parts(coeffs)
+        pu, pv = _qpoly(u), _qpoly(v)
+        G = pu.gcd(pv) if not (pu.is_zero or pv.is_zero) else (pv if pu.is_zero else pu)
+        d = G.degree()
+        x = sp.Dummy("x")
+        P = sp.Poly([sp.Rational(c.numerator, c.denominator) for c in coeffs], x, domain=sp.QQ)
+        A = sp.Poly(sp.expand(sp.I**d * G.as_expr().subs(OMEGA, -sp.I * x)), x)
+        P0, rem = P.div(A.set_domain(sp.QQ))
+        assert rem.is_zero
+        self.p0 = [Fraction(int(c.p), int(c.q)) for c in P0.all_coeffs()]
+        self.start = d + (0 if _lowest_sign(G) > 0 else 2) + (0 if self.p0[-1] > 0 else 2)
+        self.jumps = [(r, m) for f, m in G.sqf_list()[1] for r in _nonnegative_roots(f)
+                      if r.lo > 0 or r.value != 0]
+        self.path = imaginary_axis(self.p0)
+
+    def quarters_at(self, w: Fraction) -> float:
+        """φ(w)·2/π (a float; the increment certified to ~1e-15)."""
+        q = float(self.start)
+        for r, m in self.jumps:
+            if r.hi < w:
+                q += 2 * m
+        if len(self.p0) > 1:
+            cert = argument_increment(self.path, 0, w, use_flint=self.use_flint)
+            q += (cert.turns[0] + cert.turns[1]) / 2
+        return q
+
+
+def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
+            delay: object = 0, digits: int = 15, use_flint: bool | None = None) -> Margins:
+    """Gain, phase and delay margins of K·W(λ)·e^{−λτ}, every crossover, unwrapped phase.
+
+    Parameters
+    ----------
+    W : str, sympy expression, (num, den) pair, python-control or sympy TransferFunction
+        The open loop (coefficient pairs **highest degree first**).
+    var : str or Symbol, optional
+    gain : number
+        K.
+    delay : number
+        Extra delay τ ≥ 0.
+    digits : int
+        Digits to which crossover frequencies are refined.
+    use_flint : bool, optional
+
+    Returns
+    -------
+    Margins
+        Every gain crossover with its unwrapped phase margin, every phase crossover with
+        its gain margin, the delay margin and whether the closed loop is stable.
+
+    Examples
+    --------
+    >>> m = margins("4 exp(-5 s)/(s + 1)^3")
+    >>> [round(w, 6) for w in m.gain_crossovers], [round(p, 2) for p in m.phase_margins]
+    ([1.232819], [-326.03])
+    >>> m.stable, m.delay_margin
+    (False, None)
+    >>> m = margins("1/(s + 1)^3", gain=4)
+    >>> round(m.gain_margin, 12), m.exact_phase_crossovers
+    (2.0, (sqrt(3),))
+    """
+    import mpmath
+
+    tf = as_transfer_function(W, var, delay=delay)
+    K, _ = coerce_number(gain)
+    if not K.is_Rational or K == 0:
+        raise InputError(f"gain must be a non-zero number, got {gain!r}", value=gain)
+    Kf = Fraction(int(K.p), int(K.q))
+    M = [Fraction(int(c.p), int(c.q)) for c in tf.den]
+    KN = [Kf * Fraction(int(c.p), int(c.q)) for c in tf.num]
+    tau = Fraction(int(tf.delay.p), int(tf.delay.q))
+    ctx = mpmath.mp.clone()
+    ctx.dps = digits + 25
+    mu, mv = (_qpoly(c) for c in _axis_parts(M))
+    nu, nv = (_qpoly(c) for c in _axis_parts(KN))
+    mabs, nabs = mu**2 + mv**2, nu**2 + nv**2
+    m_c = [ctx.mpf(c.numerator) / c.denominator for c in M]
+    n_c = [ctx.mpf(c.numerator) / c.denominator for c in KN]
+    t = ctx.mpf(tau.numerator) / tau.denominator
+
+    def loop(w):
+        return ctx.polyval(n_c, 1j * w) / ctx.polyval(m_c, 1j * w) * ctx.exp(-1j * w * t)
+
+    # gain crossovers: exact roots of |M|² − |K N|², refined
+    h = mabs - nabs
+    crossings = [r for r in _nonnegative_roots(h) if r.hi > 0 and r.value != 0] \
+        if not h.is_zero else []
+    gains_w = [_refined(h, r, ctx) for r in crossings]
+    phase_n, phase_m = _Phase(KN, use_flint), _Phase(M, use_flint)
+    # unwrapped start in (−π, π]: shift by whole turns
+    start = phase_n.start - phase_m.start
+    shift = -4 * ((start + 1) // 4) if start > 2 or start <= -2 else 0
+    margins_deg = []
+    for w in gains_w:
+        b = Fraction(ctx.nstr(w, digits + 20, strip_zeros=False).replace("mpf", ""))
+        q = phase_n.quarters_at(b) - phase_m.quarters_at(b) + shift
+        phi = q * ctx.pi / 2 - w * t
+        margins_deg.append(float(180 + phi * 180 / ctx.pi))
+    # phase crossovers: K W(iω) real negative
+    if tau == 0:
+        im = nv * mu - nu * mv  # Im(K N · conj M)
+        roots = []
+        if not im.is_zero:  # not where M(iω) = 0 (axis poles) or N(iω) = 0 (W = 0)
+            bad = {r.value for r in _nonnegative_roots(im.gcd(mabs * nabs))}
+            roots = [r for r in _nonnegative_roots(im)
+                     if r.hi > 0 and r.value != 0 and r.value not in bad]
+        exact_pc, phase_w = [], []
+        for r in roots:
+            w = _refined(im, r, ctx)
+            z = loop(w)
+            if ctx.re(z) < 0 and ctx.isfinite(abs(z)):
+                exact_pc.append(r.value)
+                phase_w.append(w)
+    else:
+        exact_pc, phase_w = [], _delay_phase_crossovers(loop, mabs, nabs, tau, ctx)
+    gain_margins = [float(1 / abs(loop(w))) for w in phase_w]
+    verdict = nyquist(tf.as_expr(), tf.var, gain=K, use_flint=use_flint).verdict
+    stable = verdict is Verdict.ASYMPTOTICALLY_STABLE
+    delay_margin = None
+    if stable:
+        candidates = [float(((ctx.mpf(pm) * ctx.pi / 180) % (2 * ctx.pi)) / w)
+                      for pm, w in zip(margins_deg, gains_w, strict=True)]
+        delay_margin = min(candidates) if candidates else float("inf")
+    return Margins(tf, K, tuple(float(w) for w in gains_w), tuple(margins_deg),
+                   tuple(float(w) for w in phase_w), tuple(gain_margins), delay_margin, stable,
+                   tuple(r.value for r in crossings), tuple(exact_pc), digits)
+
+
+def _delay_phase_crossovers(loop, mabs, nabs, tau: Fraction, ctx) -> list:
+    """ω > 0 with K W(iω)e^{−iωτ} real negative, where |K W| ≥ 1e-3 (beyond, gain margins
+    exceed 1000): bracketed on a grid finer than the delay's period, then refined.  Not
+    certified (the phase is transcendental); the docs say so."""
+    small = mabs - 10**6 * nabs
+    top = max((r.hi for r in _nonnegative_roots(small)), default=Fraction(1))
+    top = float(max(top, Fraction(1))) * 1.01
+    step = min(np.pi / (16 * float(tau)), top / 4000)
+    grid = np.arange(step, top + step, step)
+    vals = [ctx.im(loop(ctx.mpf(w))) for w in grid]
+    out = []
+    for k in range(len(grid) - 1):
+        (a, fa), (b, fb) = (grid[k], vals[k]), (grid[k + 1], vals[k + 1])
+        if fa == 0 or fa * fb < 0:
+            w = ctx.findroot(lambda x: ctx.im(loop(x)), (ctx.mpf(a), ctx.mpf(b)),
+                             solver="anderson") if fa != 0 else ctx.mpf(a)
+            if ctx.re(loop(w)) < 0:
+                out.append(w)
+    return out

@@ -29,6 +29,7 @@ __all__ = [
     "Mikhailov",
     "Interlacing",
     "Nyquist",
+    "Margins",
 ]
 
 
@@ -500,3 +501,60 @@ class Nyquist(_Rendered):
     def __repr__(self) -> str:
         return (f"Nyquist({self.open_loop}, gain={self.gain}, k={self.open_loop_right}, "
                 f"encirclements={self.encirclements}, Z={self.closed_loop_right})")
+
+
+@dataclass(frozen=True, repr=False)
+class Margins(_Rendered):
+    """Gain, phase and delay margins of the loop K·W(λ)·e^{−λτ} (unit feedback).
+
+    Attributes
+    ----------
+    open_loop : TransferFunction
+    gain : sympy.Rational
+    gain_crossovers : tuple of float
+        Every ω > 0 with |K W(iω)| = 1 (roots of |M(iω)|² − K²|N(iω)|², isolated
+        exactly, refined to ``digits``).
+    phase_margins : tuple of float
+        At each gain crossover: 180° + the **unwrapped** phase of K W(iω) in degrees
+        (continuous from ω → 0+, the delay's −ωτ included, −180° per axis pole passed
+        on the right) — not reduced modulo 360°.
+    phase_crossovers : tuple of float
+        Every ω > 0 where K W(iω) is real and negative.
+    gain_margins : tuple of float
+        1/|K W(iω)| at each phase crossover (a factor; 20·log10 for dB).
+    delay_margin : float or None
+        The smallest extra delay that destabilises the closed loop (min over gain
+        crossovers of (phase margin mod 360°)/ω); None when it is not stable.
+    stable : bool
+        Whether the closed loop is asymptotically stable (by :func:`nyquist`).
+    exact_gain_crossovers, exact_phase_crossovers : tuple of sympy.Expr
+        The crossovers as exact algebraic numbers where they are (no delay for the
+        phase crossovers).
+    digits : int
+    """
+
+    open_loop: Any
+    gain: sp.Expr
+    gain_crossovers: tuple[float, ...]
+    phase_margins: tuple[float, ...]
+    phase_crossovers: tuple[float, ...]
+    gain_margins: tuple[float, ...]
+    delay_margin: float | None
+    stable: bool
+    exact_gain_crossovers: tuple[sp.Expr, ...] = ()
+    exact_phase_crossovers: tuple[sp.Expr, ...] = ()
+    digits: int = 15
+
+    @property
+    def phase_margin(self) -> float | None:
+        """The smallest phase margin (degrees, unwrapped), None without a crossover."""
+        return min(self.phase_margins) if self.phase_margins else None
+
+    @property
+    def gain_margin(self) -> float | None:
+        """The smallest gain margin (factor), None without a phase crossover."""
+        return min(self.gain_margins) if self.gain_margins else None
+
+    def __repr__(self) -> str:
+        return (f"Margins({self.open_loop}, gain_margin={self.gain_margin}, "
+                f"phase_margin={self.phase_margin}, delay_margin={self.delay_margin})")

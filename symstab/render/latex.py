@@ -135,6 +135,20 @@ def _nyquist(r) -> str:
                       r"\end{tabular}"])
 
 
+def _margins(m) -> str:
+    import math
+
+    lines = [r"\begin{tabular}{lrr}", r"\toprule",
+             r"crossover & $\omega$ & margin \\", r"\midrule"]
+    for w, pm in zip(m.gain_crossovers, m.phase_margins, strict=True):
+        lines.append(rf"gain & {w:.10g} & ${pm:.4f}^\circ$ \\")
+    for w, g in zip(m.phase_crossovers, m.gain_margins, strict=True):
+        lines.append(rf"phase & {w:.10g} & {g:.8g} ({20 * math.log10(g):.3f} dB) \\")
+    dm = f"{m.delay_margin:.10g}" if m.delay_margin is not None else "--"
+    lines += [r"\midrule", rf"delay margin & & {dm} \\", r"\bottomrule", r"\end{tabular}"]
+    return "\n".join(lines)
+
+
 def render(obj) -> str:
     """The LaTeX fragment of a result object (or a sympy Set)."""
     if isinstance(obj, sp.Basic):
@@ -142,7 +156,8 @@ def render(obj) -> str:
     kind = type(obj).__name__
     return {"RouthTable": _routh, "HurwitzMatrix": _hurwitz, "Conditions": _conditions,
             "Region2D": _region2d, "Mikhailov": _mikhailov, "Interlacing": _interlacing,
-            "ArgumentCertificate": _certificate, "Nyquist": _nyquist}[kind](obj)
+            "ArgumentCertificate": _certificate, "Nyquist": _nyquist,
+            "Margins": _margins}[kind](obj)
 
 
 def render_inline(obj) -> str:

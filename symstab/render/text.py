@@ -144,9 +144,28 @@ def _nyquist(r) -> str:
     return "\n".join(out)
 
 
+def _margins(m) -> str:
+    tf = m.open_loop
+    loop = f"{_s(m.gain)}*({tf})" if m.gain != 1 else str(tf)
+    out = [f"margins of the loop {loop}"]
+    rows = [["gain crossover", f"{w:.{m.digits}g}", f"phase margin {pm:.6f} deg (unwrapped)"]
+            for w, pm in zip(m.gain_crossovers, m.phase_margins, strict=True)]
+    rows += [["phase crossover", f"{w:.{m.digits}g}",
+              f"gain margin {g:.10g} ({20 * __import__('math').log10(g):.4f} dB)"]
+             for w, g in zip(m.phase_crossovers, m.gain_margins, strict=True)]
+    if rows:
+        out.append(table(["", "omega", ""], rows))
+    else:
+        out.append("no gain or phase crossover")
+    out.append(f"delay margin: {m.delay_margin}" if m.stable else
+               "closed loop not asymptotically stable: no delay margin")
+    return "\n".join(out)
+
+
 def render(obj) -> str:
     """The readable text view of a result object."""
     kind = type(obj).__name__
     return {"RouthTable": _routh, "HurwitzMatrix": _hurwitz, "Conditions": _conditions,
             "Region2D": _region2d, "Mikhailov": _mikhailov, "Interlacing": _interlacing,
-            "ArgumentCertificate": _certificate, "Nyquist": _nyquist}[kind](obj)
+            "ArgumentCertificate": _certificate, "Nyquist": _nyquist,
+            "Margins": _margins}[kind](obj)
