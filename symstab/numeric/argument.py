@@ -71,16 +71,7 @@ class PolynomialPath:
         even at a near-multiple zero, where the mean-value form needs tiny pieces."""
         u, v, _, _ = self._polys(B)
         c, r = (lo + hi) / 2, (hi - lo) / 2
-        x = B.num(c)
-        out = []
-        for p in (u, v):
-            b = B.taylor(p, x)
-            acc = b[0]
-            for j in range(1, len(b)):
-                h = B.hull(-r ** j, r ** j) if j % 2 else B.hull(Fraction(0), r ** j)
-                acc = acc + b[j] * h
-            out.append(acc)
-        return out[0], out[1]
+        return B.taylor_range(u, c, r), B.taylor_range(v, c, r)
 
     def floats(self, t: np.ndarray) -> np.ndarray:
         """f(γ(t)) in double precision (for drawing only)."""

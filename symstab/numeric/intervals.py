@@ -52,6 +52,16 @@ class Backend:
         """Balls of p^(j)(c)/j!, j = 0 … deg p (the coefficients of p(c + h) in h)."""
         raise NotImplementedError
 
+    def taylor_range(self, p, c: Fraction, r: Fraction):
+        """A ball holding p(c + h) for every |h| ≤ r: b_0 + Σ_j b_j·[−r, r]^j with the
+        Taylor coefficients b_j of p at c (tight even at a near-multiple zero)."""
+        b = self.taylor(p, self.num(c))
+        acc = b[0]
+        for j in range(1, len(b)):
+            h = self.hull(-r ** j, r ** j) if j % 2 else self.hull(Fraction(0), r ** j)
+            acc = acc + b[j] * h
+        return acc
+
     def sign(self, x) -> int:  # pragma: no cover - interface
         """+1 or −1 when certain, 0 when the ball contains zero."""
         raise NotImplementedError
@@ -106,6 +116,13 @@ class _Flint(Backend):
 
     def taylor(self, p, c) -> list:
         return p(flint.arb_poly([c, 1])).coeffs()
+
+    def taylor_range(self, p, c: Fraction, r: Fraction):
+        b = self.taylor(p, self.num(c))
+        rr = self.num(r)
+        odd = flint.arb_poly([abs(x) if j % 2 else 0 for j, x in enumerate(b)])
+        even = flint.arb_poly(b[0::2])
+        return even(self.num(Fraction(0)).union(rr * rr)) + odd(rr) * flint.arb(0, 1)
 
     def sign(self, x) -> int:
         if x > 0:
