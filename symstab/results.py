@@ -471,7 +471,7 @@ class Nyquist(_Rendered):
     certificate : ArgumentCertificate or None
         Of the closed-loop count (certified argument increment).
     omega_cut : sympy.Rational or None
-        With a delay: the frequency Ω beyond which |K·N(iω)| < |M(iω)|, so that the rest
+        With a delay: the frequency Ω beyond which ``|K·N(iω)| < |M(iω)|``, so that the rest
         of the increment is M's plus a principal value (the exact tail).
     samples : ω, t and K·W values for drawing
     """
@@ -512,7 +512,7 @@ class Margins(_Rendered):
     open_loop : TransferFunction
     gain : sympy.Rational
     gain_crossovers : tuple of float
-        Every ω > 0 with |K W(iω)| = 1 (roots of |M(iω)|² − K²|N(iω)|², isolated
+        Every ω > 0 with ``|K W(iω)| = 1`` (roots of ``|M(iω)|² − K²|N(iω)|²``, isolated
         exactly, refined to ``digits``).
     phase_margins : tuple of float
         At each gain crossover: 180° + the **unwrapped** phase of K W(iω) in degrees
@@ -521,7 +521,7 @@ class Margins(_Rendered):
     phase_crossovers : tuple of float
         Every ω > 0 where K W(iω) is real and negative.
     gain_margins : tuple of float
-        1/|K W(iω)| at each phase crossover (a factor; 20·log10 for dB).
+        ``1/|K W(iω)|`` at each phase crossover (a factor; 20·log10 for dB).
     delay_margin : float or None
         The smallest extra delay that destabilises the closed loop (min over gain
         crossovers of (phase margin mod 360°)/ω); None when it is not stable.

@@ -1,0 +1,194 @@
+"""Benchmarks for the frequency criteria, side by side in one run, ratios printed.
+
+Run:  python benchmarks/bench_frequency.py [--quick]
+
+1. Nyquist verdicts on random lightly damped loops (n = 10 … 40, damping ratios down to
+   1e-4, non-minimum-phase zeros, some unstable open-loop poles): python-control's
+   ``nyquist_response`` (encirclements counted from the unwrapped phase on its own grid,
+   P from numpy poles) against ``symstab.nyquist`` (certified), both on the *same* float
+   systems; the truth is the exact closed-loop inertia of those floats read as the exact
+   binary rationals they are.
+2. Evaluations needed for a correct Mikhailov count by uniform ω, a log-spaced grid,
+   uniform t (ω = t/(1 − t)) and the certified engine, on a cubic, a degree-20
+   polynomial, a lightly damped degree-40 polynomial and a delayed example.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import random
+import time
+import warnings
+from fractions import Fraction
+
+import numpy as np
+
+import symstab
+from symstab.frequency import _delay_count, _polynomial_count
+
+
+def random_loop(n: int, rng: random.Random):
+    """Float (num, den): real poles and lightly damped pairs (ζ 1e-4 … 1e-1), a few
+    unstable; numerator zeros on both sides."""
+    den = np.poly1d([1.0])
+    while den.order < n:
+        if rng.random() < 0.3 or den.order == n - 1:
+            a = rng.uniform(0.1, 10) * (1 if rng.random() < 0.9 else -1)
+            den = den * np.poly1d([1.0, a])
+        else:
+            w = rng.uniform(0.1, 20)
+            z = 10 ** rng.uniform(-4, -1) * (1 if rng.random() < 0.9 else -1)
+            den = den * np.poly1d([1.0, 2 * z * w, w * w])
+    num = np.poly1d([rng.uniform(0.5, 5)])
+    for _ in range(rng.randint(0, n - 1)):
+        num = num * np.poly1d([1.0, rng.uniform(-10, 10)])
+    gain = 10 ** rng.uniform(-2, 1)
+    return list(num.coeffs * gain), list(den.coeffs)
+
+
+def truth(num, den) -> int:
+    """Closed-loop right-half-plane roots of den + num, exact (floats read exactly)."""
+    pad = [0.0] * (len(den) - len(num)) + list(num)
+    cl = [Fraction(d) + Fraction(m) for d, m in zip(den, pad, strict=True)]
+    return symstab.inertia(cl).right
+
+
+def python_control_count(num, den):
+    import control
+
+    sys = control.tf(num, den)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        resp = control.nyquist_response(sys, warn_encirclements=False, warn_nyquist=False)
+    P = int(np.sum(np.real(sys.poles()) > 0))
+    return int(resp.count) + P  # Z = N (clockwise) + P
+
+
+def bench_nyquist(sizes, per_size, seed=7):
+    try:
+        import control  # noqa: F401
+    except ImportError:
+        print("python-control not installed (pip install control): section skipped")
+        return
+    print("\n## Nyquist verdicts on random lightly damped loops (same float systems)")
+    print(f"{'n':>3} {'systems':>8} {'control wrong':>14} {'symstab wrong':>14} "
+          f"{'control ms':>11} {'symstab ms':>11} {'ratio':>6}")
+    rng = random.Random(seed)
+    for n in sizes:
+        loops = [random_loop(n, rng) for _ in range(per_size)]
+        wrong_pc = wrong_ss = 0
+        t_pc = t_ss = 0.0
+        for num, den in loops:
+            z = truth(num, den)
+            t0 = time.perf_counter()
+            try:
+                z_pc = python_control_count(num, den)
+            except Exception:  # noqa: BLE001 - a failure is a wrong verdict too
+                z_pc = None
+            t_pc += time.perf_counter() - t0
+            t0 = time.perf_counter()
+            r = symstab.nyquist((num, den))
+            t_ss += time.perf_counter() - t0
+            wrong_pc += (z_pc is None) or ((z_pc == 0) != (z == 0))
+            wrong_ss += (r.closed_loop_right != z)
+        k = len(loops)
+        print(f"{n:>3} {k:>8} {wrong_pc:>6} ({100 * wrong_pc / k:3.0f}%) "
+              f"{wrong_ss:>6} ({100 * wrong_ss / k:3.0f}%) {1e3 * t_pc / k:>11.2f} "
+              f"{1e3 * t_ss / k:>11.2f} {t_pc / t_ss:>5.1f}x")
+
+
+def _grid_count(f, omegas, n, tail_quarters=None):
+    """2Φ/π from the unwrapped phase on a grid, rounded (the usual numeric method)."""
+    phase = np.unwrap(np.angle(f(omegas)))
+    inc = (phase[-1] - phase[0]) * 2 / np.pi
+    return round(inc) if tail_quarters is None else round(inc + tail_quarters)
+
+
+def _needed(count_with, correct, cap=2**22):
+    n = 16
+    while n <= cap:
+        if count_with(n) == correct:
+            return n
+        n *= 2
+    return None
+
+
+def bench_evaluations():
+    print("\n## Evaluations needed for a correct Mikhailov count")
+    print(f"{'case':<28} {'uniform w':>10} {'log w':>10} {'uniform t':>10} {'certified':>10}")
+    rng = np.random.default_rng(3)
+    p20 = np.poly1d([1.0])  # ten stable conjugate pairs
+    for a, b in zip(rng.uniform(0.5, 5, 10), rng.uniform(0, 10, 10), strict=True):
+        p20 = p20 * np.poly1d([1.0, 2 * a, a * a + b * b])
+    p40 = np.poly1d([1.0])  # twenty pairs with damping ratio 1e-4
+    for w in rng.uniform(0.5, 30, 20):
+        p40 = p40 * np.poly1d([1.0, 2e-4 * w, w * w])
+    cases = {"cubic s^3+s^2+2s+1": np.poly1d([1.0, 1, 2, 1]),
+             "degree 20 (stable factors)": p20, "degree 40, zeta = 1e-4": p40}
+    for name, p in cases.items():
+        coeffs = [Fraction(c) for c in p.coeffs]
+        cert = _polynomial_count(coeffs, None)
+        m = cert.quarters
+        n = p.order
+        roots = np.abs(np.roots(p.coeffs))
+        wmax = 1000.0 * roots.max()
+
+        def f(w, p=p):
+            return p(1j * w)
+
+        def g(t, p=p, n=n):
+            return sum(p.coeffs[n - k] * (1j * t) ** k * (1 - t) ** (n - k)
+                       for k in range(n + 1))
+
+        lo_w = np.log10(roots.min()) - 3
+        uni = _needed(lambda N, f=f, w=wmax: _grid_count(f, np.linspace(0, w, N), N), m)
+        log = _needed(lambda N, f=f, w=wmax, lo=lo_w: _grid_count(f, np.concatenate(
+            [[0.0], np.logspace(lo, np.log10(w), N - 1)]), N), m)
+        tt = _needed(lambda N, g=g: _grid_count(g, np.linspace(0, 1, N), N), m)
+        print(f"{name:<28} {uni or '>4e6':>10} {log or '>4e6':>10} {tt or '>4e6':>10} "
+              f"{cert.evaluations:>10}")
+    # delayed: s + 1 + 2 e^{-10 s}; the head [0, Ω] sampled, the exact tail added to all
+    M, KN, tau = [Fraction(1), Fraction(1)], [Fraction(2)], Fraction(10)
+    cert, omega = _delay_count(M, KN, tau, None)
+    m = cert.nearest
+
+    def fd(w):
+        return 1j * w + 1 + 2 * np.exp(-10j * w)
+
+    om = float(omega)
+    from symstab.numeric.argument import QuasiAxisPath, argument_increment
+
+    head = argument_increment(QuasiAxisPath([(M, 0), (KN, tau)]), 0, omega)
+    head_true = (head.turns[0] + head.turns[1]) / 2
+    rest = m - head_true
+
+    def counted(ws):
+        phase = np.unwrap(np.angle(fd(ws)))
+        return round((phase[-1] - phase[0]) * 2 / np.pi + rest)
+
+    uni = _needed(lambda N: counted(np.linspace(0, om, N)), m)
+    log = _needed(lambda N: counted(np.concatenate([[0.0], np.logspace(-4, math.log10(om),
+                                                                        N - 1)])), m)
+    tt = _needed(lambda N: counted((lambda t: t / (1 - t))(
+        np.linspace(0, om / (1 + om), N))), m)
+    print(f"{'s+1+2e^(-10s) (head to ' + str(omega) + ')':<28} {uni or '>4e6':>10} "
+          f"{log or '>4e6':>10} {tt or '>4e6':>10} {cert.evaluations:>10}")
+    print("(grid counts: smallest power-of-2 grid whose unwrapped phase rounds to the right "
+          "count; a grid gives no warning when it is too coarse — the certified engine "
+          "proves its count)")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true")
+    args = ap.parse_args()
+    if args.quick:
+        bench_nyquist([10, 20], 20)
+    else:
+        bench_nyquist([10, 20, 30, 40], 50)
+    bench_evaluations()
+
+
+if __name__ == "__main__":
+    main()
