@@ -85,6 +85,17 @@ def _nonnegative_roots(q: sp.Poly) -> list:
 
 def axis_frequencies(p: Polynomial) -> tuple[sp.Expr, ...]:
     """The exact ω ≥ 0 with p(iω) = 0: the non-negative real roots of gcd(u, v)."""
+    from .numeric.intervals import HAVE_FLINT
+
+    if HAVE_FLINT:  # the common case, gcd = 1, without building sympy polynomials
+        import flint
+
+        a, b = _axis_parts(_fractions(p))
+        def fq(c):
+            return flint.fmpq_poly([flint.fmpq(x.numerator, x.denominator) for x in c])
+        fa, fb = fq(a), fq(b)
+        if not fa.is_zero() and not fb.is_zero() and fa.gcd(fb).degree() == 0:
+            return ()
     u, v = _uv(p)
     g = u.gcd(v)
     return tuple(r.value for r in _nonnegative_roots(g))
