@@ -167,8 +167,8 @@ def build_parser() -> argparse.ArgumentParser:
         if name in ("nyquist", "margins"):
             cmd.add_argument("--gain", default="1", help="loop gain K (exact)")
             cmd.add_argument("--delay", default="0", help="delay tau >= 0 (exact)")
-        if name == "nyquist":
-            cmd.add_argument("--plot", metavar="FILE", help="save the Nyquist diagram")
+        if name in ("nyquist", "margins", "interlacing"):
+            cmd.add_argument("--plot", metavar="FILE", help="save a figure")
         if name == "margins":
             cmd.add_argument("--digits", type=int, default=15, help="digits of crossovers")
     paper = sub.add_parser("paper", help="reproduce the paper's examples")

@@ -434,6 +434,12 @@ class Interlacing(_Rendered):
     alternate: bool
     verdict: Verdict
 
+    def plot(self, ax=None):
+        """u(ω) and v(ω) with their roots marked."""
+        from .render import plots
+
+        return plots.interlacing(self, ax=ax)
+
     @property
     def sequence(self) -> tuple[tuple[str, sp.Expr], ...]:
         """All roots ascending, each labelled ``"u"`` or ``"v"``."""
@@ -549,6 +555,12 @@ class Margins(_Rendered):
     def phase_margin(self) -> float | None:
         """The smallest phase margin (degrees, unwrapped), None without a crossover."""
         return min(self.phase_margins) if self.phase_margins else None
+
+    def plot(self, ax=None):
+        """A Bode diagram (gain in dB, unwrapped phase) with the crossovers marked."""
+        from .render import plots
+
+        return plots.bode(self, ax=ax)
 
     @property
     def gain_margin(self) -> float | None:

@@ -115,9 +115,20 @@ def test_mikhailov(capsys, tmp_path):
     assert code == 0 and png.stat().st_size > 1000
 
 
-def test_interlacing(capsys):
+def test_interlacing(capsys, tmp_path):
     code, out, _ = run(capsys, "interlacing", "s^3 + 2 s^2 + 3 s + 1")
     assert code == 0 and "roots alternate: yes" in out and "sqrt(3)" in out
+    png = tmp_path / "i.png"
+    code, _, _ = run(capsys, "interlacing", "s^4 + 10s^3 + 35s^2 + 50s + 24", "--plot", str(png))
+    assert code == 0 and png.stat().st_size > 1000
+
+
+def test_margins(capsys, tmp_path):
+    png = tmp_path / "b.png"
+    code, out, _ = run(capsys, "margins", "4 exp(-5 s)/(s + 1)^3", "--plot", str(png))
+    assert code == 0 and "-326.03" in out and png.stat().st_size > 1000
+    code, out, _ = run(capsys, "margins", "1/(s + 1)^3", "--gain", "4", "--latex")
+    assert code == 0 and "delay margin" in out
 
 
 def test_nyquist(capsys, tmp_path):

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-__all__ = ["region2d", "mikhailov", "nyquist", "hodograph", "save", "save_row", "available"]
+__all__ = ["region2d", "mikhailov", "nyquist", "interlacing", "bode", "hodograph", "save",
+           "save_row", "available"]
 
 
 def available() -> bool:
@@ -125,4 +126,63 @@ def nyquist(r, ax=None, *, finitized: bool = False):
     ax.set_xlabel("Re")
     ax.set_ylabel("Im")
     ax.legend(loc="best", fontsize=8)
+    return ax
+
+
+def interlacing(r, ax=None):
+    """u(ω) and v(ω) (scaled by ω-dependent magnitude for readability) with their exact
+    non-negative roots marked, alternating when the polynomial is stable (P5)."""
+    import numpy as np
+    import sympy as sp
+
+    ax = _axes(ax)
+    roots = [float(w) for _, w in r.sequence]
+    top = 1.3 * max(roots + [1.0])
+    w = np.linspace(0, top, 800)
+    omega = sp.Symbol("omega", real=True)
+    u = np.asarray(sp.lambdify(omega, r.u, "numpy")(w), dtype=float) * np.ones_like(w)
+    v = np.asarray(sp.lambdify(omega, r.v, "numpy")(w), dtype=float) * np.ones_like(w)
+    scale = 1 + w ** r.polynomial.degree
+    ax.plot(w, u / scale, label="u(omega) / (1 + omega^n)")
+    ax.plot(w, v / scale, label="v(omega) / (1 + omega^n)")
+    for lab, x in r.sequence:
+        ax.plot([float(x)], [0], "o" if lab == "u" else "s", color="C0" if lab == "u" else "C1")
+    ax.axhline(0, color="0.6", lw=0.6)
+    ax.set_xlabel("omega")
+    ax.set_title(f"roots {'alternate' if r.alternate else 'do not alternate'}: {r.verdict}",
+                 fontsize=10)
+    ax.legend(loc="best", fontsize=8)
+    return ax
+
+
+def bode(m, ax=None):
+    """Gain (dB) and unwrapped phase (degrees) of K·W(iω)e^{−iωτ}, crossovers marked."""
+    import numpy as np
+
+    ax = _axes(ax)
+    tf = m.open_loop
+    num = [float(c) for c in tf.num]
+    den = [float(c) for c in tf.den]
+    marks = list(m.gain_crossovers) + list(m.phase_crossovers) + [1.0]
+    w = np.logspace(np.log10(min(marks) / 30), np.log10(max(marks) * 10), 2000)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        z = float(m.gain) * np.polyval(num, 1j * w) / np.polyval(den, 1j * w)
+    ax.semilogx(w, 20 * np.log10(np.abs(z)), color="C0", label="|K W| (dB)")
+    ax.axhline(0, color="C0", lw=0.6, ls=":")
+    for x in m.gain_crossovers:
+        ax.axvline(x, color="C0", lw=0.6, ls="--")
+    ax.set_xlabel("omega")
+    ax.set_ylabel("gain (dB)", color="C0")
+    ax2 = ax.twinx()
+    phase = np.degrees(np.unwrap(np.angle(z))) - np.degrees(w * float(tf.delay))
+    if m.phase_margins:  # anchor the drawn phase on the certified unwrapped value
+        k = int(np.argmin(np.abs(w - m.gain_crossovers[0])))
+        phase += 360 * round((m.phase_margins[0] - 180 - phase[k]) / 360)
+    ax2.semilogx(w, phase, color="C1", label="phase (deg, unwrapped)")
+    for x in m.phase_crossovers:
+        ax2.axvline(x, color="C1", lw=0.6, ls="--")
+    ax2.set_ylabel("phase (deg)", color="C1")
+    pm = f"{m.phase_margin:.1f}" if m.phase_margin is not None else "none"
+    gm = f"{m.gain_margin:.3g}" if m.gain_margin is not None else "none"
+    ax.set_title(f"phase margin {pm} deg, gain margin {gm}", fontsize=10)
     return ax
