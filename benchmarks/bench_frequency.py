@@ -28,9 +28,9 @@ import symstab
 from symstab.frequency import _delay_count, _polynomial_count
 
 
-def random_loop(n: int, rng: random.Random):
-    """Float (num, den): real poles and lightly damped pairs (ζ 1e-4 … 1e-1), a few
-    unstable; numerator zeros on both sides."""
+def random_loop(n: int, rng: random.Random, zeta=(-4, -1)):
+    """Float (num, den): real poles and lightly damped pairs (ζ 1e-4 … 1e-1 by default),
+    a few unstable; numerator zeros on both sides."""
     den = np.poly1d([1.0])
     while den.order < n:
         if rng.random() < 0.3 or den.order == n - 1:
@@ -38,7 +38,7 @@ def random_loop(n: int, rng: random.Random):
             den = den * np.poly1d([1.0, a])
         else:
             w = rng.uniform(0.1, 20)
-            z = 10 ** rng.uniform(-4, -1) * (1 if rng.random() < 0.9 else -1)
+            z = 10 ** rng.uniform(*zeta) * (1 if rng.random() < 0.9 else -1)
             den = den * np.poly1d([1.0, 2 * z * w, w * w])
     num = np.poly1d([rng.uniform(0.5, 5)])
     for _ in range(rng.randint(0, n - 1)):
@@ -65,18 +65,19 @@ def python_control_count(num, den):
     return int(resp.count) + P  # Z = N (clockwise) + P
 
 
-def bench_nyquist(sizes, per_size, seed=7):
+def bench_nyquist(sizes, per_size, seed=7, zeta=(-4, -1)):
     try:
         import control  # noqa: F401
     except ImportError:
         print("python-control not installed (pip install control): section skipped")
         return
-    print("\n## Nyquist verdicts on random lightly damped loops (same float systems)")
+    print(f"\n## Nyquist verdicts on random loops, damping ratios 1e{zeta[0]} … 1e{zeta[1]} "
+          "(same float systems)")
     print(f"{'n':>3} {'systems':>8} {'control wrong':>14} {'symstab wrong':>14} "
           f"{'control ms':>11} {'symstab ms':>11} {'ratio':>6}")
     rng = random.Random(seed)
     for n in sizes:
-        loops = [random_loop(n, rng) for _ in range(per_size)]
+        loops = [random_loop(n, rng, zeta) for _ in range(per_size)]
         wrong_pc = wrong_ss = 0
         t_pc = t_ss = 0.0
         for num, den in loops:
@@ -179,6 +180,46 @@ def bench_evaluations():
           "proves its count)")
 
 
+def bench_margins(count=40, seed=11):
+    try:
+        import control
+    except ImportError:
+        return
+    import mpmath
+
+    print("\n## Gain crossovers: ||W(i w_c)| - 1| checked at 50 digits, random stable loops")
+    rng = random.Random(seed)
+    ctx = mpmath.mp.clone()
+    ctx.dps = 50
+    worst_pc = worst_ss = 0.0
+    t_pc = t_ss = 0.0
+    done = 0
+    while done < count:
+        num, den = random_loop(rng.randint(3, 12), rng, zeta=(-2, 0))
+        if truth(num, den) != 0 or symstab.inertia([Fraction(c) for c in den]).right:
+            continue
+        done += 1
+
+        def err(w, num=num, den=den):
+            z = ctx.polyval([ctx.mpf(c) for c in num], 1j * ctx.mpf(w)) / \
+                ctx.polyval([ctx.mpf(c) for c in den], 1j * ctx.mpf(w))
+            return float(abs(abs(z) - 1))
+        t0 = time.perf_counter()
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            gm, pm, wg, wp = control.margin(control.tf(num, den))
+        t_pc += time.perf_counter() - t0
+        t0 = time.perf_counter()
+        m = symstab.margins((num, den))
+        t_ss += time.perf_counter() - t0
+        if math.isfinite(wp):
+            worst_pc = max(worst_pc, err(wp))
+        worst_ss = max([worst_ss] + [err(w) for w in m.gain_crossovers])
+    print(f"python-control margin(): worst {worst_pc:.3g}, {1e3 * t_pc / count:.2f} ms each")
+    print(f"symstab margins():       worst {worst_ss:.3g}, {1e3 * t_ss / count:.2f} ms each "
+          f"(every crossover, unwrapped phase, delay margin)")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true")
@@ -187,7 +228,9 @@ def main():
         bench_nyquist([10, 20], 20)
     else:
         bench_nyquist([10, 20, 30, 40], 50)
+        bench_nyquist([10, 20, 30, 40], 50, seed=8, zeta=(-4, -3))
     bench_evaluations()
+    bench_margins(15 if args.quick else 40)
 
 
 if __name__ == "__main__":

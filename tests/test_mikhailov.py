@@ -46,6 +46,7 @@ def test_all_methods_and_backends_agree(coeffs):
         r = symstab.mikhailov(coeffs, use_flint=use_flint)
         assert (r.turns, r.right, r.on_axis) == (exact.turns, exact.right, exact.on_axis)
     assert symstab.inertia(coeffs).right == exact.right
+    assert symstab.routh(coeffs).inertia.right == exact.right  # Mikhailov m agrees with Routh
 
 
 @pytest.mark.slow
