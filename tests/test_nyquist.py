@@ -10,6 +10,7 @@ from hypothesis import strategies as st
 
 import symstab
 from symstab.errors import DegenerateError, InputError, PrecisionError
+from symstab.numeric.intervals import HAVE_FLINT
 from tests.oracle import flint_inertia
 
 X = sp.Symbol("x")
@@ -70,6 +71,8 @@ def test_counts_agree_with_exact_closed_loop_inertia(loop):
     else:
         assert r.encirclements == k - exact.right
         assert (r.verdict is symstab.Verdict.ASYMPTOTICALLY_STABLE) == (exact.right == 0)
+    if not HAVE_FLINT:
+        return
     oracle = flint_inertia([int(c * math.lcm(*[int(sp.Rational(x).q) for x in cl]))
                             for c in cl])
     if oracle is not None:

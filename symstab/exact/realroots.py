@@ -174,8 +174,12 @@ def real_roots(poly: sp.Poly) -> list[RealRoot]:
     def coeffs_of(value: sp.Expr) -> list[int]:
         if isinstance(value, sp.CRootOf):
             return [int(c) for c in value.poly.all_coeffs()]
-        q = sp.Rational(value)
-        return [int(q.q), -int(q.p)]
+        if value.is_Rational:
+            return [int(value.q), -int(value.p)]
+        # radicals (sympy's isolation writes quadratic roots as sqrt): the minimal
+        # polynomial divides poly, so the isolating interval still isolates value
+        m = sp.Poly(sp.minimal_polynomial(value, sp.Dummy("x")))
+        return [int(c) for c in m.clear_denoms()[1].all_coeffs()]
 
     return _separate(roots, coeffs_of)
 
