@@ -21,13 +21,13 @@ from .exact.realroots import real_roots
 from .models import Polynomial, TransferFunction
 from .numeric.argument import (
     Chain,
-    PolynomialPath,
     QuasiAxisPath,
     _axis_parts,
     argument_increment,
     finitized_axis,
     finitized_polynomial,
     imaginary_axis,
+    reversed_axis,
 )
 from .numeric.intervals import backend
 from .parse import as_polynomial, as_transfer_function, coerce_number
@@ -327,28 +327,16 @@ def _padded_sum(a: list[Fraction], b: list[Fraction]) -> list[Fraction]:
     return out
 
 
-def _reversed_axis(coeffs: list[Fraction]) -> PolynomialPath:
-    """h(μ) = Σ a_k i^k μ^(n−k) = p(iω)/ω^n with μ = 1/ω (coefficients highest first)."""
-    n = len(coeffs) - 1
-    a = list(reversed(coeffs))
-    hu, hv = [Fraction(0)] * (n + 1), [Fraction(0)] * (n + 1)
-    for k, c in enumerate(a):
-        sign = 1 if k % 4 in (0, 1) else -1
-        (hu if k % 2 == 0 else hv)[n - k] += sign * c
-    return PolynomialPath(hu, hv)
+def _abs2(coeffs: list[Fraction]) -> sp.Poly:
+    """|p(iω)|² as an exact polynomial in ω (coefficients highest first)."""
+    u, v = (_qpoly(c) for c in _axis_parts(coeffs))
+    return u**2 + v**2
 
 
 def _cut_frequency(M: list[Fraction], KN: list[Fraction]) -> Fraction:
     """A rational Ω ≥ 1 with |K·N(iω)| < |M(iω)| for every ω ≥ Ω (deg N < deg M): past
     the largest positive root of |M(iω)|² − |K N(iω)|², isolated exactly."""
-    mu, mv = _axis_parts(M)
-    nu, nv = _axis_parts(KN)
-    def sq(p, q):
-        P = sp.Poly([sp.Rational(x.numerator, x.denominator) for x in reversed(p)], OMEGA)
-        Q = sp.Poly([sp.Rational(x.numerator, x.denominator) for x in reversed(q)], OMEGA)
-        return P**2 + Q**2
-    h = sq(mu, mv) - sq(nu, nv)
-    roots = _nonnegative_roots(h)
+    roots = _nonnegative_roots(_abs2(M) - _abs2(KN))
     top = max((r.hi for r in roots), default=Fraction(0))
     import math
 
@@ -360,7 +348,7 @@ def _delay_count(M: list[Fraction], KN: list[Fraction], tau: Fraction, use_flint
     omega = _cut_frequency(M, KN)
     head = argument_increment(QuasiAxisPath([(M, 0), (KN, tau)]), 0, omega,
                               use_flint=use_flint)
-    tail = argument_increment(Chain([(_reversed_axis(M), 0, 1 / omega, True)]),
+    tail = argument_increment(Chain([(reversed_axis(M), 0, 1 / omega, True)]),
                               use_flint=use_flint)
     with backend(head.bits, use_flint) as B:  # principal Arg(1 + r), r = K N e^{−iΩτ}/M
         a, b = QuasiAxisPath([(KN, tau)]).value(B, omega)
@@ -409,15 +397,9 @@ def _closed_loop_axis_check(M, KN, tau) -> None:
     one is there to 45 digits the count is undefined: say so instead of guessing."""
     import mpmath
 
-    mu, mv = _axis_parts(M)
-    nu, nv = _axis_parts(KN)
-    def sq(p, q):
-        P = sp.Poly([sp.Rational(x.numerator, x.denominator) for x in reversed(p)], OMEGA)
-        Q = sp.Poly([sp.Rational(x.numerator, x.denominator) for x in reversed(q)], OMEGA)
-        return P**2 + Q**2
     ctx = mpmath.mp.clone()
     ctx.dps = 60
-    h = sq(mu, mv) - sq(nu, nv)
+    h = _abs2(M) - _abs2(KN)
     m_c = [ctx.mpf(c.numerator) / c.denominator for c in M]
     n_c = [ctx.mpf(c.numerator) / c.denominator for c in KN]
     t = ctx.mpf(tau.numerator) / tau.denominator

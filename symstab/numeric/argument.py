@@ -34,7 +34,7 @@ from ..results import ArgumentCertificate
 from .intervals import Backend, backend
 
 __all__ = ["PolynomialPath", "QuasiAxisPath", "Chain", "FinitizedAxis", "finitized_axis",
-           "imaginary_axis", "finitized_polynomial", "argument_increment"]
+           "imaginary_axis", "reversed_axis", "finitized_polynomial", "argument_increment"]
 
 
 class PolynomialPath:
@@ -159,6 +159,17 @@ class QuasiAxisPath:
         return out
 
 
+def reversed_axis(coeffs: Sequence) -> PolynomialPath:
+    """h(μ) = Σ a_k i^k μ^(n−k) = p(iω)/ω^n with μ = 1/ω (coefficients highest first):
+    p beyond ω = 1 as a well-conditioned polynomial in μ ∈ [0, 1]."""
+    n = len(coeffs) - 1
+    hu, hv = [Fraction(0)] * (n + 1), [Fraction(0)] * (n + 1)
+    for k, c in enumerate(reversed([Fraction(c) for c in coeffs])):  # i^k a_k μ^(n−k)
+        sign = 1 if k % 4 in (0, 1) else -1
+        (hu if k % 2 == 0 else hv)[n - k] += sign * c
+    return PolynomialPath(hu, hv)
+
+
 class Chain:
     """A path made of segments ``(function, a, b, reverse)`` traversed in order; a
     reversed segment is traversed from b to a.  Consecutive segments must meet at the
@@ -181,14 +192,8 @@ class FinitizedAxis(Chain):
 
     def __init__(self, coeffs: Sequence) -> None:
         self.coeffs = [Fraction(c) for c in coeffs]  # highest degree first
-        n = len(coeffs) - 1
-        a = list(reversed(self.coeffs))  # a_0 … a_n
-        hu, hv = [Fraction(0)] * (n + 1), [Fraction(0)] * (n + 1)
-        for k, c in enumerate(a):  # i^k a_k μ^(n−k)
-            sign = 1 if k % 4 in (0, 1) else -1
-            (hu if k % 2 == 0 else hv)[n - k] += sign * c
         super().__init__([(imaginary_axis(self.coeffs), 0, 1, False),
-                          (PolynomialPath(hu, hv), 0, 1, True)])
+                          (reversed_axis(self.coeffs), 0, 1, True)])
 
     @staticmethod
     def to_t(segment: int, x: Fraction) -> Fraction:
