@@ -220,6 +220,34 @@ def bench_margins(count=40, seed=11):
           f"(every crossover, unwrapped phase, delay margin)")
 
 
+def known_cases():
+    try:
+        import control
+    except ImportError:
+        return
+    print("\n## Known cases")
+    num, den = control.pade(10, 5)
+    pade = symstab.nyquist((list(np.polymul([2.0], num)), list(np.polymul([1.0, 1.0], den))))
+    exact = symstab.nyquist("2 exp(-10 s)/(s + 1)")
+    print(f"2e^(-10s)/(s+1): closed-loop RHP roots with Pade(5) {pade.closed_loop_right}, "
+          f"exact delay {exact.closed_loop_right}")
+    sys = control.tf([1, 0.5], list(np.polymul([1, 0, 1], [1, 2])))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        resp = control.nyquist_response(sys, warn_encirclements=False, warn_nyquist=False)
+    P = int(np.sum(np.real(sys.poles()) > 0))
+    r = symstab.nyquist("(s + 0.5)/((s^2 + 1)(s + 2))")
+    print(f"(s+0.5)/((s^2+1)(s+2)): python-control P = {P} (axis poles by round-off), "
+          f"count {resp.count}; symstab k = {r.open_loop_right}, encirclements "
+          f"{r.encirclements}, indentation {r.indentation}")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        pm = control.margin(control.tf([4], [1, 3, 3, 1]) * control.tf(*control.pade(5, 10)))[1]
+    m = symstab.margins("4 exp(-5 s)/(s + 1)^3")
+    print(f"4e^(-5s)/(s+1)^3: python-control phase margin {pm:.2f} deg (Pade, wrapped); "
+          f"symstab {m.phase_margin:.2f} deg (exact delay, unwrapped), stable: {m.stable}")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true")
@@ -231,6 +259,7 @@ def main():
         bench_nyquist([10, 20, 30, 40], 50, seed=8, zeta=(-4, -3))
     bench_evaluations()
     bench_margins(15 if args.quick else 40)
+    known_cases()
 
 
 if __name__ == "__main__":

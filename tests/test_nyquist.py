@@ -123,6 +123,12 @@ def test_exact_delay_against_the_crossing_delays(tau):
 def test_pade_fails_where_the_exact_delay_does_not():
     # 2 e^{-10 s}/(s + 1): six closed-loop roots in the right half-plane
     assert symstab.nyquist("2 exp(-10 s)/(s + 1)").closed_loop_right == 6
+    control = pytest.importorskip("control")
+    import numpy as np
+
+    num, den = control.pade(10, 5)  # the order-5 Pade approximant of e^{-10 s}
+    r = symstab.nyquist((np.polymul([2.0], num), np.polymul([1.0, 1.0], den)))
+    assert r.closed_loop_right == 4  # exact count for the approximant: not 6
 
 
 @pytest.mark.parametrize("tau, stable", [(1.57, True), (1.5708, False), (0.1, True),
