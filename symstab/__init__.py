@@ -17,7 +17,7 @@ from .errors import (
     VariableError,
 )
 from .frequency import interlacing, margins, mikhailov, nyquist
-from .models import Polynomial, TransferFunction
+from .models import Polynomial, QuasiPolynomial, TransferFunction
 from .parse import as_polynomial, parse_expr
 from .results import (
     ArgumentCertificate,
@@ -64,6 +64,7 @@ __all__ = [
     "Nyquist",
     "Margins",
     "TransferFunction",
+    "QuasiPolynomial",
     "SymstabError",
     "ParseError",
     "InputError",

@@ -18,7 +18,7 @@ import sympy as sp
 from .errors import DegenerateError, InputError, PrecisionError
 from .exact.cauchy import inertia_of_coefficients, verdict_of
 from .exact.realroots import real_roots
-from .models import Polynomial, TransferFunction
+from .models import Polynomial, QuasiPolynomial, TransferFunction
 from .numeric.argument import (
     Chain,
     QuasiAxisPath,
@@ -30,7 +30,7 @@ from .numeric.argument import (
     reversed_axis,
 )
 from .numeric.intervals import backend
-from .parse import as_polynomial, as_transfer_function, coerce_number
+from .parse import as_polynomial, as_quasi_polynomial, as_transfer_function, coerce_number
 from .results import (
     ArgumentCertificate,
     Interlacing,
@@ -229,6 +229,11 @@ def mikhailov(f: object, var: str | sp.Symbol | None = None, *, finitized: bool 
     if method not in ("auto", "certified", "ode", "exact"):
         raise InputError(f"unknown method {method!r}: use auto, certified, ode or exact",
                          value=method)
+    if isinstance(f, QuasiPolynomial) or (isinstance(f, str | sp.Basic) and _has_exp(f)):
+        q = as_quasi_polynomial(f, var, at=at)
+        if len(q.terms) > 1:
+            return _mikhailov_quasi(q, method, finitized, omega_max, use_flint)
+        f = q.delay_free()
     p = _numeric(f, var, at, "mikhailov")
     n = p.degree
     coeffs = _fractions(p)
@@ -265,6 +270,48 @@ def mikhailov(f: object, var: str | sp.Symbol | None = None, *, finitized: bool 
     verdict = Verdict.ASYMPTOTICALLY_STABLE if right == 0 else Verdict.UNSTABLE
     return Mikhailov(p, n, sp.Integer(m) * sp.pi / 2, m, right, verdict, (),
                      "certified" if method == "auto" else method, cert, finitized, samples)
+
+
+def _has_exp(f) -> bool:
+    if isinstance(f, str):
+        return "exp" in f or "e^" in f
+    return f.has(sp.exp) or f.has(sp.E)
+
+
+def _mikhailov_quasi(q: QuasiPolynomial, method: str, finitized: bool, omega_max,
+                     use_flint) -> Mikhailov:
+    """Mikhailov's criterion for a retarded quasi-polynomial (P7): N = (n − m)/2 from the
+    certified increment on [0, Ω] and the exact tail beyond Ω."""
+    if not q.is_numeric:
+        raise InputError(f"mikhailov needs numeric delays and coefficients; {q} has "
+                         "symbols (give values with at=)", value=q)
+    if method not in ("auto", "certified"):
+        raise InputError(f"method {method!r} is for polynomials; quasi-polynomials use the "
+                         "certified engine with the exact tail", value=method)
+    def fr(c):
+        r = sp.Rational(c)
+        return Fraction(int(r.p), int(r.q))
+    P0 = [fr(c) for c in q.terms[0][1]]
+    delayed = [([fr(c) for c in cs], fr(t)) for t, cs in q.terms[1:]]
+    if sum(p[-1] for p, _ in delayed) + P0[-1] == 0:
+        raise PrecisionError("f(0) = 0: lambda = 0 is a root on the imaginary axis, and the "
+                             "count is undefined there", value=q)
+    if len(delayed) == 1:
+        _closed_loop_axis_check(P0, delayed[0][0], delayed[0][1])
+    cert, omega = _quasi_count(P0, delayed, use_flint)
+    n = q.degree
+    m = cert.nearest
+    if cert.margin <= 0 or (n - m) % 2 or m > n:
+        raise PrecisionError(f"the count is not certain (m in {cert.turns})", value=q)
+    right = (n - m) // 2
+    path = QuasiAxisPath([(P0, 0), *delayed])
+    top = float(omega_max) if omega_max is not None else 2 * float(omega)
+    w = np.linspace(0.0, top, 1600)
+    t = np.linspace(0.0, 1.0, 2001)[:-1]
+    g = (1 - t) ** n * path.floats(t / (1 - t))
+    verdict = Verdict.ASYMPTOTICALLY_STABLE if right == 0 else Verdict.UNSTABLE
+    return Mikhailov(q, n, sp.Integer(m) * sp.pi / 2, m, right, verdict, (), "certified", cert,
+                     finitized, {"omega": w, "f": path.floats(w), "t": t, "g": g})
 
 
 def interlacing(p: object, var: str | sp.Symbol | None = None, *,
@@ -333,26 +380,33 @@ def _abs2(coeffs: list[Fraction]) -> sp.Poly:
     return u**2 + v**2
 
 
-def _cut_frequency(M: list[Fraction], KN: list[Fraction]) -> Fraction:
-    """A rational Ω ≥ 1 with |K·N(iω)| < |M(iω)| for every ω ≥ Ω (deg N < deg M): past
-    the largest positive root of |M(iω)|² − |K N(iω)|², isolated exactly."""
-    roots = _nonnegative_roots(_abs2(M) - _abs2(KN))
+def _cut_frequency(P0: list[Fraction], delayed: list[list[Fraction]]) -> Fraction:
+    """A rational Ω ≥ 1 with Σ_j |P_j(iω)| < |P0(iω)| for every ω ≥ Ω (retarded):
+    past the largest positive root of |P0|² − J·Σ_j |P_j|² (Cauchy–Schwarz: then
+    (Σ|P_j|)² ≤ J Σ|P_j|² < |P0|²), isolated exactly."""
+    h = _abs2(P0)
+    for p in delayed:
+        h = h - len(delayed) * _abs2(p)
+    roots = _nonnegative_roots(h)
     top = max((r.hi for r in roots), default=Fraction(0))
     import math
 
     return max(Fraction(1), Fraction(math.ceil(top * 17) + 1, 16))  # a short rational
 
 
-def _delay_count(M: list[Fraction], KN: list[Fraction], tau: Fraction, use_flint):
-    """Certified m = 2Φ/π of M(iω) + K N(iω) e^{−iωτ}, ω ∈ [0, ∞), with the exact tail."""
-    omega = _cut_frequency(M, KN)
-    head = argument_increment(QuasiAxisPath([(M, 0), (KN, tau)]), 0, omega,
+def _quasi_count(P0: list[Fraction], delayed: list[tuple[list[Fraction], Fraction]],
+                 use_flint):
+    """Certified m = 2Φ/π of f(iω) = P0(iω) + Σ_j P_j(iω) e^{−iωτ_j}, ω ∈ [0, ∞): the
+    engine on [0, Ω], then the exact tail: f = P0 (1 + r) with |r| < 1 beyond Ω, so the
+    rest is P0's increment (certified, in μ = 1/ω) minus the principal Arg(1 + r(Ω))."""
+    omega = _cut_frequency(P0, [p for p, _ in delayed])
+    head = argument_increment(QuasiAxisPath([(P0, 0), *delayed]), 0, omega,
                               use_flint=use_flint)
-    tail = argument_increment(Chain([(reversed_axis(M), 0, 1 / omega, True)]),
+    tail = argument_increment(Chain([(reversed_axis(P0), 0, 1 / omega, True)]),
                               use_flint=use_flint)
-    with backend(head.bits, use_flint) as B:  # principal Arg(1 + r), r = K N e^{−iΩτ}/M
-        a, b = QuasiAxisPath([(KN, tau)]).value(B, omega)
-        c, d = imaginary_axis(M).value(B, omega)
+    with backend(head.bits, use_flint) as B:  # principal Arg(1 + r), r = Σ P_j e/P0
+        a, b = QuasiAxisPath(delayed).value(B, omega)
+        c, d = imaginary_axis(P0).value(B, omega)
         den = c * c + d * d
         re, im = 1 + (a * c + b * d) / den, (b * c - a * d) / den
         assert B.sign(re) > 0
@@ -366,6 +420,11 @@ def _delay_count(M: list[Fraction], KN: list[Fraction], tau: Fraction, use_flint
                                pieces=head.pieces + tail.pieces,
                                evaluations=head.evaluations + tail.evaluations + 1)
     return cert, omega
+
+
+def _delay_count(M: list[Fraction], KN: list[Fraction], tau: Fraction, use_flint):
+    """The closed loop M + K N e^{−λτ} of :func:`nyquist`: see :func:`_quasi_count`."""
+    return _quasi_count(M, [(KN, tau)], use_flint)
 
 
 def _refined(poly: sp.Poly, r, ctx):

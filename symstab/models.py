@@ -12,7 +12,7 @@ from functools import cached_property
 import sympy as sp
 from sympy.polys.domains import Domain
 
-__all__ = ["Polynomial", "TransferFunction"]
+__all__ = ["Polynomial", "TransferFunction", "QuasiPolynomial"]
 
 
 @dataclass(frozen=True)
@@ -105,6 +105,88 @@ class TransferFunction:
             return sp.Add(*[a * x ** (len(c) - 1 - k) for k, a in enumerate(c)])
         w = poly(self.num) / poly(self.den)
         return w * sp.exp(-self.delay * x) if self.delay else w
+
+    def __str__(self) -> str:
+        return str(self.as_expr())
+
+
+@dataclass(frozen=True)
+class QuasiPolynomial:
+    """A quasi-polynomial f(λ) = Σ_j P_j(λ) e^{−λτ_j} (P7): the characteristic function
+    of a linear equation with constant delays.
+
+    Attributes
+    ----------
+    terms : tuple of (tau, coeffs)
+        Delays τ_j ≥ 0 (exact numbers or symbols), ascending, distinct, the first 0;
+        coefficients of P_j **highest degree first** (exact).  A common factor e^{−λτ}
+        changes no root, so the smallest delay is shifted to 0.
+    var : sympy.Symbol
+    floats_converted : bool
+    """
+
+    terms: tuple[tuple[sp.Expr, tuple[sp.Expr, ...]], ...]
+    var: sp.Symbol
+    floats_converted: bool = False
+
+    @classmethod
+    def parse(cls, f, var=None, *, at=None) -> QuasiPolynomial:
+        """From an expression or string; see :func:`symstab.parse.as_quasi_polynomial`.
+
+        >>> QuasiPolynomial.parse("s + exp(-s)").delays
+        (1,)
+        """
+        from .parse import as_quasi_polynomial
+
+        return as_quasi_polynomial(f, var, at=at)
+
+    @classmethod
+    def from_matrices(cls, A0, delayed, *, var="lambda") -> QuasiPolynomial:
+        """det(λE − A0 − Σ A_j e^{−λτ_j}); see :func:`symstab.parse.quasi_from_matrices`."""
+        from .parse import quasi_from_matrices
+
+        return quasi_from_matrices(A0, delayed, var=var)
+
+    @property
+    def degree(self) -> int:
+        """n: the degree of the delay-free part P_0."""
+        return len(self.terms[0][1]) - 1
+
+    @property
+    def delays(self) -> tuple[sp.Expr, ...]:
+        return tuple(t for t, _ in self.terms[1:])
+
+    @property
+    def is_retarded(self) -> bool:
+        """Only lower derivatives delayed: deg P_j < deg P_0 for every delayed term."""
+        return all(len(c) - 1 < self.degree for _, c in self.terms[1:])
+
+    @property
+    def is_numeric(self) -> bool:
+        return not any(sp.sympify(t).free_symbols or any(sp.sympify(c).free_symbols
+                                                         for c in cs)
+                       for t, cs in self.terms)
+
+    def delay_free(self) -> Polynomial:
+        """Σ_j P_j — the polynomial with coefficients a_k + Σ_j b_{k,j} (P8): f at τ = 0."""
+        n = max(len(c) for _, c in self.terms)
+        total = [sp.Integer(0)] * n
+        for _, c in self.terms:
+            for k, a in enumerate(c):
+                total[n - len(c) + k] += a
+        while len(total) > 1 and total[0] == 0:
+            total.pop(0)
+        params = sorted({s for c in total for s in sp.sympify(c).free_symbols},
+                        key=lambda s: s.name)
+        return Polynomial(tuple(total), self.var, tuple(params), self.floats_converted)
+
+    def as_expr(self) -> sp.Expr:
+        x = self.var
+        out = sp.Integer(0)
+        for tau, c in self.terms:
+            p = sp.Add(*[a * x ** (len(c) - 1 - k) for k, a in enumerate(c)])
+            out += p * sp.exp(-tau * x) if tau != 0 else p
+        return out
 
     def __str__(self) -> str:
         return str(self.as_expr())

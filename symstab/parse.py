@@ -37,10 +37,11 @@ from .errors import (
     ParseError,
     VariableError,
 )
-from .models import Polynomial, TransferFunction
+from .models import Polynomial, QuasiPolynomial, TransferFunction
 
 __all__ = ["parse_expr", "as_polynomial", "as_expr", "as_symbol", "as_matrix", "coerce_number",
-           "Parsed", "as_transfer_function"]
+           "Parsed", "as_transfer_function",
+           "as_quasi_polynomial", "quasi_from_matrices"]
 
 MAX_LENGTH = 100_000
 MAX_EXPONENT = 10_000
@@ -602,3 +603,149 @@ def as_transfer_function(W: object, var: str | sp.Symbol | None = None, *,
     if len(den) < 2:
         raise DegenerateError("the denominator has no roots: nothing to analyse", value=W)
     return TransferFunction(tuple(num), tuple(den), x, tau, floats or f1 or f2)
+
+
+def _exp_split(term: sp.Expr, x: sp.Symbol, value) -> tuple[sp.Expr, sp.Expr]:
+    """term = coefficient-polynomial · e^{−τx}: (the polynomial part, τ)."""
+    tau = sp.Integer(0)
+    rest = []
+    for f in sp.Mul.make_args(sp.powsimp(term, combine="exp")):
+        base, e = f.as_base_exp()
+        if isinstance(f, sp.exp) or base is sp.E:
+            arg = sp.expand(f.args[0] if isinstance(f, sp.exp) else e)
+            c = arg.coeff(x)
+            if x in c.free_symbols or x in sp.expand(arg - c * x).free_symbols:
+                raise InputError(f"{f} is not a delay factor exp(-tau {x})", value=value)
+            if sp.expand(arg - c * x) != 0:
+                raise InputError(f"{f} has a constant factor exp({sp.expand(arg - c * x)}): "
+                                 "coefficients must be rational", value=value)
+            tau -= c
+        else:
+            rest.append(f)
+    return sp.Mul(*rest), tau
+
+
+def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
+                        at: Mapping[object, object] | None = None) -> QuasiPolynomial:
+    """Coerce an expression or string to a :class:`~symstab.models.QuasiPolynomial`.
+
+    Parameters
+    ----------
+    f : str, sympy expression or QuasiPolynomial
+        Σ_j P_j(λ) e^{−λτ_j}: ``"s^2 + 0.5 s + 1 + 0.6 exp(-s*tau)"``, ``e^(-λτ)``,
+        several delays, delays multiplying any lower power.
+    var : str or Symbol, optional
+        The variable; inferred when one symbol occurs outside the exponentials.
+    at : mapping, optional
+        Values for parameters (delays included).
+
+    Returns
+    -------
+    QuasiPolynomial
+
+    Raises
+    ------
+    InputError
+        For a neutral equation (a delayed term of the top degree: the argument of
+        f(iω) never settles, as for λ(1 + 0.5e^{−λ}) + 1) or a non-delay exponential.
+
+    Examples
+    --------
+    >>> q = as_quasi_polynomial("s^2 + 0.5 s + 1 + 0.6 exp(-s*tau)", "s", at={"tau": 2})
+    >>> q.terms, q.is_retarded
+    (((0, (1, 1/2, 1)), (2, (3/5,))), True)
+    >>> as_quasi_polynomial("λ + exp(-λ)").delay_free().coeffs
+    (1, 1)
+    """
+    if isinstance(f, QuasiPolynomial):
+        f = f.as_expr()
+        floats = False
+    else:
+        f, floats = as_expr(f)
+    if at:
+        f, fl = substitute(f, at)
+        floats |= fl
+    probe = f.replace(lambda e: isinstance(e, sp.exp), lambda e: sp.Integer(1))
+    x = _choose_var(probe if probe.free_symbols else f, var)
+    groups: dict = {}
+    for term in sp.Add.make_args(sp.expand(f)):
+        poly, tau = _exp_split(term, x, f)
+        if not poly.is_polynomial(x):
+            raise NotPolynomialError(f"{poly} is not a polynomial in {x}", value=f)
+        groups[tau] = groups.get(tau, sp.Integer(0)) + poly
+    groups = {t: sp.expand(p) for t, p in groups.items() if sp.expand(p) != 0}
+    if not groups:
+        raise DegenerateError("the zero function has no stability", value=f)
+    numeric = all(t.is_number for t in groups)
+    if numeric:
+        if any(not t.is_Rational for t in groups):
+            raise InputError("delays must be rational numbers (floats are read exactly)",
+                             value=f)
+        low = min(groups)
+        groups = {t - low: p for t, p in groups.items()}
+        if any(t < 0 for t in groups):  # pragma: no cover - shifted above
+            raise InputError("negative delay", value=f)
+    if 0 not in groups:
+        raise InputError("no delay-free term: give the equation with its undelayed part",
+                         value=f)
+    order = sorted(groups, key=lambda t: (t != 0, float(t) if t.is_number else 0,
+                                          sp.default_sort_key(t)))
+    terms = []
+    for t in order:
+        coeffs = sp.Poly(groups[t], x).all_coeffs()
+        for c in coeffs:
+            if x in c.free_symbols:  # pragma: no cover - Poly guarantees it
+                raise NotPolynomialError(f"{c} depends on {x}", value=f)
+        terms.append((t, tuple(coeffs)))
+    n = len(terms[0][1]) - 1
+    if n < 1:
+        raise DegenerateError("the delay-free part is a constant: no characteristic "
+                              "equation of a differential equation", value=f)
+    top = max(len(c) - 1 for _, c in terms[1:]) if len(terms) > 1 else -1
+    if top >= n:
+        raise InputError(
+            f"neutral (or advanced) equation: a delayed term has degree {top} >= {n}, the "
+            "degree of the undelayed part; the argument of f(i omega) then never settles "
+            "(for lambda (1 + 0.5 e^(-lambda)) + 1 it keeps swinging), so the frequency "
+            "criteria do not apply", value=f)
+    return QuasiPolynomial(tuple(terms), x, floats)
+
+
+def quasi_from_matrices(A0: object, delayed: Sequence[tuple[object, object]], *,
+                        var: str | sp.Symbol = "lambda") -> QuasiPolynomial:
+    """det(λE − A0 − Σ_j A_j e^{−λτ_j}) of x'(t) = A0 x(t) + Σ_j A_j x(t − τ_j), exact.
+
+    Parameters
+    ----------
+    A0 : matrix
+    delayed : sequence of (A_j, tau_j)
+    var : str or Symbol
+
+    Returns
+    -------
+    QuasiPolynomial
+
+    Examples
+    --------
+    >>> str(quasi_from_matrices([[0, 1], [-1, 0]], [([[0, 0], [0, -1]], 1)]).as_expr())
+    'lambda**2 + lambda*exp(-lambda) + 1'
+    """
+    M0, floats = as_matrix(A0)
+    x = as_symbol(var)
+    n = M0.rows
+    zs = sp.symbols(f"_z0:{len(delayed)}")
+    total = x * sp.eye(n) - M0
+    taus = []
+    for z, (A, tau) in zip(zs, delayed, strict=True):
+        Aj, fl = as_matrix(A)
+        floats |= fl
+        if Aj.shape != M0.shape:
+            raise MatrixShapeError("delayed matrices must have the shape of A0", value=A)
+        t, fl = coerce_number(tau)
+        floats |= fl
+        taus.append(t)
+        total -= z * Aj
+    det = sp.expand(total.det(method="berkowitz"))  # division-free, n is small here
+    expr = det.subs({z: sp.exp(-t * x) for z, t in zip(zs, taus, strict=True)})
+    q = as_quasi_polynomial(expr, x)
+    return QuasiPolynomial(q.terms, q.var, floats)

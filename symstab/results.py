@@ -359,9 +359,9 @@ class Mikhailov(_Rendered):
 
     Attributes
     ----------
-    polynomial : Polynomial
+    polynomial : Polynomial or QuasiPolynomial
     n : int
-        The degree.
+        The degree (of the delay-free part for a quasi-polynomial).
     angle : sympy.Expr or None
         Φ = m·π/2 (exact); None when f has a zero on the imaginary axis.
     turns : int or None
@@ -380,7 +380,7 @@ class Mikhailov(_Rendered):
     samples : (t, g(t)) and (ω, f(iω)) numpy arrays for drawing
     """
 
-    polynomial: Polynomial
+    polynomial: Any
     n: int
     angle: sp.Expr | None
     turns: int | None
