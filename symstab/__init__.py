@@ -6,6 +6,7 @@
 """
 
 from .algebraic import charpoly, conditions, hurwitz, inertia, region, routh, stability
+from .delay import DelayIntervals, delay_intervals, delay_margin
 from .errors import (
     DegenerateError,
     InputError,
@@ -48,6 +49,9 @@ __all__ = [
     "interlacing",
     "nyquist",
     "margins",
+    "delay_intervals",
+    "delay_margin",
+    "DelayIntervals",
     "parse_expr",
     "as_polynomial",
     "Polynomial",

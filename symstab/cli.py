@@ -20,7 +20,7 @@ from .render import jsonable
 __all__ = ["main"]
 
 POLY_COMMANDS = ("routh", "hurwitz", "inertia", "conditions", "region")
-FREQUENCY_COMMANDS = ("mikhailov", "interlacing", "nyquist", "margins")
+FREQUENCY_COMMANDS = ("mikhailov", "interlacing", "nyquist", "margins", "delay")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -125,6 +125,14 @@ def _frequency(args, at) -> None:
             raise InputError("margins takes numeric open loops (no --at)", value=at)
         result = frequency.margins(args.input, args.var, gain=args.gain, delay=args.delay,
                                    digits=args.digits)
+    elif args.command == "delay":
+        from . import delay
+
+        if args.intervals:
+            result = delay.delay_intervals(args.input, args.intervals, args.var, at=at,
+                                           tau_max=args.tau_max)
+        else:
+            result = frequency.mikhailov(args.input, args.var, at=at)
     else:
         result = frequency.interlacing(args.input, args.var, at=at)
     _emit(result, args)
@@ -167,7 +175,11 @@ def build_parser() -> argparse.ArgumentParser:
         if name in ("nyquist", "margins"):
             cmd.add_argument("--gain", default="1", help="loop gain K (exact)")
             cmd.add_argument("--delay", default="0", help="delay tau >= 0 (exact)")
-        if name in ("nyquist", "margins", "interlacing"):
+        if name == "delay":
+            cmd.add_argument("--intervals", metavar="TAU",
+                             help="stability intervals in the delay TAU (a symbol)")
+            cmd.add_argument("--tau-max", type=float, help="follow switches up to here")
+        if name in ("nyquist", "margins", "interlacing", "delay"):
             cmd.add_argument("--plot", metavar="FILE", help="save a figure")
         if name == "margins":
             cmd.add_argument("--digits", type=int, default=15, help="digits of crossovers")

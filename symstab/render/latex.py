@@ -149,6 +149,15 @@ def _margins(m) -> str:
     return "\n".join(lines)
 
 
+def _delay_intervals(r) -> str:
+    lines = [r"\begin{tabular}{rrl}", r"\toprule",
+             rf"${_l(r.tau)}$ from & to & right-half-plane roots \\", r"\midrule"]
+    for lo, hi, n in r.intervals:
+        lines.append(rf"{lo:.10g} & {hi:.10g} & {n}{' (stable)' if n == 0 else ''} \\")
+    lines += [r"\bottomrule", r"\end{tabular}"]
+    return "\n".join(lines)
+
+
 def render(obj) -> str:
     """The LaTeX fragment of a result object (or a sympy Set)."""
     if isinstance(obj, sp.Basic):
@@ -157,7 +166,7 @@ def render(obj) -> str:
     return {"RouthTable": _routh, "HurwitzMatrix": _hurwitz, "Conditions": _conditions,
             "Region2D": _region2d, "Mikhailov": _mikhailov, "Interlacing": _interlacing,
             "ArgumentCertificate": _certificate, "Nyquist": _nyquist,
-            "Margins": _margins}[kind](obj)
+            "Margins": _margins, "DelayIntervals": _delay_intervals}[kind](obj)
 
 
 def render_inline(obj) -> str:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 __all__ = ["region2d", "mikhailov", "nyquist", "interlacing", "bode", "hodograph", "save",
-           "save_row", "available"]
+           "save_row", "available", "delay_counts"]
 
 
 def available() -> bool:
@@ -185,4 +185,22 @@ def bode(m, ax=None):
     pm = f"{m.phase_margin:.1f}" if m.phase_margin is not None else "none"
     gm = f"{m.gain_margin:.3g}" if m.gain_margin is not None else "none"
     ax.set_title(f"phase margin {pm} deg, gain margin {gm}", fontsize=10)
+    return ax
+
+
+def delay_counts(r, ax=None):
+    """Right-half-plane roots N against the delay τ, stable intervals shaded."""
+    ax = _axes(ax)
+    xs, ys = [], []
+    for lo, hi, n in r.intervals:
+        xs += [lo, hi]
+        ys += [n, n]
+        if n == 0:
+            ax.axvspan(lo, hi, color="green", alpha=0.15)
+    ax.plot(xs, ys, color="C0")
+    for c in r.crossings:
+        ax.axvline(c.value, color="C1" if c.direction > 0 else "C2", lw=0.5, ls=":")
+    ax.set_xlabel(f"{r.tau}")
+    ax.set_ylabel("roots in the right half-plane")
+    ax.set_title(f"stability switches of {r.quasi}", fontsize=9)
     return ax

@@ -162,10 +162,23 @@ def _margins(m) -> str:
     return "\n".join(out)
 
 
+def _delay_intervals(r) -> str:
+    out = [f"stability in the delay {r.tau} of {r.quasi}",
+           "crossing frequencies: " + (", ".join(_s(w) for w in r.frequencies) or "none")]
+    rows = [[f"{lo:.12g}", f"{hi:.12g}", str(n), "stable" if n == 0 else ""]
+            for lo, hi, n in r.intervals]
+    out.append(table([f"{r.tau} from", "to", "right", ""], rows))
+    if r.crossings:
+        out.append("first critical delay: " + _s(r.crossings[0].tau))
+    if r.checked:
+        out.append("every count confirmed by the certified Mikhailov count")
+    return "\n".join(out)
+
+
 def render(obj) -> str:
     """The readable text view of a result object."""
     kind = type(obj).__name__
     return {"RouthTable": _routh, "HurwitzMatrix": _hurwitz, "Conditions": _conditions,
             "Region2D": _region2d, "Mikhailov": _mikhailov, "Interlacing": _interlacing,
             "ArgumentCertificate": _certificate, "Nyquist": _nyquist,
-            "Margins": _margins}[kind](obj)
+            "Margins": _margins, "DelayIntervals": _delay_intervals}[kind](obj)

@@ -1,0 +1,232 @@
+"""Stability as a function of the delay (P7–P8): f(λ) = P(λ) + Q(λ)e^{−λτ}.
+
+Roots cross the imaginary axis only at frequencies where |P(iω)| = |Q(iω)|: the
+positive roots of F(ω) = |P(iω)|² − |Q(iω)|², a real polynomial in ω², isolated
+exactly.  At such ω_k, e^{−iω_kτ} = −P(iω_k)/Q(iω_k) fixes θ_k ∈ [0, 2π) and the
+critical delays τ_{k,m} = (θ_k + 2πm)/ω_k; the crossing direction is
+sign Re dλ/dτ = sign F'(ω_k) (Cooke–van den Driessche), the same for every m.  Starting
+from the exact count of the delay-free P + Q at τ = 0+ (no root comes from infinity for
+a retarded equation), the count changes by ±2 at each critical delay; every interval's
+count is then confirmed by the certified Mikhailov count at an interior point.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import Any
+
+import sympy as sp
+
+from .errors import InputError, PrecisionError
+from .exact.cauchy import inertia_of_coefficients
+from .parse import as_quasi_polynomial, as_symbol
+from .results import _Rendered
+
+__all__ = ["delay_intervals", "delay_margin", "DelayIntervals", "Crossing"]
+
+
+@dataclass(frozen=True)
+class Crossing:
+    """A pair of roots ±iω crossing the axis at the delay ``tau`` (exact) ≈ ``value``;
+    ``direction`` +1 into the right half-plane, −1 out of it."""
+
+    omega: sp.Expr
+    tau: sp.Expr
+    value: float
+    direction: int
+
+
+@dataclass(frozen=True, repr=False)
+class DelayIntervals(_Rendered):
+    """Right-half-plane root counts of P + Q e^{−λτ} on τ-intervals (stability switches).
+
+    Attributes
+    ----------
+    quasi : QuasiPolynomial
+        With the delay as a symbol.
+    tau : sympy.Symbol
+    frequencies : tuple of sympy.Expr
+        The crossing frequencies ω_k > 0 (exact).
+    crossings : tuple of Crossing
+        Every critical delay up to ``tau_max``, ascending.
+    intervals : tuple of (lo, hi, right)
+        Consecutive τ-intervals (float ends; the exact ends are the crossings) with the
+        number of right-half-plane roots; ``right == 0``: asymptotically stable.
+    tau_max : float
+    checked : bool
+        Whether each interval's count was confirmed by the certified Mikhailov count.
+    """
+
+    quasi: Any
+    tau: sp.Symbol
+    frequencies: tuple[sp.Expr, ...]
+    crossings: tuple[Crossing, ...]
+    intervals: tuple[tuple[float, float, int], ...]
+    tau_max: float
+    checked: bool = True
+    exact_ends: tuple[sp.Expr, ...] = field(default=(), compare=False)
+
+    @property
+    def stable(self) -> tuple[tuple[float, float], ...]:
+        """The τ-intervals of asymptotic stability (open, except a closed 0)."""
+        return tuple((lo, hi) for lo, hi, n in self.intervals if n == 0)
+
+    def plot(self, ax=None):
+        """The number of right-half-plane roots against τ (a step plot)."""
+        from .render import plots
+
+        return plots.delay_counts(self, ax=ax)
+
+    def __repr__(self) -> str:
+        return f"DelayIntervals({self.quasi}, stable={self.stable})"
+
+
+def _split(q, tau: sp.Symbol):
+    """(P, Q) coefficient lists with f = P + Q e^{−λτ}; one delay, the given symbol."""
+    if len(q.terms) != 2 or q.terms[1][0] != tau:
+        raise InputError(f"delay_intervals needs f = P(λ) + Q(λ) e^(-λ {tau}) with one delay "
+                         f"{tau}; got delays {q.delays}", value=q)
+    P, Q = q.terms[0][1], q.terms[1][1]
+    for c in (*P, *Q):
+        if sp.sympify(c).free_symbols:
+            raise InputError("the coefficients must be numbers (give values with at=)",
+                             value=q)
+    return [sp.Rational(c) for c in P], [sp.Rational(c) for c in Q]
+
+
+def delay_intervals(f: object, tau: str | sp.Symbol = "tau", var=None, *, at=None,
+                    tau_max: float | None = None, digits: int = 12,
+                    check: bool = True) -> DelayIntervals:
+    """The τ-intervals of asymptotic stability of P(λ) + Q(λ)e^{−λτ}, with the number of
+    right-half-plane roots on every interval.
+
+    Parameters
+    ----------
+    f : str, sympy expression or QuasiPolynomial
+        With the delay as a symbol: ``"s^2 + 0.5 s + 1 + 0.6 exp(-s tau)"``.
+    tau : str or Symbol
+        The delay symbol.
+    var : str or Symbol, optional
+        The characteristic variable.
+    at : mapping, optional
+        Values for other parameters.
+    tau_max : float, optional
+        How far to follow the switches (default: ten times past the last first-crossing).
+    digits : int
+        Digits of the float interval ends.
+    check : bool
+        Confirm each interval's count with the certified Mikhailov count (default).
+
+    Returns
+    -------
+    DelayIntervals
+
+    Examples
+    --------
+    >>> r = delay_intervals("s^2 + 0.5 s + 1 + 0.6 exp(-s tau)", "tau", "s", tau_max=14)
+    >>> [(round(a, 6), round(b, 6)) for a, b in r.stable]
+    [(0.0, 1.062781), (3.460185, 6.729437), (12.168675, 12.396094)]
+    >>> delay_intervals("s + exp(-s tau)", "tau", "s", tau_max=3).crossings[0].tau
+    pi/2
+    """
+    import mpmath
+
+    t = as_symbol(tau)
+    q = as_quasi_polynomial(f, var, at=at)
+    if not any(d == t for d in q.delays):
+        raise InputError(f"{t} is not the delay of {q}", value=f)
+    P, Q = _split(q, t)
+    x = q.var
+    w = sp.Symbol("omega", positive=True)
+    Pw = sp.expand(sp.Poly(P, x).as_expr().subs(x, sp.I * w))
+    Qw = sp.expand(sp.Poly(Q, x).as_expr().subs(x, sp.I * w))
+    F = sp.Poly(sp.expand(Pw * sp.conjugate(Pw) - Qw * sp.conjugate(Qw)), w)
+    dF = F.diff(w)
+    from .exact.realroots import real_roots
+
+    freqs = [r.value for r in real_roots(F.clear_denoms()[1].set_domain(sp.ZZ))
+             if r.lo > 0 or (r.hi > 0 and bool(r.value > 0))] if F.degree() > 0 else []
+    ctx = mpmath.mp.clone()
+    ctx.dps = digits + 15
+    data = []
+    for wk in freqs:
+        slope = dF.as_expr().subs(w, wk)  # F' ≠ 0 at a simple root of F (square-free)
+        sgn = int(sp.sign(sp.N(slope, 50)))
+        if sgn == 0:
+            raise PrecisionError(f"a tangential crossing at omega = {wk} (F'(omega) = 0): "
+                                 "the direction is not decided by the first derivative",
+                                 value=wk)
+        ratio = -Pw.subs(w, wk) / Qw.subs(w, wk)  # = e^{-i w tau}
+        re, im = sp.re(sp.expand(ratio)), sp.im(sp.expand(ratio))
+        theta = sp.atan2(-im, re)  # e^{-i w tau} = ratio  ⇒  w tau ≡ −arg(ratio)
+        theta = theta if bool(sp.N(theta, 30) >= 0) else theta + 2 * sp.pi
+        data.append((wk, theta, sgn))
+    firsts = [float(sp.N(th / wk, 20)) for wk, th, _ in data]
+    if tau_max is None:
+        periods = [2 * float(sp.pi / sp.N(wk, 20)) for wk, _, _ in data]
+        tau_max = 10 * max([a + p for a, p in zip(firsts, periods, strict=True)] or [1.0])
+    crossings = []
+    for wk, th, sgn in data:
+        m = 0
+        while True:
+            exact = (th + 2 * sp.pi * m) / wk
+            value = float(sp.N(exact, digits + 5))
+            if value > tau_max:
+                break
+            if value > 0:
+                crossings.append(Crossing(wk, sp.simplify(exact), value, sgn))
+            m += 1
+    crossings.sort(key=lambda c: c.value)
+    inertia, _ = inertia_of_coefficients(q.delay_free().coeffs)
+    if inertia.imaginary:
+        raise PrecisionError("the delay-free equation (tau = 0) has roots on the axis", value=q)
+    right = inertia.right
+    ends = [0.0] + [c.value for c in crossings] + [float(tau_max)]
+    counts = [right]
+    for c in crossings:
+        right += 2 * c.direction
+        counts.append(right)
+    intervals = []
+    for k, n in enumerate(counts):
+        lo, hi = ends[k], ends[k + 1]
+        if hi > lo:
+            intervals.append((round(lo, digits), round(hi, digits), n))
+    if check:
+        from .frequency import mikhailov
+
+        for lo, hi, n in intervals:
+            mid = Fraction((lo + hi) / 2).limit_denominator(10**6)
+            got = mikhailov(q.as_expr(), x, at={t: sp.Rational(mid.numerator, mid.denominator)})
+            if got.right != n:
+                raise PrecisionError(f"interval ({lo}, {hi}): switches say {n} right roots, "
+                                     f"the certified count says {got.right}", value=(lo, hi))
+    return DelayIntervals(q, t, tuple(freqs), tuple(crossings), tuple(intervals),
+                          float(tau_max), check, tuple(c.tau for c in crossings))
+
+
+def delay_margin(f: object, tau: str | sp.Symbol = "tau", var=None, *, at=None) -> sp.Expr:
+    """The first critical delay: the supremum of τ* with asymptotic stability on [0, τ*)
+    (exact where sympy can write it); ``oo`` when no root ever crosses, 0 when unstable
+    at τ = 0.
+
+    Parameters
+    ----------
+    f : str, sympy expression or QuasiPolynomial
+    tau : str or Symbol
+    var : str or Symbol, optional
+    at : mapping, optional
+
+    Returns
+    -------
+    sympy.Expr
+
+    Examples
+    --------
+    >>> delay_margin("s + 2 exp(-s tau)", "tau", "s")
+    pi/4
+    """
+    r = delay_intervals(f, tau, var, at=at, check=False)
+    if not r.intervals or r.intervals[0][2] != 0:
+        return sp.Integer(0)
+    return r.crossings[0].tau if r.crossings else sp.oo

@@ -1,0 +1,67 @@
+"""Stability switches in the delay: exact crossing frequencies, critical delays and the
+counts on every interval (confirmed by the certified Mikhailov count)."""
+
+import math
+
+import pytest
+import sympy as sp
+
+import symstab
+from symstab.errors import InputError
+
+
+def test_second_order_stability_set_to_ten_digits():
+    r = symstab.delay_intervals("s^2 + 0.5 s + 1 + 0.6 exp(-s tau)", "tau", "s", tau_max=20)
+    expected = [(0, 1.0627809552), (3.4601846197, 6.7294372930),
+                (12.1686749645, 12.3960936309)]
+    assert len(r.stable) == 3
+    for (a, b), (c, d) in zip(r.stable, expected, strict=True):
+        assert a == pytest.approx(c, abs=1e-10) and b == pytest.approx(d, abs=1e-10)
+    assert r.checked and all(n >= 0 and n % 2 == 0 for _, _, n in r.intervals)
+    assert r.intervals[-1][2] > 0  # unstable for good after the last switch
+
+
+@pytest.mark.parametrize("c", [1, 2, sp.Rational(1, 3)])
+def test_first_order_exact_margin(c):
+    # y' = -c y(t - tau): stable iff c tau < pi/2, exactly
+    f = c * sp.exp(-sp.Symbol("s") * sp.Symbol("tau")) + sp.Symbol("s")
+    assert symstab.delay_margin(f, "tau", "s") == sp.pi / (2 * c)
+    r = symstab.delay_intervals(f, "tau", "s", tau_max=10 / float(c))
+    assert r.stable[0] == (0.0, pytest.approx(math.pi / (2 * float(c)), rel=1e-12))
+
+
+def test_hayes_boundary_in_the_delay():
+    # y' = a y + b y(t - tau) with a = -1, b = -2: stable iff tau < acos(-a/b)/sqrt(b^2-a^2)
+    a, b = -1, -2
+    tau_star = math.acos(-a / b) / math.sqrt(b * b - a * a)
+    r = symstab.delay_intervals(f"s - ({a}) - ({b}) exp(-s tau)", "tau", "s", tau_max=5)
+    assert r.stable[0][1] == pytest.approx(tau_star, rel=1e-12)
+
+
+def test_never_destabilised():
+    # |Q| < |P| on the whole axis: no crossing, stable for every delay
+    r = symstab.delay_intervals("s + 2 + exp(-s tau)", "tau", "s", tau_max=30)
+    assert r.crossings == () and r.stable == ((0.0, 30.0),)
+    assert symstab.delay_margin("s + 2 + exp(-s tau)", "tau", "s") == sp.oo
+
+
+def test_rendering_plot_and_cli(tmp_path, capsys):
+    import json
+
+    from symstab.cli import main
+
+    r = symstab.delay_intervals("s + exp(-s tau)", "tau", "s", tau_max=12)
+    assert "stable" in str(r) and "toprule" in r.to_latex()
+    json.dumps(r.to_dict())
+    png = tmp_path / "n.png"
+    assert main(["delay", "s^2 + 0.5 s + 1 + 0.6 exp(-s tau)", "--var", "s", "--intervals",
+                 "tau", "--tau-max", "14", "--plot", str(png)]) == 0
+    out = capsys.readouterr().out
+    assert "12.3960936309" in out and png.stat().st_size > 1000
+
+
+def test_bad_input():
+    with pytest.raises(InputError, match="one delay"):
+        symstab.delay_intervals("s + exp(-s tau) + exp(-2 s tau)", "tau", "s")
+    with pytest.raises(InputError, match="not the delay"):
+        symstab.delay_intervals("s + exp(-s)", "tau", "s")
