@@ -12,6 +12,7 @@ count is then confirmed by the certified Mikhailov count at an interior point.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any
@@ -95,7 +96,8 @@ def _split(q, tau: sp.Symbol):
     return [sp.Rational(c) for c in P], [sp.Rational(c) for c in Q]
 
 
-def delay_intervals(f: object, tau: str | sp.Symbol = "tau", var=None, *, at=None,
+def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
+                    var: str | sp.Symbol | None = None, *, at: Mapping | None = None,
                     tau_max: float | None = None, digits: int = 12,
                     check: bool = True) -> DelayIntervals:
     """The τ-intervals of asymptotic stability of P(λ) + Q(λ)e^{−λτ}, with the number of
@@ -205,7 +207,8 @@ def delay_intervals(f: object, tau: str | sp.Symbol = "tau", var=None, *, at=Non
                           float(tau_max), check, tuple(c.tau for c in crossings))
 
 
-def delay_margin(f: object, tau: str | sp.Symbol = "tau", var=None, *, at=None) -> sp.Expr:
+def delay_margin(f: object, tau: str | sp.Symbol = "tau", var: str | sp.Symbol | None = None,
+                 *, at: Mapping | None = None) -> sp.Expr:
     """The first critical delay: the supremum of τ* with asymptotic stability on [0, τ*)
     (exact where sympy can write it); ``oo`` when no root ever crosses, 0 when unstable
     at τ = 0.
