@@ -4,6 +4,7 @@ Algebraic criteria (P1–P3): a matrix and its det(A − λE), Routh and Hurwitz
 (with both special cases of the Routh table), symbolic conditions and parameter
 regions.  Frequency criteria (P4–P6, P9, P13): the finite hodographs of Fig. 1,
 interlacing, the ODE (3), the Nyquist pair of Fig. 5 (k = 4) and the finitization timing.
+Delay equations (P7–P8): the Fig. 3 pair and the stability intervals in τ.
 Every table is also written as LaTeX, and collected in ``paper.tex``.
 """
 
@@ -13,10 +14,10 @@ from pathlib import Path
 
 import sympy as sp
 
-from . import algebraic, frequency
+from . import algebraic, delay, frequency
 from .render.latex import document
 
-__all__ = ["run", "EXAMPLES", "FIG1", "FIG5", "finitization_timing"]
+__all__ = ["run", "EXAMPLES", "FIG1", "FIG3", "FIG5", "finitization_timing"]
 
 # A 4 × 4 system dx/dt = A x (stable) and polynomials from the textbook cases.
 MATRIX = [[-2, 1, 0, 0], [0, -1, 1, 0], [1, 0, -3, 1], [0, 2, 0, -4]]
@@ -31,6 +32,9 @@ GENERIC_CUBIC = "a3 λ^3 + a2 λ^2 + a1 λ + a0"
 TWO_PARAMETERS = ("λ^3 + a λ^2 + b λ + 1", ("a", "b"), ((-1, 5), (-1, 5)))
 # Fig. 1: two 5th-order equations differing only in a_5 (stable iff 0 < a_5 < 80√5 − 175).
 FIG1 = ([1, 5, 10, 10, 5, 1], [4, 5, 10, 10, 5, 1])
+# Fig. 3: one 5th-order delay equation; a_k + b_k are the coefficients of (λ+1)^5 for
+# every τ (the same sum of coefficients); stable on [0, 1.4439…), so at τ = 0.3, not at 5.3.
+FIG3 = "λ^5 + 5λ^4 + 10λ^3 + 6λ^2 + 3λ + 1 + (4λ^2 + 2λ) exp(-λ τ)"
 # Fig. 5: an open loop with k = 4 right-half-plane poles, M = (λ²−2λ+2)(λ²−λ+3)(λ+1);
 # N chosen so that M + N = (λ+1)(λ+2)(λ+3)(λ+4)(λ+5): stable at K = 1, unstable at K = 1/10.
 FIG5 = ("(17λ^4 + 81λ^3 + 226λ^2 + 276λ + 114)/(λ^5 - 2λ^4 + 4λ^3 - λ^2 - 2λ + 6)",
@@ -98,6 +102,19 @@ def run(out: str | Path = "paper-output", *, echo=print) -> dict[str, str]:
         latex[f"interlacing_{i}"] = inter.to_latex()
         fig1.append(r)
     _figure(fig1, folder / "fig1_mikhailov.png", echo)
+
+    echo(_section("P7-P8. Delay equations: Fig. 3 (tau = 0.3 stable, tau = 5.3 unstable)"))
+    fig3 = []
+    for i, tau in enumerate(("0.3", "5.3")):
+        r = frequency.mikhailov(FIG3, "lambda", at={"tau": tau})
+        echo(f"\n-- Fig. 3{'ab'[i]}: tau = {tau}")
+        echo(str(r))
+        latex[f"delay_mikhailov_{i}"] = r.to_latex()
+        fig3.append(r)
+    _figure(fig3, folder / "fig3_delay.png", echo)
+    switches = delay.delay_intervals(FIG3, "tau", "lambda", tau_max=8)
+    echo(str(switches))
+    latex["delay_intervals"] = switches.to_latex()
 
     echo(_section("P13. Nyquist with finitization (Fig. 5, k = 4)"))
     fig5 = []

@@ -156,5 +156,6 @@ def test_paper(capsys, tmp_path):
     assert (tmp_path / "paper.tex").exists()
     assert "Fig. 1a" in out and "agrees: True" in out
     assert (tmp_path / "mikhailov_0.tex").exists() and (tmp_path / "fig1_mikhailov.png").exists()
+    assert "Fig. 3a" in out and (tmp_path / "fig3_delay.png").exists()
     assert "Fig. 5a" in out and "k = 4" in out and "Uniform t vs uniform omega" in out
     assert (tmp_path / "fig5_nyquist.png").exists() and (tmp_path / "nyquist_1.tex").exists()

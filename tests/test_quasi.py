@@ -101,3 +101,14 @@ def test_root_at_zero_is_reported():
 def test_symbolic_delay_needs_a_value():
     with pytest.raises(InputError, match="numeric delays"):
         symstab.mikhailov("s + exp(-s tau)", "s")
+
+
+def test_paper_figure_3_pair():
+    from symstab.paper import FIG3
+
+    q = as_quasi_polynomial(FIG3, "lambda")
+    assert q.delay_free().coeffs == (1, 5, 10, 10, 5, 1)  # the same sum of coefficients
+    stable = symstab.mikhailov(FIG3, "lambda", at={"tau": "0.3"})
+    unstable = symstab.mikhailov(FIG3, "lambda", at={"tau": "5.3"})
+    assert stable.verdict is symstab.Verdict.ASYMPTOTICALLY_STABLE
+    assert unstable.verdict is symstab.Verdict.UNSTABLE and unstable.right == 2
