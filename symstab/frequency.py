@@ -179,9 +179,9 @@ def _ode_certificate(p: Polynomial, dps: int | None) -> ArgumentCertificate:
 
 
 def mikhailov(f: object, var: str | sp.Symbol | None = None, *, finitized: bool = True,
-              method: Literal["auto", "certified", "ode", "exact"] = "auto",
+              method: Literal["auto", "certified", "ode", "exact", "epsilon"] = "auto",
               at: Values = None, dps: int | None = None, omega_max: float | None = None,
-              use_flint: bool | None = None) -> Mikhailov:
+              use_flint: bool | None = None, eps: float | None = None) -> Mikhailov:
     """Mikhailov's criterion (P4, P6): the argument increment of f(iω) for ω from 0 to ∞.
 
     f of degree n is asymptotically stable iff the hodograph passes m = n quadrants
@@ -196,10 +196,13 @@ def mikhailov(f: object, var: str | sp.Symbol | None = None, *, finitized: bool 
     finitized : bool
         Draw the finite spiral g(t) = (1 − t)^n f(i t/(1 − t)), t ∈ [0, 1] (P6), or
         f(iω) itself over [0, ``omega_max``].  The count is the same: (1 − t)^n > 0.
-    method : {"auto", "certified", "ode", "exact"}
+    method : {"auto", "certified", "ode", "exact", "epsilon"}
         ``"certified"`` (and ``"auto"``): adaptive ball enclosures, exact in units of
-        π/2.  ``"ode"``: the paper's ODE (3) with mpmath, decided when two precisions
-        agree to better than 0.5 in m.  ``"exact"``: Cauchy index (Sturm sequences).
+        π/2 (for a quasi-polynomial with the exact tail past a cut-off Ω).  ``"ode"``:
+        the paper's ODE (3) with mpmath, decided when two precisions agree to better
+        than 0.5 in m.  ``"exact"``: Cauchy index (polynomials).  ``"epsilon"``: the
+        paper's P8 cut-off at t = 1 − ε (quasi-polynomials; answers only when m is
+        within 0.25 of an integer).
     at : mapping, optional
         Values for parameters in f.
     dps : int, optional
@@ -208,6 +211,8 @@ def mikhailov(f: object, var: str | sp.Symbol | None = None, *, finitized: bool 
         Range of the raw hodograph drawing (default: past the largest root modulus).
     use_flint : bool, optional
         Force or forbid python-flint balls (same answers).
+    eps : float, optional
+        ε of ``method="epsilon"`` (default 1e-3).
 
     Returns
     -------
@@ -226,13 +231,13 @@ def mikhailov(f: object, var: str | sp.Symbol | None = None, *, finitized: bool 
     >>> mikhailov("(s^2 + 4)(s + 1)").on_axis
     (2,)
     """
-    if method not in ("auto", "certified", "ode", "exact"):
-        raise InputError(f"unknown method {method!r}: use auto, certified, ode or exact",
-                         value=method)
+    if method not in ("auto", "certified", "ode", "exact", "epsilon"):
+        raise InputError(f"unknown method {method!r}: use auto, certified, ode, exact or "
+                         "epsilon", value=method)
     if isinstance(f, QuasiPolynomial) or (isinstance(f, str | sp.Basic) and _has_exp(f)):
         q = as_quasi_polynomial(f, var, at=at)
         if len(q.terms) > 1:
-            return _mikhailov_quasi(q, method, finitized, omega_max, use_flint)
+            return _mikhailov_quasi(q, method, finitized, omega_max, use_flint, dps, eps)
         f = q.delay_free()
     p = _numeric(f, var, at, "mikhailov")
     n = p.degree
@@ -278,16 +283,77 @@ def _has_exp(f) -> bool:
     return f.has(sp.exp) or f.has(sp.E)
 
 
+def _quasi_ode(P0, delayed, omega: Fraction, dps: int) -> float:
+    """m over ω ∈ [0, Ω] by the paper's ODE (3), φ' = (v' cos φ − u' sin φ)/√(u² + v²),
+    integrated by mpmath's Taylor method at ``dps`` digits."""
+    import mpmath
+
+    ctx = mpmath.mp.clone()
+    ctx.dps = dps
+    terms = [([ctx.mpf(c.numerator) / c.denominator for c in P0], ctx.zero)]
+    terms += [([ctx.mpf(c.numerator) / c.denominator for c in p],
+               ctx.mpf(t.numerator) / t.denominator) for p, t in delayed]
+
+    def f_and_df(w):
+        z = 1j * w
+        f = df = ctx.mpc(0)
+        for c, tau in terms:
+            e = ctx.exp(-z * tau)
+            p = ctx.polyval(c, z)
+            dp = ctx.polyval([k * a for k, a in zip(range(len(c) - 1, 0, -1), c[:-1],
+                                                  strict=True)], z) if len(c) > 1 else 0
+            f += p * e
+            df += 1j * (dp - tau * p) * e  # d/dω of P(iω) e^{−iωτ}
+        return f, df
+
+    def rhs(w, phi):
+        f, df = f_and_df(w)
+        return (ctx.im(df) * ctx.cos(phi) - ctx.re(df) * ctx.sin(phi)) / abs(f)
+
+    f0 = f_and_df(ctx.zero)[0]
+    phi0 = ctx.zero if ctx.re(f0) > 0 else ctx.pi
+    sol = ctx.odefun(rhs, 0, phi0)
+    end = ctx.mpf(omega.numerator) / omega.denominator
+    return float(2 * (sol(end) - phi0) / ctx.pi)
+
+
+def _epsilon_method(q, P0, delayed, eps, use_flint, finitized) -> Mikhailov:
+    """The paper's P8: the delay-free system must be stable; then m over t ∈ [0, 1 − ε]
+    (ω up to (1 − ε)/ε) must be close to n.  It claims an answer only when m is within
+    0.25 of an integer of the parity of n; the certificate reports m itself."""
+    n = q.degree
+    base = inertia_of_coefficients(q.delay_free().coeffs)[0]
+    e = Fraction(eps).limit_denominator(10**9) if eps is not None else Fraction(1, 1000)
+    top = (1 - e) / e
+    head = argument_increment(QuasiAxisPath([(P0, 0), *delayed]), 0, top,
+                              use_flint=use_flint)
+    lo, hi = head.turns
+    k = round((lo + hi) / 2)
+    if base.right or base.imaginary:
+        raise PrecisionError("the epsilon method needs a stable delay-free system "
+                             f"(a_k + sum b_kj): it has {base.right} right roots", value=q)
+    if hi - lo > 0.1 or abs((lo + hi) / 2 - k) > 0.25 or (n - k) % 2:
+        raise PrecisionError(f"the epsilon cut-off did not settle: m = {(lo + hi) / 2:.4g} "
+                             f"at t = 1 - {float(e):g}; use method='certified'", value=lo)
+    cert = ArgumentCertificate(quarters=head.quarters, turns=head.turns, exact=False,
+                               bits=head.bits, backend=head.backend, pieces=head.pieces,
+                               evaluations=head.evaluations, method="epsilon")
+    right = (n - k) // 2
+    verdict = Verdict.ASYMPTOTICALLY_STABLE if right == 0 else Verdict.UNSTABLE
+    return Mikhailov(q, n, sp.Integer(k) * sp.pi / 2, k, right, verdict, (), "epsilon", cert,
+                     finitized, {})
+
+
 def _mikhailov_quasi(q: QuasiPolynomial, method: str, finitized: bool, omega_max,
-                     use_flint) -> Mikhailov:
+                     use_flint, dps=None, eps=None) -> Mikhailov:
     """Mikhailov's criterion for a retarded quasi-polynomial (P7): N = (n − m)/2 from the
     certified increment on [0, Ω] and the exact tail beyond Ω."""
     if not q.is_numeric:
         raise InputError(f"mikhailov needs numeric delays and coefficients; {q} has "
                          "symbols (give values with at=)", value=q)
-    if method not in ("auto", "certified"):
-        raise InputError(f"method {method!r} is for polynomials; quasi-polynomials use the "
-                         "certified engine with the exact tail", value=method)
+    if method not in ("auto", "certified", "ode", "epsilon"):
+        raise InputError(f"method {method!r} is for polynomials; quasi-polynomials use "
+                         "certified, ode or epsilon", value=method)
     def fr(c):
         r = sp.Rational(c)
         return Fraction(int(r.p), int(r.q))
@@ -298,8 +364,22 @@ def _mikhailov_quasi(q: QuasiPolynomial, method: str, finitized: bool, omega_max
                              "count is undefined there", value=q)
     if len(delayed) == 1:
         _closed_loop_axis_check(P0, delayed[0][0], delayed[0][1])
-    cert, omega = _quasi_count(P0, delayed, use_flint)
     n = q.degree
+    if method == "epsilon":
+        return _epsilon_method(q, P0, delayed, eps, use_flint, finitized)
+    cert, omega = _quasi_count(P0, delayed, use_flint)
+    if method == "ode":  # the paper's ODE (3) on the head [0, Ω], the same exact tail
+        head = argument_increment(QuasiAxisPath([(P0, 0), *delayed]), 0, omega,
+                                  use_flint=use_flint)
+        tail = (cert.turns[0] + cert.turns[1]) / 2 - (head.turns[0] + head.turns[1]) / 2
+        ms = [_quasi_ode(P0, delayed, omega, d) + tail for d in ((dps or 15), (dps or 15) + 10)]
+        err = abs(ms[1] - ms[0])
+        cert = ArgumentCertificate(quarters=round(ms[1]), turns=(ms[1] - err, ms[1] + err),
+                                   exact=False, bits=int(((dps or 15) + 10) * 3.33),
+                                   backend="mpmath", method="ode")
+        if err >= 0.5 or cert.margin <= 0.5:
+            raise PrecisionError(f"the ODE method did not settle (m = {ms[1]:.6g} ± {err:.2g})",
+                                 value=ms[1])
     m = cert.nearest
     if cert.margin <= 0 or (n - m) % 2 or m > n:
         raise PrecisionError(f"the count is not certain (m in {cert.turns})", value=q)

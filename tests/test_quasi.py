@@ -112,3 +112,25 @@ def test_paper_figure_3_pair():
     unstable = symstab.mikhailov(FIG3, "lambda", at={"tau": "5.3"})
     assert stable.verdict is symstab.Verdict.ASYMPTOTICALLY_STABLE
     assert unstable.verdict is symstab.Verdict.UNSTABLE and unstable.right == 2
+
+
+@pytest.mark.parametrize("tau", ["0.5", "2", "5", "10"])
+def test_epsilon_cut_off_agrees_where_it_answers(tau):
+    f = "s^2 + 0.5 s + 1 + 0.6 exp(-s*tau)"
+    cert = symstab.mikhailov(f, "s", at={"tau": tau})
+    try:
+        eps = symstab.mikhailov(f, "s", at={"tau": tau}, method="epsilon")
+    except PrecisionError:
+        return  # it may decline; it must not disagree
+    assert (eps.turns, eps.right) == (cert.turns, cert.right)
+    assert eps.certificate.method == "epsilon" and abs(eps.certificate.turns[0] - eps.turns) < 0.25
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("f, tau", [("s^2 + 0.5 s + 1 + 0.6 exp(-s*tau)", "2"),
+                                    ("s + exp(-s tau)", "1"),
+                                    ("s^3 + 2 s^2 + 0.5 s exp(-s tau) + 1", "2.5")])
+def test_paper_ode_agrees_for_delays(f, tau):
+    ode = symstab.mikhailov(f, "s", at={"tau": tau}, method="ode")
+    cert = symstab.mikhailov(f, "s", at={"tau": tau})
+    assert ode.turns == cert.turns and ode.certificate.margin > 0.5
