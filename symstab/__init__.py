@@ -6,7 +6,7 @@
 """
 
 from .algebraic import charpoly, conditions, hurwitz, inertia, region, routh, stability
-from .delay import DelayIntervals, delay_intervals, delay_margin
+from .delay import DelayIntervals, Roots, delay_intervals, delay_margin, roots, spectral_abscissa
 from .errors import (
     DegenerateError,
     InputError,
@@ -52,6 +52,9 @@ __all__ = [
     "delay_intervals",
     "delay_margin",
     "DelayIntervals",
+    "roots",
+    "spectral_abscissa",
+    "Roots",
     "parse_expr",
     "as_polynomial",
     "Polynomial",

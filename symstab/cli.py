@@ -131,6 +131,9 @@ def _frequency(args, at) -> None:
         if args.intervals:
             result = delay.delay_intervals(args.input, args.intervals, args.var, at=at,
                                            tau_max=args.tau_max)
+        elif args.roots:
+            result = delay.roots(args.input, args.var, at=at, count=args.roots,
+                                 dps=args.dps or 30)
         else:
             result = frequency.mikhailov(args.input, args.var, at=at)
     else:
@@ -179,6 +182,8 @@ def build_parser() -> argparse.ArgumentParser:
             cmd.add_argument("--intervals", metavar="TAU",
                              help="stability intervals in the delay TAU (a symbol)")
             cmd.add_argument("--tau-max", type=float, help="follow switches up to here")
+            cmd.add_argument("--roots", type=int, metavar="N", help="the N rightmost roots")
+            cmd.add_argument("--dps", type=int, help="digits of the roots")
         if name in ("nyquist", "margins", "interlacing", "delay"):
             cmd.add_argument("--plot", metavar="FILE", help="save a figure")
         if name == "margins":

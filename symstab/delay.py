@@ -24,7 +24,8 @@ from .exact.cauchy import inertia_of_coefficients
 from .parse import as_quasi_polynomial, as_symbol
 from .results import _Rendered
 
-__all__ = ["delay_intervals", "delay_margin", "DelayIntervals", "Crossing"]
+__all__ = ["delay_intervals", "delay_margin", "DelayIntervals", "Crossing", "roots", "Roots",
+           "spectral_abscissa"]
 
 
 @dataclass(frozen=True)
@@ -233,3 +234,137 @@ def delay_margin(f: object, tau: str | sp.Symbol = "tau", var: str | sp.Symbol |
     if not r.intervals or r.intervals[0][2] != 0:
         return sp.Integer(0)
     return r.crossings[0].tau if r.crossings else sp.oo
+
+
+@dataclass(frozen=True, repr=False)
+class Roots(_Rendered):
+    """Rightmost characteristic roots of a quasi-polynomial.
+
+    Attributes
+    ----------
+    quasi : QuasiPolynomial
+    roots : tuple of mpmath.mpc
+        Refined by Newton's method to ``dps`` digits (|f| checked), by decreasing real
+        part; conjugates both listed.
+    dps : int
+    right : int
+        Roots with Re λ > 0 by the certified Mikhailov count (the check below).
+    verified : bool
+        Whether the refined roots with Re λ > 0 are exactly ``right`` in number (so none
+        in the right half-plane is missed).  Roots to the left are approximations
+        from the spectral discretisation, refined; their completeness in a rectangle is
+        not yet certified.
+    """
+
+    quasi: Any
+    roots: tuple
+    dps: int
+    right: int
+    verified: bool
+
+    @property
+    def spectral_abscissa(self):
+        """The largest real part among the roots found."""
+        return max(r.real for r in self.roots)
+
+    def __repr__(self) -> str:
+        return f"Roots({self.quasi}, {len(self.roots)} roots, verified={self.verified})"
+
+
+def roots(f: object, var: str | sp.Symbol | None = None, *, count: int = 6,
+          dps: int = 30, at: Mapping | None = None, N: int = 48) -> Roots:
+    """The rightmost roots of a retarded quasi-polynomial, to ``dps`` digits.
+
+    Initial approximations from a Chebyshev collocation of the delay equation
+    (:mod:`symstab.numeric.spectral`), refined by Newton's method in mpmath; the number of
+    right-half-plane roots is checked against the certified Mikhailov count.
+
+    Parameters
+    ----------
+    f : str, sympy expression or QuasiPolynomial
+    var : str or Symbol, optional
+    count : int
+        How many rightmost roots (conjugates counted separately).
+    dps : int
+        Digits of the refined roots.
+    at : mapping, optional
+    N : int
+        Collocation points.
+
+    Returns
+    -------
+    Roots
+
+    Examples
+    --------
+    >>> r = roots("s + exp(-s)", count=2, dps=25)
+    >>> import mpmath
+    >>> with mpmath.workdps(30):  # the rightmost pair: Lambert W_0(−1), W_{−1}(−1)
+    ...     w = [mpmath.lambertw(-1, k) for k in (0, -1)]
+    ...     print(all(min(abs(z - v) for v in w) < 1e-24 for z in r.roots))
+    True
+    >>> r.verified, r.right
+    (True, 0)
+    """
+    import mpmath
+
+    from .frequency import mikhailov
+    from .numeric.spectral import spectral_roots
+
+    q = as_quasi_polynomial(f, var, at=at)
+    if not q.is_numeric:
+        raise InputError("roots needs numeric delays and coefficients (use at=)", value=q)
+    terms = [(float(t), [float(c) for c in cs]) for t, cs in q.terms]
+    guesses = spectral_roots(terms, N=N)[: max(2 * count, count + 4)]
+    ctx = mpmath.mp.clone()
+    ctx.dps = dps + 10
+    exact = [(ctx.mpf(sp.Rational(t).p) / sp.Rational(t).q,
+              [ctx.mpf(sp.Rational(c).p) / sp.Rational(c).q for c in cs]) for t, cs in q.terms]
+
+    def fn(z):
+        return sum(ctx.polyval(c, z) * ctx.exp(-t * z) for t, c in exact)
+
+    found: list = []
+    for g in guesses:
+        try:
+            z = ctx.findroot(fn, ctx.mpc(g.real, g.imag), tol=ctx.mpf(10) ** (-2 * dps))
+        except (ValueError, ZeroDivisionError):
+            continue
+        if abs(fn(z)) > ctx.mpf(10) ** (-dps) * (1 + abs(z)) ** q.degree:
+            continue
+        if all(abs(z - w) > ctx.mpf(10) ** (-dps // 2) for w in found):
+            found.append(z)
+    found.sort(key=lambda z: (-float(z.real), float(z.imag)))
+    found = found[:count]
+    if len(q.terms) > 1:
+        certified = mikhailov(q).right
+    else:
+        certified = inertia_of_coefficients(q.terms[0][1])[0].right
+    ctx.dps = dps
+    rhp = sum(1 for z in found if z.real > 0)
+    verified = rhp == certified and (certified < len(found) or count <= certified
+                                     or not found)
+    return Roots(q, tuple(ctx.mpc(z) for z in found), dps, certified, bool(verified))
+
+
+def spectral_abscissa(f: object, var: str | sp.Symbol | None = None, *,
+                      at: Mapping | None = None, dps: int = 20) -> Any:
+    """The largest real part of a characteristic root (from :func:`roots`).
+
+    Parameters
+    ----------
+    f : str, sympy expression or QuasiPolynomial
+    var : str or Symbol, optional
+    at : mapping, optional
+    dps : int
+
+    Returns
+    -------
+    mpmath.mpf
+
+    Examples
+    --------
+    >>> float(spectral_abscissa("s + exp(-s)"))  # Re W_0(−1)
+    -0.31813150520476413
+    """
+    return roots(f, var, count=2, dps=dps, at=at).spectral_abscissa

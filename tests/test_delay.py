@@ -65,3 +65,33 @@ def test_bad_input():
         symstab.delay_intervals("s + exp(-s tau) + exp(-2 s tau)", "tau", "s")
     with pytest.raises(InputError, match="not the delay"):
         symstab.delay_intervals("s + exp(-s)", "tau", "s")
+
+
+def test_rightmost_roots_are_lambert_w_values_to_25_digits():
+    import mpmath
+
+    r = symstab.roots("s + exp(-s)", count=6, dps=30)
+    with mpmath.workdps(40):
+        expected = [mpmath.lambertw(-1, k) for k in (0, -1, 1, -2, 2, -3)]
+        for z in r.roots:
+            assert min(abs(z - w) for w in expected) < mpmath.mpf(10) ** -25
+    assert len(r.roots) == 6 and r.verified and r.right == 0
+    assert float(r.spectral_abscissa) == pytest.approx(-0.31813150520476413, rel=1e-15)
+
+
+def test_unstable_roots_match_the_certified_count():
+    r = symstab.roots("s^2 + 0.5 s + 1 + 0.6 exp(-s tau)", "s", at={"tau": 2}, count=4)
+    assert r.right == 2 and r.verified
+    assert sum(1 for z in r.roots if z.real > 0) == 2
+
+
+def test_roots_rendering_and_cli(capsys):
+    import json
+
+    from symstab.cli import main
+
+    r = symstab.roots("s + exp(-s)", count=2, dps=20)
+    assert "all of them found" in str(r) and "toprule" in r.to_latex()
+    json.dumps(r.to_dict())
+    assert main(["delay", "s + exp(-s)", "--roots", "4", "--dps", "25"]) == 0
+    assert "-0.318131505204764135312654" in capsys.readouterr().out

@@ -26,6 +26,8 @@ def value(x: Any) -> Any:
         return sp.sstr(x)
     if isinstance(x, Fraction):
         return str(x)
+    if type(x).__name__ in ("mpc", "mpf"):
+        return str(x)
     if isinstance(x, dict):
         return {str(k): value(v) for k, v in x.items()}
     if isinstance(x, list | tuple):

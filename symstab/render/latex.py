@@ -158,6 +158,17 @@ def _delay_intervals(r) -> str:
     return "\n".join(lines)
 
 
+def _roots(r) -> str:
+    import mpmath
+
+    lines = [r"\begin{tabular}{rr}", r"\toprule", r"$\operatorname{Re}\lambda$ & "
+             r"$\operatorname{Im}\lambda$ \\", r"\midrule"]
+    for z in r.roots:
+        lines.append(f"{mpmath.nstr(z.real, 15)} & {mpmath.nstr(z.imag, 15)} \\\\")
+    lines += [r"\bottomrule", r"\end{tabular}"]
+    return "\n".join(lines)
+
+
 def render(obj) -> str:
     """The LaTeX fragment of a result object (or a sympy Set)."""
     if isinstance(obj, sp.Basic):
@@ -166,7 +177,8 @@ def render(obj) -> str:
     return {"RouthTable": _routh, "HurwitzMatrix": _hurwitz, "Conditions": _conditions,
             "Region2D": _region2d, "Mikhailov": _mikhailov, "Interlacing": _interlacing,
             "ArgumentCertificate": _certificate, "Nyquist": _nyquist,
-            "Margins": _margins, "DelayIntervals": _delay_intervals}[kind](obj)
+            "Margins": _margins, "DelayIntervals": _delay_intervals,
+            "Roots": _roots}[kind](obj)
 
 
 def render_inline(obj) -> str:

@@ -175,10 +175,21 @@ def _delay_intervals(r) -> str:
     return "\n".join(out)
 
 
+def _roots(r) -> str:
+    import mpmath
+
+    rows = [[mpmath.nstr(z.real, r.dps), mpmath.nstr(z.imag, r.dps)] for z in r.roots]
+    out = [f"rightmost roots of {r.quasi} ({r.dps} digits)", table(["Re", "Im"], rows),
+           f"right-half-plane roots (certified count): {r.right}"
+           + ("; all of them found" if r.verified else "; NOT all found: raise count or N")]
+    return "\n".join(out)
+
+
 def render(obj) -> str:
     """The readable text view of a result object."""
     kind = type(obj).__name__
     return {"RouthTable": _routh, "HurwitzMatrix": _hurwitz, "Conditions": _conditions,
             "Region2D": _region2d, "Mikhailov": _mikhailov, "Interlacing": _interlacing,
             "ArgumentCertificate": _certificate, "Nyquist": _nyquist,
-            "Margins": _margins, "DelayIntervals": _delay_intervals}[kind](obj)
+            "Margins": _margins, "DelayIntervals": _delay_intervals,
+            "Roots": _roots}[kind](obj)
