@@ -1,0 +1,105 @@
+"""Benchmarks for delay equations, side by side, ratios printed.
+
+Run:  python benchmarks/bench_delay.py [--quick]
+
+Random retarded quasi-polynomials of degree ≤ 5 with one to three delays:
+* the certified Mikhailov count (engine on [0, Ω] + exact tail) — goal ≤ 50 ms each;
+* counting eigenvalues with Re > 0 of a Chebyshev collocation of the delay equation
+  (numpy, N = 40 per delay interval): how often it disagrees, and its time;
+* the paper's ODE (3) integrated with mpmath over ω ∈ [0, W] with W large instead of
+  the exact tail (on a few systems: it is slow), and the ε cut-off (P8).
+"""
+
+from __future__ import annotations
+
+import argparse
+import random
+import time
+from fractions import Fraction
+
+import numpy as np
+
+import symstab
+from symstab.errors import PrecisionError
+from symstab.numeric.spectral import spectral_roots
+
+
+def random_quasi(rng: random.Random):
+    n = rng.randint(1, 5)
+    p0 = [1] + [round(rng.uniform(0.2, 6), 2) for _ in range(n)]
+    terms = [(0, p0)]
+    taus = sorted({round(rng.uniform(0.1, 5), 2) for _ in range(rng.randint(1, 3))})
+    for tau in taus:
+        k = rng.randint(0, n - 1)
+        terms.append((tau, [round(rng.uniform(-2, 2), 2) for _ in range(k + 1)]))
+    return terms
+
+
+def expression(terms) -> str:
+    parts = []
+    for tau, c in terms:
+        n = len(c) - 1
+        poly = " + ".join(f"({a})*s^{n - k}" for k, a in enumerate(c))
+        parts.append(f"({poly})" + (f"*exp(-{tau}*s)" if tau else ""))
+    return " + ".join(parts)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true")
+    args = ap.parse_args()
+    rng = random.Random(5)
+    count = 40 if args.quick else 200
+    systems = [random_quasi(rng) for _ in range(count)]
+    t_cert = t_spec = 0.0
+    worst = 0.0
+    disagree = 0
+    done = 0
+    for terms in systems:
+        f = expression(terms)
+        t0 = time.perf_counter()
+        try:
+            r = symstab.mikhailov(f, "s")
+        except PrecisionError:
+            continue
+        dt = time.perf_counter() - t0
+        t_cert += dt
+        worst = max(worst, dt)
+        done += 1
+        t0 = time.perf_counter()
+        ev = spectral_roots([(float(t), [float(a) for a in c]) for t, c in terms], N=40)
+        t_spec += time.perf_counter() - t0
+        disagree += int(np.sum(ev.real > 0)) != r.right
+    print("## Right-half-plane counts of random retarded quasi-polynomials "
+          "(degree <= 5, 1-3 delays)")
+    print(f"systems: {done}")
+    print(f"certified Mikhailov count: {1e3 * t_cert / done:.2f} ms mean, "
+          f"{1e3 * worst:.1f} ms worst (goal 50 ms)")
+    print(f"Chebyshev collocation, N = 40: {1e3 * t_spec / done:.2f} ms mean, "
+          f"disagrees on {disagree} of {done} (uncertified)")
+    # the paper's ways on a few systems
+    print("\n## The paper's ways on the first systems (ODE (3) to W = 40 without a tail; "
+          "epsilon cut-off at t = 1 - 1e-3)")
+    print(f"{'system':>6} {'certified':>10} {'ODE m(W)':>10} {'ODE s':>7} {'epsilon':>9}")
+    for i, terms in enumerate(systems[: 3 if args.quick else 6]):
+        f = expression(terms)
+        r = symstab.mikhailov(f, "s")
+        q = symstab.QuasiPolynomial.parse(f, "s")
+        from symstab.frequency import _quasi_ode
+
+        P0 = [Fraction(str(c)) for c in q.terms[0][1]]
+        delayed = [([Fraction(str(c)) for c in cs], Fraction(str(t))) for t, cs in q.terms[1:]]
+        t0 = time.perf_counter()
+        m_ode = _quasi_ode(P0, delayed, Fraction(40), 15)
+        t_ode = time.perf_counter() - t0
+        try:
+            eps = symstab.mikhailov(f, "s", method="epsilon").turns
+        except PrecisionError:
+            eps = "declined"
+        print(f"{i:>6} {r.turns:>10} {m_ode:>10.3f} {t_ode:>7.2f} {eps!s:>9}")
+    print("(m(W) is not an integer: without the exact tail the increment past W is missing; "
+          "the paper reads off the nearest integer)")
+
+
+if __name__ == "__main__":
+    main()
