@@ -51,15 +51,18 @@ def main():
     rng = random.Random(5)
     count = 40 if args.quick else 200
     systems = [random_quasi(rng) for _ in range(count)]
-    t_cert = t_spec = 0.0
+    symstab.mikhailov(expression(systems[0]), "s")  # warm-up: imports and caches
+    t_cert = t_spec = t_parse = 0.0
     worst = 0.0
     disagree = 0
     done = 0
     for terms in systems:
-        f = expression(terms)
+        t0 = time.perf_counter()
+        q = symstab.QuasiPolynomial.parse(expression(terms), "s")
+        t_parse += time.perf_counter() - t0
         t0 = time.perf_counter()
         try:
-            r = symstab.mikhailov(f, "s")
+            r = symstab.mikhailov(q)
         except PrecisionError:
             continue
         dt = time.perf_counter() - t0
@@ -72,7 +75,7 @@ def main():
         disagree += int(np.sum(ev.real > 0)) != r.right
     print("## Right-half-plane counts of random retarded quasi-polynomials "
           "(degree <= 5, 1-3 delays)")
-    print(f"systems: {done}")
+    print(f"systems: {done}; parsing the strings (sympy): {1e3 * t_parse / done:.2f} ms mean")
     print(f"certified Mikhailov count: {1e3 * t_cert / done:.2f} ms mean, "
           f"{1e3 * worst:.1f} ms worst (goal 50 ms)")
     print(f"Chebyshev collocation, N = 40: {1e3 * t_spec / done:.2f} ms mean, "

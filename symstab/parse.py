@@ -658,6 +658,8 @@ def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
     (1, 1)
     """
     if isinstance(f, QuasiPolynomial):
+        if not at and (var is None or as_symbol(var) == f.var):
+            return f
         f = f.as_expr()
         floats = False
     else:
