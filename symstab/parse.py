@@ -506,21 +506,11 @@ def _numeric_coefficients(items, what: str, value) -> tuple[list[sp.Rational], b
 
 
 def _split_delay(expr: sp.Expr, x: sp.Symbol, value) -> tuple[sp.Expr, sp.Rational]:
-    """expr = rest · e^{−τx}: the polynomial rest and τ (exp factors only)."""
-    tau = sp.Integer(0)
-    rest = []
-    for f in sp.Mul.make_args(sp.powsimp(expr, combine="exp")):
-        base, e = f.as_base_exp()
-        if isinstance(base, sp.exp) or base is sp.E:
-            arg = (base.args[0] if isinstance(base, sp.exp) else sp.Integer(1)) * e
-            c = sp.expand(arg).coeff(x)
-            if sp.expand(arg - c * x) != 0 or not c.is_Rational:
-                raise InputError(f"{f} is not a delay factor exp(-tau {x}) with a numeric "
-                                 "tau", value=value)
-            tau -= c
-        else:
-            rest.append(f)
-    return sp.Mul(*rest), tau
+    """expr = rest · e^{−τx} with a numeric τ (see :func:`_exp_split`)."""
+    rest, tau = _exp_split(expr, x, value)
+    if not tau.is_Rational:
+        raise InputError(f"the delay {tau} of {value} is not a number", value=value)
+    return rest, tau
 
 
 def as_transfer_function(W: object, var: str | sp.Symbol | None = None, *,
