@@ -248,12 +248,12 @@ class Roots(_Rendered):
         part; conjugates both listed.
     dps : int
     right : int
-        Roots with Re λ > 0 by the certified Mikhailov count (the check below).
+        Roots with Re λ > 0 by the certified Mikhailov count.
+    sigma : fractions.Fraction
+        A line Re λ = σ below the reported roots and above the next one found.
     verified : bool
-        Whether the refined roots with Re λ > 0 are exactly ``right`` in number (so none
-        in the right half-plane is missed).  Roots to the left are approximations
-        from the spectral discretisation, refined; their completeness in a rectangle is
-        not yet certified.
+        Whether the roots reported with Re λ > σ are exactly as many as the certified
+        argument principle on the line Re λ = σ counts: then none is missed there.
     """
 
     quasi: Any
@@ -261,6 +261,7 @@ class Roots(_Rendered):
     dps: int
     right: int
     verified: bool
+    sigma: Fraction = Fraction(0)
 
     @property
     def spectral_abscissa(self):
@@ -276,8 +277,9 @@ def roots(f: object, var: str | sp.Symbol | None = None, *, count: int = 6,
     """The rightmost roots of a retarded quasi-polynomial, to ``dps`` digits.
 
     Initial approximations from a Chebyshev collocation of the delay equation
-    (:mod:`symstab.numeric.spectral`), refined by Newton's method in mpmath; the number of
-    right-half-plane roots is checked against the certified Mikhailov count.
+    (:mod:`symstab.numeric.spectral`), refined by Newton's method in mpmath, and
+    *verified*: the number of roots right of a line Re λ = σ just below the reported ones
+    is counted by the certified argument principle on that line, so none is missed.
 
     Parameters
     ----------
@@ -308,14 +310,14 @@ def roots(f: object, var: str | sp.Symbol | None = None, *, count: int = 6,
     """
     import mpmath
 
-    from .frequency import mikhailov
+    from .frequency import mikhailov, roots_right_of
     from .numeric.spectral import spectral_roots
 
     q = as_quasi_polynomial(f, var, at=at)
     if not q.is_numeric:
         raise InputError("roots needs numeric delays and coefficients (use at=)", value=q)
     terms = [(float(t), [float(c) for c in cs]) for t, cs in q.terms]
-    guesses = spectral_roots(terms, N=N)[: max(2 * count, count + 4)]
+    guesses = spectral_roots(terms, N=N)[: 4 * count + 12]
     ctx = mpmath.mp.clone()
     ctx.dps = dps + 10
     exact = [(ctx.mpf(sp.Rational(t).p) / sp.Rational(t).q,
@@ -335,16 +337,28 @@ def roots(f: object, var: str | sp.Symbol | None = None, *, count: int = 6,
         if all(abs(z - w) > ctx.mpf(10) ** (-dps // 2) for w in found):
             found.append(z)
     found.sort(key=lambda z: (-float(z.real), float(z.imag)))
-    found = found[:count]
+    # a line Re λ = σ below the roots reported and above the next one found
+    keep = found[:count]
+    while len(keep) < len(found) and abs(found[len(keep)].real - keep[-1].real) < 1e-12:
+        keep = found[: len(keep) + 1]  # never split a conjugate pair
+    last = float(keep[-1].real) if keep else 0.0
+    below = [float(z.real) for z in found[len(keep):] if float(z.real) < last - 1e-9]
+    sigma = Fraction((last + below[0]) / 2 if below else last - 0.5).limit_denominator(10**6)
+    if sigma > 0:
+        sigma = Fraction(0)  # at least the right half-plane
+    try:
+        certified_sigma = roots_right_of(q, sigma)
+    except PrecisionError:
+        certified_sigma = None
     if len(q.terms) > 1:
         certified = mikhailov(q).right
     else:
         certified = inertia_of_coefficients(q.terms[0][1])[0].right
     ctx.dps = dps
-    rhp = sum(1 for z in found if z.real > 0)
-    verified = rhp == certified and (certified < len(found) or count <= certified
-                                     or not found)
-    return Roots(q, tuple(ctx.mpc(z) for z in found), dps, certified, bool(verified))
+    verified = certified_sigma is not None and \
+        sum(1 for z in keep if float(z.real) > sigma) == certified_sigma
+    found = keep
+    return Roots(q, tuple(ctx.mpc(z) for z in found), dps, certified, bool(verified), sigma)
 
 
 def spectral_abscissa(f: object, var: str | sp.Symbol | None = None, *,

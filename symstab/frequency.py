@@ -41,7 +41,7 @@ from .results import (
     verdict_from_inertia,
 )
 
-__all__ = ["mikhailov", "interlacing", "nyquist", "margins"]
+__all__ = ["mikhailov", "interlacing", "nyquist", "margins", "roots_right_of"]
 
 OMEGA = sp.Symbol("omega", real=True)
 Values = Mapping[object, object] | None
@@ -460,13 +460,27 @@ def _abs2(coeffs: list[Fraction]) -> sp.Poly:
     return u**2 + v**2
 
 
-def _cut_frequency(P0: list[Fraction], delayed: list[list[Fraction]]) -> Fraction:
-    """A rational Ω ≥ 1 with Σ_j |P_j(iω)| < |P0(iω)| for every ω ≥ Ω (retarded):
-    past the largest positive root of |P0|² − J·Σ_j |P_j|² (Cauchy–Schwarz: then
-    (Σ|P_j|)² ≤ J Σ|P_j|² < |P0|²), isolated exactly."""
+def _exp_upper(x: Fraction) -> Fraction:
+    """A rational upper bound of e^x (for the cut-off on a shifted line)."""
+    import mpmath
+
+    ctx = mpmath.mp.clone()
+    ctx.dps = 30
+    with ctx.workdps(30):
+        v = ctx.exp(ctx.mpf(x.numerator) / x.denominator)
+    return Fraction(ctx.nstr(v, 25, strip_zeros=False)) * (1 + Fraction(1, 10**18))
+
+
+def _cut_frequency(P0: list[Fraction], delayed: list[list[Fraction]],
+                   scales: list[Fraction] | None = None) -> Fraction:
+    """A rational Ω ≥ 1 with Σ_j c_j|P_j(iω)| < |P0(iω)| for every ω ≥ Ω (retarded), the
+    c_j ≥ 0 given by rational upper bounds of their squares ``scales`` (default 1):
+    past the largest positive root of |P0|² − J·Σ_j scale_j|P_j|² (Cauchy–Schwarz:
+    then (Σ c_j|P_j|)² ≤ J Σ c_j²|P_j|² < |P0|²), isolated exactly."""
     h = _abs2(P0)
-    for p in delayed:
-        h = h - len(delayed) * _abs2(p)
+    scales = scales or [Fraction(1)] * len(delayed)
+    for p, c in zip(delayed, scales, strict=True):
+        h = h - len(delayed) * sp.Rational(c.numerator, c.denominator) * _abs2(p)
     roots = _nonnegative_roots(h)
     top = max((r.hi for r in roots), default=Fraction(0))
     import math
@@ -475,18 +489,24 @@ def _cut_frequency(P0: list[Fraction], delayed: list[list[Fraction]]) -> Fractio
 
 
 def _quasi_count(P0: list[Fraction], delayed: list[tuple[list[Fraction], Fraction]],
-                 use_flint):
-    """Certified m = 2Φ/π of f(iω) = P0(iω) + Σ_j P_j(iω) e^{−iωτ_j}, ω ∈ [0, ∞): the
-    engine on [0, Ω], then the exact tail: f = P0 (1 + r) with |r| < 1 beyond Ω, so the
-    rest is P0's increment (certified, in μ = 1/ω) minus the principal Arg(1 + r(Ω))."""
-    omega = _cut_frequency(P0, [p for p, _ in delayed])
-    head = argument_increment(QuasiAxisPath([(P0, 0), *delayed]), 0, omega,
+                 use_flint, sigma: Fraction = Fraction(0)):
+    """Certified m = 2Φ/π of g(iω) = f(σ + iω), ω ∈ [0, ∞), f = P0 + Σ_j P_j e^{−λτ_j}:
+    the engine on [0, Ω], then the exact tail: g = P0(σ + iω)(1 + r) with |r| < 1 beyond
+    Ω, so the rest is P0's increment (certified, in μ = 1/ω) minus the principal
+    Arg(1 + r(Ω)).  m = n − 2·(roots with Re λ > σ)."""
+    from .numeric.argument import shift_poly
+
+    P0s = shift_poly(P0, sigma) if sigma else P0
+    shifted = [shift_poly(p, sigma) if sigma else p for p, _ in delayed]
+    scales = [_exp_upper(-2 * sigma * t) for _, t in delayed] if sigma else None
+    omega = _cut_frequency(P0s, shifted, scales)
+    head = argument_increment(QuasiAxisPath([(P0, 0), *delayed], sigma), 0, omega,
                               use_flint=use_flint)
-    tail = argument_increment(Chain([(reversed_axis(P0), 0, 1 / omega, True)]),
+    tail = argument_increment(Chain([(reversed_axis(P0s), 0, 1 / omega, True)]),
                               use_flint=use_flint)
     with backend(head.bits, use_flint) as B:  # principal Arg(1 + r), r = Σ P_j e/P0
-        a, b = QuasiAxisPath(delayed).value(B, omega)
-        c, d = imaginary_axis(P0).value(B, omega)
+        a, b = QuasiAxisPath(delayed, sigma).value(B, omega)
+        c, d = imaginary_axis(P0s).value(B, omega)
         den = c * c + d * d
         re, im = 1 + (a * c + b * d) / den, (b * c - a * d) / den
         assert B.sign(re) > 0
@@ -500,6 +520,48 @@ def _quasi_count(P0: list[Fraction], delayed: list[tuple[list[Fraction], Fractio
                                pieces=head.pieces + tail.pieces,
                                evaluations=head.evaluations + tail.evaluations + 1)
     return cert, omega
+
+
+def roots_right_of(q: QuasiPolynomial, sigma, use_flint: bool | None = None) -> int:
+    """The number of roots with Re λ > σ of a numeric retarded quasi-polynomial (or a
+    polynomial given as one), certified: the argument principle on the line Re λ = σ.
+
+    Parameters
+    ----------
+    q : QuasiPolynomial
+    sigma : rational
+    use_flint : bool, optional
+
+    Returns
+    -------
+    int
+
+    Examples
+    --------
+    >>> from symstab.parse import as_quasi_polynomial
+    >>> roots_right_of(as_quasi_polynomial("s + exp(-s)"), -1)   # W_0(−1) pair: Re −0.318
+    2
+    """
+    def fr(c):
+        r = sp.Rational(c)
+        return Fraction(int(r.p), int(r.q))
+    sigma = Fraction(sigma)
+    P0 = [fr(c) for c in q.terms[0][1]]
+    delayed = [([fr(c) for c in cs], fr(t)) for t, cs in q.terms[1:]]
+    n = q.degree
+    if not delayed:
+        from .numeric.argument import shift_poly
+
+        inertia, _ = inertia_of_coefficients([sp.Rational(c.numerator, c.denominator)
+                                              for c in shift_poly(P0, sigma)])
+        if inertia.imaginary:
+            raise PrecisionError(f"a root lies on Re lambda = {sigma}", value=sigma)
+        return inertia.right
+    cert, _ = _quasi_count(P0, delayed, use_flint, sigma)
+    m = cert.nearest
+    if cert.margin <= 0 or (n - m) % 2 or m > n:
+        raise PrecisionError(f"the count right of {sigma} is not certain", value=sigma)
+    return (n - m) // 2
 
 
 def _delay_count(M: list[Fraction], KN: list[Fraction], tau: Fraction, use_flint):

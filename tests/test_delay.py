@@ -95,3 +95,36 @@ def test_roots_rendering_and_cli(capsys):
     json.dumps(r.to_dict())
     assert main(["delay", "s + exp(-s)", "--roots", "4", "--dps", "25"]) == 0
     assert "-0.318131505204764135312654" in capsys.readouterr().out
+
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+
+@st.composite
+def retarded(draw):
+    n = draw(st.integers(1, 4))
+    p0 = [1] + [draw(st.integers(-20, 60)) / 10 for _ in range(n)]
+    parts = [f"({' + '.join(f'({a})*s^{n - k}' for k, a in enumerate(p0))})"]
+    for _ in range(draw(st.integers(1, 2))):
+        tau = draw(st.integers(1, 30)) / 10
+        k = draw(st.integers(0, n - 1))
+        q = [draw(st.integers(-20, 20)) / 10 for _ in range(k + 1)]
+        parts.append(f"({' + '.join(f'({a})*s^{k - j}' for j, a in enumerate(q))})"
+                     f"*exp(-{tau}*s)")
+    return " + ".join(parts)
+
+
+@settings(max_examples=30)
+@given(retarded())
+def test_mikhailov_count_equals_the_verified_roots_in_the_right_half_plane(f):
+    try:
+        m = symstab.mikhailov(f, "s")
+        if m.on_axis:
+            return  # roots on the axis: reported by mikhailov, no count to compare
+        count = m.right
+        r = symstab.roots(f, "s", count=max(2, 2 * count + 2), dps=20)
+    except symstab.PrecisionError:
+        return  # a root on the axis (or a critical configuration): reported, not counted
+    assert r.verified
+    assert sum(1 for z in r.roots if z.real > 0) == count == r.right

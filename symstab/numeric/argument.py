@@ -95,18 +95,32 @@ def imaginary_axis(coeffs: Sequence) -> PolynomialPath:
     return PolynomialPath(*_axis_parts(coeffs))
 
 
+def shift_poly(coeffs: Sequence, sigma: Fraction) -> list[Fraction]:
+    """Coefficients (highest first) of p(λ + σ), exact (Horner composition)."""
+    out: list[Fraction] = []
+    for a in coeffs:
+        out = [x for x in out] + [Fraction(0)]  # times λ
+        for k in range(len(out) - 1, 0, -1):
+            out[k] += sigma * out[k - 1]
+        out[-1] += Fraction(a)
+    return out
+
+
 class QuasiAxisPath:
-    """f(iω) = Σ_j P_j(iω) e^{−iωτ_j} for ω on an interval: exact polynomials P_j
-    (coefficients highest degree first) and exact delays τ_j ≥ 0.
+    """f(σ + iω) = Σ_j P_j(σ + iω) e^{−στ_j} e^{−iωτ_j} for ω on an interval: exact
+    polynomials P_j (coefficients highest degree first), exact delays τ_j ≥ 0 and an
+    exact abscissa σ (0: the imaginary axis; the factors e^{−στ_j} are balls).
 
     With Pu + i·Pv = P(iω) and e^{−iωτ} = cos ωτ − i sin ωτ:
     u = Σ Pu cos + Pv sin, v = Σ Pv cos − Pu sin, and for the mean-value boxes
     u' = Σ (Pu' + τPv) cos + (Pv' − τPu) sin, v' = Σ (Pv' − τPu) cos − (Pu' + τPv) sin.
     """
 
-    def __init__(self, terms: Sequence[tuple[Sequence, object]]) -> None:
+    def __init__(self, terms: Sequence[tuple[Sequence, object]], sigma=0) -> None:
+        self.sigma = Fraction(sigma)
         self.terms = []
         for coeffs, tau in terms:
+            coeffs = shift_poly(coeffs, self.sigma) if self.sigma else coeffs
             pu, pv = _axis_parts(coeffs)
             tau = Fraction(tau)
             du = [k * c for k, c in enumerate(pu)][1:] or [Fraction(0)]
@@ -116,19 +130,25 @@ class QuasiAxisPath:
 
     def _polys(self, B: Backend):
         key = (B.name, B.bits)
-        if key not in self._cache:
-            self._cache[key] = [(tuple(B.poly(c) for c in t[:4]), B.num(t[4]), t[4])
-                                for t in self.terms]
+        if key not in self._cache:  # e^{−στ} scales the term on the line Re λ = σ
+            self._cache[key] = [
+                (tuple(B.poly(c) for c in t[:4]), B.num(t[4]), t[4],
+                 B.exp(B.num(-self.sigma * t[4])) if self.sigma and t[4] else None)
+                for t in self.terms]
         return self._cache[key]
 
     def _eval(self, B: Backend, x, derivative: bool):
         u = v = B.num(Fraction(0))
-        for (pu, pv, du, dv), tau, exact_tau in self._polys(B):
+        for (pu, pv, du, dv), tau, exact_tau, scale in self._polys(B):
             a, b = B.peval(pu, x), B.peval(pv, x)
+            if scale is not None:
+                a, b = a * scale, b * scale
             if exact_tau:
                 c, s = B.cos(x * tau), B.sin(x * tau)
             if derivative:
                 da, db = B.peval(du, x), B.peval(dv, x)
+                if scale is not None:
+                    da, db = da * scale, db * scale
                 if exact_tau:
                     p, q = da + tau * b, db - tau * a
                     u, v = u + p * c + q * s, v + q * c - p * s
@@ -155,7 +175,7 @@ class QuasiAxisPath:
         for pu, pv, _, _, tau in self.terms:
             p = (np.polynomial.polynomial.polyval(w, [float(c) for c in pu])
                  + 1j * np.polynomial.polynomial.polyval(w, [float(c) for c in pv]))
-            out += p * np.exp(-1j * w * float(tau))
+            out += p * np.exp(-1j * w * float(tau) - float(self.sigma * tau))
         return out
 
 

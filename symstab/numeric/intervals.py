@@ -76,6 +76,9 @@ class Backend:
     def cos(self, x):  # pragma: no cover - interface
         raise NotImplementedError
 
+    def exp(self, x):  # pragma: no cover - interface
+        raise NotImplementedError
+
     def sin(self, x):  # pragma: no cover - interface
         raise NotImplementedError
 
@@ -140,6 +143,9 @@ class _Flint(Backend):
     def cos(self, x):
         return x.cos()
 
+    def exp(self, x):
+        return x.exp()
+
     def sin(self, x):
         return x.sin()
 
@@ -202,6 +208,9 @@ class _Mpmath(Backend):
 
     def cos(self, x):
         return self.iv.cos(x)
+
+    def exp(self, x):
+        return self.iv.exp(x)
 
     def sin(self, x):
         return self.iv.sin(x)
