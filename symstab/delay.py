@@ -244,7 +244,7 @@ class Roots(_Rendered):
     ----------
     quasi : QuasiPolynomial
     roots : tuple of mpmath.mpc
-        Refined by Newton's method to ``dps`` digits (|f| checked), by decreasing real
+        Refined by Newton's method to ``dps`` digits (the residual checked), by decreasing real
         part; conjugates both listed.
     dps : int
     right : int
