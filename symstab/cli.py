@@ -128,6 +128,9 @@ def _frequency(args, at) -> None:
     elif args.command == "delay":
         from . import delay
 
+        if args.tau is not None:
+            at = dict(at or {})
+            at["tau"] = args.tau
         if args.intervals:
             result = delay.delay_intervals(args.input, args.intervals, args.var, at=at,
                                            tau_max=args.tau_max)
@@ -183,6 +186,7 @@ def build_parser() -> argparse.ArgumentParser:
                              help="stability intervals in the delay TAU (a symbol)")
             cmd.add_argument("--tau-max", type=float, help="follow switches up to here")
             cmd.add_argument("--roots", type=int, metavar="N", help="the N rightmost roots")
+            cmd.add_argument("--tau", help="value of the delay symbol tau (like --at tau=...)")
             cmd.add_argument("--dps", type=int, help="digits of the roots")
         if name in ("nyquist", "margins", "interlacing", "delay"):
             cmd.add_argument("--plot", metavar="FILE", help="save a figure")

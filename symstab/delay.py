@@ -273,7 +273,8 @@ class Roots(_Rendered):
 
 
 def roots(f: object, var: str | sp.Symbol | None = None, *, count: int = 6,
-          dps: int = 30, at: Mapping | None = None, N: int = 48) -> Roots:
+          region: float | None = None, dps: int = 30, at: Mapping | None = None,
+          N: int = 48) -> Roots:
     """The rightmost roots of a retarded quasi-polynomial, to ``dps`` digits.
 
     Initial approximations from a Chebyshev collocation of the delay equation
@@ -287,6 +288,9 @@ def roots(f: object, var: str | sp.Symbol | None = None, *, count: int = 6,
     var : str or Symbol, optional
     count : int
         How many rightmost roots (conjugates counted separately).
+    region : float, optional
+        Instead of ``count``: every root with Re λ > ``region`` (their number is the
+        certified count on that line).
     dps : int
         Digits of the refined roots.
     at : mapping, optional
@@ -337,6 +341,17 @@ def roots(f: object, var: str | sp.Symbol | None = None, *, count: int = 6,
         if all(abs(z - w) > ctx.mpf(10) ** (-dps // 2) for w in found):
             found.append(z)
     found.sort(key=lambda z: (-float(z.real), float(z.imag)))
+    if region is not None:  # every root right of the given line, however many
+        sigma = Fraction(region).limit_denominator(10**9)
+        want = roots_right_of(q, sigma)
+        if want > len(guesses):
+            return roots(q, count=want, dps=dps, N=2 * N, region=region)
+        keep = [z for z in found if float(z.real) > sigma]
+        ctx.dps = dps
+        right = mikhailov(q).right if len(q.terms) > 1 else \
+            inertia_of_coefficients(q.terms[0][1])[0].right
+        return Roots(q, tuple(ctx.mpc(z) for z in keep), dps, right, len(keep) == want,
+                     sigma)
     # a line Re λ = σ below the roots reported and above the next one found
     keep = found[:count]
     while len(keep) < len(found) and abs(found[len(keep)].real - keep[-1].real) < 1e-12:

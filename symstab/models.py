@@ -141,6 +141,13 @@ class QuasiPolynomial:
         return as_quasi_polynomial(f, var, at=at)
 
     @classmethod
+    def from_form2(cls, a, b, *, var="lambda") -> QuasiPolynomial:
+        """The paper's form (2); see :func:`symstab.parse.quasi_from_form2`."""
+        from .parse import quasi_from_form2
+
+        return quasi_from_form2(a, b, var=var)
+
+    @classmethod
     def from_matrices(cls, A0, delayed, *, var="lambda") -> QuasiPolynomial:
         """det(λE − A0 − Σ A_j e^{−λτ_j}); see :func:`symstab.parse.quasi_from_matrices`."""
         from .parse import quasi_from_matrices

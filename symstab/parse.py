@@ -41,7 +41,7 @@ from .models import Polynomial, QuasiPolynomial, TransferFunction
 
 __all__ = ["parse_expr", "as_polynomial", "as_expr", "as_symbol", "as_matrix", "coerce_number",
            "Parsed", "as_transfer_function",
-           "as_quasi_polynomial", "quasi_from_matrices"]
+           "as_quasi_polynomial", "quasi_from_matrices", "quasi_from_form2"]
 
 MAX_LENGTH = 100_000
 MAX_EXPONENT = 10_000
@@ -741,3 +741,49 @@ def quasi_from_matrices(A0: object, delayed: Sequence[tuple[object, object]], *,
     expr = det.subs({z: sp.exp(-t * x) for z, t in zip(zs, taus, strict=True)})
     q = as_quasi_polynomial(expr, x)
     return QuasiPolynomial(q.terms, q.var, floats)
+
+
+def quasi_from_form2(a: Sequence, b: Mapping[int, Sequence[tuple[object, object]]], *,
+                     var: str | sp.Symbol = "lambda") -> QuasiPolynomial:
+    """The paper's form (2): f(λ) = λ^n + Σ_{k<n} λ^k (a_k + Σ_j b_{k,j} e^{−λτ_{k,j}}).
+
+    Parameters
+    ----------
+    a : sequence
+        a_0, a_1, …, a_{n−1} (**lowest degree first**, as the paper indexes them); n is
+        ``len(a)``.
+    b : mapping
+        k ↦ [(b_{k,j}, τ_{k,j}), …] for the delayed terms of y^(k) (k < n).
+    var : str or Symbol
+
+    Returns
+    -------
+    QuasiPolynomial
+
+    Examples
+    --------
+    >>> q = quasi_from_form2([1, "0.5"], {0: [("0.6", 2)]})  # y'' + 0.5y' + y + 0.6y(t-2)
+    >>> str(q.as_expr())
+    'lambda**2 + lambda/2 + 1 + 3*exp(-2*lambda)/5'
+    """
+    x = as_symbol(var)
+    n = len(a)
+    if n < 1:
+        raise DegenerateError("form (2) needs at least a_0", value=a)
+    expr = x**n
+    floats = False
+    for k, ak in enumerate(a):
+        c, fl = coerce_number(ak)
+        floats |= fl
+        expr += c * x**k
+    for k, items in b.items():
+        if not 0 <= int(k) < n:
+            raise InputError(f"b_k needs 0 <= k < n = {n}, got k = {k} (a delayed top "
+                             "derivative makes the equation neutral)", value=b)
+        for bk, tau in items:
+            c, fl1 = coerce_number(bk)
+            t, fl2 = coerce_number(tau)
+            floats |= fl1 or fl2
+            expr += c * x ** int(k) * sp.exp(-t * x)
+    q = as_quasi_polynomial(expr, x)
+    return QuasiPolynomial(q.terms, q.var, floats or q.floats_converted)

@@ -128,3 +128,19 @@ def test_mikhailov_count_equals_the_verified_roots_in_the_right_half_plane(f):
         return  # a root on the axis (or a critical configuration): reported, not counted
     assert r.verified
     assert sum(1 for z in r.roots if z.real > 0) == count == r.right
+
+
+def test_roots_in_a_region_and_form_2():
+    r = symstab.roots("s + exp(-s)", region=-2.5, dps=20)
+    assert len(r.roots) == 4 and r.verified  # W_0, W_-1, W_1, W_-2 of -1
+    from symstab.parse import quasi_from_form2
+
+    q = quasi_from_form2([1, "0.5"], {0: [("0.6", 2)]})
+    assert symstab.mikhailov(q).right == 2  # y'' + 0.5y' + y + 0.6y(t - 2): unstable
+
+
+def test_cli_tau_option(capsys):
+    from symstab.cli import main
+
+    assert main(["delay", "s + exp(-s tau)", "--var", "s", "--tau", "1.5"]) == 0
+    assert "asymptotically stable" in capsys.readouterr().out
