@@ -56,21 +56,37 @@ def _numeric(f: object, var, at: Values, what: str) -> Polynomial:
     return p
 
 
+def _frac(c) -> Fraction:
+    """An exact sympy number (or int) as a Fraction."""
+    q = sp.Rational(c)
+    return Fraction(int(q.p), int(q.q))
+
+
 def _fractions(p: Polynomial) -> list[Fraction]:
-    out = []
-    for c in p.coeffs:
-        q = sp.Rational(c)
-        out.append(Fraction(int(q.p), int(q.q)))
-    return out
+    return [_frac(c) for c in p.coeffs]
+
+
+def _quasi_fractions(q: QuasiPolynomial):
+    """(P0, [(P_j, τ_j), …]) of a numeric quasi-polynomial, as Fractions."""
+    P0 = [_frac(c) for c in q.terms[0][1]]
+    return P0, [([_frac(c) for c in cs], _frac(t)) for t, cs in q.terms[1:]]
+
+
+def _loop(W, var, gain, delay):
+    """(tf, K, M, K·N, τ) of an open loop K·W·e^{−λτ}, exact (for nyquist and margins)."""
+    tf = as_transfer_function(W, var, delay=delay)
+    K, _ = coerce_number(gain)
+    if not K.is_Rational:
+        raise InputError(f"gain must be a number, got {gain!r}", value=gain)
+    Kf = _frac(K)
+    return (tf, K, [_frac(c) for c in tf.den], [Kf * _frac(c) for c in tf.num],
+            _frac(tf.delay))
 
 
 def _uv(p: Polynomial) -> tuple[sp.Poly, sp.Poly]:
     """u(ω), v(ω) with p(iω) = u + i·v, exact polynomials in ω."""
     u, v = _axis_parts(_fractions(p))
-    def poly(c):
-        return sp.Poly([sp.Rational(x.numerator, x.denominator) for x in reversed(c)],
-                       OMEGA, domain=sp.QQ)
-    return poly(u), poly(v)
+    return _qpoly(u), _qpoly(v)
 
 
 def _integer_poly(q: sp.Poly) -> sp.Poly:
@@ -131,8 +147,7 @@ def _polynomial_count(coeffs: list[Fraction], use_flint) -> ArgumentCertificate:
     _, factors = poly.sqf_list()
     if len(factors) == 1 and factors[0][1] == 1:
         return argument_increment(finitized_axis(coeffs), use_flint=use_flint)
-    certs = [(argument_increment(finitized_axis([Fraction(int(c.p), int(c.q))
-                                                 for c in f.all_coeffs()]),
+    certs = [(argument_increment(finitized_axis([_frac(c) for c in f.all_coeffs()]),
                                  use_flint=use_flint), m) for f, m in factors if f.degree() > 0]
     quarters = sum(m * c.quarters for c, m in certs)
     return ArgumentCertificate(
@@ -354,11 +369,7 @@ def _mikhailov_quasi(q: QuasiPolynomial, method: str, finitized: bool, omega_max
     if method not in ("auto", "certified", "ode", "epsilon"):
         raise InputError(f"method {method!r} is for polynomials; quasi-polynomials use "
                          "certified, ode or epsilon", value=method)
-    def fr(c):
-        r = sp.Rational(c)
-        return Fraction(int(r.p), int(r.q))
-    P0 = [fr(c) for c in q.terms[0][1]]
-    delayed = [([fr(c) for c in cs], fr(t)) for t, cs in q.terms[1:]]
+    P0, delayed = _quasi_fractions(q)
     if sum(p[-1] for p, _ in delayed) + P0[-1] == 0:
         raise PrecisionError("f(0) = 0: lambda = 0 is a root on the imaginary axis, and the "
                              "count is undefined there", value=q)
@@ -542,12 +553,8 @@ def roots_right_of(q: QuasiPolynomial, sigma, use_flint: bool | None = None) -> 
     >>> roots_right_of(as_quasi_polynomial("s + exp(-s)"), -1)   # W_0(−1) pair: Re −0.318
     2
     """
-    def fr(c):
-        r = sp.Rational(c)
-        return Fraction(int(r.p), int(r.q))
     sigma = Fraction(sigma)
-    P0 = [fr(c) for c in q.terms[0][1]]
-    delayed = [([fr(c) for c in cs], fr(t)) for t, cs in q.terms[1:]]
+    P0, delayed = _quasi_fractions(q)
     n = q.degree
     if not delayed:
         from .numeric.argument import shift_poly
@@ -674,19 +681,12 @@ def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
     >>> r.open_loop_axis, r.indentation, r.closed_loop_right
     ((1,), 'right', 0)
     """
-    tf = as_transfer_function(W, var, delay=delay)
-    K, _ = coerce_number(gain)
-    if not K.is_Rational:
-        raise InputError(f"gain must be a number, got {gain!r}", value=gain)
-    Kf = Fraction(int(K.p), int(K.q))
-    M = [Fraction(int(c.p), int(c.q)) for c in tf.den]
-    KN = [Kf * Fraction(int(c.p), int(c.q)) for c in tf.num]
+    tf, K, M, KN, tau = _loop(W, var, gain, delay)
     x = tf.var
     den = _poly_of(M, x)
     inertia_m, _ = inertia_of_coefficients(den.coeffs)
     k = inertia_m.right
     open_axis = axis_frequencies(den)
-    tau = Fraction(int(tf.delay.p), int(tf.delay.q))
     samples = _nyquist_samples(tf, K)
     omega_cut = None
     if tau == 0:
@@ -758,7 +758,7 @@ class _Phase:
         A = sp.Poly(sp.expand(sp.I**d * G.as_expr().subs(OMEGA, -sp.I * x)), x)
         P0, rem = P.div(A.set_domain(sp.QQ))
         assert rem.is_zero
-        self.p0 = [Fraction(int(c.p), int(c.q)) for c in P0.all_coeffs()]
+        self.p0 = [_frac(c) for c in P0.all_coeffs()]
         self.start = d + (0 if _lowest_sign(G) > 0 else 2) + (0 if self.p0[-1] > 0 else 2)
         self.jumps = [(r, m) for f, m in G.sqf_list()[1] for r in _nonnegative_roots(f)
                       if r.lo > 0 or r.value != 0]
@@ -812,14 +812,9 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
     """
     import mpmath
 
-    tf = as_transfer_function(W, var, delay=delay)
-    K, _ = coerce_number(gain)
-    if not K.is_Rational or K == 0:
+    tf, K, M, KN, tau = _loop(W, var, gain, delay)
+    if K == 0:
         raise InputError(f"gain must be a non-zero number, got {gain!r}", value=gain)
-    Kf = Fraction(int(K.p), int(K.q))
-    M = [Fraction(int(c.p), int(c.q)) for c in tf.den]
-    KN = [Kf * Fraction(int(c.p), int(c.q)) for c in tf.num]
-    tau = Fraction(int(tf.delay.p), int(tf.delay.q))
     ctx = mpmath.mp.clone()
     ctx.dps = digits + 25
     mu, mv = (_qpoly(c) for c in _axis_parts(M))

@@ -82,9 +82,14 @@ def _certificate_rows(c) -> list[str]:
             rf"margin & {c.margin:.3g} \\"]
 
 
+def _two_column(rows: list[str]) -> str:
+    """A booktabs ``ll`` table of label & value rows (each ending in \\)."""
+    return "\n".join([r"\begin{tabular}{ll}", r"\toprule", *rows, r"\bottomrule",
+                      r"\end{tabular}"])
+
+
 def _certificate(c) -> str:
-    return "\n".join([r"\begin{tabular}{ll}", r"\toprule", *_certificate_rows(c),
-                      r"\bottomrule", r"\end{tabular}"])
+    return _two_column(_certificate_rows(c))
 
 
 def _mikhailov(m) -> str:
@@ -98,8 +103,7 @@ def _mikhailov(m) -> str:
     if m.certificate is not None:
         rows += _certificate_rows(m.certificate)
     rows.append(rf"verdict & {m.verdict} \\")
-    return "\n".join([r"\begin{tabular}{ll}", r"\toprule", *rows, r"\bottomrule",
-                      r"\end{tabular}"])
+    return _two_column(rows)
 
 
 def _interlacing(r) -> str:
@@ -131,8 +135,7 @@ def _nyquist(r) -> str:
     if r.certificate is not None:
         rows += _certificate_rows(r.certificate)
     rows.append(rf"verdict & {r.verdict} \\")
-    return "\n".join([r"\begin{tabular}{ll}", r"\toprule", *rows, r"\bottomrule",
-                      r"\end{tabular}"])
+    return _two_column(rows)
 
 
 def _margins(m) -> str:

@@ -118,10 +118,13 @@ def _interlacing(r) -> str:
     return "\n".join(out)
 
 
+def _loop(r) -> str:
+    """K·W as typed: the gain shown only when it is not 1."""
+    return f"{_s(r.gain)}*({r.open_loop})" if r.gain != 1 else str(r.open_loop)
+
+
 def _nyquist(r) -> str:
-    tf = r.open_loop
-    loop = f"{_s(r.gain)}*({tf})" if r.gain != 1 else str(tf)
-    out = [f"Nyquist criterion for the loop {loop} (unit negative feedback)",
+    out = [f"Nyquist criterion for the loop {_loop(r)} (unit negative feedback)",
            f"open-loop poles in the right half-plane: k = {r.open_loop_right}"]
     if r.open_loop_axis:
         out.append("open-loop poles on the axis at omega = "
@@ -145,9 +148,7 @@ def _nyquist(r) -> str:
 
 
 def _margins(m) -> str:
-    tf = m.open_loop
-    loop = f"{_s(m.gain)}*({tf})" if m.gain != 1 else str(tf)
-    out = [f"margins of the loop {loop}"]
+    out = [f"margins of the loop {_loop(m)}"]
     rows = [["gain crossover", f"{w:.{m.digits}g}", f"phase margin {pm:.6f} deg (unwrapped)"]
             for w, pm in zip(m.gain_crossovers, m.phase_margins, strict=True)]
     rows += [["phase crossover", f"{w:.{m.digits}g}",
