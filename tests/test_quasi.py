@@ -114,14 +114,16 @@ def test_paper_figure_3_pair():
     assert unstable.verdict is symstab.Verdict.UNSTABLE and unstable.right == 2
 
 
-@pytest.mark.parametrize("tau", ["0.5", "2", "5", "10"])
-def test_epsilon_cut_off_agrees_where_it_answers(tau):
+@pytest.mark.parametrize("tau, answers", [("0.5", True), ("2", True), ("5", True),
+                                          ("10", False)])
+def test_epsilon_cut_off_agrees_where_it_answers(tau, answers):
     f = "s^2 + 0.5 s + 1 + 0.6 exp(-s*tau)"
     cert = symstab.mikhailov(f, "s", at={"tau": tau})
     try:
         eps = symstab.mikhailov(f, "s", at={"tau": tau}, method="epsilon")
     except PrecisionError:
-        return  # it may decline; it must not disagree
+        assert not answers  # it may decline where it is unsure; it must not disagree
+        return
     assert (eps.turns, eps.right) == (cert.turns, cert.right)
     assert eps.certificate.method == "epsilon" and abs(eps.certificate.turns[0] - eps.turns) < 0.25
 
