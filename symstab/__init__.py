@@ -20,6 +20,7 @@ from .errors import (
 from .frequency import interlacing, margins, mikhailov, nyquist
 from .models import Polynomial, QuasiPolynomial, TransferFunction
 from .parse import as_polynomial, parse_expr
+from .periodic import Floquet, Monodromy, PeriodicSystem, floquet, monodromy, periodic_system
 from .results import (
     ArgumentCertificate,
     Conditions,
@@ -55,6 +56,12 @@ __all__ = [
     "roots",
     "spectral_abscissa",
     "Roots",
+    "monodromy",
+    "floquet",
+    "periodic_system",
+    "Monodromy",
+    "Floquet",
+    "PeriodicSystem",
     "parse_expr",
     "as_polynomial",
     "Polynomial",

@@ -33,8 +33,9 @@ from ..errors import PrecisionError
 from ..results import ArgumentCertificate
 from .intervals import Backend, backend
 
-__all__ = ["PolynomialPath", "QuasiAxisPath", "Chain", "FinitizedAxis", "finitized_axis",
-           "imaginary_axis", "reversed_axis", "finitized_polynomial", "argument_increment"]
+__all__ = ["PolynomialPath", "QuasiAxisPath", "CirclePath", "disc_count", "Chain",
+           "FinitizedAxis", "finitized_axis", "imaginary_axis", "reversed_axis",
+           "finitized_polynomial", "argument_increment"]
 
 
 class PolynomialPath:
@@ -177,6 +178,90 @@ class QuasiAxisPath:
                  + 1j * np.polynomial.polynomial.polyval(w, [float(c) for c in pv]))
             out += p * np.exp(-1j * w * float(tau) - float(self.sigma * tau))
         return out
+
+
+class CirclePath:
+    """f(ρ) on the upper half of the circle |ρ| = r: ρ = r·e^{iπs}, s ∈ [0, 1], for a
+    polynomial with exact real coefficients (highest degree first) and an exact radius.
+
+    Boxes by the mean-value form with d/ds f = iπρ f'(ρ), ρ and f evaluated by complex
+    Horner in balls.  At s = 0 and s = 1 (ρ = ±r) the values are exact rationals with a
+    zero imaginary part, so the increment along the half circle is an exact number of
+    quarter turns; by conjugate symmetry the whole circle turns twice as much.
+    """
+
+    def __init__(self, coeffs: Sequence, r=1) -> None:
+        self.coeffs = [Fraction(c) for c in coeffs]
+        n = len(self.coeffs) - 1
+        self.dcoeffs = [(n - k) * c for k, c in enumerate(self.coeffs[:-1])] or [Fraction(0)]
+        self.r = Fraction(r)
+        self._cache: dict = {}
+
+    def exact(self, rho: Fraction) -> Fraction:
+        acc = Fraction(0)
+        for c in self.coeffs:
+            acc = acc * rho + c
+        return acc
+
+    def _horner(self, B: Backend, coeffs, x, y):
+        U, V = B.num(coeffs[0]), B.num(Fraction(0))
+        for c in coeffs[1:]:
+            U, V = U * x - V * y + B.num(c), U * y + V * x
+        return U, V
+
+    def _point(self, B: Backend, s):
+        angle = B.pi() * s
+        rr = B.num(self.r)
+        return rr * B.cos(angle), rr * B.sin(angle)
+
+    def value(self, B: Backend, t: Fraction):
+        if t == 0 or t == 1:
+            return B.num(self.exact(self.r if t == 0 else -self.r)), B.num(Fraction(0))
+        x, y = self._point(B, B.num(t))
+        return self._horner(B, self.coeffs, x, y)
+
+    def enclose(self, B: Backend, lo: Fraction, hi: Fraction):
+        c, h = (lo + hi) / 2, (hi - lo) / 2
+        u0, v0 = self.value(B, c)
+        x, y = self._point(B, B.hull(lo, hi))
+        P, Q = self._horner(B, self.dcoeffs, x, y)
+        pi = B.pi()
+        du, dv = -pi * (x * Q + y * P), pi * (x * P - y * Q)   # iπρ f'(ρ)
+        dev = B.hull(-h, h)
+        return u0 + du * dev, v0 + dv * dev
+
+    def floats(self, s: np.ndarray) -> np.ndarray:
+        rho = float(self.r) * np.exp(1j * np.pi * s)
+        return np.polyval([float(c) for c in self.coeffs], rho)
+
+
+def disc_count(coeffs: Sequence, r=1, *, bits: int = 53, use_flint: bool | None = None,
+               max_bits: int = 1024) -> tuple[int, ArgumentCertificate]:
+    """The number of roots with |ρ| < r of a real polynomial (exact coefficients, highest
+    degree first) by the certified argument principle on |ρ| = r, and its certificate.
+
+    Raises :class:`~symstab.errors.PrecisionError` when a root lies on the circle (exactly
+    at ±r, detected exactly, or within rounding of it).
+
+    >>> disc_count([1, 0, Fraction(-1, 4)])[0]          # ρ² − 1/4: both roots inside
+    2
+    >>> disc_count([1, -3, 2], r=Fraction(3, 2))[0]     # roots 1 and 2
+    1
+    """
+    path = CirclePath(coeffs, r)
+    for end in (path.r, -path.r):
+        if path.exact(end) == 0:
+            raise PrecisionError(f"a root lies on the circle |ρ| = {path.r}: ρ = {end}",
+                                 value=end)
+    try:
+        cert = argument_increment(path, 0, 1, bits=bits, use_flint=use_flint,
+                                  max_bits=max_bits)
+    except PrecisionError as err:
+        raise PrecisionError(f"a root lies on the circle |ρ| = {float(path.r):.17g} or within "
+                             f"rounding of it ({err})", value=path.r) from None
+    if cert.quarters % 2:
+        raise AssertionError("half-circle increment must be a whole number of half turns")
+    return cert.quarters // 2, cert
 
 
 def reversed_axis(coeffs: Sequence) -> PolynomialPath:

@@ -1,8 +1,12 @@
 """Monodromy matrices of periodic linear systems dx/dt = A(t)x (P10).
 
-The paper's fixed-step methods (Euler, classical Runge–Kutta), scipy's DOP853 (optional),
-and mpmath's Taylor integrator at ``dps`` digits for verification.  Every method
-returns an error estimate from two resolutions (or two tolerances).
+Chebyshev spectral collocation of the fundamental matrix (the default: on each piece of
+[0, T] the solution is a polynomial at Chebyshev points, solved as one linear system;
+nodes are doubled and pieces split until the Chebyshev tail is below the tolerance), the
+paper's fixed-step methods (Euler, classical Runge–Kutta), scipy's DOP853 (optional),
+and mpmath's Taylor integrator at ``dps`` digits for verification.  Every method returns
+an error estimate: the Chebyshev tail, or the difference of two resolutions (or two
+tolerances).
 """
 
 from __future__ import annotations
@@ -11,7 +15,84 @@ from collections.abc import Callable
 
 import numpy as np
 
-__all__ = ["monodromy_matrix"]
+from .spectral import chebyshev
+
+__all__ = ["monodromy_matrix", "sample"]
+
+
+def sample(A: Callable, ts: np.ndarray, n: int) -> np.ndarray:
+    """A(t) at every t of ``ts`` as an array of shape (len(ts), n, n); uses ``A.batch``
+    when the callable provides a vectorised form."""
+    batch = getattr(A, "batch", None)
+    if batch is not None:
+        return batch(ts)
+    return np.array([np.asarray(A(float(t)), dtype=float).reshape(n, n) for t in ts])
+
+
+def _chebyshev_coefficients(values: np.ndarray) -> np.ndarray:
+    """Chebyshev coefficients of the interpolant of values at x_j = cos(πj/N) (axis 0)."""
+    N = values.shape[0] - 1
+    ext = np.concatenate([values, values[N - 1:0:-1]], axis=0)
+    c = np.real(np.fft.fft(ext, axis=0))[: N + 1] / N
+    c[0] /= 2
+    c[N] /= 2
+    return c
+
+
+_CHEB: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+
+
+def _piece(A: Callable, a: float, b: float, n: int, N: int) -> tuple[np.ndarray, float]:
+    """X(b) with X' = A(t)X, X(a) = E by collocation at N + 1 Chebyshev points, and the
+    size of the last Chebyshev coefficients of X (relative to max |X|)."""
+    if N not in _CHEB:
+        _CHEB[N] = chebyshev(N)
+    x, D = _CHEB[N]
+    ts = a + (b - a) * (x + 1) / 2          # ts[0] = b, ts[N] = a
+    At = sample(A, ts[:N], n)
+    Dt = D * (2 / (b - a))
+    M = np.kron(Dt[:N, :N], np.eye(n))
+    idx = np.arange(N)
+    for j in idx:
+        M[j * n:(j + 1) * n, j * n:(j + 1) * n] -= At[j]
+    rhs = -np.kron(Dt[:N, N][:, None], np.eye(n))   # the known X(a) = E moved right
+    X = np.linalg.solve(M, rhs).reshape(N, n, n)
+    values = np.concatenate([X, np.eye(n)[None]], axis=0)
+    c = _chebyshev_coefficients(values)
+    scale = max(float(np.max(np.abs(values))), 1.0)
+    tail = float(np.max(np.abs(c[-3:]))) / scale
+    return X[0], tail + 10 * N * np.finfo(float).eps  # + the solve's rounding (relative)
+
+
+def _collocation(A: Callable, T: float, n: int, tol: float, nodes: int | None,
+                 max_nodes: int = 64, max_pieces: int = 4096) -> tuple[np.ndarray, float]:
+    start = nodes or 16
+    stack = [(0.0, float(T))]
+    X = np.eye(n)
+    err = 0.0
+    pieces = 0
+    while stack:
+        a, b = stack.pop()
+        N = start
+        while True:
+            Xp, tail = _piece(A, a, b, n, N)
+            if tail <= tol or nodes is not None or N >= max_nodes:
+                break
+            N *= 2
+        if tail > tol and nodes is None:
+            pieces += 1
+            if pieces > max_pieces:
+                raise ValueError("collocation does not converge: A(t) is not smooth enough, "
+                                 "or the tolerance is below rounding")
+            mid = (a + b) / 2
+            stack += [(mid, b), (a, mid)]
+            continue
+        # error of the product: the new factor's error times the accumulated matrix
+        err = err * float(np.max(np.abs(Xp))) + tail * float(np.max(np.abs(Xp))) * float(
+            np.max(np.abs(X)))
+        X = Xp @ X
+    rounding = 1e-15 * n * float(np.max(np.abs(X)))
+    return X, max(err, rounding)
 
 
 def _fixed(A: Callable, T: float, n: int, steps: int, method: str) -> np.ndarray:
@@ -45,26 +126,33 @@ def _dop853(A: Callable, T: float, n: int, rtol: float) -> np.ndarray:
 def _mp(A_mp: Callable, T, n: int, dps: int):
     import mpmath
 
-    ctx = mpmath.mp.clone()
-    ctx.dps = dps
+    ctx = mpmath.mp  # at dps digits for the whole integration (mpmath's functions read it)
     cols = []
-    for j in range(n):
-        e = [ctx.mpf(1) if i == j else ctx.mpf(0) for i in range(n)]
-        f = ctx.odefun(lambda t, y: list(A_mp(ctx, t) * ctx.matrix(y)), 0, e)
-        cols.append(f(ctx.mpf(T)))
+    with mpmath.workdps(dps):
+        T = T(ctx) if callable(T) else ctx.mpf(T)
+        for j in range(n):
+            e = [ctx.mpf(1) if i == j else ctx.mpf(0) for i in range(n)]
+            f = ctx.odefun(lambda t, y: list(A_mp(ctx, t) * ctx.matrix(y)), 0, e)
+            cols.append(f(T))
     return np.array([[float(cols[j][i]) for j in range(n)] for i in range(n)]), cols
 
 
-def monodromy_matrix(A: Callable, T: float, n: int, *, method: str = "rk4",
+def monodromy_matrix(A: Callable, T: float, n: int, *, method: str = "collocation",
                      steps: int = 1000, rtol: float = 1e-12, dps: int = 30,
+                     nodes: int | None = None,
                      A_mp: Callable | None = None) -> tuple[np.ndarray, float]:
     """(X(T), error estimate) for X' = A(t)X, X(0) = E.
 
-    ``euler`` and ``rk4`` compare ``steps`` with ``2·steps`` (the estimate is the
+    ``collocation`` (default) solves on pieces of [0, T] with 16, 32, 64 Chebyshev
+    nodes (or exactly ``nodes``), splitting pieces until the relative Chebyshev tail is
+    below ``rtol``; the estimate is that tail propagated through the product.  ``euler``
+    and ``rk4`` compare ``steps`` with ``2·steps`` (the estimate is the
     difference scaled by the method's order); ``dop853`` compares 100·rtol with rtol;
     ``mp`` integrates at ``dps`` and ``dps + 10`` digits (``A_mp(ctx, t)`` an mpmath
     matrix).
     """
+    if method == "collocation":
+        return _collocation(A, T, n, rtol, nodes)
     if method in ("euler", "rk4"):
         X1 = _fixed(A, T, n, steps, method)
         X2 = _fixed(A, T, n, 2 * steps, method)

@@ -7,6 +7,7 @@ import enum
 from fractions import Fraction
 from typing import Any
 
+import numpy as np
 import sympy as sp
 
 __all__ = ["render", "value"]
@@ -16,6 +17,12 @@ def value(x: Any) -> Any:
     """A JSON-safe form of x: sympy objects as strings, containers recursively."""
     if isinstance(x, bool | int | float | str) or x is None:
         return x
+    if isinstance(x, complex):
+        return {"re": x.real, "im": x.imag}
+    if isinstance(x, np.ndarray):
+        return value(x.tolist())
+    if isinstance(x, np.generic):
+        return value(x.item())
     if isinstance(x, enum.Enum):
         return x.name.lower()
     if isinstance(x, sp.Integer):

@@ -172,6 +172,29 @@ def _roots(r) -> str:
     return "\n".join(lines)
 
 
+def _complex(z: complex) -> str:
+    return f"{z.real:.10g} {'+' if z.imag >= 0 else '-'} {abs(z.imag):.10g}i"
+
+
+def _monodromy(m) -> str:
+    B = m.matrix
+    body = r" \\ ".join(" & ".join(f"{x:.10g}" for x in row) for row in B)
+    return rf"$B = \begin{{pmatrix}} {body} \end{{pmatrix}}$ (error $\approx {m.error:.1e}$)"
+
+
+def _floquet(f) -> str:
+    lines = [r"\begin{tabular}{lrr}", r"\toprule",
+             r"multiplier $\rho$ & $|\rho|$ & error estimate \\", r"\midrule"]
+    for r, d in zip(f.multipliers, f.errors, strict=True):
+        lines.append(rf"${_complex(r)}$ & {abs(r):.10g} & {d:.1e} \\")
+    lines.append(r"\midrule")
+    if f.winding is not None:
+        lines.append(rf"roots inside $|\rho| = 1$ (winding) & {f.winding} & \\")
+    lines += [rf"verdict & \multicolumn{{2}}{{r}}{{{f.verdict}}} \\", r"\bottomrule",
+              r"\end{tabular}"]
+    return "\n".join(lines)
+
+
 def render(obj) -> str:
     """The LaTeX fragment of a result object (or a sympy Set)."""
     if isinstance(obj, sp.Basic):
@@ -181,7 +204,11 @@ def render(obj) -> str:
             "Region2D": _region2d, "Mikhailov": _mikhailov, "Interlacing": _interlacing,
             "ArgumentCertificate": _certificate, "Nyquist": _nyquist,
             "Margins": _margins, "DelayIntervals": _delay_intervals,
-            "Roots": _roots}[kind](obj)
+            "Roots": _roots, "Monodromy": _monodromy, "Floquet": _floquet,
+            **_EXTRA}[kind](obj)
+
+
+_EXTRA: dict = {}
 
 
 def render_inline(obj) -> str:

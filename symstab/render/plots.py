@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 __all__ = ["region2d", "mikhailov", "nyquist", "interlacing", "bode", "hodograph", "save",
-           "save_row", "available", "delay_counts"]
+           "save_row", "available", "delay_counts", "floquet"]
 
 
 def available() -> bool:
@@ -203,4 +203,36 @@ def delay_counts(r, ax=None):
     ax.set_xlabel(f"{r.tau}")
     ax.set_ylabel("roots in the right half-plane")
     ax.set_title(f"stability switches of {r.quasi}", fontsize=9)
+    return ax
+
+
+def floquet(f, ax=None, *, three_d: bool = False):
+    """Fig. 4: the hodograph F(α) = det(B − e^{iα}E), α ∈ [0, 2π], flat (with the origin,
+    which it winds around once per multiplier inside the circle) or as a 3-D curve with
+    z proportional to α (the turns unwound along the axis)."""
+    import numpy as np
+
+    alpha, F = f.hodograph()
+    if three_d:
+        if ax is None:
+            import matplotlib.pyplot as plt
+
+            ax = plt.figure(figsize=(6, 5)).add_subplot(projection="3d")
+        if not hasattr(ax, "zaxis"):
+            raise ValueError("three_d=True needs 3-D axes: add_subplot(projection='3d')")
+        ax.plot(F.real, F.imag, alpha / (2 * np.pi), lw=1.2)
+        ax.plot([0, 0], [0, 0], [0, 1], "k--", lw=0.8)
+        ax.set_zlabel("α / 2π")
+    else:
+        ax = _axes(ax)
+        hodograph(ax, F, label="det(B - exp(i alpha) E)")
+        ax.plot([F[0].real], [F[0].imag], "o", color="C0", ms=4)
+        _origin(ax)
+        ax.legend(loc="best", fontsize=8)
+    ax.set_xlabel("Re")
+    ax.set_ylabel("Im")
+    n = len(f.multipliers)
+    turns = f.winding if f.winding is not None else f.inside
+    ax.set_title(f"{turns} of {n} turns around 0: {f.verdict}\n"
+                 f"spectral radius {f.spectral_radius:.6g}", fontsize=10)
     return ax

@@ -186,6 +186,32 @@ def _roots(r) -> str:
     return "\n".join(out)
 
 
+def _complex(z: complex, digits: int = 10) -> str:
+    return f"{z.real:.{digits}g} {'+' if z.imag >= 0 else '-'} {abs(z.imag):.{digits}g}i"
+
+
+def _monodromy(m) -> str:
+    B = m.matrix
+    rows = [[f"{x:.12g}" for x in row] for row in B]
+    return "\n".join([f"monodromy matrix of {m.system.description}, period {m.period:.12g}",
+                       table(None, rows),
+                       f"method {m.method}, estimated error {m.error:.2g}"])
+
+
+def _floquet(f) -> str:
+    rows = [[_complex(r), f"{abs(r):.12g}", f"{d:.2g}"]
+            for r, d in zip(f.multipliers, f.errors, strict=True)]
+    out = [f"Floquet multipliers of {f.monodromy.system.description}, period "
+           f"{f.monodromy.period:.12g} ({f.monodromy.method}, error {f.monodromy.error:.2g})",
+           table(["multiplier", "|ρ|", "error est."], rows),
+           f"spectral radius: {f.spectral_radius:.12g}"]
+    if f.winding is not None:
+        out.append(f"winding of det(B − ρE) on |ρ| = 1: {f.winding} of {len(f.multipliers)} "
+                   f"roots inside (certified, {f.certificate.pieces.__len__()} pieces)")
+    out.append(f"verdict: {f.verdict} — {f.reason}")
+    return "\n".join(out)
+
+
 def render(obj) -> str:
     """The readable text view of a result object."""
     kind = type(obj).__name__
@@ -193,4 +219,8 @@ def render(obj) -> str:
             "Region2D": _region2d, "Mikhailov": _mikhailov, "Interlacing": _interlacing,
             "ArgumentCertificate": _certificate, "Nyquist": _nyquist,
             "Margins": _margins, "DelayIntervals": _delay_intervals,
-            "Roots": _roots}[kind](obj)
+            "Roots": _roots, "Monodromy": _monodromy, "Floquet": _floquet,
+            **_EXTRA}[kind](obj)
+
+
+_EXTRA: dict = {}

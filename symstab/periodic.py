@@ -1,0 +1,519 @@
+"""Periodic systems (P10): monodromy matrices, Floquet multipliers and their verdict.
+
+dx/dt = A(t)x with T-periodic A(t) is asymptotically stable iff every Floquet multiplier
+(eigenvalue of the monodromy matrix B = X(T), X' = A(t)X, X(0) = E) lies inside the unit
+circle.  B is computed numerically with an error estimate; each multiplier gets a
+perturbation estimate (its eigenvalue condition number times the error of B), and a
+verdict is only given when every multiplier is separated from |ρ| = 1 by more than that
+estimate.  The exception is structural: when ∫₀ᵀ tr A(t) dt = 0 exactly (undamped Hill
+equations), det B = 1, and a 2×2 real B with a non-real pair of multipliers has both of
+them *exactly* on the circle (ρ₂ = ρ̄₁, ρ₁ρ₂ = 1): bounded, marginally stable solutions.
+The paper's alternative, the argument principle for det(B − ρE) along |ρ| = 1, is run
+with the certified engine on the exact characteristic polynomial of the computed B.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import Any
+
+import numpy as np
+import sympy as sp
+
+from .errors import InputError, MatrixShapeError, PrecisionError, VariableError
+from .numeric.argument import disc_count
+from .numeric.monodromy import monodromy_matrix
+from .parse import as_matrix, as_symbol, coerce_number, parse_expr, substitute
+from .results import ArgumentCertificate, Verdict, _Rendered
+
+__all__ = ["Monodromy", "Floquet", "PeriodicSystem", "periodic_system", "monodromy",
+           "floquet", "companion_matrix", "multiplier_verdict"]
+
+METHODS = ("collocation", "euler", "rk4", "dop853", "mp")
+
+
+class _Compiled:
+    """A(t) from a sympy matrix: scalar calls and a vectorised ``batch(ts)``."""
+
+    def __init__(self, M: sp.Matrix, t: sp.Symbol) -> None:
+        self.n = M.rows
+        self._f = sp.lambdify(t, list(M), "numpy")
+        self._mp = sp.lambdify(t, list(M), "mpmath")
+
+    def __call__(self, t: float) -> np.ndarray:
+        return np.array(self._f(t), dtype=float).reshape(self.n, self.n)
+
+    def batch(self, ts: np.ndarray) -> np.ndarray:
+        vals = self._f(ts)
+        out = np.empty((len(ts), self.n * self.n))
+        for k, v in enumerate(vals):
+            out[:, k] = np.broadcast_to(np.asarray(v, dtype=float), ts.shape)
+        return out.reshape(len(ts), self.n, self.n)
+
+    def mp(self, ctx, t):
+        """A(t) as an mpmath matrix (``ctx`` gives the precision)."""
+        vals = self._mp(t)  # mpmath's functions at the caller's working precision
+        n = self.n
+        return ctx.matrix([[ctx.mpf(v) if not isinstance(v, ctx.mpc) else v
+                            for v in vals[i * n:(i + 1) * n]] for i in range(n)])
+
+
+@dataclass(frozen=True)
+class PeriodicSystem:
+    """dx/dt = A(t)x with period T, ready to integrate.
+
+    Attributes
+    ----------
+    A : callable
+        t ↦ A(t) as an n×n float array (with ``batch`` when vectorised).
+    n : int
+    period : float
+    matrix : sympy.Matrix or None
+        The exact A(t) when given symbolically.
+    t : sympy.Symbol or None
+    trace_integral : sympy.Expr or None
+        ∫₀ᵀ tr A(t) dt when known exactly (det B = e^{that}, Liouville).
+    description : str
+    """
+
+    A: Callable
+    n: int
+    period: float
+    matrix: sp.Matrix | None = None
+    t: sp.Symbol | None = None
+    period_exact: sp.Expr | None = None
+    trace_integral: sp.Expr | None = None
+    description: str = ""
+
+
+def companion_matrix(coeffs: Sequence[sp.Expr]) -> sp.Matrix:
+    """The companion system of y^(n) + c_{n−1}y^(n−1) + … + c_0 y = 0 with x = (y, y', …):
+    coefficients highest first, the leading one divided out.
+
+    >>> import sympy as sp
+    >>> t = sp.Symbol("t")
+    >>> companion_matrix([1, 0, 2 - 2 * sp.cos(2 * t)])
+    Matrix([
+    [               0, 1],
+    [2*cos(2*t) - 2, 0]])
+    """
+    lead = coeffs[0]
+    n = len(coeffs) - 1
+    if n < 1:
+        raise InputError("a periodic equation needs order at least 1", value=coeffs)
+    M = sp.zeros(n, n)
+    for i in range(n - 1):
+        M[i, i + 1] = 1
+    for j in range(n):
+        M[n - 1, j] = sp.cancel(-coeffs[n - j] / lead)
+    return M
+
+
+def _period(T: object) -> tuple[float, sp.Expr]:
+    if T is None:
+        raise InputError("the period T is required")
+    value, _ = coerce_number(T)
+    if value.free_symbols or not value.is_real or not value.is_positive:
+        raise InputError(f"the period must be a positive number, got {value}", value=T)
+    return float(value), value
+
+
+def _trace_integral(M: sp.Matrix, t: sp.Symbol, T: sp.Expr) -> sp.Expr | None:
+    """∫₀ᵀ tr A dt exactly when tr A is a constant or a trigonometric polynomial."""
+    tr = sp.expand(M.trace())
+    if t not in tr.free_symbols:
+        return sp.nsimplify(tr * T) if tr.is_Float else tr * T
+    try:
+        terms = sp.Add.make_args(tr)
+        if all(t not in a.free_symbols or isinstance(a.as_independent(t)[1], sp.cos | sp.sin)
+               for a in terms):
+            value = sp.integrate(tr, (t, 0, T))
+            return sp.simplify(value)
+    except Exception:  # pragma: no cover - sympy cannot integrate: no exact Liouville value
+        return None
+    return None
+
+
+def periodic_system(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
+                    var: str | sp.Symbol | None = None,
+                    at: dict | None = None) -> PeriodicSystem:
+    """Read dx/dt = A(t)x: a sympy/nested-list matrix in ``t``, a callable t ↦ A(t), or a
+    scalar equation y^(n) + c_{n−1}(t)y^(n−1) + … + c_0(t)y = 0 written as a polynomial in
+    the derivative ``var`` (``"s^2 + 0.2 s + 2 - 2 cos(2t)"``), turned into its companion
+    system.
+
+    Parameters
+    ----------
+    A : sympy Matrix, nested lists, callable, string or sympy expression
+        The system matrix, or the scalar equation.
+    t : str or sympy.Symbol, optional
+        The time variable (default ``t``).
+    T : number, sympy expression or string
+        The period.
+    var : str or sympy.Symbol, optional
+        The derivative symbol of a scalar equation (found when it is the only other one).
+    at : dict, optional
+        Parameter values.
+
+    Returns
+    -------
+    PeriodicSystem
+
+    Examples
+    --------
+    >>> sys = periodic_system("s^2 + 2 - 2*cos(2t)", "t", "pi")
+    >>> sys.n, sys.period_exact, sys.trace_integral
+    (2, pi, 0)
+    """
+    if isinstance(A, PeriodicSystem):
+        return A
+    Tf, Te = _period(T)
+    if callable(A) and not isinstance(A, sp.Basic):
+        try:
+            A0 = np.asarray(A(0.0), dtype=float)
+        except Exception as exc:
+            raise InputError(f"A(t) could not be evaluated at t = 0: {exc}") from None
+        if A0.ndim != 2 or A0.shape[0] != A0.shape[1]:
+            raise MatrixShapeError(f"A(0) must be a square matrix, got shape {A0.shape}")
+        return PeriodicSystem(A, A0.shape[0], Tf, period_exact=Te, description="A(t)")
+    tsym = as_symbol(t) if t is not None else sp.Symbol("t")
+    if isinstance(A, str | sp.Expr) and not isinstance(A, sp.MatrixBase):
+        expr = parse_expr(A).expr if isinstance(A, str) else A
+        expr, _ = substitute(expr, at)
+        others = sorted((s for s in expr.free_symbols if s != tsym), key=str)
+        if var is not None:
+            x = as_symbol(var)
+        elif len(others) == 1:
+            x = others[0]
+        else:
+            raise VariableError(f"say which symbol is the derivative (var=); the equation "
+                                f"has {', '.join(map(str, others)) or 'none besides ' + str(tsym)}",
+                                value=expr)
+        try:
+            P = sp.Poly(sp.expand(expr), x)
+        except sp.PolynomialError:
+            raise InputError(f"the equation must be a polynomial in the derivative {x}",
+                             value=expr) from None
+        coeffs = P.all_coeffs()
+        M = companion_matrix(coeffs)
+        lead = sp.lambdify(tsym, coeffs[0], "numpy")
+        samples = np.broadcast_to(np.asarray(lead(np.linspace(0, Tf, 257)), dtype=float), 257)
+        if not (np.all(samples > 0) or np.all(samples < 0)):
+            raise InputError(f"the leading coefficient {coeffs[0]} vanishes on [0, T]",
+                             value=expr)
+        description = f"{sp.sstr(expr)} = 0 (companion system)"
+    else:
+        M, _ = as_matrix(A)
+        M, _ = substitute(M, at) if at else (M, False)
+        description = f"A({tsym}) = {sp.sstr(M)}"
+    free = sorted((s for s in M.free_symbols if s != tsym), key=str)
+    if free:
+        raise VariableError(f"A({tsym}) has free parameters {', '.join(map(str, free))}: "
+                            f"give their values with at=", value=M)
+    compiled = _Compiled(M, tsym)
+    try:
+        compiled(0.0)
+    except Exception as exc:
+        raise InputError(f"A({tsym}) cannot be evaluated numerically: {exc}") from None
+    return PeriodicSystem(compiled, M.rows, Tf, matrix=M, t=tsym, period_exact=Te,
+                          trace_integral=_trace_integral(M, tsym, Te),
+                          description=description)
+
+
+@dataclass(frozen=True, repr=False)
+class Monodromy(_Rendered):
+    """The monodromy matrix B = X(T) of dx/dt = A(t)x.
+
+    Attributes
+    ----------
+    matrix : numpy.ndarray
+    error : float
+        Estimated max-entry error of ``matrix`` (an estimate, see the method).
+    method : str
+    period : float
+    system : PeriodicSystem
+    mp : mpmath matrix or None
+        The high-precision matrix (method ``"mp"``).
+    """
+
+    matrix: np.ndarray = field(compare=False)
+    error: float
+    method: str
+    period: float
+    system: PeriodicSystem = field(compare=False)
+    mp: Any = field(default=None, compare=False)
+
+    def __repr__(self) -> str:
+        return f"Monodromy(n={self.system.n}, method={self.method!r}, error={self.error:.2g})"
+
+
+def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
+              method: str = "collocation", dps: int | None = None, steps: int = 1000,
+              rtol: float = 1e-12, var: str | sp.Symbol | None = None,
+              at: dict | None = None) -> Monodromy:
+    """The monodromy matrix of dx/dt = A(t)x over one period (P10), with an error estimate.
+
+    Parameters
+    ----------
+    A : sympy Matrix in t, nested lists, callable t ↦ array, or a scalar equation
+        See :func:`periodic_system`.
+    t : str or sympy.Symbol, optional
+        The time variable of a symbolic A (default ``t``).
+    T : number, sympy expression or string
+        The period (``"pi"``, ``2*sp.pi``, ``6.28``).
+    method : {"collocation", "euler", "rk4", "dop853", "mp"}
+        Chebyshev collocation (default; adaptive nodes and pieces), the paper's fixed-step
+        Euler and Runge–Kutta (``steps``), scipy's DOP853 (``rtol``), or mpmath's Taylor
+        integrator (symbolic A only).
+    dps : int, optional
+        Digits for ``"mp"`` (giving it implies that method); the estimate compares
+        ``dps`` with ``dps + 10``.
+    steps : int
+        Fixed steps of ``euler`` and ``rk4``.
+    rtol : float
+        Tolerance of collocation and DOP853.
+    var : str or sympy.Symbol, optional
+        The derivative symbol of a scalar equation.
+    at : dict, optional
+        Parameter values substituted before compiling.
+
+    Returns
+    -------
+    Monodromy
+        ``matrix`` and ``error``: for collocation the Chebyshev tail and rounding, for the
+        others the difference of two resolutions.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> t = sp.Symbol("t")
+    >>> M = monodromy(sp.Matrix([[-1, sp.cos(t)], [0, -2]]), t, 2 * sp.pi)
+    >>> round(float(M.matrix[0, 0]), 12), M.error < 1e-12
+    (0.001867442732, True)
+    """
+    system = periodic_system(A, t, T, var=var, at=at)
+    if dps is not None:
+        method = "mp"
+    if method not in METHODS:
+        raise InputError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}",
+                         value=method)
+    if method == "mp" and system.matrix is None:
+        raise InputError("method 'mp' needs A(t) as a sympy matrix (it is recompiled for "
+                         "mpmath)")
+    if method == "dop853":
+        try:
+            import scipy  # noqa: F401
+        except ImportError:  # pragma: no cover - scipy is in the dev and all extras
+            raise InputError("method 'dop853' needs scipy: pip install symstab[scipy]") from None
+    T_arg: Any = system.period
+    if method == "mp":
+        Te = system.period_exact
+
+        def T_arg(ctx):  # the exact period at the working precision
+            return ctx.mpf(str(sp.N(Te, ctx.dps + 10)))
+    if method == "mp":
+        import mpmath
+
+        from .numeric.monodromy import _mp
+
+        digits = dps or 30
+        _, cols1 = _mp(system.A.mp, T_arg, system.n, digits)
+        X, cols = _mp(system.A.mp, T_arg, system.n, digits + 10)
+        with mpmath.workdps(digits + 10):
+            mpB = mpmath.matrix(cols).T
+            err = max(abs(a - b) for c1, c2 in zip(cols1, cols, strict=True)
+                      for a, b in zip(c1, c2, strict=True))
+        return Monodromy(X, float(err), method, system.period, system, mp=mpB)
+    X, err = monodromy_matrix(system.A, T_arg, system.n, method=method, steps=steps,
+                              rtol=rtol)
+    return Monodromy(X, float(err), method, system.period, system)
+
+
+# ---------------------------------------------------------------- multipliers and verdict
+
+
+def _perturbation(B: np.ndarray, error: float) -> tuple[np.ndarray, np.ndarray]:
+    """Eigenvalues of B and, for each, cond_i·‖ΔB‖₂ with ‖ΔB‖₂ ≤ n·max|ΔB_ij| (first-order
+    perturbation; cond_i = ‖y_i‖‖x_i‖/|y_i^H x_i| from the right and left eigenvectors)."""
+    n = B.shape[0]
+    rho, V = np.linalg.eig(B)
+    try:
+        W = np.linalg.inv(V)  # rows: left eigenvectors with y_i^H x_i = 1
+        cond = np.linalg.norm(W, axis=1) * np.linalg.norm(V, axis=0)
+    except np.linalg.LinAlgError:
+        cond = np.full(n, np.inf)
+    rounding = np.finfo(float).eps * np.linalg.norm(B, 2)
+    return rho, cond * (n * error + rounding)
+
+
+def multiplier_verdict(rho: np.ndarray, delta: np.ndarray, *,
+                       det_one: bool = False) -> tuple[Verdict | None, str]:
+    """The verdict from multipliers and their error estimates, or None when undecided.
+
+    ``det_one``: det B = 1 exactly (∫ tr A = 0) and B real; then a 2×2 B with a non-real
+    pair has both multipliers exactly on the circle, and distinct: marginally stable.
+    """
+    mod = np.abs(rho)
+    if np.any(mod - delta > 1):
+        k = int(np.argmax(mod - delta))
+        return Verdict.UNSTABLE, (f"|ρ| = {mod[k]:.6g} > 1 by more than its error estimate "
+                                  f"{delta[k]:.2g}")
+    if np.all(mod + delta < 1):
+        return Verdict.ASYMPTOTICALLY_STABLE, (f"every |ρ| < 1 by more than its error "
+                                               f"estimate (spectral radius {mod.max():.6g})")
+    if det_one and len(rho) == 2 and np.all(np.abs(rho.imag) > delta):
+        return Verdict.MARGINALLY_STABLE, ("det B = 1 exactly (∫ tr A dt = 0) and the two "
+                                           "multipliers are a non-real pair: both lie on "
+                                           "|ρ| = 1, distinct (bounded, not asymptotically "
+                                           "stable)")
+    return None, "a multiplier is within its error estimate of |ρ| = 1"
+
+
+def _charpoly_fractions(B: np.ndarray) -> list[Fraction]:
+    """det(ρE − B) for the floats of B read exactly, highest degree first."""
+    from .numeric.intervals import HAVE_FLINT
+
+    n = B.shape[0]
+    entries = [Fraction(float(x)) for x in B.ravel()]
+    if HAVE_FLINT:
+        import flint
+
+        M = flint.fmpq_mat(n, n, [flint.fmpq(q.numerator, q.denominator) for q in entries])
+        coeffs = M.charpoly().coeffs()[::-1]
+        return [Fraction(int(c.p), int(c.q)) for c in coeffs]
+    from sympy.polys.matrices import DomainMatrix
+
+    D = DomainMatrix([[sp.QQ(q.numerator, q.denominator) for q in entries[i * n:(i + 1) * n]]
+                      for i in range(n)], (n, n), sp.QQ)
+    return [Fraction(int(c.numerator), int(c.denominator)) for c in D.charpoly()]
+
+
+@dataclass(frozen=True, repr=False)
+class Floquet(_Rendered):
+    """Floquet multipliers of a periodic system and the verdict (P10).
+
+    Attributes
+    ----------
+    monodromy : Monodromy
+    multipliers : tuple of complex
+        Eigenvalues of B, largest modulus first.
+    errors : tuple of float
+        Their perturbation estimates (condition number × error of B).
+    spectral_radius : float
+    verdict : Verdict
+    reason : str
+        Why the verdict holds (which margin, or the exact structure).
+    winding : int or None
+        Roots of det(B − ρE) inside |ρ| < 1 by the certified argument principle along
+        |ρ| = 1 (the paper's alternative; ``n`` means stable), for the computed B.
+    certificate : ArgumentCertificate or None
+    """
+
+    monodromy: Monodromy
+    multipliers: tuple[complex, ...]
+    errors: tuple[float, ...]
+    spectral_radius: float
+    verdict: Verdict
+    reason: str
+    winding: int | None = None
+    certificate: ArgumentCertificate | None = None
+
+    @property
+    def exponents(self) -> tuple[complex, ...]:
+        """Floquet exponents log(ρ)/T (principal branch)."""
+        T = self.monodromy.period
+        return tuple(complex(np.log(complex(r)) / T) for r in self.multipliers)
+
+    @property
+    def inside(self) -> int:
+        """Multipliers with |ρ| < 1 by the eigenvalues (compare ``winding``)."""
+        return sum(abs(r) < 1 for r in self.multipliers)
+
+    def hodograph(self, alpha: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """(α, F(α) = det(B − e^{iα}E)) for drawing (Fig. 4)."""
+        if alpha is None:
+            alpha = np.linspace(0, 2 * np.pi, 2001)
+        c = np.poly(self.monodromy.matrix)
+        n = self.monodromy.matrix.shape[0]
+        return alpha, (-1) ** n * np.polyval(c, np.exp(1j * alpha))
+
+    def plot(self, ax=None, *, three_d: bool = False):
+        """The hodograph F(α) = det(B − e^{iα}E), flat or in 3-D with z ∝ α (Fig. 4)."""
+        from .render import plots
+
+        return plots.floquet(self, ax=ax, three_d=three_d)
+
+    def __repr__(self) -> str:
+        return (f"Floquet(verdict={self.verdict.name}, spectral_radius="
+                f"{self.spectral_radius:.6g}, winding={self.winding})")
+
+
+def floquet_from_monodromy(M: Monodromy, *, winding: bool = True) -> Floquet:
+    """Multipliers, their error estimates, the verdict and the certified winding of B."""
+    B = M.matrix
+    rho, delta = _perturbation(B, M.error)
+    order = np.argsort(-np.abs(rho), kind="stable")
+    rho, delta = rho[order], delta[order]
+    ti = M.system.trace_integral
+    verdict, reason = multiplier_verdict(rho, delta, det_one=ti is not None and ti == 0)
+    count = cert = None
+    if winding:
+        try:
+            count, cert = disc_count(_charpoly_fractions(B))
+        except PrecisionError:
+            count = cert = None  # a multiplier within rounding of the circle
+    if verdict is None:
+        raise PrecisionError(
+            f"cannot decide: {reason} (multipliers {np.round(rho, 12).tolist()}, error "
+            f"estimates {[float(f'{d:.2g}') for d in delta]}); tighten rtol or use dps=",
+            value=float(np.abs(rho).max()))
+    if count is not None and verdict is not Verdict.MARGINALLY_STABLE:
+        eig_inside = int(np.sum(np.abs(rho) < 1))
+        if count != eig_inside:
+            raise PrecisionError(f"the certified winding ({count} inside) disagrees with the "
+                                 f"eigenvalues ({eig_inside} inside)")
+    return Floquet(M, tuple(complex(r) for r in rho), tuple(float(d) for d in delta),
+                   float(np.abs(rho).max()), verdict, reason, count, cert)
+
+
+def floquet(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
+            method: str = "collocation", dps: int | None = None, steps: int = 1000,
+            rtol: float = 1e-12, var: str | sp.Symbol | None = None,
+            at: dict | None = None, winding: bool = True) -> Floquet:
+    """Floquet multipliers and the stability verdict of dx/dt = A(t)x (P10).
+
+    Parameters
+    ----------
+    A, t, T, method, dps, steps, rtol, var, at
+        As for :func:`monodromy` (``A`` may also be a :class:`Monodromy`).
+    winding : bool
+        Also run the certified argument principle for det(B − ρE) on |ρ| = 1.
+
+    Returns
+    -------
+    Floquet
+
+    Raises
+    ------
+    PrecisionError
+        When a multiplier is within its error estimate of the unit circle and no exact
+        structure decides.
+
+    Examples
+    --------
+    The damped Mathieu equation y'' + 0.2y' + (2 − 0.4 cos 2t)y = 0:
+
+    >>> F = floquet("s^2 + 0.2 s + 2 - 0.4 cos(2t)", "t", "pi")
+    >>> F.verdict.name, F.winding, round(F.spectral_radius, 6)
+    ('ASYMPTOTICALLY_STABLE', 2, 0.730403)
+
+    Undamped, the stable points are bounded only:
+
+    >>> floquet("s^2 + 2 - 0.4 cos(2t)", "t", "pi").verdict.name
+    'MARGINALLY_STABLE'
+    """
+    M = A if isinstance(A, Monodromy) else monodromy(A, t, T, method=method, dps=dps,
+                                                     steps=steps, rtol=rtol, var=var, at=at)
+    return floquet_from_monodromy(M, winding=winding)

@@ -1,0 +1,152 @@
+"""Floquet multipliers and verdicts (P10) against exact oracles."""
+
+import numpy as np
+import pytest
+import sympy as sp
+from mathieu_oracle import hill, stable
+
+from symstab import Verdict
+from symstab.errors import InputError, MatrixShapeError, PrecisionError, VariableError
+from symstab.periodic import floquet, monodromy, periodic_system
+
+t = sp.Symbol("t")
+
+
+def mathieu(a, q, mu=0.0):
+    """y'' + 2μy' + (a − 2q cos 2t)y = 0 as a vectorised callable."""
+    def A(s):
+        return np.array([[0.0, 1.0], [-(a - 2 * q * np.cos(2 * s)), -2 * mu]])
+    return A
+
+
+MATHIEU = "s^2 + 2 mu s + a - 2 q cos(2t)"
+
+
+@pytest.mark.parametrize("q", [0.5, 2.0, 5.0, 12.0])
+def test_mathieu_verdict_matches_hill_characteristic_values(q):
+    checked = 0
+    for a in np.linspace(-8, 40, 61):
+        inside, dist = stable(a, q)
+        if dist < 1e-2:
+            continue
+        F = floquet(MATHIEU, "t", "pi", at={"a": a, "q": q, "mu": 0})
+        expected = Verdict.MARGINALLY_STABLE if inside else Verdict.UNSTABLE
+        assert F.verdict is expected, (a, q, F)
+        B = F.monodromy.matrix  # Liouville: det B = 1 (up to cancellation in the entries)
+        assert abs(np.linalg.det(B) - 1) < 1e-12 * max(1.0, np.max(np.abs(B))) ** 2
+        checked += 1
+    assert checked > 50
+
+
+def test_characteristic_values_are_where_tr_b_is_two():
+    # at a = a_r(q) or b_r(q) there is a π- or 2π-periodic solution: tr B = ±2
+    q = 21.0
+    for r in range(7):
+        for kind in ("a", "b"):
+            if kind == "b" and r == 0:
+                continue
+            M = monodromy(mathieu(hill(kind, r, q), q), T=np.pi)
+            assert abs(abs(np.trace(M.matrix)) - 2) < 1e-6, (kind, r)
+
+
+def test_boundary_is_not_decided():
+    q = 2.0
+    with pytest.raises(PrecisionError, match="within its error estimate"):
+        floquet(mathieu(hill("a", 1, q), q), T=np.pi)
+
+
+@pytest.mark.parametrize("a,q,mu", [(2.0, 0.6, 0.1), (5.0, 3.0, 0.05), (0.3, 0.2, 0.4),
+                                    (-1.0, 1.0, 0.2), (9.2, 4.0, 0.3)])
+def test_damped_mathieu_is_a_scaled_undamped_one(a, q, mu):
+    # y = e^{−μt} z: z'' + (a − μ² − 2q cos 2t) z = 0, so ρ = e^{−μπ} ρ_undamped
+    damped = floquet(mathieu(a, q, mu), T=np.pi)
+    undamped = floquet(MATHIEU, "t", "pi", at={"a": a - mu**2, "q": q, "mu": 0}) if stable(
+        a - mu**2, q)[1] > 1e-3 else None
+    M0 = monodromy(mathieu(a - mu**2, q), T=np.pi).matrix
+    expected = np.sort_complex(np.exp(-mu * np.pi) * np.linalg.eigvals(M0))
+    got = np.sort_complex(np.array(damped.multipliers))
+    assert np.allclose(got, expected, atol=1e-10)
+    expect_stable = np.exp(-mu * np.pi) * max(abs(np.linalg.eigvals(M0))) < 1
+    assert (damped.verdict is Verdict.ASYMPTOTICALLY_STABLE) == expect_stable
+    assert damped.winding == sum(abs(expected) < 1)
+    if undamped is not None:
+        assert undamped.verdict is not Verdict.ASYMPTOTICALLY_STABLE
+
+
+@pytest.mark.parametrize("B", [[[-0.1, 1.0], [-2.0, -0.3]], [[0.05, 1.0], [-1.0, 0.0]],
+                               [[-1, 2, 0], [0, -1, 1], [1, 0, -3]]])
+def test_periodic_change_of_variables_family(B):
+    # x = R(t) z with R a rotation by t in the first plane: multipliers = eig(e^{2πB})
+    from scipy.linalg import expm
+
+    B = sp.Matrix(B)
+    n = B.rows
+    R = sp.eye(n)
+    R[0, 0], R[0, 1], R[1, 0], R[1, 1] = sp.cos(t), -sp.sin(t), sp.sin(t), sp.cos(t)
+    A = sp.simplify(R.diff(t) * R.T + R * B * R.T)
+    F = floquet(A, t, 2 * sp.pi)
+    expected = np.linalg.eigvals(expm(2 * np.pi * np.array(B.tolist(), dtype=float)))
+    assert np.allclose(np.sort_complex(np.array(F.multipliers)), np.sort_complex(expected),
+                       atol=1e-9)
+    stable_ = max(abs(expected)) < 1
+    assert (F.verdict is Verdict.ASYMPTOTICALLY_STABLE) == stable_
+    assert F.winding == sum(abs(expected) < 1) == F.inside
+
+
+def test_trace_integral_exact():
+    S = periodic_system(sp.Matrix([[sp.cos(t), 1], [0, -1 + sp.sin(2 * t)]]), t, 2 * sp.pi)
+    assert S.trace_integral == -2 * sp.pi
+    M = monodromy(S)
+    assert abs(np.linalg.det(M.matrix) - np.exp(-2 * np.pi)) < 1e-14
+
+
+def test_input_forms_agree():
+    a, q, mu = 3.1, 1.3, 0.1
+    s1 = floquet(MATHIEU, "t", "pi", at={"a": a, "q": q, "mu": mu})
+    s2 = floquet(sp.Matrix([[0, 1], [-(a - 2 * q * sp.cos(2 * t)), -2 * mu]]), t, sp.pi)
+    s3 = floquet(mathieu(a, q, mu), T=np.pi)
+    s4 = floquet([[0, 1], [f"-({a} - 2*{q}*cos(2t))", -2 * mu]], "t", "pi")
+    for other in (s2, s3, s4):
+        assert np.allclose(s1.multipliers, other.multipliers, atol=1e-11)
+    assert s1.verdict is s2.verdict is s3.verdict is s4.verdict
+
+
+@pytest.mark.parametrize("method,kw,tol", [("rk4", {"steps": 400}, 1e-8),
+                                           ("euler", {"steps": 20000}, 5e-3),
+                                           ("dop853", {}, 1e-9), ("mp", {"dps": 25}, 1e-12)])
+def test_methods_agree_with_collocation(method, kw, tol):
+    A = sp.Matrix([[0, 1], [-(2 - 0.8 * sp.cos(2 * t)), -0.2]])
+    ref = monodromy(A, t, sp.pi).matrix
+    M = monodromy(A, t, sp.pi, method=method, **kw)
+    assert np.max(np.abs(M.matrix - ref)) < tol
+    assert M.error < 10 * tol
+
+
+def test_collocation_error_estimate_is_honest():
+    A = sp.Matrix([[0, 1], [-(2 - 40 * sp.cos(2 * t)), 0]])  # q = 20: growth ~1e3
+    ref = monodromy(A, t, sp.pi, dps=30)
+    M = monodromy(A, t, sp.pi)
+    err = np.max(np.abs(M.matrix - ref.matrix))
+    assert err <= M.error
+    assert M.error / np.max(np.abs(ref.matrix)) < 1e-12
+
+
+def test_bad_inputs():
+    with pytest.raises(InputError, match="period"):
+        floquet(MATHIEU, "t", None, at={"a": 1, "q": 1, "mu": 0})
+    with pytest.raises(InputError, match="positive"):
+        floquet("s^2 + 1", "t", -1)
+    with pytest.raises(VariableError, match="free parameters"):
+        floquet(sp.Matrix([[0, 1], [-sp.Symbol("k"), 0]]), t, sp.pi)
+    with pytest.raises(MatrixShapeError):
+        floquet([[0, 1, 2], [1, 0]], t, sp.pi)
+    with pytest.raises(InputError, match="method"):
+        monodromy("s^2 + 1", "t", "pi", method="magic")
+    with pytest.raises(InputError, match="vanishes"):
+        floquet("cos(t) s^2 + 1", "t", "2pi")
+    with pytest.raises(InputError, match="polynomial"):
+        floquet("s^(1/2) + 1", "t", "pi", var="s")
+    with pytest.raises(InputError, match="square"):
+        floquet(lambda s: np.ones(3), T=1.0)
+    with pytest.raises(InputError, match="mp"):
+        monodromy(mathieu(1, 1), T=np.pi, dps=30)
