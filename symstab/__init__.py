@@ -18,6 +18,7 @@ from .errors import (
     VariableError,
 )
 from .frequency import interlacing, margins, mikhailov, nyquist
+from .margin import Margin, stability_margin
 from .models import Polynomial, QuasiPolynomial, TransferFunction
 from .parse import as_polynomial, parse_expr
 from .periodic import Floquet, Monodromy, PeriodicSystem, floquet, monodromy, periodic_system
@@ -56,6 +57,8 @@ __all__ = [
     "roots",
     "spectral_abscissa",
     "Roots",
+    "stability_margin",
+    "Margin",
     "monodromy",
     "floquet",
     "periodic_system",

@@ -195,6 +195,23 @@ def _floquet(f) -> str:
     return "\n".join(lines)
 
 
+def _margin(m) -> str:
+    lo, hi = (float(x) for x in m.bracket)
+    if m.sense == "discrete":
+        rows = [rf"$\max|\rho|$ & {m.radius:.12g} \\",
+                rf"certified bracket & $[{lo:.15g},\ {hi:.15g}]$ \\"]
+        rows.append(rf"instability measure $R_0 - 1$ & {m.instability_measure:.12g} \\"
+                    if m.instability_measure is not None else
+                    rf"stability margin $r_0$ & {m.radius:.12g} \\")
+    else:
+        rows = [rf"$\max\operatorname{{Re}}\lambda$ & {m.abscissa:.12g} \\",
+                rf"certified bracket & $[{lo:.15g},\ {hi:.15g}]$ \\"]
+        if m.degree is not None:
+            rows.append(rf"stability degree & {m.degree:.12g} \\")
+    rows.append(rf"verdict & {m.verdict} \\")
+    return _two_column(rows)
+
+
 def render(obj) -> str:
     """The LaTeX fragment of a result object (or a sympy Set)."""
     if isinstance(obj, sp.Basic):
@@ -205,7 +222,7 @@ def render(obj) -> str:
             "ArgumentCertificate": _certificate, "Nyquist": _nyquist,
             "Margins": _margins, "DelayIntervals": _delay_intervals,
             "Roots": _roots, "Monodromy": _monodromy, "Floquet": _floquet,
-            **_EXTRA}[kind](obj)
+            "Margin": _margin, **_EXTRA}[kind](obj)
 
 
 _EXTRA: dict = {}

@@ -212,6 +212,29 @@ def _floquet(f) -> str:
     return "\n".join(out)
 
 
+def _margin(m) -> str:
+    lo, hi = (float(x) for x in m.bracket)
+    if m.sense == "discrete":
+        out = [f"roots of {m.system} in the discrete sense (boundary |ρ| = 1)",
+               f"max |ρ| = {m.radius:.12g}, certified in [{lo:.15g}, {hi:.15g}] "
+               f"({m.counts} certified disc counts); eigenvalues: {m.estimate:.12g}"]
+        if m.instability_measure is not None:
+            out.append(f"instability measure R0 − 1 = {m.instability_measure:.12g}")
+        else:
+            out.append(f"stability margin r0 = {m.radius:.12g}")
+    else:
+        out = [f"spectral abscissa of {m.system}: max Re λ = {m.abscissa:.12g}, certified in "
+               f"[{lo:.15g}, {hi:.15g}] ({m.counts} certified counts); roots: "
+               f"{m.estimate:.12g}"]
+        if m.degree is not None:
+            out.append(f"stability degree {m.degree:.12g}")
+    if m.input_error:
+        out.append(f"input error estimate {m.input_error:.2g} (the bracket is for the "
+                   "computed matrix)")
+    out.append(f"verdict: {m.verdict}")
+    return "\n".join(out)
+
+
 def render(obj) -> str:
     """The readable text view of a result object."""
     kind = type(obj).__name__
@@ -220,7 +243,7 @@ def render(obj) -> str:
             "ArgumentCertificate": _certificate, "Nyquist": _nyquist,
             "Margins": _margins, "DelayIntervals": _delay_intervals,
             "Roots": _roots, "Monodromy": _monodromy, "Floquet": _floquet,
-            **_EXTRA}[kind](obj)
+            "Margin": _margin, **_EXTRA}[kind](obj)
 
 
 _EXTRA: dict = {}

@@ -1,0 +1,368 @@
+"""Stability margin and instability measure (P12), and the stability degree.
+
+Discrete sense (Floquet multipliers, monodromy matrices, a matrix's or a polynomial's roots
+read as multipliers): the radius R = max |ρ| of the smallest disc about 0 holding every
+root.  A stable system has R = r0 < 1, its *stability margin*; an unstable one has the
+*instability measure* R0 − 1 > 0.  Both are found as the paper does, by **dichotomy** over
+the radius r, each step a certified count of the roots inside |ρ| < r (the argument
+principle for f(r e^{iα}), :func:`~symstab.numeric.argument.disc_count`), so the result is
+an exact rational bracket of R.
+
+Continuous sense (polynomials and quasi-polynomials): the spectral abscissa max Re λ by
+bisection on the line Re λ = σ (certified counts right of the line); for a stable system
+its negative is the stability degree.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Literal
+
+import numpy as np
+import sympy as sp
+
+from .errors import InputError, PrecisionError, VariableError
+from .models import Polynomial, QuasiPolynomial
+from .numeric.argument import disc_count
+from .results import Verdict, _Rendered
+
+__all__ = ["Margin", "stability_margin"]
+
+
+@dataclass(frozen=True, repr=False)
+class Margin(_Rendered):
+    """Stability margin / instability measure (P12) or stability degree.
+
+    Attributes
+    ----------
+    system : str
+    sense : {"discrete", "continuous"}
+    verdict : Verdict
+        Discrete: every root inside |ρ| < 1; continuous: every root in Re λ < 0.
+    radius : float or None
+        Discrete: R = max |ρ| (the stability margin r0 when R < 1, else R0).
+    instability_measure : float or None
+        Discrete and unstable: R0 − 1.
+    abscissa : float or None
+        Continuous: max Re λ (the stability degree is its negative).
+    bracket : (Fraction, Fraction)
+        A certified enclosure of R (discrete) or of max Re λ (continuous), for the
+        polynomial as given (a computed monodromy matrix: for the computed matrix).
+    estimate : float
+        The same quantity from floating-point eigenvalues or roots (the cross-check).
+    input_error : float
+        Error estimate of the input (multiplier perturbations of a computed monodromy
+        matrix; 0 for exact input): the bracket is exact, the data may not be.
+    counts : int
+        Certified root counts made by the dichotomy.
+    """
+
+    system: str
+    sense: Literal["discrete", "continuous"]
+    verdict: Verdict
+    radius: float | None
+    instability_measure: float | None
+    abscissa: float | None
+    bracket: tuple[Fraction, Fraction]
+    estimate: float
+    input_error: float = 0.0
+    counts: int = 0
+
+    @property
+    def degree(self) -> float | None:
+        """The stability degree −max Re λ (continuous sense, stable systems)."""
+        if self.abscissa is None or self.abscissa >= 0:
+            return None
+        return -self.abscissa
+
+    def __repr__(self) -> str:
+        value = self.radius if self.sense == "discrete" else self.abscissa
+        return f"Margin({self.sense}, {self.verdict.name}, {value:.12g})"
+
+
+def _fractions(coeffs) -> list[Fraction]:
+    out = []
+    for c in coeffs:
+        c = sp.nsimplify(c) if isinstance(c, sp.Float) else sp.sympify(c)
+        if not c.is_Rational:
+            raise InputError(f"the dichotomy needs rational coefficients, got {c}", value=c)
+        out.append(Fraction(int(c.p), int(c.q)))
+    return out
+
+
+def discrete_verdict(coeffs: list[Fraction]) -> Verdict:
+    """Exact verdict for a real polynomial read in the discrete sense (roots in |ρ| < 1).
+
+    The Cayley map ρ = (1 + s)/(1 − s) sends the unit disc to Re s < 0 and the circle to
+    the imaginary axis: g(s) = (1 − s)^n p((1 + s)/(1 − s)) has the exact inertia of p
+    with respect to the circle, except the roots at ρ = −1 (s = ∞), split off first.
+    Roots on the circle: marginal when simple, unstable when repeated.
+
+    >>> discrete_verdict([Fraction(1), Fraction(0), Fraction(1)]).name   # ρ² + 1
+    'MARGINALLY_STABLE'
+    """
+    from .exact.cauchy import inertia_of_coefficients
+
+    p = [Fraction(c) for c in coeffs]
+    minus_one = 0
+    while len(p) > 1 and _horner(p, Fraction(-1)) == 0:  # divide by (ρ + 1)
+        q = [p[0]]
+        for c in p[1:-1]:
+            q.append(c - q[-1])
+        p, minus_one = q, minus_one + 1
+    n = len(p) - 1
+    g = [Fraction(0)] * (n + 1)  # lowest degree first while building
+    for j, a in enumerate(reversed(p)):  # a·(1 + s)^j (1 − s)^(n − j)
+        term = [Fraction(1)]
+        for factor in [(1, 1)] * j + [(1, -1)] * (n - j):
+            term = [x + y for x, y in zip(term + [0], [0] + [factor[1] * c for c in term],
+                                          strict=True)]
+        for k, c in enumerate(term):
+            g[k] += a * c
+    while len(g) > 1 and g[-1] == 0:
+        g.pop()
+    if n == 0:
+        inertia, simple = None, True
+    else:
+        inertia, simple = inertia_of_coefficients([sp.Rational(c.numerator, c.denominator)
+                                                   for c in reversed(g)])
+    right = inertia.right if inertia else 0
+    on_circle = (inertia.imaginary if inertia else 0) + minus_one
+    if right:
+        return Verdict.UNSTABLE
+    if not on_circle:
+        return Verdict.ASYMPTOTICALLY_STABLE
+    return Verdict.MARGINALLY_STABLE if simple and minus_one <= 1 else Verdict.UNSTABLE
+
+
+def _horner(p: list[Fraction], x: Fraction) -> Fraction:
+    acc = Fraction(0)
+    for c in p:
+        acc = acc * x + c
+    return acc
+
+
+def _discrete(coeffs: list[Fraction], tol: Fraction, use_flint) -> tuple[
+        Fraction, Fraction, Verdict, int]:
+    """Bracket of max |root| by dichotomy on certified disc counts; and the verdict."""
+    while coeffs and coeffs[-1] == 0:  # roots at 0 are inside every disc
+        coeffs = coeffs[:-1]
+    n = len(coeffs) - 1
+    if n <= 0:
+        return Fraction(0), Fraction(0), Verdict.ASYMPTOTICALLY_STABLE, 0
+    counts = 0
+
+    def inside(r: Fraction) -> int | None:
+        nonlocal counts
+        counts += 1
+        try:
+            return disc_count(coeffs, r, use_flint=use_flint)[0]
+        except PrecisionError:
+            return None  # a root on (or within rounding of) this circle
+
+    verdict = discrete_verdict(coeffs)
+    lo = Fraction(0)
+    hi = 1 + max(abs(c / coeffs[0]) for c in coeffs[1:])  # Cauchy's bound: every |root| < hi
+    while hi - lo > tol * max(hi, 1):
+        mid = (lo + hi) / 2
+        k = inside(mid)
+        if k is None:  # a root on this circle: step aside
+            mid = lo + (hi - lo) * Fraction(5, 8)
+            k = inside(mid)
+            if k is None:
+                raise PrecisionError(f"roots within rounding of |ρ| = {float(mid):.17g}")
+        if k == n:
+            hi = mid
+        else:
+            lo = mid
+    return lo, hi, verdict, counts
+
+
+def _continuous(q: QuasiPolynomial, tol: Fraction, use_flint) -> tuple[
+        Fraction, Fraction, Verdict, int]:
+    from .frequency import roots_right_of
+
+    counts = 0
+
+    def right(s: Fraction) -> int | None:
+        nonlocal counts
+        counts += 1
+        try:
+            return roots_right_of(q, s, use_flint=use_flint)
+        except PrecisionError:
+            return None
+
+    at_zero = right(Fraction(0))
+    hi = Fraction(1)
+    while (k := right(hi)) != 0:
+        if k is None:
+            hi += Fraction(1, 7)
+            continue
+        hi *= 2
+        if hi > 2**40:
+            raise PrecisionError("no line Re λ = σ with every root to its left was found")
+    lo = Fraction(-1)
+    while (k := right(lo)) in (0, None):
+        lo = lo * 2 if k == 0 else lo - Fraction(1, 7)
+        if lo < -(2**20):
+            raise PrecisionError("no root found right of Re λ = −2^20")
+    while hi - lo > tol * max(abs(hi), abs(lo), 1):
+        mid = (lo + hi) / 2
+        k = right(mid)
+        if k is None:
+            mid = lo + (hi - lo) * Fraction(5, 8)
+            k = right(mid)
+            if k is None:
+                raise PrecisionError(f"roots within rounding of Re λ = {float(mid):.17g}")
+        if k == 0:
+            hi = mid
+        else:
+            lo = mid
+    if at_zero == 0 and hi <= 0:
+        verdict = Verdict.ASYMPTOTICALLY_STABLE
+    elif at_zero:
+        verdict = Verdict.UNSTABLE
+    elif not q.delays:  # a polynomial with a root on the axis: exact inertia decides
+        from .exact.cauchy import inertia_of_coefficients
+        from .results import verdict_from_inertia
+
+        verdict = verdict_from_inertia(*inertia_of_coefficients(list(q.terms[0][1])))
+    else:
+        raise PrecisionError("a root lies on the imaginary axis: the abscissa is 0; the "
+                             "verdict needs its multiplicity", value=0)
+    return lo, hi, verdict, counts
+
+
+def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
+                     sense: Literal["discrete", "continuous"] | None = None,
+                     tol: float = 1e-12, at: Mapping | None = None,
+                     use_flint: bool | None = None) -> Margin:
+    """Stability margin r0 or instability measure R0 − 1 by dichotomy (P12); with
+    ``sense="continuous"`` the spectral abscissa (stability degree) instead.
+
+    Parameters
+    ----------
+    system : Floquet, Monodromy, matrix, polynomial or quasi-polynomial
+        A :class:`~symstab.periodic.Floquet` result or :class:`~symstab.periodic.Monodromy`
+        (their multipliers), a numeric matrix (its eigenvalues), a polynomial (string,
+        sympy expression, :class:`Polynomial`) or a quasi-polynomial.
+    var : str or sympy.Symbol, optional
+        The variable of a polynomial given as text.
+    sense : {"discrete", "continuous"}, optional
+        Default: discrete (roots read as multipliers, the unit circle as the boundary),
+        except for quasi-polynomials, which only have the continuous sense.
+    tol : float
+        Relative width of the final certified bracket.
+    at : mapping, optional
+        Parameter values.
+    use_flint : bool, optional
+        Force or forbid python-flint balls.
+
+    Returns
+    -------
+    Margin
+
+    Examples
+    --------
+    >>> m = stability_margin("z^2 - z/2 + 1/16")          # double root 1/4
+    >>> m.verdict.name, round(m.radius, 10)
+    ('ASYMPTOTICALLY_STABLE', 0.25)
+    >>> round(stability_margin("z^2 - 3z + 2").instability_measure, 10)
+    1.0
+    >>> round(stability_margin("s^2 + 3s + 2", sense="continuous").degree, 10)
+    1.0
+    """
+    from .parse import as_matrix, as_polynomial, as_quasi_polynomial
+    from .periodic import Floquet, Monodromy
+
+    tolf = Fraction(tol).limit_denominator(10**18)
+    if tolf <= 0:
+        raise InputError("tol must be positive", value=tol)
+    input_error = 0.0
+    if isinstance(system, Floquet | Monodromy):
+        from .periodic import _charpoly_fractions, _perturbation
+
+        M = system.monodromy if isinstance(system, Floquet) else system
+        if sense == "continuous":
+            raise InputError("a monodromy matrix has multipliers: only the discrete sense")
+        coeffs = _charpoly_fractions(M.matrix)
+        estimate = float(np.max(np.abs(np.linalg.eigvals(M.matrix))))
+        input_error = float(np.max(_perturbation(M.matrix, M.error)[1]))
+        description = f"monodromy matrix of {M.system.description}"
+        m = _discrete_margin(coeffs, description, estimate, input_error, tolf, use_flint)
+        if isinstance(system, Floquet) and m.verdict is not system.verdict:
+            # the computed matrix is exact for the bracket; the verdict allows for its error
+            from dataclasses import replace
+
+            m = replace(m, verdict=system.verdict, instability_measure=(
+                m.radius - 1 if system.verdict is Verdict.UNSTABLE else None))
+        return m
+    from .algebraic import _is_matrix
+
+    if _is_matrix(system):
+        A, _ = as_matrix(system)
+        A, _ = (A.xreplace({sp.Symbol(str(k)): v for k, v in at.items()}), True) if at else (
+            A, False)
+        if A.free_symbols:
+            raise VariableError(f"the matrix has parameters {sorted(map(str, A.free_symbols))}:"
+                                " give their values with at=", value=A)
+        from .exact.charpoly import charpoly_coefficients
+
+        coeffs = _fractions(charpoly_coefficients(A)[0])
+        numeric = np.array(A.tolist(), dtype=float)
+        if sense == "continuous":
+            q = as_quasi_polynomial(sp.Poly([sp.Rational(c.numerator, c.denominator)
+                                             for c in coeffs], sp.Symbol("lambda")).as_expr())
+            est = float(np.max(np.linalg.eigvals(numeric).real))
+            return _continuous_margin(q, "det(A − λE)", est, tolf, use_flint)
+        estimate = float(np.max(np.abs(np.linalg.eigvals(numeric))))
+        return _discrete_margin(coeffs, "eigenvalues of the matrix", estimate, 0.0, tolf,
+                                use_flint)
+    if isinstance(system, QuasiPolynomial) or (
+            isinstance(system, str | sp.Expr) and "exp" in str(system)):
+        q = system if isinstance(system, QuasiPolynomial) else as_quasi_polynomial(
+            system, var, at=at)
+        if sense == "discrete":
+            raise InputError("a quasi-polynomial has infinitely many roots: only the "
+                             "continuous sense (sense='continuous')")
+        if not q.delays:
+            system = q.delay_free()
+        else:
+            from .delay import spectral_abscissa
+
+            try:
+                est = float(spectral_abscissa(q, dps=15))
+            except Exception:  # noqa: BLE001 - the cross-check is optional
+                est = float("nan")
+            return _continuous_margin(q, str(q), est, tolf, use_flint)
+    p = system if isinstance(system, Polynomial) else as_polynomial(system, var, at=at)
+    if p.params:
+        raise VariableError(f"the polynomial has parameters {', '.join(map(str, p.params))}:"
+                            " give their values with at=", value=p)
+    coeffs = _fractions(p.coeffs)
+    roots = np.roots([float(c) for c in coeffs])
+    if sense == "continuous":
+        q = as_quasi_polynomial(p.as_expr() if hasattr(p, "as_expr") else
+                                sp.Poly(p.coeffs, p.var).as_expr(), p.var)
+        est = float(np.max(roots.real)) if len(roots) else float("-inf")
+        return _continuous_margin(q, str(p), est, tolf, use_flint)
+    estimate = float(np.max(np.abs(roots))) if len(roots) else 0.0
+    return _discrete_margin(coeffs, str(p), estimate, 0.0, tolf, use_flint)
+
+
+def _discrete_margin(coeffs, description, estimate, input_error, tol, use_flint) -> Margin:
+    lo, hi, verdict, counts = _discrete(coeffs, tol, use_flint)
+    R = float((lo + hi) / 2)
+    measure = R - 1 if verdict is Verdict.UNSTABLE else None
+    return Margin(description, "discrete", verdict, R, measure, None, (lo, hi), estimate,
+                  input_error, counts)
+
+
+def _continuous_margin(q, description, estimate, tol, use_flint) -> Margin:
+    lo, hi, verdict, counts = _continuous(q, tol, use_flint)
+    return Margin(description, "continuous", verdict, None, None, float((lo + hi) / 2),
+                  (lo, hi), estimate, 0.0, counts)
+
+
