@@ -22,6 +22,13 @@ from .margin import Margin, stability_margin
 from .models import Polynomial, QuasiPolynomial, TransferFunction
 from .parse import as_polynomial, parse_expr
 from .periodic import Floquet, Monodromy, PeriodicSystem, floquet, monodromy, periodic_system
+from .periodic_delay import (
+    DelayCheck,
+    DelayFloquet,
+    PeriodicReduction,
+    delay_floquet,
+    periodic_delay,
+)
 from .results import (
     ArgumentCertificate,
     Conditions,
@@ -65,6 +72,11 @@ __all__ = [
     "Monodromy",
     "Floquet",
     "PeriodicSystem",
+    "periodic_delay",
+    "delay_floquet",
+    "PeriodicReduction",
+    "DelayCheck",
+    "DelayFloquet",
     "parse_expr",
     "as_polynomial",
     "Polynomial",

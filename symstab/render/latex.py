@@ -212,6 +212,28 @@ def _margin(m) -> str:
     return _two_column(rows)
 
 
+def _reduction(r) -> str:
+    return _two_column([
+        rf"delay & $\tau(t) = {_l(r.tau)}$ \\",
+        rf"order & {r.order} \\",
+        rf"reduced equation & ${_l(r.equation)} = 0$ \\",
+        rf"first dropped term & ${_l(r.dropped)}$ \\",
+        rf"error estimate (not a bound) & {r.error_estimate:.3g} \\"])
+
+
+def _delay_check(c) -> str:
+    return _two_column([rf"Taylor reduction & {c.reduction} \\",
+                        rf"semi-discretisation & {c.direct} \\",
+                        rf"spectral radius & {c.spectral_radius:.6g} $\pm$ {c.error:.1e} \\",
+                        rf"agree & {'yes' if c.agree else 'no'} \\"])
+
+
+def _delay_floquet(d) -> str:
+    return _two_column([rf"spectral radius & {d.spectral_radius:.10g} $\pm$ {d.error:.1e} \\",
+                        rf"steps per period & {d.steps} \\",
+                        rf"verdict & {d.verdict or 'undecided'} \\"])
+
+
 def render(obj) -> str:
     """The LaTeX fragment of a result object (or a sympy Set)."""
     if isinstance(obj, sp.Basic):
@@ -222,7 +244,8 @@ def render(obj) -> str:
             "ArgumentCertificate": _certificate, "Nyquist": _nyquist,
             "Margins": _margins, "DelayIntervals": _delay_intervals,
             "Roots": _roots, "Monodromy": _monodromy, "Floquet": _floquet,
-            "Margin": _margin, **_EXTRA}[kind](obj)
+            "Margin": _margin, "PeriodicReduction": _reduction, "DelayCheck": _delay_check,
+            "DelayFloquet": _delay_floquet, **_EXTRA}[kind](obj)
 
 
 _EXTRA: dict = {}

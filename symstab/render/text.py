@@ -235,6 +235,27 @@ def _margin(m) -> str:
     return "\n".join(out)
 
 
+def _reduction(r) -> str:
+    return "\n".join([
+        f"Taylor reduction (P11) of {r.quasi}, τ(t) = {_s(r.tau)}, order {r.order}",
+        f"reduced equation (s = d/dt): {_s(r.equation)} = 0, period {_s(r.period)}",
+        f"first dropped term: {_s(r.dropped)}",
+        f"error estimate (max coefficient over a period): {r.error_estimate:.3g} — an "
+        "estimate, not a bound: compare check()"])
+
+
+def _delay_check(c) -> str:
+    return c.message
+
+
+def _delay_floquet(d) -> str:
+    rows = [[_complex(z), f"{abs(z):.10g}"] for z in d.multipliers]
+    return "\n".join([f"semi-discretisation, {d.steps} steps per period",
+                       table(["multiplier", "|ρ|"], rows),
+                       f"spectral radius {d.spectral_radius:.10g} ± {d.error:.2g}",
+                       f"verdict: {d.verdict or 'undecided (within the error of 1)'}"])
+
+
 def render(obj) -> str:
     """The readable text view of a result object."""
     kind = type(obj).__name__
@@ -243,7 +264,8 @@ def render(obj) -> str:
             "ArgumentCertificate": _certificate, "Nyquist": _nyquist,
             "Margins": _margins, "DelayIntervals": _delay_intervals,
             "Roots": _roots, "Monodromy": _monodromy, "Floquet": _floquet,
-            "Margin": _margin, **_EXTRA}[kind](obj)
+            "Margin": _margin, "PeriodicReduction": _reduction, "DelayCheck": _delay_check,
+            "DelayFloquet": _delay_floquet, **_EXTRA}[kind](obj)
 
 
 _EXTRA: dict = {}
