@@ -6,6 +6,7 @@
 """
 
 from .algebraic import charpoly, conditions, hurwitz, inertia, region, routh, stability
+from .chart import Chart, chart
 from .delay import DelayIntervals, Roots, delay_intervals, delay_margin, roots, spectral_abscissa
 from .errors import (
     DegenerateError,
@@ -64,6 +65,8 @@ __all__ = [
     "roots",
     "spectral_abscissa",
     "Roots",
+    "chart",
+    "Chart",
     "stability_margin",
     "Margin",
     "monodromy",

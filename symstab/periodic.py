@@ -245,6 +245,16 @@ class Monodromy(_Rendered):
     system: PeriodicSystem = field(compare=False)
     mp: Any = field(default=None, compare=False)
 
+    @property
+    def multipliers(self) -> np.ndarray:
+        """Eigenvalues of the matrix (floating point; :func:`floquet` adds the verdict)."""
+        return np.linalg.eigvals(self.matrix)
+
+    @property
+    def spectral_radius(self) -> float:
+        """max |ρ| over the multipliers."""
+        return float(np.max(np.abs(self.multipliers)))
+
     def __repr__(self) -> str:
         return f"Monodromy(n={self.system.n}, method={self.method!r}, error={self.error:.2g})"
 

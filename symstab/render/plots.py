@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 __all__ = ["region2d", "mikhailov", "nyquist", "interlacing", "bode", "hodograph", "save",
-           "save_row", "available", "delay_counts", "floquet"]
+           "save_row", "available", "delay_counts", "floquet", "chart"]
 
 
 def available() -> bool:
@@ -235,4 +235,38 @@ def floquet(f, ax=None, *, three_d: bool = False):
     turns = f.winding if f.winding is not None else f.inside
     ax.set_title(f"{turns} of {n} turns around 0: {f.verdict}\n"
                  f"spectral radius {f.spectral_radius:.6g}", fontsize=10)
+    return ax
+
+
+def chart(c, ax=None, *, threshold: float | None = None):
+    """A stability chart: stable / marginal / unstable colours from the verdicts; when
+    there are none, the values shaded (log scale for spectral radii) with the contour
+    ``threshold`` (default 1 for radii)."""
+    import numpy as np
+    from matplotlib.colors import ListedColormap
+
+    ax = _axes(ax)
+    extent = (c.x[0], c.x[-1], c.y[0], c.y[-1])
+    if (c.verdicts >= 0).any():
+        codes = np.where(c.verdicts < 0, 3, c.verdicts).astype(float)
+        cmap = ListedColormap(["#4daf4a", "#a6d96a", "#f4f4f4", "#bbbbbb"])
+        ax.imshow(codes.T, origin="lower", extent=extent, aspect="auto", cmap=cmap,
+                  vmin=-0.5, vmax=3.5, interpolation="nearest")
+        for colour, name in (("#4daf4a", "asymptotically stable"),
+                             ("#a6d96a", "marginally stable"), ("#bbbbbb", "undecided")):
+            ax.plot([], [], "s", color=colour, label=name)
+        ax.legend(loc="upper right", fontsize=7, framealpha=0.8)
+    else:
+        v = np.array(c.values, dtype=float)
+        positive = np.nanmin(v) > 0 if np.isfinite(v).any() else False
+        shown = np.log10(v) if positive else v
+        im = ax.imshow(shown.T, origin="lower", extent=extent, aspect="auto", cmap="viridis")
+        ax.figure.colorbar(im, ax=ax, label=("log10 " if positive else "") + c.label)
+        level = threshold if threshold is not None else (1.0 if positive else None)
+        if level is not None and len(c.x) > 1 and len(c.y) > 1:
+            X, Y = np.meshgrid(c.x, c.y, indexing="ij")
+            ax.contour(X, Y, v, levels=[level], colors="w", linewidths=0.8)
+    ax.set_xlabel(c.names[0])
+    ax.set_ylabel(c.names[1])
+    ax.set_title(f"{c.label} over {len(c.x)}×{len(c.y)} points", fontsize=10)
     return ax

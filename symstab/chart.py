@@ -1,0 +1,220 @@
+"""Stability charts: a verdict or a number over a grid of two parameters.
+
+The criterion is a Python callable f(x, y).  It is called over the grid row by row — in
+this process, or mapped over any :class:`concurrent.futures.Executor`: a process pool on
+one machine, or a dask.distributed client's ``client.get_executor()`` on a cluster (each
+task is one row, so the function and its results must be picklable for process pools).
+With ``vectorized=True``, f is called once with the two meshgrid arrays instead.
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Callable, Sequence
+from concurrent.futures import Executor
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from .errors import InputError, PrecisionError
+from .results import Verdict, _Rendered
+
+__all__ = ["Chart", "chart"]
+
+_CODES = {Verdict.ASYMPTOTICALLY_STABLE: 0, Verdict.MARGINALLY_STABLE: 1, Verdict.UNSTABLE: 2}
+
+
+def _axis(p: object, which: str) -> tuple[str, np.ndarray]:
+    if not isinstance(p, Sequence) or isinstance(p, str) or len(p) not in (2, 4):
+        raise InputError(f"{which} must be (name, lo, hi, n) or (name, values), got {p!r}",
+                         value=p)
+    name = str(p[0])
+    if len(p) == 4:
+        lo, hi, n = float(p[1]), float(p[2]), p[3]
+        if not isinstance(n, int) or n < 1 or not np.isfinite([lo, hi]).all():
+            raise InputError(f"{which}: need finite ends and an integer count ≥ 1", value=p)
+        return name, np.linspace(lo, hi, n)
+    values = np.asarray(p[1], dtype=float).ravel()
+    if values.size == 0 or not np.isfinite(values).all():
+        raise InputError(f"{which}: the values must be finite and not empty", value=p)
+    return name, values
+
+
+def _cell(result: Any) -> tuple[float, int]:
+    """(value, verdict code) of one result: a Verdict, a number, or an object with
+    ``verdict`` and/or ``spectral_radius``."""
+    if isinstance(result, Verdict):
+        return float(_CODES[result]), _CODES[result]
+    verdict = getattr(result, "verdict", None)
+    radius = getattr(result, "spectral_radius", None)
+    if verdict is not None or radius is not None:
+        code = _CODES.get(verdict, -1)
+        return (float(radius) if radius is not None else float(code)), code
+    if isinstance(result, bool | np.bool_):
+        return float(result), 0 if result else 2
+    try:
+        return float(result), -1
+    except (TypeError, ValueError):
+        raise InputError(f"the criterion returned {type(result).__name__}: return a Verdict, "
+                         "a number, or a result with verdict / spectral_radius") from None
+
+
+def _row(task: tuple[Callable, float, np.ndarray]) -> tuple[list[float], list[int]]:
+    f, x, ys = task
+    values, codes = [], []
+    for y in ys:
+        try:
+            v, c = _cell(f(float(x), float(y)))
+        except PrecisionError:  # undecided (e.g. within the error of the boundary)
+            v, c = float("nan"), -1
+        values.append(v)
+        codes.append(c)
+    return values, codes
+
+
+class _Progress:
+    def __init__(self, total: int, enabled: bool) -> None:
+        self.total, self.done, self.bar = total, 0, None
+        self.enabled = enabled and total > 1
+        if self.enabled:
+            try:
+                from tqdm import tqdm
+
+                self.bar = tqdm(total=total, unit="row", desc="chart", leave=False)
+            except ImportError:  # the plain fallback: one line rewritten on stderr
+                self.bar = None
+
+    def step(self) -> None:
+        self.done += 1
+        if not self.enabled:
+            return
+        if self.bar is not None:
+            self.bar.update(1)
+        else:
+            sys.stderr.write(f"\rchart: {self.done}/{self.total} rows")
+            if self.done == self.total:
+                sys.stderr.write("\n")
+            sys.stderr.flush()
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+
+@dataclass(frozen=True, repr=False)
+class Chart(_Rendered):
+    """A stability chart over two parameters.
+
+    Attributes
+    ----------
+    names : (str, str)
+    x, y : numpy.ndarray
+        The grid values of the first and second parameter.
+    values : numpy.ndarray
+        Shape (len(x), len(y)): the spectral radius (or the number returned, or the
+        verdict code); NaN where the criterion could not decide.
+    verdicts : numpy.ndarray
+        Codes: 0 asymptotically stable, 1 marginally stable, 2 unstable, −1 none/undecided.
+    label : str
+        What ``values`` holds.
+    """
+
+    names: tuple[str, str]
+    x: np.ndarray = field(compare=False)
+    y: np.ndarray = field(compare=False)
+    values: np.ndarray = field(compare=False)
+    verdicts: np.ndarray = field(compare=False)
+    label: str = "value"
+
+    @property
+    def stable(self) -> np.ndarray:
+        """Boolean grid: asymptotically stable cells."""
+        return self.verdicts == 0
+
+    @property
+    def undecided(self) -> int:
+        """Cells where the criterion raised an error (too close to a boundary)."""
+        return int(np.isnan(self.values).sum())
+
+    def plot(self, ax=None, *, threshold: float | None = None):
+        """The chart: verdict colours, or the values with the contour ``threshold``."""
+        from .render import plots
+
+        return plots.chart(self, ax=ax, threshold=threshold)
+
+    def __repr__(self) -> str:
+        return (f"Chart({self.names[0]} × {self.names[1]}: {len(self.x)}×{len(self.y)}, "
+                f"{int(self.stable.sum())} stable, {self.undecided} undecided)")
+
+
+def chart(f: Callable, p1: object, p2: object, *, executor: Executor | None = None,
+          progress: bool = True, vectorized: bool = False, label: str = "value") -> Chart:
+    """A stability chart: f(x, y) over the grid of two parameters.
+
+    Parameters
+    ----------
+    f : callable
+        f(x, y) → a Verdict, a number (such as a spectral radius), or a result with
+        ``verdict`` / ``spectral_radius`` (Floquet, DelayFloquet, Margin, …).  A
+        :class:`~symstab.errors.PrecisionError` marks the cell undecided; other errors
+        propagate.
+    p1, p2 : (name, lo, hi, n) or (name, values)
+        The two parameters.
+    executor : concurrent.futures.Executor, optional
+        Map the rows over it (``ProcessPoolExecutor``, ``client.get_executor()`` of
+        dask.distributed, …); default: this process.
+    progress : bool
+        A progress bar over the rows (tqdm when installed, else a line on stderr).
+    vectorized : bool
+        f accepts the meshgrid arrays X, Y (shape (len(x), len(y))) and returns an array.
+    label : str
+        What the values are, for the plot.
+
+    Returns
+    -------
+    Chart
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> c = chart(lambda a, b: a * a + b * b < 1, ("a", -1, 1, 5), ("b", -1, 1, 5),
+    ...           progress=False)
+    >>> int(c.stable.sum())
+    9
+    >>> from symstab import Verdict, floquet
+    >>> def damped_mathieu(a, q):
+    ...     A = lambda t: np.array([[0, 1], [-(a - 2 * q * np.cos(2 * t)), -0.2]])
+    ...     return floquet(A, T=np.pi, winding=False)
+    >>> c = chart(damped_mathieu, ("a", 0.5, 4, 4), ("q", 0, 1, 3), progress=False)
+    >>> c.verdicts.tolist()
+    [[0, 0, 2], [0, 0, 2], [0, 0, 0], [0, 0, 0]]
+    """
+    (n1, xs), (n2, ys) = _axis(p1, "p1"), _axis(p2, "p2")
+    if not callable(f):
+        raise InputError("f must be a callable f(x, y)", value=f)
+    if vectorized:
+        X, Y = np.meshgrid(xs, ys, indexing="ij")
+        out = f(X, Y)
+        if isinstance(out, np.ndarray) and out.dtype == object:
+            cells = [_cell(v) for v in out.ravel()]
+            values = np.array([c[0] for c in cells]).reshape(X.shape)
+            codes = np.array([c[1] for c in cells]).reshape(X.shape)
+        else:
+            values = np.broadcast_to(np.asarray(out, dtype=float), X.shape).copy()
+            codes = np.where(values.astype(bool), 0, 2) if np.asarray(out).dtype == bool \
+                else np.full(X.shape, -1)
+        return Chart((n1, n2), xs, ys, values, codes, label)
+    tasks = [(f, x, ys) for x in xs]
+    bar = _Progress(len(tasks), progress)
+    rows = []
+    try:
+        results = map(_row, tasks) if executor is None else executor.map(_row, tasks)
+        for r in results:
+            rows.append(r)
+            bar.step()
+    finally:
+        bar.close()
+    values = np.array([r[0] for r in rows], dtype=float)
+    codes = np.array([r[1] for r in rows], dtype=int)
+    return Chart((n1, n2), xs, ys, values, codes, label)

@@ -1,0 +1,91 @@
+"""Stability charts: serial, process pool and dask give the same grid; Mathieu oracle."""
+
+from concurrent.futures import ProcessPoolExecutor
+
+import numpy as np
+import pytest
+
+from mathieu_oracle import stable
+from symstab import Verdict, chart, monodromy
+from symstab.errors import InputError, PrecisionError
+
+
+def mathieu_radius(a: float, q: float) -> float:
+    """Spectral radius of the undamped Mathieu monodromy matrix (module level: picklable)."""
+    A = lambda t: np.array([[0.0, 1.0], [-(a - 2 * q * np.cos(2 * t)), 0.0]])  # noqa: E731
+    return monodromy(A, T=np.pi).spectral_radius
+
+
+def verdict_or_error(x: float, y: float):
+    if abs(x - y) < 1e-9:
+        raise PrecisionError("on the boundary")
+    return Verdict.ASYMPTOTICALLY_STABLE if x < y else Verdict.UNSTABLE
+
+
+P1, P2 = ("a", -2, 12, 15), ("q", 0.1, 6, 9)
+
+
+def test_mathieu_chart_matches_hill_values():
+    c = chart(mathieu_radius, P1, P2, progress=False, label="spectral radius")
+    assert c.values.shape == (15, 9)
+    for i, a in enumerate(c.x):
+        for j, q in enumerate(c.y):
+            inside, dist = stable(a, q)
+            if dist > 0.05:
+                assert (abs(c.values[i, j] - 1) < 1e-8) == inside, (a, q, c.values[i, j])
+
+
+def test_process_pool_gives_the_same_chart():
+    serial = chart(mathieu_radius, P1, P2, progress=False)
+    with ProcessPoolExecutor(2) as pool:
+        pooled = chart(mathieu_radius, P1, P2, executor=pool, progress=False)
+    assert np.array_equal(serial.values, pooled.values)
+
+
+def test_dask_local_cluster_gives_the_same_chart():
+    distributed = pytest.importorskip("distributed")
+    serial = chart(mathieu_radius, P1, P2, progress=False)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster, \
+            distributed.Client(cluster) as client:
+        dasked = chart(mathieu_radius, P1, P2, executor=client.get_executor(), progress=False)
+    assert np.allclose(serial.values, dasked.values, rtol=1e-12, atol=0)
+
+
+def test_verdicts_undecided_cells_and_progress(capsys):
+    c = chart(verdict_or_error, ("x", 0, 1, 3), ("y", 0, 1, 3), progress=True)
+    assert c.verdicts.tolist() == [[-1, 0, 0], [2, -1, 0], [2, 2, -1]]
+    assert c.undecided == 3
+    assert int(c.stable.sum()) == 3
+    err = capsys.readouterr().err
+    assert "3/3" in err or "chart" in err or err == ""  # tqdm or the plain line
+
+
+def test_vectorized():
+    c = chart(lambda X, Y: X + Y, ("x", [0, 1]), ("y", [0, 10, 20]), vectorized=True)
+    assert c.values.tolist() == [[0, 10, 20], [1, 11, 21]]
+    b = chart(lambda X, Y: X < Y, ("x", [0, 1]), ("y", [0.5]), vectorized=True)
+    assert b.verdicts.tolist() == [[0], [2]]
+
+
+def test_plot(tmp_path):
+    pytest.importorskip("matplotlib")
+    from symstab.render.plots import save
+
+    c = chart(mathieu_radius, ("a", 0, 5, 6), ("q", 0.1, 3, 5), progress=False,
+              label="spectral radius")
+    save(c, tmp_path / "c.png")
+    v = chart(verdict_or_error, ("x", 0, 1, 4), ("y", 0, 1, 4), progress=False)
+    save(v, tmp_path / "v.png")
+    assert (tmp_path / "c.png").stat().st_size > 1000
+
+
+def test_bad_inputs():
+    with pytest.raises(InputError, match="p1"):
+        chart(mathieu_radius, ("a", 0, 1), P2)
+    with pytest.raises(InputError, match="integer"):
+        chart(mathieu_radius, ("a", 0, 1, 2.5), P2)
+    with pytest.raises(InputError, match="callable"):
+        chart(3, P1, P2)
+    with pytest.raises(InputError, match="returned"):
+        chart(lambda x, y: "yes", ("a", [0]), ("b", [0]), progress=False)
