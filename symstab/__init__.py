@@ -6,7 +6,7 @@
 """
 
 from .algebraic import charpoly, conditions, hurwitz, inertia, region, routh, stability
-from .chart import Chart, chart
+from .charts import Chart, chart
 from .delay import DelayIntervals, Roots, delay_intervals, delay_margin, roots, spectral_abscissa
 from .errors import (
     DegenerateError,
@@ -23,7 +23,7 @@ from .margin import Margin, stability_margin
 from .models import Polynomial, QuasiPolynomial, TransferFunction
 from .parse import as_polynomial, parse_expr
 from .periodic import Floquet, Monodromy, PeriodicSystem, floquet, monodromy, periodic_system
-from .periodic_delay import (
+from .periodic_delays import (
     DelayCheck,
     DelayFloquet,
     PeriodicReduction,

@@ -21,6 +21,7 @@ __all__ = ["main"]
 
 POLY_COMMANDS = ("routh", "hurwitz", "inertia", "conditions", "region")
 FREQUENCY_COMMANDS = ("mikhailov", "interlacing", "nyquist", "margins", "delay")
+PERIODIC_COMMANDS = ("floquet", "margin", "chart")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -104,6 +105,9 @@ def _run(args) -> None:
     if args.command in FREQUENCY_COMMANDS:
         _frequency(args, at)
         return
+    if args.command in PERIODIC_COMMANDS:
+        _periodic(args, at)
+        return
     func = getattr(algebraic, args.command)
     result = func(args.input, args.var, at=at)
     if args.command == "inertia":
@@ -146,12 +150,72 @@ def _frequency(args, at) -> None:
         _save_plot(result, args.plot)
 
 
-def _save_plot(result, path: str) -> None:
+def _system_input(text: str):
+    """A matrix (rows separated by ';') or a scalar equation / polynomial as text."""
+    return _matrix(text) if ";" in text or text.strip().startswith("[") else text
+
+
+def _periodic(args, at) -> None:
+    from . import charts, margin, periodic
+
+    if args.command == "floquet":
+        if args.period is None:
+            raise InputError("floquet needs --period T")
+        result = periodic.floquet(_system_input(args.input), args.t, args.period,
+                                  method=args.method, dps=args.dps, var=args.var, at=at)
+        _emit(result, args)
+        if args.plot:
+            _save_plot(result, args.plot, three_d=args.three_d)
+        return
+    if args.command == "margin":
+        system = _system_input(args.input)
+        if args.period is not None:
+            system = periodic.floquet(system, args.t, args.period, var=args.var, at=at)
+            result = margin.stability_margin(system, tol=args.tol)
+        else:
+            result = margin.stability_margin(system, args.var, at=at, tol=args.tol,
+                                             sense="continuous" if args.continuous else None)
+        _emit(result, args)
+        return
+    p1, p2 = (_range(r, flag) for r, flag in ((args.p1, "--p1"), (args.p2, "--p2")))
+    criterion = charts.criterion(_system_input(args.input), p1[0], p2[0], t=args.t,
+                                 period=args.period, var=args.var, at=at)
+    executor = None
+    if args.workers and args.workers > 1:
+        from concurrent.futures import ProcessPoolExecutor
+
+        executor = ProcessPoolExecutor(args.workers)
+    try:
+        result = charts.chart(criterion, p1, p2, executor=executor,
+                              progress=not (args.json or args.latex),
+                              label="spectral radius" if args.period else "verdict")
+    finally:
+        if executor is not None:
+            executor.shutdown()
+    _emit(result, args)
+    if args.plot:
+        _save_plot(result, args.plot)
+
+
+def _range(text: str | None, flag: str) -> tuple[str, float, float, int]:
+    parts = (text or "").split(":")
+    if len(parts) != 4:
+        raise InputError(f"{flag} takes NAME:LO:HI:N, got {text!r}", value=text)
+    try:
+        lo, hi = (float(parse_expr(x).expr.evalf()) for x in parts[1:3])
+        n = int(parts[3])
+    except (ValueError, TypeError):
+        raise InputError(f"{flag}: LO and HI must be numbers and N an integer",
+                         value=text) from None
+    return parts[0].strip(), lo, hi, n
+
+
+def _save_plot(result, path: str, **kwargs) -> None:
     from .render import plots
 
     if not plots.available():
         raise InputError("--plot needs matplotlib: pip install 'symstab[plot]'", value=path)
-    plots.save(result, path)
+    plots.save(result, path, **kwargs)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -192,6 +256,35 @@ def build_parser() -> argparse.ArgumentParser:
             cmd.add_argument("--plot", metavar="FILE", help="save a figure")
         if name == "margins":
             cmd.add_argument("--digits", type=int, default=15, help="digits of crossovers")
+    for name, text in (("floquet", "Floquet multipliers of a periodic system (P10)"),
+                       ("margin", "stability margin / instability measure (P12)"),
+                       ("chart", "a stability chart over two parameters")):
+        cmd = sub.add_parser(name, help=text)
+        cmd.add_argument("input", help="matrix rows in t separated by ';', a scalar equation "
+                         "in the derivative (\"s^2 + 2 - 0.4 cos(2t)\"), or a polynomial")
+        cmd.add_argument("--var", help="derivative / characteristic variable")
+        cmd.add_argument("--t", default="t", help="time variable (default t)")
+        cmd.add_argument("--period", help="the period T (periodic systems)")
+        cmd.add_argument("--at", action="append", metavar="NAME=VALUE",
+                         help="substitute a parameter value (repeatable)")
+        out = cmd.add_mutually_exclusive_group()
+        out.add_argument("--json", action="store_true", help="JSON output (to_dict)")
+        out.add_argument("--latex", action="store_true", help="LaTeX output")
+        if name == "floquet":
+            cmd.add_argument("--method", default="collocation",
+                             choices=("collocation", "euler", "rk4", "dop853", "mp"))
+            cmd.add_argument("--dps", type=int, help="digits (method mp)")
+            cmd.add_argument("--three-d", action="store_true", help="3-D hodograph (Fig. 4)")
+        if name == "margin":
+            cmd.add_argument("--continuous", action="store_true",
+                             help="spectral abscissa (stability degree) instead of radius")
+            cmd.add_argument("--tol", type=float, default=1e-12, help="relative bracket width")
+        if name == "chart":
+            cmd.add_argument("--p1", required=True, metavar="NAME:LO:HI:N")
+            cmd.add_argument("--p2", required=True, metavar="NAME:LO:HI:N")
+            cmd.add_argument("--workers", type=int, default=1, help="processes (default 1)")
+        if name in ("floquet", "chart"):
+            cmd.add_argument("--plot", metavar="FILE", help="save a figure")
     paper = sub.add_parser("paper", help="reproduce the paper's examples")
     paper.add_argument("--out", default="paper-output", help="output folder")
     return parser

@@ -136,6 +136,48 @@ def _trace_integral(M: sp.Matrix, t: sp.Symbol, T: sp.Expr) -> sp.Expr | None:
     return None
 
 
+def symbolic_matrix(A: object, tsym: sp.Symbol, *, var: str | sp.Symbol | None = None,
+                    at: dict | None = None, period: float | None = None,
+                    keep: tuple[sp.Symbol, ...] = ()) -> tuple[sp.Matrix, str]:
+    """A(t) as an exact sympy matrix (a scalar equation becomes its companion system);
+    parameters in ``keep`` may stay free (charts)."""
+    if isinstance(A, str | sp.Expr) and not isinstance(A, sp.MatrixBase):
+        expr = parse_expr(A).expr if isinstance(A, str) else A
+        expr, _ = substitute(expr, at)
+        others = sorted((s for s in expr.free_symbols if s != tsym and s not in keep),
+                        key=str)
+        if var is not None:
+            x = as_symbol(var)
+        elif len(others) == 1:
+            x = others[0]
+        else:
+            found = ", ".join(map(str, others)) or "none besides " + str(tsym)
+            raise VariableError(f"say which symbol is the derivative (var=); the equation "
+                                f"has {found}", value=expr)
+        try:
+            P = sp.Poly(sp.expand(expr), x)
+        except sp.PolynomialError:
+            raise InputError(f"the equation must be a polynomial in the derivative {x}",
+                             value=expr) from None
+        coeffs = P.all_coeffs()
+        M = companion_matrix(coeffs)
+        if coeffs[0].free_symbols - {tsym}:
+            samples = np.ones(1)  # parametric: not checked before the values are known
+        else:
+            lead = sp.lambdify(tsym, coeffs[0], "numpy")
+            samples = np.broadcast_to(np.asarray(lead(np.linspace(0, period or 1, 257)),
+                                                 dtype=float), 257)
+        if not (np.all(samples > 0) or np.all(samples < 0)):
+            raise InputError(f"the leading coefficient {coeffs[0]} vanishes on [0, T]",
+                             value=expr)
+        description = f"{sp.sstr(expr)} = 0 (companion system)"
+    else:
+        M, _ = as_matrix(A)
+        M, _ = substitute(M, at) if at else (M, False)
+        description = f"A({tsym}) = {sp.sstr(M)}"
+    return M, description
+
+
 def periodic_system(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
                     var: str | sp.Symbol | None = None,
                     at: dict | None = None) -> PeriodicSystem:
@@ -179,35 +221,7 @@ def periodic_system(A: object, t: str | sp.Symbol | None = None, T: object = Non
             raise MatrixShapeError(f"A(0) must be a square matrix, got shape {A0.shape}")
         return PeriodicSystem(A, A0.shape[0], Tf, period_exact=Te, description="A(t)")
     tsym = as_symbol(t) if t is not None else sp.Symbol("t")
-    if isinstance(A, str | sp.Expr) and not isinstance(A, sp.MatrixBase):
-        expr = parse_expr(A).expr if isinstance(A, str) else A
-        expr, _ = substitute(expr, at)
-        others = sorted((s for s in expr.free_symbols if s != tsym), key=str)
-        if var is not None:
-            x = as_symbol(var)
-        elif len(others) == 1:
-            x = others[0]
-        else:
-            raise VariableError(f"say which symbol is the derivative (var=); the equation "
-                                f"has {', '.join(map(str, others)) or 'none besides ' + str(tsym)}",
-                                value=expr)
-        try:
-            P = sp.Poly(sp.expand(expr), x)
-        except sp.PolynomialError:
-            raise InputError(f"the equation must be a polynomial in the derivative {x}",
-                             value=expr) from None
-        coeffs = P.all_coeffs()
-        M = companion_matrix(coeffs)
-        lead = sp.lambdify(tsym, coeffs[0], "numpy")
-        samples = np.broadcast_to(np.asarray(lead(np.linspace(0, Tf, 257)), dtype=float), 257)
-        if not (np.all(samples > 0) or np.all(samples < 0)):
-            raise InputError(f"the leading coefficient {coeffs[0]} vanishes on [0, T]",
-                             value=expr)
-        description = f"{sp.sstr(expr)} = 0 (companion system)"
-    else:
-        M, _ = as_matrix(A)
-        M, _ = substitute(M, at) if at else (M, False)
-        description = f"A({tsym}) = {sp.sstr(M)}"
+    M, description = symbolic_matrix(A, tsym, var=var, at=at, period=Tf)
     free = sorted((s for s in M.free_symbols if s != tsym), key=str)
     if free:
         raise VariableError(f"A({tsym}) has free parameters {', '.join(map(str, free))}: "

@@ -4,8 +4,8 @@ from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 import pytest
-
 from mathieu_oracle import stable
+
 from symstab import Verdict, chart, monodromy
 from symstab.errors import InputError, PrecisionError
 

@@ -15,6 +15,8 @@ __all__ = ["render", "value"]
 
 def value(x: Any) -> Any:
     """A JSON-safe form of x: sympy objects as strings, containers recursively."""
+    if isinstance(x, float) and x != x:
+        return None  # NaN (an undecided chart cell) is not JSON
     if isinstance(x, bool | int | float | str) or x is None:
         return x
     if isinstance(x, complex):

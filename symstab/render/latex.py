@@ -234,6 +234,16 @@ def _delay_floquet(d) -> str:
                         rf"verdict & {d.verdict or 'undecided'} \\"])
 
 
+def _chart(c) -> str:
+    n1, n2 = c.names
+    rows = [rf"${n1}$ & $[{c.x[0]:.6g}, {c.x[-1]:.6g}]$, {len(c.x)} points \\",
+            rf"${n2}$ & $[{c.y[0]:.6g}, {c.y[-1]:.6g}]$, {len(c.y)} points \\"]
+    for k, name in ((0, "asymptotically stable"), (1, "marginally stable"), (2, "unstable")):
+        rows.append(rf"{name} & {int((c.verdicts == k).sum())} \\")
+    rows.append(rf"undecided & {c.undecided} \\")
+    return _two_column(rows)
+
+
 def render(obj) -> str:
     """The LaTeX fragment of a result object (or a sympy Set)."""
     if isinstance(obj, sp.Basic):
@@ -245,7 +255,7 @@ def render(obj) -> str:
             "Margins": _margins, "DelayIntervals": _delay_intervals,
             "Roots": _roots, "Monodromy": _monodromy, "Floquet": _floquet,
             "Margin": _margin, "PeriodicReduction": _reduction, "DelayCheck": _delay_check,
-            "DelayFloquet": _delay_floquet, **_EXTRA}[kind](obj)
+            "DelayFloquet": _delay_floquet, "Chart": _chart, **_EXTRA}[kind](obj)
 
 
 _EXTRA: dict = {}

@@ -19,7 +19,8 @@ def save(result, path, **kwargs) -> None:
     """Draw ``result.plot`` on a standalone figure (no pyplot, no GUI) and save it."""
     from matplotlib.figure import Figure
 
-    ax = Figure(figsize=(6, 5)).add_subplot()
+    fig = Figure(figsize=(6, 5))
+    ax = fig.add_subplot(projection="3d") if kwargs.get("three_d") else fig.add_subplot()
     result.plot(ax=ax, **kwargs)
     ax.figure.savefig(path, dpi=120, bbox_inches="tight")
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numpy as np
 import sympy as sp
 
 __all__ = ["render", "table"]
@@ -256,6 +257,27 @@ def _delay_floquet(d) -> str:
                        f"verdict: {d.verdict or 'undecided (within the error of 1)'}"])
 
 
+def _chart(c) -> str:
+    n1, n2 = c.names
+    out = [f"stability chart: {c.label} over {n1} in [{c.x[0]:.6g}, {c.x[-1]:.6g}] "
+           f"({len(c.x)}) × {n2} in [{c.y[0]:.6g}, {c.y[-1]:.6g}] ({len(c.y)})"]
+    counts = {name: int((c.verdicts == k).sum()) for k, name in
+              ((0, "asymptotically stable"), (1, "marginally stable"), (2, "unstable"))}
+    if any(counts.values()):
+        out.append(", ".join(f"{v} {k}" for k, v in counts.items()) +
+                   f", {c.undecided} undecided")
+        if len(c.x) * len(c.y) <= 2500:  # a character map: S stable, m marginal, . unstable
+            sym = {0: "S", 1: "m", 2: ".", -1: "?"}
+            out.append(f"{n2} ↑, {n1} →  (S stable, m marginal, . unstable, ? undecided)")
+            for j in range(len(c.y) - 1, -1, -1):
+                out.append("".join(sym[int(c.verdicts[i, j])] for i in range(len(c.x))))
+    else:
+        v = c.values[np.isfinite(c.values)]
+        if v.size:
+            out.append(f"values from {v.min():.6g} to {v.max():.6g}")
+    return "\n".join(out)
+
+
 def render(obj) -> str:
     """The readable text view of a result object."""
     kind = type(obj).__name__
@@ -265,7 +287,7 @@ def render(obj) -> str:
             "Margins": _margins, "DelayIntervals": _delay_intervals,
             "Roots": _roots, "Monodromy": _monodromy, "Floquet": _floquet,
             "Margin": _margin, "PeriodicReduction": _reduction, "DelayCheck": _delay_check,
-            "DelayFloquet": _delay_floquet, **_EXTRA}[kind](obj)
+            "DelayFloquet": _delay_floquet, "Chart": _chart, **_EXTRA}[kind](obj)
 
 
 _EXTRA: dict = {}

@@ -20,7 +20,7 @@ import numpy as np
 from .errors import InputError, PrecisionError
 from .results import Verdict, _Rendered
 
-__all__ = ["Chart", "chart"]
+__all__ = ["Chart", "chart", "criterion", "PeriodicCriterion", "VerdictCriterion"]
 
 _CODES = {Verdict.ASYMPTOTICALLY_STABLE: 0, Verdict.MARGINALLY_STABLE: 1, Verdict.UNSTABLE: 2}
 
@@ -61,6 +61,15 @@ def _cell(result: Any) -> tuple[float, int]:
 
 
 def _row(task: tuple[Callable, float, np.ndarray]) -> tuple[list[float], list[int]]:
+    try:  # small dense solves: BLAS threads only contend with the other workers
+        from threadpoolctl import threadpool_limits
+    except ImportError:
+        return _cells(task)
+    with threadpool_limits(1):
+        return _cells(task)
+
+
+def _cells(task: tuple[Callable, float, np.ndarray]) -> tuple[list[float], list[int]]:
     f, x, ys = task
     values, codes = [], []
     for y in ys:
@@ -218,3 +227,111 @@ def chart(f: Callable, p1: object, p2: object, *, executor: Executor | None = No
     values = np.array([r[0] for r in rows], dtype=float)
     codes = np.array([r[1] for r in rows], dtype=int)
     return Chart((n1, n2), xs, ys, values, codes, label)
+
+
+class _Bound:
+    """A(t) of a compiled parametric matrix at fixed parameter values."""
+
+    def __init__(self, f: Callable, n: int, x: float, y: float) -> None:
+        self.f, self.n, self.x, self.y = f, n, x, y
+
+    def __call__(self, t: float) -> np.ndarray:
+        return np.array(self.f(t, self.x, self.y), dtype=float).reshape(self.n, self.n)
+
+    def batch(self, ts: np.ndarray) -> np.ndarray:
+        vals = self.f(ts, self.x, self.y)
+        out = np.empty((len(ts), self.n * self.n))
+        for k, v in enumerate(vals):
+            out[:, k] = np.broadcast_to(np.asarray(v, dtype=float), ts.shape)
+        return out.reshape(len(ts), self.n, self.n)
+
+
+_COMPILED: dict[str, tuple] = {}
+
+
+class PeriodicCriterion:
+    """f(x, y) = the Floquet result of dx/dt = A(t; x, y)x, compiled once (per process)
+    with the two chart parameters as arguments, the exact ∫ tr A kept symbolic so that
+    undamped (det B = 1) points still get their marginal verdict.  Picklable."""
+
+    def __init__(self, A: object, p1: str, p2: str, *, t: str = "t", period: object,
+                 var: str | None = None, at: dict | None = None) -> None:
+        self.args = (A, p1, p2, t, period, var, at)
+        self._compiled = None
+        self._compile()  # errors now, not in the middle of the sweep
+
+    def __getstate__(self) -> dict:
+        return {"args": self.args}
+
+    def __setstate__(self, state: dict) -> None:
+        self.args, self._compiled = state["args"], None
+
+    def _compile(self):
+        key = repr(self.args)  # once per process: each pickled copy (task) reuses it
+        if key not in _COMPILED:
+            _COMPILED[key] = self._build()
+        self._compiled = _COMPILED[key]
+        return self._compiled
+
+    def _build(self):
+        import sympy as sp
+
+        from .errors import VariableError
+        from .parse import as_symbol
+        from .periodic import _period, _trace_integral, symbolic_matrix
+
+        A, p1, p2, t, period, var, at = self.args
+        tsym, x, y = as_symbol(t), as_symbol(p1), as_symbol(p2)
+        Tf, Te = _period(period)
+        M, description = symbolic_matrix(A, tsym, var=var, at=at, period=Tf, keep=(x, y))
+        free = M.free_symbols - {tsym, x, y}
+        if free:
+            raise VariableError(f"A({tsym}) has parameters {sorted(map(str, free))} besides "
+                                f"{x}, {y}: give their values with at=", value=M)
+        f = sp.lambdify((tsym, x, y), list(M), "numpy")
+        ti = _trace_integral(M, tsym, Te)
+        return (f, M.rows, Tf, Te, ti, x, y, description)
+
+    def __call__(self, a: float, b: float):
+        from .periodic import PeriodicSystem, floquet_from_monodromy, monodromy
+
+        f, n, Tf, Te, ti, x, y, description = self._compiled or self._compile()
+        exact = ti.xreplace({x: a, y: b}) if ti is not None else None
+        if exact is not None and exact != 0 and abs(float(exact)) < 1e-300:
+            exact = 0
+        system = PeriodicSystem(_Bound(f, n, a, b), n, Tf, period_exact=Te,
+                                trace_integral=exact, description=description)
+        return floquet_from_monodromy(monodromy(system), winding=False)
+
+
+class VerdictCriterion:
+    """f(x, y) = the exact verdict of a polynomial or quasi-polynomial at the point
+    (:func:`~symstab.algebraic.stability`, or the certified Mikhailov count)."""
+
+    def __init__(self, f: object, p1: str, p2: str, *, var: str | None = None,
+                 at: dict | None = None) -> None:
+        self.args = (f, p1, p2, var, dict(at or {}))
+
+    def __call__(self, a: float, b: float):
+        from . import algebraic, frequency
+
+        f, p1, p2, var, at = self.args
+        values = {**at, p1: a, p2: b}
+        if "exp" in str(f):
+            return frequency.mikhailov(f, var, at=values).verdict
+        return algebraic.stability(f, var, at=values)
+
+
+def criterion(f: object, p1: str, p2: str, *, t: str = "t", period: object = None,
+              var: str | None = None, at: dict | None = None):
+    """The chart criterion for a system given as data (used by ``symstab chart``): with a
+    ``period``, a periodic system (:class:`PeriodicCriterion`); otherwise a polynomial,
+    matrix or quasi-polynomial verdict (:class:`VerdictCriterion`).
+
+    >>> c = criterion("s^2 + a s + b", "a", "b")
+    >>> c(1.0, 2.0).name, c(-1.0, 2.0).name
+    ('ASYMPTOTICALLY_STABLE', 'UNSTABLE')
+    """
+    if period is not None:
+        return PeriodicCriterion(f, p1, p2, t=t, period=period, var=var, at=at)
+    return VerdictCriterion(f, p1, p2, var=var, at=at)
