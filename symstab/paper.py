@@ -4,7 +4,10 @@ Algebraic criteria (P1–P3): a matrix and its det(A − λE), Routh and Hurwitz
 (with both special cases of the Routh table), symbolic conditions and parameter
 regions.  Frequency criteria (P4–P6, P9, P13): the finite hodographs of Fig. 1,
 interlacing, the ODE (3), the Nyquist pair of Fig. 5 (k = 4) and the finitization timing.
-Delay equations (P7–P8): the Fig. 3 pair and the stability intervals in τ.
+Delay equations (P7–P8): the Fig. 3 pair and the stability intervals in τ.  Periodic
+systems (P10–P12): a 7th-order A(t) with its Floquet multipliers, the hodograph of Fig. 4
+(flat and 3-D), the stability margin and an instability measure; the Taylor reduction of
+a periodic delay (P11) against semi-discretisation; a Mathieu stability chart.
 Every table is also written as LaTeX, and collected in ``paper.tex``.
 """
 
@@ -17,7 +20,8 @@ import sympy as sp
 from . import algebraic, delay, frequency
 from .render.latex import document
 
-__all__ = ["run", "EXAMPLES", "FIG1", "FIG3", "FIG5", "finitization_timing"]
+__all__ = ["run", "EXAMPLES", "FIG1", "FIG3", "FIG4", "FIG5", "finitization_timing",
+           "fig4_system"]
 
 # A 4 × 4 system dx/dt = A x (stable) and polynomials from the textbook cases.
 MATRIX = [[-2, 1, 0, 0], [0, -1, 1, 0], [1, 0, -3, 1], [0, 2, 0, -4]]
@@ -39,6 +43,32 @@ FIG3 = "λ^5 + 5λ^4 + 10λ^3 + 6λ^2 + 3λ + 1 + (4λ^2 + 2λ) exp(-λ τ)"
 # N chosen so that M + N = (λ+1)(λ+2)(λ+3)(λ+4)(λ+5): stable at K = 1, unstable at K = 1/10.
 FIG5 = ("(17λ^4 + 81λ^3 + 226λ^2 + 276λ + 114)/(λ^5 - 2λ^4 + 4λ^3 - λ^2 - 2λ + 6)",
         (1, sp.Rational(1, 10)))
+
+
+# Fig. 4: a 7th-order periodic A(t) = R'R^T + R B R^T (R(t) rotations by t, 2t, t in three
+# coordinate planes, period 2π): x = R z turns it into z' = Bz, so the exact multipliers
+# are the eigenvalues of e^{2πB}: e^{2πλ_k} for λ_k = −1/20, −1/10 ± 4i/5, −1/5 ± 3i/2,
+# −3/10 ± 2i/5 (stable, margin e^{−π/10}); shifted by +1/10 one pair leaves the disc.
+FIG4 = ([sp.Rational(-1, 20)], [sp.Rational(-1, 10), sp.Rational(4, 5)],
+        [sp.Rational(-1, 5), sp.Rational(3, 2)], [sp.Rational(-3, 10), sp.Rational(2, 5)])
+# P11: y' = −y(t − τ(t)), τ(t) = τ0 + cos(t)/10: the Taylor reduction against the delay
+# equation (cτ < π/2 for constant τ; the reduction says cτ < 1 or, from 3 terms, never).
+TAYLOR = ("s + exp(-s tau)", ("0.3", "1.2"), "0.1")
+
+
+def fig4_system(shift: sp.Expr = 0) -> tuple[sp.Matrix, sp.Symbol, sp.Matrix]:
+    """(A(t), t, B) of the Fig. 4 example; ``shift`` adds shift·E to B."""
+    t = sp.Symbol("t")
+    blocks = [sp.Matrix([[FIG4[0][0]]])] + [sp.Matrix([[s, w], [-w, s]]) for s, w in FIG4[1:]]
+    D = sp.diag(*blocks) + shift * sp.eye(7)
+    S = sp.eye(7) + sp.Matrix(7, 7, lambda i, j: 1 if j == i + 1 else 0)
+    B = S * D * S.inv()
+    R = sp.eye(7)
+    for (i, j), k in zip(((0, 1), (2, 3), (4, 5)), (1, 2, 1), strict=True):
+        R[i, i], R[i, j], R[j, i], R[j, j] = (sp.cos(k * t), -sp.sin(k * t), sp.sin(k * t),
+                                              sp.cos(k * t))
+    A = (R.diff(t) * R.T + R * B * R.T).applyfunc(sp.expand)
+    return A, t, B
 
 
 def _section(title: str) -> str:
@@ -133,6 +163,8 @@ def run(out: str | Path = "paper-output", *, echo=print) -> dict[str, str]:
     echo(str(delayed))
     latex["nyquist_delay"] = delayed.to_latex()
 
+    _periodic(folder, latex, echo)
+
     for name, body in latex.items():
         (folder / f"{name}.tex").write_text(body + "\n", encoding="utf-8")
     (folder / "paper.tex").write_text(document(*latex.values()), encoding="utf-8")
@@ -193,6 +225,55 @@ def finitization_timing(W: str, tolerance: float = 0.01) -> list[str]:
                "omega where the curve hardly moves; a log-spaced grid already removes most "
                "of it, leaving a small factor for the finitized grid.")
     return out
+
+
+def _periodic(folder: Path, latex: dict[str, str], echo) -> None:
+    import numpy as np
+
+    from .charts import chart, criterion
+    from .margin import stability_margin
+    from .periodic import floquet
+    from .periodic_delays import periodic_delay
+
+    echo(_section("P10. A 7th-order periodic system: Floquet multipliers, Fig. 4"))
+    A, t, B = fig4_system()
+    F = floquet(A, t, 2 * sp.pi)
+    echo(str(F))
+    exact = np.array([complex(z) for z in (sp.exp(2 * sp.pi * lam) for lam in B.eigenvals())])
+    gap = max(min(abs(z - e) for e in exact) for z in F.multipliers)
+    echo(f"exact multipliers e^(2 pi lambda_k(B)): largest distance {gap:.1e}")
+    latex["floquet_fig4"] = F.to_latex()
+    _figure(F, folder / "fig4_hodograph.png", echo, pair=True)
+
+    echo(_section("P12. Stability margin and instability measure (dichotomy)"))
+    m = stability_margin(F)
+    echo(str(m))
+    echo(f"exact margin e^(-pi/10) = {float(sp.exp(-sp.pi / 10)):.12g}")
+    latex["margin_fig4"] = m.to_latex()
+    A2, _, _ = fig4_system(sp.Rational(1, 10))
+    m2 = stability_margin(floquet(A2, t, 2 * sp.pi))
+    echo("\n-- the same system with B + E/10:")
+    echo(str(m2))
+    echo(f"exact measure e^(pi/10) - 1 = {float(sp.exp(sp.pi / 10) - 1):.12g}")
+    latex["margin_fig4_shifted"] = m2.to_latex()
+
+    echo(_section("P11. Periodic delay y' = -y(t - tau(t)): Taylor reduction vs the delay "
+                  "equation"))
+    f, tau0s, amp = TAYLOR
+    for tau0 in tau0s:
+        for order in (1, 2, 3):
+            r = periodic_delay(f, tau0, amp, 1, order=order, var="s")
+            c = r.check()
+            echo(f"tau = {tau0} + {amp} cos t, order {order}: {sp.sstr(r.equation)} = 0; "
+                 f"estimate {r.error_estimate:.3g}\n  {c.message}")
+            latex[f"taylor_{tau0}_{order}"] = c.to_latex()
+
+    echo(_section("Stability chart: the Mathieu equation y'' + (a - 2q cos 2t) y = 0"))
+    mathieu = chart(criterion("s^2 + a - 2 q cos(2t)", "a", "q", period="pi"),
+                    ("a", -2, 12, 57), ("q", 0, 6, 25), progress=False,
+                    label="spectral radius")
+    echo(repr(mathieu))
+    _figure(mathieu, folder / "mathieu_chart.png", echo)
 
 
 def _figure(result, path: Path, echo, **kwargs) -> None:

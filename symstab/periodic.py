@@ -174,7 +174,9 @@ def symbolic_matrix(A: object, tsym: sp.Symbol, *, var: str | sp.Symbol | None =
     else:
         M, _ = as_matrix(A)
         M, _ = substitute(M, at) if at else (M, False)
-        description = f"A({tsym}) = {sp.sstr(M)}"
+        text = sp.sstr(M.tolist())
+        description = (f"A({tsym}) = {text}" if len(text) <= 100 else
+                       f"a {M.rows}×{M.rows} A({tsym})")
     return M, description
 
 

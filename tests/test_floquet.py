@@ -150,3 +150,18 @@ def test_bad_inputs():
         floquet(lambda s: np.ones(3), T=1.0)
     with pytest.raises(InputError, match="mp"):
         monodromy(mathieu(1, 1), T=np.pi, dps=30)
+
+
+def test_paper_fig4_seventh_order_system():
+    from symstab.margin import stability_margin
+    from symstab.paper import fig4_system
+
+    A, t, B = fig4_system()
+    F = floquet(A, t, 2 * sp.pi)
+    exact = np.array([complex(sp.exp(2 * sp.pi * lam)) for lam, k in B.eigenvals().items()
+                      for _ in range(k)])
+    assert np.allclose(np.sort_complex(np.array(F.multipliers)), np.sort_complex(exact),
+                       atol=1e-11)
+    assert F.verdict is Verdict.ASYMPTOTICALLY_STABLE and F.winding == 7
+    m = stability_margin(F)
+    assert m.radius == pytest.approx(float(sp.exp(-sp.pi / 10)), abs=1e-11)

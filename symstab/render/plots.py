@@ -19,6 +19,12 @@ def save(result, path, **kwargs) -> None:
     """Draw ``result.plot`` on a standalone figure (no pyplot, no GUI) and save it."""
     from matplotlib.figure import Figure
 
+    if kwargs.pop("pair", False):  # Fig. 4: the flat hodograph and its 3-D version
+        fig = Figure(figsize=(12, 5))
+        result.plot(ax=fig.add_subplot(1, 2, 1))
+        result.plot(ax=fig.add_subplot(1, 2, 2, projection="3d"), three_d=True)
+        fig.savefig(path, dpi=120, bbox_inches="tight")
+        return
     fig = Figure(figsize=(6, 5))
     ax = fig.add_subplot(projection="3d") if kwargs.get("three_d") else fig.add_subplot()
     result.plot(ax=ax, **kwargs)
@@ -254,7 +260,8 @@ def chart(c, ax=None, *, threshold: float | None = None):
         ax.imshow(codes.T, origin="lower", extent=extent, aspect="auto", cmap=cmap,
                   vmin=-0.5, vmax=3.5, interpolation="nearest")
         for colour, name in (("#4daf4a", "asymptotically stable"),
-                             ("#a6d96a", "marginally stable"), ("#bbbbbb", "undecided")):
+                             ("#a6d96a", "marginally stable"), ("#f4f4f4", "unstable"),
+                             ("#bbbbbb", "undecided")):
             ax.plot([], [], "s", color=colour, label=name)
         ax.legend(loc="upper right", fontsize=7, framealpha=0.8)
     else:
@@ -269,5 +276,6 @@ def chart(c, ax=None, *, threshold: float | None = None):
             ax.contour(X, Y, v, levels=[level], colors="w", linewidths=0.8)
     ax.set_xlabel(c.names[0])
     ax.set_ylabel(c.names[1])
-    ax.set_title(f"{c.label} over {len(c.x)}×{len(c.y)} points", fontsize=10)
+    shown = "verdicts" if (c.verdicts >= 0).any() else c.label
+    ax.set_title(f"{shown} over {len(c.x)}×{len(c.y)} points", fontsize=10)
     return ax
