@@ -1,10 +1,10 @@
 """Stability margin and instability measure (P12), and the stability degree.
 
 Discrete sense (Floquet multipliers, monodromy matrices, a matrix's or a polynomial's roots
-read as multipliers): the radius R = max |ρ| of the smallest disc about 0 holding every
+read as multipliers): the radius R = max ``|ρ|`` of the smallest disc about 0 holding every
 root.  A stable system has R = r0 < 1, its *stability margin*; an unstable one has the
 *instability measure* R0 − 1 > 0.  Both are found as the paper does, by **dichotomy** over
-the radius r, each step a certified count of the roots inside |ρ| < r (the argument
+the radius r, each step a certified count of the roots inside ``|ρ|`` < r (the argument
 principle for f(r e^{iα}), :func:`~symstab.numeric.argument.disc_count`), so the result is
 an exact rational bracket of R.
 
@@ -40,9 +40,9 @@ class Margin(_Rendered):
     system : str
     sense : {"discrete", "continuous"}
     verdict : Verdict
-        Discrete: every root inside |ρ| < 1; continuous: every root in Re λ < 0.
+        Discrete: every root inside ``|ρ|`` < 1; continuous: every root in Re λ < 0.
     radius : float or None
-        Discrete: R = max |ρ| (the stability margin r0 when R < 1, else R0).
+        Discrete: R = max ``|ρ|`` (the stability margin r0 when R < 1, else R0).
     instability_measure : float or None
         Discrete and unstable: R0 − 1.
     abscissa : float or None
@@ -93,7 +93,7 @@ def _fractions(coeffs) -> list[Fraction]:
 
 
 def discrete_verdict(coeffs: list[Fraction]) -> Verdict:
-    """Exact verdict for a real polynomial read in the discrete sense (roots in |ρ| < 1).
+    """Exact verdict for a real polynomial read in the discrete sense (roots in ``|ρ|`` < 1).
 
     The Cayley map ρ = (1 + s)/(1 − s) sends the unit disc to Re s < 0 and the circle to
     the imaginary axis: g(s) = (1 − s)^n p((1 + s)/(1 − s)) has the exact inertia of p
@@ -146,7 +146,7 @@ def _horner(p: list[Fraction], x: Fraction) -> Fraction:
 
 def _discrete(coeffs: list[Fraction], tol: Fraction, use_flint) -> tuple[
         Fraction, Fraction, Verdict, int]:
-    """Bracket of max |root| by dichotomy on certified disc counts; and the verdict."""
+    """Bracket of max ``|root|`` by dichotomy on certified disc counts; and the verdict."""
     while coeffs and coeffs[-1] == 0:  # roots at 0 are inside every disc
         coeffs = coeffs[:-1]
     n = len(coeffs) - 1

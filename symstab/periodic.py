@@ -4,11 +4,11 @@ dx/dt = A(t)x with T-periodic A(t) is asymptotically stable iff every Floquet mu
 (eigenvalue of the monodromy matrix B = X(T), X' = A(t)X, X(0) = E) lies inside the unit
 circle.  B is computed numerically with an error estimate; each multiplier gets a
 perturbation estimate (its eigenvalue condition number times the error of B), and a
-verdict is only given when every multiplier is separated from |ρ| = 1 by more than that
+verdict is only given when every multiplier is separated from ``|ρ|`` = 1 by more than that
 estimate.  The exception is structural: when ∫₀ᵀ tr A(t) dt = 0 exactly (undamped Hill
 equations), det B = 1, and a 2×2 real B with a non-real pair of multipliers has both of
 them *exactly* on the circle (ρ₂ = ρ̄₁, ρ₁ρ₂ = 1): bounded, marginally stable solutions.
-The paper's alternative, the argument principle for det(B − ρE) along |ρ| = 1, is run
+The paper's alternative, the argument principle for det(B − ρE) along ``|ρ|`` = 1, is run
 with the certified engine on the exact characteristic polynomial of the computed B.
 """
 
@@ -268,7 +268,7 @@ class Monodromy(_Rendered):
 
     @property
     def spectral_radius(self) -> float:
-        """max |ρ| over the multipliers."""
+        """max ``|ρ|`` over the multipliers."""
         return float(np.max(np.abs(self.multipliers)))
 
     def __repr__(self) -> str:
@@ -361,8 +361,8 @@ def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
 
 
 def _perturbation(B: np.ndarray, error: float) -> tuple[np.ndarray, np.ndarray]:
-    """Eigenvalues of B and, for each, cond_i·‖ΔB‖₂ with ‖ΔB‖₂ ≤ n·max|ΔB_ij| (first-order
-    perturbation; cond_i = ‖y_i‖‖x_i‖/|y_i^H x_i| from the right and left eigenvectors)."""
+    """Eigenvalues of B and, for each, cond_i·‖ΔB‖₂ with ‖ΔB‖₂ ≤ n·max``|ΔB_ij|`` (first-order
+    perturbation; cond_i = ‖y_i‖‖x_i‖/``|y_i^H x_i|`` from the right and left eigenvectors)."""
     n = B.shape[0]
     rho, V = np.linalg.eig(B)
     try:
@@ -432,8 +432,8 @@ class Floquet(_Rendered):
     reason : str
         Why the verdict holds (which margin, or the exact structure).
     winding : int or None
-        Roots of det(B − ρE) inside |ρ| < 1 by the certified argument principle along
-        |ρ| = 1 (the paper's alternative; ``n`` means stable), for the computed B.
+        Roots of det(B − ρE) inside ``|ρ|`` < 1 by the certified argument principle along
+        ``|ρ|`` = 1 (the paper's alternative; ``n`` means stable), for the computed B.
     certificate : ArgumentCertificate or None
     """
 
@@ -454,7 +454,7 @@ class Floquet(_Rendered):
 
     @property
     def inside(self) -> int:
-        """Multipliers with |ρ| < 1 by the eigenvalues (compare ``winding``)."""
+        """Multipliers with ``|ρ|`` < 1 by the eigenvalues (compare ``winding``)."""
         return sum(abs(r) < 1 for r in self.multipliers)
 
     def hodograph(self, alpha: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -515,7 +515,7 @@ def floquet(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
     A, t, T, method, dps, steps, rtol, var, at
         As for :func:`monodromy` (``A`` may also be a :class:`Monodromy`).
     winding : bool
-        Also run the certified argument principle for det(B − ρE) on |ρ| = 1.
+        Also run the certified argument principle for det(B − ρE) on ``|ρ|`` = 1.
 
     Returns
     -------

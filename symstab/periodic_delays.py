@@ -137,7 +137,7 @@ def periodic_delay(f: object, tau0: object, a: object = 0, omega: object = 1,
         P0(s) + P1(s)·exp(−s·tau) in the derivative ``var`` and the delay symbol ``delay``;
         coefficients may depend on ``t`` (periodic coefficients).
     tau0, a, omega, theta : numbers
-        The delay τ0 + a cos(ωt + θ), 0 ≤ |a| < τ0, ω > 0.
+        The delay τ0 + a cos(ωt + θ), 0 ≤ ``|a|`` < τ0, ω > 0.
     order : int
         n ≥ 1: keep y^(k+m)(t) for m ≤ n.
     var : str or sympy.Symbol, optional
@@ -168,11 +168,11 @@ def periodic_delay(f: object, tau0: object, a: object = 0, omega: object = 1,
     if not isinstance(order, int) or isinstance(order, bool) or order < 1:
         raise InputError(f"order must be an integer ≥ 1, got {order!r}", value=order)
     tsym = as_symbol(t)
-    q, _ = _split(f, var, delay, at)
+    q, P0c, P1c = _split(f, var, delay, at)
     s = q.var
     tau, period = _delay_law(tau0, a, omega, theta, tsym)
-    P0 = sp.Poly(list(q.terms[0][1]), s).as_expr()
-    P1 = sp.Poly(list(q.terms[1][1]), s).as_expr()
+    P0 = sp.Poly(P0c, s).as_expr()
+    P1 = sp.Poly(P1c, s).as_expr()
     free = (P0 + P1).free_symbols - {s, tsym}
     if free:
         raise VariableError(f"parameters {', '.join(sorted(map(str, free)))} need values "
@@ -225,13 +225,17 @@ class DelayFloquet(_Rendered):
                 f"{self.error:.2g}, verdict={self.verdict})")
 
 
-def _split(f, var, delay, at) -> tuple[QuasiPolynomial, sp.Symbol]:
+def _split(f, var, delay, at) -> tuple[QuasiPolynomial, list, list]:
+    """The quasi-polynomial and the coefficient lists of P0 and P1 (P1 = [0] when the
+    delayed term vanishes, e.g. b = 0 on a chart)."""
     dsym = as_symbol(delay)
     q = as_quasi_polynomial(f, var, at=at)
+    if len(q.terms) == 1:
+        return q, list(q.terms[0][1]), [sp.Integer(0)]
     if len(q.terms) != 2 or q.terms[1][0] != dsym:
         raise InputError(f"expected P0(s) + P1(s)·exp(-s·{dsym}) with one delay {dsym}; got "
-                         f"delays {', '.join(map(str, q.delays)) or 'none'}", value=f)
-    return q, dsym
+                         f"delays {', '.join(map(str, q.delays))}", value=f)
+    return q, list(q.terms[0][1]), list(q.terms[1][1])
 
 
 def _delay_law(tau0, a, omega, theta, tsym) -> tuple[sp.Expr, sp.Expr]:
@@ -242,12 +246,10 @@ def _delay_law(tau0, a, omega, theta, tsym) -> tuple[sp.Expr, sp.Expr]:
     return t0 + amp * sp.cos(w * tsym + th), 2 * sp.pi / w
 
 
-def _direct(q: QuasiPolynomial, tau: sp.Expr, t: sp.Symbol, period: sp.Expr,
+def _direct(P0: list, P1: list, tau: sp.Expr, t: sp.Symbol, period: sp.Expr,
             steps: int) -> DelayFloquet:
     from .numeric.semidiscretization import semidiscrete_monodromy
 
-    P0 = list(q.terms[0][1])
-    P1 = list(q.terms[1][1])
     n = len(P0) - 1
     if len(P1) - 1 >= n:
         raise InputError("semi-discretisation covers retarded equations (deg P1 < deg P0); "
@@ -310,13 +312,14 @@ def delay_floquet(f: object, tau0: object, a: object = 0, omega: object = 1,
     ('ASYMPTOTICALLY_STABLE', 0.726)
     """
     tsym = as_symbol(t)
-    q, _ = _split(f, var, delay, at)
+    _, P0, P1 = _split(f, var, delay, at)
     tau, period = _delay_law(tau0, a, omega, theta, tsym)
-    return _direct(q, tau, tsym, period, steps)
+    return _direct(P0, P1, tau, tsym, period, steps)
 
 
 def _check(r: PeriodicReduction, steps: int) -> DelayCheck:
-    d = _direct(r.quasi, r.tau, r.t, r.period, 2 * steps)
+    P1 = list(r.quasi.terms[1][1]) if len(r.quasi.terms) > 1 else [sp.Integer(0)]
+    d = _direct(list(r.quasi.terms[0][1]), P1, r.tau, r.t, r.period, 2 * steps)
     rho, err, direct = d.spectral_radius, d.error, d.verdict
     try:
         reduced = r.floquet(winding=False).verdict

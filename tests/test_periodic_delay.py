@@ -113,7 +113,7 @@ def test_bad_inputs():
     with pytest.raises(InputError, match="order"):
         periodic_delay("s + exp(-s tau)", 1, order=0, var="s")
     with pytest.raises(InputError, match="one delay"):
-        periodic_delay("s + exp(-s) + exp(-2 s)", 1, var="s")
+        periodic_delay("s + exp(-s tau) + exp(-2 s)", 1, var="s")
     with pytest.raises(VariableError):
         periodic_delay("s + c exp(-s tau)", 1, var="s")
     with pytest.raises(InputError, match="neutral"):

@@ -181,7 +181,7 @@ class QuasiAxisPath:
 
 
 class CirclePath:
-    """f(ρ) on the upper half of the circle |ρ| = r: ρ = r·e^{iπs}, s ∈ [0, 1], for a
+    """f(ρ) on the upper half of the circle ``|ρ|`` = r: ρ = r·e^{iπs}, s ∈ [0, 1], for a
     polynomial with exact real coefficients (highest degree first) and an exact radius.
 
     Boxes by the mean-value form with d/ds f = iπρ f'(ρ), ρ and f evaluated by complex
@@ -237,8 +237,8 @@ class CirclePath:
 
 def disc_count(coeffs: Sequence, r=1, *, bits: int = 53, use_flint: bool | None = None,
                max_bits: int = 1024) -> tuple[int, ArgumentCertificate]:
-    """The number of roots with |ρ| < r of a real polynomial (exact coefficients, highest
-    degree first) by the certified argument principle on |ρ| = r, and its certificate.
+    """The number of roots with ``|ρ|`` < r of a real polynomial (exact coefficients, highest
+    degree first) by the certified argument principle on ``|ρ|`` = r, and its certificate.
 
     Raises :class:`~symstab.errors.PrecisionError` when a root lies on the circle (exactly
     at ±r, detected exactly, or within rounding of it).

@@ -44,7 +44,7 @@ _CHEB: dict[int, tuple[np.ndarray, np.ndarray]] = {}
 
 def _piece(A: Callable, a: float, b: float, n: int, N: int) -> tuple[np.ndarray, float]:
     """X(b) with X' = A(t)X, X(a) = E by collocation at N + 1 Chebyshev points, and the
-    size of the last Chebyshev coefficients of X (relative to max |X|)."""
+    size of the last Chebyshev coefficients of X (relative to max ``|X|``)."""
     if N not in _CHEB:
         _CHEB[N] = chebyshev(N)
     x, D = _CHEB[N]
