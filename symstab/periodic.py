@@ -15,7 +15,7 @@ with the certified engine on the exact characteristic polynomial of the computed
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from fractions import Fraction
 from typing import Any
 
@@ -252,6 +252,8 @@ class Monodromy(_Rendered):
     system : PeriodicSystem
     mp : mpmath matrix or None
         The high-precision matrix (method ``"mp"``).
+    dps : int or None
+        Its digits.
     """
 
     matrix: np.ndarray = field(compare=False)
@@ -260,6 +262,7 @@ class Monodromy(_Rendered):
     period: float
     system: PeriodicSystem = field(compare=False)
     mp: Any = field(default=None, compare=False)
+    dps: int | None = None
 
     @property
     def multipliers(self) -> np.ndarray:
@@ -351,7 +354,7 @@ def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
             mpB = mpmath.matrix(cols).T
             err = max(abs(a - b) for c1, c2 in zip(cols1, cols, strict=True)
                       for a, b in zip(c1, c2, strict=True))
-        return Monodromy(X, float(err), method, system.period, system, mp=mpB)
+        return Monodromy(X, float(err), method, system.period, system, mp=mpB, dps=digits)
     X, err = monodromy_matrix(system.A, T_arg, system.n, method=method, steps=steps,
                               rtol=rtol)
     return Monodromy(X, float(err), method, system.period, system)
@@ -380,21 +383,12 @@ def multiplier_verdict(rho: np.ndarray, delta: np.ndarray, *,
 
     ``det_one``: det B = 1 exactly (∫ tr A = 0) and B real; then a 2×2 B with a non-real
     pair has both multipliers exactly on the circle, and distinct: marginally stable.
+
+    >>> multiplier_verdict(np.array([0.5, 0.99]), np.array([1e-12, 1e-12]))[0].name
+    'ASYMPTOTICALLY_STABLE'
     """
-    mod = np.abs(rho)
-    if np.any(mod - delta > 1):
-        k = int(np.argmax(mod - delta))
-        return Verdict.UNSTABLE, (f"|ρ| = {mod[k]:.6g} > 1 by more than its error estimate "
-                                  f"{delta[k]:.2g}")
-    if np.all(mod + delta < 1):
-        return Verdict.ASYMPTOTICALLY_STABLE, (f"every |ρ| < 1 by more than its error "
-                                               f"estimate (spectral radius {mod.max():.6g})")
-    if det_one and len(rho) == 2 and np.all(np.abs(rho.imag) > delta):
-        return Verdict.MARGINALLY_STABLE, ("det B = 1 exactly (∫ tr A dt = 0) and the two "
-                                           "multipliers are a non-real pair: both lie on "
-                                           "|ρ| = 1, distinct (bounded, not asymptotically "
-                                           "stable)")
-    return None, "a multiplier is within its error estimate of |ρ| = 1"
+    rho = np.asarray(rho)
+    return _decide(rho, np.abs(rho) - 1, np.asarray(delta), det_one)
 
 
 def _charpoly_fractions(B: np.ndarray) -> list[Fraction]:
@@ -476,14 +470,64 @@ class Floquet(_Rendered):
                 f"{self.spectral_radius:.6g}, winding={self.winding})")
 
 
-def floquet_from_monodromy(M: Monodromy, *, winding: bool = True) -> Floquet:
-    """Multipliers, their error estimates, the verdict and the certified winding of B."""
+def _mp_multipliers(M: Monodromy) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Multipliers of a high-precision monodromy matrix, their distance to the circle
+    (|ρ| − 1, computed in mpmath) and perturbation estimates (mpmath eigenvectors)."""
+    import mpmath
+
+    B, n = M.mp, M.system.n
+    with mpmath.workdps(mpmath.mp.dps + 10 if mpmath.mp.dps > 40 else 50):
+        E, EL, ER = mpmath.eig(B, left=True, right=True)
+        rho, dist, delta = [], [], []
+        for i in range(n):
+            x = ER[:, i]
+            y = EL[i, :]
+            cond = mpmath.norm(x) * mpmath.norm(y) / abs((y * x)[0, 0])
+            rho.append(complex(E[i]))
+            dist.append(float(abs(E[i]) - 1))
+            delta.append(float(cond * (n * mpmath.mpf(M.error) + mpmath.eps * 10)))
+    return np.array(rho), np.array(dist), np.array(delta)
+
+
+def _decide(rho, dist, delta, det_one: bool) -> tuple[Verdict | None, str]:
+    if np.any(dist - delta > 0):
+        k = int(np.argmax(dist - delta))
+        return Verdict.UNSTABLE, (f"|ρ| − 1 = {dist[k]:.3g} > 0 by more than its error "
+                                  f"estimate {delta[k]:.2g}")
+    if np.all(dist + delta < 0):
+        return Verdict.ASYMPTOTICALLY_STABLE, (f"every |ρ| < 1 by more than its error "
+                                               f"estimate (spectral radius "
+                                               f"{1 + dist.max():.6g})")
+    if det_one and len(rho) == 2 and np.all(np.abs(rho.imag) > delta):
+        return Verdict.MARGINALLY_STABLE, ("det B = 1 exactly (∫ tr A dt = 0) and the two "
+                                           "multipliers are a non-real pair: both lie on "
+                                           "|ρ| = 1, distinct (bounded, not asymptotically "
+                                           "stable)")
+    return None, "a multiplier is within its error estimate of |ρ| = 1"
+
+
+def floquet_from_monodromy(M: Monodromy, *, winding: bool = True,
+                           escalate: bool = True) -> Floquet:
+    """Multipliers, their error estimates, the verdict and the certified winding of B.
+
+    When no verdict is separated from the circle and A(t) is symbolic, the monodromy
+    matrix is recomputed with mpmath at 30, then 60 digits (``escalate``)."""
     B = M.matrix
-    rho, delta = _perturbation(B, M.error)
-    order = np.argsort(-np.abs(rho), kind="stable")
-    rho, delta = rho[order], delta[order]
     ti = M.system.trace_integral
-    verdict, reason = multiplier_verdict(rho, delta, det_one=ti is not None and ti == 0)
+    det_one = ti is not None and ti == 0
+    if M.mp is not None:
+        rho, dist, delta = _mp_multipliers(M)
+    else:
+        rho, delta = _perturbation(B, M.error)
+        dist = np.abs(rho) - 1
+    order = np.argsort(-dist, kind="stable")
+    rho, dist, delta = rho[order], dist[order], delta[order]
+    verdict, reason = _decide(rho, dist, delta, det_one)
+    nxt = 30 if M.dps is None else 60 if M.dps < 60 else None
+    if verdict is None and escalate and M.system.matrix is not None and nxt is not None:
+        finer = monodromy(M.system, dps=nxt)
+        F = floquet_from_monodromy(finer, winding=winding)
+        return replace(F, reason=F.reason + f" (raised to {nxt} digits: B to {finer.error:.1e})")
     count = cert = None
     if winding:
         try:
@@ -495,19 +539,20 @@ def floquet_from_monodromy(M: Monodromy, *, winding: bool = True) -> Floquet:
             f"cannot decide: {reason} (multipliers {np.round(rho, 12).tolist()}, error "
             f"estimates {[float(f'{d:.2g}') for d in delta]}); tighten rtol or use dps=",
             value=float(np.abs(rho).max()))
-    if count is not None and verdict is not Verdict.MARGINALLY_STABLE:
+    if count is not None and verdict is not Verdict.MARGINALLY_STABLE and M.mp is None:
         eig_inside = int(np.sum(np.abs(rho) < 1))
         if count != eig_inside:
             raise PrecisionError(f"the certified winding ({count} inside) disagrees with the "
                                  f"eigenvalues ({eig_inside} inside)")
     return Floquet(M, tuple(complex(r) for r in rho), tuple(float(d) for d in delta),
-                   float(np.abs(rho).max()), verdict, reason, count, cert)
+                   float(1 + dist.max()), verdict, reason, count, cert)
 
 
 def floquet(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
             method: str = "collocation", dps: int | None = None, steps: int = 1000,
             rtol: float = 1e-12, var: str | sp.Symbol | None = None,
-            at: dict | None = None, winding: bool = True) -> Floquet:
+            at: dict | None = None, winding: bool = True,
+            escalate: bool = True) -> Floquet:
     """Floquet multipliers and the stability verdict of dx/dt = A(t)x (P10).
 
     Parameters
@@ -516,6 +561,9 @@ def floquet(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
         As for :func:`monodromy` (``A`` may also be a :class:`Monodromy`).
     winding : bool
         Also run the certified argument principle for det(B − ρE) on ``|ρ|`` = 1.
+    escalate : bool
+        When a multiplier is within its error estimate of the circle and A(t) is
+        symbolic, recompute B with mpmath at 30, then 60 digits.
 
     Returns
     -------
@@ -524,8 +572,8 @@ def floquet(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
     Raises
     ------
     PrecisionError
-        When a multiplier is within its error estimate of the unit circle and no exact
-        structure decides.
+        When a multiplier is within its error estimate of the unit circle (after the
+        escalation) and no exact structure decides.
 
     Examples
     --------
@@ -542,4 +590,4 @@ def floquet(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
     """
     M = A if isinstance(A, Monodromy) else monodromy(A, t, T, method=method, dps=dps,
                                                      steps=steps, rtol=rtol, var=var, at=at)
-    return floquet_from_monodromy(M, winding=winding)
+    return floquet_from_monodromy(M, winding=winding, escalate=escalate)

@@ -165,3 +165,19 @@ def test_paper_fig4_seventh_order_system():
     assert F.verdict is Verdict.ASYMPTOTICALLY_STABLE and F.winding == 7
     m = stability_margin(F)
     assert m.radius == pytest.approx(float(sp.exp(-sp.pi / 10)), abs=1e-11)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("eps,expected", [(sp.Rational(1, 10**15), Verdict.UNSTABLE),
+                                          (-sp.Rational(1, 10**15), Verdict.ASYMPTOTICALLY_STABLE)])
+def test_borderline_is_decided_at_higher_precision(eps, expected):
+    # multipliers e^{2π(ε ± i)}: |ρ| − 1 = 2πε ≈ 6e-15, below the float estimate
+    B = sp.Matrix([[eps, 2], [-sp.Rational(1, 2), eps]])
+    R = sp.Matrix([[sp.cos(t), -sp.sin(t)], [sp.sin(t), sp.cos(t)]])
+    A = (R.diff(t) * R.T + R * B * R.T).applyfunc(sp.simplify)
+    with pytest.raises(PrecisionError):
+        floquet(A, t, 2 * sp.pi, escalate=False)
+    F = floquet(A, t, 2 * sp.pi)
+    assert F.verdict is expected
+    assert F.monodromy.dps == 30 and "raised to 30 digits" in F.reason
+    assert F.spectral_radius - 1 == pytest.approx(float(2 * sp.pi * eps), rel=1e-6)
