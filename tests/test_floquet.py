@@ -3,6 +3,8 @@
 import numpy as np
 import pytest
 import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from mathieu_oracle import hill, stable
 
 from symstab import Verdict
@@ -127,8 +129,11 @@ def test_collocation_error_estimate_is_honest():
     ref = monodromy(A, t, sp.pi, dps=30)
     M = monodromy(A, t, sp.pi)
     err = np.max(np.abs(M.matrix - ref.matrix))
-    assert err <= M.error
-    assert M.error / np.max(np.abs(ref.matrix)) < 1e-12
+    scale = np.max(np.abs(ref.matrix))
+    assert err / scale < 1e-14          # the matrix: near rounding
+    assert err <= M.error               # the estimate: never below the error,
+    assert M.error / scale < 1e-10      # first-order propagation through the partial
+    #                                     products, conservative on oscillating growth
 
 
 def test_bad_inputs():
@@ -181,3 +186,47 @@ def test_borderline_is_decided_at_higher_precision(eps, expected):
     assert F.verdict is expected
     assert F.monodromy.dps == 30 and "raised to 30 digits" in F.reason
     assert F.spectral_radius - 1 == pytest.approx(float(2 * sp.pi * eps), rel=1e-6)
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.integers(2, 4).flatmap(lambda n: st.lists(st.integers(-4, 4), min_size=n * n,
+                                                     max_size=n * n)))
+def test_constant_systems_agree_with_the_exact_verdict(entries):
+    # a constant A is periodic with any period; its multipliers are e^{λT}
+    from symstab import stability
+
+    n = int(round(len(entries) ** 0.5))
+    A = sp.Matrix(n, n, entries)
+    exact = stability(A)
+    lam = np.linalg.eigvals(np.array(entries, dtype=float).reshape(n, n))
+    try:
+        F = floquet(A, t, 1, escalate=False)
+    except PrecisionError:
+        assert exact is not Verdict.ASYMPTOTICALLY_STABLE or np.min(np.abs(lam.real)) < 1e-6
+        return
+    if exact is Verdict.MARGINALLY_STABLE:
+        assert F.verdict is Verdict.MARGINALLY_STABLE
+    else:
+        assert F.verdict is exact
+    if F.winding is not None and np.min(np.abs(lam.real)) > 1e-6:
+        assert F.winding == int(np.sum(lam.real < 0))
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_random_periodic_systems_collocation_against_dop853(seed):
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(2, 5))
+    C = rng.integers(-3, 4, (n, n)) / 2
+    D = rng.integers(-3, 4, (n, n)) / 2
+    A = sp.Matrix(C) + sp.Matrix(D) * sp.cos(t)
+    ref = monodromy(A, t, 2 * sp.pi, method="dop853", rtol=1e-12)
+    try:
+        F = floquet(A, t, 2 * sp.pi, escalate=False)
+    except PrecisionError:
+        return
+    rho = np.linalg.eigvals(ref.matrix)
+    scale = np.max(np.abs(rho))  # small multipliers are only known to eps·‖B‖
+    assert np.allclose(np.sort(np.abs(rho)), np.sort(np.abs(np.array(F.multipliers))),
+                       rtol=1e-7, atol=1e-9 * scale)
+    if np.all(np.abs(np.abs(rho) - 1) > 1e-6 * scale):
+        assert F.winding == int(np.sum(np.abs(rho) < 1))

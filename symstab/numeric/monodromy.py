@@ -42,9 +42,11 @@ def _chebyshev_coefficients(values: np.ndarray) -> np.ndarray:
 _CHEB: dict[int, tuple[np.ndarray, np.ndarray]] = {}
 
 
-def _piece(A: Callable, a: float, b: float, n: int, N: int) -> tuple[np.ndarray, float]:
-    """X(b) with X' = A(t)X, X(a) = E by collocation at N + 1 Chebyshev points, and the
-    size of the last Chebyshev coefficients of X (relative to max ``|X|``)."""
+def _piece(A: Callable, a: float, b: float, n: int, N: int) -> tuple[np.ndarray, float,
+                                                                     float]:
+    """X(b) with X' = A(t)X, X(a) = E by collocation at N + 1 Chebyshev points, the size
+    of the last Chebyshev coefficients of X (relative to max ``|X|``) plus rounding, and
+    max ``|X|`` on the piece (the growth)."""
     if N not in _CHEB:
         _CHEB[N] = chebyshev(N)
     x, D = _CHEB[N]
@@ -61,25 +63,31 @@ def _piece(A: Callable, a: float, b: float, n: int, N: int) -> tuple[np.ndarray,
     c = _chebyshev_coefficients(values)
     scale = max(float(np.max(np.abs(values))), 1.0)
     tail = float(np.max(np.abs(c[-3:]))) / scale
-    return X[0], tail + 10 * N * np.finfo(float).eps  # + the solve's rounding (relative)
+    return X[0], tail + 2 * N * np.finfo(float).eps, scale  # + the solve's rounding
+
+
+GROWTH = 8.0  # largest max |X| accepted on one collocation piece
 
 
 def _collocation(A: Callable, T: float, n: int, tol: float, nodes: int | None,
                  max_nodes: int = 64, max_pieces: int = 4096) -> tuple[np.ndarray, float]:
     start = nodes or 16
+    tol = max(tol, 20 * max_nodes * float(np.finfo(float).eps))  # not below rounding
     stack = [(0.0, float(T))]
-    X = np.eye(n)
-    err = 0.0
+    done: list[tuple[np.ndarray, float]] = []  # pieces in time order, absolute errors
     pieces = 0
     while stack:
         a, b = stack.pop()
         N = start
         while True:
-            Xp, tail = _piece(A, a, b, n, N)
+            Xp, tail, growth = _piece(A, a, b, n, N)
             if tail <= tol or nodes is not None or N >= max_nodes:
                 break
             N *= 2
-        if tail > tol and nodes is None:
+        # a piece whose solution grows a lot is ill-conditioned as one linear system:
+        # the product of short, well-conditioned pieces is accurate instead
+        too_big = growth > GROWTH and (b - a) > T / 2**20
+        if (tail > tol or too_big) and nodes is None:
             pieces += 1
             if pieces > max_pieces:
                 raise ValueError("collocation does not converge: A(t) is not smooth enough, "
@@ -87,12 +95,21 @@ def _collocation(A: Callable, T: float, n: int, tol: float, nodes: int | None,
             mid = (a + b) / 2
             stack += [(mid, b), (a, mid)]
             continue
-        # error of the product: the new factor's error times the accumulated matrix
-        err = err * float(np.max(np.abs(Xp))) + tail * float(np.max(np.abs(Xp))) * float(
-            np.max(np.abs(X)))
-        X = Xp @ X
+        done.append((Xp, tail * growth))
+    # first-order propagation through the actual partial products: the error of piece k
+    # (tail × its scale, max-entry) is multiplied by ‖later pieces‖ and ‖earlier pieces‖
+    prefix = [np.eye(n)]
+    for Xp, _ in done:
+        prefix.append(Xp @ prefix[-1])
+    suffix = np.eye(n)
+    err = 0.0
+    for k in range(len(done) - 1, -1, -1):
+        Xp, e = done[k]
+        err += np.linalg.norm(suffix, 2) * n * e * np.linalg.norm(prefix[k], 2)
+        suffix = suffix @ Xp
+    X = prefix[-1]
     rounding = 1e-15 * n * float(np.max(np.abs(X)))
-    return X, max(err, rounding)
+    return X, max(float(err), rounding)
 
 
 def _fixed(A: Callable, T: float, n: int, steps: int, method: str) -> np.ndarray:
