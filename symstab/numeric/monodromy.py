@@ -53,11 +53,12 @@ def _piece(A: Callable, a: float, b: float, n: int, N: int) -> tuple[np.ndarray,
     ts = a + (b - a) * (x + 1) / 2          # ts[0] = b, ts[N] = a
     At = sample(A, ts[:N], n)
     Dt = D * (2 / (b - a))
-    M = np.kron(Dt[:N, :N], np.eye(n))
+    eye = np.eye(n)
+    M = Dt[:N, None, :N, None] * eye[None, :, None, :]   # kron(Dt, E) as a 4-index array
     idx = np.arange(N)
-    for j in idx:
-        M[j * n:(j + 1) * n, j * n:(j + 1) * n] -= At[j]
-    rhs = -np.kron(Dt[:N, N][:, None], np.eye(n))   # the known X(a) = E moved right
+    M[idx, :, idx, :] -= At
+    M = M.reshape(N * n, N * n)
+    rhs = -(Dt[:N, N][:, None, None] * eye).reshape(N * n, n)  # the known X(a) = E
     X = np.linalg.solve(M, rhs).reshape(N, n, n)
     values = np.concatenate([X, np.eye(n)[None]], axis=0)
     c = _chebyshev_coefficients(values)
@@ -76,9 +77,10 @@ def _collocation(A: Callable, T: float, n: int, tol: float, nodes: int | None,
     stack = [(0.0, float(T))]
     done: list[tuple[np.ndarray, float]] = []  # pieces in time order, absolute errors
     pieces = 0
+    last = start
     while stack:
         a, b = stack.pop()
-        N = start
+        N = last
         while True:
             Xp, tail, growth = _piece(A, a, b, n, N)
             if tail <= tol or nodes is not None or N >= max_nodes:
@@ -96,6 +98,7 @@ def _collocation(A: Callable, T: float, n: int, tol: float, nodes: int | None,
             stack += [(mid, b), (a, mid)]
             continue
         done.append((Xp, tail * growth))
+        last = N if nodes is None else start  # the next piece is probably alike
     # first-order propagation through the actual partial products: the error of piece k
     # (tail × its scale, max-entry) is multiplied by ‖later pieces‖ and ‖earlier pieces‖
     prefix = [np.eye(n)]
