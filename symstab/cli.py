@@ -176,6 +176,8 @@ def _periodic(args, at) -> None:
             result = margin.stability_margin(system, args.var, at=at, tol=args.tol,
                                              sense="continuous" if args.continuous else None)
         _emit(result, args)
+        if args.plot:
+            _save_plot(result, args.plot)
         return
     p1, p2 = (_range(r, flag) for r, flag in ((args.p1, "--p1"), (args.p2, "--p2")))
     criterion = charts.criterion(_system_input(args.input), p1[0], p2[0], t=args.t,
@@ -283,8 +285,7 @@ def build_parser() -> argparse.ArgumentParser:
             cmd.add_argument("--p1", required=True, metavar="NAME:LO:HI:N")
             cmd.add_argument("--p2", required=True, metavar="NAME:LO:HI:N")
             cmd.add_argument("--workers", type=int, default=1, help="processes (default 1)")
-        if name in ("floquet", "chart"):
-            cmd.add_argument("--plot", metavar="FILE", help="save a figure")
+        cmd.add_argument("--plot", metavar="FILE", help="save a figure")
     paper = sub.add_parser("paper", help="reproduce the paper's examples")
     paper.add_argument("--out", default="paper-output", help="output folder")
     return parser

@@ -16,7 +16,7 @@ its negative is the stability degree.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from fractions import Fraction
 from typing import Literal
 
@@ -57,6 +57,8 @@ class Margin(_Rendered):
         matrix; 0 for exact input): the bracket is exact, the data may not be.
     counts : int
         Certified root counts made by the dichotomy.
+    roots : tuple of complex
+        Floating-point roots or multipliers, for drawing.
     """
 
     system: str
@@ -69,6 +71,14 @@ class Margin(_Rendered):
     estimate: float
     input_error: float = 0.0
     counts: int = 0
+    roots: tuple[complex, ...] = field(default=(), compare=False)
+
+    def plot(self, ax=None):
+        """The roots (floating point), the unit circle or imaginary axis, and the certified
+        radius (circle) or abscissa (line)."""
+        from .render import plots
+
+        return plots.margin(self, ax=ax)
 
     @property
     def degree(self) -> float | None:
@@ -280,7 +290,6 @@ def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
     tolf = Fraction(tol).limit_denominator(10**18)
     if tolf <= 0:
         raise InputError("tol must be positive", value=tol)
-    input_error = 0.0
     if isinstance(system, Floquet | Monodromy):
         from .periodic import _charpoly_fractions, _perturbation
 
@@ -288,14 +297,11 @@ def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
         if sense == "continuous":
             raise InputError("a monodromy matrix has multipliers: only the discrete sense")
         coeffs = _charpoly_fractions(M.matrix)
-        estimate = float(np.max(np.abs(np.linalg.eigvals(M.matrix))))
-        input_error = float(np.max(_perturbation(M.matrix, M.error)[1]))
+        rho, delta = _perturbation(M.matrix, M.error)
         description = f"monodromy matrix of {M.system.description}"
-        m = _discrete_margin(coeffs, description, estimate, input_error, tolf, use_flint)
+        m = _discrete_margin(coeffs, description, rho, float(np.max(delta)), tolf, use_flint)
         if isinstance(system, Floquet) and m.verdict is not system.verdict:
             # the computed matrix is exact for the bracket; the verdict allows for its error
-            from dataclasses import replace
-
             m = replace(m, verdict=system.verdict, instability_measure=(
                 m.radius - 1 if system.verdict is Verdict.UNSTABLE else None))
         return m
@@ -311,14 +317,12 @@ def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
         from .exact.charpoly import charpoly_coefficients
 
         coeffs = _fractions(charpoly_coefficients(A)[0])
-        numeric = np.array(A.tolist(), dtype=float)
+        lam = np.linalg.eigvals(np.array(A.tolist(), dtype=float))
         if sense == "continuous":
             q = as_quasi_polynomial(sp.Poly([sp.Rational(c.numerator, c.denominator)
                                              for c in coeffs], sp.Symbol("lambda")).as_expr())
-            est = float(np.max(np.linalg.eigvals(numeric).real))
-            return _continuous_margin(q, "det(A − λE)", est, tolf, use_flint)
-        estimate = float(np.max(np.abs(np.linalg.eigvals(numeric))))
-        return _discrete_margin(coeffs, "eigenvalues of the matrix", estimate, 0.0, tolf,
+            return _continuous_margin(q, "det(A − λE)", lam, tolf, use_flint)
+        return _discrete_margin(coeffs, "eigenvalues of the matrix", lam, 0.0, tolf,
                                 use_flint)
     if isinstance(system, QuasiPolynomial) or (
             isinstance(system, str | sp.Expr) and "exp" in str(system)):
@@ -330,39 +334,38 @@ def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
         if not q.delays:
             system = q.delay_free()
         else:
-            from .delay import spectral_abscissa
+            from .delay import roots
 
-            try:
-                est = float(spectral_abscissa(q, dps=15))
+            try:  # the cross-check and the drawing: verified rightmost roots
+                lam = np.array([complex(z) for z in roots(q, count=8, dps=15).roots])
             except Exception:  # noqa: BLE001 - the cross-check is optional
-                est = float("nan")
-            return _continuous_margin(q, str(q), est, tolf, use_flint)
+                lam = np.array([])
+            return _continuous_margin(q, str(q), lam, tolf, use_flint)
     p = system if isinstance(system, Polynomial) else as_polynomial(system, var, at=at)
     if p.params:
         raise VariableError(f"the polynomial has parameters {', '.join(map(str, p.params))}:"
                             " give their values with at=", value=p)
     coeffs = _fractions(p.coeffs)
-    roots = np.roots([float(c) for c in coeffs])
+    lam = np.roots([float(c) for c in coeffs])
     if sense == "continuous":
-        q = as_quasi_polynomial(p.as_expr() if hasattr(p, "as_expr") else
-                                sp.Poly(p.coeffs, p.var).as_expr(), p.var)
-        est = float(np.max(roots.real)) if len(roots) else float("-inf")
-        return _continuous_margin(q, str(p), est, tolf, use_flint)
-    estimate = float(np.max(np.abs(roots))) if len(roots) else 0.0
-    return _discrete_margin(coeffs, str(p), estimate, 0.0, tolf, use_flint)
+        q = as_quasi_polynomial(sp.Poly(p.coeffs, p.var).as_expr(), p.var)
+        return _continuous_margin(q, str(p), lam, tolf, use_flint)
+    return _discrete_margin(coeffs, str(p), lam, 0.0, tolf, use_flint)
 
 
-def _discrete_margin(coeffs, description, estimate, input_error, tol, use_flint) -> Margin:
+def _discrete_margin(coeffs, description, roots, input_error, tol, use_flint) -> Margin:
     lo, hi, verdict, counts = _discrete(coeffs, tol, use_flint)
     R = float((lo + hi) / 2)
     measure = R - 1 if verdict is Verdict.UNSTABLE else None
+    estimate = float(np.max(np.abs(roots))) if len(roots) else 0.0
     return Margin(description, "discrete", verdict, R, measure, None, (lo, hi), estimate,
-                  input_error, counts)
+                  input_error, counts, tuple(complex(z) for z in roots))
 
 
-def _continuous_margin(q, description, estimate, tol, use_flint) -> Margin:
+def _continuous_margin(q, description, roots, tol, use_flint) -> Margin:
     lo, hi, verdict, counts = _continuous(q, tol, use_flint)
+    estimate = float(np.max(np.real(roots))) if len(roots) else float("nan")
     return Margin(description, "continuous", verdict, None, None, float((lo + hi) / 2),
-                  (lo, hi), estimate, 0.0, counts)
+                  (lo, hi), estimate, 0.0, counts, tuple(complex(z) for z in roots))
 
 

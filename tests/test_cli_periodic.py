@@ -56,6 +56,16 @@ def test_margin(capsys):
     assert code == 0 and "stability degree" in out
 
 
+def test_margin_plots(capsys, tmp_path):
+    pytest.importorskip("matplotlib")
+    for argv in (["z^2 - 3z + 2"], ["s + exp(-s)"], [DAMPED, "--period", "pi"]):
+        path = tmp_path / "m.png"
+        code, _, err = run(capsys, "margin", *argv, "--plot", str(path))
+        assert code == 0, err
+        assert path.stat().st_size > 1000
+        path.unlink()
+
+
 def test_chart(capsys, tmp_path):
     code, out, _ = run(capsys, "chart", "s^2 + a - 2 q cos(2t)", "--period", "pi",
                        "--p1", "a:-1:4:11", "--p2", "q:0.1:2:5", "--json")

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 __all__ = ["region2d", "mikhailov", "nyquist", "interlacing", "bode", "hodograph", "save",
-           "save_row", "available", "delay_counts", "floquet", "chart"]
+           "save_row", "available", "delay_counts", "floquet", "chart", "margin"]
 
 
 def available() -> bool:
@@ -278,4 +278,35 @@ def chart(c, ax=None, *, threshold: float | None = None):
     ax.set_ylabel(c.names[1])
     shown = "verdicts" if (c.verdicts >= 0).any() else c.label
     ax.set_title(f"{shown} over {len(c.x)}×{len(c.y)} points", fontsize=10)
+    return ax
+
+
+def margin(m, ax=None):
+    """P12: the roots with the unit circle and the certified radius R (discrete), or with
+    the imaginary axis and the certified abscissa (continuous)."""
+    import numpy as np
+
+    ax = _axes(ax)
+    z = np.array(m.roots, dtype=complex)
+    if m.sense == "discrete":
+        a = np.linspace(0, 2 * np.pi, 400)
+        ax.plot(np.cos(a), np.sin(a), "k--", lw=0.8, label="|rho| = 1")
+        name = "R0" if m.instability_measure is not None else "r0"
+        ax.plot(m.radius * np.cos(a), m.radius * np.sin(a), "C1", lw=1.2,
+                label=f"{name} = {m.radius:.10g}")
+        ax.set_aspect("equal")
+        title = (f"instability measure R0 - 1 = {m.instability_measure:.6g}"
+                 if m.instability_measure is not None else f"stability margin r0 = "
+                 f"{m.radius:.6g}")
+    else:
+        ax.axvline(0, color="k", ls="--", lw=0.8, label="Re = 0")
+        ax.axvline(m.abscissa, color="C1", lw=1.2, label=f"max Re = {m.abscissa:.10g}")
+        title = (f"stability degree {m.degree:.6g}" if m.degree is not None else
+                 f"spectral abscissa {m.abscissa:.6g}")
+    if z.size:
+        ax.plot(z.real, z.imag, "x", color="C0", ms=7, label="roots")
+    ax.set_xlabel("Re")
+    ax.set_ylabel("Im")
+    ax.set_title(f"{title}: {m.verdict}", fontsize=10)
+    ax.legend(loc="best", fontsize=8)
     return ax
