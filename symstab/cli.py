@@ -220,19 +220,24 @@ def _save_plot(result, path: str, **kwargs) -> None:
     plots.save(result, path, **kwargs)
 
 
+def _common(cmd, input_help: str, var_help: str) -> None:
+    """The arguments every analysis command takes: INPUT, --var, --at, --json | --latex."""
+    cmd.add_argument("input", help=input_help)
+    cmd.add_argument("--var", help=var_help)
+    cmd.add_argument("--at", action="append", metavar="NAME=VALUE",
+                     help="substitute a parameter value (repeatable)")
+    out = cmd.add_mutually_exclusive_group()
+    out.add_argument("--json", action="store_true", help="JSON output (to_dict)")
+    out.add_argument("--latex", action="store_true", help="LaTeX output")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="symstab", description="Exact stability analysis of linear systems.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     for name in ("charpoly", "stability", *POLY_COMMANDS, *FREQUENCY_COMMANDS):
         cmd = sub.add_parser(name, help=f"{name} of a polynomial"
                              if name not in ("charpoly",) else "det(A - lambda E) of a matrix")
-        cmd.add_argument("input", help="polynomial, or matrix rows separated by ';'")
-        cmd.add_argument("--var", help="characteristic variable")
-        cmd.add_argument("--at", action="append", metavar="NAME=VALUE",
-                         help="substitute a parameter value (repeatable)")
-        out = cmd.add_mutually_exclusive_group()
-        out.add_argument("--json", action="store_true", help="JSON output (to_dict)")
-        out.add_argument("--latex", action="store_true", help="LaTeX output")
+        _common(cmd, "polynomial, or matrix rows separated by ';'", "characteristic variable")
         if name == "region":
             cmd.add_argument("--param", help="parameter, or two separated by a comma")
             cmd.add_argument("--bounds", help="k1lo,k1hi,k2lo,k2hi for two parameters")
@@ -262,16 +267,11 @@ def build_parser() -> argparse.ArgumentParser:
                        ("margin", "stability margin / instability measure (P12)"),
                        ("chart", "a stability chart over two parameters")):
         cmd = sub.add_parser(name, help=text)
-        cmd.add_argument("input", help="matrix rows in t separated by ';', a scalar equation "
-                         "in the derivative (\"s^2 + 2 - 0.4 cos(2t)\"), or a polynomial")
-        cmd.add_argument("--var", help="derivative / characteristic variable")
+        _common(cmd, "matrix rows in t separated by ';', a scalar equation in the derivative "
+                "(\"s^2 + 2 - 0.4 cos(2t)\"), or a polynomial",
+                "derivative / characteristic variable")
         cmd.add_argument("--t", default="t", help="time variable (default t)")
         cmd.add_argument("--period", help="the period T (periodic systems)")
-        cmd.add_argument("--at", action="append", metavar="NAME=VALUE",
-                         help="substitute a parameter value (repeatable)")
-        out = cmd.add_mutually_exclusive_group()
-        out.add_argument("--json", action="store_true", help="JSON output (to_dict)")
-        out.add_argument("--latex", action="store_true", help="LaTeX output")
         if name == "floquet":
             cmd.add_argument("--method", default="collocation",
                              choices=("collocation", "euler", "rk4", "dop853", "mp"))
