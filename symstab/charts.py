@@ -239,11 +239,9 @@ class _Bound:
         return np.array(self.f(t, self.x, self.y), dtype=float).reshape(self.n, self.n)
 
     def batch(self, ts: np.ndarray) -> np.ndarray:
-        vals = self.f(ts, self.x, self.y)
-        out = np.empty((len(ts), self.n * self.n))
-        for k, v in enumerate(vals):
-            out[:, k] = np.broadcast_to(np.asarray(v, dtype=float), ts.shape)
-        return out.reshape(len(ts), self.n, self.n)
+        from .periodic import stack_entries
+
+        return stack_entries(self.f(ts, self.x, self.y), ts, self.n)
 
 
 _COMPILED: dict[str, tuple] = {}

@@ -34,6 +34,15 @@ __all__ = ["Monodromy", "Floquet", "PeriodicSystem", "periodic_system", "monodro
 METHODS = ("collocation", "euler", "rk4", "dop853", "mp")
 
 
+def stack_entries(vals: list, ts: np.ndarray, n: int) -> np.ndarray:
+    """The n² lambdified entries at the times ``ts`` (arrays, or scalars for constant
+    entries) as an array of shape (len(ts), n, n)."""
+    out = np.empty((len(ts), n * n))
+    for k, v in enumerate(vals):
+        out[:, k] = np.broadcast_to(np.asarray(v, dtype=float), ts.shape)
+    return out.reshape(len(ts), n, n)
+
+
 class _Compiled:
     """A(t) from a sympy matrix: scalar calls and a vectorised ``batch(ts)``."""
 
@@ -46,11 +55,7 @@ class _Compiled:
         return np.array(self._f(t), dtype=float).reshape(self.n, self.n)
 
     def batch(self, ts: np.ndarray) -> np.ndarray:
-        vals = self._f(ts)
-        out = np.empty((len(ts), self.n * self.n))
-        for k, v in enumerate(vals):
-            out[:, k] = np.broadcast_to(np.asarray(v, dtype=float), ts.shape)
-        return out.reshape(len(ts), self.n, self.n)
+        return stack_entries(self._f(ts), ts, self.n)
 
     def mp(self, ctx, t):
         """A(t) as an mpmath matrix (``ctx`` gives the precision)."""
@@ -355,8 +360,15 @@ def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
             err = max(abs(a - b) for c1, c2 in zip(cols1, cols, strict=True)
                       for a, b in zip(c1, c2, strict=True))
         return Monodromy(X, float(err), method, system.period, system, mp=mpB, dps=digits)
-    X, err = monodromy_matrix(system.A, T_arg, system.n, method=method, steps=steps,
-                              rtol=rtol)
+    try:
+        with np.errstate(all="ignore"):
+            X, err = monodromy_matrix(system.A, T_arg, system.n, method=method, steps=steps,
+                                      rtol=rtol)
+    except ValueError as exc:  # collocation did not converge
+        raise InputError(f"{exc} (is A(t) finite and smooth on [0, T]?)") from None
+    if not (np.isfinite(X).all() and np.isfinite(err)):
+        raise InputError("the fundamental matrix is not finite: A(t) is singular or "
+                         "overflows on [0, T]")
     return Monodromy(X, float(err), method, system.period, system)
 
 

@@ -230,3 +230,11 @@ def test_random_periodic_systems_collocation_against_dop853(seed):
                        rtol=1e-7, atol=1e-9 * scale)
     if np.all(np.abs(np.abs(rho) - 1) > 1e-6 * scale):
         assert F.winding == int(np.sum(np.abs(rho) < 1))
+
+
+def test_singular_coefficients_are_refused():
+    with pytest.raises(InputError, match="finite"):
+        floquet(sp.Matrix([[0, 1], [-1 / (sp.cos(t) - 1 + sp.Rational(1, 10**30)), 0]]), t,
+                2 * sp.pi)
+    with pytest.raises(InputError, match="finite"):
+        monodromy(lambda s: np.array([[np.nan, 0.0], [0.0, 1.0]]), T=1.0)
