@@ -235,7 +235,8 @@ def periodic_system(A: object, t: str | sp.Symbol | None = None, T: object = Non
                             f"give their values with at=", value=M)
     compiled = _Compiled(M, tsym)
     try:
-        compiled(0.0)
+        with np.errstate(all="ignore"):
+            compiled(0.0)
     except Exception as exc:
         raise InputError(f"A({tsym}) cannot be evaluated numerically: {exc}") from None
     return PeriodicSystem(compiled, M.rows, Tf, matrix=M, t=tsym, period_exact=Te,
