@@ -106,3 +106,23 @@ def test_bad_inputs():
         stability_margin("z - 1/2", tol=0)
     with pytest.raises(InputError, match="rational"):
         stability_margin("z^2 - sqrt(2)")
+
+
+@pytest.mark.parametrize("use_flint", [True, False])
+def test_disc_count_against_numpy_roots(use_flint):
+    from symstab.numeric.argument import disc_count
+
+    rng = np.random.default_rng(7)
+    checked = 0
+    for _ in range(60):
+        n = int(rng.integers(1, 9))
+        coeffs = [Fraction(int(c), 3) for c in rng.integers(-9, 10, n + 1)]
+        if coeffs[0] == 0:
+            coeffs[0] = Fraction(1)
+        r = Fraction(int(rng.integers(1, 8)), 4)
+        mods = np.abs(np.roots([float(c) for c in coeffs]))
+        if np.min(np.abs(mods - float(r))) < 1e-6:
+            continue
+        assert disc_count(coeffs, r, use_flint=use_flint)[0] == int(np.sum(mods < float(r)))
+        checked += 1
+    assert checked > 40

@@ -53,6 +53,8 @@ def render(obj: Any) -> dict[str, Any]:
         if f.name == "samples":  # drawing data (numpy arrays), not part of the answer
             continue
         v = getattr(obj, f.name)
+        if callable(v) and not dataclasses.is_dataclass(v) and not isinstance(v, sp.Basic):
+            continue  # compiled functions (A(t)) are not data
         if type(v).__name__ == "Polynomial":
             out[f.name] = {"expr": str(v), "var": str(v.var),
                            "floats_converted": v.floats_converted}
