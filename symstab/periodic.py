@@ -141,6 +141,17 @@ def _trace_integral(M: sp.Matrix, t: sp.Symbol, T: sp.Expr) -> sp.Expr | None:
     return None
 
 
+def _check_period(A: Callable, T: float) -> None:
+    """A(t + T) = A(t) at a few points (a wrong period gives meaningless multipliers)."""
+    with np.errstate(all="ignore"):
+        for t0 in (0.1234567 * T, 0.5 * T, 0.87654321 * T):
+            a, b = (np.asarray(A(x), dtype=float) for x in (t0, t0 + T))
+            scale = max(1.0, float(np.max(np.abs(a))))
+            if np.all(np.isfinite(a)) and np.max(np.abs(a - b)) > 1e-8 * scale:
+                raise InputError(f"A(t) is not periodic with period T = {T:.12g}: "
+                                 f"A({t0:.6g}) ≠ A({t0 + T:.6g})", value=T)
+
+
 def symbolic_matrix(A: object, tsym: sp.Symbol, *, var: str | sp.Symbol | None = None,
                     at: dict | None = None, period: float | None = None,
                     keep: tuple[sp.Symbol, ...] = ()) -> tuple[sp.Matrix, str]:
@@ -226,6 +237,7 @@ def periodic_system(A: object, t: str | sp.Symbol | None = None, T: object = Non
             raise InputError(f"A(t) could not be evaluated at t = 0: {exc}") from None
         if A0.ndim != 2 or A0.shape[0] != A0.shape[1]:
             raise MatrixShapeError(f"A(0) must be a square matrix, got shape {A0.shape}")
+        _check_period(A, Tf)
         return PeriodicSystem(A, A0.shape[0], Tf, period_exact=Te, description="A(t)")
     tsym = as_symbol(t) if t is not None else sp.Symbol("t")
     M, description = symbolic_matrix(A, tsym, var=var, at=at, period=Tf)
@@ -239,6 +251,7 @@ def periodic_system(A: object, t: str | sp.Symbol | None = None, T: object = Non
             compiled(0.0)
     except Exception as exc:
         raise InputError(f"A({tsym}) cannot be evaluated numerically: {exc}") from None
+    _check_period(compiled, Tf)
     return PeriodicSystem(compiled, M.rows, Tf, matrix=M, t=tsym, period_exact=Te,
                           trace_integral=_trace_integral(M, tsym, Te),
                           description=description)

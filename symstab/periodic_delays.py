@@ -267,6 +267,10 @@ def _direct(P0: list, P1: list, tau: sp.Expr, t: sp.Symbol, period: sp.Expr,
     fB = sp.lambdify(t, B, "numpy")
     ftau = sp.lambdify(t, tau, "numpy")
     T = float(period)
+    from .periodic import _check_period
+
+    for fn in (fA, fB):  # the coefficients must share the delay's period 2π/ω
+        _check_period(fn, T)
     if steps < 4 or steps % 2:
         raise InputError(f"steps must be an even integer ≥ 4, got {steps}", value=steps)
     try:

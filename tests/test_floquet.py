@@ -155,6 +155,10 @@ def test_bad_inputs():
         floquet(lambda s: np.ones(3), T=1.0)
     with pytest.raises(InputError, match="mp"):
         monodromy(mathieu(1, 1), T=np.pi, dps=30)
+    with pytest.raises(InputError, match="not periodic"):
+        floquet("s^2 + 2 - 0.4 cos(2t)", "t", 1)
+    with pytest.raises(InputError, match="not periodic"):
+        floquet(mathieu(2, 0.2), T=2.0)
 
 
 def test_paper_fig4_seventh_order_system():

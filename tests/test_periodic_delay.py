@@ -118,5 +118,7 @@ def test_bad_inputs():
         periodic_delay("s + c exp(-s tau)", 1, var="s")
     with pytest.raises(InputError, match="neutral"):
         delay_floquet("s + s exp(-s tau) + 1", 1, var="s")
+    with pytest.raises(InputError, match="not periodic"):
+        delay_floquet("s^2 + 1 + cos(3 t / 2) - 0.1 exp(-s tau)", 1, omega=1, var="s")
     with pytest.raises(InputError, match="steps"):
         delay_floquet("s + exp(-s tau)", 1, var="s", steps=3)
