@@ -287,7 +287,7 @@ def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
     from .parse import as_matrix, as_polynomial, as_quasi_polynomial
     from .periodic import Floquet, Monodromy
 
-    tolf = Fraction(tol).limit_denominator(10**18)
+    tolf = Fraction(tol)
     if tolf <= 0:
         raise InputError("tol must be positive", value=tol)
     if isinstance(system, Floquet | Monodromy):
@@ -296,7 +296,7 @@ def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
         M = system.monodromy if isinstance(system, Floquet) else system
         if sense == "continuous":
             raise InputError("a monodromy matrix has multipliers: only the discrete sense")
-        coeffs = _charpoly_fractions(M.matrix)
+        coeffs = _charpoly_fractions(M.matrix if M.mp is None else M.mp)
         rho, delta = _perturbation(M.matrix, M.error)
         description = f"monodromy matrix of {M.system.description}"
         m = _discrete_margin(coeffs, description, rho, float(np.max(delta)), tolf, use_flint)

@@ -417,12 +417,25 @@ def multiplier_verdict(rho: np.ndarray, delta: np.ndarray, *,
     return _decide(rho, np.abs(rho) - 1, np.asarray(delta), det_one)
 
 
-def _charpoly_fractions(B: np.ndarray) -> list[Fraction]:
-    """det(ρE − B) for the floats of B read exactly, highest degree first."""
+def _exact(x) -> Fraction:
+    """A float or an mpmath mpf as the binary rational it holds."""
+    if hasattr(x, "man_exp"):
+        man, exp = x.man_exp
+        return Fraction(int(man)) * Fraction(2) ** int(exp)
+    return Fraction(float(x))
+
+
+def _charpoly_fractions(B) -> list[Fraction]:
+    """det(ρE − B) for the entries of B (floats, or an mpmath matrix) read exactly,
+    highest degree first."""
     from .numeric.intervals import HAVE_FLINT
 
-    n = B.shape[0]
-    entries = [Fraction(float(x)) for x in B.ravel()]
+    if hasattr(B, "tolist") and not isinstance(B, np.ndarray):  # mpmath matrix
+        n = B.rows
+        entries = [_exact(B[i, j]) for i in range(n) for j in range(n)]
+    else:
+        n = B.shape[0]
+        entries = [_exact(x) for x in np.asarray(B).ravel()]
     if HAVE_FLINT:
         import flint
 
@@ -557,7 +570,7 @@ def floquet_from_monodromy(M: Monodromy, *, winding: bool = True,
     count = cert = None
     if winding:
         try:
-            count, cert = disc_count(_charpoly_fractions(B))
+            count, cert = disc_count(_charpoly_fractions(B if M.mp is None else M.mp))
         except PrecisionError:
             count = cert = None  # a multiplier within rounding of the circle
     if verdict is None:

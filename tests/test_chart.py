@@ -58,7 +58,10 @@ def test_verdicts_undecided_cells_and_progress(capsys):
     assert c.undecided == 3
     assert int(c.stable.sum()) == 3
     err = capsys.readouterr().err
-    assert "3/3" in err or "chart" in err or err == ""  # tqdm or the plain line
+    assert "chart" in err and "3" in err  # tqdm's bar or the plain "chart: 3/3 rows"
+    quiet = chart(verdict_or_error, ("x", 0, 1, 3), ("y", 0, 1, 3), progress=False)
+    assert capsys.readouterr().err == ""
+    assert np.array_equal(quiet.verdicts, c.verdicts)
 
 
 def test_vectorized():

@@ -189,7 +189,16 @@ def test_borderline_is_decided_at_higher_precision(eps, expected):
     F = floquet(A, t, 2 * sp.pi)
     assert F.verdict is expected
     assert F.monodromy.dps == 30 and "raised to 30 digits" in F.reason
-    assert F.spectral_radius - 1 == pytest.approx(float(2 * sp.pi * eps), rel=1e-6)
+    # (a float near 1 holds |ρ| − 1 to 2e-16 only; the bracket below is exact)
+    assert F.spectral_radius - 1 == pytest.approx(float(2 * sp.pi * eps), rel=0, abs=3e-16)
+    assert F.winding == (0 if expected is Verdict.UNSTABLE else 2)  # on the 30-digit B
+    from symstab.margin import stability_margin
+
+    m = stability_margin(F, tol=1e-22)  # the dichotomy on the 30-digit matrix
+    assert m.verdict is expected
+    lo, hi = (float(x - 1) for x in m.bracket)
+    assert lo == pytest.approx(float(2 * sp.pi * eps), rel=1e-5, abs=0)
+    assert hi == pytest.approx(float(2 * sp.pi * eps), rel=1e-5, abs=0)
 
 
 @settings(max_examples=25, deadline=None)
