@@ -92,3 +92,12 @@ def test_bad_inputs():
         chart(3, P1, P2)
     with pytest.raises(InputError, match="returned"):
         chart(lambda x, y: "yes", ("a", [0]), ("b", [0]), progress=False)
+
+
+def test_plain_progress_line_without_tqdm(capsys, monkeypatch):
+    import sys
+
+    monkeypatch.setitem(sys.modules, "tqdm", None)  # import tqdm now raises ImportError
+    chart(verdict_or_error, ("x", 0, 1, 4), ("y", 0, 1, 2), progress=True)
+    err = capsys.readouterr().err
+    assert "chart: 4/4 rows" in err and err.endswith("\n")
