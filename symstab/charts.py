@@ -71,10 +71,17 @@ def _row(task: tuple[Callable, float, np.ndarray]) -> tuple[list[float], list[in
 
 def _cells(task: tuple[Callable, float, np.ndarray]) -> tuple[list[float], list[int]]:
     f, x, ys = task
+    row = getattr(f, "row", None)  # a criterion that evaluates a whole row at once
+    results = row(float(x), np.asarray(ys, dtype=float)) if row is not None else None
     values, codes = [], []
-    for y in ys:
+    for k, y in enumerate(ys):
         try:
-            v, c = _cell(f(float(x), float(y)))
+            if results is not None:
+                if isinstance(results[k], PrecisionError):
+                    raise results[k]
+                v, c = _cell(results[k])
+            else:
+                v, c = _cell(f(float(x), float(y)))
         except PrecisionError:  # undecided (e.g. within the error of the boundary)
             v, c = float("nan"), -1
         values.append(v)
@@ -290,16 +297,49 @@ class PeriodicCriterion:
         ti = _trace_integral(M, tsym, Te)
         return (f, M.rows, Tf, Te, ti, x, y, description)
 
-    def __call__(self, a: float, b: float):
-        from .periodic import PeriodicSystem, floquet_from_monodromy, monodromy
+    def _system(self, a: float, b: float):
+        from .periodic import PeriodicSystem
 
         f, n, Tf, Te, ti, x, y, description = self._compiled or self._compile()
         exact = ti.xreplace({x: a, y: b}) if ti is not None else None
-        if exact is not None and exact != 0 and abs(float(exact)) < 1e-300:
-            exact = 0
-        system = PeriodicSystem(_Bound(f, n, a, b), n, Tf, period_exact=Te,
-                                trace_integral=exact, description=description)
-        return floquet_from_monodromy(monodromy(system), winding=False)
+        return PeriodicSystem(_Bound(f, n, a, b), n, Tf, period_exact=Te,
+                              trace_integral=exact, description=description)
+
+    def __call__(self, a: float, b: float):
+        from .periodic import floquet_from_monodromy, monodromy
+
+        return floquet_from_monodromy(monodromy(self._system(a, b)), winding=False)
+
+    def row(self, a: float, bs: np.ndarray) -> list:
+        """The Floquet results for (a, b) for every b of a chart row: one batched
+        collocation for the whole row; the points it does not accept (tail or growth)
+        are recomputed one by one.  PrecisionError instances mark undecided points."""
+        from .numeric.monodromy import monodromy_batch
+        from .periodic import Monodromy, floquet_from_monodromy
+
+        f, n, Tf = (self._compiled or self._compile())[:3]
+
+        def A_batch(ts):
+            shape = (len(bs), len(ts))
+            out = np.empty((*shape, n * n))
+            for k, v in enumerate(f(ts[None, :], a, bs[:, None])):
+                out[:, :, k] = np.broadcast_to(np.asarray(v, dtype=float), shape)
+            return out.reshape(*shape, n, n)
+
+        with np.errstate(all="ignore"):
+            X, err, ok = monodromy_batch(A_batch, Tf, n, len(bs))
+        out: list = []
+        for k, b in enumerate(bs):
+            try:
+                if ok[k]:
+                    M = Monodromy(X[k], float(err[k]), "collocation", Tf,
+                                  self._system(a, float(b)))
+                    out.append(floquet_from_monodromy(M, winding=False))
+                else:
+                    out.append(self(a, float(b)))
+            except PrecisionError as exc:
+                out.append(exc)
+        return out
 
 
 class VerdictCriterion:

@@ -101,3 +101,29 @@ def test_plain_progress_line_without_tqdm(capsys, monkeypatch):
     chart(verdict_or_error, ("x", 0, 1, 4), ("y", 0, 1, 2), progress=True)
     err = capsys.readouterr().err
     assert "chart: 4/4 rows" in err and err.endswith("\n")
+
+
+def test_batched_rows_match_pointwise_criteria():
+    from symstab.charts import criterion
+
+    f = criterion("s^2 + 0.1 s + a - 2 q cos(2t)", "a", "q", period="pi")
+    qs = np.linspace(0, 8, 41)
+    compared = 0
+    for a in (-1.0, 0.7, 3.3, 9.0, 17.5):
+        row = f.row(a, qs)
+        for q, r in zip(qs, row, strict=True):
+            try:
+                single = f(a, float(q))
+            except PrecisionError:
+                assert isinstance(r, PrecisionError)
+                continue
+            assert not isinstance(r, PrecisionError)
+            assert r.verdict is single.verdict
+            tol = r.monodromy.error + single.monodromy.error
+            assert abs(r.spectral_radius - single.spectral_radius) <= 10 * tol + 1e-12
+            compared += 1
+    assert compared > 150
+    via_rows = chart(f, ("a", -1, 5, 4), ("q", 0, 4, 9), progress=False)
+    pointwise = chart(lambda a, q: f(a, q), ("a", -1, 5, 4), ("q", 0, 4, 9), progress=False)
+    assert np.array_equal(via_rows.verdicts, pointwise.verdicts)
+    assert np.allclose(via_rows.values, pointwise.values, rtol=1e-9, equal_nan=True)

@@ -60,3 +60,24 @@ def test_mpmath_verification_method():
 
     X, est = monodromy_matrix(None, 2 * np.pi, 2, method="mp", dps=20, A_mp=A_mp)
     assert np.max(np.abs(X - np.eye(2))) < 1e-12 and est < 1e-12
+
+
+def test_batch_accepts_most_mathieu_points_and_matches_single_runs():
+    from symstab.numeric.monodromy import monodromy_batch
+
+    qs = np.linspace(0.0, 6.0, 25)
+    a = 2.5
+
+    def A_batch(ts):
+        out = np.zeros((len(qs), len(ts), 2, 2))
+        out[:, :, 0, 1] = 1.0
+        out[:, :, 1, 0] = -(a - 2 * qs[:, None] * np.cos(2 * ts[None, :]))
+        return out
+
+    X, err, ok = monodromy_batch(A_batch, np.pi, 2, len(qs))
+    assert ok.sum() >= 20
+    for k in np.flatnonzero(ok):
+        q = qs[k]
+        Y, e = monodromy_matrix(lambda t, q=q: np.array([[0, 1], [-(a - 2 * q * np.cos(2 * t)),
+                                                                   0]]), np.pi, 2)
+        assert np.max(np.abs(X[k] - Y)) <= err[k] + e

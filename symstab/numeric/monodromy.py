@@ -17,7 +17,7 @@ import numpy as np
 
 from .spectral import chebyshev
 
-__all__ = ["monodromy_matrix", "sample"]
+__all__ = ["monodromy_matrix", "monodromy_batch", "sample"]
 
 
 def sample(A: Callable, ts: np.ndarray, n: int) -> np.ndarray:
@@ -113,6 +113,58 @@ def _collocation(A: Callable, T: float, n: int, tol: float, nodes: int | None,
     X = prefix[-1]
     rounding = 1e-15 * n * float(np.max(np.abs(X)))
     return X, max(float(err), rounding)
+
+
+def monodromy_batch(A_batch: Callable, T: float, n: int, count: int, *, pieces: int = 8,
+                    N: int = 32, tol: float = 1e-12) -> tuple[np.ndarray, np.ndarray,
+                                                               np.ndarray]:
+    """Collocation monodromy matrices of ``count`` systems at once (a chart row).
+
+    ``A_batch(ts)`` returns shape (count, len(ts), n, n).  Every system gets the same
+    ``pieces`` uniform pieces of ``N`` nodes, one batched solve per piece.  Returns
+    (X, error, ok): ``ok[k]`` says whether system k met the same acceptance rules as
+    :func:`monodromy_matrix` (Chebyshev tail below ``tol``, growth ≤ 8 on every piece);
+    the others must be recomputed one by one.  The error estimate is the same first-order
+    propagation through the partial products.
+    """
+    if N not in _CHEB:
+        _CHEB[N] = chebyshev(N)
+    x, D = _CHEB[N]
+    tol = max(tol, 20 * 64 * float(np.finfo(float).eps))
+    h = T / pieces
+    Dt = D * (2 / h)
+    eye = np.eye(n)
+    base = Dt[:N, None, :N, None] * eye[None, :, None, :]
+    rhs = -(Dt[:N, N][:, None, None] * eye).reshape(N * n, n)
+    ok = np.ones(count, dtype=bool)
+    done = []
+    for k in range(pieces):
+        a = k * h
+        ts = a + h * (x + 1) / 2
+        At = A_batch(ts[:N])                                   # (count, N, n, n)
+        M = np.broadcast_to(base, (count, *base.shape)).copy()
+        for j in range(N):
+            M[:, j, :, j, :] -= At[:, j]
+        X = np.linalg.solve(M.reshape(count, N * n, N * n), rhs).reshape(count, N, n, n)
+        values = np.concatenate([X, np.broadcast_to(eye, (count, 1, n, n))], axis=1)
+        c = _chebyshev_coefficients(np.moveaxis(values, 1, 0))  # (N + 1, count, n, n)
+        scale = np.maximum(np.max(np.abs(values), axis=(1, 2, 3)), 1.0)
+        tail = np.max(np.abs(c[-3:]), axis=(0, 2, 3)) / scale + 2 * N * np.finfo(float).eps
+        ok &= (tail <= tol) & (scale <= GROWTH) & np.isfinite(tail)
+        done.append((X[:, 0], tail * scale))
+    prefix = [np.broadcast_to(eye, (count, n, n))]
+    for Xp, _ in done:
+        prefix.append(Xp @ prefix[-1])
+    suffix = np.broadcast_to(eye, (count, n, n))
+    err = np.zeros(count)
+    for k in range(len(done) - 1, -1, -1):
+        Xp, e = done[k]
+        err += (np.linalg.norm(suffix, 2, axis=(1, 2)) * n * e
+                * np.linalg.norm(prefix[k], 2, axis=(1, 2)))
+        suffix = suffix @ Xp
+    X = prefix[-1]
+    rounding = 1e-15 * n * np.max(np.abs(X), axis=(1, 2))
+    return X, np.maximum(err, rounding), ok
 
 
 def _fixed(A: Callable, T: float, n: int, steps: int, method: str) -> np.ndarray:
