@@ -578,8 +578,8 @@ def floquet_from_monodromy(M: Monodromy, *, winding: bool = True,
             f"cannot decide: {reason} (multipliers {np.round(rho, 12).tolist()}, error "
             f"estimates {[float(f'{d:.2g}') for d in delta]}); tighten rtol or use dps=",
             value=float(np.abs(rho).max()))
-    if count is not None and verdict is not Verdict.MARGINALLY_STABLE and M.mp is None:
-        eig_inside = int(np.sum(np.abs(rho) < 1))
+    if count is not None and verdict is not Verdict.MARGINALLY_STABLE:
+        eig_inside = int(np.sum(dist < 0))
         if count != eig_inside:
             raise PrecisionError(f"the certified winding ({count} inside) disagrees with the "
                                  f"eigenvalues ({eig_inside} inside)")
