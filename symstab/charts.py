@@ -348,6 +348,14 @@ class VerdictCriterion:
 
     def __init__(self, f: object, p1: str, p2: str, *, var: str | None = None,
                  at: dict | None = None) -> None:
+        from .parse import parse_expr
+
+        if isinstance(f, str):  # the names must occur (an error now, not in the sweep)
+            names = {str(s) for s in parse_expr(f).expr.free_symbols}
+            missing = [p for p in (p1, p2) if p not in names]
+            if missing:
+                raise InputError(f"parameter {', '.join(missing)} does not occur in {f!r}",
+                                 value=f)
         self.args = (f, p1, p2, var, dict(at or {}))
 
     def __call__(self, a: float, b: float):

@@ -343,6 +343,8 @@ def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
     """
     system = periodic_system(A, t, T, var=var, at=at)
     if dps is not None:
+        if not isinstance(dps, int) or isinstance(dps, bool) or not 5 <= dps <= 1000:
+            raise InputError(f"dps must be an integer from 5 to 1000, got {dps!r}", value=dps)
         method = "mp"
     if method not in METHODS:
         raise InputError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}",

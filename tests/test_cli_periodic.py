@@ -87,6 +87,8 @@ def test_chart(capsys, tmp_path):
     (["floquet", "s^2 + k - cos(2t)", "--period", "pi"], "derivative"),
     (["margin", "z^2 + k", "--var", "z"], "at="),
     (["floquet", DAMPED, "--period", "-1"], "positive"),
+    (["floquet", DAMPED, "--period", "pi", "--dps", "5000"], "dps"),
+    (["chart", "s^2 + a s + b", "--p1", "a:0:1:2", "--p2", "c:0:1:2"], "does not occur"),
 ])
 def test_errors_are_one_line(capsys, argv, message):
     code, out, err = run(capsys, *argv)
