@@ -31,11 +31,17 @@ def _axis(p: object, which: str) -> tuple[str, np.ndarray]:
                          value=p)
     name = str(p[0])
     if len(p) == 4:
-        lo, hi, n = float(p[1]), float(p[2]), p[3]
+        try:
+            lo, hi, n = float(p[1]), float(p[2]), p[3]
+        except (TypeError, ValueError):
+            raise InputError(f"{which}: the ends must be numbers, got {p!r}", value=p) from None
         if not isinstance(n, int) or n < 1 or not np.isfinite([lo, hi]).all():
             raise InputError(f"{which}: need finite ends and an integer count ≥ 1", value=p)
         return name, np.linspace(lo, hi, n)
-    values = np.asarray(p[1], dtype=float).ravel()
+    try:
+        values = np.asarray(p[1], dtype=float).ravel()
+    except (TypeError, ValueError):
+        raise InputError(f"{which}: the values must be numbers, got {p!r}", value=p) from None
     if values.size == 0 or not np.isfinite(values).all():
         raise InputError(f"{which}: the values must be finite and not empty", value=p)
     return name, values

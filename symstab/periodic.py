@@ -349,6 +349,10 @@ def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
     if method not in METHODS:
         raise InputError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}",
                          value=method)
+    if not isinstance(steps, int) or isinstance(steps, bool) or steps < 1:
+        raise InputError(f"steps must be a positive integer, got {steps!r}", value=steps)
+    if not (isinstance(rtol, float | int) and 0 < rtol < 1):
+        raise InputError(f"rtol must be a number in (0, 1), got {rtol!r}", value=rtol)
     if method == "mp" and system.matrix is None:
         raise InputError("method 'mp' needs A(t) as a sympy matrix (it is recompiled for "
                          "mpmath)")

@@ -88,6 +88,8 @@ def test_bad_inputs():
         chart(mathieu_radius, ("a", 0, 1), P2)
     with pytest.raises(InputError, match="integer"):
         chart(mathieu_radius, ("a", 0, 1, 2.5), P2)
+    with pytest.raises(InputError, match="numbers"):
+        chart(mathieu_radius, ("a", "x", 1, 3), P2)
     with pytest.raises(InputError, match="callable"):
         chart(3, P1, P2)
     with pytest.raises(InputError, match="returned"):

@@ -155,6 +155,10 @@ def test_bad_inputs():
         floquet(lambda s: np.ones(3), T=1.0)
     with pytest.raises(InputError, match="mp"):
         monodromy(mathieu(1, 1), T=np.pi, dps=30)
+    with pytest.raises(InputError, match="steps"):
+        monodromy("s^2 + 1", "t", "pi", method="rk4", steps=-3)
+    with pytest.raises(InputError, match="rtol"):
+        monodromy("s^2 + 1", "t", "pi", rtol=0)
     with pytest.raises(InputError, match="not periodic"):
         floquet("s^2 + 2 - 0.4 cos(2t)", "t", 1)
     with pytest.raises(InputError, match="not periodic"):
