@@ -32,7 +32,7 @@ def test_floquet_methods_and_undamped(capsys):
                        "--method", "rk4")
     assert code == 0 and "marginally stable" in out
     code, out, _ = run(capsys, "floquet", DAMPED, "--period", "pi", "--dps", "20")
-    assert code == 0 and "method mp" in out or "(mp," in out
+    assert code == 0 and "(mp, error" in out
 
 
 def test_floquet_plots(capsys, tmp_path):
