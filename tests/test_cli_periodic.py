@@ -77,8 +77,8 @@ def test_chart(capsys, tmp_path):
                          "--p2", "b:-1:2:4", "--plot", str(path), "--workers", "2")
     assert code == 0, err
     assert "SSSS" not in out and "S" in out
-    if path.exists():
-        assert path.stat().st_size > 1000
+    pytest.importorskip("matplotlib")
+    assert path.stat().st_size > 1000
 
 
 @pytest.mark.parametrize("argv,message", [

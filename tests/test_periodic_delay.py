@@ -41,8 +41,7 @@ def test_order_one_conditions_are_c_tau_below_one():
 
     eq = sp.expand(s + c * (1 - tau * s))
     factors = conditions(eq, "s").factors
-    assert any(sp.simplify(f - (1 - c * tau)) == 0 or sp.simplify(f + (c * tau - 1)) == 0
-               for f in factors)
+    assert any(sp.simplify(f - (1 - c * tau)) == 0 for f in factors)
 
 
 @pytest.mark.parametrize("c,tau", [(1, "0.5"), (1, "1.2"), (1, "1.5"), (1, "1.65"), (2, "1")])
