@@ -43,3 +43,11 @@ def test_import_is_light():
     code = "import sys, symstab; print('matplotlib' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert out.stdout.strip() == "False"
+
+
+def test_every_result_kind_has_a_text_and_a_latex_renderer():
+    from symstab.render import RENDERERS, latex, text
+
+    for kind, name in RENDERERS.items():
+        assert callable(getattr(text, name)), kind
+        assert callable(getattr(latex, name)), kind

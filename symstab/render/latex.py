@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import sympy as sp
 
+from . import RENDERERS, complex_text
+
 __all__ = ["render", "render_inline", "document"]
 
 
@@ -172,10 +174,6 @@ def _roots(r) -> str:
     return "\n".join(lines)
 
 
-def _complex(z: complex) -> str:
-    return f"{z.real:.10g} {'+' if z.imag >= 0 else '-'} {abs(z.imag):.10g}i"
-
-
 def _monodromy(m) -> str:
     B = m.matrix
     body = r" \\ ".join(" & ".join(f"{x:.10g}" for x in row) for row in B)
@@ -186,7 +184,7 @@ def _floquet(f) -> str:
     lines = [r"\begin{tabular}{lrr}", r"\toprule",
              r"multiplier $\rho$ & $|\rho|$ & error estimate \\", r"\midrule"]
     for r, d in zip(f.multipliers, f.errors, strict=True):
-        lines.append(rf"${_complex(r)}$ & {abs(r):.10g} & {d:.1e} \\")
+        lines.append(rf"${complex_text(r)}$ & {abs(r):.10g} & {d:.1e} \\")
     lines.append(r"\midrule")
     if f.winding is not None:
         lines.append(rf"roots inside $|\rho| = 1$ (winding) & {f.winding} & \\")
@@ -249,16 +247,7 @@ def render(obj) -> str:
     if isinstance(obj, sp.Basic):
         return f"${_l(obj)}$"
     kind = type(obj).__name__
-    return {"RouthTable": _routh, "HurwitzMatrix": _hurwitz, "Conditions": _conditions,
-            "Region2D": _region2d, "Mikhailov": _mikhailov, "Interlacing": _interlacing,
-            "ArgumentCertificate": _certificate, "Nyquist": _nyquist,
-            "Margins": _margins, "DelayIntervals": _delay_intervals,
-            "Roots": _roots, "Monodromy": _monodromy, "Floquet": _floquet,
-            "Margin": _margin, "PeriodicReduction": _reduction, "DelayCheck": _delay_check,
-            "DelayFloquet": _delay_floquet, "Chart": _chart, **_EXTRA}[kind](obj)
-
-
-_EXTRA: dict = {}
+    return globals()[RENDERERS[kind]](obj)
 
 
 def render_inline(obj) -> str:

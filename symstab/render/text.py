@@ -5,6 +5,8 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
+from . import RENDERERS, complex_text
+
 __all__ = ["render", "table"]
 
 
@@ -187,10 +189,6 @@ def _roots(r) -> str:
     return "\n".join(out)
 
 
-def _complex(z: complex, digits: int = 10) -> str:
-    return f"{z.real:.{digits}g} {'+' if z.imag >= 0 else '-'} {abs(z.imag):.{digits}g}i"
-
-
 def _monodromy(m) -> str:
     B = m.matrix
     rows = [[f"{x:.12g}" for x in row] for row in B]
@@ -200,7 +198,7 @@ def _monodromy(m) -> str:
 
 
 def _floquet(f) -> str:
-    rows = [[_complex(r), f"{abs(r):.12g}", f"{d:.2g}"]
+    rows = [[complex_text(r), f"{abs(r):.12g}", f"{d:.2g}"]
             for r, d in zip(f.multipliers, f.errors, strict=True)]
     out = [f"Floquet multipliers of {f.monodromy.system.description}, period "
            f"{f.monodromy.period:.12g} ({f.monodromy.method}, error {f.monodromy.error:.2g})",
@@ -250,7 +248,7 @@ def _delay_check(c) -> str:
 
 
 def _delay_floquet(d) -> str:
-    rows = [[_complex(z), f"{abs(z):.10g}"] for z in d.multipliers]
+    rows = [[complex_text(z), f"{abs(z):.10g}"] for z in d.multipliers]
     return "\n".join([f"semi-discretisation, {d.steps} steps per period",
                        table(["multiplier", "|ρ|"], rows),
                        f"spectral radius {d.spectral_radius:.10g} ± {d.error:.2g}",
@@ -281,13 +279,4 @@ def _chart(c) -> str:
 def render(obj) -> str:
     """The readable text view of a result object."""
     kind = type(obj).__name__
-    return {"RouthTable": _routh, "HurwitzMatrix": _hurwitz, "Conditions": _conditions,
-            "Region2D": _region2d, "Mikhailov": _mikhailov, "Interlacing": _interlacing,
-            "ArgumentCertificate": _certificate, "Nyquist": _nyquist,
-            "Margins": _margins, "DelayIntervals": _delay_intervals,
-            "Roots": _roots, "Monodromy": _monodromy, "Floquet": _floquet,
-            "Margin": _margin, "PeriodicReduction": _reduction, "DelayCheck": _delay_check,
-            "DelayFloquet": _delay_floquet, "Chart": _chart, **_EXTRA}[kind](obj)
-
-
-_EXTRA: dict = {}
+    return globals()[RENDERERS[kind]](obj)
