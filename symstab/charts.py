@@ -369,7 +369,7 @@ class VerdictCriterion:
 
         f, p1, p2, var, at = self.args
         values = {**at, p1: a, p2: b}
-        if "exp" in str(f):
+        if frequency._has_exp(f):
             return frequency.mikhailov(f, var, at=values).verdict
         return algebraic.stability(f, var, at=values)
 

@@ -25,7 +25,7 @@ import sympy as sp
 
 from .errors import InputError, PrecisionError, VariableError
 from .models import Polynomial, QuasiPolynomial
-from .numeric.argument import disc_count
+from .numeric.argument import disc_count, polyval_exact
 from .results import Verdict, _Rendered
 
 __all__ = ["Margin", "stability_margin"]
@@ -93,13 +93,12 @@ class Margin(_Rendered):
 
 
 def _fractions(coeffs) -> list[Fraction]:
-    out = []
+    from .frequency import _frac
+
     for c in coeffs:
-        c = sp.nsimplify(c) if isinstance(c, sp.Float) else sp.sympify(c)
-        if not c.is_Rational:
+        if not sp.sympify(c).is_Rational:
             raise InputError(f"the dichotomy needs rational coefficients, got {c}", value=c)
-        out.append(Fraction(int(c.p), int(c.q)))
-    return out
+    return [_frac(c) for c in coeffs]
 
 
 def discrete_verdict(coeffs: list[Fraction]) -> Verdict:
@@ -117,7 +116,7 @@ def discrete_verdict(coeffs: list[Fraction]) -> Verdict:
 
     p = [Fraction(c) for c in coeffs]
     minus_one = 0
-    while len(p) > 1 and _horner(p, Fraction(-1)) == 0:  # divide by (ρ + 1)
+    while len(p) > 1 and polyval_exact(p, Fraction(-1)) == 0:  # divide by (ρ + 1)
         q = [p[0]]
         for c in p[1:-1]:
             q.append(c - q[-1])
@@ -145,13 +144,6 @@ def discrete_verdict(coeffs: list[Fraction]) -> Verdict:
     if not on_circle:
         return Verdict.ASYMPTOTICALLY_STABLE
     return Verdict.MARGINALLY_STABLE if simple and minus_one <= 1 else Verdict.UNSTABLE
-
-
-def _horner(p: list[Fraction], x: Fraction) -> Fraction:
-    acc = Fraction(0)
-    for c in p:
-        acc = acc * x + c
-    return acc
 
 
 def _discrete(coeffs: list[Fraction], tol: Fraction, use_flint) -> tuple[
@@ -284,6 +276,7 @@ def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
     >>> round(stability_margin("s^2 + 3s + 2", sense="continuous").degree, 10)
     1.0
     """
+    from .frequency import _has_exp
     from .parse import as_matrix, as_polynomial, as_quasi_polynomial
     from .periodic import Floquet, Monodromy
 
@@ -325,7 +318,7 @@ def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
         return _discrete_margin(coeffs, "eigenvalues of the matrix", lam, 0.0, tolf,
                                 use_flint)
     if isinstance(system, QuasiPolynomial) or (
-            isinstance(system, str | sp.Expr) and "exp" in str(system)):
+            isinstance(system, str | sp.Expr) and _has_exp(system)):
         q = system if isinstance(system, QuasiPolynomial) else as_quasi_polynomial(
             system, var, at=at)
         if sense == "discrete":

@@ -33,8 +33,8 @@ from ..errors import PrecisionError
 from ..results import ArgumentCertificate
 from .intervals import Backend, backend
 
-__all__ = ["PolynomialPath", "QuasiAxisPath", "CirclePath", "disc_count", "Chain",
-           "FinitizedAxis", "finitized_axis", "imaginary_axis", "reversed_axis",
+__all__ = ["PolynomialPath", "QuasiAxisPath", "CirclePath", "disc_count", "polyval_exact",
+           "Chain", "FinitizedAxis", "finitized_axis", "imaginary_axis", "reversed_axis",
            "finitized_polynomial", "argument_increment"]
 
 
@@ -180,6 +180,14 @@ class QuasiAxisPath:
         return out
 
 
+def polyval_exact(coeffs: Sequence, x: Fraction) -> Fraction:
+    """p(x) in exact rationals by Horner (coefficients highest degree first)."""
+    acc = Fraction(0)
+    for c in coeffs:
+        acc = acc * x + c
+    return acc
+
+
 class CirclePath:
     """f(ρ) on the upper half of the circle ``|ρ|`` = r: ρ = r·e^{iπs}, s ∈ [0, 1], for a
     polynomial with exact real coefficients (highest degree first) and an exact radius.
@@ -198,10 +206,7 @@ class CirclePath:
         self._cache: dict = {}
 
     def exact(self, rho: Fraction) -> Fraction:
-        acc = Fraction(0)
-        for c in self.coeffs:
-            acc = acc * rho + c
-        return acc
+        return polyval_exact(self.coeffs, rho)
 
     def _horner(self, B: Backend, coeffs, x, y):
         U, V = B.num(coeffs[0]), B.num(Fraction(0))
