@@ -29,51 +29,97 @@ def sample(A: Callable, ts: np.ndarray, n: int) -> np.ndarray:
     return np.array([np.asarray(A(float(t)), dtype=float).reshape(n, n) for t in ts])
 
 
-def _chebyshev_coefficients(values: np.ndarray) -> np.ndarray:
-    """Chebyshev coefficients of the interpolant of values at x_j = cos(πj/N) (axis 0)."""
-    N = values.shape[0] - 1
-    ext = np.concatenate([values, values[N - 1:0:-1]], axis=0)
-    c = np.real(np.fft.fft(ext, axis=0))[: N + 1] / N
-    c[0] /= 2
-    c[N] /= 2
-    return c
+def _tail_weights(N: int) -> np.ndarray:
+    """W with (W v)_k = the Chebyshev coefficients k = N − 2, N − 1, N of the interpolant
+    of values v_j at x_j = cos(πj/N): c_k = (v_0 + (−1)^k v_N + 2 Σ_{0<j<N} v_j cos(πjk/N))
+    / N, halved for k = N (the discrete cosine transform, only the three the tail test
+    reads)."""
+    j = np.arange(N + 1)
+    k = np.arange(N - 2, N + 1)[:, None]
+    W = 2 * np.cos(np.pi * j * k / N) / N
+    W[:, 0] /= 2
+    W[:, N] /= 2
+    W[-1] /= 2
+    return W
 
 
-_CHEB: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+_CHEB: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+
+
+def _solve_pieces(At: np.ndarray, a: float, b: float, n: int, N: int
+                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """X(b) with X' = A(t)X, X(a) = E by collocation at N + 1 Chebyshev points, for a
+    stack of systems: ``At`` of shape (count, N, n, n) holds A at the nodes ts[:N].
+    Returns X(b), the size of the last Chebyshev coefficients of X (relative to max
+    ``|X|``) plus rounding, and max ``|X|`` on the piece (the growth), each per system."""
+    count = At.shape[0]
+    _, D, W = _nodes(N)
+    Dt = D * (2 / (b - a))
+    eye = np.eye(n)
+    M = np.empty((count, N, n, N, n))
+    M[:] = Dt[:N, None, :N, None] * eye[None, :, None, :]   # kron(Dt, E) per system
+    idx = np.arange(N)
+    M[:, idx, :, idx, :] -= At.transpose(1, 0, 2, 3)
+    rhs = -(Dt[:N, N][:, None, None] * eye).reshape(N * n, n)  # the known X(a) = E
+    X = np.linalg.solve(M.reshape(count, N * n, N * n), rhs).reshape(count, N, n, n)
+    # the last Chebyshev coefficients of X on the nodes, X(a) = E included
+    c = np.tensordot(X, W[:, :N], axes=([1], [1])) + W[:, N] * eye[..., None]
+    scale = np.maximum(np.max(np.abs(X), axis=(1, 2, 3)), 1.0)
+    tail = np.max(np.abs(c), axis=(1, 2, 3)) / scale
+    return X[:, 0], tail + 2 * N * np.finfo(float).eps, scale  # + the solve's rounding
+
+
+def _nodes(N: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Chebyshev points, differentiation matrix and tail weights (cached)."""
+    if N not in _CHEB:
+        _CHEB[N] = (*chebyshev(N), _tail_weights(N))
+    return _CHEB[N]
+
+
+def _node_times(a: float, b: float, N: int) -> np.ndarray:
+    """The collocation nodes on [a, b] except a itself (ts[0] = b)."""
+    x = _nodes(N)[0]
+    return (a + (b - a) * (x + 1) / 2)[:N]
 
 
 def _piece(A: Callable, a: float, b: float, n: int, N: int) -> tuple[np.ndarray, float,
                                                                      float]:
-    """X(b) with X' = A(t)X, X(a) = E by collocation at N + 1 Chebyshev points, the size
-    of the last Chebyshev coefficients of X (relative to max ``|X|``) plus rounding, and
-    max ``|X|`` on the piece (the growth)."""
-    if N not in _CHEB:
-        _CHEB[N] = chebyshev(N)
-    x, D = _CHEB[N]
-    ts = a + (b - a) * (x + 1) / 2          # ts[0] = b, ts[N] = a
-    At = sample(A, ts[:N], n)
-    Dt = D * (2 / (b - a))
-    eye = np.eye(n)
-    M = Dt[:N, None, :N, None] * eye[None, :, None, :]   # kron(Dt, E) as a 4-index array
-    idx = np.arange(N)
-    M[idx, :, idx, :] -= At
-    M = M.reshape(N * n, N * n)
-    rhs = -(Dt[:N, N][:, None, None] * eye).reshape(N * n, n)  # the known X(a) = E
-    X = np.linalg.solve(M, rhs).reshape(N, n, n)
-    values = np.concatenate([X, np.eye(n)[None]], axis=0)
-    c = _chebyshev_coefficients(values)
-    scale = max(float(np.max(np.abs(values))), 1.0)
-    tail = float(np.max(np.abs(c[-3:]))) / scale
-    return X[0], tail + 2 * N * np.finfo(float).eps, scale  # + the solve's rounding
+    """One system on one piece: see :func:`_solve_pieces`."""
+    X, tail, scale = _solve_pieces(sample(A, _node_times(a, b, N), n)[None], a, b, n, N)
+    return X[0], float(tail[0]), float(scale[0])
+
+
+def _propagate(done: list[tuple[np.ndarray, np.ndarray]], n: int
+               ) -> tuple[np.ndarray, np.ndarray]:
+    """The product of the pieces (stacks of shape (count, n, n), in time order) and its
+    error: to first order, the error of piece k (max-entry, absolute) times ‖the later
+    pieces‖ and ‖the earlier pieces‖ — the actual partial products, not a product of
+    norms."""
+    count = done[0][0].shape[0]
+    eye = np.broadcast_to(np.eye(n), (count, n, n))
+    prefix = [eye]
+    for Xp, _ in done:
+        prefix.append(Xp @ prefix[-1])
+    suffix = eye
+    err = np.zeros(count)
+    for k in range(len(done) - 1, -1, -1):
+        Xp, e = done[k]
+        err += (np.linalg.norm(suffix, 2, axis=(1, 2)) * n * e
+                * np.linalg.norm(prefix[k], 2, axis=(1, 2)))
+        suffix = suffix @ Xp
+    X = prefix[-1]
+    return X, np.maximum(err, 1e-15 * n * np.max(np.abs(X), axis=(1, 2)))
 
 
 GROWTH = 8.0  # largest max |X| accepted on one collocation piece
+MAX_NODES = 64
+TOL_FLOOR = 20 * MAX_NODES * float(np.finfo(float).eps)  # tolerances are not below rounding
 
 
 def _collocation(A: Callable, T: float, n: int, tol: float, nodes: int | None,
-                 max_nodes: int = 64, max_pieces: int = 4096) -> tuple[np.ndarray, float]:
+                 max_pieces: int = 4096) -> tuple[np.ndarray, float]:
     start = nodes or 16
-    tol = max(tol, 20 * max_nodes * float(np.finfo(float).eps))  # not below rounding
+    tol = max(tol, TOL_FLOOR)
     stack = [(0.0, float(T))]
     done: list[tuple[np.ndarray, float]] = []  # pieces in time order, absolute errors
     pieces = 0
@@ -83,7 +129,7 @@ def _collocation(A: Callable, T: float, n: int, tol: float, nodes: int | None,
         N = last
         while True:
             Xp, tail, growth = _piece(A, a, b, n, N)
-            if tail <= tol or nodes is not None or N >= max_nodes:
+            if tail <= tol or nodes is not None or N >= MAX_NODES:
                 break
             N *= 2
         # a piece whose solution grows a lot is ill-conditioned as one linear system:
@@ -97,22 +143,10 @@ def _collocation(A: Callable, T: float, n: int, tol: float, nodes: int | None,
             mid = (a + b) / 2
             stack += [(mid, b), (a, mid)]
             continue
-        done.append((Xp, tail * growth))
+        done.append((Xp[None], np.array([tail * growth])))
         last = N if nodes is None else start  # the next piece is probably alike
-    # first-order propagation through the actual partial products: the error of piece k
-    # (tail × its scale, max-entry) is multiplied by ‖later pieces‖ and ‖earlier pieces‖
-    prefix = [np.eye(n)]
-    for Xp, _ in done:
-        prefix.append(Xp @ prefix[-1])
-    suffix = np.eye(n)
-    err = 0.0
-    for k in range(len(done) - 1, -1, -1):
-        Xp, e = done[k]
-        err += np.linalg.norm(suffix, 2) * n * e * np.linalg.norm(prefix[k], 2)
-        suffix = suffix @ Xp
-    X = prefix[-1]
-    rounding = 1e-15 * n * float(np.max(np.abs(X)))
-    return X, max(float(err), rounding)
+    X, err = _propagate(done, n)
+    return X[0], float(err[0])
 
 
 def monodromy_batch(A_batch: Callable, T: float, n: int, count: int, *, pieces: int = 8,
@@ -127,44 +161,17 @@ def monodromy_batch(A_batch: Callable, T: float, n: int, count: int, *, pieces: 
     the others must be recomputed one by one.  The error estimate is the same first-order
     propagation through the partial products.
     """
-    if N not in _CHEB:
-        _CHEB[N] = chebyshev(N)
-    x, D = _CHEB[N]
-    tol = max(tol, 20 * 64 * float(np.finfo(float).eps))
+    tol = max(tol, TOL_FLOOR)
     h = T / pieces
-    Dt = D * (2 / h)
-    eye = np.eye(n)
-    base = Dt[:N, None, :N, None] * eye[None, :, None, :]
-    rhs = -(Dt[:N, N][:, None, None] * eye).reshape(N * n, n)
     ok = np.ones(count, dtype=bool)
     done = []
     for k in range(pieces):
-        a = k * h
-        ts = a + h * (x + 1) / 2
-        At = A_batch(ts[:N])                                   # (count, N, n, n)
-        M = np.broadcast_to(base, (count, *base.shape)).copy()
-        for j in range(N):
-            M[:, j, :, j, :] -= At[:, j]
-        X = np.linalg.solve(M.reshape(count, N * n, N * n), rhs).reshape(count, N, n, n)
-        values = np.concatenate([X, np.broadcast_to(eye, (count, 1, n, n))], axis=1)
-        c = _chebyshev_coefficients(np.moveaxis(values, 1, 0))  # (N + 1, count, n, n)
-        scale = np.maximum(np.max(np.abs(values), axis=(1, 2, 3)), 1.0)
-        tail = np.max(np.abs(c[-3:]), axis=(0, 2, 3)) / scale + 2 * N * np.finfo(float).eps
+        a, b = k * h, (k + 1) * h
+        Xp, tail, scale = _solve_pieces(A_batch(_node_times(a, b, N)), a, b, n, N)
         ok &= (tail <= tol) & (scale <= GROWTH) & np.isfinite(tail)
-        done.append((X[:, 0], tail * scale))
-    prefix = [np.broadcast_to(eye, (count, n, n))]
-    for Xp, _ in done:
-        prefix.append(Xp @ prefix[-1])
-    suffix = np.broadcast_to(eye, (count, n, n))
-    err = np.zeros(count)
-    for k in range(len(done) - 1, -1, -1):
-        Xp, e = done[k]
-        err += (np.linalg.norm(suffix, 2, axis=(1, 2)) * n * e
-                * np.linalg.norm(prefix[k], 2, axis=(1, 2)))
-        suffix = suffix @ Xp
-    X = prefix[-1]
-    rounding = 1e-15 * n * np.max(np.abs(X), axis=(1, 2))
-    return X, np.maximum(err, rounding), ok
+        done.append((Xp, tail * scale))
+    X, err = _propagate(done, n)
+    return X, err, ok
 
 
 def _fixed(A: Callable, T: float, n: int, steps: int, method: str) -> np.ndarray:
