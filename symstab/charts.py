@@ -254,7 +254,7 @@ class _Bound:
     def batch(self, ts: np.ndarray) -> np.ndarray:
         from .periodic import stack_entries
 
-        return stack_entries(self.f(ts, self.x, self.y), ts, self.n)
+        return stack_entries(self.f(ts, self.x, self.y), ts.shape, self.n)
 
 
 _COMPILED: dict[str, tuple] = {}
@@ -321,16 +321,12 @@ class PeriodicCriterion:
         collocation for the whole row; the points it does not accept (tail or growth)
         are recomputed one by one.  PrecisionError instances mark undecided points."""
         from .numeric.monodromy import monodromy_batch
-        from .periodic import Monodromy, floquet_from_monodromy
+        from .periodic import Monodromy, floquet_from_monodromy, stack_entries
 
         f, n, Tf = (self._compiled or self._compile())[:3]
 
         def A_batch(ts):
-            shape = (len(bs), len(ts))
-            out = np.empty((*shape, n * n))
-            for k, v in enumerate(f(ts[None, :], a, bs[:, None])):
-                out[:, :, k] = np.broadcast_to(np.asarray(v, dtype=float), shape)
-            return out.reshape(*shape, n, n)
+            return stack_entries(f(ts[None, :], a, bs[:, None]), (len(bs), len(ts)), n)
 
         with np.errstate(all="ignore"):
             X, err, ok = monodromy_batch(A_batch, Tf, n, len(bs))

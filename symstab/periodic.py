@@ -34,13 +34,13 @@ __all__ = ["Monodromy", "Floquet", "PeriodicSystem", "periodic_system", "monodro
 METHODS = ("collocation", "euler", "rk4", "dop853", "mp")
 
 
-def stack_entries(vals: list, ts: np.ndarray, n: int) -> np.ndarray:
-    """The n² lambdified entries at the times ``ts`` (arrays, or scalars for constant
-    entries) as an array of shape (len(ts), n, n)."""
-    out = np.empty((len(ts), n * n))
+def stack_entries(vals: list, shape: tuple[int, ...], n: int) -> np.ndarray:
+    """The n² lambdified entries (arrays broadcastable to ``shape``, or scalars for
+    constant entries) as one array of shape (*shape, n, n)."""
+    out = np.empty((*shape, n * n))
     for k, v in enumerate(vals):
-        out[:, k] = np.broadcast_to(np.asarray(v, dtype=float), ts.shape)
-    return out.reshape(len(ts), n, n)
+        out[..., k] = np.broadcast_to(np.asarray(v, dtype=float), shape)
+    return out.reshape(*shape, n, n)
 
 
 class _Compiled:
@@ -55,7 +55,7 @@ class _Compiled:
         return np.array(self._f(t), dtype=float).reshape(self.n, self.n)
 
     def batch(self, ts: np.ndarray) -> np.ndarray:
-        return stack_entries(self._f(ts), ts, self.n)
+        return stack_entries(self._f(ts), ts.shape, self.n)
 
     def mp(self, ctx, t):
         """A(t) as an mpmath matrix (``ctx`` gives the precision)."""
