@@ -146,6 +146,40 @@ def discrete_verdict(coeffs: list[Fraction]) -> Verdict:
     return Verdict.MARGINALLY_STABLE if simple and minus_one <= 1 else Verdict.UNSTABLE
 
 
+class _Counts:
+    """A certified root count as a function of r (or σ); None where it cannot be
+    certified (a root on, or within rounding of, that circle or line); calls counted."""
+
+    def __init__(self, count) -> None:
+        self.count, self.calls = count, 0
+
+    def __call__(self, x: Fraction) -> int | None:
+        self.calls += 1
+        try:
+            return self.count(x)
+        except PrecisionError:
+            return None
+
+
+def _dichotomy(count: _Counts, lo: Fraction, hi: Fraction, tol: Fraction, settled,
+               what: str) -> tuple[Fraction, Fraction]:
+    """Halve [lo, hi] — ``settled(count(hi))`` holds, at lo it does not — to relative
+    width ``tol``; a midpoint where the count cannot be certified is stepped aside once."""
+    while hi - lo > tol * max(abs(hi), abs(lo), 1):
+        mid = (lo + hi) / 2
+        k = count(mid)
+        if k is None:
+            mid = lo + (hi - lo) * Fraction(5, 8)
+            k = count(mid)
+            if k is None:
+                raise PrecisionError(f"roots within rounding of {what} = {float(mid):.17g}")
+        if settled(k):
+            hi = mid
+        else:
+            lo = mid
+    return lo, hi
+
+
 def _discrete(coeffs: list[Fraction], tol: Fraction, use_flint) -> tuple[
         Fraction, Fraction, Verdict, int]:
     """Bracket of max ``|root|`` by dichotomy on certified disc counts; and the verdict."""
@@ -154,48 +188,18 @@ def _discrete(coeffs: list[Fraction], tol: Fraction, use_flint) -> tuple[
     n = len(coeffs) - 1
     if n <= 0:
         return Fraction(0), Fraction(0), Verdict.ASYMPTOTICALLY_STABLE, 0
-    counts = 0
-
-    def inside(r: Fraction) -> int | None:
-        nonlocal counts
-        counts += 1
-        try:
-            return disc_count(coeffs, r, use_flint=use_flint)[0]
-        except PrecisionError:
-            return None  # a root on (or within rounding of) this circle
-
+    inside = _Counts(lambda r: disc_count(coeffs, r, use_flint=use_flint)[0])
     verdict = discrete_verdict(coeffs)
-    lo = Fraction(0)
     hi = 1 + max(abs(c / coeffs[0]) for c in coeffs[1:])  # Cauchy's bound: every |root| < hi
-    while hi - lo > tol * max(hi, 1):
-        mid = (lo + hi) / 2
-        k = inside(mid)
-        if k is None:  # a root on this circle: step aside
-            mid = lo + (hi - lo) * Fraction(5, 8)
-            k = inside(mid)
-            if k is None:
-                raise PrecisionError(f"roots within rounding of |ρ| = {float(mid):.17g}")
-        if k == n:
-            hi = mid
-        else:
-            lo = mid
-    return lo, hi, verdict, counts
+    lo, hi = _dichotomy(inside, Fraction(0), hi, tol, lambda k: k == n, "|ρ|")
+    return lo, hi, verdict, inside.calls
 
 
 def _continuous(q: QuasiPolynomial, tol: Fraction, use_flint) -> tuple[
         Fraction, Fraction, Verdict, int]:
     from .frequency import roots_right_of
 
-    counts = 0
-
-    def right(s: Fraction) -> int | None:
-        nonlocal counts
-        counts += 1
-        try:
-            return roots_right_of(q, s, use_flint=use_flint)
-        except PrecisionError:
-            return None
-
+    right = _Counts(lambda s: roots_right_of(q, s, use_flint=use_flint))
     at_zero = right(Fraction(0))
     hi = Fraction(1)
     while (k := right(hi)) != 0:
@@ -210,18 +214,7 @@ def _continuous(q: QuasiPolynomial, tol: Fraction, use_flint) -> tuple[
         lo = lo * 2 if k == 0 else lo - Fraction(1, 7)
         if lo < -(2**20):
             raise PrecisionError("no root found right of Re λ = −2^20")
-    while hi - lo > tol * max(abs(hi), abs(lo), 1):
-        mid = (lo + hi) / 2
-        k = right(mid)
-        if k is None:
-            mid = lo + (hi - lo) * Fraction(5, 8)
-            k = right(mid)
-            if k is None:
-                raise PrecisionError(f"roots within rounding of Re λ = {float(mid):.17g}")
-        if k == 0:
-            hi = mid
-        else:
-            lo = mid
+    lo, hi = _dichotomy(right, lo, hi, tol, lambda k: k == 0, "Re λ")
     if at_zero == 0 and hi <= 0:
         verdict = Verdict.ASYMPTOTICALLY_STABLE
     elif at_zero:
@@ -234,7 +227,7 @@ def _continuous(q: QuasiPolynomial, tol: Fraction, use_flint) -> tuple[
     else:
         raise PrecisionError("a root lies on the imaginary axis: the abscissa is 0; the "
                              "verdict needs its multiplicity", value=0)
-    return lo, hi, verdict, counts
+    return lo, hi, verdict, right.calls
 
 
 def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
