@@ -283,7 +283,10 @@ def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
         if sense == "continuous":
             raise InputError("a monodromy matrix has multipliers: only the discrete sense")
         coeffs = _charpoly_fractions(M.matrix if M.mp is None else M.mp)
-        rho, delta = _perturbation(M.matrix, M.error)
+        if isinstance(system, Floquet):  # its multipliers and estimates are already there
+            rho, delta = np.array(system.multipliers), np.array(system.errors)
+        else:
+            rho, delta = _perturbation(M.matrix, M.error)
         description = f"monodromy matrix of {M.system.description}"
         m = _discrete_margin(coeffs, description, rho, float(np.max(delta)), tolf, use_flint)
         if isinstance(system, Floquet) and m.verdict is not system.verdict:

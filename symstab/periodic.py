@@ -47,9 +47,9 @@ class _Compiled:
     """A(t) from a sympy matrix: scalar calls and a vectorised ``batch(ts)``."""
 
     def __init__(self, M: sp.Matrix, t: sp.Symbol) -> None:
-        self.n = M.rows
+        self.n, self._M, self._t = M.rows, M, t
         self._f = sp.lambdify(t, list(M), "numpy")
-        self._mp = sp.lambdify(t, list(M), "mpmath")
+        self._mp = None  # compiled for mpmath only when asked (dps=, escalation)
 
     def __call__(self, t: float) -> np.ndarray:
         return np.array(self._f(t), dtype=float).reshape(self.n, self.n)
@@ -59,6 +59,8 @@ class _Compiled:
 
     def mp(self, ctx, t):
         """A(t) as an mpmath matrix (``ctx`` gives the precision)."""
+        if self._mp is None:
+            self._mp = sp.lambdify(self._t, list(self._M), "mpmath")
         vals = self._mp(t)  # mpmath's functions at the caller's working precision
         n = self.n
         return ctx.matrix([[ctx.mpf(v) if not isinstance(v, ctx.mpc) else v
