@@ -776,6 +776,32 @@ class _Phase:
         return q
 
 
+def low_frequency_quarters(num: list[Fraction], den: list[Fraction]) -> int:
+    """The exact low-frequency asymptote of the phase of N(iω)/M(iω), in quarter turns.
+
+    N(iω)/M(iω) ≈ c·(iω)^(z_N − z_M) as ω → 0+, with z the number of roots at the origin
+    and c the ratio of the lowest non-zero coefficients: the phase starts at
+    (z_N − z_M)·90°, plus 180° when c < 0 (MATLAB's and the textbooks' Bode convention:
+    −90° per integrator, +90° per differentiator, +180° for a negative gain).
+
+    Examples
+    --------
+    >>> low_frequency_quarters([Fraction(1)], [Fraction(1), Fraction(1), Fraction(0), Fraction(0)])
+    -2
+    >>> low_frequency_quarters([Fraction(-2)], [Fraction(1), Fraction(1)])
+    2
+    """
+    def split(c: list[Fraction]) -> tuple[int, Fraction]:
+        z = 0
+        while c[len(c) - 1 - z] == 0:
+            z += 1
+        return z, c[len(c) - 1 - z]
+
+    zn, cn = split(num)
+    zm, cm = split(den)
+    return zn - zm + (2 if (cn > 0) != (cm > 0) else 0)
+
+
 def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
             delay: object = 0, digits: int = 15, use_flint: bool | None = None) -> Margins:
     """Gain, phase and delay margins of K·W(λ)·e^{−λτ}, every crossover, unwrapped phase.
@@ -833,13 +859,12 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
         if not h.is_zero else []
     gains_w = [_refined(h, r, ctx) for r in crossings]
     phase_n, phase_m = _Phase(KN, use_flint), _Phase(M, use_flint)
-    # unwrapped start in (−π, π]: shift by whole turns
-    start = phase_n.start - phase_m.start
-    shift = -4 * ((start + 1) // 4) if start > 2 or start <= -2 else 0
+    start = low_frequency_quarters(KN, M)
     margins_deg = []
     for w in gains_w:
         b = Fraction(ctx.nstr(w, digits + 20, strip_zeros=False).replace("mpf", ""))
-        q = phase_n.quarters_at(b) - phase_m.quarters_at(b) + shift
+        q = (start + (phase_n.quarters_at(b) - phase_n.start)
+             - (phase_m.quarters_at(b) - phase_m.start))
         phi = q * ctx.pi / 2 - w * t
         margins_deg.append(float(180 + phi * 180 / ctx.pi))
     # phase crossovers: K W(iω) real negative

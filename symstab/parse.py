@@ -541,6 +541,11 @@ def as_transfer_function(W: object, var: str | sp.Symbol | None = None, *,
     extra, floats = coerce_number(delay)
     if not extra.is_Rational or extra < 0:
         raise InputError(f"delay must be a number >= 0, got {delay!r}", value=delay)
+    if isinstance(W, TransferFunction):
+        if extra == 0:
+            return W
+        return TransferFunction(W.num, W.den, W.var, W.delay + extra,
+                                W.floats_converted or floats)
     kind = type(W).__module__
     x = as_symbol(var) if var is not None else sp.Symbol("lambda")
     if kind.startswith("control") and hasattr(W, "num") and hasattr(W, "den"):

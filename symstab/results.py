@@ -8,6 +8,7 @@ This module imports no engine.
 from __future__ import annotations
 
 import enum
+import math
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from typing import Any, Literal
@@ -509,6 +510,20 @@ class Nyquist(_Rendered):
                 f"encirclements={self.encirclements}, Z={self.closed_loop_right})")
 
 
+def wrap_degrees(angle: float) -> float:
+    """An angle in degrees reduced to (−180, 180].
+
+    >>> wrap_degrees(404.5), wrap_degrees(-180.0), wrap_degrees(180.0)
+    (44.5, 180.0, 180.0)
+    """
+    x = math.fmod(angle, 360.0)
+    if x <= -180.0:
+        x += 360.0
+    elif x > 180.0:
+        x -= 360.0
+    return x
+
+
 @dataclass(frozen=True, repr=False)
 class Margins(_Rendered):
     """Gain, phase and delay margins of the loop K·W(λ)·e^{−λτ} (unit feedback).
@@ -521,9 +536,12 @@ class Margins(_Rendered):
         Every ω > 0 with ``|K W(iω)| = 1`` (roots of ``|M(iω)|² − K²|N(iω)|²``, isolated
         exactly, refined to ``digits``).
     phase_margins : tuple of float
-        At each gain crossover: 180° + the **unwrapped** phase of K W(iω) in degrees
-        (continuous from ω → 0+, the delay's −ωτ included, −180° per axis pole passed
-        on the right) — not reduced modulo 360°.
+        At each gain crossover: 180° + the **unwrapped** phase φ(ω_c) of K W(iω) in
+        degrees, MATLAB's convention: φ is the continuous Bode phase that starts at the
+        exact low-frequency asymptote (−90° per pole at the origin, +90° per zero at
+        the origin, +180° when the low-frequency gain is negative), the delay's −ωτ
+        included, −180° per axis pole passed on the right — not reduced modulo 360°.
+        :attr:`wrapped_phase_margins` has them in (−180°, 180°].
     phase_crossovers : tuple of float
         Every ω > 0 where K W(iω) is real and negative.
     gain_margins : tuple of float
@@ -555,6 +573,11 @@ class Margins(_Rendered):
     def phase_margin(self) -> float | None:
         """The smallest phase margin (degrees, unwrapped), None without a crossover."""
         return min(self.phase_margins) if self.phase_margins else None
+
+    @property
+    def wrapped_phase_margins(self) -> tuple[float, ...]:
+        """The phase margins reduced to (−180°, 180°] (python-control's view)."""
+        return tuple(wrap_degrees(pm) for pm in self.phase_margins)
 
     def plot(self, ax=None):
         """A Bode diagram (gain in dB, unwrapped phase) with the crossovers marked."""

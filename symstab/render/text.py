@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import sympy as sp
 
@@ -152,10 +154,12 @@ def _nyquist(r) -> str:
 
 def _margins(m) -> str:
     out = [f"margins of the loop {_loop(m)}"]
-    rows = [["gain crossover", f"{w:.{m.digits}g}", f"phase margin {pm:.6f} deg (unwrapped)"]
-            for w, pm in zip(m.gain_crossovers, m.phase_margins, strict=True)]
+    rows = [["gain crossover", f"{w:.{m.digits}g}",
+             f"phase margin {pm:.6f} deg (unwrapped; {pw:.6f} wrapped)"]
+            for w, pm, pw in zip(m.gain_crossovers, m.phase_margins, m.wrapped_phase_margins,
+                                 strict=True)]
     rows += [["phase crossover", f"{w:.{m.digits}g}",
-              f"gain margin {g:.10g} ({20 * __import__('math').log10(g):.4f} dB)"]
+              f"gain margin {g:.10g} ({20 * math.log10(g):.4f} dB)"]
              for w, g in zip(m.phase_crossovers, m.gain_margins, strict=True)]
     if rows:
         out.append(table(["", "omega", ""], rows))
