@@ -33,6 +33,7 @@ from .numeric.intervals import backend
 from .parse import as_polynomial, as_quasi_polynomial, as_transfer_function, coerce_number
 from .results import (
     ArgumentCertificate,
+    Inertia,
     Interlacing,
     Margins,
     Mikhailov,
@@ -683,6 +684,7 @@ def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
     """
     tf, K, M, KN, tau = _loop(W, var, gain, delay)
     x = tf.var
+    hidden = _hidden_modes(tf)
     den = _poly_of(M, x)
     inertia_m, _ = inertia_of_coefficients(den.coeffs)
     k = inertia_m.right
@@ -701,13 +703,14 @@ def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
         if cl_axis:
             inertia, simple = inertia_of_coefficients(cl.coeffs)
             return Nyquist(tf, K, k, open_axis, None, inertia.right, cl_axis,
-                           verdict_from_inertia(inertia, simple), None, None, samples)
+                           verdict_from_inertia(inertia, simple), None, None, samples,
+                           *hidden)
         cert = _polynomial_count(CL, use_flint)
         m, n = cert.quarters, len(CL) - 1
     else:
         if Fraction(M[-1]) + KN[-1] == 0:
             return Nyquist(tf, K, k, open_axis, None, None, (sp.Integer(0),),
-                           _delay_zero_verdict(), None, None, samples)
+                           _delay_zero_verdict(), None, None, samples, *hidden)
         _closed_loop_axis_check(M, KN, tau)
         cert, omega = _delay_count(M, KN, tau, use_flint)
         omega_cut = sp.Rational(omega.numerator, omega.denominator)
@@ -718,7 +721,21 @@ def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
                                  value=cert.turns)
     Z = (n - m) // 2
     verdict = Verdict.ASYMPTOTICALLY_STABLE if Z == 0 else Verdict.UNSTABLE
-    return Nyquist(tf, K, k, open_axis, k - Z, Z, (), verdict, cert, omega_cut, samples)
+    return Nyquist(tf, K, k, open_axis, k - Z, Z, (), verdict, cert, omega_cut, samples,
+                   *hidden)
+
+
+def _hidden_modes(tf: TransferFunction) -> tuple[sp.Expr | None, Inertia | None]:
+    """The factor N and M share (monic, exact) and its inertia; (None, None) if coprime.
+
+    The loop is analysed as given: the closed-loop polynomial M + K·N keeps the shared
+    factor, so the verdict is of internal stability, hidden modes included."""
+    x = tf.var
+    g = sp.Poly(list(tf.num), x, domain=sp.QQ).gcd(sp.Poly(list(tf.den), x, domain=sp.QQ))
+    if g.degree() < 1:
+        return None, None
+    inertia, _ = inertia_of_coefficients(tuple(g.monic().all_coeffs()))
+    return g.monic().as_expr(), inertia
 
 
 def _delay_zero_verdict() -> Verdict:
@@ -885,7 +902,7 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
     else:
         exact_pc, phase_w = [], _delay_phase_crossovers(loop, mabs, nabs, tau, ctx)
     gain_margins = [float(1 / abs(loop(w))) for w in phase_w]
-    verdict = nyquist(tf.as_expr(), tf.var, gain=K, use_flint=use_flint).verdict
+    verdict = nyquist(tf, gain=K, use_flint=use_flint).verdict
     stable = verdict is Verdict.ASYMPTOTICALLY_STABLE
     delay_margin = None
     if stable:

@@ -7,12 +7,50 @@ and read by the exact and numeric engines.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from fractions import Fraction
 from functools import cached_property
 
 import sympy as sp
+from sympy.polys.constructor import construct_domain
 from sympy.polys.domains import Domain
 
-__all__ = ["Polynomial", "TransferFunction", "QuasiPolynomial"]
+from .errors import InputError
+
+__all__ = ["Polynomial", "TransferFunction", "QuasiPolynomial", "exact_entry"]
+
+_HOW = ("models hold exact sympy data; read strings, floats and other input with "
+        "symstab.as_polynomial / as_transfer_function / as_quasi_polynomial (strings go "
+        "through the strict grammar, never sympify)")
+
+
+def exact_entry(x: object, what: str = "coefficient") -> sp.Expr:
+    """x as an exact sympy expression for a model: a sympy ``Expr`` without floats, an
+    ``int`` or a ``Fraction``.  Anything else — a string above all, which sympy would
+    ``sympify`` (evaluate as Python) — is refused.
+
+    >>> exact_entry(3), exact_entry(Fraction(1, 2))
+    (3, 1/2)
+    """
+    if isinstance(x, sp.Expr) and not isinstance(x, sp.Float):
+        return x
+    if isinstance(x, int) and not isinstance(x, bool):
+        return sp.Integer(x)
+    if isinstance(x, Fraction):
+        return sp.Rational(x.numerator, x.denominator)
+    raise InputError(f"{what} {x!r} of type {type(x).__name__} is not exact: {_HOW}", value=x)
+
+
+def _entries(values: object, what: str) -> tuple[sp.Expr, ...]:
+    if isinstance(values, str) or not isinstance(values, tuple | list):
+        raise InputError(f"{what} must be a tuple of exact numbers or expressions: {_HOW}",
+                         value=values)
+    return tuple(exact_entry(x, what) for x in values)
+
+
+def _symbol(x: object, what: str = "variable") -> sp.Symbol:
+    if not isinstance(x, sp.Symbol):
+        raise InputError(f"the {what} must be a sympy Symbol, got {x!r}: {_HOW}", value=x)
+    return x
 
 
 @dataclass(frozen=True)
@@ -38,6 +76,15 @@ class Polynomial:
     params: tuple[sp.Symbol, ...] = ()
     floats_converted: bool = False
 
+    def __post_init__(self) -> None:
+        coeffs = _entries(self.coeffs, "coefficient")
+        if not coeffs:
+            raise InputError("a polynomial needs at least one coefficient", value=self.coeffs)
+        object.__setattr__(self, "coeffs", coeffs)
+        _symbol(self.var)
+        object.__setattr__(self, "params", tuple(_symbol(p, "parameter")
+                                                 for p in self.params))
+
     @property
     def degree(self) -> int:
         return len(self.coeffs) - 1
@@ -58,8 +105,6 @@ class Polynomial:
         return tuple(self._construct()[1])
 
     def _construct(self) -> tuple[Domain, list]:
-        from sympy.polys.constructor import construct_domain
-
         return construct_domain(list(self.coeffs))
 
     def as_expr(self) -> sp.Expr:
@@ -97,6 +142,20 @@ class TransferFunction:
     delay: sp.Rational = sp.Integer(0)
     floats_converted: bool = False
 
+    def __post_init__(self) -> None:
+        for name in ("num", "den"):
+            values = _entries(getattr(self, name), f"{name} coefficient")
+            if not values or any(not c.is_Rational for c in values):
+                raise InputError(f"{name} coefficients must be rational numbers: {_HOW}",
+                                 value=getattr(self, name))
+            object.__setattr__(self, name, values)
+        _symbol(self.var)
+        delay = exact_entry(self.delay, "delay")
+        if not delay.is_Rational or delay < 0:
+            raise InputError(f"the delay must be a rational number >= 0, got {delay}",
+                             value=self.delay)
+        object.__setattr__(self, "delay", delay)
+
     def as_expr(self) -> sp.Expr:
         """W as a sympy expression."""
         x = self.var
@@ -128,6 +187,18 @@ class QuasiPolynomial:
     terms: tuple[tuple[sp.Expr, tuple[sp.Expr, ...]], ...]
     var: sp.Symbol
     floats_converted: bool = False
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.terms, tuple | list) or not self.terms:
+            raise InputError(f"terms must be a tuple of (delay, coefficients): {_HOW}",
+                             value=self.terms)
+        terms = []
+        for item in self.terms:
+            if not isinstance(item, tuple | list) or len(item) != 2:
+                raise InputError(f"a term is a pair (delay, coefficients): {_HOW}", value=item)
+            terms.append((exact_entry(item[0], "delay"), _entries(item[1], "coefficient")))
+        object.__setattr__(self, "terms", tuple(terms))
+        _symbol(self.var)
 
     @classmethod
     def parse(cls, f, var=None, *, at=None) -> QuasiPolynomial:
@@ -170,8 +241,7 @@ class QuasiPolynomial:
 
     @property
     def is_numeric(self) -> bool:
-        return not any(sp.sympify(t).free_symbols or any(sp.sympify(c).free_symbols
-                                                         for c in cs)
+        return not any(t.free_symbols or any(c.free_symbols for c in cs)
                        for t, cs in self.terms)
 
     def delay_free(self) -> Polynomial:
@@ -183,7 +253,7 @@ class QuasiPolynomial:
                 total[n - len(c) + k] += a
         while len(total) > 1 and total[0] == 0:
             total.pop(0)
-        params = sorted({s for c in total for s in sp.sympify(c).free_symbols},
+        params = sorted({s for c in total for s in c.free_symbols},
                         key=lambda s: s.name)
         return Polynomial(tuple(total), self.var, tuple(params), self.floats_converted)
 

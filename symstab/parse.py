@@ -1,32 +1,19 @@
-"""Input layer: a strict grammar for strings, and coercion of every accepted input.
+"""Input layer: coercion of every accepted input to the models.
 
-Strings are tokenised and parsed by a small recursive-descent parser that builds
-sympy objects with sympy's constructors only; nothing the user types reaches
-``eval``, ``sympify`` or ``parse_expr``.  The grammar::
-
-    expr    := term (("+" | "-") term)*
-    term    := unary (("*" | "/" | <implicit>) unary)*
-    unary   := ("+" | "-") unary | power
-    power   := primary (("^" | "**") unary)?
-    primary := NUMBER | NAME | FUNC "(" expr ")" | "(" expr ")"
-
-``NUMBER`` is an integer, a decimal or scientific literal (read exactly, ``0.1`` is
-1/10); ``a/b`` is ordinary division.  ``FUNC`` is one of exp, sin, cos, sqrt;
-``e^(x)`` means exp(x).  Implicit multiplication: ``2s``, ``3 s^2``, ``2(s+1)``,
-``(s+1)(s+2)``.  Greek letters λ, τ, ω may be typed as ``lambda``, ``tau``,
-``omega`` too; ``pi`` is π.
+Strings go through the strict grammar of :mod:`symstab.grammar` (no ``eval``,
+``sympify`` or ``parse_expr`` of sympy); numbers of every numeric type are converted
+exactly or refused; sympy expressions are vetted.
 """
 
 from __future__ import annotations
 
-import math
-import re
 from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass
-from fractions import Fraction
-from numbers import Integral, Real
+from decimal import Decimal
+from numbers import Complex, Integral, Real
 from numbers import Rational as _RationalNumber
 
+import mpmath
+import numpy as np
 import sympy as sp
 
 from .errors import (
@@ -34,233 +21,23 @@ from .errors import (
     InputError,
     MatrixShapeError,
     NotPolynomialError,
-    ParseError,
     VariableError,
 )
+from .grammar import Parsed, fraction_as_typed, is_name, parse_expr, symbol
+from .limits import MAX_DEGREE, MAX_NUMBER_BITS, MAX_NUMBER_DIGITS
 from .models import Polynomial, QuasiPolynomial, TransferFunction
 
 __all__ = ["parse_expr", "as_polynomial", "as_expr", "as_symbol", "as_matrix", "coerce_number",
-           "Parsed", "as_transfer_function",
-           "as_quasi_polynomial", "quasi_from_matrices", "quasi_from_form2"]
-
-MAX_LENGTH = 100_000
-MAX_EXPONENT = 10_000
-_FUNCTIONS = {"exp": sp.exp, "sin": sp.sin, "cos": sp.cos, "sqrt": sp.sqrt}
-_ALIASES = {"λ": "lambda", "τ": "tau", "ω": "omega", "ε": "epsilon", "μ": "mu"}
-_TOKEN = re.compile(
-    r"""
-    (?P<ws>\s+)
-  | (?P<number>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)
-  | (?P<name>[^\W\d]\w*)
-  | (?P<op>\*\*|[-+*/^(),])
-    """,
-    re.VERBOSE,
-)
-
-
-@dataclass(frozen=True)
-class Parsed:
-    """A parsed expression and whether decimal literals were read exactly."""
-
-    expr: sp.Expr
-    had_decimals: bool
-
-
-@dataclass(frozen=True)
-class _Token:
-    kind: str
-    text: str
-    pos: int
-
-
-def _tokenize(text: str) -> list[_Token]:
-    tokens: list[_Token] = []
-    pos = 0
-    while pos < len(text):
-        m = _TOKEN.match(text, pos)
-        if m is None:
-            raise ParseError(f"unexpected character {text[pos]!r}", text=text, position=pos)
-        kind = m.lastgroup or ""
-        if kind != "ws":
-            tokens.append(_Token(kind, m.group(), pos))
-        pos = m.end()
-    tokens.append(_Token("end", "", len(text)))
-    return tokens
-
-
-def symbol(name: str) -> sp.Symbol:
-    """The symbol for a user-typed name (``λ`` and ``lambda`` are the same)."""
-    return sp.Symbol(_ALIASES.get(name, name))
-
-
-class _Parser:
-    def __init__(self, text: str) -> None:
-        self.text = text
-        self.tokens = _tokenize(text)
-        self.i = 0
-        self.had_decimals = False
-
-    # -- helpers -----------------------------------------------------------
-    @property
-    def tok(self) -> _Token:
-        return self.tokens[self.i]
-
-    def error(self, message: str, tok: _Token | None = None) -> ParseError:
-        tok = tok or self.tok
-        shown = tok.text or "end of input"
-        return ParseError(f"{message} (found {shown!r})", text=self.text, position=tok.pos)
-
-    def accept(self, *texts: str) -> _Token | None:
-        if self.tok.kind == "op" and self.tok.text in texts:
-            self.i += 1
-            return self.tokens[self.i - 1]
-        return None
-
-    def expect(self, text: str) -> None:
-        if not self.accept(text):
-            raise self.error(f"expected {text!r}")
-
-    # -- grammar -----------------------------------------------------------
-    def parse(self) -> sp.Expr:
-        if self.tok.kind == "end":
-            raise ParseError("empty expression", text=self.text, position=0)
-        expr = self.expr()
-        if self.tok.kind != "end":
-            raise self.error("unexpected text")
-        return expr
-
-    def expr(self) -> sp.Expr:
-        terms = [self.term()]
-        while (op := self.accept("+", "-")) is not None:
-            term = self.term()
-            terms.append(term if op.text == "+" else -term)
-        return sp.Add(*terms)
-
-    def _starts_primary(self) -> bool:
-        tok = self.tok
-        return tok.kind in ("name", "number") or (tok.kind == "op" and tok.text == "(")
-
-    def term(self) -> sp.Expr:
-        value = self.unary()
-        while True:
-            if (op := self.accept("*", "/")) is not None:
-                rhs = self.unary()
-                if op.text == "/":
-                    if rhs == 0:
-                        raise self.error("division by zero", op)
-                    rhs = sp.Pow(rhs, -1)
-                value = sp.Mul(value, rhs)
-            elif self._starts_primary():
-                if self.tok.kind == "number" and self.tokens[self.i - 1].kind == "number":
-                    raise self.error("two numbers in a row")
-                value = sp.Mul(value, self.power())
-            else:
-                return value
-
-    def unary(self) -> sp.Expr:
-        if self.accept("-"):
-            return -self.unary()
-        if self.accept("+"):
-            return self.unary()
-        return self.power()
-
-    def power(self) -> sp.Expr:
-        base = self.primary()
-        op = self.tok
-        if self.accept("^", "**"):
-            exponent = self.unary()
-            return self._pow(base, exponent, op)
-        return base
-
-    def _pow(self, base: sp.Expr, exponent: sp.Expr, op: _Token) -> sp.Expr:
-        if base == sp.E:
-            return sp.exp(exponent)
-        if exponent.is_Number and abs(exponent) > MAX_EXPONENT:
-            raise self.error(f"exponent larger than {MAX_EXPONENT}", op)
-        if exponent.is_Number and base.is_Number and abs(base) != 1:
-            if abs(exponent) * math.log2(max(2, abs(float(base)))) > 4 * MAX_EXPONENT:
-                raise self.error("number too large", op)
-        if base == 0 and exponent.is_Number and exponent < 0:
-            raise self.error("division by zero", op)
-        return sp.Pow(base, exponent)
-
-    def primary(self) -> sp.Expr:
-        tok = self.tok
-        if tok.kind == "number":
-            self.i += 1
-            return self._number(tok)
-        if tok.kind == "name":
-            self.i += 1
-            return self._name(tok)
-        if self.accept("("):
-            value = self.expr()
-            self.expect(")")
-            return value
-        raise self.error("expected a number, a name or '('")
-
-    def _number(self, tok: _Token) -> sp.Expr:
-        if not re.fullmatch(r"\d+", tok.text):
-            self.had_decimals = True
-        value = Fraction(tok.text)
-        if abs(value.numerator).bit_length() > 4 * MAX_EXPONENT:
-            raise self.error("number too large", tok)
-        return sp.Rational(value.numerator, value.denominator)
-
-    def _name(self, tok: _Token) -> sp.Expr:
-        name = tok.text
-        if name in _FUNCTIONS:
-            if not self.accept("("):
-                raise self.error(f"expected '(' after {name}")
-            arg = self.expr()
-            self.expect(")")
-            if name == "sqrt" and arg.is_Number and arg < 0:
-                raise self.error("square root of a negative number", tok)
-            return _FUNCTIONS[name](arg)
-        if name == "e":
-            return sp.E
-        if name == "pi":
-            return sp.pi
-        return symbol(name)
-
-
-def parse_expr(text: str) -> Parsed:
-    """Parse a string with the strict grammar of this module.
-
-    Parameters
-    ----------
-    text : str
-        For example ``"s^3 + 2s^2 + 3 s + K"`` or ``"λ^2 + 0.5λ + exp(-λ τ)"``.
-
-    Returns
-    -------
-    Parsed
-        The sympy expression and whether decimal literals occurred.
-
-    Raises
-    ------
-    ParseError
-        With the position and the offending text.
-
-    Examples
-    --------
-    >>> parse_expr("2s^2 + 3(s + 1)").expr
-    2*s**2 + 3*s + 3
-    >>> parse_expr("0.5 λ + e^(-λ τ)").expr
-    lambda/2 + exp(-lambda*tau)
-    """
-    if not isinstance(text, str):
-        raise InputError(f"expected a string, got {type(text).__name__}", value=text)
-    if len(text) > MAX_LENGTH:
-        raise ParseError(f"input longer than {MAX_LENGTH} characters", text=text[:40], position=0)
-    parser = _Parser(text)
-    return Parsed(parser.parse(), parser.had_decimals)
-
+           "Parsed", "as_transfer_function", "as_quasi_polynomial", "quasi_from_matrices",
+           "quasi_from_form2", "irrational_constant", "refuse_irrational"]
 
 def coerce_number(x: object) -> tuple[sp.Expr, bool]:
     """One coefficient as an exact sympy object, and whether it was a float.
 
-    Floats become the exact binary rational they hold (``Rational(x)``); decimal
-    strings are read exactly.  NaN and infinities are refused.
+    Floats of every width (Python, numpy ``float16`` … ``longdouble``, mpmath, gmpy2)
+    become the exact binary rational they hold (``as_integer_ratio``), ``Decimal`` the
+    exact decimal; decimal strings are read exactly.  NaN, infinities, complex numbers,
+    booleans and numbers beyond the documented size are refused.
 
     Examples
     --------
@@ -268,24 +45,84 @@ def coerce_number(x: object) -> tuple[sp.Expr, bool]:
     (1/2, True)
     >>> coerce_number("3/4")
     (3/4, False)
+    >>> import numpy as np
+    >>> coerce_number(np.longdouble(1) + np.longdouble(2) ** -60)[0] == 1 + sp.Rational(1, 2**60)
+    True
     """
-    if isinstance(x, bool):
+    if isinstance(x, bool | np.bool_):
         raise InputError(f"a boolean is not a coefficient: {x!r}", value=x)
-    if isinstance(x, Integral):
-        return sp.Integer(int(x)), False
-    if isinstance(x, Fraction | _RationalNumber) and not isinstance(x, sp.Basic):
-        return sp.Rational(int(x.numerator), int(x.denominator)), False
-    if isinstance(x, Real) and not isinstance(x, sp.Basic):
-        value = float(x)
-        if not math.isfinite(value):
-            raise InputError(f"coefficient is not finite: {x!r}", value=x)
-        return sp.Rational(value), True
+    if isinstance(x, sp.Basic):
+        return _from_sympy(x)
     if isinstance(x, str):
         parsed = parse_expr(x)
         return parsed.expr, parsed.had_decimals
-    if isinstance(x, sp.Basic):
-        return _from_sympy(x)
+    if isinstance(x, Integral):
+        return _sized(sp.Integer(int(x)), x), False
+    if isinstance(x, _RationalNumber):
+        return _sized(sp.Rational(int(x.numerator), int(x.denominator)), x), False
+    if isinstance(x, Decimal):
+        if not x.is_finite():
+            raise InputError(f"coefficient is not finite: {x!r}", value=x)
+        if abs(x.as_tuple().exponent) > 4 * MAX_NUMBER_DIGITS:
+            raise InputError(f"{x!r} is beyond the documented size of numbers", value=x)
+        p, q = x.as_integer_ratio()
+        return _sized(sp.Rational(p, q), x), True
+    if isinstance(x, Real):
+        return _sized(_exact_real(x), x), True
+    if isinstance(x, Complex | np.complexfloating):
+        raise InputError(f"complex coefficient {x!r}: only real coefficients are supported",
+                         value=x)
     raise InputError(f"unsupported coefficient {x!r} of type {type(x).__name__}", value=x)
+
+
+def _exact_real(x: Real) -> sp.Rational:
+    """The exact value of a binary floating-point number of any width."""
+    if isinstance(x, mpmath.mpf):
+        if not mpmath.isfinite(x):
+            raise InputError(f"coefficient is not finite: {x!r}", value=x)
+        man, exp = x.man_exp
+        return sp.Integer(int(man)) * sp.Integer(2) ** int(exp)
+    ratio = getattr(x, "as_integer_ratio", None)
+    if ratio is None:
+        raise InputError(f"cannot convert {x!r} of type {type(x).__name__} exactly; give "
+                         "it as a float, a Fraction or a string", value=x)
+    try:
+        p, q = ratio()
+    except (OverflowError, ValueError):
+        raise InputError(f"coefficient is not finite: {x!r}", value=x) from None
+    return sp.Rational(int(p), int(q))
+
+
+def _sized(q: sp.Rational, x: object) -> sp.Rational:
+    if max(int(q.p).bit_length(), int(q.q).bit_length()) > MAX_NUMBER_BITS:
+        raise InputError(f"number beyond {MAX_NUMBER_BITS} bits (about {MAX_NUMBER_DIGITS} "
+                         "digits; the documented limit)", value=x)
+    return q
+
+
+def irrational_constant(c: sp.Expr) -> sp.Expr | None:
+    """The first constant in c that is not a rational number (π, e, √2, exp(69), i), or
+    None.  Coefficients must be rational (or rational functions of parameters): the exact
+    engines count in ℚ.
+
+    >>> irrational_constant(sp.sqrt(2) * sp.Symbol("K") + 1), irrational_constant(sp.Rational(1, 3))
+    (sqrt(2), None)
+    """
+    for node in sp.preorder_traversal(c):
+        if isinstance(node, sp.Expr) and node.is_number and not node.is_Rational:
+            return node
+    return None
+
+
+def refuse_irrational(c: sp.Expr, value: object, where: str = "coefficient") -> None:
+    """InputError naming an irrational, transcendental or complex constant in c."""
+    bad = irrational_constant(c)
+    if bad is None:
+        return
+    kind = "complex" if bad.has(sp.I) else "irrational"
+    raise InputError(f"the {where} {c} contains the {kind} constant {bad}: symstab decides "
+                     "with exact rational arithmetic; give a rational value (a float or "
+                     "decimal is read exactly) or make it a parameter", value=value)
 
 
 def _from_sympy(x: sp.Basic) -> tuple[sp.Expr, bool]:
@@ -310,7 +147,7 @@ def as_symbol(var: str | sp.Symbol) -> sp.Symbol:
     """A user's variable name as a symbol (``"λ"`` → ``lambda``)."""
     if isinstance(var, sp.Symbol):
         return var
-    if isinstance(var, str) and re.fullmatch(r"[^\W\d]\w*", var):
+    if isinstance(var, str) and is_name(var):
         return symbol(var)
     raise VariableError(f"not a variable name: {var!r}", value=var)
 
@@ -385,6 +222,7 @@ def _check_coefficients(coeffs: Sequence[sp.Expr], var: sp.Symbol) -> tuple[sp.S
             raise InputError(f"coefficient is not finite: {c}", value=c)
         if var in c.free_symbols:
             raise NotPolynomialError(f"coefficient {c} depends on {var}", value=c)
+        refuse_irrational(c, c)
         if not c.is_rational_function():
             raise NotPolynomialError(
                 f"coefficient {c} is not a rational function of parameters "
@@ -450,6 +288,10 @@ def as_polynomial(p: object, var: str | sp.Symbol | None = None, *,
     if isinstance(p, str | sp.Basic):
         expr, floats = as_expr(p)
         return _from_expression(expr, var, at, floats)
+    if isinstance(p, np.ndarray) and p.ndim != 1:
+        what = ("a 0-d array is a number, not a polynomial" if p.ndim == 0 else
+                f"a coefficient array must be one-dimensional, got shape {p.shape}")
+        raise InputError(what, value=p)
     if isinstance(p, Iterable):
         items = list(p)
         if not items:
@@ -485,6 +327,9 @@ def _from_coefficients(coeffs: list, var: sp.Symbol, at, floats: bool,
         if lead_before is not None and lead_before != 0 and sp.cancel(coeffs[0]) == 0:
             raise DegenerateError(f"leading coefficient {lead_before} vanishes at {dict(at)}",
                                   value=lead_before)
+    if len(coeffs) - 1 > MAX_DEGREE:
+        raise InputError(f"degree {len(coeffs) - 1} is beyond the documented limit "
+                         f"{MAX_DEGREE}", value=coeffs[0])
     params = _check_coefficients(coeffs, var)
     coeffs = _lead_trim(list(coeffs), from_list)
     return Polynomial(tuple(coeffs), var, params, floats)
@@ -496,6 +341,7 @@ def _numeric_coefficients(items, what: str, value) -> tuple[list[sp.Rational], b
         q, was_float = coerce_number(c)
         floats |= was_float
         if not q.is_Rational:
+            refuse_irrational(q, value, f"{what} coefficient")
             raise InputError(f"{what} coefficient {q} is not a number", value=value)
         out.append(q)
     while len(out) > 1 and out[0] == 0:
@@ -561,9 +407,15 @@ def as_transfer_function(W: object, var: str | sp.Symbol | None = None, *,
         den = sp.Poly(W.den, x).all_coeffs()
         tau = sp.Integer(0)
     elif isinstance(W, str | sp.Basic):
-        expr, f = as_expr(W)
-        floats |= f
-        n_expr, d_expr = sp.fraction(sp.together(expr))
+        # the loop as typed: a factor shared by N and M is kept (a hidden mode)
+        if isinstance(W, str):
+            parsed = parse_expr(W)
+            floats |= parsed.had_decimals
+            n_expr, d_expr = parsed.num, parsed.den
+        else:
+            expr, f = as_expr(W)
+            floats |= f
+            n_expr, d_expr = fraction_as_typed(expr)
         probe = sp.Mul(n_expr, d_expr).replace(lambda e: isinstance(e, sp.exp),
                                                lambda e: sp.Integer(1))
         x = _choose_var(probe, var)
@@ -691,6 +543,7 @@ def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
     for t in order:
         coeffs = sp.Poly(groups[t], x).all_coeffs()
         for c in coeffs:
+            refuse_irrational(c, f)
             if x in c.free_symbols:  # pragma: no cover - Poly guarantees it
                 raise NotPolynomialError(f"{c} depends on {x}", value=f)
         terms.append((t, tuple(coeffs)))

@@ -481,6 +481,13 @@ class Nyquist(_Rendered):
         With a delay: the frequency Ω beyond which ``|K·N(iω)| < |M(iω)|``, so that the rest
         of the increment is M's plus a principal value (the exact tail).
     samples : ω, t and K·W values for drawing
+    hidden_modes : sympy.Expr or None
+        The factor that N and M share (monic), when they are not coprime: modes that the
+        loop's input or output does not see.  Nothing is cancelled — the closed-loop
+        polynomial M + K·N keeps the factor, so :attr:`verdict` is of **internal**
+        stability; an unstable shared factor makes it unstable whatever the plot shows.
+    hidden_inertia : Inertia or None
+        Roots of :attr:`hidden_modes` left, on and right of the imaginary axis.
     """
 
     open_loop: Any
@@ -494,6 +501,8 @@ class Nyquist(_Rendered):
     certificate: ArgumentCertificate | None = None
     omega_cut: sp.Expr | None = None
     samples: dict = field(default_factory=dict, compare=False)
+    hidden_modes: sp.Expr | None = None
+    hidden_inertia: Inertia | None = None
 
     @property
     def indentation(self) -> str:

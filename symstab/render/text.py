@@ -144,6 +144,11 @@ def _nyquist(r) -> str:
                    f" (needed for stability: {r.open_loop_right})")
     if r.closed_loop_right is not None:
         out.append(f"closed-loop roots in the right half-plane: Z = {r.closed_loop_right}")
+    if r.hidden_modes is not None:
+        h = r.hidden_inertia
+        out.append(f"numerator and denominator share the factor {_s(r.hidden_modes)} (not "
+                   f"cancelled): hidden modes, {h.left} left / {h.imaginary} on the axis / "
+                   f"{h.right} right; the verdict is of internal stability")
     if r.omega_cut is not None:
         out.append(f"exact tail past omega = {_s(r.omega_cut)} (|K N| < |M| there)")
     if r.certificate is not None:

@@ -1,0 +1,137 @@
+"""The documented limits on input size and requested work, and their checks.
+
+Every entry point refuses work beyond these bounds at once with an
+:class:`~symstab.errors.InputError` that names the limit, instead of hanging, exhausting
+memory or failing deep inside a library.  The table is in ``docs/limits.rst``.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from numbers import Integral, Real
+
+import sympy as sp
+
+from .errors import InputError
+
+__all__ = [
+    "MAX_LENGTH", "MAX_NESTING", "MAX_EXPONENT", "MAX_DEGREE", "MAX_NUMBER_DIGITS",
+    "MAX_NUMBER_BITS", "MIN_DPS", "MAX_DPS", "MAX_DIGITS", "MAX_ROOTS", "MAX_GRID_POINTS",
+    "MAX_GRID_SIDE", "MAX_INTERVALS", "max_workers", "check_dps", "check_digits",
+    "check_count", "check_positive_real", "check_workers",
+]
+
+MAX_LENGTH = 100_000
+"""Characters in one input string."""
+MAX_NESTING = 64
+"""Nested parentheses, function calls and powers in one string."""
+MAX_EXPONENT = 5_000
+"""|k| of a numeric exponent s^k."""
+MAX_DEGREE = 5_000
+"""Degree (in all symbols together) of a parsed expression and of a polynomial."""
+MAX_NUMBER_DIGITS = 3_000
+"""Decimal digits of a number literal, and its decimal exponent."""
+MAX_NUMBER_BITS = 10_000
+"""Bits of a number built while parsing (a literal, 9^999, products): about 3,000 digits,
+below Python's 4,300-digit limit for printing integers."""
+MIN_DPS, MAX_DPS = 5, 1_000
+"""Decimal digits of working precision asked with ``dps=``."""
+MAX_DIGITS = 1_000
+"""Decimal digits to which numbers are refined or printed (``digits=``)."""
+MAX_ROOTS = 1_000
+"""Roots asked of :func:`symstab.roots` (``count=``)."""
+MAX_GRID_SIDE = 4_000
+"""Points along one axis of a chart or region grid."""
+MAX_GRID_POINTS = 1_000_000
+"""Points of a chart grid in all."""
+MAX_INTERVALS = 10_000
+"""Stability intervals (critical delays) listed by :func:`symstab.delay_intervals`."""
+
+
+def max_workers() -> int:
+    """Worker processes a chart may start by itself: the CPU count."""
+    return os.cpu_count() or 1
+
+
+def _integer(value: object, name: str) -> int:
+    if isinstance(value, bool) or not isinstance(value, Integral):
+        raise InputError(f"{name} must be an integer, got {value!r}", value=value)
+    return int(value)
+
+
+def check_dps(dps: object, name: str = "dps") -> int:
+    """A working precision in decimal digits, within [MIN_DPS, MAX_DPS].
+
+    >>> check_dps(30)
+    30
+    """
+    d = _integer(dps, name)
+    if not MIN_DPS <= d <= MAX_DPS:
+        raise InputError(f"{name} must be between {MIN_DPS} and {MAX_DPS} (the documented "
+                         f"limit), got {d}", value=dps)
+    return d
+
+
+def check_digits(digits: object, name: str = "digits") -> int:
+    """A number of decimal digits to refine or print, within [1, MAX_DIGITS].
+
+    >>> check_digits(15)
+    15
+    """
+    d = _integer(digits, name)
+    if not 1 <= d <= MAX_DIGITS:
+        raise InputError(f"{name} must be between 1 and {MAX_DIGITS} (the documented "
+                         f"limit), got {d}", value=digits)
+    return d
+
+
+def check_count(count: object, name: str, limit: int, low: int = 1) -> int:
+    """An integer count within [low, limit].
+
+    >>> check_count(6, "count", MAX_ROOTS)
+    6
+    """
+    c = _integer(count, name)
+    if not low <= c <= limit:
+        raise InputError(f"{name} must be between {low} and {limit} (the documented limit), "
+                         f"got {c}", value=count)
+    return c
+
+
+def check_positive_real(x: object, name: str, limit: float = math.inf,
+                        allow_zero: bool = False) -> float:
+    """A finite real number > 0 (or ≥ 0), at most ``limit``.
+
+    >>> check_positive_real(14, "tau_max", 1e4)
+    14.0
+    """
+    if isinstance(x, sp.Basic) and x.is_number and x.is_extended_real:
+        x = float(x)
+    if isinstance(x, bool) or not isinstance(x, Real):
+        raise InputError(f"{name} must be a real number, got {x!r}", value=x)
+    try:
+        v = float(x)
+    except (OverflowError, ValueError):
+        v = math.inf
+    if not math.isfinite(v) or v < 0 or (v == 0 and not allow_zero):
+        need = ">= 0" if allow_zero else "> 0"
+        raise InputError(f"{name} must be a finite number {need}, got {x!r}", value=x)
+    if v > limit:
+        raise InputError(f"{name} must be at most {limit:g} (the documented limit), "
+                         f"got {x!r}", value=x)
+    return v
+
+
+def check_workers(workers: object) -> int:
+    """A number of worker processes: 1 ≤ workers ≤ the CPU count.
+
+    >>> check_workers(1)
+    1
+    """
+    w = _integer(workers, "workers")
+    top = max_workers()
+    if not 1 <= w <= top:
+        raise InputError(f"workers must be between 1 and {top} (the CPU count; pass an "
+                         f"executor= to use more), got {w}", value=workers)
+    return w

@@ -1,0 +1,222 @@
+"""The contract at every door: no wrong number from a misread input, no code execution,
+no hang — regression tests for each defect found, and a test per class of defect."""
+
+import decimal
+import fractions
+import os
+import time
+
+import mpmath
+import numpy as np
+import pytest
+import sympy as sp
+
+import symstab
+from symstab.models import Polynomial, QuasiPolynomial, TransferFunction
+from symstab.parse import as_transfer_function, coerce_number, parse_expr
+
+s = sp.Symbol("s")
+
+
+# -- superscripts and Unicode digits ------------------------------------------------------
+@pytest.mark.parametrize(("text", "expected"), [
+    ("s³ + 1", s**3 + 1),
+    ("s² + 1", s**2 + 1),
+    ("λ² + 1", sp.Symbol("lambda") ** 2 + 1),
+    ("s⁴ + 2", s**4 + 2),
+    ("2s³ + s²", 2 * s**3 + s**2),
+    ("(s + 1)²", (s + 1) ** 2),
+    ("s¹⁰ + 1", s**10 + 1),
+    ("s⁻¹ + s", 1 / s + s),
+    ("k₁ s + 1", sp.Symbol("k1") * s + 1),
+    ("ｓ^2 + 1", s**2 + 1),
+])
+def test_superscripts_are_exponents_and_names_are_normalised(text, expected):
+    assert sp.expand(parse_expr(text).expr - expected) == 0
+
+
+@pytest.mark.parametrize("text", ["s³ + 1", "s² + 1", "λ² + 1", "s⁴ + 2"])
+def test_superscript_polynomials_get_the_right_verdict(text):
+    # every one of these has roots off the left half-plane
+    assert symstab.stability(text) is not symstab.Verdict.ASYMPTOTICALLY_STABLE
+    poly = symstab.as_polynomial(text)
+    assert poly.degree == int(text.split("+")[0].strip()[-1].translate(
+        str.maketrans("²³⁴", "234")))
+
+
+@pytest.mark.parametrize("text", ["½ s + 1", "s + ٣", "s + ⅓", "s + ①", "s⁻ + 1", "³s",
+                                  "s + ²", "s + Ⅻ"])
+def test_unicode_numbers_are_refused(text):
+    with pytest.raises(symstab.ParseError):
+        parse_expr(text)
+
+
+def test_no_parsed_name_contains_a_non_ascii_digit():
+    for text in ["s³", "a₁b²", "x¹y²z³", "ｋ１", "k𝟙", "k٣", "x²"]:
+        try:
+            expr = parse_expr(text).expr
+        except symstab.ParseError:
+            continue
+        for sym in expr.free_symbols:
+            assert all(c.isascii() or not c.isdigit() for c in sym.name), sym.name
+
+
+# -- wide floats ---------------------------------------------------------------------------
+def test_longdouble_is_converted_exactly():
+    c = np.longdouble(1) + np.longdouble(2) ** -60
+    if c == 1:
+        pytest.skip("longdouble is double on this platform")
+    assert symstab.stability([1, 1, 1, c]) is symstab.Verdict.UNSTABLE
+    p = symstab.as_polynomial([1, 1, 1, c])
+    assert p.coeffs[-1] == 1 + sp.Rational(1, 2**60) and p.floats_converted
+    A = np.array([[0, 1], [-c, -1]], dtype=np.longdouble)
+    assert symstab.charpoly(A).all_coeffs()[-1] == 1 + sp.Rational(1, 2**60)
+
+
+@pytest.mark.parametrize("x", [np.float16(0.1), np.float32(0.1), np.float64(0.1), 0.1,
+                               np.longdouble("0.1"), mpmath.mpf("0.1"),
+                               decimal.Decimal("0.1"), fractions.Fraction(1, 10)])
+def test_every_numeric_type_is_exact(x):
+    value, _ = coerce_number(x)
+    if isinstance(x, decimal.Decimal | fractions.Fraction):
+        assert value == sp.Rational(1, 10)
+    elif isinstance(x, mpmath.mpf):
+        man, exp = x.man_exp
+        assert value == sp.Integer(int(man)) * sp.Integer(2) ** exp
+    else:
+        p, q = x.as_integer_ratio()
+        assert value == sp.Rational(p, q)
+
+
+@pytest.mark.parametrize("x", [complex(1, 2), np.complex128(1), np.bool_(True), True,
+                               float("nan"), np.longdouble("inf"), decimal.Decimal("nan"),
+                               mpmath.mpf("inf"), object()])
+def test_inexact_or_foreign_numbers_are_refused(x):
+    with pytest.raises(symstab.InputError):
+        coerce_number(x)
+
+
+# -- loops as typed ------------------------------------------------------------------------
+def test_string_loops_keep_common_factors():
+    r = symstab.nyquist("(s/2-1/2)/(s^2-s)", "s", gain=7)
+    same = symstab.nyquist(([1, -1], [2, -2, 0]), gain=7)
+    # the uncancelled closed loop 2s^2 - 2s + 7(s - 1) = (s - 1)(2s + 7) is unstable
+    assert r.verdict is same.verdict is symstab.Verdict.UNSTABLE
+    assert r.closed_loop_right == same.closed_loop_right == 1
+    assert r.hidden_modes == s - 1 and r.hidden_inertia.right == 1
+    assert "share the factor s - 1" in str(r)
+    assert not symstab.margins("(s/2-1/2)/(s^2-s)", gain=7).stable
+
+
+def test_stable_hidden_modes_are_reported_and_do_not_change_the_verdict():
+    r = symstab.nyquist("(s + 2)/((s + 2)(s + 1))")
+    assert r.verdict is symstab.Verdict.ASYMPTOTICALLY_STABLE
+    assert r.hidden_modes == s + 2 and r.hidden_inertia.left == 1
+    assert symstab.nyquist("1/(s + 1)").hidden_modes is None
+
+
+def test_sums_of_fractions_go_over_the_least_common_denominator():
+    tf = as_transfer_function("1/(s + 1) + 1/(s + 2)")
+    assert tf.num == (2, 3) and tf.den == (1, 3, 2)
+    tf = as_transfer_function("1/s + 1/s")
+    assert tf.num == (2,) and tf.den == (1, 0)
+
+
+def test_every_input_form_of_a_loop_with_a_shared_factor_agrees():
+    forms = ["(s - 1)/((s - 1)(s + 3))", ([1, -1], [1, 2, -3]),
+             TransferFunction((1, -1), (1, 2, -3), s)]
+    verdicts = {symstab.nyquist(f, gain=2).verdict for f in forms}
+    assert verdicts == {symstab.Verdict.UNSTABLE}
+
+
+# -- no code execution ---------------------------------------------------------------------
+PAYLOADS = [
+    "__import__('os').system('touch {canary}') or 1",
+    "exec(\"open('{canary}', 'w')\")",
+    "eval('__import__(\"os\").system(\"touch {canary}\")')",
+    "lambda: open('{canary}', 'w')",
+    "Symbol('x').__class__.__init__.__globals__['os'].system('touch {canary}')",
+]
+
+
+def _calls(payload):
+    x = sp.Symbol("s")
+    t = sp.Symbol("t")
+    yield lambda: symstab.routh(Polynomial((payload, 1, 2), x))
+    yield lambda: Polynomial((1, payload), x).domain
+    yield lambda: TransferFunction((payload,), (1, 1), x)
+    yield lambda: QuasiPolynomial(((0, (1, payload)),), x)
+    yield lambda: QuasiPolynomial(((payload, (1, 1)),), x)
+    yield lambda: symstab.stability(payload)
+    yield lambda: symstab.stability([1, payload])
+    yield lambda: symstab.routh(payload)
+    yield lambda: symstab.inertia([payload, 1])
+    yield lambda: symstab.charpoly([[payload]])
+    yield lambda: symstab.nyquist(payload)
+    yield lambda: symstab.nyquist(([1], [1, payload]))
+    yield lambda: symstab.margins(payload)
+    yield lambda: symstab.mikhailov(payload)
+    yield lambda: symstab.region(payload, "s", "K")
+    yield lambda: symstab.region("s^2 + s + K", "s", payload)
+    yield lambda: symstab.conditions(payload)
+    yield lambda: symstab.stability("s + 1", at={"K": payload})
+    yield lambda: symstab.floquet(payload, "t", "pi")
+    yield lambda: symstab.floquet([[payload]], t, "pi")
+    yield lambda: symstab.floquet("s^2 + 1", "t", payload)
+    yield lambda: symstab.delay_intervals(payload, "tau", "s")
+    yield lambda: symstab.roots(payload)
+    yield lambda: symstab.periodic_delay(payload, "1", var="s")
+
+
+def test_no_payload_runs(tmp_path):
+    canary = tmp_path / "canary"
+    for template in PAYLOADS:
+        payload = template.format(canary=canary)
+        for call in _calls(payload):
+            try:
+                call()
+            except symstab.SymstabError:
+                pass
+            assert not canary.exists(), payload
+    assert not os.path.exists(canary)
+
+
+# -- bounded work --------------------------------------------------------------------------
+@pytest.mark.parametrize("text", [
+    "1e999999999 s + 1",
+    "(s^10000)^10000",
+    "(s^4000)^2",
+    "s^4000 s^4000",
+    "(" * 190 + "s+1" + ")" * 190,
+    "s" + "^1" * 500,
+    "exp(" * 200 + "s" + ")" * 200,
+    "9^9999",
+    "9" * 5000 + " s + 1",
+    "x" * 100_001,
+])
+def test_oversized_input_is_refused_at_once(text):
+    start = time.perf_counter()
+    with pytest.raises(symstab.SymstabError):
+        symstab.stability(text)
+    assert time.perf_counter() - start < 2.0
+
+
+def test_many_unary_signs_do_not_recurse():
+    assert parse_expr("-" * 5000 + "s").expr == s
+    assert parse_expr("-" * 5001 + "s").expr == -s
+
+
+@pytest.mark.parametrize("text", ["s^2 + pi s + 1", "s^2 + sqrt(2) s + 1", s + sp.I,
+                                  "s + exp(69)", "s^2 + e s + 1"])
+def test_irrational_constants_are_refused_by_every_entry_point(text):
+    for fn in (symstab.stability, symstab.inertia, symstab.routh, symstab.hurwitz,
+               symstab.mikhailov, symstab.conditions):
+        with pytest.raises(symstab.InputError, match="constant"):
+            fn(text)
+
+
+@pytest.mark.parametrize("text", ["s + (pi/2) exp(-s)", "s + sqrt(2) exp(-s)"])
+def test_irrational_constants_in_delay_equations_are_refused(text):
+    for fn in (symstab.mikhailov, symstab.roots):
+        with pytest.raises(symstab.InputError, match="constant"):
+            fn(text)
