@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from .errors import InputError, PrecisionError
+from .limits import MAX_GRID_POINTS, MAX_GRID_SIDE, check_count
 from .results import Verdict, _Rendered
 
 __all__ = ["Chart", "chart", "criterion", "PeriodicCriterion", "VerdictCriterion"]
@@ -37,6 +38,7 @@ def _axis(p: object, which: str) -> tuple[str, np.ndarray]:
             raise InputError(f"{which}: the ends must be numbers, got {p!r}", value=p) from None
         if not isinstance(n, int) or n < 1 or not np.isfinite([lo, hi]).all():
             raise InputError(f"{which}: need finite ends and an integer count ≥ 1", value=p)
+        check_count(n, f"{which}: the number of points", MAX_GRID_SIDE)
         return name, np.linspace(lo, hi, n)
     try:
         values = np.asarray(p[1], dtype=float).ravel()
@@ -44,6 +46,7 @@ def _axis(p: object, which: str) -> tuple[str, np.ndarray]:
         raise InputError(f"{which}: the values must be numbers, got {p!r}", value=p) from None
     if values.size == 0 or not np.isfinite(values).all():
         raise InputError(f"{which}: the values must be finite and not empty", value=p)
+    check_count(values.size, f"{which}: the number of points", MAX_GRID_SIDE)
     return name, values
 
 
@@ -213,6 +216,9 @@ def chart(f: Callable, p1: object, p2: object, *, executor: Executor | None = No
     [[0, 0, 2], [0, 0, 2], [0, 0, 0], [0, 0, 0]]
     """
     (n1, xs), (n2, ys) = _axis(p1, "p1"), _axis(p2, "p2")
+    if n1 == n2:
+        raise InputError(f"p1 and p2 are the same parameter {n1!r}", value=n1)
+    check_count(len(xs) * len(ys), "the number of grid points", MAX_GRID_POINTS)
     if not callable(f):
         raise InputError("f must be a callable f(x, y)", value=f)
     if vectorized:

@@ -14,6 +14,7 @@ import sympy as sp
 
 from . import algebraic, frequency
 from .errors import InputError, SymstabError
+from .limits import MAX_GRID_POINTS, check_count, check_workers
 from .parse import parse_expr
 from .render import jsonable
 
@@ -180,13 +181,17 @@ def _periodic(args, at) -> None:
             _save_plot(result, args.plot)
         return
     p1, p2 = (_range(r, flag) for r, flag in ((args.p1, "--p1"), (args.p2, "--p2")))
+    workers = check_workers(args.workers)
+    if p1[0] == p2[0]:
+        raise InputError(f"--p1 and --p2 name the same parameter {p1[0]!r}")
+    check_count(p1[3] * p2[3], "the number of grid points", MAX_GRID_POINTS)
     criterion = charts.criterion(_system_input(args.input), p1[0], p2[0], t=args.t,
                                  period=args.period, var=args.var, at=at)
     executor = None
-    if args.workers and args.workers > 1:
+    if workers > 1:
         from concurrent.futures import ProcessPoolExecutor
 
-        executor = ProcessPoolExecutor(args.workers)
+        executor = ProcessPoolExecutor(workers)
     try:
         result = charts.chart(criterion, p1, p2, executor=executor,
                               progress=not (args.json or args.latex),

@@ -17,10 +17,20 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any
 
+import numpy as np
 import sympy as sp
 
 from .errors import InputError, PrecisionError
 from .exact.cauchy import inertia_of_coefficients
+from .limits import (
+    MAX_INTERVALS,
+    MAX_ROOTS,
+    check_count,
+    check_digits,
+    check_dps,
+    check_positive_real,
+    check_real,
+)
 from .parse import as_quasi_polynomial, as_symbol
 from .results import _Rendered
 
@@ -135,6 +145,9 @@ def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
     """
     import mpmath
 
+    digits = check_digits(digits)
+    if tau_max is not None:
+        tau_max = check_positive_real(tau_max, "tau_max")
     t = as_symbol(tau)
     q = as_quasi_polynomial(f, var, at=at)
     if not any(d == t for d in q.delays):
@@ -169,16 +182,24 @@ def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
     if tau_max is None:
         periods = [2 * float(sp.pi / sp.N(wk, 20)) for wk, _, _ in data]
         tau_max = 10 * max([a + p for a, p in zip(firsts, periods, strict=True)] or [1.0])
+    # the number of critical delays below tau_max, before any is built
+    expected = sum(max(0.0, (tau_max - a) * float(sp.N(wk, 20)) / (2 * np.pi)) + 1
+                   for a, (wk, _, _) in zip(firsts, data, strict=True))
+    if expected > MAX_INTERVALS:
+        raise InputError(f"tau_max = {tau_max:g} gives about {int(expected)} critical delays; "
+                         f"the documented limit is {MAX_INTERVALS} (lower tau_max)",
+                         value=tau_max)
     crossings = []
     for wk, th, sgn in data:
+        th = sp.simplify(th)  # once per frequency: readable critical delays
+        th_n, wk_n = ctx.mpf(sp.N(th, digits + 15)), ctx.mpf(sp.N(wk, digits + 15))
         m = 0
         while True:
-            exact = (th + 2 * sp.pi * m) / wk
-            value = float(sp.N(exact, digits + 5))
+            value = float((th_n + 2 * ctx.pi * m) / wk_n)
             if value > tau_max:
                 break
             if value > 0:
-                crossings.append(Crossing(wk, sp.simplify(exact), value, sgn))
+                crossings.append(Crossing(wk, (th + 2 * sp.pi * m) / wk, value, sgn))
             m += 1
     crossings.sort(key=lambda c: c.value)
     inertia, _ = inertia_of_coefficients(q.delay_free().coeffs)
@@ -317,6 +338,10 @@ def roots(f: object, var: str | sp.Symbol | None = None, *, count: int = 6,
     from .frequency import mikhailov, roots_right_of
     from .numeric.spectral import spectral_roots
 
+    count = check_count(count, "count", MAX_ROOTS)
+    dps = check_dps(dps)
+    if region is not None:
+        region = check_real(region, "region")
     q = as_quasi_polynomial(f, var, at=at)
     if not q.is_numeric:
         raise InputError("roots needs numeric delays and coefficients (use at=)", value=q)
@@ -396,4 +421,4 @@ def spectral_abscissa(f: object, var: str | sp.Symbol | None = None, *,
     >>> float(spectral_abscissa("s + exp(-s)"))  # Re W_0(−1)
     -0.31813150520476413
     """
-    return roots(f, var, count=2, dps=dps, at=at).spectral_abscissa
+    return roots(f, var, count=2, dps=check_dps(dps), at=at).spectral_abscissa

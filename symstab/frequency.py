@@ -18,6 +18,7 @@ import sympy as sp
 from .errors import DegenerateError, InputError, PrecisionError
 from .exact.cauchy import inertia_of_coefficients, verdict_of
 from .exact.realroots import real_roots
+from .limits import check_digits, check_dps, check_positive_real
 from .models import Polynomial, QuasiPolynomial, TransferFunction
 from .numeric.argument import (
     Chain,
@@ -250,6 +251,12 @@ def mikhailov(f: object, var: str | sp.Symbol | None = None, *, finitized: bool 
     if method not in ("auto", "certified", "ode", "exact", "epsilon"):
         raise InputError(f"unknown method {method!r}: use auto, certified, ode, exact or "
                          "epsilon", value=method)
+    if dps is not None:
+        dps = check_dps(dps)
+    if omega_max is not None:
+        omega_max = check_positive_real(omega_max, "omega_max", 1e12)
+    if eps is not None:
+        eps = check_positive_real(eps, "eps", 0.5)
     if isinstance(f, QuasiPolynomial) or (isinstance(f, str | sp.Basic) and _has_exp(f)):
         q = as_quasi_polynomial(f, var, at=at)
         if len(q.terms) > 1:
@@ -855,6 +862,7 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
     """
     import mpmath
 
+    digits = check_digits(digits)
     tf, K, M, KN, tau = _loop(W, var, gain, delay)
     if K == 0:
         raise InputError(f"gain must be a non-zero number, got {gain!r}", value=gain)

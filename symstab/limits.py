@@ -16,10 +16,11 @@ import sympy as sp
 from .errors import InputError
 
 __all__ = [
-    "MAX_LENGTH", "MAX_NESTING", "MAX_EXPONENT", "MAX_DEGREE", "MAX_NUMBER_DIGITS",
-    "MAX_NUMBER_BITS", "MIN_DPS", "MAX_DPS", "MAX_DIGITS", "MAX_ROOTS", "MAX_GRID_POINTS",
-    "MAX_GRID_SIDE", "MAX_INTERVALS", "max_workers", "check_dps", "check_digits",
-    "check_count", "check_positive_real", "check_workers",
+    "MAX_LENGTH", "MAX_NESTING", "MAX_EXPONENT", "MAX_DEGREE", "MAX_TABLE_DEGREE",
+    "MAX_EPSILON_DEGREE", "MAX_NUMBER_DIGITS", "MAX_NUMBER_BITS", "MIN_DPS", "MAX_DPS",
+    "MAX_DIGITS", "MAX_ROOTS", "MAX_GRID_POINTS", "MAX_GRID_SIDE", "MAX_INTERVALS",
+    "max_workers", "check_dps", "check_digits", "check_count", "check_positive_real",
+    "check_real", "check_workers",
 ]
 
 MAX_LENGTH = 100_000
@@ -30,6 +31,12 @@ MAX_EXPONENT = 5_000
 """|k| of a numeric exponent s^k."""
 MAX_DEGREE = 5_000
 """Degree (in all symbols together) of a parsed expression and of a polynomial."""
+MAX_TABLE_DEGREE = 300
+"""Degree of a polynomial whose full Routh table or Hurwitz matrix is built (the exact
+inertia and verdict, :func:`symstab.inertia`, go to MAX_DEGREE)."""
+MAX_EPSILON_DEGREE = 60
+"""Degree of a polynomial whose Routh table needs the ε-method (entries are rational
+functions of ε whose size grows with every special row)."""
 MAX_NUMBER_DIGITS = 3_000
 """Decimal digits of a number literal, and its decimal exponent."""
 MAX_NUMBER_BITS = 10_000
@@ -45,7 +52,7 @@ MAX_GRID_SIDE = 4_000
 """Points along one axis of a chart or region grid."""
 MAX_GRID_POINTS = 1_000_000
 """Points of a chart grid in all."""
-MAX_INTERVALS = 10_000
+MAX_INTERVALS = 1_000
 """Stability intervals (critical delays) listed by :func:`symstab.delay_intervals`."""
 
 
@@ -120,6 +127,25 @@ def check_positive_real(x: object, name: str, limit: float = math.inf,
     if v > limit:
         raise InputError(f"{name} must be at most {limit:g} (the documented limit), "
                          f"got {x!r}", value=x)
+    return v
+
+
+def check_real(x: object, name: str) -> float:
+    """A finite real number.
+
+    >>> check_real(-0.5, "region")
+    -0.5
+    """
+    if isinstance(x, sp.Basic) and x.is_number and x.is_extended_real:
+        x = float(x)
+    if isinstance(x, bool) or not isinstance(x, Real):
+        raise InputError(f"{name} must be a real number, got {x!r}", value=x)
+    try:
+        v = float(x)
+    except (OverflowError, ValueError):
+        v = math.inf
+    if not math.isfinite(v):
+        raise InputError(f"{name} must be finite, got {x!r}", value=x)
     return v
 
 

@@ -24,6 +24,7 @@ import numpy as np
 import sympy as sp
 
 from .errors import InputError, PrecisionError, VariableError
+from .limits import check_positive_real
 from .models import Polynomial, QuasiPolynomial
 from .numeric.argument import disc_count, polyval_exact
 from .results import Verdict, _Rendered
@@ -273,9 +274,7 @@ def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
     from .parse import as_matrix, as_polynomial, as_quasi_polynomial
     from .periodic import Floquet, Monodromy
 
-    tolf = Fraction(tol)
-    if tolf <= 0:
-        raise InputError("tol must be positive", value=tol)
+    tolf = Fraction(check_positive_real(tol, "tol", 0.5))
     if isinstance(system, Floquet | Monodromy):
         from .periodic import _charpoly_fractions, _perturbation
 

@@ -23,6 +23,7 @@ import numpy as np
 import sympy as sp
 
 from .errors import InputError, MatrixShapeError, PrecisionError, VariableError
+from .limits import check_dps
 from .numeric.argument import disc_count
 from .numeric.monodromy import monodromy_matrix
 from .parse import as_matrix, as_symbol, coerce_number, parse_expr, substitute
@@ -345,8 +346,7 @@ def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
     """
     system = periodic_system(A, t, T, var=var, at=at)
     if dps is not None:
-        if not isinstance(dps, int) or isinstance(dps, bool) or not 5 <= dps <= 1000:
-            raise InputError(f"dps must be an integer from 5 to 1000, got {dps!r}", value=dps)
+        check_dps(dps)
         method = "mp"
     if method not in METHODS:
         raise InputError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}",

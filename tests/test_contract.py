@@ -220,3 +220,45 @@ def test_irrational_constants_in_delay_equations_are_refused(text):
     for fn in (symstab.mikhailov, symstab.roots):
         with pytest.raises(symstab.InputError, match="constant"):
             fn(text)
+
+
+# -- one bound on precision, digits, counts, grids, workers ---------------------------------
+LIMIT_CALLS = [
+    lambda: symstab.roots("s + exp(-s)", dps=10**7),
+    lambda: symstab.roots("s + exp(-s)", dps=0),
+    lambda: symstab.roots("s + exp(-s)", dps=-5),
+    lambda: symstab.roots("s + exp(-s)", count=0),
+    lambda: symstab.roots("s + exp(-s)", count=10**6),
+    lambda: symstab.roots("s + exp(-s)", region=float("nan")),
+    lambda: symstab.margins("1/(s + 1)", digits=10**6),
+    lambda: symstab.margins("1/(s + 1)", digits=-1),
+    lambda: symstab.mikhailov("s^2 + s + 1", method="ode", dps=10**7),
+    lambda: symstab.mikhailov("s^2 + s + 1", omega_max=float("inf")),
+    lambda: symstab.floquet("s^2 + 2 - 0.4 cos(2t)", "t", "pi", dps=10**7),
+    lambda: symstab.delay_intervals("s + exp(-s tau)", "tau", "s", tau_max=float("inf")),
+    lambda: symstab.delay_intervals("s + exp(-s tau)", "tau", "s", tau_max=float("nan")),
+    lambda: symstab.delay_intervals("s + exp(-s tau)", "tau", "s", tau_max=-1),
+    lambda: symstab.delay_intervals("s + exp(-s tau)", "tau", "s", tau_max=1e6),
+    lambda: symstab.delay_intervals("s + exp(-s tau)", "tau", "s", digits=10**6),
+    lambda: symstab.stability_margin("s^2 + s + 1", tol=float("nan")),
+    lambda: symstab.stability_margin("s^2 + s + 1", tol=float("inf")),
+    lambda: symstab.chart(lambda x, y: True, ("a", 0, 1, 10**8), ("b", 0, 1, 2)),
+    lambda: symstab.chart(lambda x, y: True, ("a", 0, 1, 4000), ("b", 0, 1, 4000)),
+    lambda: symstab.chart(lambda x, y: True, ("a", 0, 1, 3), ("a", 0, 1, 3)),
+    lambda: symstab.routh("s^100 + s + 1"),
+    lambda: symstab.routh("(s + 1)^500"),
+    lambda: symstab.hurwitz("(s + 1)^500"),
+]
+
+
+@pytest.mark.parametrize("call", LIMIT_CALLS)
+def test_work_beyond_the_documented_limits_is_refused_at_once(call):
+    start = time.perf_counter()
+    with pytest.raises(symstab.InputError):
+        call()
+    assert time.perf_counter() - start < 2.0
+
+
+def test_the_exact_verdict_needs_no_table_beyond_the_table_limits():
+    assert symstab.stability("s^100 + s + 1") is symstab.Verdict.UNSTABLE
+    assert symstab.stability("(s + 1)^500") is symstab.Verdict.ASYMPTOTICALLY_STABLE

@@ -10,6 +10,8 @@ from __future__ import annotations
 import sympy as sp
 from sympy.polys.matrices import DomainMatrix
 
+from ..errors import InputError
+from ..limits import MAX_TABLE_DEGREE
 from ..models import Polynomial
 from ..results import HurwitzMatrix, Verdict
 
@@ -55,6 +57,10 @@ def hurwitz_minors(p: Polynomial) -> list[sp.Expr]:
 
 def hurwitz_table(p: Polynomial) -> HurwitzMatrix:
     """The :class:`HurwitzMatrix` of p; see :func:`symstab.hurwitz`."""
+    if p.degree > MAX_TABLE_DEGREE:
+        raise InputError(f"a Hurwitz matrix of degree {p.degree} is beyond the documented "
+                         f"limit {MAX_TABLE_DEGREE}; symstab.inertia and symstab.stability "
+                         "decide it exactly without it", value=p)
     minors = hurwitz_minors(p)
     matrix = sp.ImmutableMatrix(hurwitz_matrix(list(p.coeffs)))
     verdict = None

@@ -21,6 +21,8 @@ from dataclasses import dataclass
 import sympy as sp
 from sympy.polys.domains import Domain
 
+from ..errors import InputError
+from ..limits import MAX_EPSILON_DEGREE, MAX_TABLE_DEGREE
 from ..models import Polynomial
 from ..results import Inertia, RouthEvent, RouthTable, verdict_from_inertia
 from .cauchy import symmetric_split
@@ -152,6 +154,10 @@ def _textbook_rows(ring: Domain, rows: list[list]) -> tuple[tuple[sp.Expr, ...],
 
 def routh_table(p: Polynomial) -> RouthTable:
     """The Routh table of a :class:`Polynomial`; see :func:`symstab.routh`."""
+    if p.degree > MAX_TABLE_DEGREE:
+        raise InputError(f"a Routh table of degree {p.degree} is beyond the documented limit "
+                         f"{MAX_TABLE_DEGREE}; symstab.inertia and symstab.stability decide "
+                         "it exactly without the table", value=p)
     ring, coeffs = p.domain, p.domain_coeffs
     fast, to, back = fast_ring(ring)
     rows, regular = ff_rows([to(c) for c in coeffs], fast)
@@ -164,6 +170,11 @@ def routh_table(p: Polynomial) -> RouthTable:
         return RouthTable(p, table, inertia=inertia, verdict=verdict_from_inertia(inertia, True))
     if regular:
         return _symbolic_table(p, _textbook_rows(ring, rows), rows)
+    if p.degree > MAX_EPSILON_DEGREE:
+        raise InputError(f"this Routh table needs the epsilon method (a zero pivot or a row of "
+                         f"zeros); its entries grow too large beyond degree {MAX_EPSILON_DEGREE} "
+                         f"(the documented limit; this one has degree {p.degree}): "
+                         "symstab.inertia and symstab.stability decide it exactly", value=p)
     field = ring.get_field()
     ft = _field_routh([field.convert_from(c, ring) for c in coeffs], field, p.var)
     table = tuple(tuple(ft.domain.to_sympy(c) for c in row) for row in ft.rows)
