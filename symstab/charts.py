@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+import sympy as sp
 
 from .errors import InputError, PrecisionError
 from .limits import MAX_GRID_POINTS, MAX_GRID_SIDE, check_count
@@ -358,8 +359,13 @@ class VerdictCriterion:
                  at: dict | None = None) -> None:
         from .parse import parse_expr
 
-        if isinstance(f, str):  # the names must occur (an error now, not in the sweep)
+        names = None  # the names must occur (an error now, not in the sweep)
+        if isinstance(f, str):
             names = {str(s) for s in parse_expr(f).expr.free_symbols}
+        elif isinstance(f, list | tuple) and f and all(isinstance(r, list | tuple) for r in f):
+            names = {str(s) for r in f for c in r if isinstance(c, sp.Basic)
+                     for s in c.free_symbols}
+        if names is not None:
             missing = [p for p in (p1, p2) if p not in names]
             if missing:
                 raise InputError(f"parameter {', '.join(missing)} does not occur in {f!r}",

@@ -7,13 +7,17 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
+import warnings
 from collections.abc import Sequence
 
+import numpy as np
 import sympy as sp
 
 from . import algebraic, frequency
 from .errors import InputError, SymstabError
+from .grammar import is_name, normalize_name
 from .limits import MAX_GRID_POINTS, check_count, check_workers
 from .parse import parse_expr
 from .render import jsonable
@@ -44,15 +48,67 @@ def _matrix(text: str) -> list[list[sp.Expr]]:
 
 
 def _values(pairs: Sequence[str] | None) -> dict[str, str] | None:
+    """--at NAME=VALUE items: NAME a name of the grammar, VALUE a real number."""
     if not pairs:
         return None
     out = {}
     for item in pairs:
+        item = " ".join(item) if isinstance(item, list) else str(item)
         name, sep, value = item.partition("=")
-        if not sep or not name.strip():
+        name = name.strip()
+        if not sep or not is_name(name):
             raise InputError(f"--at takes NAME=VALUE, got {item!r}", value=item)
-        out[name.strip()] = value.strip()
+        number = parse_expr(value.strip()).expr
+        if not (number.is_number and number.is_extended_real):
+            raise InputError(f"--at {name}=...: the value must be a real number, got "
+                             f"{value.strip()!r}", value=item)
+        out[name] = value.strip()
     return out
+
+
+def _names_in(system) -> set[str]:
+    """The names that occur in a command's input (text or matrix rows)."""
+    if isinstance(system, str):
+        return {s.name for s in parse_expr(system).expr.free_symbols}
+    return {s.name for row in system for c in row for s in c.free_symbols}
+
+
+def _check_at(at: dict | None, system, extra: Sequence[str] = ()) -> None:
+    """Every --at name must occur in the input: a typo is an error, not ignored."""
+    if not at:
+        return
+    names = _names_in(system) | set(extra)
+    missing = [k for k in at if normalize_name(k) not in names]
+    if missing:
+        raise InputError(f"--at {', '.join(missing)}: no such name in the input "
+                         f"(it has {', '.join(sorted(names)) or 'none'})", value=missing)
+
+
+def _check_plot(args, result=None) -> None:
+    """--plot FILE: a name, an existing folder, a format matplotlib writes — checked before
+    any work; and, once the result is there, that it has a figure."""
+    path = getattr(args, "plot", None)
+    if path is None:
+        return
+    if result is not None:
+        if not hasattr(result, "plot"):
+            raise InputError(f"--plot: a {type(result).__name__} result has no figure (a "
+                             "one-parameter region is an interval; plot two parameters)")
+        return
+    if not path.strip():
+        raise InputError("--plot needs a file name, e.g. --plot figure.png")
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise InputError(f"--plot: the folder {folder} does not exist", value=path)
+    from .render import plots
+
+    if not plots.available():
+        raise InputError("--plot needs matplotlib: pip install 'symstab[plot]'", value=path)
+    ext = os.path.splitext(path)[1].lstrip(".").lower()
+    formats = plots.formats()
+    if ext not in formats:
+        raise InputError(f"--plot: unknown figure format {ext or '(none)'!r}; use one of "
+                         f"{', '.join(sorted(formats))}", value=path)
 
 
 def _emit(result, args) -> None:
@@ -67,6 +123,9 @@ def _emit(result, args) -> None:
 
 def _run(args) -> None:
     at = _values(args.at)
+    _check_plot(args)
+    if args.command != "charpoly":
+        _check_at(at, _system_input(args.input), [args.t] if hasattr(args, "t") else [])
     if args.command == "charpoly":
         poly = algebraic.charpoly(_matrix(args.input), var=args.var or "lambda")
         expr = poly.as_expr()
@@ -90,14 +149,23 @@ def _run(args) -> None:
         if params and len(params) == 2:
             bounds = None
             if args.bounds:
-                lo1, hi1, lo2, hi2 = (parse_expr(b).expr for b in args.bounds.split(","))
-                bounds = ((lo1, hi1), (lo2, hi2))
+                ends = [parse_expr(b).expr for b in args.bounds.split(",")]
+                if len(ends) != 4 or not all(e.is_number and e.is_extended_real
+                                             for e in ends):
+                    raise InputError("--bounds takes four numbers LO1,HI1,LO2,HI2, got "
+                                     f"{args.bounds!r}", value=args.bounds)
+                bounds = ((ends[0], ends[1]), (ends[2], ends[3]))
             result = algebraic.region(args.input, args.var, params, at=at, bounds=bounds)
             _emit(result, args)
             if args.plot:
                 _save_plot(result, args.plot)
             return
+        if params and len(params) > 2:
+            raise InputError(f"--param takes one or two names, got {args.param!r}")
         result = algebraic.region(args.input, args.var, params[0] if params else None, at=at)
+        if args.plot:
+            raise InputError("--plot: a one-parameter region is an interval, with no figure; "
+                             "give two parameters (--param a,b)")
         if args.json:
             print(json.dumps({"region": sp.sstr(result)}))
         else:
@@ -139,7 +207,7 @@ def _frequency(args, at) -> None:
         if args.intervals:
             result = delay.delay_intervals(args.input, args.intervals, args.var, at=at,
                                            tau_max=args.tau_max)
-        elif args.roots:
+        elif args.roots is not None:
             result = delay.roots(args.input, args.var, at=at, count=args.roots,
                                  dps=args.dps or 30)
         else:
@@ -158,6 +226,11 @@ def _system_input(text: str):
 
 def _periodic(args, at) -> None:
     from . import charts, margin, periodic
+
+    if args.period is None and args.command != "floquet" and \
+            normalize_name(args.t) in _names_in(_system_input(args.input)):
+        raise InputError(f"the input depends on the time {args.t}: a periodic system needs "
+                         "--period T (or name another time variable with --t)")
 
     if args.command == "floquet":
         if args.period is None:
@@ -220,9 +293,13 @@ def _range(text: str | None, flag: str) -> tuple[str, float, float, int]:
 def _save_plot(result, path: str, **kwargs) -> None:
     from .render import plots
 
-    if not plots.available():
-        raise InputError("--plot needs matplotlib: pip install 'symstab[plot]'", value=path)
-    plots.save(result, path, **kwargs)
+    if not hasattr(result, "plot"):
+        raise InputError(f"--plot: a {type(result).__name__} result has no figure")
+    try:
+        plots.save(result, path, **kwargs)
+    except OSError as exc:
+        raise InputError(f"--plot: cannot write {path}: {exc.strerror or exc}",
+                         value=path) from None
 
 
 def _common(cmd, input_help: str, var_help: str) -> None:
@@ -296,20 +373,52 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+# the library's keyword advice, in the command line's words
+_ADVICE = (("with var=", "with --var"), ("(var=)", "(--var)"), ("with at=", "with --at NAME=VALUE"),
+           ("(use at=)", "(use --at NAME=VALUE)"), ("(at=)", "(--at NAME=VALUE)"),
+           ("raise dps=", "raise --dps"))
+
+
+def _cli_message(exc: SymstabError) -> str:
+    message = " ".join(str(exc).split("\n")[:1])
+    for lib, cli in _ADVICE:
+        message = message.replace(lib, cli)
+    return message
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``symstab`` command; returns the exit status."""
+    """Entry point of the ``symstab`` command; returns the exit status.
+
+    0 on success, 2 on bad input (one line on stderr), 130 on Ctrl-C; a closed pipe
+    (``symstab ... --json | head``) ends quietly.  Anything else is a bug in symstab:
+    one line asking for a report, status 3 — never a traceback.
+    """
     args = build_parser().parse_args(argv)
     try:
-        if args.command == "paper":
-            from .paper import run
+        with warnings.catch_warnings(), np.errstate(all="ignore"):
+            warnings.simplefilter("ignore", RuntimeWarning)
+            if args.command == "paper":
+                from .paper import run
 
-            run(args.out)
-        else:
-            _run(args)
+                run(args.out)
+            else:
+                _run(args)
+            sys.stdout.flush()
     except SymstabError as exc:
-        message = " ".join(str(exc).split("\n")[:1])
-        print(f"symstab: error: {type(exc).__name__}: {message}", file=sys.stderr)
+        print(f"symstab: error: {type(exc).__name__}: {_cli_message(exc)}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print("symstab: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        # the reader went away (| head): no more output, no traceback at exit
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 0
+    except Exception as exc:  # noqa: BLE001 - the last guard: a bug, said in one line
+        print(f"symstab: internal error (please report it): {type(exc).__name__}: "
+              f"{' '.join(str(exc).split())[:300]}", file=sys.stderr)
+        return 3
     return 0
 
 

@@ -18,8 +18,8 @@ import sympy as sp
 from .errors import DegenerateError, InputError, PrecisionError
 from .exact.cauchy import inertia_of_coefficients, verdict_of
 from .exact.realroots import real_roots
-from .limits import check_digits, check_dps, check_positive_real
-from .models import Polynomial, QuasiPolynomial, TransferFunction
+from .limits import check_digits, check_dps, check_magnitude, check_positive_real
+from .models import Polynomial, QuasiPolynomial, TransferFunction, as_fraction
 from .numeric.argument import (
     Chain,
     QuasiAxisPath,
@@ -58,20 +58,15 @@ def _numeric(f: object, var, at: Values, what: str) -> Polynomial:
     return p
 
 
-def _frac(c) -> Fraction:
-    """An exact sympy number (or int) as a Fraction."""
-    q = sp.Rational(c)
-    return Fraction(int(q.p), int(q.q))
-
-
 def _fractions(p: Polynomial) -> list[Fraction]:
-    return [_frac(c) for c in p.coeffs]
+    return check_magnitude([as_fraction(c) for c in p.coeffs], "coefficient")
 
 
 def _quasi_fractions(q: QuasiPolynomial):
     """(P0, [(P_j, τ_j), …]) of a numeric quasi-polynomial, as Fractions."""
-    P0 = [_frac(c) for c in q.terms[0][1]]
-    return P0, [([_frac(c) for c in cs], _frac(t)) for t, cs in q.terms[1:]]
+    P0 = check_magnitude([as_fraction(c) for c in q.terms[0][1]], "coefficient")
+    return P0, [(check_magnitude([as_fraction(c) for c in cs], "coefficient"),
+                 as_fraction(t)) for t, cs in q.terms[1:]]
 
 
 def _loop(W, var, gain, delay):
@@ -80,9 +75,10 @@ def _loop(W, var, gain, delay):
     K, _ = coerce_number(gain)
     if not K.is_Rational:
         raise InputError(f"gain must be a number, got {gain!r}", value=gain)
-    Kf = _frac(K)
-    return (tf, K, [_frac(c) for c in tf.den], [Kf * _frac(c) for c in tf.num],
-            _frac(tf.delay))
+    Kf = as_fraction(K)
+    M = check_magnitude([as_fraction(c) for c in tf.den], "denominator coefficient")
+    KN = check_magnitude([Kf * as_fraction(c) for c in tf.num], "coefficient of K N")
+    return tf, K, M, KN, check_magnitude([as_fraction(tf.delay)], "delay")[0]
 
 
 def _uv(p: Polynomial) -> tuple[sp.Poly, sp.Poly]:
@@ -149,7 +145,7 @@ def _polynomial_count(coeffs: list[Fraction], use_flint) -> ArgumentCertificate:
     _, factors = poly.sqf_list()
     if len(factors) == 1 and factors[0][1] == 1:
         return argument_increment(finitized_axis(coeffs), use_flint=use_flint)
-    certs = [(argument_increment(finitized_axis([_frac(c) for c in f.all_coeffs()]),
+    certs = [(argument_increment(finitized_axis([as_fraction(c) for c in f.all_coeffs()]),
                                  use_flint=use_flint), m) for f, m in factors if f.degree() > 0]
     quarters = sum(m * c.quarters for c, m in certs)
     return ArgumentCertificate(
@@ -303,7 +299,9 @@ def mikhailov(f: object, var: str | sp.Symbol | None = None, *, finitized: bool 
 def _has_exp(f) -> bool:
     if isinstance(f, str):
         return "exp" in f or "e^" in f
-    return f.has(sp.exp) or f.has(sp.E)
+    if isinstance(f, sp.Basic):
+        return f.has(sp.exp) or f.has(sp.E)
+    return False
 
 
 def _quasi_ode(P0, delayed, omega: Fraction, dps: int) -> float:
@@ -782,7 +780,7 @@ class _Phase:
         A = sp.Poly(sp.expand(sp.I**d * G.as_expr().subs(OMEGA, -sp.I * x)), x)
         P0, rem = P.div(A.set_domain(sp.QQ))
         assert rem.is_zero
-        self.p0 = [_frac(c) for c in P0.all_coeffs()]
+        self.p0 = [as_fraction(c) for c in P0.all_coeffs()]
         self.start = d + (0 if _lowest_sign(G) > 0 else 2) + (0 if self.p0[-1] > 0 else 2)
         self.jumps = [(r, m) for f, m in G.sqf_list()[1] for r in _nonnegative_roots(f)
                       if r.lo > 0 or r.value != 0]

@@ -20,7 +20,7 @@ __all__ = [
     "MAX_EPSILON_DEGREE", "MAX_NUMBER_DIGITS", "MAX_NUMBER_BITS", "MIN_DPS", "MAX_DPS",
     "MAX_DIGITS", "MAX_ROOTS", "MAX_GRID_POINTS", "MAX_GRID_SIDE", "MAX_INTERVALS",
     "max_workers", "check_dps", "check_digits", "check_count", "check_positive_real",
-    "check_real", "check_workers",
+    "check_real", "check_workers", "check_magnitude", "MAX_MAGNITUDE_BITS",
 ]
 
 MAX_LENGTH = 100_000
@@ -147,6 +147,31 @@ def check_real(x: object, name: str) -> float:
     if not math.isfinite(v):
         raise InputError(f"{name} must be finite, got {x!r}", value=x)
     return v
+
+
+MAX_MAGNITUDE_BITS = 1_000
+"""|x| < 2^1000 ≈ 1e301 and |x| > 2^-1000 for the non-zero coefficients given to the
+frequency and margin engines, whose crossovers, figures and refinements are also
+drawn and reported in double precision (the exact inertia has no such bound)."""
+
+
+def check_magnitude(values: list, what: str) -> list:
+    """Fractions within the double range of :data:`MAX_MAGNITUDE_BITS`, else InputError.
+
+    >>> from fractions import Fraction
+    >>> check_magnitude([Fraction(1, 3), Fraction(0)], "coefficient")
+    [Fraction(1, 3), Fraction(0, 1)]
+    """
+    for x in values:
+        if x != 0:
+            e = abs(x.numerator).bit_length() - x.denominator.bit_length()
+            if abs(e) > MAX_MAGNITUDE_BITS:
+                shown = sp.Float(sp.Rational(x.numerator, x.denominator), 3)
+                raise InputError(f"{what} {shown} is beyond "
+                                 f"2^±{MAX_MAGNITUDE_BITS} (about 1e±301), the documented "
+                                 "range of the frequency and margin engines: rescale the "
+                                 "variable (s → c·s) or use inertia/stability", value=x)
+    return values
 
 
 def check_workers(workers: object) -> int:

@@ -24,8 +24,8 @@ import numpy as np
 import sympy as sp
 
 from .errors import InputError, PrecisionError, VariableError
-from .limits import check_positive_real
-from .models import Polynomial, QuasiPolynomial
+from .limits import check_magnitude, check_positive_real
+from .models import Polynomial, QuasiPolynomial, as_fraction
 from .numeric.argument import disc_count, polyval_exact
 from .results import Verdict, _Rendered
 
@@ -94,12 +94,10 @@ class Margin(_Rendered):
 
 
 def _fractions(coeffs) -> list[Fraction]:
-    from .frequency import _frac
-
     for c in coeffs:
-        if not sp.sympify(c).is_Rational:
+        if not isinstance(c, sp.Rational | int | Fraction):
             raise InputError(f"the dichotomy needs rational coefficients, got {c}", value=c)
-    return [_frac(c) for c in coeffs]
+    return check_magnitude([as_fraction(c) for c in coeffs], "coefficient")
 
 
 def discrete_verdict(coeffs: list[Fraction]) -> Verdict:

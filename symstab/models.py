@@ -16,7 +16,7 @@ from sympy.polys.domains import Domain
 
 from .errors import InputError
 
-__all__ = ["Polynomial", "TransferFunction", "QuasiPolynomial", "exact_entry"]
+__all__ = ["Polynomial", "TransferFunction", "QuasiPolynomial", "exact_entry", "as_fraction"]
 
 _HOW = ("models hold exact sympy data; read strings, floats and other input with "
         "symstab.as_polynomial / as_transfer_function / as_quasi_polynomial (strings go "
@@ -38,6 +38,18 @@ def exact_entry(x: object, what: str = "coefficient") -> sp.Expr:
     if isinstance(x, Fraction):
         return sp.Rational(x.numerator, x.denominator)
     raise InputError(f"{what} {x!r} of type {type(x).__name__} is not exact: {_HOW}", value=x)
+
+
+def as_fraction(c: object) -> Fraction:
+    """An exact sympy number (or int, or Fraction) as a :class:`fractions.Fraction`.
+
+    >>> as_fraction(sp.Rational(3, 4))
+    Fraction(3, 4)
+    """
+    if isinstance(c, Fraction):
+        return c
+    q = sp.Rational(c) if not isinstance(c, sp.Rational) else c
+    return Fraction(int(q.p), int(q.q))
 
 
 def _entries(values: object, what: str) -> tuple[sp.Expr, ...]:

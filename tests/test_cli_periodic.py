@@ -85,7 +85,7 @@ def test_chart(capsys, tmp_path):
     (["floquet", DAMPED], "--period"),
     (["chart", "s^2 + a s + b", "--p1", "a:0:1", "--p2", "b:0:1:3"], "NAME:LO:HI:N"),
     (["floquet", "s^2 + k - cos(2t)", "--period", "pi"], "derivative"),
-    (["margin", "z^2 + k", "--var", "z"], "at="),
+    (["margin", "z^2 + k", "--var", "z"], "--at NAME=VALUE"),
     (["floquet", DAMPED, "--period", "-1"], "positive"),
     (["floquet", DAMPED, "--period", "pi", "--dps", "5000"], "dps"),
     (["chart", "s^2 + a s + b", "--p1", "a:0:1:2", "--p2", "c:0:1:2"], "does not occur"),

@@ -184,7 +184,9 @@ class _FlintPolyRing:
         import flint
 
         self.sympy_ring = ring
-        names = tuple(str(g) for g in ring.symbols)
+        # flint's names are labels only (terms go over as exponent dicts); ASCII ones,
+        # since flint encodes them as ASCII (a parameter α would fail there)
+        names = tuple(f"x{i}" for i in range(len(ring.symbols)))
         self.ctx = flint.fmpz_mpoly_ctx.get(names, "lex")
         self.zero = self.ctx.from_dict({})
         self.one = self.ctx.from_dict({(0,) * len(names): 1})

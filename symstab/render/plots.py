@@ -15,6 +15,13 @@ def available() -> bool:
     return True
 
 
+def formats() -> set[str]:
+    """The file extensions matplotlib can write (png, pdf, svg, …)."""
+    from matplotlib.backend_bases import FigureCanvasBase
+
+    return set(FigureCanvasBase.get_supported_filetypes())
+
+
 def save(result, path, **kwargs) -> None:
     """Draw ``result.plot`` on a standalone figure (no pyplot, no GUI) and save it."""
     from matplotlib.figure import Figure
