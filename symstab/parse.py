@@ -29,7 +29,8 @@ from .models import Polynomial, QuasiPolynomial, TransferFunction
 
 __all__ = ["parse_expr", "as_polynomial", "as_expr", "as_symbol", "as_matrix", "coerce_number",
            "Parsed", "as_transfer_function", "as_quasi_polynomial", "quasi_from_matrices",
-           "quasi_from_form2", "irrational_constant", "refuse_irrational"]
+           "quasi_from_form2", "irrational_constant", "refuse_irrational",
+           "refuse_system_model"]
 
 def coerce_number(x: object) -> tuple[sp.Expr, bool]:
     """One coefficient as an exact sympy object, and whether it was a float.
@@ -125,9 +126,25 @@ def refuse_irrational(c: sp.Expr, value: object, where: str = "coefficient") -> 
                      "decimal is read exactly) or make it a parameter", value=value)
 
 
+def refuse_system_model(obj: object) -> None:
+    """InputError for a system model of python-control, scipy.signal or
+    sympy.physics.control that this entry point does not read (state space, MIMO,
+    discrete time), naming it — instead of a traceback from inside the object."""
+    module = type(obj).__module__ or ""
+    top = module.split(".")[0]
+    if top in ("control", "scipy", "harold") or module.startswith("sympy.physics.control"):
+        raise InputError(
+            f"a {type(obj).__name__} model ({module}) is not read here: pass its "
+            "characteristic polynomial or state matrix A (stability, inertia, routh), or a "
+            "single-input single-output continuous transfer function (nyquist, margins)",
+            value=obj)
+
+
 def _from_sympy(x: sp.Basic) -> tuple[sp.Expr, bool]:
     if not isinstance(x, sp.Expr):
-        raise InputError(f"not an expression: {x!r}", value=x)
+        refuse_system_model(x)
+        shown = " ".join(str(x).split())[:80]
+        raise InputError(f"not an expression: a {type(x).__name__} ({shown})", value=x)
     if x.has(sp.nan, sp.oo, -sp.oo, sp.zoo):
         raise InputError(f"expression contains NaN or infinity: {x}", value=x)
     floats = x.atoms(sp.Float)
@@ -157,6 +174,7 @@ def as_matrix(A: object) -> tuple[sp.Matrix, bool]:
     if isinstance(A, str):
         raise InputError("a matrix is given as a sympy Matrix, nested lists or an array, "
                          "or on the command line as rows separated by ';'", value=A)
+    refuse_system_model(A)
     if isinstance(A, sp.MatrixBase):
         rows = A.tolist()
     elif hasattr(A, "tolist"):
@@ -300,6 +318,7 @@ def as_polynomial(p: object, var: str | sp.Symbol | None = None, *,
         floats = any(f for _, f in values)
         v = as_symbol(var) if var is not None else sp.Symbol("lambda")
         return _from_coefficients([c for c, _ in values], v, at, floats)
+    refuse_system_model(p)
     raise InputError(f"cannot read a polynomial from {type(p).__name__}: {p!r}", value=p)
 
 
@@ -401,7 +420,7 @@ def as_transfer_function(W: object, var: str | sp.Symbol | None = None, *,
             raise InputError("only single-input single-output systems", value=W)
         num, den = list(W.num[0][0]), list(W.den[0][0])
         tau = sp.Integer(0)
-    elif kind.startswith("sympy.physics.control"):
+    elif kind.startswith("sympy.physics.control") and type(W).__name__ == "TransferFunction":
         x = W.var
         num = sp.Poly(W.num, x).all_coeffs()
         den = sp.Poly(W.den, x).all_coeffs()
@@ -432,6 +451,7 @@ def as_transfer_function(W: object, var: str | sp.Symbol | None = None, *,
         num, den = list(W[0]), list(W[1])
         tau = sp.Integer(0)
     else:
+        refuse_system_model(W)
         raise InputError("an open loop is an expression, a (num, den) pair of coefficient "
                          "lists, or a python-control / sympy TransferFunction", value=W)
     num, f1 = _numeric_coefficients(num, "numerator", W)

@@ -26,7 +26,14 @@ from .errors import InputError, MatrixShapeError, PrecisionError, VariableError
 from .limits import check_dps
 from .numeric.argument import disc_count
 from .numeric.monodromy import monodromy_matrix
-from .parse import as_matrix, as_symbol, coerce_number, parse_expr, substitute
+from .parse import (
+    as_matrix,
+    as_symbol,
+    coerce_number,
+    parse_expr,
+    refuse_system_model,
+    substitute,
+)
 from .results import ArgumentCertificate, Verdict, _Rendered
 
 __all__ = ["Monodromy", "Floquet", "PeriodicSystem", "periodic_system", "monodromy",
@@ -233,6 +240,7 @@ def periodic_system(A: object, t: str | sp.Symbol | None = None, T: object = Non
     if isinstance(A, PeriodicSystem):
         return A
     Tf, Te = _period(T)
+    refuse_system_model(A)
     if callable(A) and not isinstance(A, sp.Basic):
         try:
             A0 = np.asarray(A(0.0), dtype=float)

@@ -262,3 +262,28 @@ def test_work_beyond_the_documented_limits_is_refused_at_once(call):
 def test_the_exact_verdict_needs_no_table_beyond_the_table_limits():
     assert symstab.stability("s^100 + s + 1") is symstab.Verdict.UNSTABLE
     assert symstab.stability("(s + 1)^500") is symstab.Verdict.ASYMPTOTICALLY_STABLE
+
+
+def _system_models():
+    from sympy.physics.control import StateSpace, TransferFunctionMatrix
+    from sympy.physics.control import TransferFunction as SympyTF
+
+    models = [StateSpace(sp.Matrix([[0, 1], [-2, -3]]), sp.Matrix([[0], [1]]),
+                         sp.Matrix([[1, 0]]), sp.Matrix([[0]])),
+              TransferFunctionMatrix([[SympyTF(1, s + 1, s)]])]
+    control = pytest.importorskip("control")
+    signal = pytest.importorskip("scipy.signal")
+    models += [control.ss([[0, 1], [-2, -3]], [[0], [1]], [[1, 0]], 0),
+               control.tf([1], [1, 1], 0.1), signal.lti([1], [1, 1]),
+               signal.dlti([1], [1, 1])]
+    return models
+
+
+def test_system_models_not_read_yet_get_a_clear_error():
+    for model in _system_models():
+        for call in (symstab.stability, symstab.nyquist, symstab.margins, symstab.routh,
+                     symstab.inertia, symstab.mikhailov, symstab.charpoly,
+                     lambda m: symstab.floquet(m, "t", 1)):
+            with pytest.raises(symstab.InputError) as info:
+                call(model)
+            assert "\n" not in str(info.value)
