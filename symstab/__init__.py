@@ -44,10 +44,10 @@ from .results import (
     RouthTable,
     Verdict,
 )
-
-__version__ = "0.1.0"
+from .version import __version__
 
 __all__ = [
+    "__version__",
     "charpoly",
     "routh",
     "hurwitz",

@@ -111,10 +111,16 @@ def _check_plot(args, result=None) -> None:
                          f"{', '.join(sorted(formats))}", value=path)
 
 
+def _print_json(data, indent: int | None = None) -> None:
+    """Strict JSON: a NaN or an infinity that slipped through is an error, not output."""
+    print(json.dumps(data, indent=indent, allow_nan=False))
+
+
 def _emit(result, args) -> None:
     if args.json:
-        data = result.to_dict() if hasattr(result, "to_dict") else jsonable.value(result)
-        print(json.dumps(data, indent=2))
+        data = result.to_dict() if hasattr(result, "to_dict") else \
+            jsonable.document(type(result).__name__, value=result)
+        _print_json(data, indent=2)
     elif args.latex:
         print(result.to_latex() if hasattr(result, "to_latex") else f"${sp.latex(result)}$")
     else:
@@ -130,8 +136,9 @@ def _run(args) -> None:
         poly = algebraic.charpoly(_matrix(args.input), var=args.var or "lambda")
         expr = poly.as_expr()
         if args.json:
-            print(json.dumps({"charpoly": sp.sstr(expr),
-                              "coefficients": [sp.sstr(c) for c in poly.all_coeffs()]}))
+            _print_json(jsonable.document("CharPoly", charpoly=sp.sstr(expr),
+                                          var=sp.sstr(poly.gens[0]),
+                                          coefficients=list(poly.all_coeffs())))
         else:
             print(f"${sp.latex(expr)}$" if args.latex else sp.sstr(expr))
         return
@@ -140,7 +147,10 @@ def _run(args) -> None:
         system = _matrix(text) if ";" in text or text.strip().startswith("[") else text
         result = algebraic.stability(system, args.var, at=at)
         if isinstance(result, algebraic.Verdict):
-            print(json.dumps({"verdict": result.name.lower()}) if args.json else result)
+            if args.json:
+                _print_json(jsonable.document("Verdict", verdict=result))
+            else:
+                print(result)
         else:
             _emit(result, args)
         return
@@ -167,7 +177,8 @@ def _run(args) -> None:
             raise InputError("--plot: a one-parameter region is an interval, with no figure; "
                              "give two parameters (--param a,b)")
         if args.json:
-            print(json.dumps({"region": sp.sstr(result)}))
+            _print_json(jsonable.document("Region", parameter=params[0] if params else None,
+                                          region=result))
         else:
             print(f"${sp.latex(result)}$" if args.latex else sp.sstr(result))
         return
@@ -180,7 +191,10 @@ def _run(args) -> None:
     func = getattr(algebraic, args.command)
     result = func(args.input, args.var, at=at)
     if args.command == "inertia":
-        print(json.dumps(result.to_dict()) if args.json else result)
+        if args.json:
+            _print_json(jsonable.document("Inertia", **result.to_dict()))
+        else:
+            print(result)
         return
     _emit(result, args)
 

@@ -577,6 +577,7 @@ class Margins(_Rendered):
     exact_gain_crossovers: tuple[sp.Expr, ...] = ()
     exact_phase_crossovers: tuple[sp.Expr, ...] = ()
     digits: int = 15
+    _json_views = ("wrapped_phase_margins", "phase_margin", "gain_margin")
 
     @property
     def phase_margin(self) -> float | None:

@@ -36,12 +36,14 @@ def test_charpoly(capsys):
     code, out, _ = run(capsys, "charpoly", "0 1; -2 -3")
     assert code == 0 and out.strip() == "lambda**2 + 3*lambda + 2"
     code, out, _ = run(capsys, "charpoly", "[[0, 1], [-2, -3]]", "--var", "s", "--json")
-    assert json.loads(out)["coefficients"] == ["1", "3", "2"]
+    assert json.loads(out)["coefficients"] == [1, 3, 2]
 
 
 def test_inertia(capsys):
     code, out, _ = run(capsys, "inertia", "(s^2 + 1)(s - 2)", "--json")
-    assert code == 0 and json.loads(out) == {"left": 0, "imaginary": 2, "right": 1}
+    data = json.loads(out)
+    assert code == 0 and data["type"] == "Inertia"
+    assert (data["left"], data["imaginary"], data["right"]) == (0, 2, 1)
 
 
 def test_stability(capsys):
@@ -61,7 +63,8 @@ def test_region(capsys, tmp_path):
     assert code == 0 and out.strip() == "Interval.open(-1, 8)"
     code, out, _ = run(capsys, "region", "s^3 + 3s^2 + 3s + 1 + K", "--var", "s",
                        "--param", "K", "--json")
-    assert json.loads(out) == {"region": "Interval.open(-1, 8)"}
+    assert json.loads(out)["region"] == {"set": "interval", "lo": -1, "hi": 8,
+                                         "lo_open": True, "hi_open": True}
     code, out, _ = run(capsys, "region", "s^3 + a s^2 + b s + 1", "--var", "s",
                        "--param", "a,b", "--bounds=-1,4,-1,4")
     assert code == 0 and "stable" in out
