@@ -20,7 +20,7 @@ from .errors import InputError, SymstabError
 from .grammar import is_name, normalize_name
 from .limits import MAX_GRID_POINTS, check_count, check_workers
 from .parse import parse_expr
-from .render import jsonable
+from .render import jsonable, latex
 
 __all__ = ["main"]
 
@@ -122,7 +122,7 @@ def _emit(result, args) -> None:
             jsonable.document(type(result).__name__, value=result)
         _print_json(data, indent=2)
     elif args.latex:
-        print(result.to_latex() if hasattr(result, "to_latex") else f"${sp.latex(result)}$")
+        print(result.to_latex() if hasattr(result, "to_latex") else f"${latex.math(result)}$")
     else:
         print(result)
 
@@ -140,7 +140,7 @@ def _run(args) -> None:
                                           var=sp.sstr(poly.gens[0]),
                                           coefficients=list(poly.all_coeffs())))
         else:
-            print(f"${sp.latex(expr)}$" if args.latex else sp.sstr(expr))
+            print(f"${latex.math(expr)}$" if args.latex else sp.sstr(expr))
         return
     if args.command == "stability":
         text = args.input
@@ -180,7 +180,7 @@ def _run(args) -> None:
             _print_json(jsonable.document("Region", parameter=params[0] if params else None,
                                           region=result))
         else:
-            print(f"${sp.latex(result)}$" if args.latex else sp.sstr(result))
+            print(f"${latex.math(result)}$" if args.latex else sp.sstr(result))
         return
     if args.command in FREQUENCY_COMMANDS:
         _frequency(args, at)

@@ -15,6 +15,7 @@ from typing import Any, Literal
 
 import sympy as sp
 
+from .errors import SymstabError
 from .models import Polynomial
 
 __all__ = [
@@ -100,10 +101,13 @@ class _Rendered:
 
         return latex.render(self)
 
-    def _repr_latex_(self) -> str:
+    def _repr_latex_(self) -> str | None:
         from .render import latex
 
-        return latex.render_inline(self)
+        try:
+            return latex.render_inline(self)
+        except SymstabError:  # a name LaTeX cannot typeset: the notebook shows the text
+            return None
 
     def __str__(self) -> str:
         from .render import text

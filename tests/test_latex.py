@@ -41,6 +41,9 @@ def test_all_results_compile(tmp_path, in_ci):
         symstab.mikhailov("s^2 + s + 1", method="ode").to_latex(),
         symstab.mikhailov("s^2 + s + 1").certificate.to_latex(),
         symstab.interlacing("s^4 + 10s^3 + 35s^2 + 50s + 24").to_latex(),
+        # non-ASCII names: Greek commands, Latin-1 letters as text (never raw in math)
+        symstab.routh("s^3 + α s^2 + ß s + k₁", var="s").to_latex(),
+        symstab.conditions("s^2 + ω₀ s + é", var="s").to_latex(),
     ]
     _compile(tmp_path, document(*fragments), in_ci)
 
@@ -48,3 +51,11 @@ def test_all_results_compile(tmp_path, in_ci):
 def test_paper_document_compiles(tmp_path, in_ci):
     run(tmp_path, echo=lambda *a: None)
     _compile(tmp_path, (tmp_path / "paper.tex").read_text(), in_ci)
+
+
+def test_names_latex_cannot_typeset_are_refused_not_written_raw():
+    t = symstab.routh("s^2 + ж s + 1", var="s")
+    with pytest.raises(symstab.InputError, match="cannot typeset"):
+        t.to_latex()
+    assert t._repr_latex_() is None  # the notebook falls back to the text view
+    assert "ж" in str(t)

@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+from . import latex
+
 __all__ = ["region2d", "mikhailov", "nyquist", "interlacing", "bode", "hodograph", "save",
            "save_row", "available", "delay_counts", "floquet", "chart", "margin"]
+
+
 
 
 def available() -> bool:
@@ -75,8 +79,8 @@ def region2d(r, ax=None, n: int = 200):
         x, y = (float(v) for v in cell.sample)
         ax.annotate(str(cell.right), (x, y), ha="center", va="center", fontsize=8,
                     color="darkgreen" if cell.stable else "darkred")
-    ax.set_xlabel(f"${sp.latex(r.params[0])}$")
-    ax.set_ylabel(f"${sp.latex(r.params[1])}$")
+    ax.set_xlabel(f"${latex.math(r.params[0])}$")
+    ax.set_ylabel(f"${latex.math(r.params[1])}$")
     ax.set_title("right-half-plane roots per cell (0: stable)")
     return ax
 
