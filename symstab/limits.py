@@ -28,7 +28,7 @@ MAX_LENGTH = 100_000
 MAX_NESTING = 64
 """Nested parentheses, function calls and powers in one string."""
 MAX_EXPONENT = 5_000
-"""|k| of a numeric exponent s^k."""
+"""The largest k of a numeric exponent ``s^k`` (in absolute value)."""
 MAX_DEGREE = 5_000
 """Degree (in all symbols together) of a parsed expression and of a polynomial."""
 MAX_TABLE_DEGREE = 300
@@ -150,7 +150,7 @@ def check_real(x: object, name: str) -> float:
 
 
 MAX_MAGNITUDE_BITS = 1_000
-"""|x| < 2^1000 ≈ 1e301 and |x| > 2^-1000 for the non-zero coefficients given to the
+"""``2^-1000 < abs(x) < 2^1000`` (about 1e±301) for the non-zero coefficients given to the
 frequency and margin engines, whose crossovers, figures and refinements are also
 drawn and reported in double precision (the exact inertia has no such bound)."""
 
