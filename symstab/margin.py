@@ -100,16 +100,18 @@ def _fractions(coeffs) -> list[Fraction]:
     return check_magnitude([as_fraction(c) for c in coeffs], "coefficient")
 
 
-def discrete_verdict(coeffs: list[Fraction]) -> Verdict:
-    """Exact verdict for a real polynomial read in the discrete sense (roots in ``|ρ|`` < 1).
+def disc_inertia(coeffs: list[Fraction]) -> tuple[int, int, int, bool]:
+    """Exact root counts of a real polynomial (coefficients highest first) inside, on and
+    outside the unit circle, and whether the roots on the circle are simple.
 
     The Cayley map ρ = (1 + s)/(1 − s) sends the unit disc to Re s < 0 and the circle to
     the imaginary axis: g(s) = (1 − s)^n p((1 + s)/(1 − s)) has the exact inertia of p
     with respect to the circle, except the roots at ρ = −1 (s = ∞), split off first.
-    Roots on the circle: marginal when simple, unstable when repeated.
 
-    >>> discrete_verdict([Fraction(1), Fraction(0), Fraction(1)]).name   # ρ² + 1
-    'MARGINALLY_STABLE'
+    >>> disc_inertia([Fraction(1), Fraction(0), Fraction(1)])   # ρ² + 1
+    (0, 2, 0, True)
+    >>> disc_inertia([Fraction(1), Fraction(-3), Fraction(2)])  # roots 1 and 2
+    (0, 1, 1, True)
     """
     from .exact.cauchy import inertia_of_coefficients
 
@@ -132,17 +134,27 @@ def discrete_verdict(coeffs: list[Fraction]) -> Verdict:
     while len(g) > 1 and g[-1] == 0:
         g.pop()
     if n == 0:
-        inertia, simple = None, True
-    else:
-        inertia, simple = inertia_of_coefficients([sp.Rational(c.numerator, c.denominator)
-                                                   for c in reversed(g)])
-    right = inertia.right if inertia else 0
-    on_circle = (inertia.imaginary if inertia else 0) + minus_one
-    if right:
+        return 0, minus_one, 0, minus_one <= 1
+    inertia, simple = inertia_of_coefficients([sp.Rational(c.numerator, c.denominator)
+                                               for c in reversed(g)])
+    return inertia.left, inertia.imaginary + minus_one, inertia.right, \
+        simple and minus_one <= 1
+
+
+def discrete_verdict(coeffs: list[Fraction]) -> Verdict:
+    """Exact verdict for a real polynomial read in the discrete sense (roots in ``|ρ|`` < 1),
+    from :func:`disc_inertia`: roots on the circle make it marginal when simple, unstable
+    when repeated.
+
+    >>> discrete_verdict([Fraction(1), Fraction(0), Fraction(1)]).name   # ρ² + 1
+    'MARGINALLY_STABLE'
+    """
+    _, on_circle, outside, simple = disc_inertia(coeffs)
+    if outside:
         return Verdict.UNSTABLE
     if not on_circle:
         return Verdict.ASYMPTOTICALLY_STABLE
-    return Verdict.MARGINALLY_STABLE if simple and minus_one <= 1 else Verdict.UNSTABLE
+    return Verdict.MARGINALLY_STABLE if simple else Verdict.UNSTABLE
 
 
 class _Counts:
@@ -160,10 +172,32 @@ class _Counts:
             return None
 
 
+def _near(count: _Counts, lo: Fraction, hi: Fraction, tol: Fraction, settled,
+          estimate: float | None) -> tuple[Fraction, Fraction]:
+    """[lo, hi] shrunk around a floating-point estimate of the answer: the first of the
+    relative widths tol/4, 1e-9, 1e-6, 1e-3 whose two ends have certified counts on the
+    right sides.  Two counts instead of forty halvings when numpy's roots are good; the
+    bracket is certified either way (an estimate that is off only costs two counts)."""
+    if estimate is None or not np.isfinite(estimate):
+        return lo, hi
+    e = Fraction(float(estimate))
+    scale = max(abs(e), Fraction(1, 10**6))
+    for w in (tol / 4, Fraction(1, 10**9), Fraction(1, 10**6), Fraction(1, 10**3)):
+        a, b = e - w * scale, e + w * scale
+        if a <= lo or b >= hi:
+            continue
+        ka, kb = count(a), count(b)
+        if ka is not None and kb is not None and settled(kb) and not settled(ka):
+            return a, b
+    return lo, hi
+
+
 def _dichotomy(count: _Counts, lo: Fraction, hi: Fraction, tol: Fraction, settled,
-               what: str) -> tuple[Fraction, Fraction]:
+               what: str, estimate: float | None = None) -> tuple[Fraction, Fraction]:
     """Halve [lo, hi] — ``settled(count(hi))`` holds, at lo it does not — to relative
-    width ``tol``; a midpoint where the count cannot be certified is stepped aside once."""
+    width ``tol``, starting near ``estimate`` when it is confirmed (:func:`_near`); a
+    midpoint where the count cannot be certified is stepped aside once."""
+    lo, hi = _near(count, lo, hi, tol, settled, estimate)
     while hi - lo > tol * max(abs(hi), abs(lo), 1):
         mid = (lo + hi) / 2
         k = count(mid)
@@ -179,7 +213,7 @@ def _dichotomy(count: _Counts, lo: Fraction, hi: Fraction, tol: Fraction, settle
     return lo, hi
 
 
-def _discrete(coeffs: list[Fraction], tol: Fraction, use_flint) -> tuple[
+def _discrete(coeffs: list[Fraction], tol: Fraction, use_flint, estimate=None) -> tuple[
         Fraction, Fraction, Verdict, int]:
     """Bracket of max ``|root|`` by dichotomy on certified disc counts; and the verdict."""
     while coeffs and coeffs[-1] == 0:  # roots at 0 are inside every disc
@@ -189,12 +223,15 @@ def _discrete(coeffs: list[Fraction], tol: Fraction, use_flint) -> tuple[
         return Fraction(0), Fraction(0), Verdict.ASYMPTOTICALLY_STABLE, 0
     inside = _Counts(lambda r: disc_count(coeffs, r, use_flint=use_flint)[0])
     verdict = discrete_verdict(coeffs)
+    _, on_circle, outside, _ = disc_inertia(coeffs)
+    if on_circle and not outside:  # the largest modulus is exactly 1: no dichotomy
+        return Fraction(1), Fraction(1), verdict, 0
     hi = 1 + max(abs(c / coeffs[0]) for c in coeffs[1:])  # Cauchy's bound: every |root| < hi
-    lo, hi = _dichotomy(inside, Fraction(0), hi, tol, lambda k: k == n, "|ρ|")
+    lo, hi = _dichotomy(inside, Fraction(0), hi, tol, lambda k: k == n, "|ρ|", estimate)
     return lo, hi, verdict, inside.calls
 
 
-def _continuous(q: QuasiPolynomial, tol: Fraction, use_flint) -> tuple[
+def _continuous(q: QuasiPolynomial, tol: Fraction, use_flint, estimate=None) -> tuple[
         Fraction, Fraction, Verdict, int]:
     from .frequency import roots_right_of
 
@@ -213,7 +250,7 @@ def _continuous(q: QuasiPolynomial, tol: Fraction, use_flint) -> tuple[
         lo = lo * 2 if k == 0 else lo - Fraction(1, 7)
         if lo < -(2**20):
             raise PrecisionError("no root found right of Re λ = −2^20")
-    lo, hi = _dichotomy(right, lo, hi, tol, lambda k: k == 0, "Re λ")
+    lo, hi = _dichotomy(right, lo, hi, tol, lambda k: k == 0, "Re λ", estimate)
     if at_zero == 0 and hi <= 0:
         verdict = Verdict.ASYMPTOTICALLY_STABLE
     elif at_zero:
@@ -340,7 +377,8 @@ def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
 
 
 def _discrete_margin(coeffs, description, roots, input_error, tol, use_flint) -> Margin:
-    lo, hi, verdict, counts = _discrete(coeffs, tol, use_flint)
+    estimate = float(np.max(np.abs(roots))) if len(roots) else None
+    lo, hi, verdict, counts = _discrete(coeffs, tol, use_flint, estimate)
     R = float((lo + hi) / 2)
     measure = R - 1 if verdict is Verdict.UNSTABLE else None
     estimate = float(np.max(np.abs(roots))) if len(roots) else 0.0
@@ -349,7 +387,8 @@ def _discrete_margin(coeffs, description, roots, input_error, tol, use_flint) ->
 
 
 def _continuous_margin(q, description, roots, tol, use_flint) -> Margin:
-    lo, hi, verdict, counts = _continuous(q, tol, use_flint)
+    guess = float(np.max(np.real(roots))) if len(roots) else None
+    lo, hi, verdict, counts = _continuous(q, tol, use_flint, guess)
     estimate = float(np.max(np.real(roots))) if len(roots) else float("nan")
     return Margin(description, "continuous", verdict, None, None, float((lo + hi) / 2),
                   (lo, hi), estimate, 0.0, counts, tuple(complex(z) for z in roots))

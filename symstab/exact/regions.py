@@ -19,6 +19,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..errors import InputError
+from ..limits import MAX_TABLE_DEGREE
 from ..models import Polynomial
 from ..results import Conditions
 from .cauchy import inertia_of_coefficients
@@ -36,6 +37,11 @@ def lienard_chipart(p: Polynomial, minors: list | None = None) -> Conditions:
     """
     from .hurwitz import ring_minors
 
+    if p.degree > MAX_TABLE_DEGREE:
+        raise InputError(f"Liénard–Chipart conditions of degree {p.degree} are beyond the "
+                         f"documented limit {MAX_TABLE_DEGREE} (they are Hurwitz minors); "
+                         "symstab.inertia and symstab.stability decide a numeric polynomial "
+                         "exactly without them", value=p)
     ic = integral_coefficients(p)
     ring = ic.ring
     n = p.degree
@@ -94,6 +100,11 @@ def boundary_polynomials(p: Polynomial) -> dict[str, sp.Expr]:
     """a_0, a_n and Δ_{n−1} of p as polynomials in its parameters (denominators cleared)."""
     from .hurwitz import ring_minors
 
+    if p.degree > MAX_TABLE_DEGREE:
+        raise InputError(f"Liénard–Chipart conditions of degree {p.degree} are beyond the "
+                         f"documented limit {MAX_TABLE_DEGREE} (they are Hurwitz minors); "
+                         "symstab.inertia and symstab.stability decide a numeric polynomial "
+                         "exactly without them", value=p)
     ic = integral_coefficients(p)
     ring = ic.ring
     n = p.degree
