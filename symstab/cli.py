@@ -20,7 +20,7 @@ from .errors import InputError, SymstabError
 from .grammar import is_name, normalize_name
 from .limits import MAX_GRID_POINTS, check_count, check_workers
 from .parse import parse_expr
-from .render import jsonable, latex
+from .render import exact_digits, jsonable, latex
 
 __all__ = ["main"]
 
@@ -409,7 +409,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """
     args = build_parser().parse_args(argv)
     try:
-        with warnings.catch_warnings(), np.errstate(all="ignore"):
+        with warnings.catch_warnings(), np.errstate(all="ignore"), exact_digits():
             warnings.simplefilter("ignore", RuntimeWarning)
             if args.command == "paper":
                 from .paper import run

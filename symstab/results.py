@@ -97,27 +97,31 @@ class _Rendered:
     """Mixin: text, LaTeX, notebook and JSON views that read the stored fields."""
 
     def to_latex(self) -> str:
-        from .render import latex
+        from .render import exact_digits, latex
 
-        return latex.render(self)
+        with exact_digits():
+            return latex.render(self)
 
     def _repr_latex_(self) -> str | None:
-        from .render import latex
+        from .render import exact_digits, latex
 
         try:
-            return latex.render_inline(self)
+            with exact_digits():
+                return latex.render_inline(self)
         except SymstabError:  # a name LaTeX cannot typeset: the notebook shows the text
             return None
 
     def __str__(self) -> str:
-        from .render import text
+        from .render import exact_digits, text
 
-        return text.render(self)
+        with exact_digits():
+            return text.render(self)
 
     def to_dict(self) -> dict[str, Any]:
-        from .render import jsonable
+        from .render import exact_digits, jsonable
 
-        return jsonable.render(self)
+        with exact_digits():
+            return jsonable.render(self)
 
 
 @dataclass(frozen=True)

@@ -166,6 +166,18 @@ def _calls(payload):
     yield lambda: symstab.delay_intervals(payload, "tau", "s")
     yield lambda: symstab.roots(payload)
     yield lambda: symstab.periodic_delay(payload, "1", var="s")
+    yield lambda: symstab.hurwitz(payload)
+    yield lambda: symstab.interlacing(payload)
+    yield lambda: symstab.stability_margin(payload)
+    yield lambda: symstab.delay_floquet(payload, "1", var="s")
+    yield lambda: symstab.chart(lambda a, b: True, (payload, 0, 1, 2), ("b", 0, 1, 2))
+    yield lambda: symstab.charts.criterion(payload, "a", "b")
+    yield lambda: QuasiPolynomial.parse(payload)
+    yield lambda: symstab.parse_expr(payload)
+    yield lambda: symstab.as_polynomial([payload])
+    yield lambda: symstab.nyquist("1/(s + 1)", gain=payload)
+    yield lambda: symstab.margins("1/(s + 1)", delay=payload)
+    yield lambda: symstab.monodromy("s^2 + 1", "t", payload)
 
 
 def test_no_payload_runs(tmp_path):
@@ -287,3 +299,14 @@ def test_system_models_not_read_yet_get_a_clear_error():
             with pytest.raises(symstab.InputError) as info:
                 call(model)
             assert "\n" not in str(info.value)
+
+
+def test_exact_integers_beyond_4300_digits_render(capsys):
+    import json
+
+    c = [1, 10**2990, 10**2990, 1]  # Hurwitz minors of about 6,000 digits
+    for result in (symstab.hurwitz(c), symstab.conditions(c), symstab.routh(c)):
+        assert str(result) and result.to_latex()
+        json.dumps(result.to_dict(), allow_nan=False)
+    minors = symstab.hurwitz(c).to_dict()["minors"]
+    assert any(isinstance(m, dict) and len(m["exact"]) > 4300 for m in minors)

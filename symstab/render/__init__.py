@@ -4,6 +4,36 @@ Renderers read result objects and never recompute; matplotlib is imported inside
 :mod:`.plots` functions only.
 """
 
+from __future__ import annotations
+
+import sys
+from collections.abc import Iterator
+from contextlib import contextmanager
+
+__all__ = ["RENDERERS", "complex_text", "exact_digits"]
+
+
+@contextmanager
+def exact_digits() -> Iterator[None]:
+    """Let exact integers of any length be printed while a result is rendered.
+
+    Python refuses to turn integers of more than 4,300 digits into strings (a guard for
+    parsers of untrusted text, CVE-2020-10735); the exact entries of a table — Hurwitz
+    minors of large coefficients — can be longer.  The limit is lifted for the rendering
+    only and restored after.
+    """
+    get = getattr(sys, "get_int_max_str_digits", None)
+    if get is None:  # Python without the limit
+        yield
+        return
+    old = get()
+    sys.set_int_max_str_digits(0)
+    try:
+        yield
+    finally:
+        sys.set_int_max_str_digits(old)
+
+
 # Result class name → renderer function name, the same in text.py and latex.py.
 RENDERERS = {
     "RouthTable": "_routh", "HurwitzMatrix": "_hurwitz", "Conditions": "_conditions",

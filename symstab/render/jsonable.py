@@ -61,7 +61,11 @@ def real(x: Any) -> Any:
     if isinstance(x, bool):
         return x
     if isinstance(x, int | np.integer | sp.Integer):
-        return int(x)
+        i = int(x)
+        if i.bit_length() > 4000:  # beyond what json.dumps may print: exact as a string
+            f = float(i) if i.bit_length() <= 1023 else None
+            return {"value": f, "exact": str(i)}
+        return i
     if isinstance(x, float | np.floating):
         return _float(float(x))
     if isinstance(x, Fraction):
