@@ -15,6 +15,7 @@ its negative is the stability degree.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from fractions import Fraction
@@ -100,6 +101,26 @@ def _fractions(coeffs) -> list[Fraction]:
     return check_magnitude([as_fraction(c) for c in coeffs], "coefficient")
 
 
+def _cayley(p: list[Fraction]) -> list[int]:
+    """g(s) = (1 − s)^n p((1 + s)/(1 − s)) up to a positive factor, lowest degree first,
+    in integers: Horner in u = 1 + s and v = 1 − s, h ← h·u + c_j v^(n−j) — O(n²)
+    integer operations (each product by u or v is one pass)."""
+    n = len(p) - 1
+    lcm = 1
+    for c in p:
+        lcm = lcm * c.denominator // math.gcd(lcm, c.denominator)
+    c = [int(x * lcm) for x in reversed(p)]  # c_j: the coefficient of ρ^j
+    h = [c[n]]
+    v = [1]  # v^(n − j), lowest degree first
+    for j in range(n - 1, -1, -1):
+        v = [a - b for a, b in zip(v + [0], [0] + v, strict=True)]  # · (1 − s)
+        h = [a + b for a, b in zip(h + [0], [0] + h, strict=True)]  # · (1 + s)
+        h = [a + c[j] * b for a, b in zip(h, v, strict=True)]
+    while len(h) > 1 and h[-1] == 0:
+        h.pop()
+    return h
+
+
 def disc_inertia(coeffs: list[Fraction]) -> tuple[int, int, int, bool]:
     """Exact root counts of a real polynomial (coefficients highest first) inside, on and
     outside the unit circle, and whether the roots on the circle are simple.
@@ -123,20 +144,10 @@ def disc_inertia(coeffs: list[Fraction]) -> tuple[int, int, int, bool]:
             q.append(c - q[-1])
         p, minus_one = q, minus_one + 1
     n = len(p) - 1
-    g = [Fraction(0)] * (n + 1)  # lowest degree first while building
-    for j, a in enumerate(reversed(p)):  # a·(1 + s)^j (1 − s)^(n − j)
-        term = [Fraction(1)]
-        for factor in [(1, 1)] * j + [(1, -1)] * (n - j):
-            term = [x + y for x, y in zip(term + [0], [0] + [factor[1] * c for c in term],
-                                          strict=True)]
-        for k, c in enumerate(term):
-            g[k] += a * c
-    while len(g) > 1 and g[-1] == 0:
-        g.pop()
     if n == 0:
         return 0, minus_one, 0, minus_one <= 1
-    inertia, simple = inertia_of_coefficients([sp.Rational(c.numerator, c.denominator)
-                                               for c in reversed(g)])
+    g = _cayley(p)
+    inertia, simple = inertia_of_coefficients([sp.Integer(c) for c in reversed(g)])
     return inertia.left, inertia.imaginary + minus_one, inertia.right, \
         simple and minus_one <= 1
 
