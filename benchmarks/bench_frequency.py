@@ -25,7 +25,8 @@ from fractions import Fraction
 import numpy as np
 
 import symstab
-from symstab.frequency import _delay_count, _polynomial_count
+from symstab.axis import polynomial_count
+from symstab.loops import _delay_count
 
 
 def random_loop(n: int, rng: random.Random, zeta=(-4, -1)):
@@ -129,7 +130,7 @@ def bench_evaluations():
              "degree 20 (stable factors)": p20, "degree 40, zeta = 1e-4": p40}
     for name, p in cases.items():
         coeffs = [Fraction(c) for c in p.coeffs]
-        cert = _polynomial_count(coeffs, None)
+        cert = polynomial_count(coeffs, None)
         m = cert.quarters
         n = p.order
         roots = np.abs(np.roots(p.coeffs))

@@ -18,7 +18,8 @@ from .errors import (
     SymstabError,
     VariableError,
 )
-from .frequency import interlacing, margins, mikhailov, nyquist
+from .frequency import interlacing, mikhailov
+from .loops import margins, nyquist
 from .margin import Margin, stability_margin
 from .models import Polynomial, QuasiPolynomial, TransferFunction
 from .parse import as_polynomial, parse_expr

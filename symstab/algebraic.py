@@ -189,7 +189,7 @@ def stability(system: object, var: str | sp.Symbol | None = None, *, at: Values 
     >>> stability("s^2 + a s + 1", var="s")
     Conditions(a > 0)
     """
-    if _is_matrix(system):
+    if is_matrix(system):
         M, floats = as_matrix(system)
         if at:
             from .parse import substitute
@@ -210,7 +210,7 @@ def stability(system: object, var: str | sp.Symbol | None = None, *, at: Values 
     return verdict_from_inertia(inert, simple)
 
 
-def _is_matrix(x: object) -> bool:
+def is_matrix(x: object) -> bool:
     if isinstance(x, sp.MatrixBase):
         return True
     if hasattr(x, "ndim"):

@@ -18,9 +18,10 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
+from .axis import has_exp
 from .errors import InputError, PrecisionError
 from .limits import MAX_GRID_POINTS, MAX_GRID_SIDE, check_count
-from .results import Verdict, _Rendered
+from .results import Rendered, Verdict
 
 __all__ = ["Chart", "chart", "criterion", "PeriodicCriterion", "VerdictCriterion"]
 
@@ -129,7 +130,7 @@ class _Progress:
 
 
 @dataclass(frozen=True, repr=False)
-class Chart(_Rendered):
+class Chart(Rendered):
     """A stability chart over two parameters.
 
     Attributes
@@ -296,18 +297,18 @@ class PeriodicCriterion:
 
         from .errors import VariableError
         from .parse import as_symbol
-        from .periodic import _period, _trace_integral, symbolic_matrix
+        from .periodic import exact_trace_integral, read_period, symbolic_matrix
 
         A, p1, p2, t, period, var, at = self.args
         tsym, x, y = as_symbol(t), as_symbol(p1), as_symbol(p2)
-        Tf, Te = _period(period)
+        Tf, Te = read_period(period)
         M, description = symbolic_matrix(A, tsym, var=var, at=at, period=Tf, keep=(x, y))
         free = M.free_symbols - {tsym, x, y}
         if free:
             raise VariableError(f"A({tsym}) has parameters {sorted(map(str, free))} besides "
                                 f"{x}, {y}: give their values with at=", value=M)
         f = sp.lambdify((tsym, x, y), list(M), "numpy")
-        ti = _trace_integral(M, tsym, Te)
+        ti = exact_trace_integral(M, tsym, Te)
         return (f, M.rows, Tf, Te, ti, x, y, description)
 
     def _system(self, a: float, b: float):
@@ -377,7 +378,7 @@ class VerdictCriterion:
 
         f, p1, p2, var, at = self.args
         values = {**at, p1: a, p2: b}
-        if frequency._has_exp(f):
+        if has_exp(f):
             return frequency.mikhailov(f, var, at=values).verdict
         return algebraic.stability(f, var, at=values)
 

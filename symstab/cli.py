@@ -15,7 +15,7 @@ from collections.abc import Sequence
 import numpy as np
 import sympy as sp
 
-from . import algebraic, frequency
+from . import algebraic, frequency, loops
 from .errors import InputError, SymstabError
 from .grammar import is_name, normalize_name
 from .limits import MAX_GRID_POINTS, check_count, check_workers
@@ -206,11 +206,11 @@ def _frequency(args, at) -> None:
     elif args.command == "nyquist":
         if at:
             raise InputError("nyquist takes numeric open loops (no --at)", value=at)
-        result = frequency.nyquist(args.input, args.var, gain=args.gain, delay=args.delay)
+        result = loops.nyquist(args.input, args.var, gain=args.gain, delay=args.delay)
     elif args.command == "margins":
         if at:
             raise InputError("margins takes numeric open loops (no --at)", value=at)
-        result = frequency.margins(args.input, args.var, gain=args.gain, delay=args.delay,
+        result = loops.margins(args.input, args.var, gain=args.gain, delay=args.delay,
                                    digits=args.digits)
     elif args.command == "delay":
         from . import delay

@@ -32,7 +32,7 @@ from .limits import (
     check_real,
 )
 from .parse import as_quasi_polynomial, as_symbol
-from .results import _Rendered
+from .results import Rendered
 
 __all__ = ["delay_intervals", "delay_margin", "DelayIntervals", "Crossing", "roots", "Roots",
            "spectral_abscissa"]
@@ -50,7 +50,7 @@ class Crossing:
 
 
 @dataclass(frozen=True, repr=False)
-class DelayIntervals(_Rendered):
+class DelayIntervals(Rendered):
     """Right-half-plane root counts of P + Q e^{−λτ} on τ-intervals (stability switches).
 
     Attributes
@@ -258,7 +258,7 @@ def delay_margin(f: object, tau: str | sp.Symbol = "tau", var: str | sp.Symbol |
 
 
 @dataclass(frozen=True, repr=False)
-class Roots(_Rendered):
+class Roots(Rendered):
     """Rightmost characteristic roots of a quasi-polynomial.
 
     Attributes

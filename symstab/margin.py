@@ -24,17 +24,18 @@ from typing import Literal
 import numpy as np
 import sympy as sp
 
+from .axis import has_exp
 from .errors import InputError, PrecisionError, VariableError
 from .limits import check_magnitude, check_positive_real
 from .models import Polynomial, QuasiPolynomial, as_fraction
 from .numeric.argument import disc_count, polyval_exact
-from .results import Verdict, _Rendered
+from .results import Rendered, Verdict
 
 __all__ = ["Margin", "stability_margin"]
 
 
 @dataclass(frozen=True, repr=False)
-class Margin(_Rendered):
+class Margin(Rendered):
     """Stability margin / instability measure (P12) or stability degree.
 
     Attributes
@@ -316,22 +317,21 @@ def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
     >>> round(stability_margin("s^2 + 3s + 2", sense="continuous").degree, 10)
     1.0
     """
-    from .frequency import _has_exp
     from .parse import as_matrix, as_polynomial, as_quasi_polynomial
     from .periodic import Floquet, Monodromy
 
     tolf = Fraction(check_positive_real(tol, "tol", 0.5))
     if isinstance(system, Floquet | Monodromy):
-        from .periodic import _charpoly_fractions, _perturbation
+        from .periodic import charpoly_fractions, perturbation
 
         M = system.monodromy if isinstance(system, Floquet) else system
         if sense == "continuous":
             raise InputError("a monodromy matrix has multipliers: only the discrete sense")
-        coeffs = _charpoly_fractions(M.matrix if M.mp is None else M.mp)
+        coeffs = charpoly_fractions(M.matrix if M.mp is None else M.mp)
         if isinstance(system, Floquet):  # its multipliers and estimates are already there
             rho, delta = np.array(system.multipliers), np.array(system.errors)
         else:
-            rho, delta = _perturbation(M.matrix, M.error)
+            rho, delta = perturbation(M.matrix, M.error)
         description = f"monodromy matrix of {M.system.description}"
         m = _discrete_margin(coeffs, description, rho, float(np.max(delta)), tolf, use_flint)
         if isinstance(system, Floquet) and m.verdict is not system.verdict:
@@ -339,9 +339,9 @@ def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
             m = replace(m, verdict=system.verdict, instability_measure=(
                 m.radius - 1 if system.verdict is Verdict.UNSTABLE else None))
         return m
-    from .algebraic import _is_matrix
+    from .algebraic import is_matrix
 
-    if _is_matrix(system):
+    if is_matrix(system):
         A, _ = as_matrix(system)
         A, _ = (A.xreplace({sp.Symbol(str(k)): v for k, v in at.items()}), True) if at else (
             A, False)
@@ -359,7 +359,7 @@ def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
         return _discrete_margin(coeffs, "eigenvalues of the matrix", lam, 0.0, tolf,
                                 use_flint)
     if isinstance(system, QuasiPolynomial) or (
-            isinstance(system, str | sp.Expr) and _has_exp(system)):
+            isinstance(system, str | sp.Expr) and has_exp(system)):
         q = system if isinstance(system, QuasiPolynomial) else as_quasi_polynomial(
             system, var, at=at)
         if sense == "discrete":

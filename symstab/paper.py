@@ -17,7 +17,7 @@ from pathlib import Path
 
 import sympy as sp
 
-from . import algebraic, delay, frequency
+from . import algebraic, delay, frequency, loops
 from .render.latex import document
 
 __all__ = ["run", "EXAMPLES", "FIG1", "FIG3", "FIG4", "FIG5", "finitization_timing",
@@ -149,7 +149,7 @@ def run(out: str | Path = "paper-output", *, echo=print) -> dict[str, str]:
     echo(_section("P13. Nyquist with finitization (Fig. 5, k = 4)"))
     fig5 = []
     for i, gain in enumerate(FIG5[1]):
-        r = frequency.nyquist(FIG5[0], gain=gain)
+        r = loops.nyquist(FIG5[0], gain=gain)
         echo(f"\n-- Fig. 5{'ab'[i]}: K = {gain}")
         echo(str(r))
         latex[f"nyquist_{i}"] = r.to_latex()
@@ -158,7 +158,7 @@ def run(out: str | Path = "paper-output", *, echo=print) -> dict[str, str]:
     echo("\nThe paper's timing claim (omega in [0, 1000]: 0.875 s; t in [0, 1): 0.016 s):")
     for line in finitization_timing(FIG5[0]):
         echo("  " + line)
-    delayed = frequency.nyquist("2 exp(-10 λ)/(λ + 1)")
+    delayed = loops.nyquist("2 exp(-10 λ)/(λ + 1)")
     echo("\n-- exact delay, no Pade: 2 e^(-10 λ)/(λ + 1)")
     echo(str(delayed))
     latex["nyquist_delay"] = delayed.to_latex()

@@ -175,6 +175,9 @@ def as_matrix(A: object) -> tuple[sp.Matrix, bool]:
         raise InputError("a matrix is given as a sympy Matrix, nested lists or an array, "
                          "or on the command line as rows separated by ';'", value=A)
     refuse_system_model(A)
+    if isinstance(A, np.ndarray) and A.ndim != 2:
+        raise MatrixShapeError(f"a matrix array must be two-dimensional, got shape {A.shape}",
+                               value=A)
     if isinstance(A, sp.MatrixBase):
         rows = A.tolist()
     elif hasattr(A, "tolist"):

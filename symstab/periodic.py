@@ -34,7 +34,7 @@ from .parse import (
     refuse_system_model,
     substitute,
 )
-from .results import ArgumentCertificate, Verdict, _Rendered
+from .results import ArgumentCertificate, Rendered, Verdict
 
 __all__ = ["Monodromy", "Floquet", "PeriodicSystem", "periodic_system", "monodromy",
            "floquet", "companion_matrix", "multiplier_verdict"]
@@ -126,7 +126,7 @@ def companion_matrix(coeffs: Sequence[sp.Expr]) -> sp.Matrix:
     return M
 
 
-def _period(T: object) -> tuple[float, sp.Expr]:
+def read_period(T: object) -> tuple[float, sp.Expr]:
     if T is None:
         raise InputError("the period T is required")
     value, _ = coerce_number(T)
@@ -135,7 +135,7 @@ def _period(T: object) -> tuple[float, sp.Expr]:
     return float(value), value
 
 
-def _trace_integral(M: sp.Matrix, t: sp.Symbol, T: sp.Expr) -> sp.Expr | None:
+def exact_trace_integral(M: sp.Matrix, t: sp.Symbol, T: sp.Expr) -> sp.Expr | None:
     """∫₀ᵀ tr A dt exactly when tr A is a constant or a trigonometric polynomial."""
     tr = sp.expand(M.trace())
     if t not in tr.free_symbols:
@@ -151,7 +151,7 @@ def _trace_integral(M: sp.Matrix, t: sp.Symbol, T: sp.Expr) -> sp.Expr | None:
     return None
 
 
-def _check_period(A: Callable, T: float) -> None:
+def check_period(A: Callable, T: float) -> None:
     """A(t + T) = A(t) at a few points (a wrong period gives meaningless multipliers)."""
     with np.errstate(all="ignore"):
         for t0 in (0.1234567 * T, 0.5 * T, 0.87654321 * T):
@@ -239,7 +239,7 @@ def periodic_system(A: object, t: str | sp.Symbol | None = None, T: object = Non
     """
     if isinstance(A, PeriodicSystem):
         return A
-    Tf, Te = _period(T)
+    Tf, Te = read_period(T)
     refuse_system_model(A)
     if callable(A) and not isinstance(A, sp.Basic):
         try:
@@ -248,7 +248,7 @@ def periodic_system(A: object, t: str | sp.Symbol | None = None, T: object = Non
             raise InputError(f"A(t) could not be evaluated at t = 0: {exc}") from None
         if A0.ndim != 2 or A0.shape[0] != A0.shape[1]:
             raise MatrixShapeError(f"A(0) must be a square matrix, got shape {A0.shape}")
-        _check_period(A, Tf)
+        check_period(A, Tf)
         return PeriodicSystem(A, A0.shape[0], Tf, period_exact=Te, description="A(t)")
     tsym = as_symbol(t) if t is not None else sp.Symbol("t")
     M, description = symbolic_matrix(A, tsym, var=var, at=at, period=Tf)
@@ -262,14 +262,14 @@ def periodic_system(A: object, t: str | sp.Symbol | None = None, T: object = Non
             compiled(0.0)
     except Exception as exc:
         raise InputError(f"A({tsym}) cannot be evaluated numerically: {exc}") from None
-    _check_period(compiled, Tf)
+    check_period(compiled, Tf)
     return PeriodicSystem(compiled, M.rows, Tf, matrix=M, t=tsym, period_exact=Te,
-                          trace_integral=_trace_integral(M, tsym, Te),
+                          trace_integral=exact_trace_integral(M, tsym, Te),
                           description=description)
 
 
 @dataclass(frozen=True, repr=False)
-class Monodromy(_Rendered):
+class Monodromy(Rendered):
     """The monodromy matrix B = X(T) of dx/dt = A(t)x.
 
     Attributes
@@ -380,11 +380,11 @@ def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
     if method == "mp":
         import mpmath
 
-        from .numeric.monodromy import _mp
+        from .numeric.monodromy import mp_monodromy
 
         digits = dps or 30
-        _, cols1 = _mp(system.A.mp, T_arg, system.n, digits)
-        X, cols = _mp(system.A.mp, T_arg, system.n, digits + 10)
+        _, cols1 = mp_monodromy(system.A.mp, T_arg, system.n, digits)
+        X, cols = mp_monodromy(system.A.mp, T_arg, system.n, digits + 10)
         with mpmath.workdps(digits + 10):
             mpB = mpmath.matrix(cols).T
             err = max(abs(a - b) for c1, c2 in zip(cols1, cols, strict=True)
@@ -405,7 +405,7 @@ def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
 # ---------------------------------------------------------------- multipliers and verdict
 
 
-def _perturbation(B: np.ndarray, error: float) -> tuple[np.ndarray, np.ndarray]:
+def perturbation(B: np.ndarray, error: float) -> tuple[np.ndarray, np.ndarray]:
     """Eigenvalues of B and, for each, cond_i·‖ΔB‖₂ with ‖ΔB‖₂ ≤ n·max``|ΔB_ij|`` (first-order
     perturbation; cond_i = ‖y_i‖‖x_i‖/``|y_i^H x_i|`` from the right and left eigenvectors)."""
     n = B.shape[0]
@@ -441,7 +441,7 @@ def _exact(x) -> Fraction:
     return Fraction(float(x))
 
 
-def _charpoly_fractions(B) -> list[Fraction]:
+def charpoly_fractions(B) -> list[Fraction]:
     """det(ρE − B) for the entries of B (floats, or an mpmath matrix) read exactly,
     highest degree first."""
     from .numeric.intervals import HAVE_FLINT
@@ -466,7 +466,7 @@ def _charpoly_fractions(B) -> list[Fraction]:
 
 
 @dataclass(frozen=True, repr=False)
-class Floquet(_Rendered):
+class Floquet(Rendered):
     """Floquet multipliers of a periodic system and the verdict (P10).
 
     Attributes
@@ -573,7 +573,7 @@ def floquet_from_monodromy(M: Monodromy, *, winding: bool = True,
     if M.mp is not None:
         rho, dist, delta = _mp_multipliers(M)
     else:
-        rho, delta = _perturbation(B, M.error)
+        rho, delta = perturbation(B, M.error)
         dist = np.abs(rho) - 1
     order = np.argsort(-dist, kind="stable")
     rho, dist, delta = rho[order], dist[order], delta[order]
@@ -586,7 +586,7 @@ def floquet_from_monodromy(M: Monodromy, *, winding: bool = True,
     count = cert = None
     if winding:
         try:
-            count, cert = disc_count(_charpoly_fractions(B if M.mp is None else M.mp))
+            count, cert = disc_count(charpoly_fractions(B if M.mp is None else M.mp))
         except PrecisionError:
             count = cert = None  # a multiplier within rounding of the circle
     if verdict is None:

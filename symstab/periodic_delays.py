@@ -28,14 +28,14 @@ from .errors import InputError, SymstabError, VariableError
 from .models import QuasiPolynomial
 from .parse import as_quasi_polynomial, as_symbol, coerce_number
 from .periodic import Floquet, companion_matrix, floquet, multiplier_verdict
-from .results import Verdict, _Rendered
+from .results import Rendered, Verdict
 
 __all__ = ["PeriodicReduction", "DelayCheck", "DelayFloquet", "periodic_delay",
            "delay_floquet"]
 
 
 @dataclass(frozen=True, repr=False)
-class DelayCheck(_Rendered):
+class DelayCheck(Rendered):
     """The reduction's verdict against a direct method for the delay equation.
 
     Attributes
@@ -67,7 +67,7 @@ class DelayCheck(_Rendered):
 
 
 @dataclass(frozen=True, repr=False)
-class PeriodicReduction(_Rendered):
+class PeriodicReduction(Rendered):
     """A periodic delay equation reduced to a periodic ODE by Taylor expansion (P11).
 
     Attributes
@@ -198,7 +198,7 @@ def periodic_delay(f: object, tau0: object, a: object = 0, omega: object = 1,
 
 
 @dataclass(frozen=True, repr=False)
-class DelayFloquet(_Rendered):
+class DelayFloquet(Rendered):
     """Dominant Floquet multipliers of a periodic delay equation by semi-discretisation.
 
     Attributes
@@ -267,10 +267,10 @@ def _direct(P0: list, P1: list, tau: sp.Expr, t: sp.Symbol, period: sp.Expr,
     fB = sp.lambdify(t, B, "numpy")
     ftau = sp.lambdify(t, tau, "numpy")
     T = float(period)
-    from .periodic import _check_period
+    from .periodic import check_period
 
     for fn in (fA, fB):  # the coefficients must share the delay's period 2π/ω
-        _check_period(fn, T)
+        check_period(fn, T)
     if steps < 4 or steps % 2:
         raise InputError(f"steps must be an even integer ≥ 4, got {steps}", value=steps)
     try:

@@ -19,6 +19,9 @@ from .errors import SymstabError
 from .models import Polynomial
 
 __all__ = [
+    "Rendered",
+    "wrap_degrees",
+    "verdict_from_inertia",
     "Verdict",
     "Inertia",
     "RouthEvent",
@@ -93,7 +96,7 @@ def verdict_from_inertia(inertia: Inertia, axis_simple: bool) -> Verdict:
     return Verdict.MARGINALLY_STABLE if axis_simple else Verdict.UNSTABLE
 
 
-class _Rendered:
+class Rendered:
     """Mixin: text, LaTeX, notebook and JSON views that read the stored fields."""
 
     def to_latex(self) -> str:
@@ -140,7 +143,7 @@ class RouthEvent:
 
 
 @dataclass(frozen=True, repr=False)
-class RouthTable(_Rendered):
+class RouthTable(Rendered):
     """The Routh table of a polynomial (P2).
 
     Attributes
@@ -188,7 +191,7 @@ class RouthTable(_Rendered):
 
 
 @dataclass(frozen=True, repr=False)
-class HurwitzMatrix(_Rendered):
+class HurwitzMatrix(Rendered):
     """The Hurwitz matrix and its leading principal minors Δ1..Δn (P3)."""
 
     polynomial: Polynomial
@@ -201,7 +204,7 @@ class HurwitzMatrix(_Rendered):
 
 
 @dataclass(frozen=True, repr=False)
-class Conditions(_Rendered):
+class Conditions(Rendered):
     """Necessary and sufficient stability conditions: every factor must be positive.
 
     Iterating gives the inequalities ``factor > 0``; the zero sets of the factors are
@@ -252,7 +255,7 @@ class RegionCell:
 
 
 @dataclass(frozen=True, repr=False)
-class Region2D(_Rendered):
+class Region2D(Rendered):
     """A two-parameter stability region (D-decomposition).
 
     Attributes
@@ -308,7 +311,7 @@ class Region2D(_Rendered):
 
 
 @dataclass(frozen=True, repr=False)
-class ArgumentCertificate(_Rendered):
+class ArgumentCertificate(Rendered):
     """How a certified argument increment Φ was obtained.
 
     Attributes
@@ -363,7 +366,7 @@ class ArgumentCertificate(_Rendered):
 
 
 @dataclass(frozen=True, repr=False)
-class Mikhailov(_Rendered):
+class Mikhailov(Rendered):
     """Mikhailov's criterion (P4, P6): the argument increment of f(iω), ω ∈ [0, ∞).
 
     Attributes
@@ -414,7 +417,7 @@ class Mikhailov(_Rendered):
 
 
 @dataclass(frozen=True, repr=False)
-class Interlacing(_Rendered):
+class Interlacing(Rendered):
     """The interlacing form of Mikhailov's criterion (P5, Hermite–Biehler).
 
     f(iω) = u(ω) + i·v(ω); f (with a_n > 0) is asymptotically stable iff a_0·a_1 > 0
@@ -460,7 +463,7 @@ class Interlacing(_Rendered):
 
 
 @dataclass(frozen=True, repr=False)
-class Nyquist(_Rendered):
+class Nyquist(Rendered):
     """Nyquist's criterion (P13) for the loop K·W(λ)·e^{−λτ} closed by unit feedback.
 
     Attributes
@@ -542,7 +545,7 @@ def wrap_degrees(angle: float) -> float:
 
 
 @dataclass(frozen=True, repr=False)
-class Margins(_Rendered):
+class Margins(Rendered):
     """Gain, phase and delay margins of the loop K·W(λ)·e^{−λτ} (unit feedback).
 
     Attributes

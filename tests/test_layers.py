@@ -51,3 +51,20 @@ def test_every_result_kind_has_a_text_and_a_latex_renderer():
     for kind, name in RENDERERS.items():
         assert callable(getattr(text, name)), kind
         assert callable(getattr(latex, name)), kind
+
+
+def test_no_module_imports_another_modules_private_names():
+    """A helper two modules need lives in the lower layer under a public name."""
+    for path in PACKAGE.rglob("*.py"):
+        tree = ast.parse(path.read_text())
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom) and node.level > 0:
+                private = [a.name for a in node.names if a.name.startswith("_")
+                           and not a.name.startswith("__")]
+                assert not private, f"{path.name} imports {private} from {node.module}"
+
+
+def test_modules_stay_readable_in_size():
+    """Split a module when it passes ~600 lines, along the lines a reader looks for."""
+    for path in PACKAGE.rglob("*.py"):
+        assert len(path.read_text().splitlines()) <= 700, path

@@ -29,7 +29,7 @@ class RealRoot:
     hi: Fraction
 
 
-def _sign_at(coeffs: list[int], x: Fraction) -> int:
+def sign_at(coeffs: list[int], x: Fraction) -> int:
     """Exact sign of the polynomial (highest degree first) at a rational x."""
     num, den = x.numerator, x.denominator
     acc = 0
@@ -45,11 +45,11 @@ def _interval_from_ball(ball, coeffs: list[int]) -> tuple[Fraction, Fraction]:
     rad = _arb_to_fraction(ball.rad())
     rad = max(rad * 2, Fraction(1, 2**60))
     lo, hi = mid - rad, mid + rad
-    while _sign_at(coeffs, lo) * _sign_at(coeffs, hi) >= 0:
+    while sign_at(coeffs, lo) * sign_at(coeffs, hi) >= 0:
         rad *= 2
         lo, hi = mid - rad, mid + rad
     if lo < 0 < hi:  # sympy's intervals must not contain 0 (never a root here)
-        lo, hi = (lo, Fraction(0)) if _sign_at(coeffs, lo) * _sign_at(coeffs, 0) < 0 \
+        lo, hi = (lo, Fraction(0)) if sign_at(coeffs, lo) * sign_at(coeffs, 0) < 0 \
             else (Fraction(0), hi)
     return lo, hi
 
@@ -146,10 +146,10 @@ def _halve(r: RealRoot, coeffs_of) -> RealRoot:
         return r
     coeffs = coeffs_of(r.value)
     mid = (r.lo + r.hi) / 2
-    s = _sign_at(coeffs, mid)
+    s = sign_at(coeffs, mid)
     if s == 0:
         return RealRoot(r.value, mid, mid)
-    if s * _sign_at(coeffs, r.lo) < 0:
+    if s * sign_at(coeffs, r.lo) < 0:
         return RealRoot(r.value, r.lo, mid)
     return RealRoot(r.value, mid, r.hi)
 

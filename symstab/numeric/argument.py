@@ -81,7 +81,7 @@ class PolynomialPath:
         return u + 1j * v
 
 
-def _axis_parts(coeffs: Sequence) -> tuple[list[Fraction], list[Fraction]]:
+def axis_parts(coeffs: Sequence) -> tuple[list[Fraction], list[Fraction]]:
     """Re and Im of p(iω) as polynomials in ω, lowest degree first (coeffs highest first)."""
     a = [Fraction(c) for c in reversed(coeffs)]
     u, v = [Fraction(0)] * len(a), [Fraction(0)] * len(a)
@@ -93,7 +93,7 @@ def _axis_parts(coeffs: Sequence) -> tuple[list[Fraction], list[Fraction]]:
 
 def imaginary_axis(coeffs: Sequence) -> PolynomialPath:
     """p(iω), ω ∈ [0, ∞), for coefficients highest degree first."""
-    return PolynomialPath(*_axis_parts(coeffs))
+    return PolynomialPath(*axis_parts(coeffs))
 
 
 def shift_poly(coeffs: Sequence, sigma: Fraction) -> list[Fraction]:
@@ -122,7 +122,7 @@ class QuasiAxisPath:
         self.terms = []
         for coeffs, tau in terms:
             coeffs = shift_poly(coeffs, self.sigma) if self.sigma else coeffs
-            pu, pv = _axis_parts(coeffs)
+            pu, pv = axis_parts(coeffs)
             tau = Fraction(tau)
             du = [k * c for k, c in enumerate(pu)][1:] or [Fraction(0)]
             dv = [k * c for k, c in enumerate(pv)][1:] or [Fraction(0)]
@@ -325,7 +325,7 @@ def finitized_axis(coeffs: Sequence) -> FinitizedAxis:
 def finitized_polynomial(coeffs: Sequence) -> PolynomialPath:
     """g(t) = (1 − t)^n p(i t/(1 − t)) expanded in powers of t (exact coefficients):
     the form the paper integrates (ODE (3)); the engine uses :class:`FinitizedAxis`."""
-    au, av = _axis_parts(coeffs)
+    au, av = axis_parts(coeffs)
     n = len(coeffs) - 1
     u, v = [Fraction(0)] * (n + 1), [Fraction(0)] * (n + 1)
     for k in range(n + 1):

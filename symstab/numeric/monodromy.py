@@ -202,7 +202,7 @@ def _dop853(A: Callable, T: float, n: int, rtol: float) -> np.ndarray:
     return sol.y[:, -1].reshape(n, n)
 
 
-def _mp(A_mp: Callable, T, n: int, dps: int):
+def mp_monodromy(A_mp: Callable, T, n: int, dps: int):
     import mpmath
 
     ctx = mpmath.mp  # at dps digits for the whole integration (mpmath's functions read it)
@@ -244,7 +244,7 @@ def monodromy_matrix(A: Callable, T: float, n: int, *, method: str = "collocatio
     if method == "mp":
         if A_mp is None:
             raise ValueError("method 'mp' needs A_mp(ctx, t)")
-        X1, _ = _mp(A_mp, T, n, dps)
-        X2, _ = _mp(A_mp, T, n, dps + 10)
+        X1, _ = mp_monodromy(A_mp, T, n, dps)
+        X2, _ = mp_monodromy(A_mp, T, n, dps + 10)
         return X2, float(np.max(np.abs(X2 - X1)))
     raise ValueError(f"unknown method {method!r}")

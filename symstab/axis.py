@@ -1,0 +1,264 @@
+"""Shared ground of the frequency criteria: exact axis polynomials and certified counts.
+
+p(iω) = u(ω) + i·v(ω) as exact polynomials in ω, their non-negative real roots (exact
+isolation), the certified argument count of a polynomial on the finitized axis, and of
+a retarded quasi-polynomial on the axis with an exact tail past a cut-off frequency.
+Used by :mod:`symstab.frequency` (Mikhailov, interlacing, counts right of a line) and
+:mod:`symstab.loops` (Nyquist, margins).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from fractions import Fraction
+
+import sympy as sp
+
+from .errors import InputError, PrecisionError
+from .exact.realroots import real_roots
+from .limits import check_magnitude
+from .models import Polynomial, QuasiPolynomial, as_fraction
+from .numeric.argument import (
+    Chain,
+    QuasiAxisPath,
+    argument_increment,
+    axis_parts,
+    finitized_axis,
+    imaginary_axis,
+    reversed_axis,
+)
+from .numeric.intervals import backend
+from .parse import as_polynomial
+from .results import (
+    ArgumentCertificate,
+)
+
+__all__ = [
+    "OMEGA", "Values", "numeric_polynomial", "fraction_coefficients", "quasi_fractions",
+    "axis_uv", "integer_poly", "nonnegative_roots", "axis_frequencies", "polynomial_count",
+    "has_exp", "poly_of", "padded_sum", "abs2", "exp_upper", "cut_frequency", "quasi_count",
+    "qpoly", "refined_root", "critical_delay_check",
+]
+
+OMEGA = sp.Symbol("omega", real=True)
+
+
+Values = Mapping[object, object] | None
+
+
+def numeric_polynomial(f: object, var, at: Values, what: str) -> Polynomial:
+    p = as_polynomial(f, var, at=at)
+    if not p.is_numeric:
+        raise InputError(f"{what} needs numeric coefficients; {p} has parameters "
+                         f"{', '.join(map(str, p.params))} (use conditions() or region(), "
+                         "or give values with at=)", value=f)
+    return p
+
+
+def fraction_coefficients(p: Polynomial) -> list[Fraction]:
+    return check_magnitude([as_fraction(c) for c in p.coeffs], "coefficient")
+
+
+def quasi_fractions(q: QuasiPolynomial):
+    """(P0, [(P_j, τ_j), …]) of a numeric quasi-polynomial, as Fractions."""
+    P0 = check_magnitude([as_fraction(c) for c in q.terms[0][1]], "coefficient")
+    return P0, [(check_magnitude([as_fraction(c) for c in cs], "coefficient"),
+                 as_fraction(t)) for t, cs in q.terms[1:]]
+
+
+def axis_uv(p: Polynomial) -> tuple[sp.Poly, sp.Poly]:
+    """u(ω), v(ω) with p(iω) = u + i·v, exact polynomials in ω."""
+    u, v = axis_parts(fraction_coefficients(p))
+    return qpoly(u), qpoly(v)
+
+
+def integer_poly(q: sp.Poly) -> sp.Poly:
+    return q.clear_denoms()[1].set_domain(sp.ZZ) if q.degree() > 0 else q
+
+
+def nonnegative_roots(q: sp.Poly) -> list:
+    if q.is_zero or q.degree() <= 0:
+        return []
+    return [r for r in real_roots(integer_poly(q)) if r.hi >= 0 and bool(r.value >= 0)]
+
+
+def axis_frequencies(p: Polynomial) -> tuple[sp.Expr, ...]:
+    """The exact ω ≥ 0 with p(iω) = 0: the non-negative real roots of gcd(u, v)."""
+    from .numeric.intervals import HAVE_FLINT
+
+    if HAVE_FLINT:  # the common case, gcd = 1, without building sympy polynomials
+        import flint
+
+        a, b = axis_parts(fraction_coefficients(p))
+        def fq(c):
+            return flint.fmpq_poly([flint.fmpq(x.numerator, x.denominator) for x in c])
+        fa, fb = fq(a), fq(b)
+        if not fa.is_zero() and not fb.is_zero() and fa.gcd(fb).degree() == 0:
+            return ()
+    u, v = axis_uv(p)
+    g = u.gcd(v)
+    return tuple(r.value for r in nonnegative_roots(g))
+
+
+def polynomial_count(coeffs: list[Fraction], use_flint) -> ArgumentCertificate:
+    """Certified m for a polynomial (coefficients highest first) on the finitized axis.
+
+    arg p = Σ m_i·arg p_i for the square-free factorisation p = c·Π p_i^(m_i) (exact,
+    over QQ), so each factor is counted separately: a repeated root near the axis is
+    then a simple one, instead of a flat zero of order m that rounding cannot resolve.
+    """
+    x = sp.Dummy("x")
+    poly = sp.Poly([sp.Rational(c.numerator, c.denominator) for c in coeffs], x, domain=sp.QQ)
+    _, factors = poly.sqf_list()
+    if len(factors) == 1 and factors[0][1] == 1:
+        return argument_increment(finitized_axis(coeffs), use_flint=use_flint)
+    certs = [(argument_increment(finitized_axis([as_fraction(c) for c in f.all_coeffs()]),
+                                 use_flint=use_flint), m) for f, m in factors if f.degree() > 0]
+    quarters = sum(m * c.quarters for c, m in certs)
+    return ArgumentCertificate(
+        quarters=quarters, turns=(float(quarters), float(quarters)), exact=True,
+        bits=max(c.bits for c, _ in certs), backend=certs[0][0].backend,
+        pieces=tuple(p for c, _ in certs for p in c.pieces),
+        evaluations=sum(c.evaluations for c, _ in certs))
+
+
+def has_exp(f) -> bool:
+    if isinstance(f, str):
+        return "exp" in f or "e^" in f
+    if isinstance(f, sp.Basic):
+        return f.has(sp.exp) or f.has(sp.E)
+    return False
+
+
+def poly_of(coeffs, var) -> Polynomial:
+    return Polynomial(tuple(sp.Rational(c) for c in coeffs), var)
+
+
+def padded_sum(a: list[Fraction], b: list[Fraction]) -> list[Fraction]:
+    n = max(len(a), len(b))
+    a = [Fraction(0)] * (n - len(a)) + a
+    b = [Fraction(0)] * (n - len(b)) + b
+    out = [x + y for x, y in zip(a, b, strict=True)]
+    while len(out) > 1 and out[0] == 0:
+        out.pop(0)
+    return out
+
+
+def abs2(coeffs: list[Fraction]) -> sp.Poly:
+    """|p(iω)|² as an exact polynomial in ω (coefficients highest first)."""
+    u, v = (qpoly(c) for c in axis_parts(coeffs))
+    return u**2 + v**2
+
+
+def exp_upper(x: Fraction) -> Fraction:
+    """A rational upper bound of e^x (for the cut-off on a shifted line)."""
+    import mpmath
+
+    ctx = mpmath.mp.clone()
+    ctx.dps = 30
+    with ctx.workdps(30):
+        v = ctx.exp(ctx.mpf(x.numerator) / x.denominator)
+    return Fraction(ctx.nstr(v, 25, strip_zeros=False)) * (1 + Fraction(1, 10**18))
+
+
+def cut_frequency(P0: list[Fraction], delayed: list[list[Fraction]],
+                   scales: list[Fraction] | None = None) -> Fraction:
+    """A rational Ω ≥ 1 with Σ_j c_j|P_j(iω)| < |P0(iω)| for every ω ≥ Ω (retarded), the
+    c_j ≥ 0 given by rational upper bounds of their squares ``scales`` (default 1):
+    past the largest positive root of |P0|² − J·Σ_j scale_j|P_j|² (Cauchy–Schwarz:
+    then (Σ c_j|P_j|)² ≤ J Σ c_j²|P_j|² < |P0|²), isolated exactly."""
+    h = abs2(P0)
+    scales = scales or [Fraction(1)] * len(delayed)
+    for p, c in zip(delayed, scales, strict=True):
+        h = h - len(delayed) * sp.Rational(c.numerator, c.denominator) * abs2(p)
+    roots = nonnegative_roots(h)
+    top = max((r.hi for r in roots), default=Fraction(0))
+    import math
+
+    return max(Fraction(1), Fraction(math.ceil(top * 17) + 1, 16))  # a short rational
+
+
+def quasi_count(P0: list[Fraction], delayed: list[tuple[list[Fraction], Fraction]],
+                 use_flint, sigma: Fraction = Fraction(0)):
+    """Certified m = 2Φ/π of g(iω) = f(σ + iω), ω ∈ [0, ∞), f = P0 + Σ_j P_j e^{−λτ_j}:
+    the engine on [0, Ω], then the exact tail: g = P0(σ + iω)(1 + r) with |r| < 1 beyond
+    Ω, so the rest is P0's increment (certified, in μ = 1/ω) minus the principal
+    Arg(1 + r(Ω)).  m = n − 2·(roots with Re λ > σ)."""
+    from .numeric.argument import shift_poly
+
+    P0s = shift_poly(P0, sigma) if sigma else P0
+    shifted = [shift_poly(p, sigma) if sigma else p for p, _ in delayed]
+    scales = [exp_upper(-2 * sigma * t) for _, t in delayed] if sigma else None
+    omega = cut_frequency(P0s, shifted, scales)
+    head = argument_increment(QuasiAxisPath([(P0, 0), *delayed], sigma), 0, omega,
+                              use_flint=use_flint)
+    tail = argument_increment(Chain([(reversed_axis(P0s), 0, 1 / omega, True)]),
+                              use_flint=use_flint)
+    with backend(head.bits, use_flint) as B:  # principal Arg(1 + r), r = Σ P_j e/P0
+        a, b = QuasiAxisPath(delayed, sigma).value(B, omega)
+        c, d = imaginary_axis(P0s).value(B, omega)
+        den = c * c + d * d
+        re, im = 1 + (a * c + b * d) / den, (b * c - a * d) / den
+        assert B.sign(re) > 0
+        lo, hi = B.bounds(B.atan(im / re) * 2 / B.pi())
+    import math
+
+    turns = (math.nextafter(head.turns[0] + tail.turns[0] - hi, -math.inf),
+             math.nextafter(head.turns[1] + tail.turns[1] - lo, math.inf))
+    cert = ArgumentCertificate(quarters=head.quarters + tail.quarters, turns=turns, exact=False,
+                               bits=max(head.bits, tail.bits), backend=head.backend,
+                               pieces=head.pieces + tail.pieces,
+                               evaluations=head.evaluations + tail.evaluations + 1)
+    return cert, omega
+
+
+def qpoly(coeffs: list[Fraction]) -> sp.Poly:
+    """An exact polynomial in ω from coefficients lowest degree first."""
+    return sp.Poly([sp.Rational(x.numerator, x.denominator) for x in reversed(coeffs)], OMEGA,
+                   domain=sp.QQ)
+
+
+def refined_root(poly: sp.Poly, r, ctx):
+    """The root in the isolating interval of r to ctx's precision, by exact bisection
+    (integer sign evaluations: certified, never a non-converging iteration)."""
+    from .exact.realroots import sign_at
+
+    lo, hi = r.lo, r.hi
+    if lo != hi:
+        coeffs = [int(c) for c in integer_poly(poly).sqf_part().all_coeffs()]
+        s_lo = sign_at(coeffs, lo)
+        eps = Fraction(1, 2 ** (ctx.prec + 8)) * max(1, abs(lo))
+        while hi - lo > eps:
+            mid = (lo + hi) / 2
+            s_mid = sign_at(coeffs, mid)
+            if s_mid == 0:
+                lo = hi = mid
+                break
+            if s_mid == s_lo:
+                lo = mid
+            else:
+                hi = mid
+    mid = (lo + hi) / 2
+    return ctx.mpf(mid.numerator) / mid.denominator
+
+
+def critical_delay_check(M, KN, tau) -> None:
+    """With a delay, closed-loop roots on the axis can only sit where |M| = |K N|; if
+    one is there to 45 digits the count is undefined: say so instead of guessing."""
+    import mpmath
+
+    ctx = mpmath.mp.clone()
+    ctx.dps = 60
+    h = abs2(M) - abs2(KN)
+    m_c = [ctx.mpf(c.numerator) / c.denominator for c in M]
+    n_c = [ctx.mpf(c.numerator) / c.denominator for c in KN]
+    t = ctx.mpf(tau.numerator) / tau.denominator
+    for r in nonnegative_roots(h):
+        w = refined_root(h, r, ctx)
+        scale = abs(ctx.polyval(m_c, 1j * w))
+        f = ctx.polyval(m_c, 1j * w) + ctx.polyval(n_c, 1j * w) * ctx.exp(-1j * w * t)
+        if abs(f) < ctx.mpf(10) ** -45 * (1 + scale):
+            raise PrecisionError(
+                f"the closed loop has a root on the imaginary axis at omega = "
+                f"{ctx.nstr(w, 15)} (|f| < 1e-45 there): the delay is critical and the "
+                "Nyquist plot passes through -1", value=r.value)

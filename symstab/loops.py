@@ -1,0 +1,372 @@
+"""Closed loops (P13): Nyquist's criterion and the gain, phase and delay margins.
+
+K·W(λ)·e^{−λτ} in a unit negative-feedback loop, analysed as given (a factor shared by
+N and M is kept and reported); counts by the certified argument engine of
+:mod:`symstab.axis`, exact crossover frequencies, unwrapped phase from the exact
+low-frequency asymptote.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import numpy as np
+import sympy as sp
+
+from .axis import (
+    OMEGA,
+    axis_frequencies,
+    critical_delay_check,
+    nonnegative_roots,
+    padded_sum,
+    poly_of,
+    polynomial_count,
+    qpoly,
+    quasi_count,
+    refined_root,
+)
+from .errors import DegenerateError, InputError, PrecisionError
+from .exact.cauchy import inertia_of_coefficients
+from .limits import check_digits, check_magnitude
+from .models import TransferFunction, as_fraction
+from .numeric.argument import (
+    argument_increment,
+    axis_parts,
+    imaginary_axis,
+)
+from .parse import as_transfer_function, coerce_number
+from .results import (
+    Inertia,
+    Margins,
+    Nyquist,
+    Verdict,
+    verdict_from_inertia,
+)
+
+__all__ = ["nyquist", "margins", "low_frequency_quarters"]
+
+
+def _loop(W, var, gain, delay):
+    """(tf, K, M, K·N, τ) of an open loop K·W·e^{−λτ}, exact (for nyquist and margins)."""
+    tf = as_transfer_function(W, var, delay=delay)
+    K, _ = coerce_number(gain)
+    if not K.is_Rational:
+        raise InputError(f"gain must be a number, got {gain!r}", value=gain)
+    Kf = as_fraction(K)
+    M = check_magnitude([as_fraction(c) for c in tf.den], "denominator coefficient")
+    KN = check_magnitude([Kf * as_fraction(c) for c in tf.num], "coefficient of K N")
+    return tf, K, M, KN, check_magnitude([as_fraction(tf.delay)], "delay")[0]
+
+
+def _delay_count(M: list[Fraction], KN: list[Fraction], tau: Fraction, use_flint):
+    """The closed loop M + K N e^{−λτ} of :func:`nyquist`: see :func:`quasi_count`."""
+    return quasi_count(M, [(KN, tau)], use_flint)
+
+
+def _nyquist_samples(tf: TransferFunction, K, count: int = 1500) -> dict:
+    num = [float(c) for c in tf.num]
+    den = [float(c) for c in tf.den]
+    tau = float(tf.delay)
+    def W(w):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            z = float(K) * np.polyval(num, 1j * w) / np.polyval(den, 1j * w) \
+                * np.exp(-1j * w * tau)
+        z[~np.isfinite(z) | (np.abs(z) > 1e6)] = np.nan
+        return z
+    roots = np.abs(np.roots(den)) if len(den) > 1 else np.array([1.0])
+    lo = max(1e-3 * max(roots.min(initial=1.0), 1e-6), 1e-6)
+    hi = 1e3 * max(roots.max(initial=1.0), 1.0)
+    w = np.logspace(np.log10(lo), np.log10(hi), count)
+    t = np.linspace(0.0, 1.0, count, endpoint=False)
+    wt = t / (1 - t)
+    return {"omega": w, "W": W(w), "t": t, "Wt": W(wt)}
+
+
+def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
+            delay: object = 0, use_flint: bool | None = None) -> Nyquist:
+    """Nyquist's criterion (P13) for K·W(λ)·e^{−λτ} in a unit negative-feedback loop.
+
+    The closed loop is asymptotically stable iff the Nyquist plot encircles −1
+    counter-clockwise k times (ω from −∞ to ∞; k/2 times for ω ≥ 0), k the number of
+    open-loop poles in the right half-plane.  Here: k by exact inertia of M; the
+    closed-loop count Z by the certified argument increment of M + K·N·e^{−λτ} along
+    the imaginary axis (finitized for a polynomial; with an exact tail past Ω for a
+    delay); encirclements = k − Z, the increment of arg(1 + K W e^{−λτ}) =
+    arg(M + K N e^{−λτ}) − arg M along the contour, M's part being exact.
+
+    Parameters
+    ----------
+    W : str, sympy expression, (num, den) pair, python-control or sympy TransferFunction
+        The open loop N/M (coefficient pairs **highest degree first**), proper; an
+        exact delay factor ``exp(-tau s)`` may be part of an expression.
+    var : str or Symbol, optional
+        The Laplace variable when an expression has several symbols.
+    gain : number
+        K (exact; floats are read as the binary rationals they hold).
+    delay : number
+        An extra delay τ ≥ 0: the loop is K·W(λ)·e^{−λτ}, no Padé approximation.
+    use_flint : bool, optional
+        Force or forbid python-flint balls (same answers).
+
+    Returns
+    -------
+    Nyquist
+        ``open_loop_right`` k, ``encirclements``, ``closed_loop_right`` Z, ``verdict``.
+
+    Examples
+    --------
+    >>> r = nyquist("2 exp(-10 s)/(s + 1)")
+    >>> r.open_loop_right, r.encirclements, r.closed_loop_right, r.verdict.name
+    (0, -6, 6, 'UNSTABLE')
+    >>> r = nyquist("(s + 0.5)/((s^2 + 1)(s + 2))")
+    >>> r.open_loop_axis, r.indentation, r.closed_loop_right
+    ((1,), 'right', 0)
+    """
+    tf, K, M, KN, tau = _loop(W, var, gain, delay)
+    x = tf.var
+    hidden = _hidden_modes(tf)
+    den = poly_of(M, x)
+    inertia_m, _ = inertia_of_coefficients(den.coeffs)
+    k = inertia_m.right
+    open_axis = axis_frequencies(den)
+    samples = _nyquist_samples(tf, K)
+    omega_cut = None
+    if tau == 0:
+        CL = padded_sum(M, KN)
+        if len(CL) < len(M):
+            raise DegenerateError(f"the closed loop loses its leading term at K = {K} "
+                                  "(K·N cancels the leading coefficient of M)", value=gain)
+        if len(CL) < 2:
+            raise DegenerateError("the closed loop is a constant", value=W)
+        cl = poly_of(CL, x)
+        cl_axis = axis_frequencies(cl)
+        if cl_axis:
+            inertia, simple = inertia_of_coefficients(cl.coeffs)
+            return Nyquist(tf, K, k, open_axis, None, inertia.right, cl_axis,
+                           verdict_from_inertia(inertia, simple), None, None, samples,
+                           *hidden)
+        cert = polynomial_count(CL, use_flint)
+        m, n = cert.quarters, len(CL) - 1
+    else:
+        if Fraction(M[-1]) + KN[-1] == 0:
+            return Nyquist(tf, K, k, open_axis, None, None, (sp.Integer(0),),
+                           _delay_zero_verdict(), None, None, samples, *hidden)
+        critical_delay_check(M, KN, tau)
+        cert, omega = _delay_count(M, KN, tau, use_flint)
+        omega_cut = sp.Rational(omega.numerator, omega.denominator)
+        n = len(M) - 1
+        m = cert.nearest
+        if cert.margin <= 0 or (n - m) % 2:
+            raise PrecisionError(f"the closed-loop count is not certain (m in {cert.turns})",
+                                 value=cert.turns)
+    Z = (n - m) // 2
+    verdict = Verdict.ASYMPTOTICALLY_STABLE if Z == 0 else Verdict.UNSTABLE
+    return Nyquist(tf, K, k, open_axis, k - Z, Z, (), verdict, cert, omega_cut, samples,
+                   *hidden)
+
+
+def _hidden_modes(tf: TransferFunction) -> tuple[sp.Expr | None, Inertia | None]:
+    """The factor N and M share (monic, exact) and its inertia; (None, None) if coprime.
+
+    The loop is analysed as given: the closed-loop polynomial M + K·N keeps the shared
+    factor, so the verdict is of internal stability, hidden modes included."""
+    x = tf.var
+    g = sp.Poly(list(tf.num), x, domain=sp.QQ).gcd(sp.Poly(list(tf.den), x, domain=sp.QQ))
+    if g.degree() < 1:
+        return None, None
+    inertia, _ = inertia_of_coefficients(tuple(g.monic().all_coeffs()))
+    return g.monic().as_expr(), inertia
+
+
+def _delay_zero_verdict() -> Verdict:
+    raise PrecisionError("the closed loop has the root λ = 0 (M(0) + K N(0) = 0); with a "
+                         "delay the rest of the count is left to the delay module",
+                         value=0)
+
+
+def _lowest_sign(q: sp.Poly) -> int:
+    c = next(c for c in reversed(q.all_coeffs()) if c != 0)
+    return 1 if c > 0 else -1
+
+
+class _Phase:
+    """The continuous phase of P(iω) for ω > 0, P real (coefficients highest first).
+
+    P = A·P0 with A(λ) = i^d·G(−iλ), G = gcd(Re P(iω), Im P(iω)) (the axis roots):
+    A(iω) = i^d·G(ω) has phase dπ/2 + arg sign G(0+) and gains +π at each positive root
+    of G passed (the contour goes round it on the right); P0 has no axis root and its
+    phase is arg P0(0) plus the certified increment of the engine.
+    """
+
+    def __init__(self, coeffs: list[Fraction], use_flint) -> None:
+        self.use_flint = use_flint
+        u, v = axis_parts(coeffs)
+        pu, pv = qpoly(u), qpoly(v)
+        G = pu.gcd(pv) if not (pu.is_zero or pv.is_zero) else (pv if pu.is_zero else pu)
+        d = G.degree()
+        x = sp.Dummy("x")
+        P = sp.Poly([sp.Rational(c.numerator, c.denominator) for c in coeffs], x, domain=sp.QQ)
+        A = sp.Poly(sp.expand(sp.I**d * G.as_expr().subs(OMEGA, -sp.I * x)), x)
+        P0, rem = P.div(A.set_domain(sp.QQ))
+        assert rem.is_zero
+        self.p0 = [as_fraction(c) for c in P0.all_coeffs()]
+        self.start = d + (0 if _lowest_sign(G) > 0 else 2) + (0 if self.p0[-1] > 0 else 2)
+        self.jumps = [(r, m) for f, m in G.sqf_list()[1] for r in nonnegative_roots(f)
+                      if r.lo > 0 or r.value != 0]
+        self.path = imaginary_axis(self.p0)
+
+    def quarters_at(self, w: Fraction) -> float:
+        """φ(w)·2/π (a float; the increment certified to ~1e-15)."""
+        q = float(self.start)
+        for r, m in self.jumps:
+            if r.hi < w:
+                q += 2 * m
+        if len(self.p0) > 1:
+            cert = argument_increment(self.path, 0, w, use_flint=self.use_flint)
+            q += (cert.turns[0] + cert.turns[1]) / 2
+        return q
+
+
+def low_frequency_quarters(num: list[Fraction], den: list[Fraction]) -> int:
+    """The exact low-frequency asymptote of the phase of N(iω)/M(iω), in quarter turns.
+
+    N(iω)/M(iω) ≈ c·(iω)^(z_N − z_M) as ω → 0+, with z the number of roots at the origin
+    and c the ratio of the lowest non-zero coefficients: the phase starts at
+    (z_N − z_M)·90°, plus 180° when c < 0 (MATLAB's and the textbooks' Bode convention:
+    −90° per integrator, +90° per differentiator, +180° for a negative gain).
+
+    Examples
+    --------
+    >>> low_frequency_quarters([Fraction(1)], [Fraction(1), Fraction(1), Fraction(0), Fraction(0)])
+    -2
+    >>> low_frequency_quarters([Fraction(-2)], [Fraction(1), Fraction(1)])
+    2
+    """
+    def split(c: list[Fraction]) -> tuple[int, Fraction]:
+        z = 0
+        while c[len(c) - 1 - z] == 0:
+            z += 1
+        return z, c[len(c) - 1 - z]
+
+    zn, cn = split(num)
+    zm, cm = split(den)
+    return zn - zm + (2 if (cn > 0) != (cm > 0) else 0)
+
+
+def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
+            delay: object = 0, digits: int = 15, use_flint: bool | None = None) -> Margins:
+    """Gain, phase and delay margins of K·W(λ)·e^{−λτ}, every crossover, unwrapped phase.
+
+    Parameters
+    ----------
+    W : str, sympy expression, (num, den) pair, python-control or sympy TransferFunction
+        The open loop (coefficient pairs **highest degree first**).
+    var : str or Symbol, optional
+    gain : number
+        K.
+    delay : number
+        Extra delay τ ≥ 0.
+    digits : int
+        Digits to which crossover frequencies are refined.
+    use_flint : bool, optional
+
+    Returns
+    -------
+    Margins
+        Every gain crossover with its unwrapped phase margin, every phase crossover with
+        its gain margin, the delay margin and whether the closed loop is stable.
+
+    Examples
+    --------
+    >>> m = margins("4 exp(-5 s)/(s + 1)^3")
+    >>> [round(w, 6) for w in m.gain_crossovers], [round(p, 2) for p in m.phase_margins]
+    ([1.232819], [-326.03])
+    >>> m.stable, m.delay_margin
+    (False, None)
+    >>> m = margins("1/(s + 1)^3", gain=4)
+    >>> round(m.gain_margin, 12), m.exact_phase_crossovers
+    (2.0, (sqrt(3),))
+    """
+    import mpmath
+
+    digits = check_digits(digits)
+    tf, K, M, KN, tau = _loop(W, var, gain, delay)
+    if K == 0:
+        raise InputError(f"gain must be a non-zero number, got {gain!r}", value=gain)
+    ctx = mpmath.mp.clone()
+    ctx.dps = digits + 25
+    mu, mv = (qpoly(c) for c in axis_parts(M))
+    nu, nv = (qpoly(c) for c in axis_parts(KN))
+    mabs, nabs = mu**2 + mv**2, nu**2 + nv**2
+    m_c = [ctx.mpf(c.numerator) / c.denominator for c in M]
+    n_c = [ctx.mpf(c.numerator) / c.denominator for c in KN]
+    t = ctx.mpf(tau.numerator) / tau.denominator
+
+    def loop(w):
+        return ctx.polyval(n_c, 1j * w) / ctx.polyval(m_c, 1j * w) * ctx.exp(-1j * w * t)
+
+    # gain crossovers: exact roots of |M|² − |K N|², refined
+    h = mabs - nabs
+    crossings = [r for r in nonnegative_roots(h) if r.hi > 0 and r.value != 0] \
+        if not h.is_zero else []
+    gains_w = [refined_root(h, r, ctx) for r in crossings]
+    phase_n, phase_m = _Phase(KN, use_flint), _Phase(M, use_flint)
+    start = low_frequency_quarters(KN, M)
+    margins_deg = []
+    for w in gains_w:
+        b = Fraction(ctx.nstr(w, digits + 20, strip_zeros=False).replace("mpf", ""))
+        q = (start + (phase_n.quarters_at(b) - phase_n.start)
+             - (phase_m.quarters_at(b) - phase_m.start))
+        phi = q * ctx.pi / 2 - w * t
+        margins_deg.append(float(180 + phi * 180 / ctx.pi))
+    # phase crossovers: K W(iω) real negative
+    if tau == 0:
+        im = nv * mu - nu * mv  # Im(K N · conj M)
+        roots = []
+        if not im.is_zero:  # not where M(iω) = 0 (axis poles) or N(iω) = 0 (W = 0)
+            bad = {r.value for r in nonnegative_roots(im.gcd(mabs * nabs))}
+            roots = [r for r in nonnegative_roots(im)
+                     if r.hi > 0 and r.value != 0 and r.value not in bad]
+        exact_pc, phase_w = [], []
+        for r in roots:
+            w = refined_root(im, r, ctx)
+            z = loop(w)
+            if ctx.re(z) < 0 and ctx.isfinite(abs(z)):
+                exact_pc.append(r.value)
+                phase_w.append(w)
+    else:
+        exact_pc, phase_w = [], _delay_phase_crossovers(loop, mabs, nabs, tau, ctx)
+    gain_margins = [float(1 / abs(loop(w))) for w in phase_w]
+    verdict = nyquist(tf, gain=K, use_flint=use_flint).verdict
+    stable = verdict is Verdict.ASYMPTOTICALLY_STABLE
+    delay_margin = None
+    if stable:
+        candidates = [float(((ctx.mpf(pm) * ctx.pi / 180) % (2 * ctx.pi)) / w)
+                      for pm, w in zip(margins_deg, gains_w, strict=True)]
+        delay_margin = min(candidates) if candidates else float("inf")
+    return Margins(tf, K, tuple(float(w) for w in gains_w), tuple(margins_deg),
+                   tuple(float(w) for w in phase_w), tuple(gain_margins), delay_margin, stable,
+                   tuple(r.value for r in crossings), tuple(exact_pc), digits)
+
+
+def _delay_phase_crossovers(loop, mabs, nabs, tau: Fraction, ctx) -> list:
+    """ω > 0 with K W(iω)e^{−iωτ} real negative, where |K W| ≥ 1e-3 (beyond, gain margins
+    exceed 1000): bracketed on a grid finer than the delay's period, then refined.  Not
+    certified (the phase is transcendental); the docs say so."""
+    small = mabs - 10**6 * nabs
+    top = max((r.hi for r in nonnegative_roots(small)), default=Fraction(1))
+    top = float(max(top, Fraction(1))) * 1.01
+    step = min(np.pi / (16 * float(tau)), top / 4000)
+    grid = np.arange(step, top + step, step)
+    vals = [ctx.im(loop(ctx.mpf(w))) for w in grid]
+    out = []
+    for k in range(len(grid) - 1):
+        (a, fa), (b, fb) = (grid[k], vals[k]), (grid[k + 1], vals[k + 1])
+        if fa == 0 or fa * fb < 0:
+            w = ctx.findroot(lambda x: ctx.im(loop(x)), (ctx.mpf(a), ctx.mpf(b)),
+                             solver="anderson") if fa != 0 else ctx.mpf(a)
+            if ctx.re(loop(w)) < 0:
+                out.append(w)
+    return out
+
+
