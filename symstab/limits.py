@@ -17,7 +17,8 @@ from .errors import InputError
 
 __all__ = [
     "MAX_LENGTH", "MAX_NESTING", "MAX_EXPONENT", "MAX_DEGREE", "MAX_TABLE_DEGREE",
-    "MAX_EPSILON_DEGREE", "MAX_NUMBER_DIGITS", "MAX_NUMBER_BITS", "MIN_DPS", "MAX_DPS",
+    "MAX_EPSILON_DEGREE", "MAX_MARGIN_DEGREE", "MAX_NUMBER_DIGITS", "MAX_NUMBER_BITS",
+    "MIN_DPS", "MAX_DPS",
     "MAX_DIGITS", "MAX_ROOTS", "MAX_GRID_POINTS", "MAX_GRID_SIDE", "MAX_INTERVALS",
     "max_workers", "check_dps", "check_digits", "check_count", "check_positive_real",
     "check_real", "check_workers", "check_magnitude", "MAX_MAGNITUDE_BITS",
@@ -37,6 +38,9 @@ inertia and verdict, :func:`symstab.inertia`, go to MAX_DEGREE)."""
 MAX_EPSILON_DEGREE = 60
 """Degree of a polynomial whose Routh table needs the ε-method (entries are rational
 functions of ε whose size grows with every special row)."""
+MAX_MARGIN_DEGREE = 300
+"""Degree of a polynomial (or matrix) whose stability margin is bracketed by certified
+counts (:func:`symstab.stability_margin`)."""
 MAX_NUMBER_DIGITS = 3_000
 """Decimal digits of a number literal, and its decimal exponent."""
 MAX_NUMBER_BITS = 10_000

@@ -26,7 +26,7 @@ import sympy as sp
 
 from .axis import has_exp
 from .errors import InputError, PrecisionError, VariableError
-from .limits import check_magnitude, check_positive_real
+from .limits import MAX_MARGIN_DEGREE, check_magnitude, check_positive_real
 from .models import Polynomial, QuasiPolynomial, as_fraction
 from .numeric.argument import disc_count, polyval_exact
 from .results import Rendered, Verdict
@@ -96,6 +96,11 @@ class Margin(Rendered):
 
 
 def _fractions(coeffs) -> list[Fraction]:
+    if len(coeffs) - 1 > MAX_MARGIN_DEGREE:
+        raise InputError(f"a stability margin of degree {len(coeffs) - 1} is beyond the "
+                         f"documented limit {MAX_MARGIN_DEGREE} (certified counts on circles "
+                         "and lines of that degree take minutes); symstab.stability decides "
+                         "the verdict exactly", value=len(coeffs) - 1)
     for c in coeffs:
         if not isinstance(c, sp.Rational | int | Fraction):
             raise InputError(f"the dichotomy needs rational coefficients, got {c}", value=c)
@@ -225,6 +230,18 @@ def _dichotomy(count: _Counts, lo: Fraction, hi: Fraction, tol: Fraction, settle
     return lo, hi
 
 
+def square_free(coeffs: list[Fraction]) -> list[Fraction]:
+    """The square-free part of an exact polynomial (highest degree first): the same
+    distinct roots, each simple.
+
+    >>> square_free([Fraction(1), Fraction(4), Fraction(4)])   # (ρ + 2)²
+    [Fraction(1, 1), Fraction(2, 1)]
+    """
+    x = sp.Dummy("x")
+    p = sp.Poly([sp.Rational(c.numerator, c.denominator) for c in coeffs], x, domain=sp.QQ)
+    return [as_fraction(c) for c in p.sqf_part().monic().all_coeffs()]
+
+
 def _discrete(coeffs: list[Fraction], tol: Fraction, use_flint, estimate=None) -> tuple[
         Fraction, Fraction, Verdict, int]:
     """Bracket of max ``|root|`` by dichotomy on certified disc counts; and the verdict."""
@@ -233,11 +250,15 @@ def _discrete(coeffs: list[Fraction], tol: Fraction, use_flint, estimate=None) -
     n = len(coeffs) - 1
     if n <= 0:
         return Fraction(0), Fraction(0), Verdict.ASYMPTOTICALLY_STABLE, 0
-    inside = _Counts(lambda r: disc_count(coeffs, r, use_flint=use_flint)[0])
     verdict = discrete_verdict(coeffs)
     _, on_circle, outside, _ = disc_inertia(coeffs)
     if on_circle and not outside:  # the largest modulus is exactly 1: no dichotomy
         return Fraction(1), Fraction(1), verdict, 0
+    # the dichotomy on the square-free part: the same moduli, and no multiple root for
+    # the certified counts to resolve near the bracket ((s + 2)^5 never settled)
+    coeffs = square_free(coeffs)
+    n = len(coeffs) - 1
+    inside = _Counts(lambda r: disc_count(coeffs, r, use_flint=use_flint)[0])
     hi = 1 + max(abs(c / coeffs[0]) for c in coeffs[1:])  # Cauchy's bound: every |root| < hi
     lo, hi = _dichotomy(inside, Fraction(0), hi, tol, lambda k: k == n, "|ρ|", estimate)
     return lo, hi, verdict, inside.calls

@@ -260,7 +260,21 @@ LIMIT_CALLS = [
     lambda: symstab.routh("s^100 + s + 1"),
     lambda: symstab.routh("(s + 1)^500"),
     lambda: symstab.hurwitz("(s + 1)^500"),
+    lambda: symstab.conditions("s^400 + 1"),
+    lambda: symstab.stability_margin("s^1239 + 1"),
 ]
+
+
+@pytest.mark.parametrize("text", ["(s + 2)^5", "(s + 2)^40", "s^31 + 1", "s^300 + 1",
+                                  "(s^2 + 0.25)^3 (s + 0.3)"])
+def test_margins_of_multiple_and_circle_roots_are_quick_and_right(text):
+    start = time.perf_counter()
+    m = symstab.stability_margin(text)
+    assert time.perf_counter() - start < 10
+    lo, hi = m.bracket
+    want = {"(s + 2)^5": 2, "(s + 2)^40": 2, "s^31 + 1": 1, "s^300 + 1": 1,
+            "(s^2 + 0.25)^3 (s + 0.3)": fractions.Fraction(1, 2)}[text]
+    assert lo <= want <= hi and hi - lo <= 1e-11 * max(1, want)
 
 
 @pytest.mark.parametrize("call", LIMIT_CALLS)
