@@ -25,6 +25,7 @@ from .exact.cauchy import inertia_of_coefficients
 from .limits import (
     MAX_INTERVALS,
     MAX_ROOTS,
+    MAX_ROOTS_DEGREE,
     check_count,
     check_digits,
     check_dps,
@@ -345,6 +346,9 @@ def roots(f: object, var: str | sp.Symbol | None = None, *, count: int = 6,
     q = as_quasi_polynomial(f, var, at=at)
     if not q.is_numeric:
         raise InputError("roots needs numeric delays and coefficients (use at=)", value=q)
+    if q.degree > MAX_ROOTS_DEGREE:
+        raise InputError(f"roots of an equation of degree {q.degree} are beyond the documented "
+                         f"limit {MAX_ROOTS_DEGREE}", value=q.degree)
     terms = [(float(t), [float(c) for c in cs]) for t, cs in q.terms]
     guesses = spectral_roots(terms, N=N)[: 4 * count + 12]
     ctx = mpmath.mp.clone()

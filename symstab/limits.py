@@ -18,7 +18,7 @@ from .errors import InputError
 __all__ = [
     "MAX_LENGTH", "MAX_NESTING", "MAX_EXPONENT", "MAX_DEGREE", "MAX_TABLE_DEGREE",
     "MAX_EPSILON_DEGREE", "MAX_MARGIN_DEGREE", "MAX_NUMBER_DIGITS", "MAX_NUMBER_BITS",
-    "MIN_DPS", "MAX_DPS",
+    "MIN_DPS", "MAX_DPS", "MAX_PERIODIC_DIMENSION", "MAX_ROOTS_DEGREE",
     "MAX_DIGITS", "MAX_ROOTS", "MAX_GRID_POINTS", "MAX_GRID_SIDE", "MAX_INTERVALS",
     "max_workers", "check_dps", "check_digits", "check_count", "check_positive_real",
     "check_real", "check_workers", "check_magnitude", "MAX_MAGNITUDE_BITS",
@@ -38,6 +38,11 @@ inertia and verdict, :func:`symstab.inertia`, go to MAX_DEGREE)."""
 MAX_EPSILON_DEGREE = 60
 """Degree of a polynomial whose Routh table needs the ε-method (entries are rational
 functions of ε whose size grows with every special row)."""
+MAX_PERIODIC_DIMENSION = 32
+"""Dimension n of a periodic system x' = A(t)x (an equation of order n)."""
+MAX_ROOTS_DEGREE = 500
+"""Degree of the polynomial part of an equation whose rightmost roots are listed
+(:func:`symstab.roots`)."""
 MAX_MARGIN_DEGREE = 300
 """Degree of a polynomial (or matrix) whose stability margin is bracketed by certified
 counts (:func:`symstab.stability_margin`)."""

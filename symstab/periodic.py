@@ -23,7 +23,7 @@ import numpy as np
 import sympy as sp
 
 from .errors import InputError, MatrixShapeError, PrecisionError, VariableError
-from .limits import check_dps
+from .limits import MAX_PERIODIC_DIMENSION, check_dps
 from .numeric.argument import disc_count
 from .numeric.monodromy import monodromy_matrix
 from .parse import (
@@ -206,6 +206,13 @@ def symbolic_matrix(A: object, tsym: sp.Symbol, *, var: str | sp.Symbol | None =
     return M, description
 
 
+def _check_dimension(n: int) -> None:
+    if n > MAX_PERIODIC_DIMENSION:
+        raise InputError(f"a periodic system of dimension {n} is beyond the documented limit "
+                         f"{MAX_PERIODIC_DIMENSION} (the monodromy matrix would take minutes)",
+                         value=n)
+
+
 def periodic_system(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
                     var: str | sp.Symbol | None = None,
                     at: dict | None = None) -> PeriodicSystem:
@@ -248,10 +255,12 @@ def periodic_system(A: object, t: str | sp.Symbol | None = None, T: object = Non
             raise InputError(f"A(t) could not be evaluated at t = 0: {exc}") from None
         if A0.ndim != 2 or A0.shape[0] != A0.shape[1]:
             raise MatrixShapeError(f"A(0) must be a square matrix, got shape {A0.shape}")
+        _check_dimension(A0.shape[0])
         check_period(A, Tf)
         return PeriodicSystem(A, A0.shape[0], Tf, period_exact=Te, description="A(t)")
     tsym = as_symbol(t) if t is not None else sp.Symbol("t")
     M, description = symbolic_matrix(A, tsym, var=var, at=at, period=Tf)
+    _check_dimension(M.rows)
     free = sorted((s for s in M.free_symbols if s != tsym), key=str)
     if free:
         raise VariableError(f"A({tsym}) has free parameters {', '.join(map(str, free))}: "

@@ -262,6 +262,8 @@ LIMIT_CALLS = [
     lambda: symstab.hurwitz("(s + 1)^500"),
     lambda: symstab.conditions("s^400 + 1"),
     lambda: symstab.stability_margin("s^1239 + 1"),
+    lambda: symstab.roots("s^1010 + 1"),
+    lambda: symstab.floquet("s^100 + s + 1", "t", "pi"),
 ]
 
 

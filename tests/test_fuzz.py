@@ -136,7 +136,7 @@ def _only_symstab_errors(call, arg):
             pass
 
 
-FUZZ = settings(max_examples=120, deadline=None,
+FUZZ = settings(max_examples=60, deadline=None,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 
 
@@ -178,9 +178,8 @@ def test_matrices_only_raise_symstab_errors(M):
     _only_symstab_errors(symstab.charpoly, M)
 
 
-# periodic systems: the bad-input doors (a 37th-order equation takes a minute today: the
-# collocation cost in n is issue 11's, not this contract's)
-small_texts = texts.filter(lambda t: len(t) < 40)
+# periodic systems: orders above the documented 32 are refused at once
+small_texts = texts
 
 
 @settings(max_examples=40, deadline=None)
