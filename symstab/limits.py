@@ -28,9 +28,9 @@ MAX_LENGTH = 100_000
 """Characters in one input string."""
 MAX_NESTING = 64
 """Nested parentheses, function calls and powers in one string."""
-MAX_EXPONENT = 5_000
+MAX_EXPONENT = 2_000
 """The largest k of a numeric exponent ``s^k`` (in absolute value)."""
-MAX_DEGREE = 5_000
+MAX_DEGREE = 2_000
 """Degree (in all symbols together) of a parsed expression and of a polynomial."""
 MAX_TABLE_DEGREE = 300
 """Degree of a polynomial whose full Routh table or Hurwitz matrix is built (the exact

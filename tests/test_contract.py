@@ -326,3 +326,13 @@ def test_exact_integers_beyond_4300_digits_render(capsys):
         json.dumps(result.to_dict(), allow_nan=False)
     minors = symstab.hurwitz(c).to_dict()["minors"]
     assert any(isinstance(m, dict) and len(m["exact"]) > 4300 for m in minors)
+
+
+def test_tiny_roots_are_isolated_without_hanging():
+    # |M|^2 - |K N|^2 has a cluster of roots near 0 (a triple pole and K ~ 1e-139): the
+    # isolating interval once grew from a 2^-60 floor, took in -r as well and never
+    # showed a sign change (found by the fuzz suite)
+    start = time.perf_counter()
+    m = symstab.margins(([9.264096231363615e-139], [0, 464, 418, -378, -44799, 0, 0.0, 0]))
+    assert time.perf_counter() - start < 5
+    assert len(m.gain_crossovers) == 1 and 0 < m.gain_crossovers[0] < 1e-40

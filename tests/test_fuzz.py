@@ -231,7 +231,7 @@ def test_cli_exits_zero_or_two_with_one_line(command, text, options, tmp_path_fa
 @pytest.mark.slow
 @pytest.mark.parametrize("argv", [
     ["stability", "9" * 4000 + " s + 1"],
-    ["stability", "(s+1)^4000"],
+    ["stability", "(s+1)^1500"],
     ["chart", "s^2 + a s + b", "--p1", "a:0:1:4000", "--p2", "b:0:1:4000"],
     ["routh", "(s + 1)^300"],
     ["delay", "s + exp(-s)", "--roots", "1000", "--dps", "1000"],

@@ -41,13 +41,16 @@ def sign_at(coeffs: list[int], x: Fraction) -> int:
 
 
 def _interval_from_ball(ball, coeffs: list[int]) -> tuple[Fraction, Fraction]:
+    """The real projection of flint's isolating ball of a simple real root of a
+    square-free factor: it holds exactly that root, so the signs at its ends differ.
+
+    (The ball is never widened: an absolute floor of 2^-60 and doubling until the signs
+    differed looped forever when the ball took in the neighbour −r of a tiny root r.)"""
     mid = _arb_to_fraction(ball.mid())
     rad = _arb_to_fraction(ball.rad())
-    rad = max(rad * 2, Fraction(1, 2**60))
     lo, hi = mid - rad, mid + rad
-    while sign_at(coeffs, lo) * sign_at(coeffs, hi) >= 0:
-        rad *= 2
-        lo, hi = mid - rad, mid + rad
+    if rad == 0 or sign_at(coeffs, lo) * sign_at(coeffs, hi) >= 0:
+        raise ArithmeticError("flint ball does not isolate the root")  # caught: sympy path
     if lo < 0 < hi:  # sympy's intervals must not contain 0 (never a root here)
         lo, hi = (lo, Fraction(0)) if sign_at(coeffs, lo) * sign_at(coeffs, 0) < 0 \
             else (Fraction(0), hi)
@@ -169,7 +172,10 @@ def real_roots(poly: sp.Poly) -> list[RealRoot]:
     if poly.degree() <= 0:
         return []
     poly = poly.sqf_part()
-    roots = _flint_roots(poly) if HAVE_FLINT else _sympy_roots(poly)
+    try:
+        roots = _flint_roots(poly) if HAVE_FLINT else _sympy_roots(poly)
+    except ArithmeticError:  # a ball that does not isolate: sympy's exact isolation
+        roots = _sympy_roots(poly)
 
     def coeffs_of(value: sp.Expr) -> list[int]:
         if isinstance(value, sp.CRootOf):
