@@ -64,7 +64,8 @@ def _raw_samples(p: Polynomial, omega_max: float | None, count: int = 800):
         omega_max = 1.2 * (1 + max(abs(c / coeffs[0]) for c in coeffs[1:]))
         omega_max = min(omega_max, 1e6)
     w = np.linspace(0.0, omega_max, count)
-    return w, np.polyval(coeffs, 1j * w)
+    with np.errstate(all="ignore"):  # drawing data: an overflow is an off-scale point
+        return w, np.polyval(coeffs, 1j * w)
 
 
 def _ode_turns(p: Polynomial, dps: int) -> tuple[float, float]:
