@@ -115,6 +115,18 @@ def check_count(count: object, name: str, limit: int, low: int = 1) -> int:
     return c
 
 
+def _real_value(x: object, name: str) -> float:
+    """x as a float (±inf beyond double range), or InputError when it is not real."""
+    if isinstance(x, sp.Basic) and x.is_number and x.is_extended_real:
+        x = float(x)
+    if isinstance(x, bool) or not isinstance(x, Real):
+        raise InputError(f"{name} must be a real number, got {x!r}", value=x)
+    try:
+        return float(x)
+    except (OverflowError, ValueError):
+        return math.inf
+
+
 def check_positive_real(x: object, name: str, limit: float = math.inf,
                         allow_zero: bool = False) -> float:
     """A finite real number > 0 (or ≥ 0), at most ``limit``.
@@ -122,14 +134,7 @@ def check_positive_real(x: object, name: str, limit: float = math.inf,
     >>> check_positive_real(14, "tau_max", 1e4)
     14.0
     """
-    if isinstance(x, sp.Basic) and x.is_number and x.is_extended_real:
-        x = float(x)
-    if isinstance(x, bool) or not isinstance(x, Real):
-        raise InputError(f"{name} must be a real number, got {x!r}", value=x)
-    try:
-        v = float(x)
-    except (OverflowError, ValueError):
-        v = math.inf
+    v = _real_value(x, name)
     if not math.isfinite(v) or v < 0 or (v == 0 and not allow_zero):
         need = ">= 0" if allow_zero else "> 0"
         raise InputError(f"{name} must be a finite number {need}, got {x!r}", value=x)
@@ -145,14 +150,7 @@ def check_real(x: object, name: str) -> float:
     >>> check_real(-0.5, "region")
     -0.5
     """
-    if isinstance(x, sp.Basic) and x.is_number and x.is_extended_real:
-        x = float(x)
-    if isinstance(x, bool) or not isinstance(x, Real):
-        raise InputError(f"{name} must be a real number, got {x!r}", value=x)
-    try:
-        v = float(x)
-    except (OverflowError, ValueError):
-        v = math.inf
+    v = _real_value(x, name)
     if not math.isfinite(v):
         raise InputError(f"{name} must be finite, got {x!r}", value=x)
     return v
