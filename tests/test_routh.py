@@ -6,7 +6,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import symstab
-from symstab.exact.routh import _field_routh, ff_rows
+from symstab.exact.minors import ff_rows
+from symstab.exact.routh import _field_routh
 
 s, K, eps = sp.Symbol("s"), sp.Symbol("K"), sp.Symbol("epsilon", positive=True)
 V = symstab.Verdict

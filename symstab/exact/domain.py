@@ -16,6 +16,7 @@ from sympy.core.basic import _args_sortkey
 from sympy.polys.domains import Domain
 
 from ..models import Polynomial
+from .balls import HAVE_FLINT
 
 __all__ = ["IntegralCoefficients", "integral_coefficients", "limit_sign", "ring_factors",
            "simplified", "fast_ring", "FACTOR_TERMS"]
@@ -205,11 +206,38 @@ class _FlintPolyRing:
         return ring.from_dict({m: ring.domain(int(c)) for m, c in x.to_dict().items()})
 
 
+class _FlintUniRing(_FlintPolyRing):
+    """ZZ[K] in one parameter as python-flint ``fmpz_poly`` (dense; its products and
+    exact divisions are several times faster than ``fmpz_mpoly``'s in one variable)."""
+
+    def __init__(self, ring: Domain) -> None:
+        import flint
+
+        self.sympy_ring = ring
+        self.fmpz_poly = flint.fmpz_poly
+        self.zero = flint.fmpz_poly([])
+        self.one = flint.fmpz_poly([1])
+
+    def exquo(self, a, b):
+        return a / b  # flint raises DomainError if the division is not exact
+
+    def convert(self, x):
+        if not x:
+            return self.zero
+        coeffs = [0] * (x.degree() + 1)
+        for (k,), c in x.items():
+            coeffs[k] = int(c)
+        return self.fmpz_poly(coeffs)
+
+    def back(self, x):
+        ring = self.sympy_ring.ring
+        zz = ring.domain
+        return ring.from_dict({(k,): zz(int(c)) for k, c in enumerate(x.coeffs()) if c})
+
+
 def fast_ring(ring: Domain):
     """(arithmetic ring, to-fast, from-fast) for fraction-free tables over ``ring``."""
-    from .balls import HAVE_FLINT
-
     if HAVE_FLINT and ring.is_PolynomialRing and ring.domain.is_ZZ:
-        fr = _FlintPolyRing(ring)
+        fr = _FlintUniRing(ring) if len(ring.symbols) == 1 else _FlintPolyRing(ring)
         return fr, fr.convert, fr.back
     return ring, (lambda x: x), (lambda x: x)

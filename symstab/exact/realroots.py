@@ -10,6 +10,7 @@ sympy's own isolation is used (same answers, slower on large coefficients).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -40,21 +41,78 @@ def sign_at(coeffs: list[int], x: Fraction) -> int:
     return (acc > 0) - (acc < 0)
 
 
-def _interval_from_ball(ball, coeffs: list[int]) -> tuple[Fraction, Fraction]:
+def _interval_from_ball(ball, f) -> tuple[Fraction, Fraction]:
     """The real projection of flint's isolating ball of a simple real root of a
     square-free factor: it holds exactly that root, so the signs at its ends differ.
 
     (The ball is never widened: an absolute floor of 2^-60 and doubling until the signs
     differed looped forever when the ball took in the neighbour −r of a tiny root r.)"""
+    import flint
+
+    def sign(x: Fraction) -> int:  # exact, in flint (the ends carry flint's precision)
+        v = f(flint.fmpq(x.numerator, x.denominator))
+        return (v > 0) - (v < 0)
+
     mid = _arb_to_fraction(ball.mid())
     rad = _arb_to_fraction(ball.rad())
     lo, hi = mid - rad, mid + rad
-    if rad == 0 or sign_at(coeffs, lo) * sign_at(coeffs, hi) >= 0:
+    if rad == 0 or sign(lo) * sign(hi) >= 0:
         raise ArithmeticError("flint ball does not isolate the root")  # caught: sympy path
     if lo < 0 < hi:  # sympy's intervals must not contain 0 (never a root here)
-        lo, hi = (lo, Fraction(0)) if sign_at(coeffs, lo) * sign_at(coeffs, 0) < 0 \
-            else (Fraction(0), hi)
+        lo, hi = (lo, Fraction(0)) if sign(lo) * sign(Fraction(0)) < 0 else (Fraction(0), hi)
     return lo, hi
+
+
+def simplest_between(x: Fraction | None, y: Fraction | None) -> Fraction:
+    """The dyadic rational of fewest bits in the open interval (x, y) (None: ±∞); 0 when
+    the interval contains it.
+
+    Examples
+    --------
+    >>> simplest_between(Fraction(1, 3), Fraction(2, 5))
+    Fraction(3, 8)
+    >>> simplest_between(None, Fraction(-5, 2)), simplest_between(Fraction(-1), Fraction(7))
+    (Fraction(-3, 1), Fraction(0, 1))
+    """
+    if (x is None or x < 0) and (y is None or y > 0):
+        return Fraction(0)
+    if x is None:
+        return Fraction(math.ceil(y) - 1)
+    if y is None:
+        return Fraction(math.floor(x) + 1)
+    if not x < y:
+        raise ValueError("empty interval")
+    k = max(0, (y - x).denominator.bit_length() - (y - x).numerator.bit_length() - 1)
+    while True:
+        j = math.floor(x * 2**k) + 1
+        if Fraction(j, 2**k) < y:
+            return Fraction(j, 2**k)
+        k += 1
+
+
+def _coarsened(intervals: list[tuple[Fraction, Fraction]],
+               coeffs: list[int]) -> list[tuple[Fraction, Fraction]]:
+    """Isolating intervals of *all* real roots of a square-free polynomial (ascending,
+    disjoint), widened to the dyadics of fewest bits inside the gaps between them.
+
+    flint's balls carry its working precision (thousands of bits for a degree-80
+    factor with large coefficients); every later step — sympy's Möbius transform of
+    the factor, sign evaluations, sample points of regions — costs in those bits.  A
+    widened interval still holds exactly one root: it lies inside the gaps, and every
+    real root is in one of the given intervals.  Each end is checked (non-zero sign,
+    a sign change); on any failure the given intervals are returned."""
+    m = len(intervals)
+    if m == 0:
+        return intervals
+    seps = [simplest_between(intervals[i][1], intervals[i + 1][0]) for i in range(m - 1)]
+    out = []
+    for i, (lo, hi) in enumerate(intervals):
+        left = simplest_between(seps[i - 1] if i else None, lo) if lo != hi else lo
+        right = simplest_between(hi, seps[i] if i < m - 1 else None) if lo != hi else hi
+        if lo != hi and (left < 0 < right or sign_at(coeffs, left) * sign_at(coeffs, right) >= 0):
+            return intervals
+        out.append((left, right))
+    return out
 
 
 def _arb_to_fraction(x) -> Fraction:
@@ -63,18 +121,50 @@ def _arb_to_fraction(x) -> Fraction:
     return Fraction(man * 2**exp) if exp >= 0 else Fraction(man, 2**-exp)
 
 
+def _transformed(coeffs: list[int], a: int, b: int, c: int, d: int) -> list:
+    """(c x + d)^n f((a x + b)/(c x + d)) as a dense ZZ list, highest degree first —
+    sympy's ``dup_transform``, computed by python-flint (its pure-Python loop cost
+    70 ms per root at degree 80)."""
+    import flint
+
+    p, q = flint.fmpz_poly([b, a]), flint.fmpz_poly([d, c])
+    n = len(coeffs) - 1
+    h = flint.fmpz_poly([coeffs[0]])
+    qk = flint.fmpz_poly([1])
+    for coeff in coeffs[1:]:
+        qk *= q
+        h = h * p + qk * coeff
+    zz = sp.ZZ
+    out = [zz(int(v)) for v in h.coeffs()][::-1]
+    while out and not out[0]:
+        out.pop(0)
+    assert len(out) <= n + 1
+    return out
+
+
+def _real_interval(lo: Fraction, hi: Fraction, coeffs: list[int]):
+    """sympy's ``RealInterval`` for (lo, hi), built as its ``__init__`` does but with
+    the Möbius transform from :func:`_transformed`."""
+    from sympy.polys.rootisolation import RealInterval
+
+    neg = lo < 0
+    if neg:  # f(−x) on (−hi, −lo), as sympy's dup_mirror
+        n = len(coeffs) - 1
+        coeffs = [c if (n - k) % 2 == 0 else -c for k, c in enumerate(coeffs)]
+        lo, hi = -hi, -lo
+    a, c, b, d = lo.numerator, lo.denominator, hi.numerator, hi.denominator
+    zz = sp.ZZ
+    return RealInterval((zz(a), zz(b), zz(c), zz(d), neg), _transformed(coeffs, a, b, c, d),
+                        zz)
+
+
 def _inject(root: sp.Expr, intervals: list[tuple[Fraction, Fraction]]) -> None:
     from sympy.polys import rootoftools
-    from sympy.polys.rootisolation import RealInterval
 
     if not isinstance(root, sp.CRootOf) or root.poly in rootoftools._reals_cache:
         return
-    dom = sp.ZZ
-    f = root.poly.rep.to_list()
-    QQ = sp.QQ
-    rootoftools._reals_cache[root.poly] = [
-        RealInterval((QQ(lo.numerator, lo.denominator), QQ(hi.numerator, hi.denominator)),
-                     f, dom) for lo, hi in intervals]
+    f = [int(c) for c in root.poly.rep.to_list()]
+    rootoftools._reals_cache[root.poly] = [_real_interval(lo, hi, f) for lo, hi in intervals]
 
 
 def _crootof(expr: sp.Expr, x: sp.Symbol, index: int) -> sp.Expr:
@@ -103,7 +193,8 @@ def _flint_roots(poly: sp.Poly) -> list[RealRoot]:
             out.append(RealRoot(sp.Rational(r.numerator, r.denominator), r, r))
             continue
         balls = [r for r, _ in f.complex_roots() if r.imag == 0]
-        intervals = sorted(_interval_from_ball(b.real, coeffs) for b in balls)
+        intervals = _coarsened(sorted(_interval_from_ball(b.real, f) for b in balls),
+                               coeffs)
         expr = sp.Add(*[c * x ** (len(coeffs) - 1 - k) for k, c in enumerate(coeffs)])
         quadratic = (sorted((r for r in sp.roots(expr, x) if r.is_real), key=sp.N)
                      if len(coeffs) == 3 else [])

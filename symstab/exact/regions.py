@@ -21,9 +21,10 @@ import sympy as sp
 from ..errors import InputError
 from ..limits import MAX_TABLE_DEGREE
 from ..models import Polynomial
-from ..results import Conditions
-from .cauchy import inertia_of_coefficients
+from ..results import Conditions, Verdict
+from .cauchy import inertia_of_coefficients, verdict_of
 from .domain import integral_coefficients, simplified
+from .minors import last_minor, ring_minors
 from .realroots import gaps, real_roots
 
 __all__ = ["lienard_chipart", "region_1d", "real_roots_of", "boundary_polynomials"]
@@ -35,8 +36,6 @@ def lienard_chipart(p: Polynomial, minors: list | None = None) -> Conditions:
     ``minors``: Δ1..Δn of ``p.domain_coeffs`` in ``p.domain`` when the caller already has
     them (a regular symbolic Routh table); used when that ring is already integral.
     """
-    from .hurwitz import ring_minors
-
     if p.degree > MAX_TABLE_DEGREE:
         raise InputError(f"Liénard–Chipart conditions of degree {p.degree} are beyond the "
                          f"documented limit {MAX_TABLE_DEGREE} (they are Hurwitz minors); "
@@ -98,8 +97,6 @@ def real_roots_of(f: sp.Expr, x: sp.Symbol) -> list[sp.Expr]:
 
 def boundary_polynomials(p: Polynomial) -> dict[str, sp.Expr]:
     """a_0, a_n and Δ_{n−1} of p as polynomials in its parameters (denominators cleared)."""
-    from .hurwitz import ring_minors
-
     if p.degree > MAX_TABLE_DEGREE:
         raise InputError(f"Liénard–Chipart conditions of degree {p.degree} are beyond the "
                          f"documented limit {MAX_TABLE_DEGREE} (they are Hurwitz minors); "
@@ -107,8 +104,7 @@ def boundary_polynomials(p: Polynomial) -> dict[str, sp.Expr]:
                          "exactly without them", value=p)
     ic = integral_coefficients(p)
     ring = ic.ring
-    n = p.degree
-    delta = ring.one if n == 1 else ring_minors(ic.coeffs, ring)[n - 2]
+    delta = last_minor(ic.coeffs, ring)
     to = ring.to_sympy
     return {"a0": to(ic.coeffs[-1]), "delta": to(delta), "an": to(ic.coeffs[0])}
 
@@ -129,9 +125,6 @@ def region_1d(p: Polynomial, param: sp.Symbol) -> sp.Set:
         raise InputError(f"region in {param} needs the other parameters fixed ({names}); "
                          "give them with at=", value=p)
     if param not in p.params:
-        from ..results import Verdict
-        from .cauchy import verdict_of
-
         stable = verdict_of(p) is Verdict.ASYMPTOTICALLY_STABLE
         return sp.S.Reals if stable else sp.S.EmptySet
     bounds = boundary_polynomials(p)

@@ -27,47 +27,12 @@ from ..models import Polynomial
 from ..results import Inertia, RouthEvent, RouthTable, verdict_from_inertia
 from .cauchy import symmetric_split
 from .domain import FACTOR_TERMS, expr_of, fast_ring, limit_sign, ring_factors
+from .minors import ff_rows, ring_minors, split_parity
+from .regions import lienard_chipart, real_roots_of
 
-__all__ = ["routh_table", "ff_rows"]
+__all__ = ["routh_table"]
 
 EPSILON = sp.Symbol("epsilon", positive=True)
-
-
-def _split(coeffs) -> tuple[list, list]:
-    even, odd = list(coeffs[0::2]), list(coeffs[1::2])
-    return even, odd
-
-
-def ff_rows(coeffs, ring: Domain) -> tuple[list[list], bool]:
-    """Fraction-free Routh rows over ``ring``; stops at the first zero pivot.
-
-    Returns the rows computed and whether the table is regular (every pivot non-zero).
-
-    Examples
-    --------
-    >>> rows, regular = ff_rows([sp.ZZ(1), sp.ZZ(3), sp.ZZ(3), sp.ZZ(2)], sp.ZZ)
-    >>> [r[0] for r in rows], regular
-    ([1, 3, 7, 14], True)
-    """
-    n = len(coeffs) - 1
-    rows = list(_split(coeffs))
-    zero = ring.zero
-    if ring.is_zero(rows[1][0]) if rows[1] else True:
-        return rows[:1], False
-    for i in range(1, n):
-        prev, cur = rows[i - 1], rows[i]
-        d = rows[i - 2][0] if i >= 3 else ring.one
-        width = (n - i - 1) // 2 + 1
-        nxt = []
-        for j in range(width):
-            a = prev[j + 1] if j + 1 < len(prev) else zero
-            b = cur[j + 1] if j + 1 < len(cur) else zero
-            value = cur[0] * a - prev[0] * b
-            nxt.append(ring.exquo(value, d) if i >= 3 else value)
-        rows.append(nxt)
-        if ring.is_zero(nxt[0]):
-            return rows, False
-    return rows, True
 
 
 @dataclass
@@ -80,7 +45,7 @@ class _FieldTable:
 def _field_routh(coeffs, field: Domain, var: sp.Symbol) -> _FieldTable:
     n = len(coeffs) - 1
     domain = field
-    rows = list(_split(coeffs))
+    rows = list(split_parity(coeffs))
     events: list[RouthEvent] = []
     for i in range(1, n + 1):
         cur, prev = rows[i], rows[i - 1]
@@ -187,9 +152,6 @@ def routh_table(p: Polynomial) -> RouthTable:
 
 
 def _symbolic_table(p: Polynomial, table, ff, events=(), eps=None) -> RouthTable:
-    from .hurwitz import ring_minors
-    from .regions import lienard_chipart, real_roots_of
-
     ring = p.domain
     pivots = [r[0] for r in ff[1:-1]] if ff is not None else \
         ring_minors(p.domain_coeffs, ring)[:-1]

@@ -1,0 +1,75 @@
+"""Fast paths agree with the slow, well-tested ones (issue 11): every speed-up keeps the
+answer exact."""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import pytest
+import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from symstab.exact.balls import HAVE_FLINT
+from symstab.exact.minors import INTERPOLATE_FROM, last_minor, ring_minors
+from symstab.exact.realroots import real_roots, simplest_between
+
+K = sp.Symbol("K")
+R = sp.ZZ[K]
+needs_flint = pytest.mark.skipif(not HAVE_FLINT, reason="python-flint fast path")
+
+
+@needs_flint
+@settings(max_examples=40, deadline=None)
+@given(st.integers(INTERPOLATE_FROM, 30), st.data())
+def test_last_minor_interpolated_equals_table(n, data):
+    """Δ_{n−1} from resultants and interpolation = the fraction-free table's pivot,
+    including coefficients of several degrees in K and a zero leading entry at some K."""
+    coeff = st.builds(lambda a, b, c: R(a) + b * R.gens[0] + c * R.gens[0] ** 2,
+                      st.integers(-9, 9), st.integers(-2, 2), st.integers(-1, 1))
+    coeffs = data.draw(st.lists(coeff, min_size=n + 1, max_size=n + 1))
+    if not coeffs[0]:
+        coeffs[0] = R(1)
+    assert last_minor(coeffs, R) == ring_minors(coeffs, R)[n - 2]
+
+
+@needs_flint
+def test_last_minor_region_boundary():
+    s = sp.Symbol("s")
+    p = sp.Poly(sp.expand(sp.prod([s + i for i in range(1, 25)]) + K), s)
+    coeffs = [R(sp.Poly(c, K).as_expr()) for c in p.all_coeffs()]
+    assert last_minor(coeffs, R) == ring_minors(coeffs, R)[-2]
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.fractions(), st.fractions(min_value=Fraction(1, 10**6), max_value=100))
+def test_simplest_between(x, w):
+    y = x + w
+    d = simplest_between(x, y)
+    assert x < d < y
+    assert d.denominator & (d.denominator - 1) == 0  # dyadic
+    # fewest bits: no dyadic with a smaller denominator lies strictly inside
+    if d.denominator > 1:
+        half = d.denominator // 2
+        import math
+        assert math.floor(x * half) + 1 >= y * half
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.integers(-30, 30), min_size=2, max_size=9))
+def test_real_roots_isolate(coeffs):
+    """Every real root lies in exactly one (coarsened) interval, intervals disjoint."""
+    x = sp.Symbol("x")
+    if coeffs[0] == 0:
+        coeffs[0] = 1
+    poly = sp.Poly(coeffs, x, domain=sp.ZZ)
+    roots = real_roots(poly)
+    truth = sp.Poly(poly, x).real_roots(multiple=True)
+    distinct = sorted(set(truth), key=lambda r: sp.N(r, 50))
+    assert len(roots) == len(distinct)
+    for a, b in zip(roots, roots[1:]):
+        assert a.hi < b.lo
+    for r, t in zip(roots, distinct):
+        assert sp.Rational(r.lo.numerator, r.lo.denominator) <= t <= \
+            sp.Rational(r.hi.numerator, r.hi.denominator)
+        assert r.value == t or sp.N(r.value - t, 50) == 0
