@@ -3,19 +3,35 @@
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from fractions import Fraction
 from typing import Literal
 
 import sympy as sp
 
 from .errors import InputError, VariableError
+from .exact.balls import HAVE_FLINT
 from .exact.cauchy import inertia_of_coefficients
-from .exact.charpoly import charpoly_coefficients, matrix_verdict
+from .exact.charpoly import (
+    charpoly_coefficients,
+    charpoly_domain,
+    matrix_verdict,
+    rational_charpoly,
+)
 from .exact.hurwitz import hurwitz_table
+from .exact.region2d import region_2d
 from .exact.regions import lienard_chipart, region_1d
 from .exact.routh import routh_table
 from .models import Polynomial
-from .parse import as_matrix, as_polynomial, as_symbol
-from .results import Conditions, HurwitzMatrix, Inertia, Region2D, RouthTable, Verdict
+from .parse import as_matrix, as_polynomial, as_symbol, rational_rows, substitute
+from .results import (
+    Conditions,
+    HurwitzMatrix,
+    Inertia,
+    Region2D,
+    RouthTable,
+    Verdict,
+    verdict_from_inertia,
+)
 
 __all__ = ["charpoly", "routh", "hurwitz", "inertia", "stability", "conditions", "region"]
 
@@ -55,10 +71,17 @@ def charpoly(A: object, var: str | sp.Symbol = "lambda") -> sp.Poly:
     Berkowitz's division-free algorithm over the entries' domain: O(n^4) ring
     operations, exact, no expression swell for symbolic entries.
     """
-    M, _ = as_matrix(A)
     v = as_symbol(var)
-    coeffs, _dm = charpoly_coefficients(M)
-    return sp.Poly(coeffs, v)
+    rows = rational_rows(A) if HAVE_FLINT else None
+    if rows is not None:  # plain numbers: straight to flint, no sympy object per entry
+        coeffs, integral = rational_charpoly(rows)
+        if integral:
+            return sp.Poly.from_list([sp.ZZ(c) for c in coeffs], v, domain=sp.ZZ)
+        return sp.Poly.from_list([sp.QQ(c.numerator, c.denominator) for c in map(Fraction, coeffs)],
+                                 v, domain=sp.QQ)
+    M, _ = as_matrix(A)
+    coeffs, dm = charpoly_domain(M)
+    return sp.Poly.from_list(coeffs, v, domain=dm.domain)
 
 
 def routh(p: object, var: str | sp.Symbol | None = None, *, at: Values = None) -> RouthTable:
@@ -192,8 +215,6 @@ def stability(system: object, var: str | sp.Symbol | None = None, *, at: Values 
     if is_matrix(system):
         M, floats = as_matrix(system)
         if at:
-            from .parse import substitute
-
             M = M.applyfunc(lambda e: substitute(e, at)[0])
         coeffs, _ = charpoly_coefficients(M)
         p = as_polynomial(coeffs, "lambda")
@@ -205,8 +226,6 @@ def stability(system: object, var: str | sp.Symbol | None = None, *, at: Values 
     if p.params:
         return conditions(p)
     inert, simple = inertia_of_coefficients(p.coeffs)
-    from .results import verdict_from_inertia
-
     return verdict_from_inertia(inert, simple)
 
 
@@ -296,7 +315,5 @@ def region(p: object, var: str | sp.Symbol | None = None,
     if len(resolved) == 1:
         return region_1d(poly, resolved[0])
     if len(resolved) == 2:
-        from .exact.region2d import region_2d
-
         return region_2d(poly, resolved, bounds)
     raise InputError("region takes one or two parameters", value=param)

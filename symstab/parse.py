@@ -7,8 +7,10 @@ exactly or refused; sympy expressions are vetted.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable, Mapping, Sequence
 from decimal import Decimal
+from fractions import Fraction
 from numbers import Complex, Integral, Real
 from numbers import Rational as _RationalNumber
 
@@ -27,7 +29,8 @@ from .grammar import Parsed, fraction_as_typed, is_name, parse_expr, symbol
 from .limits import MAX_DEGREE, MAX_NUMBER_BITS, MAX_NUMBER_DIGITS
 from .models import Polynomial, QuasiPolynomial, TransferFunction
 
-__all__ = ["parse_expr", "as_polynomial", "as_expr", "as_symbol", "as_matrix", "coerce_number",
+__all__ = ["parse_expr", "as_polynomial", "as_expr", "as_symbol", "as_matrix", "rational_rows",
+           "coerce_number",
            "Parsed", "as_transfer_function", "as_quasi_polynomial", "quasi_from_matrices",
            "quasi_from_form2", "irrational_constant", "refuse_irrational",
            "refuse_system_model"]
@@ -167,6 +170,55 @@ def as_symbol(var: str | sp.Symbol) -> sp.Symbol:
     if isinstance(var, str) and is_name(var):
         return symbol(var)
     raise VariableError(f"not a variable name: {var!r}", value=var)
+
+
+def rational_rows(A: object) -> list[list[int | Fraction]] | None:
+    """The rows of a square matrix of plain rational numbers as Python ``int`` and
+    ``Fraction`` (floats read exactly), or None when any entry is anything else — then
+    :func:`as_matrix` reads it (and gives the errors).  A fast door for numeric
+    matrices: no sympy object per entry.
+
+    >>> rational_rows([[1, 0.5], [0, -2]])
+    [[1, Fraction(1, 2)], [0, -2]]
+    >>> rational_rows([["a", 1], [0, 1]]) is None
+    True
+    """
+    if isinstance(A, np.ndarray):
+        if A.ndim != 2 or A.shape[0] != A.shape[1] or not A.size or \
+                A.dtype.kind not in "iuf" or A.dtype.itemsize > 8:
+            return None
+        if A.dtype.kind == "f" and not np.isfinite(A).all():
+            return None
+        rows = A.tolist()  # Python ints or floats (float32 widens exactly)
+    elif isinstance(A, list | tuple) and A and all(isinstance(r, list | tuple) for r in A):
+        rows = A
+    else:
+        return None
+    n = len(rows)
+    out = []
+    for r in rows:
+        if len(r) != n:
+            return None
+        row = []
+        for x in r:
+            t = type(x)
+            if t is int:
+                if x.bit_length() > MAX_NUMBER_BITS:
+                    return None
+                row.append(x)
+            elif t is float:
+                if not math.isfinite(x):
+                    return None
+                q = Fraction(x)
+                row.append(q.numerator if q.denominator == 1 else q)
+            elif t is Fraction:
+                if max(x.numerator.bit_length(), x.denominator.bit_length()) > MAX_NUMBER_BITS:
+                    return None
+                row.append(x.numerator if x.denominator == 1 else x)
+            else:
+                return None
+        out.append(row)
+    return out
 
 
 def as_matrix(A: object) -> tuple[sp.Matrix, bool]:

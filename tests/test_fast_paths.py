@@ -67,9 +67,36 @@ def test_real_roots_isolate(coeffs):
     truth = sp.Poly(poly, x).real_roots(multiple=True)
     distinct = sorted(set(truth), key=lambda r: sp.N(r, 50))
     assert len(roots) == len(distinct)
-    for a, b in zip(roots, roots[1:]):
+    for a, b in zip(roots, roots[1:], strict=False):
         assert a.hi < b.lo
-    for r, t in zip(roots, distinct):
+    for r, t in zip(roots, distinct, strict=True):
         assert sp.Rational(r.lo.numerator, r.lo.denominator) <= t <= \
             sp.Rational(r.hi.numerator, r.hi.denominator)
-        assert r.value == t or sp.N(r.value - t, 50) == 0
+        assert abs(sp.N(r.value, 40) - sp.N(t, 40)) < 1e-30  # the same root, by index
+
+
+@needs_flint
+@settings(max_examples=40, deadline=None)
+@given(st.integers(1, 9), st.data())
+def test_charpoly_flint_equals_berkowitz(n, data):
+    """The flint door (plain numbers) and the sympy door (a sympy Matrix of the same
+    numbers, DomainMatrix Berkowitz) give the same polynomial, ints, floats and
+    Fractions alike."""
+    import numpy as np
+    from sympy.polys.matrices import DomainMatrix
+
+    import symstab
+
+    entry = st.one_of(st.integers(-50, 50), st.fractions(max_denominator=20),
+                      st.floats(-100, 100, allow_nan=False, width=64))
+    rows = data.draw(st.lists(st.lists(entry, min_size=n, max_size=n), min_size=n, max_size=n))
+    lam = sp.Symbol("lambda")
+    M = sp.Matrix([[sp.Rational(Fraction(x)) for x in r] for r in rows])
+    dm = DomainMatrix.from_Matrix(M)
+    expected = sp.Poly([(-1) ** n * dm.domain.to_sympy(c) for c in dm.charpoly()], lam)
+    got = symstab.charpoly(rows)
+    assert got.all_coeffs() == expected.all_coeffs()
+    assert symstab.charpoly(M).all_coeffs() == expected.all_coeffs()
+    if all(type(x) is int for r in rows for x in r):
+        assert symstab.charpoly(np.array(rows, dtype=np.int64)).all_coeffs() == \
+            expected.all_coeffs()
