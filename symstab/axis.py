@@ -15,7 +15,8 @@ from fractions import Fraction
 import sympy as sp
 
 from .errors import InputError, PrecisionError
-from .exact.realroots import real_roots
+from .exact.cauchy import inertia_of_coefficients
+from .exact.realroots import real_roots, refined_midpoints
 from .limits import check_magnitude
 from .models import Polynomial, QuasiPolynomial, as_fraction
 from .numeric.argument import (
@@ -36,8 +37,9 @@ from .results import (
 __all__ = [
     "OMEGA", "Values", "numeric_polynomial", "fraction_coefficients", "quasi_fractions",
     "axis_uv", "integer_poly", "nonnegative_roots", "axis_frequencies", "polynomial_count",
-    "has_exp", "poly_of", "padded_sum", "abs2", "exp_upper", "cut_frequency", "quasi_count",
-    "qpoly", "refined_root", "critical_delay_check",
+    "exact_count", "has_exp", "poly_of", "padded_sum", "abs2", "exp_upper", "cut_frequency",
+    "quasi_count",
+    "qpoly", "refined_root", "refined_roots", "critical_delay_check", "certified_right",
 ]
 
 OMEGA = sp.Symbol("omega", real=True)
@@ -79,7 +81,8 @@ def integer_poly(q: sp.Poly) -> sp.Poly:
 def nonnegative_roots(q: sp.Poly) -> list:
     if q.is_zero or q.degree() <= 0:
         return []
-    return [r for r in real_roots(integer_poly(q)) if r.hi >= 0 and bool(r.value >= 0)]
+    return [r for r in real_roots(integer_poly(q))
+            if r.lo >= 0 or (r.hi >= 0 and bool(r.value >= 0))]
 
 
 def axis_frequencies(p: Polynomial) -> tuple[sp.Expr, ...]:
@@ -120,6 +123,20 @@ def polynomial_count(coeffs: list[Fraction], use_flint) -> ArgumentCertificate:
         bits=max(c.bits for c, _ in certs), backend=certs[0][0].backend,
         pieces=tuple(p for c, _ in certs for p in c.pieces),
         evaluations=sum(c.evaluations for c, _ in certs))
+
+
+def exact_count(coeffs: list[Fraction], use_flint=None) -> ArgumentCertificate:
+    """m = 2Φ/π of a polynomial with no imaginary-axis root (coefficients highest first),
+    exactly and without sampling: Φ over ω ∈ [0, ∞) is (π/2)(n − 2R), and the number R
+    of right-half-plane roots is the Cauchy index of v/u, here from the exact inertia
+    (Routh signs certified by balls, the exact Sturm sequence as fallback)."""
+    inertia, _ = inertia_of_coefficients(coeffs, use_flint=use_flint)
+    if inertia.imaginary:  # pragma: no cover - callers remove axis roots first
+        raise PrecisionError("a root on the imaginary axis: the increment is undefined",
+                             value=coeffs)
+    m = inertia.left - inertia.right
+    return ArgumentCertificate(quarters=m, turns=(float(m), float(m)), exact=True, bits=0,
+                               backend="exact", method="cauchy")
 
 
 def has_exp(f) -> bool:
@@ -212,34 +229,35 @@ def quasi_count(P0: list[Fraction], delayed: list[tuple[list[Fraction], Fraction
     return cert, omega
 
 
+def certified_right(cert: ArgumentCertificate, n: int, value: object) -> int:
+    """The number of right-half-plane roots (n − m)/2 from a certified m = 2Φ/π of a
+    degree-n (quasi-)polynomial; PrecisionError unless m is certain and consistent."""
+    m = cert.nearest
+    if cert.margin <= 0 or (n - m) % 2 or m > n:
+        raise PrecisionError(f"the count is not certain (m in {cert.turns})", value=value)
+    return (n - m) // 2
+
+
 def qpoly(coeffs: list[Fraction]) -> sp.Poly:
     """An exact polynomial in ω from coefficients lowest degree first."""
     return sp.Poly([sp.Rational(x.numerator, x.denominator) for x in reversed(coeffs)], OMEGA,
                    domain=sp.QQ)
 
 
-def refined_root(poly: sp.Poly, r, ctx):
-    """The root in the isolating interval of r to ctx's precision, by exact bisection
-    (integer sign evaluations: certified, never a non-converging iteration)."""
-    from .exact.realroots import sign_at
+def refined_roots(poly: sp.Poly, roots: list, ctx) -> list:
+    """The roots isolated by ``roots`` (RealRoots of poly) to ctx's precision, as mpf:
+    certified (flint's isolating balls, or exact bisection), never a non-converging
+    iteration."""
+    if not roots:
+        return []
+    coeffs = [int(c) for c in integer_poly(poly).sqf_part().all_coeffs()]
+    mids = refined_midpoints(coeffs, [(r.lo, r.hi) for r in roots], ctx.prec + 8)
+    return [ctx.mpf(m.numerator) / m.denominator for m in mids]
 
-    lo, hi = r.lo, r.hi
-    if lo != hi:
-        coeffs = [int(c) for c in integer_poly(poly).sqf_part().all_coeffs()]
-        s_lo = sign_at(coeffs, lo)
-        eps = Fraction(1, 2 ** (ctx.prec + 8)) * max(1, abs(lo))
-        while hi - lo > eps:
-            mid = (lo + hi) / 2
-            s_mid = sign_at(coeffs, mid)
-            if s_mid == 0:
-                lo = hi = mid
-                break
-            if s_mid == s_lo:
-                lo = mid
-            else:
-                hi = mid
-    mid = (lo + hi) / 2
-    return ctx.mpf(mid.numerator) / mid.denominator
+
+def refined_root(poly: sp.Poly, r, ctx):
+    """One root of :func:`refined_roots`."""
+    return refined_roots(poly, [r], ctx)[0]
 
 
 def critical_delay_check(M, KN, tau) -> None:

@@ -12,16 +12,19 @@ count is then confirmed by the certified Mikhailov count at an interior point.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from fractions import Fraction
+from functools import cached_property
 from typing import Any
 
-import numpy as np
 import sympy as sp
 
+from .axis import OMEGA, abs2, certified_right, integer_poly, qpoly, quasi_count
 from .errors import InputError, PrecisionError
 from .exact.cauchy import inertia_of_coefficients
+from .exact.realroots import real_roots, refine_interval, sign_at, simplest_between
 from .limits import (
     MAX_INTERVALS,
     MAX_ROOTS,
@@ -32,22 +35,76 @@ from .limits import (
     check_positive_real,
     check_real,
 )
+from .numeric.argument import axis_parts
+from .numeric.intervals import backend
 from .parse import as_quasi_polynomial, as_symbol
 from .results import Rendered
 
-__all__ = ["delay_intervals", "delay_margin", "DelayIntervals", "Crossing", "roots", "Roots",
+__all__ = ["delay_intervals", "delay_margin", "DelayIntervals", "Crossing", "CrossingFrequency",
+           "crossing_frequencies", "critical_delays", "roots", "Roots",
            "spectral_abscissa"]
+
+
+class CrossingFrequency:
+    """A crossing frequency ω_k > 0 of P + Q e^{−λτ}: a simple root of the integer
+    polynomial F(ω) = |P(iω)|² − |Q(iω)|² with a rational isolating interval; the angle
+    θ_k ∈ [0, 2π) with e^{−iθ_k} = −P(iω_k)/Q(iω_k), as certified float bounds; and the
+    crossing direction sign F'(ω_k).
+
+    The exact ω (a ``CRootOf``) and θ (an ``atan2`` of algebraic numbers) are sympy
+    expressions built on first use, never on the hot path."""
+
+    def __init__(self, root, F: sp.Poly, P: list[Fraction], Q: list[Fraction],
+                 theta: tuple[float, float], omega: tuple[float, float], direction: int):
+        self.root = root
+        self.F = F
+        self._P, self._Q = P, Q
+        self.theta_bounds = theta
+        self.omega_bounds = omega
+        self.direction = direction
+
+    @cached_property
+    def omega(self) -> sp.Expr:
+        """ω_k exactly (Rational, radical or CRootOf)."""
+        return self.root.value
+
+    @cached_property
+    def theta(self) -> sp.Expr:
+        """θ_k exactly: atan2(−Im r, Re r) mod 2π, r = −P(iω_k)/Q(iω_k)."""
+        w = sp.Dummy("w")
+        Pw = sp.expand(sp.Poly([_q(c) for c in self._P], w).as_expr().subs(w, sp.I * w))
+        Qw = sp.expand(sp.Poly([_q(c) for c in self._Q], w).as_expr().subs(w, sp.I * w))
+        ratio = sp.expand(-Pw / Qw)
+        ratio = ratio.subs(w, self.omega)
+        theta = sp.atan2(-sp.im(ratio), sp.re(ratio))  # in (−π, π]
+        return theta + 2 * sp.pi if sum(self.theta_bounds) > 2 * math.pi else theta
+
+    def __repr__(self) -> str:
+        lo, hi = self.omega_bounds
+        return f"CrossingFrequency(omega={(lo + hi) / 2!r}, direction={self.direction:+d})"
 
 
 @dataclass(frozen=True)
 class Crossing:
-    """A pair of roots ±iω crossing the axis at the delay ``tau`` (exact) ≈ ``value``;
-    ``direction`` +1 into the right half-plane, −1 out of it."""
+    """A pair of roots ±iω crossing the axis at the critical delay τ = (θ + 2πm)/ω
+    ≈ ``value`` (a certified float); ``direction`` +1 into the right half-plane, −1 out
+    of it.  ``omega`` and ``tau`` are the exact sympy values, built when first read."""
 
-    omega: sp.Expr
-    tau: sp.Expr
+    frequency: CrossingFrequency = field(repr=False, metadata={"json": False})
+    m: int
     value: float
     direction: int
+
+    _json_views = ("omega", "tau")
+
+    @property
+    def omega(self) -> sp.Expr:
+        return self.frequency.omega
+
+    @property
+    def tau(self) -> sp.Expr:
+        """The critical delay exactly, (θ_k + 2πm)/ω_k."""
+        return (self.frequency.theta + 2 * sp.pi * self.m) / self.frequency.omega
 
 
 @dataclass(frozen=True, repr=False)
@@ -78,7 +135,13 @@ class DelayIntervals(Rendered):
     intervals: tuple[tuple[float, float, int], ...]
     tau_max: float
     checked: bool = True
-    exact_ends: tuple[sp.Expr, ...] = field(default=(), compare=False)
+
+    _json_views = ("exact_ends",)
+
+    @property
+    def exact_ends(self) -> tuple[sp.Expr, ...]:
+        """The exact critical delays (built on first use)."""
+        return tuple(c.tau for c in self.crossings)
 
     @property
     def stable(self) -> tuple[tuple[float, float], ...]:
@@ -144,8 +207,6 @@ def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
     >>> delay_intervals("s + exp(-s tau)", "tau", "s", tau_max=3).crossings[0].tau
     pi/2
     """
-    import mpmath
-
     digits = check_digits(digits)
     if tau_max is not None:
         tau_max = check_positive_real(tau_max, "tau_max")
@@ -154,58 +215,30 @@ def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
     if not any(d == t for d in q.delays):
         raise InputError(f"{t} is not the delay of {q}", value=f)
     P, Q = _split(q, t)
-    x = q.var
-    w = sp.Symbol("omega", positive=True)
-    Pw = sp.expand(sp.Poly(P, x).as_expr().subs(x, sp.I * w))
-    Qw = sp.expand(sp.Poly(Q, x).as_expr().subs(x, sp.I * w))
-    F = sp.Poly(sp.expand(Pw * sp.conjugate(Pw) - Qw * sp.conjugate(Qw)), w)
-    dF = F.diff(w)
-    from .exact.realroots import real_roots
-
-    freqs = [r.value for r in real_roots(F.clear_denoms()[1].set_domain(sp.ZZ))
-             if r.lo > 0 or (r.hi > 0 and bool(r.value > 0))] if F.degree() > 0 else []
-    ctx = mpmath.mp.clone()
-    ctx.dps = digits + 15
-    data = []
-    for wk in freqs:
-        slope = dF.as_expr().subs(w, wk)  # F' ≠ 0 at a simple root of F (square-free)
-        sgn = int(sp.sign(sp.N(slope, 50)))
-        if sgn == 0:
-            raise PrecisionError(f"a tangential crossing at omega = {wk} (F'(omega) = 0): "
-                                 "the direction is not decided by the first derivative",
-                                 value=wk)
-        ratio = -Pw.subs(w, wk) / Qw.subs(w, wk)  # = e^{-i w tau}
-        re, im = sp.re(sp.expand(ratio)), sp.im(sp.expand(ratio))
-        theta = sp.atan2(-im, re)  # e^{-i w tau} = ratio  ⇒  w tau ≡ −arg(ratio)
-        theta = theta if bool(sp.N(theta, 30) >= 0) else theta + 2 * sp.pi
-        data.append((wk, theta, sgn))
-    firsts = [float(sp.N(th / wk, 20)) for wk, th, _ in data]
+    if P[-1] + Q[-1] == 0:
+        raise PrecisionError("f(0) = 0 for every delay: lambda = 0 is a root on the "
+                             "imaginary axis", value=q)
+    inertia, _ = inertia_of_coefficients(q.delay_free().coeffs)
+    if inertia.imaginary:
+        raise PrecisionError("the delay-free equation (tau = 0) has roots on the axis", value=q)
+    data = crossing_frequencies(P, Q)
+    firsts = [sum(fr.theta_bounds) / sum(fr.omega_bounds) for fr in data]
     if tau_max is None:
-        periods = [2 * float(sp.pi / sp.N(wk, 20)) for wk, _, _ in data]
+        periods = [4 * math.pi / sum(fr.omega_bounds) for fr in data]
         tau_max = 10 * max([a + p for a, p in zip(firsts, periods, strict=True)] or [1.0])
     # the number of critical delays below tau_max, before any is built
-    expected = sum(max(0.0, (tau_max - a) * float(sp.N(wk, 20)) / (2 * np.pi)) + 1
-                   for a, (wk, _, _) in zip(firsts, data, strict=True))
+    expected = sum(max(0.0, (tau_max - a) * fr.omega_bounds[1] / (2 * math.pi)) + 1
+                   for a, fr in zip(firsts, data, strict=True))
     if expected > MAX_INTERVALS:
         raise InputError(f"tau_max = {tau_max:g} gives about {int(expected)} critical delays; "
                          f"the documented limit is {MAX_INTERVALS} (lower tau_max)",
                          value=tau_max)
     crossings = []
-    for wk, th, sgn in data:
-        th = sp.simplify(th)  # once per frequency: readable critical delays
-        th_n, wk_n = ctx.mpf(sp.N(th, digits + 15)), ctx.mpf(sp.N(wk, digits + 15))
-        m = 0
-        while True:
-            value = float((th_n + 2 * ctx.pi * m) / wk_n)
-            if value > tau_max:
-                break
+    for fr in data:
+        for m, value in enumerate(critical_delays(fr, tau_max, digits)):
             if value > 0:
-                crossings.append(Crossing(wk, (th + 2 * sp.pi * m) / wk, value, sgn))
-            m += 1
+                crossings.append(Crossing(fr, m, value, fr.direction))
     crossings.sort(key=lambda c: c.value)
-    inertia, _ = inertia_of_coefficients(q.delay_free().coeffs)
-    if inertia.imaginary:
-        raise PrecisionError("the delay-free equation (tau = 0) has roots on the axis", value=q)
     right = inertia.right
     ends = [0.0] + [c.value for c in crossings] + [float(tau_max)]
     counts = [right]
@@ -218,16 +251,126 @@ def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
         if hi > lo:
             intervals.append((round(lo, digits), round(hi, digits), n))
     if check:
-        from .frequency import mikhailov
+        n = len(P) - 1
+        for lo, hi, count in intervals:
+            mid = simplest_between(Fraction(lo), Fraction(hi))
+            cert, _ = quasi_count(P, [(Q, mid)], None)
+            got = certified_right(cert, n, q)
+            if got != count:
+                raise PrecisionError(f"interval ({lo}, {hi}): switches say {count} right roots, "
+                                     f"the certified count says {got}", value=(lo, hi))
+    return DelayIntervals(q, t, tuple(fr.omega for fr in data), tuple(crossings),
+                          tuple(intervals), float(tau_max), check)
 
-        for lo, hi, n in intervals:
-            mid = Fraction((lo + hi) / 2).limit_denominator(10**6)
-            got = mikhailov(q.as_expr(), x, at={t: sp.Rational(mid.numerator, mid.denominator)})
-            if got.right != n:
-                raise PrecisionError(f"interval ({lo}, {hi}): switches say {n} right roots, "
-                                     f"the certified count says {got.right}", value=(lo, hi))
-    return DelayIntervals(q, t, tuple(freqs), tuple(crossings), tuple(intervals),
-                          float(tau_max), check, tuple(c.tau for c in crossings))
+
+def _q(c: Fraction) -> sp.Rational:
+    return sp.Rational(c.numerator, c.denominator)
+
+
+def crossing_frequencies(P: list[Fraction], Q: list[Fraction]) -> list[CrossingFrequency]:
+    """The crossing frequencies of P + Q e^{−λτ} (coefficients highest first): positive
+    simple roots of F = |P(iω)|² − |Q(iω)|², each with its certified angle θ and the
+    direction sign F'(ω) (Cooke–van den Driessche).  A multiple root of F (a tangential
+    crossing) is a PrecisionError: the first derivative does not decide it."""
+    F = abs2(P) - abs2(Q)
+    if F.is_zero:
+        raise InputError("|P(i omega)| = |Q(i omega)| for every omega: the equation is "
+                         "not retarded-generic (roots on the axis for every delay)", value=P)
+    if F.degree() <= 0:
+        return []
+    Fz = integer_poly(F)
+    coeffs = [int(c) for c in Fz.all_coeffs()]
+    repeated = Fz.gcd(Fz.diff())
+    rep = [int(c) for c in repeated.sqf_part().all_coeffs()] if repeated.degree() > 0 else None
+    d_coeffs = [int(c) for c in Fz.diff().all_coeffs()]
+    out = []
+    for r in real_roots(Fz):
+        if r.hi <= 0:
+            continue
+        if rep is not None and (sign_at(rep, r.lo) * sign_at(rep, r.hi) <= 0 if r.lo != r.hi
+                                else sign_at(rep, r.lo) == 0):
+            raise PrecisionError(f"a tangential crossing at omega = {r.value} (F'(omega) = "
+                                 "0): the direction is not decided by the first derivative",
+                                 value=r.value)
+        # F changes sign at a simple root: sign F'(ω) = sign F just right of it
+        direction = sign_at(coeffs, r.hi) if r.lo != r.hi else sign_at(d_coeffs, r.lo)
+        out.append(_angle(r, coeffs, F, P, Q, direction))
+    return out
+
+
+def _angle(r, coeffs: list[int], F, P, Q, direction: int, bits: int = 64) -> CrossingFrequency:
+    """θ ∈ [0, 2π) with e^{−iθ} = −P(iω)/Q(iω) at the root r, as a ball: ω's interval
+    refined by exact bisection and the ratio evaluated in ball arithmetic, precision
+    doubled until the quadrant is certain (an exactly real ratio is decided exactly)."""
+    uP, vP = axis_parts(P)
+    uQ, vQ = axis_parts(Q)
+    lo, hi = r.lo, r.hi
+    exact_real = _ratio_is_real(r, uP, vP, uQ, vQ)
+    while True:
+        lo, hi = refine_interval(coeffs, lo, hi, bits)
+        with backend(bits + 32) as B:
+            w = B.hull(lo, hi)
+            a, b = B.peval(B.poly(uP), w), B.peval(B.poly(vP), w)
+            c, d = B.peval(B.poly(uQ), w), B.peval(B.poly(vQ), w)
+            den = c * c + d * d
+            x = -(a * c + b * d) / den  # Re r,  r = −P/Q = e^{−iθ}
+            y = (b * c - a * d) / den   # −Im r
+            sx, sy = B.sign(x), B.sign(y)
+            pi = B.pi()
+            theta = None
+            if exact_real:  # y = 0 exactly: θ = 0 or π
+                if sx:
+                    theta = B.num(Fraction(0)) if sx > 0 else pi
+            elif sx and sy:
+                base = B.atan(y / x)
+                theta = base if sx > 0 and sy > 0 else base + pi if sx < 0 else base + 2 * pi
+            elif sy:  # x ≈ 0: θ = π/2 − atan(x/y) (+π when y < 0)
+                theta = pi / 2 - B.atan(x / y) + (0 if sy > 0 else pi)
+            if theta is not None:
+                t_lo, t_hi = B.bounds(theta)
+                w_lo, w_hi = B.bounds(w)
+                if t_hi - t_lo <= 1e-14 * max(1.0, abs(t_hi)) and w_hi - w_lo <= 1e-14 * w_hi:
+                    return CrossingFrequency(r, F, P, Q, (t_lo, t_hi), (w_lo, w_hi), direction)
+        bits *= 2
+        if bits > 1 << 16:  # pragma: no cover - |r| = 1 keeps one part away from 0
+            raise PrecisionError("the angle of a crossing could not be certified", value=r.value)
+
+
+def _ratio_is_real(r, uP, vP, uQ, vQ) -> bool:
+    """Whether Im(−P/Q) vanishes exactly at the root r: gcd(F, vP·uQ − uP·vQ) has a
+    root in r's isolating interval."""
+    im = qpoly(uP) * qpoly(vQ) - qpoly(vP) * qpoly(uQ)
+    if im.is_zero:
+        return True
+    g = integer_poly(r_poly(r).gcd(im)) if im.degree() > 0 else None
+    if g is None or g.degree() <= 0:
+        return False
+    s = [int(c) for c in g.sqf_part().all_coeffs()]
+    return sign_at(s, r.lo) == 0 if r.lo == r.hi else sign_at(s, r.lo) * sign_at(s, r.hi) < 0
+
+
+def r_poly(r) -> sp.Poly:
+    """The defining polynomial of a RealRoot's exact value, in ω."""
+    v = r.value
+    if isinstance(v, sp.CRootOf):
+        return sp.Poly(v.poly.as_expr().subs(v.poly.gen, OMEGA), OMEGA)
+    return sp.Poly(sp.minimal_polynomial(v, OMEGA), OMEGA)
+
+
+def critical_delays(fr: CrossingFrequency, tau_max: float, digits: int) -> list[float]:
+    """τ_m = (θ + 2πm)/ω for m = 0, 1, … up to tau_max, as certified floats."""
+    out = []
+    t_lo, t_hi = fr.theta_bounds
+    w_lo, w_hi = fr.omega_bounds
+    m = 0
+    while True:
+        lo = (t_lo + 2 * math.pi * m) / w_hi
+        hi = (t_hi + 2 * math.pi * m) / w_lo
+        value = (lo + hi) / 2
+        if lo > tau_max:
+            return out
+        out.append(value)
+        m += 1
 
 
 def delay_margin(f: object, tau: str | sp.Symbol = "tau", var: str | sp.Symbol | None = None,

@@ -18,7 +18,9 @@ from .axis import (
     Values,
     axis_frequencies,
     axis_uv,
+    certified_right,
     critical_delay_check,
+    exact_count,
     fraction_coefficients,
     has_exp,
     nonnegative_roots,
@@ -123,8 +125,11 @@ def mikhailov(f: object, var: str | sp.Symbol | None = None, *, finitized: bool 
         Draw the finite spiral g(t) = (1 − t)^n f(i t/(1 − t)), t ∈ [0, 1] (P6), or
         f(iω) itself over [0, ``omega_max``].  The count is the same: (1 − t)^n > 0.
     method : {"auto", "certified", "ode", "exact", "epsilon"}
-        ``"certified"`` (and ``"auto"``): adaptive ball enclosures, exact in units of
-        π/2 (for a quasi-polynomial with the exact tail past a cut-off Ω).  ``"ode"``:
+        ``"auto"``: for a polynomial the exact count without sampling (Φ = (π/2)(n − 2R),
+        R from the exact inertia: the Cauchy index of v/u), for a quasi-polynomial the
+        certified engine.  ``"certified"``: adaptive ball enclosures along the axis,
+        exact in units of π/2 (for a quasi-polynomial with the exact tail past a cut-off
+        Ω) — the independent cross-check, and the pieces the figure is drawn from.  ``"ode"``:
         the paper's ODE (3) with mpmath, decided when two precisions agree to better
         than 0.5 in m.  ``"exact"``: Cauchy index (polynomials).  ``"epsilon"``: the
         paper's P8 cut-off at t = 1 − ε (quasi-polynomials; answers only when m is
@@ -193,20 +198,25 @@ def mikhailov(f: object, var: str | sp.Symbol | None = None, *, finitized: bool 
     elif method == "ode":
         cert = _ode_certificate(p, dps)
         m = cert.quarters
+    elif method == "auto":
+        cert = exact_count(coeffs, use_flint)
+        m = cert.quarters
     else:
         cert = polynomial_count(coeffs, use_flint)
         assert cert.exact
         m = cert.quarters
     if (n - m) % 2 or not -n <= m <= n:  # cannot happen for a correct count
         raise PrecisionError(f"inconsistent count m = {m} for degree {n}", value=m)
-    pieces = cert.pieces if cert is not None and cert.pieces else \
-        polynomial_count(coeffs, use_flint).pieces
-    t, g = _samples(fin, pieces)
+    if cert is not None and cert.pieces:
+        t, g = _samples(fin, cert.pieces)
+    else:  # no engine pieces (an exact count): a uniform grid in t, for the figure only
+        t = np.linspace(0.0, 1.0, 801)
+        g = fin.floats(t)
     samples.update(t=t, g=g)
     right = (n - m) // 2
     verdict = Verdict.ASYMPTOTICALLY_STABLE if right == 0 else Verdict.UNSTABLE
     return Mikhailov(p, n, sp.Integer(m) * sp.pi / 2, m, right, verdict, (),
-                     "certified" if method == "auto" else method, cert, finitized, samples)
+                     "exact" if method == "auto" else method, cert, finitized, samples)
 
 
 def _quasi_ode(P0, delayed, omega: Fraction, dps: int) -> float:
@@ -302,10 +312,8 @@ def _mikhailov_quasi(q: QuasiPolynomial, method: str, finitized: bool, omega_max
         if err >= 0.5 or cert.margin <= 0.5:
             raise PrecisionError(f"the ODE method did not settle (m = {ms[1]:.6g} ± {err:.2g})",
                                  value=ms[1])
-    m = cert.nearest
-    if cert.margin <= 0 or (n - m) % 2 or m > n:
-        raise PrecisionError(f"the count is not certain (m in {cert.turns})", value=q)
-    right = (n - m) // 2
+    right = certified_right(cert, n, q)
+    m = n - 2 * right
     path = QuasiAxisPath([(P0, 0), *delayed])
     top = float(omega_max) if omega_max is not None else 2 * float(omega)
     w = np.linspace(0.0, top, 1600)

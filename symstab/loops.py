@@ -17,13 +17,14 @@ from .axis import (
     OMEGA,
     axis_frequencies,
     critical_delay_check,
+    exact_count,
     nonnegative_roots,
     padded_sum,
     poly_of,
     polynomial_count,
     qpoly,
     quasi_count,
-    refined_root,
+    refined_roots,
 )
 from .errors import DegenerateError, InputError, PrecisionError
 from .exact.cauchy import inertia_of_coefficients
@@ -34,6 +35,8 @@ from .numeric.argument import (
     axis_parts,
     imaginary_axis,
 )
+from .numeric.intervals import HAVE_FLINT
+from .numeric.response import polynomial_ratio, root_modulus_bounds
 from .parse import as_transfer_function, coerce_number
 from .results import (
     Inertia,
@@ -68,14 +71,12 @@ def _nyquist_samples(tf: TransferFunction, K, count: int = 1500) -> dict:
     den = [float(c) for c in tf.den]
     tau = float(tf.delay)
     def W(w):
-        with np.errstate(divide="ignore", invalid="ignore"):
-            z = float(K) * np.polyval(num, 1j * w) / np.polyval(den, 1j * w) \
-                * np.exp(-1j * w * tau)
+        z = float(K) * polynomial_ratio(num, den, 1j * w) * np.exp(-1j * w * tau)
         z[~np.isfinite(z) | (np.abs(z) > 1e6)] = np.nan
         return z
-    roots = np.abs(np.roots(den)) if len(den) > 1 else np.array([1.0])
-    lo = max(1e-3 * max(roots.min(initial=1.0), 1e-6), 1e-6)
-    hi = 1e3 * max(roots.max(initial=1.0), 1.0)
+    r_lo, r_hi = root_modulus_bounds(tf.den)
+    lo = max(1e-3 * max(min(r_lo, 1.0), 1e-6), 1e-6)
+    hi = 1e3 * max(r_hi, 1.0)
     w = np.logspace(np.log10(lo), np.log10(hi), count)
     t = np.linspace(0.0, 1.0, count, endpoint=False)
     wt = t / (1 - t)
@@ -83,7 +84,8 @@ def _nyquist_samples(tf: TransferFunction, K, count: int = 1500) -> dict:
 
 
 def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
-            delay: object = 0, use_flint: bool | None = None) -> Nyquist:
+            delay: object = 0, method: str = "auto",
+            use_flint: bool | None = None) -> Nyquist:
     """Nyquist's criterion (P13) for K·W(λ)·e^{−λτ} in a unit negative-feedback loop.
 
     The closed loop is asymptotically stable iff the Nyquist plot encircles −1
@@ -105,6 +107,11 @@ def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
         K (exact; floats are read as the binary rationals they hold).
     delay : number
         An extra delay τ ≥ 0: the loop is K·W(λ)·e^{−λτ}, no Padé approximation.
+    method : {"auto", "certified"}
+        For a rational loop, ``"auto"`` takes the increment of arg(M + K N) exactly from
+        the closed loop's exact inertia (the Cauchy index; no sampling), ``"certified"``
+        from the ball engine along the finitized axis (the independent cross-check).
+        With a delay both use the certified engine and its exact tail.
     use_flint : bool, optional
         Force or forbid python-flint balls (same answers).
 
@@ -122,6 +129,8 @@ def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
     >>> r.open_loop_axis, r.indentation, r.closed_loop_right
     ((1,), 'right', 0)
     """
+    if method not in ("auto", "certified"):
+        raise InputError(f"unknown method {method!r}: use auto or certified", value=method)
     tf, K, M, KN, tau = _loop(W, var, gain, delay)
     x = tf.var
     hidden = _hidden_modes(tf)
@@ -145,7 +154,8 @@ def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
             return Nyquist(tf, K, k, open_axis, None, inertia.right, cl_axis,
                            verdict_from_inertia(inertia, simple), None, None, samples,
                            *hidden)
-        cert = polynomial_count(CL, use_flint)
+        cert = exact_count(CL, use_flint) if method == "auto" else \
+            polynomial_count(CL, use_flint)
         m, n = cert.quarters, len(CL) - 1
     else:
         if Fraction(M[-1]) + KN[-1] == 0:
@@ -171,6 +181,14 @@ def _hidden_modes(tf: TransferFunction) -> tuple[sp.Expr | None, Inertia | None]
     The loop is analysed as given: the closed-loop polynomial M + K·N keeps the shared
     factor, so the verdict is of internal stability, hidden modes included."""
     x = tf.var
+    if HAVE_FLINT:  # the common case, coprime, without building sympy polynomials
+        import flint
+
+        def fq(c):
+            return flint.fmpq_poly([flint.fmpq(*as_fraction(v).as_integer_ratio())
+                                    for v in reversed(c)])
+        if fq(tf.num).gcd(fq(tf.den)).degree() < 1:
+            return None, None
     g = sp.Poly(list(tf.num), x, domain=sp.QQ).gcd(sp.Poly(list(tf.den), x, domain=sp.QQ))
     if g.degree() < 1:
         return None, None
@@ -307,9 +325,9 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
 
     # gain crossovers: exact roots of |M|² − |K N|², refined
     h = mabs - nabs
-    crossings = [r for r in nonnegative_roots(h) if r.hi > 0 and r.value != 0] \
+    crossings = [r for r in nonnegative_roots(h) if r.hi > 0 and not r.is_zero] \
         if not h.is_zero else []
-    gains_w = [refined_root(h, r, ctx) for r in crossings]
+    gains_w = refined_roots(h, crossings, ctx)
     phase_n, phase_m = _Phase(KN, use_flint), _Phase(M, use_flint)
     start = low_frequency_quarters(KN, M)
     margins_deg = []
@@ -326,10 +344,9 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
         if not im.is_zero:  # not where M(iω) = 0 (axis poles) or N(iω) = 0 (W = 0)
             bad = {r.value for r in nonnegative_roots(im.gcd(mabs * nabs))}
             roots = [r for r in nonnegative_roots(im)
-                     if r.hi > 0 and r.value != 0 and r.value not in bad]
+                     if r.hi > 0 and not r.is_zero and not (bad and r.value in bad)]
         exact_pc, phase_w = [], []
-        for r in roots:
-            w = refined_root(im, r, ctx)
+        for r, w in zip(roots, refined_roots(im, roots, ctx), strict=True):
             z = loop(w)
             if ctx.re(z) < 0 and ctx.isfinite(abs(z)):
                 exact_pc.append(r.value)

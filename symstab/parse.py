@@ -7,14 +7,8 @@ exactly or refused; sympy expressions are vetted.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Iterable, Mapping, Sequence
-from decimal import Decimal
-from fractions import Fraction
-from numbers import Complex, Integral, Real
-from numbers import Rational as _RationalNumber
 
-import mpmath
 import numpy as np
 import sympy as sp
 
@@ -26,8 +20,16 @@ from .errors import (
     VariableError,
 )
 from .grammar import Parsed, fraction_as_typed, is_name, parse_expr, symbol
-from .limits import MAX_DEGREE, MAX_NUMBER_BITS, MAX_NUMBER_DIGITS
+from .limits import MAX_DEGREE
 from .models import Polynomial, QuasiPolynomial, TransferFunction
+from .numbers import (
+    coerce_number,
+    from_sympy,
+    irrational_constant,
+    rational_rows,
+    refuse_irrational,
+    refuse_system_model,
+)
 
 __all__ = ["parse_expr", "as_polynomial", "as_expr", "as_symbol", "as_matrix", "rational_rows",
            "coerce_number",
@@ -35,131 +37,10 @@ __all__ = ["parse_expr", "as_polynomial", "as_expr", "as_symbol", "as_matrix", "
            "quasi_from_form2", "irrational_constant", "refuse_irrational",
            "refuse_system_model"]
 
-def coerce_number(x: object) -> tuple[sp.Expr, bool]:
-    """One coefficient as an exact sympy object, and whether it was a float.
-
-    Floats of every width (Python, numpy ``float16`` … ``longdouble``, mpmath, gmpy2)
-    become the exact binary rational they hold (``as_integer_ratio``), ``Decimal`` the
-    exact decimal; decimal strings are read exactly.  NaN, infinities, complex numbers,
-    booleans and numbers beyond the documented size are refused.
-
-    Examples
-    --------
-    >>> coerce_number(0.5)
-    (1/2, True)
-    >>> coerce_number("3/4")
-    (3/4, False)
-    >>> import numpy as np
-    >>> coerce_number(np.longdouble(1) + np.longdouble(2) ** -60)[0] == 1 + sp.Rational(1, 2**60)
-    True
-    """
-    if isinstance(x, bool | np.bool_):
-        raise InputError(f"a boolean is not a coefficient: {x!r}", value=x)
-    if isinstance(x, sp.Basic):
-        return _from_sympy(x)
-    if isinstance(x, str):
-        parsed = parse_expr(x)
-        return parsed.expr, parsed.had_decimals
-    if isinstance(x, Integral):
-        return _sized(sp.Integer(int(x)), x), False
-    if isinstance(x, _RationalNumber):
-        return _sized(sp.Rational(int(x.numerator), int(x.denominator)), x), False
-    if isinstance(x, Decimal):
-        if not x.is_finite():
-            raise InputError(f"coefficient is not finite: {x!r}", value=x)
-        if abs(x.as_tuple().exponent) > 4 * MAX_NUMBER_DIGITS:
-            raise InputError(f"{x!r} is beyond the documented size of numbers", value=x)
-        p, q = x.as_integer_ratio()
-        return _sized(sp.Rational(p, q), x), True
-    if isinstance(x, Real):
-        return _sized(_exact_real(x), x), True
-    if isinstance(x, Complex | np.complexfloating):
-        raise InputError(f"complex coefficient {x!r}: only real coefficients are supported",
-                         value=x)
-    raise InputError(f"unsupported coefficient {x!r} of type {type(x).__name__}", value=x)
-
-
-def _exact_real(x: Real) -> sp.Rational:
-    """The exact value of a binary floating-point number of any width."""
-    if isinstance(x, mpmath.mpf):
-        if not mpmath.isfinite(x):
-            raise InputError(f"coefficient is not finite: {x!r}", value=x)
-        man, exp = x.man_exp
-        return sp.Integer(int(man)) * sp.Integer(2) ** int(exp)
-    ratio = getattr(x, "as_integer_ratio", None)
-    if ratio is None:
-        raise InputError(f"cannot convert {x!r} of type {type(x).__name__} exactly; give "
-                         "it as a float, a Fraction or a string", value=x)
-    try:
-        p, q = ratio()
-    except (OverflowError, ValueError):
-        raise InputError(f"coefficient is not finite: {x!r}", value=x) from None
-    return sp.Rational(int(p), int(q))
-
-
-def _sized(q: sp.Rational, x: object) -> sp.Rational:
-    if max(int(q.p).bit_length(), int(q.q).bit_length()) > MAX_NUMBER_BITS:
-        raise InputError(f"number beyond {MAX_NUMBER_BITS} bits (about {MAX_NUMBER_DIGITS} "
-                         "digits; the documented limit)", value=x)
-    return q
-
-
-def irrational_constant(c: sp.Expr) -> sp.Expr | None:
-    """The first constant in c that is not a rational number (π, e, √2, exp(69), i), or
-    None.  Coefficients must be rational (or rational functions of parameters): the exact
-    engines count in ℚ.
-
-    >>> irrational_constant(sp.sqrt(2) * sp.Symbol("K") + 1), irrational_constant(sp.Rational(1, 3))
-    (sqrt(2), None)
-    """
-    for node in sp.preorder_traversal(c):
-        if isinstance(node, sp.Expr) and node.is_number and not node.is_Rational:
-            return node
-    return None
-
-
-def refuse_irrational(c: sp.Expr, value: object, where: str = "coefficient") -> None:
-    """InputError naming an irrational, transcendental or complex constant in c."""
-    bad = irrational_constant(c)
-    if bad is None:
-        return
-    kind = "complex" if bad.has(sp.I) else "irrational"
-    raise InputError(f"the {where} {c} contains the {kind} constant {bad}: symstab decides "
-                     "with exact rational arithmetic; give a rational value (a float or "
-                     "decimal is read exactly) or make it a parameter", value=value)
-
-
-def refuse_system_model(obj: object) -> None:
-    """InputError for a system model of python-control, scipy.signal or
-    sympy.physics.control that this entry point does not read (state space, MIMO,
-    discrete time), naming it — instead of a traceback from inside the object."""
-    module = type(obj).__module__ or ""
-    top = module.split(".")[0]
-    if top in ("control", "scipy", "harold") or module.startswith("sympy.physics.control"):
-        raise InputError(
-            f"a {type(obj).__name__} model ({module}) is not read here: pass its "
-            "characteristic polynomial or state matrix A (stability, inertia, routh), or a "
-            "single-input single-output continuous transfer function (nyquist, margins)",
-            value=obj)
-
-
-def _from_sympy(x: sp.Basic) -> tuple[sp.Expr, bool]:
-    if not isinstance(x, sp.Expr):
-        refuse_system_model(x)
-        shown = " ".join(str(x).split())[:80]
-        raise InputError(f"not an expression: a {type(x).__name__} ({shown})", value=x)
-    if x.has(sp.nan, sp.oo, -sp.oo, sp.zoo):
-        raise InputError(f"expression contains NaN or infinity: {x}", value=x)
-    floats = x.atoms(sp.Float)
-    if not floats:
-        return x, False
-    return x.xreplace({f: sp.Rational(f) for f in floats}), True
-
-
 def as_expr(obj: object) -> tuple[sp.Expr, bool]:
     """Any accepted scalar input (string, sympy object, number) as an exact expression."""
     if isinstance(obj, sp.Poly):
-        return _from_sympy(obj.as_expr())
+        return from_sympy(obj.as_expr())
     return coerce_number(obj)
 
 
@@ -170,55 +51,6 @@ def as_symbol(var: str | sp.Symbol) -> sp.Symbol:
     if isinstance(var, str) and is_name(var):
         return symbol(var)
     raise VariableError(f"not a variable name: {var!r}", value=var)
-
-
-def rational_rows(A: object) -> list[list[int | Fraction]] | None:
-    """The rows of a square matrix of plain rational numbers as Python ``int`` and
-    ``Fraction`` (floats read exactly), or None when any entry is anything else — then
-    :func:`as_matrix` reads it (and gives the errors).  A fast door for numeric
-    matrices: no sympy object per entry.
-
-    >>> rational_rows([[1, 0.5], [0, -2]])
-    [[1, Fraction(1, 2)], [0, -2]]
-    >>> rational_rows([["a", 1], [0, 1]]) is None
-    True
-    """
-    if isinstance(A, np.ndarray):
-        if A.ndim != 2 or A.shape[0] != A.shape[1] or not A.size or \
-                A.dtype.kind not in "iuf" or A.dtype.itemsize > 8:
-            return None
-        if A.dtype.kind == "f" and not np.isfinite(A).all():
-            return None
-        rows = A.tolist()  # Python ints or floats (float32 widens exactly)
-    elif isinstance(A, list | tuple) and A and all(isinstance(r, list | tuple) for r in A):
-        rows = A
-    else:
-        return None
-    n = len(rows)
-    out = []
-    for r in rows:
-        if len(r) != n:
-            return None
-        row = []
-        for x in r:
-            t = type(x)
-            if t is int:
-                if x.bit_length() > MAX_NUMBER_BITS:
-                    return None
-                row.append(x)
-            elif t is float:
-                if not math.isfinite(x):
-                    return None
-                q = Fraction(x)
-                row.append(q.numerator if q.denominator == 1 else q)
-            elif t is Fraction:
-                if max(x.numerator.bit_length(), x.denominator.bit_length()) > MAX_NUMBER_BITS:
-                    return None
-                row.append(x.numerator if x.denominator == 1 else x)
-            else:
-                return None
-        out.append(row)
-    return out
 
 
 def as_matrix(A: object) -> tuple[sp.Matrix, bool]:

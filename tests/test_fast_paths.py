@@ -100,3 +100,23 @@ def test_charpoly_flint_equals_berkowitz(n, data):
     if all(type(x) is int for r in rows for x in r):
         assert symstab.charpoly(np.array(rows, dtype=np.int64)).all_coeffs() == \
             expected.all_coeffs()
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.integers(1, 4), min_size=0, max_size=3),
+       st.lists(st.integers(-6, 6).filter(bool), min_size=0, max_size=4),
+       st.lists(st.integers(-5, 5), min_size=1, max_size=6))
+def test_inertia_with_axis_roots_equals_sturm(axis, pairs, rest):
+    """Axis roots (s² + k²), symmetric pairs (s² − r²) and a random factor: the fast
+    inertia (flint gcd split, then balls) equals the pure Cauchy-index count."""
+    from symstab.exact.cauchy import inertia_of_coefficients
+
+    s = sp.Symbol("s")
+    p = sp.prod([s**2 + k**2 for k in axis]) * sp.prod([s**2 - r**2 for r in pairs]) * \
+        sp.Poly(rest or [1], s).as_expr()
+    coeffs = sp.Poly(sp.expand(p) + 0 * s, s).all_coeffs()
+    if len(coeffs) < 2:
+        return
+    fast = inertia_of_coefficients(coeffs)
+    slow = inertia_of_coefficients(coeffs, method="cauchy")
+    assert fast == slow

@@ -22,7 +22,7 @@ from fractions import Fraction
 import sympy as sp
 
 from ..results import Inertia, Verdict, verdict_from_inertia
-from .balls import routh_right_count
+from .balls import HAVE_FLINT, routh_right_count
 
 __all__ = ["inertia_of_coefficients", "axis_roots", "cauchy_inertia"]
 
@@ -101,11 +101,45 @@ def symmetric_split(p: sp.Poly) -> tuple[int, int, bool, sp.Poly]:
     off the axis (one right root each); q has no two roots symmetric about 0.
     """
     x = p.gen
-    g = p.gcd(sp.Poly(p.as_expr().subs(x, -x), x, domain=sp.QQ))
+    if HAVE_FLINT:  # gcd and exact division in C (sympy's took 1.5 s at degree 500)
+        import flint
+
+        ints = _integer_coefficients(p.all_coeffs())
+        f = flint.fmpz_poly(ints[::-1])
+        g = f.gcd(_mirror(f))
+        if g.degree() == 0:
+            return 0, 0, True, p
+        q = f / g  # exact
+        gp = sp.Poly.from_list([int(c) for c in reversed(g.coeffs())], x, domain=sp.QQ)
+        qp = sp.Poly.from_list([int(c) for c in reversed(q.coeffs())], x, domain=sp.QQ)
+        imaginary, pairs, simple = axis_roots(gp)
+        return imaginary, pairs, simple, qp
+    n = p.degree()
+    mirrored = [c if (n - k) % 2 == 0 else -c for k, c in enumerate(p.all_coeffs())]
+    g = p.gcd(sp.Poly.from_list(mirrored, x, domain=sp.QQ))
     if g.degree() == 0:
         return 0, 0, True, p
     imaginary, pairs, simple = axis_roots(g)
     return imaginary, pairs, simple, p.quo(g)
+
+
+def _mirror(f):
+    """f(−x) for a python-flint fmpz_poly."""
+    import flint
+
+    return flint.fmpz_poly([c if k % 2 == 0 else -c for k, c in enumerate(f.coeffs())])
+
+
+def has_symmetric_roots(ints: list[int]) -> bool:
+    """Whether p(λ) and p(−λ) share a root (an imaginary-axis root or a pair ±r), for
+    integer coefficients highest first — one gcd in python-flint.  Without python-flint
+    the answer is True, so that callers take the general (exact) path."""
+    if not HAVE_FLINT:
+        return True
+    import flint
+
+    f = flint.fmpz_poly(ints[::-1])
+    return f.gcd(_mirror(f)).degree() > 0
 
 
 def cauchy_inertia(p: sp.Poly, *, use_balls: bool = False,
@@ -153,7 +187,8 @@ def inertia_of_coefficients(coeffs: Sequence, *, method: str = "auto",
     """
     ints = _integer_coefficients(coeffs)
     n = len(ints) - 1
-    if method == "auto" and ints[-1] != 0:
+    if method == "auto" and ints[-1] != 0 and not (HAVE_FLINT and has_symmetric_roots(ints)):
+        # symmetric roots make a zero pivot no ball certifies: split them off first
         found = routh_right_count(ints, use_flint=use_flint)
         if found is not None:
             right = found[0]

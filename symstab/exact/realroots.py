@@ -11,23 +11,53 @@ sympy's own isolation is used (same answers, slower on large coefficients).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from fractions import Fraction
 
 import sympy as sp
 
 from .balls import HAVE_FLINT
 
-__all__ = ["RealRoot", "real_roots", "gaps"]
+__all__ = ["RealRoot", "real_roots", "gaps", "refine_interval", "refined_midpoints", "sign_at",
+           "simplest_between"]
 
 
-@dataclass(frozen=True)
 class RealRoot:
-    """A real root: its exact value and a rational isolating interval (lo, hi)."""
+    """A real root: its exact value and a rational isolating interval (lo, hi).
 
-    value: sp.Expr
-    lo: Fraction
-    hi: Fraction
+    ``value`` (a sympy Rational, radical or ``CRootOf``) may be given as a function that
+    builds it: it is then built on first use, so that callers who only need the
+    interval (refinement, signs, samples) never pay for sympy objects."""
+
+    __slots__ = ("_value", "lo", "hi")
+
+    def __init__(self, value, lo: Fraction, hi: Fraction) -> None:
+        self._value = value
+        self.lo, self.hi = lo, hi
+
+    @property
+    def value(self) -> sp.Expr:
+        if callable(self._value) and not isinstance(self._value, sp.Basic):
+            self._value = self._value()
+        return self._value
+
+    @property
+    def is_zero(self) -> bool:
+        """Whether the root is 0, from the interval when it decides."""
+        if self.lo == self.hi:
+            return self.lo == 0
+        if self.lo > 0 or self.hi < 0:
+            return False
+        return bool(self.value == 0)
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, RealRoot) and (self.value, self.lo, self.hi) == \
+            (other.value, other.lo, other.hi)
+
+    def __hash__(self) -> int:
+        return hash((self.lo, self.hi))
+
+    def __repr__(self) -> str:
+        return f"RealRoot({self.value!r}, {self.lo!r}, {self.hi!r})"
 
 
 def sign_at(coeffs: list[int], x: Fraction) -> int:
@@ -142,6 +172,77 @@ def _transformed(coeffs: list[int], a: int, b: int, c: int, d: int) -> list:
     return out
 
 
+def refine_interval(coeffs: list[int], lo: Fraction, hi: Fraction,
+                    bits: int) -> tuple[Fraction, Fraction]:
+    """Bisect the isolating interval (lo, hi) of a simple root of the integer polynomial
+    (highest degree first) until hi − lo ≤ 2^−bits·max(1, |lo|); exact signs (python-flint
+    evaluation when installed).
+
+    >>> lo, hi = refine_interval([1, 0, -2], Fraction(1), Fraction(2), 20)
+    >>> float(lo) <= 2 ** 0.5 <= float(hi), float(hi - lo) < 1e-6
+    (True, True)
+    """
+    if lo == hi:
+        return lo, hi
+    if HAVE_FLINT:
+        import flint
+
+        f = flint.fmpz_poly(coeffs[::-1])
+
+        def sign(x: Fraction) -> int:
+            v = f(flint.fmpq(x.numerator, x.denominator))
+            return (v > 0) - (v < 0)
+    else:
+        def sign(x: Fraction) -> int:
+            return sign_at(coeffs, x)
+    s_lo = sign(lo)
+    eps = Fraction(1, 2**bits) * max(1, abs(lo))
+    while hi - lo > eps:
+        mid = (lo + hi) / 2
+        s = sign(mid)
+        if s == 0:
+            return mid, mid
+        if s == s_lo:
+            lo = mid
+        else:
+            hi = mid
+    return lo, hi
+
+
+def refined_midpoints(coeffs: list[int], intervals: list[tuple[Fraction, Fraction]],
+                      bits: int) -> list[Fraction]:
+    """A rational within 2^−bits·max(1, |x|) of each real root x of the square-free
+    integer polynomial (highest first) isolated by ``intervals``.
+
+    With python-flint: every root at once by ``complex_roots`` at that precision (its
+    balls are certified and isolating; the real ball inside each interval is the root);
+    otherwise, or if a ball does not fit, exact bisection (:func:`refine_interval`).
+
+    >>> [float(x) for x in refined_midpoints([1, 0, -2], [(Fraction(-2), Fraction(-1)),
+    ...                                                   (Fraction(1), Fraction(2))], 60)]
+    [-1.4142135623730951, 1.4142135623730951]
+    """
+    out: list[Fraction | None] = [lo if lo == hi else None for lo, hi in intervals]
+    if HAVE_FLINT and any(x is None for x in out) and len(coeffs) > 2:
+        import flint
+
+        old = flint.ctx.prec
+        flint.ctx.prec = bits + 16
+        try:
+            balls = [b.real for b, _ in flint.fmpz_poly(coeffs[::-1]).complex_roots()
+                     if b.imag == 0]
+        finally:
+            flint.ctx.prec = old
+        for ball in balls:
+            mid, rad = _arb_to_fraction(ball.mid()), _arb_to_fraction(ball.rad())
+            for i, (lo, hi) in enumerate(intervals):
+                if out[i] is None and lo <= mid - rad and mid + rad <= hi and \
+                        2 * rad <= Fraction(1, 2**bits) * max(1, abs(lo)):
+                    out[i] = mid
+    return [x if x is not None else sum(refine_interval(coeffs, lo, hi, bits)) / 2
+            for x, (lo, hi) in zip(out, intervals, strict=True)]
+
+
 def _real_interval(lo: Fraction, hi: Fraction, coeffs: list[int]):
     """sympy's ``RealInterval`` for (lo, hi), built as its ``__init__`` does but with
     the Möbius transform from :func:`_transformed`."""
@@ -167,14 +268,16 @@ def _inject(root: sp.Expr, intervals: list[tuple[Fraction, Fraction]]) -> None:
     rootoftools._reals_cache[root.poly] = [_real_interval(lo, hi, f) for lo, hi in intervals]
 
 
-def _crootof(expr: sp.Expr, x: sp.Symbol, index: int) -> sp.Expr:
-    """CRootOf of an irreducible integer polynomial, without sympy's rescaling."""
+def _crootof(coeffs: list[int], x: sp.Symbol, index: int) -> sp.Expr:
+    """CRootOf of an irreducible integer polynomial (coefficients highest first), without
+    sympy's rescaling."""
     from sympy.polys.rootoftools import ComplexRootOf
 
+    poly = sp.PurePoly.from_list(coeffs, x, domain=sp.ZZ)
     try:
-        return ComplexRootOf._new(sp.PurePoly(expr, x, domain=sp.ZZ), index)
+        return ComplexRootOf._new(poly, index)
     except Exception:  # pragma: no cover - sympy internals changed: public route
-        return sp.CRootOf(expr, x, index)
+        return sp.CRootOf(poly.as_expr(), x, index)
 
 
 def _flint_roots(poly: sp.Poly) -> list[RealRoot]:
@@ -195,17 +298,30 @@ def _flint_roots(poly: sp.Poly) -> list[RealRoot]:
         balls = [r for r, _ in f.complex_roots() if r.imag == 0]
         intervals = _coarsened(sorted(_interval_from_ball(b.real, f) for b in balls),
                                coeffs)
-        expr = sp.Add(*[c * x ** (len(coeffs) - 1 - k) for k, c in enumerate(coeffs)])
-        quadratic = (sorted((r for r in sp.roots(expr, x) if r.is_real), key=sp.N)
-                     if len(coeffs) == 3 else [])
+        if len(coeffs) == 3:  # radicals, as sympy writes them
+            expr = sp.Add(*[c * x ** (2 - k) for k, c in enumerate(coeffs)])
+            quadratic = sorted((r for r in sp.roots(expr, x) if r.is_real), key=sp.N)
+            out.extend(RealRoot(v, lo, hi) for v, (lo, hi) in zip(quadratic, intervals,
+                                                                  strict=True))
+            continue
         for i, (lo, hi) in enumerate(intervals):
-            if quadratic:
-                out.append(RealRoot(quadratic[i], lo, hi))
-                continue
-            root = _crootof(expr, x, i)
-            _inject(root, intervals)
-            out.append(RealRoot(root, lo, hi))
+            out.append(RealRoot(_LazyRoot(coeffs, x, i, intervals), lo, hi))
     return out
+
+
+class _LazyRoot:
+    """Builds the i-th real root of an irreducible integer polynomial as a CRootOf, its
+    isolating intervals handed to sympy (no second isolation)."""
+
+    __slots__ = ("coeffs", "x", "index", "intervals")
+
+    def __init__(self, coeffs, x, index, intervals) -> None:
+        self.coeffs, self.x, self.index, self.intervals = coeffs, x, index, intervals
+
+    def __call__(self) -> sp.Expr:
+        root = _crootof(self.coeffs, self.x, self.index)
+        _inject(root, self.intervals)
+        return root
 
 
 def _sympy_roots(poly: sp.Poly) -> list[RealRoot]:
@@ -242,10 +358,10 @@ def _halve(r: RealRoot, coeffs_of) -> RealRoot:
     mid = (r.lo + r.hi) / 2
     s = sign_at(coeffs, mid)
     if s == 0:
-        return RealRoot(r.value, mid, mid)
+        return RealRoot(r._value, mid, mid)
     if s * sign_at(coeffs, r.lo) < 0:
-        return RealRoot(r.value, r.lo, mid)
-    return RealRoot(r.value, mid, r.hi)
+        return RealRoot(r._value, r.lo, mid)
+    return RealRoot(r._value, mid, r.hi)
 
 
 def real_roots(poly: sp.Poly) -> list[RealRoot]:

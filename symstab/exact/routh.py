@@ -112,9 +112,23 @@ def _textbook_rows(ring: Domain, rows: list[list]) -> tuple[tuple[sp.Expr, ...],
     out = [tuple(to(c) for c in rows[0]), tuple(to(c) for c in rows[1])]
     small = ring.is_Numerical or all(len(c.terms()) <= FACTOR_TERMS for r in rows for c in r)
     for i in range(2, len(rows)):
-        scale = to(rows[i - 1][0])
-        out.append(tuple(sp.cancel(to(c) / scale) if small else to(c) / scale for c in rows[i]))
+        scale = rows[i - 1][0]
+        if not small:
+            out.append(tuple(to(c) / to(scale) for c in rows[i]))
+        elif ring.is_Numerical:
+            field = ring.get_field()
+            d = field.convert(scale, ring)
+            out.append(tuple(field.to_sympy(field.convert(c, ring) / d) for c in rows[i]))
+        else:  # r_i = G_i / Δ_{i−1} in lowest terms: a gcd in the ring, not sympy.cancel
+            out.append(tuple(_lowest_terms(ring, c, scale) for c in rows[i]))
     return tuple(out)
+
+
+def _lowest_terms(ring: Domain, num, den) -> sp.Expr:
+    if not num:
+        return sp.Integer(0)
+    p, q = num.cancel(den)
+    return expr_of(ring, p) / expr_of(ring, q)
 
 
 def routh_table(p: Polynomial) -> RouthTable:

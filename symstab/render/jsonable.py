@@ -147,6 +147,8 @@ def value(x: Any) -> Any:
     if dataclasses.is_dataclass(x):
         out = x.to_dict() if hasattr(x, "to_dict") else _fields(x)
         out.pop("symstab", None)  # the version is said once, at the top
+        for name in getattr(x, "_json_views", ()):
+            out[name] = value(getattr(x, name))
         return out
     return str(x)
 
@@ -154,8 +156,8 @@ def value(x: Any) -> Any:
 def _fields(obj: Any) -> dict[str, Any]:
     out: dict[str, Any] = {"type": type(obj).__name__}
     for f in dataclasses.fields(obj):
-        if f.name == "samples":  # drawing data (numpy arrays), not part of the answer
-            continue
+        if f.name == "samples" or not f.metadata.get("json", True):
+            continue  # drawing data (numpy arrays) and engine internals: not the answer
         v = getattr(obj, f.name)
         if callable(v) and not dataclasses.is_dataclass(v) and not isinstance(v, sp.Basic):
             continue  # compiled functions (A(t)) are not data

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from ..numeric.response import polynomial_ratio
 from . import latex
 
 __all__ = ["region2d", "mikhailov", "nyquist", "interlacing", "bode", "hodograph", "save",
@@ -183,8 +184,7 @@ def bode(m, ax=None):
     den = [float(c) for c in tf.den]
     marks = list(m.gain_crossovers) + list(m.phase_crossovers) + [1.0]
     w = np.logspace(np.log10(min(marks) / 30), np.log10(max(marks) * 10), 2000)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        z = float(m.gain) * np.polyval(num, 1j * w) / np.polyval(den, 1j * w)
+    z = float(m.gain) * polynomial_ratio(num, den, 1j * w)
     ax.semilogx(w, 20 * np.log10(np.abs(z)), color="C0", label="|K W| (dB)")
     ax.axhline(0, color="C0", lw=0.6, ls=":")
     for x in m.gain_crossovers:

@@ -182,7 +182,10 @@ def _delay_intervals(r) -> str:
             for lo, hi, n in r.intervals]
     out.append(table([f"{r.tau} from", "to", "right", ""], rows))
     if r.crossings:
-        out.append("first critical delay: " + _s(r.crossings[0].tau))
+        first = r.crossings[0]
+        exact = _s(first.tau)  # shown when it is short (a rational multiple of π, …)
+        out.append(f"first critical delay: {first.value:.12g}" +
+                   (f" = {exact}" if len(exact) <= 60 else ""))
     if r.checked:
         out.append("every count confirmed by the certified Mikhailov count")
     return "\n".join(out)
