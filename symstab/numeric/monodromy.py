@@ -15,8 +15,6 @@ from collections.abc import Callable
 
 import numpy as np
 
-from .spectral import chebyshev
-
 __all__ = ["monodromy_matrix", "monodromy_batch", "sample"]
 
 
@@ -29,64 +27,81 @@ def sample(A: Callable, ts: np.ndarray, n: int) -> np.ndarray:
     return np.array([np.asarray(A(float(t)), dtype=float).reshape(n, n) for t in ts])
 
 
-def _tail_weights(N: int) -> np.ndarray:
-    """W with (W v)_k = the Chebyshev coefficients k = N − 2, N − 1, N of the interpolant
-    of values v_j at x_j = cos(πj/N): c_k = (v_0 + (−1)^k v_N + 2 Σ_{0<j<N} v_j cos(πjk/N))
-    / N, halved for k = N (the discrete cosine transform, only the three the tail test
-    reads)."""
-    j = np.arange(N + 1)
-    k = np.arange(N - 2, N + 1)[:, None]
-    W = 2 * np.cos(np.pi * j * k / N) / N
-    W[:, 0] /= 2
-    W[:, N] /= 2
-    W[-1] /= 2
-    return W
+STAGES = 8  # Gauss–Legendre collocation points per piece: order 16
 
 
-_CHEB: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+def _gauss(s: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Gauss–Legendre collocation on [0, 1] with s points: nodes c, weights b and the
+    matrix a_ij = ∫_0^{c_i} ℓ_j (ℓ_j the Lagrange basis at the nodes), integrated by an
+    s-point Gauss rule on [0, c_i] (exact for degree s − 1; no Vandermonde solve)."""
+    if s not in _GAUSS:
+        x, w = np.polynomial.legendre.leggauss(s)
+        c, b = (x + 1) / 2, w / 2
+        a = np.empty((s, s))
+        for i in range(s):
+            tau = c[i] * c  # the same rule mapped to [0, c_i]
+            for j in range(s):
+                others = np.delete(c, j)
+                ell = np.prod((tau[:, None] - others) / (c[j] - others), axis=1)
+                a[i, j] = c[i] * np.dot(b, ell)
+        _GAUSS[s] = (c, b, a)
+    return _GAUSS[s]
 
 
-def _solve_pieces(At: np.ndarray, a: float, b: float, n: int, N: int
-                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """X(b) with X' = A(t)X, X(a) = E by collocation at N + 1 Chebyshev points, for a
-    stack of systems: ``At`` of shape (count, N, n, n) holds A at the nodes ts[:N].
-    Returns X(b), the size of the last Chebyshev coefficients of X (relative to max
-    ``|X|``) plus rounding, and max ``|X|`` on the piece (the growth), each per system."""
-    count = At.shape[0]
-    _, D, W = _nodes(N)
-    Dt = D * (2 / (b - a))
+_GAUSS: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+
+
+def _step(At: np.ndarray, h: float, n: int) -> np.ndarray:
+    """Propagators P with X(t + h) = P X(t) by s-stage Gauss–Legendre collocation, for a
+    stack of systems: ``At`` of shape (count, s, n, n) holds A at the nodes.  The stage
+    derivatives K_i = A_i (E + h Σ_j a_ij K_j) are one linear system of size s·n with n
+    right-hand sides; P = E + h Σ_i b_i K_i.  Cost s³n³ per step — linear in the number
+    of steps, cubic in n (a dense collocation over a whole piece is (N n)³)."""
+    count, s = At.shape[:2]
+    _, b, a = _gauss(s)
     eye = np.eye(n)
-    M = np.empty((count, N, n, N, n))
-    M[:] = Dt[:N, None, :N, None] * eye[None, :, None, :]   # kron(Dt, E) per system
-    idx = np.arange(N)
-    M[:, idx, :, idx, :] -= At.transpose(1, 0, 2, 3)
-    rhs = -(Dt[:N, N][:, None, None] * eye).reshape(N * n, n)  # the known X(a) = E
-    X = np.linalg.solve(M.reshape(count, N * n, N * n), rhs).reshape(count, N, n, n)
-    # the last Chebyshev coefficients of X on the nodes, X(a) = E included
-    c = np.tensordot(X, W[:, :N], axes=([1], [1])) + W[:, N] * eye[..., None]
-    scale = np.maximum(np.max(np.abs(X), axis=(1, 2, 3)), 1.0)
-    tail = np.max(np.abs(c), axis=(1, 2, 3)) / scale
-    return X[:, 0], tail + 2 * N * np.finfo(float).eps, scale  # + the solve's rounding
+    # (E_sn − h·blockdiag(A_i)·(a ⊗ E)) K = [A_i]
+    M = -h * a[None, :, None, :, None] * At[:, :, :, None, :]      # (count, s, n, s, n)
+    M = M.reshape(count, s * n, s * n)
+    M[:, np.arange(s * n), np.arange(s * n)] += 1.0
+    K = np.linalg.solve(M, At.reshape(count, s * n, n)).reshape(count, s, n, n)
+    return eye + h * np.einsum("i,kijl->kjl", b, K)
 
 
-def _nodes(N: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Chebyshev points, differentiation matrix and tail weights (cached)."""
-    if N not in _CHEB:
-        _CHEB[N] = (*chebyshev(N), _tail_weights(N))
-    return _CHEB[N]
+def _solve_pieces(A_at: Callable, a: float, b: float, n: int, count: int,
+                  full: np.ndarray | None = None
+                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray, tuple[np.ndarray, np.ndarray]]:
+    """X(b) with X' = A(t)X, X(a) = E for a stack of ``count`` systems (``A_at(ts)`` of
+    shape (count, len(ts), n, n)): one Gauss–Legendre step over [a, b] (or ``full``,
+    already known) and two half steps.  Returns the two-half-step propagator, its error
+    estimate relative to max |X|, max |X| (the growth), and the two half-step
+    propagators (the full steps of the halves, should the piece be split).
+
+    The estimate is Richardson's: a step of order 2s errs by C h^(2s+1), two half steps
+    by C h^(2s+1)/2^(2s), so the error of the half steps is |P2 − P1|/(2^(2s) − 1) —
+    plus rounding.  It is an estimate, valid once the step is in the asymptotic range;
+    a difference above ``ASYMPTOTIC`` (the step clearly too long) is returned as it is,
+    so that the caller splits the piece."""
+    s = STAGES
+    c = _gauss(s)[0]
+    h = b - a
+    mid = a + h / 2
+    times = [a + h / 2 * c, mid + h / 2 * c] + ([] if full is not None else [a + h * c])
+    At = A_at(np.concatenate(times))
+    left, right = _step(At[:, :s], h / 2, n), _step(At[:, s:2 * s], h / 2, n)
+    P1 = full if full is not None else _step(At[:, 2 * s:], h, n)
+    P2 = right @ left
+    scale = np.maximum(np.max(np.abs(P2), axis=(1, 2)), 1.0)
+    diff = np.max(np.abs(P2 - P1), axis=(1, 2)) / scale
+    est = np.where(diff <= ASYMPTOTIC, diff / (2.0 ** (2 * s) - 1), diff)
+    return P2, est + ROUNDING * n * np.finfo(float).eps, scale, (left, right)
 
 
-def _node_times(a: float, b: float, N: int) -> np.ndarray:
-    """The collocation nodes on [a, b] except a itself (ts[0] = b)."""
-    x = _nodes(N)[0]
-    return (a + (b - a) * (x + 1) / 2)[:N]
-
-
-def _piece(A: Callable, a: float, b: float, n: int, N: int) -> tuple[np.ndarray, float,
-                                                                     float]:
+def _piece(A: Callable, a: float, b: float, n: int, full: np.ndarray | None = None):
     """One system on one piece: see :func:`_solve_pieces`."""
-    X, tail, scale = _solve_pieces(sample(A, _node_times(a, b, N), n)[None], a, b, n, N)
-    return X[0], float(tail[0]), float(scale[0])
+    X, est, scale, halves = _solve_pieces(lambda ts: sample(A, ts, n)[None], a, b, n, 1,
+                                          None if full is None else full[None])
+    return X[0], float(est[0]), float(scale[0]), halves
 
 
 def _propagate(done: list[tuple[np.ndarray, np.ndarray]], n: int
@@ -111,55 +126,60 @@ def _propagate(done: list[tuple[np.ndarray, np.ndarray]], n: int
     return X, np.maximum(err, 1e-15 * n * np.max(np.abs(X), axis=(1, 2)))
 
 
-GROWTH = 8.0  # largest max |X| accepted on one collocation piece
-MAX_NODES = 64
-TOL_FLOOR = 20 * MAX_NODES * float(np.finfo(float).eps)  # tolerances are not below rounding
+GROWTH = 8.0  # largest max |X| accepted on one piece
+ASYMPTOTIC = 1e-6  # a larger one-step/two-half-step difference: the step is too long
+PIECE_MARGIN = 0.01  # each piece is held to 1 % of the tolerance: the product of the
+# pieces then stays well inside it (one more halving costs little at order 16)
+ROUNDING = 8  # rounding of one piece, in units of n·eps (the stage systems are well
+# conditioned: ‖h·a ⊗ A‖ is small on an accepted piece)
+TOL_FLOOR = 1e-14  # tolerances are not below rounding
 
 
-def _collocation(A: Callable, T: float, n: int, tol: float, nodes: int | None,
-                 max_pieces: int = 4096) -> tuple[np.ndarray, float]:
-    start = nodes or 16
+def _limit(tol: float, n: int) -> float:
+    """The estimate a piece must meet: 1 % of the tolerance, but not below twice its
+    rounding."""
+    return max(tol * PIECE_MARGIN, 2 * ROUNDING * n * float(np.finfo(float).eps))
+
+
+def _collocation(A: Callable, T: float, n: int, tol: float, pieces_hint: int | None,
+                 max_pieces: int = 1 << 16) -> tuple[np.ndarray, float]:
     tol = max(tol, TOL_FLOOR)
-    stack = [(0.0, float(T))]
-    done: list[tuple[np.ndarray, float]] = []  # pieces in time order, absolute errors
-    pieces = 0
-    last = start
+    count = pieces_hint or 4
+    first = float(T) / count
+    # (a, b, the full-step propagator over [a, b] when a split already computed it)
+    stack: list[tuple[float, float, np.ndarray | None]] = \
+        [(k * first, (k + 1) * first, None) for k in range(count)][::-1]
+    done: list[tuple[np.ndarray, np.ndarray]] = []  # pieces in time order, absolute errors
+    splits = 0
     while stack:
-        a, b = stack.pop()
-        N = last
-        while True:
-            Xp, tail, growth = _piece(A, a, b, n, N)
-            if tail <= tol or nodes is not None or N >= MAX_NODES:
-                break
-            N *= 2
-        # a piece whose solution grows a lot is ill-conditioned as one linear system:
-        # the product of short, well-conditioned pieces is accurate instead
+        a, b, full = stack.pop()
+        Xp, est, growth, (left, right) = _piece(A, a, b, n, full)
+        # a piece whose solution grows a lot is ill-conditioned: the product of short,
+        # well-conditioned pieces is accurate instead
         too_big = growth > GROWTH and (b - a) > T / 2**20
-        if (tail > tol or too_big) and nodes is None:
-            pieces += 1
-            if pieces > max_pieces:
+        if (not est <= _limit(tol, n) or too_big) and pieces_hint is None:
+            splits += 1
+            if splits > max_pieces:
                 raise ValueError("collocation does not converge: A(t) is not smooth enough, "
                                  "or the tolerance is below rounding")
             mid = (a + b) / 2
-            stack += [(mid, b), (a, mid)]
+            stack += [(mid, b, right[0]), (a, mid, left[0])]
             continue
-        done.append((Xp[None], np.array([tail * growth])))
-        last = N if nodes is None else start  # the next piece is probably alike
+        done.append((Xp[None], np.array([est * growth])))
     X, err = _propagate(done, n)
     return X[0], float(err[0])
 
 
 def monodromy_batch(A_batch: Callable, T: float, n: int, count: int, *, pieces: int = 8,
-                    N: int = 32, tol: float = 1e-12) -> tuple[np.ndarray, np.ndarray,
-                                                               np.ndarray]:
+                    tol: float = 1e-12) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Collocation monodromy matrices of ``count`` systems at once (a chart row).
 
     ``A_batch(ts)`` returns shape (count, len(ts), n, n).  Every system gets the same
-    ``pieces`` uniform pieces of ``N`` nodes, one batched solve per piece.  Returns
-    (X, error, ok): ``ok[k]`` says whether system k met the same acceptance rules as
-    :func:`monodromy_matrix` (Chebyshev tail below ``tol``, growth ≤ 8 on every piece);
-    the others must be recomputed one by one.  The error estimate is the same first-order
-    propagation through the partial products.
+    ``pieces`` uniform pieces, one batched Gauss–Legendre step and two half steps per
+    piece.  Returns (X, error, ok): ``ok[k]`` says whether system k met the same
+    acceptance rules as :func:`monodromy_matrix` (estimate below ``tol``, growth ≤ 8 on
+    every piece); the others must be recomputed one by one.  The error estimate is the
+    same first-order propagation through the partial products.
     """
     tol = max(tol, TOL_FLOOR)
     h = T / pieces
@@ -167,9 +187,9 @@ def monodromy_batch(A_batch: Callable, T: float, n: int, count: int, *, pieces: 
     done = []
     for k in range(pieces):
         a, b = k * h, (k + 1) * h
-        Xp, tail, scale = _solve_pieces(A_batch(_node_times(a, b, N)), a, b, n, N)
-        ok &= (tail <= tol) & (scale <= GROWTH) & np.isfinite(tail)
-        done.append((Xp, tail * scale))
+        Xp, est, scale, _ = _solve_pieces(A_batch, a, b, n, count)
+        ok &= (est <= _limit(tol, n)) & (scale <= GROWTH) & np.isfinite(est)
+        done.append((Xp, est * scale))
     X, err = _propagate(done, n)
     return X, err, ok
 
