@@ -326,25 +326,44 @@ class PeriodicCriterion:
 
     def row(self, a: float, bs: np.ndarray) -> list:
         """The Floquet results for (a, b) for every b of a chart row: one batched
-        collocation for the whole row; the points it does not accept (tail or growth)
-        are recomputed one by one.  PrecisionError instances mark undecided points."""
+        collocation for the whole row, with twice the pieces for the points it does not
+        accept (estimate or growth), up to 64; the rest are recomputed one by one.
+        PrecisionError instances mark undecided points."""
         from .numeric.monodromy import monodromy_batch
-        from .periodic import Monodromy, floquet_from_monodromy, stack_entries
+        from .periodic import (
+            Monodromy,
+            floquet_from_monodromy,
+            perturbation_batch,
+            stack_entries,
+        )
 
         f, n, Tf = (self._compiled or self._compile())[:3]
 
-        def A_batch(ts):
-            return stack_entries(f(ts[None, :], a, bs[:, None]), (len(bs), len(ts)), n)
+        X = np.zeros((len(bs), n, n))
+        err = np.zeros(len(bs))
+        ok = np.zeros(len(bs), dtype=bool)
+        todo = np.arange(len(bs))
+        pieces = 8
+        while len(todo) and pieces <= 64:  # batched, doubling the pieces for the rest
+            sub = bs[todo]
 
-        with np.errstate(all="ignore"):
-            X, err, ok = monodromy_batch(A_batch, Tf, n, len(bs))
+            def A_batch(ts, sub=sub):
+                return stack_entries(f(ts[None, :], a, sub[:, None]), (len(sub), len(ts)), n)
+
+            with np.errstate(all="ignore"):
+                Xs, es, oks = monodromy_batch(A_batch, Tf, n, len(sub), pieces=pieces)
+            X[todo[oks]], err[todo[oks]], ok[todo[oks]] = Xs[oks], es[oks], True
+            todo = todo[~oks]
+            pieces *= 2
+        rho, delta = perturbation_batch(X, err)
         out: list = []
         for k, b in enumerate(bs):
             try:
                 if ok[k]:
                     M = Monodromy(X[k], float(err[k]), "collocation", Tf,
                                   self._system(a, float(b)))
-                    out.append(floquet_from_monodromy(M, winding=False))
+                    out.append(floquet_from_monodromy(M, winding=False,
+                                                      multipliers=(rho[k], delta[k])))
                 else:
                     out.append(self(a, float(b)))
             except PrecisionError as exc:

@@ -428,6 +428,23 @@ def perturbation(B: np.ndarray, error: float) -> tuple[np.ndarray, np.ndarray]:
     return rho, cond * (n * error + rounding)
 
 
+def perturbation_batch(B: np.ndarray, errors: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`perturbation` for a stack of matrices (count, n, n) at once (one chart
+    row), the same estimates."""
+    count, n, _ = B.shape
+    rho, V = np.linalg.eig(B)
+    cond = np.full((count, n), np.inf)
+    try:
+        W = np.linalg.inv(V)
+        cond = np.linalg.norm(W, axis=2) * np.linalg.norm(V, axis=1)
+    except np.linalg.LinAlgError:  # a defective one: each on its own
+        for k in range(count):
+            cond[k] = perturbation(B[k], 0.0)[1] / max(np.finfo(float).eps *
+                                                        np.linalg.norm(B[k], 2), 1e-300)
+    rounding = np.finfo(float).eps * np.linalg.norm(B, 2, axis=(1, 2))
+    return rho, cond * (n * np.asarray(errors)[:, None] + rounding[:, None])
+
+
 def multiplier_verdict(rho: np.ndarray, delta: np.ndarray, *,
                        det_one: bool = False) -> tuple[Verdict | None, str]:
     """The verdict from multipliers and their error estimates, or None when undecided.
@@ -571,18 +588,22 @@ def _decide(rho, dist, delta, det_one: bool) -> tuple[Verdict | None, str]:
 
 
 def floquet_from_monodromy(M: Monodromy, *, winding: bool = True,
-                           escalate: bool = True) -> Floquet:
+                           escalate: bool = True,
+                           multipliers: tuple[np.ndarray, np.ndarray] | None = None
+                           ) -> Floquet:
     """Multipliers, their error estimates, the verdict and the certified winding of B.
 
     When no verdict is separated from the circle and A(t) is symbolic, the monodromy
-    matrix is recomputed with mpmath at 30, then 60 digits (``escalate``)."""
+    matrix is recomputed with mpmath at 30, then 60 digits (``escalate``).
+    ``multipliers``: (ρ, their error estimates) of B when already computed
+    (:func:`perturbation_batch` for a chart row)."""
     B = M.matrix
     ti = M.system.trace_integral
     det_one = ti is not None and ti == 0
     if M.mp is not None:
         rho, dist, delta = _mp_multipliers(M)
     else:
-        rho, delta = perturbation(B, M.error)
+        rho, delta = multipliers if multipliers is not None else perturbation(B, M.error)
         dist = np.abs(rho) - 1
     order = np.argsort(-dist, kind="stable")
     rho, dist, delta = rho[order], dist[order], delta[order]
