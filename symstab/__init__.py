@@ -5,9 +5,8 @@
 'ASYMPTOTICALLY_STABLE'
 """
 
-from .algebraic import charpoly, conditions, hurwitz, inertia, region, routh, stability
-from .charts import Chart, chart
-from .delay import DelayIntervals, Roots, delay_intervals, delay_margin, roots, spectral_abscissa
+from typing import TYPE_CHECKING
+
 from .errors import (
     DegenerateError,
     InputError,
@@ -18,34 +17,116 @@ from .errors import (
     SymstabError,
     VariableError,
 )
-from .frequency import interlacing, mikhailov
-from .loops import margins, nyquist
-from .margin import Margin, stability_margin
-from .models import Polynomial, QuasiPolynomial, TransferFunction
-from .parse import as_polynomial, parse_expr
-from .periodic import Floquet, Monodromy, PeriodicSystem, floquet, monodromy, periodic_system
-from .periodic_delays import (
-    DelayCheck,
-    DelayFloquet,
-    PeriodicReduction,
-    delay_floquet,
-    periodic_delay,
-)
-from .results import (
-    ArgumentCertificate,
-    Conditions,
-    HurwitzMatrix,
-    Inertia,
-    Interlacing,
-    Margins,
-    Mikhailov,
-    Nyquist,
-    Region2D,
-    RouthEvent,
-    RouthTable,
-    Verdict,
-)
 from .version import __version__
+
+# The public names load their modules on first use (PEP 562): ``import symstab`` costs
+# little more than ``import sympy``, and a command-line call loads only what it runs.
+_LAZY = {
+    "charpoly": "algebraic",
+    "conditions": "algebraic",
+    "hurwitz": "algebraic",
+    "inertia": "algebraic",
+    "region": "algebraic",
+    "routh": "algebraic",
+    "stability": "algebraic",
+    "Chart": "charts",
+    "chart": "charts",
+    "DelayIntervals": "delay",
+    "Roots": "delay",
+    "delay_intervals": "delay",
+    "delay_margin": "delay",
+    "roots": "delay",
+    "spectral_abscissa": "delay",
+    "interlacing": "frequency",
+    "mikhailov": "frequency",
+    "margins": "loops",
+    "nyquist": "loops",
+    "Margin": "margin",
+    "stability_margin": "margin",
+    "Polynomial": "models",
+    "QuasiPolynomial": "models",
+    "TransferFunction": "models",
+    "as_polynomial": "parse",
+    "parse_expr": "parse",
+    "Floquet": "periodic",
+    "Monodromy": "periodic",
+    "PeriodicSystem": "periodic",
+    "floquet": "periodic",
+    "monodromy": "periodic",
+    "periodic_system": "periodic",
+    "DelayCheck": "periodic_delays",
+    "DelayFloquet": "periodic_delays",
+    "PeriodicReduction": "periodic_delays",
+    "delay_floquet": "periodic_delays",
+    "periodic_delay": "periodic_delays",
+    "ArgumentCertificate": "results",
+    "Conditions": "results",
+    "HurwitzMatrix": "results",
+    "Inertia": "results",
+    "Interlacing": "results",
+    "Margins": "results",
+    "Mikhailov": "results",
+    "Nyquist": "results",
+    "Region2D": "results",
+    "RouthEvent": "results",
+    "RouthTable": "results",
+    "Verdict": "results",
+}
+
+
+def __getattr__(name: str):
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'symstab' has no attribute {name!r}")
+    import importlib
+
+    value = getattr(importlib.import_module(f".{module}", __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))
+
+
+if TYPE_CHECKING:  # the same names, for type checkers and IDEs
+    from .algebraic import charpoly, conditions, hurwitz, inertia, region, routh, stability
+    from .charts import Chart, chart
+    from .delay import (
+        DelayIntervals,
+        Roots,
+        delay_intervals,
+        delay_margin,
+        roots,
+        spectral_abscissa,
+    )
+    from .frequency import interlacing, mikhailov
+    from .loops import margins, nyquist
+    from .margin import Margin, stability_margin
+    from .models import Polynomial, QuasiPolynomial, TransferFunction
+    from .parse import as_polynomial, parse_expr
+    from .periodic import Floquet, Monodromy, PeriodicSystem, floquet, monodromy, periodic_system
+    from .periodic_delays import (
+        DelayCheck,
+        DelayFloquet,
+        PeriodicReduction,
+        delay_floquet,
+        periodic_delay,
+    )
+    from .results import (
+        ArgumentCertificate,
+        Conditions,
+        HurwitzMatrix,
+        Inertia,
+        Interlacing,
+        Margins,
+        Mikhailov,
+        Nyquist,
+        Region2D,
+        RouthEvent,
+        RouthTable,
+        Verdict,
+    )
 
 __all__ = [
     "__version__",

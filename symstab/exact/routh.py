@@ -120,14 +120,24 @@ def _textbook_rows(ring: Domain, rows: list[list]) -> tuple[tuple[sp.Expr, ...],
             d = field.convert(scale, ring)
             out.append(tuple(field.to_sympy(field.convert(c, ring) / d) for c in rows[i]))
         else:  # r_i = G_i / Δ_{i−1} in lowest terms: a gcd in the ring, not sympy.cancel
-            out.append(tuple(_lowest_terms(ring, c, scale) for c in rows[i]))
+            fast, to_fast, back = fast_ring(ring)
+            d = to_fast(scale)
+            out.append(tuple(_lowest_terms(ring, fast, to_fast(c), d, back) for c in rows[i]))
     return tuple(out)
 
 
-def _lowest_terms(ring: Domain, num, den) -> sp.Expr:
-    if not num:
+def _lowest_terms(ring: Domain, fast, num, den, back) -> sp.Expr:
+    """num/den (elements of the fast ring) with their gcd divided out, the denominator's
+    leading coefficient positive (sympy's ``cancel`` convention)."""
+    if fast.is_zero(num):
         return sp.Integer(0)
-    p, q = num.cancel(den)
+    if fast is ring:
+        p, q = num.cancel(den)
+    else:
+        g = num.gcd(den)
+        p, q = back(fast.exquo(num, g)), back(fast.exquo(den, g))
+        if ring.domain.is_negative(q.LC):
+            p, q = -p, -q
     return expr_of(ring, p) / expr_of(ring, q)
 
 

@@ -1,0 +1,378 @@
+"""No cliffs (issue 11): each goal measured against its anchor in the same run, ratios
+printed.
+
+Run:  python benchmarks/bench_scale.py [--quick] [--only NAME ...]
+
+Sections: delay switches, Floquet in n and the Mathieu chart, one-parameter regions,
+charpoly, certified frequency criteria, Routh tables, inertia with axis roots, start-up,
+the paper job.  Absolute times vary by machine and load; the ratios are the figures to
+read.  Figures of the last run are in benchmarks/README.md.
+"""
+
+from __future__ import annotations
+
+import argparse
+import random
+import subprocess
+import sys
+import time
+
+import numpy as np
+import sympy as sp
+
+import symstab
+
+
+def best(f, repeat: int = 3) -> float:
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        f()
+        times.append(time.perf_counter() - t0)
+    return min(times)
+
+
+def ms(t: float) -> str:
+    return f"{t * 1e3:.1f} ms" if t < 1 else f"{t:.2f} s"
+
+
+# ------------------------------------------------------------------ delay switches
+
+README = "s^2 + 0.5 s + 1 + 0.6 exp(-s tau)"
+
+
+def collocation_sweep(points: int = 400) -> list[int]:
+    """The anchor: right-half-plane counts on a τ grid by Chebyshev collocation of the
+    delay equation (numpy, uncertified) — what one does without switches."""
+    from symstab.numeric.spectral import spectral_roots
+
+    out = []
+    for tau in np.linspace(0.01, 14, points):
+        ev = spectral_roots([(0.0, [1.0, 0.5, 1.0]), (float(tau), [0.6])], N=40)
+        out.append(int(np.sum(ev.real > 0)))
+    return out
+
+
+def switch_family(n: int, seed: int):
+    """A degree-n P with lightly damped modes and a delayed Q of degree n − 2 that
+    crosses it at several frequencies."""
+    rng = random.Random(seed)
+    s, tau = sp.symbols("s tau")
+    P = sp.expand(sp.prod([s**2 + sp.Rational(rng.randint(1, 10), 50) * s
+                           + sp.Rational(rng.randint(1, 100), 10) for _ in range(n // 2)])
+                  * (s + 1 if n % 2 else 1))
+    Q = 3 * sum(sp.Rational(rng.randint(-10, 10), 10) * s**k for k in range(n - 1))
+    return P + Q * sp.exp(-s * tau)
+
+
+def bench_delay(quick: bool) -> None:
+    print("\n## Delay switches: delay_intervals (every interval confirmed by a certified count)")
+    symstab.delay_intervals(README, "tau", "s", tau_max=14)  # warm-up
+    t_sw = best(lambda: symstab.delay_intervals(README, "tau", "s", tau_max=14), 5)
+    t_col = best(lambda: collocation_sweep(100 if quick else 400), 1)
+    if quick:
+        t_col *= 4
+    r = symstab.delay_intervals(README, "tau", "s", tau_max=14)
+    print(f"README example: {ms(t_sw)} ({len(r.intervals)} intervals) | 400-point "
+          f"collocation sweep {ms(t_col)} | ratio {t_col / t_sw:.0f}x (goal >= 20x)")
+    for n in (8, 20):
+        worst, crossings = 0.0, 0
+        for seed in range(3 if quick else 10):
+            f = switch_family(n, seed)
+            t0 = time.perf_counter()
+            r = symstab.delay_intervals(f, "tau", "s", tau_max=10)
+            worst = max(worst, time.perf_counter() - t0)
+            crossings = max(crossings, len(r.crossings))
+        goal = "1 s" if n == 8 else "10 s"
+        print(f"degree {n}: worst {ms(worst)} over {3 if quick else 10} systems "
+              f"(up to {crossings} crossings) (goal < {goal})")
+
+
+# ------------------------------------------------------------------ Floquet
+
+def random_periodic(n: int, seed: int = 0):
+    rng = np.random.default_rng(seed)
+    A0, A1, A2 = (rng.normal(size=(n, n)) / np.sqrt(n) for _ in range(3))
+
+    def A(t):
+        return A0 + A1 * np.cos(t) + A2 * np.sin(2 * t)
+
+    def batch(ts):
+        ts = np.asarray(ts)
+        return A0[None] + A1[None] * np.cos(ts)[:, None, None] \
+            + A2[None] * np.sin(2 * ts)[:, None, None]
+    A.batch = batch
+    return A
+
+
+def dop853(A, n: int, T: float, rtol: float) -> np.ndarray:
+    from scipy.integrate import solve_ivp
+
+    sol = solve_ivp(lambda t, y: (A(t) @ y.reshape(n, n)).ravel(), (0, T),
+                    np.eye(n).ravel(), method="DOP853", rtol=rtol, atol=rtol * 1e-3)
+    return sol.y[:, -1].reshape(n, n)
+
+
+def bare_chart(size: int) -> float:
+    """The anchor of the chart: a batched Gauss–Legendre integration of every point of
+    the Mathieu grid (8 fixed steps, no error control, no verdict logic)."""
+    from symstab.numeric.monodromy import STAGES, _gauss, _step
+
+    c = _gauss(STAGES)[0]
+    a_vals = np.linspace(-2, 20, size)
+    q_vals = np.linspace(0, 10, size)
+    h = np.pi / 8
+    t0 = time.perf_counter()
+    for a in a_vals:
+        X = np.broadcast_to(np.eye(2), (size, 2, 2)).copy()
+        for k in range(8):
+            ts = k * h + h * c
+            At = np.zeros((size, STAGES, 2, 2))
+            At[:, :, 0, 1] = 1
+            At[:, :, 1, 0] = -(a - 2 * q_vals[:, None] * np.cos(2 * ts)[None, :])
+            X = _step(At, h, 2) @ X
+        np.abs(np.linalg.eigvals(X)).max(axis=1)
+    return time.perf_counter() - t0
+
+
+def bench_floquet(quick: bool) -> None:
+    from symstab.numeric.monodromy import monodromy_matrix
+
+    print("\n## Floquet in n: collocation monodromy vs scipy DOP853 (rtol 1e-12), "
+          "random n x n, T = 2 pi")
+    T = 2 * np.pi
+    for n in (2, 8, 16, 32):
+        A = random_periodic(n)
+        ref = dop853(A, n, T, 1e-13)
+        scale = np.max(np.abs(ref))
+        tc = best(lambda A=A, n=n: monodromy_matrix(A, T, n), 3)
+        td = best(lambda A=A, n=n: dop853(A, n, T, 1e-12), 3)
+        X, est = monodromy_matrix(A, T, n)
+        Y = dop853(A, n, T, 1e-12)
+        print(f"n = {n:2d}: collocation {ms(tc)} (error {np.max(np.abs(X - ref)) / scale:.1e},"
+              f" estimate {est / scale:.1e}) | DOP853 {ms(td)} "
+              f"(error {np.max(np.abs(Y - ref)) / scale:.1e}) | DOP853/collocation "
+              f"{td / tc:.2f}x")
+    t = best(lambda: symstab.floquet("s^2 + 0.2 s + 2 - 0.4 cos(2t)", "t", "pi",
+                                     winding=False), 5)
+    print(f"floquet, 2x2 damped Mathieu, verdict without winding: {ms(t)} (goal < 2 ms)")
+    size = 60 if quick else 200
+    from symstab.charts import criterion
+
+    f = criterion("s^2 + a - 2 q cos(2t)", "a", "q", period="pi")
+    t0 = time.perf_counter()
+    chart = symstab.chart(f, ("a", -2, 20, size), ("q", 0, 10, size), progress=False)
+    tc = time.perf_counter() - t0
+    tb = bare_chart(size)
+    print(f"Mathieu chart {size}x{size} serial: {ms(tc)} ({chart.undecided} undecided) | "
+          f"bare batched integration without error control {ms(tb)} | ratio "
+          f"{tc / tb:.1f}x (goal < 6 s at 200x200)")
+
+
+# ------------------------------------------------------------------ regions
+
+def flint_anchor(n: int) -> float:
+    """The anchor: Δ_{n−1} of ∏(s + i) + K by the fraction-free recursion in flint's
+    fmpz_poly, and flint's root isolation of it (no sympy objects)."""
+    import flint
+
+    t0 = time.perf_counter()
+    c = flint.fmpz_poly([1])
+    for i in range(1, n + 1):
+        c *= flint.fmpz_poly([i, 1])
+    coeffs = [flint.fmpz_poly([int(v)]) for v in c.coeffs()][::-1]
+    coeffs[-1] += flint.fmpz_poly([0, 1])
+    rows = [coeffs[0::2], coeffs[1::2]]
+    zero = flint.fmpz_poly([])
+    for i in range(1, n - 1):
+        prev, cur = rows[i - 1], rows[i]
+        d = rows[i - 2][0] if i >= 3 else flint.fmpz_poly([1])
+        width = (n - i - 1) // 2 + 1
+        nxt = []
+        for j in range(width):
+            a = prev[j + 1] if j + 1 < len(prev) else zero
+            b = cur[j + 1] if j + 1 < len(cur) else zero
+            v = cur[0] * a - prev[0] * b
+            nxt.append(v / d if i >= 3 else v)
+        rows.append(nxt)
+    delta = rows[n - 1][0]
+    for f, _ in delta.factor()[1]:
+        f.complex_roots()
+    return time.perf_counter() - t0
+
+
+def bench_regions(quick: bool) -> None:
+    print("\n## One-parameter regions of prod(s + i) + K (endpoints exact algebraic numbers)")
+    s, K = sp.symbols("s K")
+    for n in ((40, 80) if quick else (40, 80, 120)):
+        p = sp.expand(sp.prod([s + i for i in range(1, n + 1)]) + K)
+        t0 = time.perf_counter()
+        reg = symstab.region(p, "s", "K")
+        t = time.perf_counter() - t0
+        ta = flint_anchor(n)
+        goal = {40: "", 80: " (goal < 5 s)", 120: " (goal < 20 s)"}[n]
+        parts = len(reg.args) if isinstance(reg, sp.Union) else 1
+        print(f"n = {n:3d}: symstab {ms(t)}{goal} | flint-only recursion + isolation "
+              f"{ms(ta)} | ratio {t / ta:.2f}x | {parts} interval(s)")
+
+
+# ------------------------------------------------------------------ charpoly
+
+def bench_charpoly() -> None:
+    import flint
+    from sympy.polys.matrices import DomainMatrix
+
+    print("\n## charpoly")
+    rng = random.Random(2)
+    for n in (40, 80):
+        rows = [[rng.randint(-9, 9) for _ in range(n)] for _ in range(n)]
+        t = best(lambda rows=rows: symstab.charpoly(rows), 5)
+        tf = best(lambda rows=rows: flint.fmpz_mat(rows).charpoly(), 5)
+        M = sp.Matrix(rows)
+        ts = best(lambda M=M: DomainMatrix.from_Matrix(M).charpoly(), 1)
+        print(f"{n} x {n} integer: symstab {ms(t)} | flint fmpz_mat {ms(tf)} | ratio "
+              f"{t / tf:.2f}x (goal <= 2x) | sympy DomainMatrix {ms(ts)}")
+    lam = sp.Symbol("lambda")
+    for n, names in ((8, "a b c"), (10, "a b")):
+        syms = sp.symbols(names)
+        M = sp.Matrix([[rng.choice([0, 1, -1, 2, 3])
+                        + (rng.choice(syms) if rng.random() < 0.3 else 0) for _ in range(n)]
+                       for _ in range(n)])
+        t = best(lambda M=M: symstab.charpoly(M), 3)
+        tb = best(lambda M=M: M.charpoly(lam), 3)
+        td = best(lambda M=M: DomainMatrix.from_Matrix(M).charpoly(), 3)
+        print(f"{n} x {n}, {len(syms)} parameters: symstab {ms(t)} | sympy Matrix.charpoly "
+              f"{ms(tb)} | DomainMatrix.charpoly {ms(td)} | ratio to the best "
+              f"{t / min(tb, td):.2f}x (goal <= 1x)")
+
+
+# ------------------------------------------------------------------ frequency criteria
+
+def random_loop(n: int, rng: random.Random):
+    s = sp.Symbol("s")
+    den = sp.Poly(sp.prod([s + sp.Rational(rng.randint(1, 30), 10) for _ in range(n)]), s)
+    num = sp.Poly(sum(rng.randint(-5, 5) * s**k for k in range(n // 2)) + 1, s)
+    return num.all_coeffs(), den.all_coeffs()
+
+
+def margin_loop(n: int, rng: random.Random):
+    poles: list[complex] = []
+    while len(poles) < n:
+        if n - len(poles) >= 2 and rng.random() < 0.5:
+            w, z = rng.uniform(0.5, 5), rng.uniform(0.05, 0.7)
+            poles += [complex(-z * w, w * np.sqrt(1 - z * z)),
+                      complex(-z * w, -w * np.sqrt(1 - z * z))]
+        else:
+            poles.append(-rng.uniform(0.2, 5))
+    den = np.real(np.poly(poles))
+    num = np.array([rng.uniform(0.5, 3) * np.prod(np.abs(poles)) * 0.5])
+    return num, den
+
+
+def bench_frequency(quick: bool) -> None:
+    import control
+
+    print("\n## Certified frequency criteria against the exact inertia of the same input")
+    rng = random.Random(3)
+    for n in (10, 200):
+        num, den = random_loop(n, rng)
+        cl = [a + b for a, b in zip(den, [0] * (len(den) - len(num)) + num, strict=True)]
+        ti = best(lambda cl=cl: symstab.inertia(cl, "s"), 5)
+        tn = best(lambda num=num, den=den: symstab.nyquist((num, den), "s"), 5)
+        tm = best(lambda cl=cl: symstab.mikhailov(cl, "s"), 5)
+        tc = best(lambda num=num, den=den: symstab.nyquist((num, den), "s",
+                                                           method="certified"), 1)
+        print(f"n = {n:3d}: inertia {ms(ti)} | nyquist {ms(tn)} ({tn / ti:.1f}x) | mikhailov "
+              f"{ms(tm)} ({tm / ti:.1f}x) (goal <= 3x at n = 200) | nyquist "
+              f"method='certified' {ms(tc)}")
+    print("\n## margins vs python-control stability_margins")
+    rng = random.Random(5)
+    for n in (5, 40):
+        ratios, ours, theirs = [], [], []
+        for _ in range(3 if quick else 10):
+            num, den = margin_loop(n, rng)
+            sys_ = control.tf(num, den)
+            t = best(lambda num=num, den=den: symstab.margins((list(num), list(den)), "s"), 3)
+            tc = best(lambda sys_=sys_: control.stability_margins(sys_), 3)
+            ours.append(t)
+            theirs.append(tc)
+            ratios.append(t / tc)
+        print(f"n = {n:2d}: symstab {ms(float(np.median(ours)))} | python-control "
+              f"{ms(float(np.median(theirs)))} | median ratio {np.median(ratios):.1f}x "
+              f"(goal <= 5x at n = 40)")
+
+
+# ------------------------------------------------------------------ tables, inertia
+
+def bench_tables() -> None:
+    print("\n## routh() of the generic polynomial a_n s^n + ... + a_0")
+    s = sp.Symbol("s")
+    for n in (6, 7, 8):
+        a = sp.symbols(f"a0:{n + 1}")
+        p = sum(a[k] * s**k for k in range(n + 1))
+
+        def run(p=p):
+            sp.core.cache.clear_cache()
+            symstab.routh(p, "s")
+        print(f"n = {n}: {ms(best(run, 3))}")
+    print("\n## Exact inertia with imaginary-axis roots vs the stable family, same degree")
+    for n in (100, 500):
+        stable = sp.Poly(sp.prod([s + sp.Rational(k % 7 + 1, 3) for k in range(n)]), s)
+        axis = sp.Poly(sp.prod([s**2 + k * k for k in range(1, 3)])
+                       * sp.prod([s + sp.Rational(k % 7 + 1, 3) for k in range(n - 4)]), s)
+        t1 = best(lambda stable=stable: symstab.inertia(stable.all_coeffs(), "s"), 3)
+        t2 = best(lambda axis=axis: symstab.inertia(axis.all_coeffs(), "s"), 3)
+        print(f"degree {n}: stable {ms(t1)} | with axis roots {ms(t2)} | ratio "
+              f"{t2 / t1:.2f}x (goal <= 2x)")
+
+
+# ------------------------------------------------------------------ start-up, paper
+
+def wall(cmd: list[str]) -> float:
+    t0 = time.perf_counter()
+    subprocess.run(cmd, check=True, capture_output=True)
+    return time.perf_counter() - t0
+
+
+def bench_startup() -> None:
+    print("\n## Start-up (fresh interpreters, best of 5)")
+    py = sys.executable
+    t_sympy = min(wall([py, "-c", "import sympy"]) for _ in range(5))
+    t_pkg = min(wall([py, "-c", "import symstab"]) for _ in range(5))
+    t_both = min(wall([py, "-c", "import sympy, symstab"]) for _ in range(5))
+    t_cli = min(wall([py, "-m", "symstab", "routh", "s^2+s+1"]) for _ in range(5))
+    print(f"import sympy {ms(t_sympy)} | import symstab {ms(t_pkg)} | import sympy, symstab "
+          f"{ms(t_both)} (adds {ms(t_both - t_sympy)}, goal <= 150 ms) | symstab routh "
+          f"\"s^2+s+1\" {ms(t_cli)} (goal < 1 s)")
+
+
+def bench_paper() -> None:
+    import tempfile
+
+    print("\n## symstab paper")
+    with tempfile.TemporaryDirectory() as d:
+        t = wall([sys.executable, "-m", "symstab", "paper", "--out", d])
+    print(f"symstab paper: {ms(t)} (goal < 15 s)")
+
+
+SECTIONS = {"delay": bench_delay, "floquet": bench_floquet, "regions": bench_regions,
+            "charpoly": bench_charpoly, "frequency": bench_frequency, "tables": bench_tables,
+            "startup": bench_startup, "paper": bench_paper}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--only", nargs="*", choices=sorted(SECTIONS))
+    args = ap.parse_args()
+    for name, fn in SECTIONS.items():
+        if args.only and name not in args.only:
+            continue
+        if fn.__code__.co_argcount:
+            fn(args.quick)
+        else:
+            fn()
+
+
+if __name__ == "__main__":
+    main()
