@@ -332,7 +332,7 @@ def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
     T : number, sympy expression or string
         The period (``"pi"``, ``2*sp.pi``, ``6.28``).
     method : {"collocation", "euler", "rk4", "dop853", "mp"}
-        Chebyshev collocation (default; adaptive nodes and pieces), the paper's fixed-step
+        Gauss–Legendre collocation (default; order 16, adaptive pieces), the paper's fixed-step
         Euler and Runge–Kutta (``steps``), scipy's DOP853 (``rtol``), or mpmath's Taylor
         integrator (symbolic A only).
     dps : int, optional
@@ -350,7 +350,7 @@ def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
     Returns
     -------
     Monodromy
-        ``matrix`` and ``error``: for collocation the Chebyshev tail and rounding, for the
+        ``matrix`` and ``error``: for collocation Richardson's estimate and rounding, for the
         others the difference of two resolutions.
 
     Examples

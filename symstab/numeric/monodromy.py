@@ -1,12 +1,13 @@
 """Monodromy matrices of periodic linear systems dx/dt = A(t)x (P10).
 
-Chebyshev spectral collocation of the fundamental matrix (the default: on each piece of
-[0, T] the solution is a polynomial at Chebyshev points, solved as one linear system;
-nodes are doubled and pieces split until the Chebyshev tail is below the tolerance), the
-paper's fixed-step methods (Euler, classical Runge–Kutta), scipy's DOP853 (optional),
-and mpmath's Taylor integrator at ``dps`` digits for verification.  Every method returns
-an error estimate: the Chebyshev tail, or the difference of two resolutions (or two
-tolerances).
+Gauss–Legendre collocation (the default: on each piece of [0, T] the solution is the
+polynomial through the 8 Gauss points that satisfies the equation there — an implicit
+Runge–Kutta step of order 16, one linear system of size 8n — computed as one step and
+as two half steps; pieces are halved until Richardson's estimate of the half steps'
+error is below the tolerance), the paper's fixed-step methods (Euler, classical
+Runge–Kutta), scipy's DOP853 (optional), and mpmath's Taylor integrator at ``dps``
+digits for verification.  Every method returns an error estimate: Richardson's, or the
+difference of two resolutions (or two tolerances).
 """
 
 from __future__ import annotations
@@ -242,9 +243,11 @@ def monodromy_matrix(A: Callable, T: float, n: int, *, method: str = "collocatio
                      A_mp: Callable | None = None) -> tuple[np.ndarray, float]:
     """(X(T), error estimate) for X' = A(t)X, X(0) = E.
 
-    ``collocation`` (default) solves on pieces of [0, T] with 16, 32, 64 Chebyshev
-    nodes (or exactly ``nodes``), splitting pieces until the relative Chebyshev tail is
-    below ``rtol``; the estimate is that tail propagated through the product.  ``euler``
+    ``collocation`` (default) takes Gauss–Legendre steps (order 16) on pieces of
+    [0, T], halving pieces until Richardson's estimate (one step against two half steps)
+    is below 1 % of ``rtol`` and the growth on a piece is at most 8 (``nodes``: exactly
+    that many uniform pieces, no splitting); the estimate is propagated through the
+    product.  ``euler``
     and ``rk4`` compare ``steps`` with ``2·steps`` (the estimate is the
     difference scaled by the method's order); ``dop853`` compares 100·rtol with rtol;
     ``mp`` integrates at ``dps`` and ``dps + 10`` digits (``A_mp(ctx, t)`` an mpmath
