@@ -345,15 +345,20 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
             bad = {r.value for r in nonnegative_roots(im.gcd(mabs * nabs))}
             roots = [r for r in nonnegative_roots(im)
                      if r.hi > 0 and not r.is_zero and not (bad and r.value in bad)]
-        exact_pc, phase_w = [], []
+        # there K W(iω) is real, of the sign of Re(K N · conj M), and 1/|K W| = |M|/|K N|:
+        # real polynomials in ω (no complex evaluation of the loop)
+        re = [ctx.mpf(c.p) / c.q for c in (nu * mu + nv * mv).all_coeffs()]
+        m2 = [ctx.mpf(c.p) / c.q for c in mabs.all_coeffs()]
+        n2 = [ctx.mpf(c.p) / c.q for c in nabs.all_coeffs()]
+        exact_pc, phase_w, gain_margins = [], [], []
         for r, w in zip(roots, refined_roots(im, roots, ctx), strict=True):
-            z = loop(w)
-            if ctx.re(z) < 0 and ctx.isfinite(abs(z)):
+            if ctx.polyval(re, w) < 0:
                 exact_pc.append(r.value)
                 phase_w.append(w)
+                gain_margins.append(float(ctx.sqrt(ctx.polyval(m2, w) / ctx.polyval(n2, w))))
     else:
         exact_pc, phase_w = [], _delay_phase_crossovers(loop, mabs, nabs, tau, ctx)
-    gain_margins = [float(1 / abs(loop(w))) for w in phase_w]
+        gain_margins = [float(1 / abs(loop(w))) for w in phase_w]
     verdict = nyquist(tf, gain=K, use_flint=use_flint).verdict
     stable = verdict is Verdict.ASYMPTOTICALLY_STABLE
     delay_margin = None

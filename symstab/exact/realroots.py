@@ -227,10 +227,14 @@ def refined_midpoints(coeffs: list[int], intervals: list[tuple[Fraction, Fractio
         import flint
 
         old = flint.ctx.prec
-        flint.ctx.prec = bits + 16
+        flint.ctx.prec = bits + 32
         try:
-            balls = [b.real for b, _ in flint.fmpz_poly(coeffs[::-1]).complex_roots()
-                     if b.imag == 0]
+            f = flint.fmpz_poly(coeffs[::-1])
+            for i, (lo, hi) in enumerate(intervals):
+                if out[i] is None:
+                    out[i] = _interval_newton(f, lo, hi, bits)
+            balls = [] if all(x is not None for x in out) else \
+                [b.real for b, _ in f.complex_roots() if b.imag == 0]
         finally:
             flint.ctx.prec = old
         for ball in balls:
@@ -241,6 +245,46 @@ def refined_midpoints(coeffs: list[int], intervals: list[tuple[Fraction, Fractio
                     out[i] = mid
     return [x if x is not None else sum(refine_interval(coeffs, lo, hi, bits)) / 2
             for x, (lo, hi) in zip(out, intervals, strict=True)]
+
+
+def _interval_newton(f, lo: Fraction, hi: Fraction, bits: int) -> Fraction | None:
+    """Interval Newton in arb on [lo, hi] (isolating a simple root of the fmpz_poly f):
+    N(X) = m − f(m)/f'(X) ∩ X until the width is below 2^−bits·max(1, |x|); None when
+    f'(X) contains 0 (the caller falls back).  Certified: the root stays in every X."""
+    import flint
+
+    df = f.derivative()
+
+    def sign(x: Fraction) -> int:
+        v = f(flint.fmpq(x.numerator, x.denominator))
+        return (v > 0) - (v < 0)
+
+    s_lo = sign(lo)
+    for _ in range(64):  # exact bisection until f' has a sign on the interval
+        X = flint.arb(flint.fmpq(lo.numerator, lo.denominator)).union(
+            flint.arb(flint.fmpq(hi.numerator, hi.denominator)))
+        if 0 not in df(X):
+            break
+        mid = simplest_between(lo, hi)
+        s = sign(mid)
+        if s == 0:
+            return mid
+        lo, hi = (mid, hi) if s == s_lo else (lo, mid)
+    else:
+        return None
+    target = Fraction(1, 2**bits) * max(1, abs(lo), abs(hi))
+    for _ in range(4 * bits.bit_length() + 8):
+        d = df(X)
+        if 0 in d:
+            return None
+        m = flint.arb(X.mid())
+        N = m - f(m) / d
+        if not N.overlaps(X):
+            return None  # cannot happen for an isolating interval; be safe
+        X = N.intersection(X)
+        if 2 * _arb_to_fraction(X.rad()) <= target:
+            return _arb_to_fraction(X.mid())
+    return None
 
 
 def _real_interval(lo: Fraction, hi: Fraction, coeffs: list[int]):
