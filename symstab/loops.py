@@ -71,7 +71,8 @@ def _nyquist_samples(tf: TransferFunction, K, count: int = 1500) -> dict:
     den = [float(c) for c in tf.den]
     tau = float(tf.delay)
     def W(w):
-        z = float(K) * polynomial_ratio(num, den, 1j * w) * np.exp(-1j * w * tau)
+        with np.errstate(all="ignore"):  # a pole on the axis: an off-scale point
+            z = float(K) * polynomial_ratio(num, den, 1j * w) * np.exp(-1j * w * tau)
         z[~np.isfinite(z) | (np.abs(z) > 1e6)] = np.nan
         return z
     r_lo, r_hi = root_modulus_bounds(tf.den)
