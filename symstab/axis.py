@@ -9,6 +9,7 @@ Used by :mod:`symstab.frequency` (Mikhailov, interlacing, counts right of a line
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from fractions import Fraction
 
@@ -16,7 +17,7 @@ import sympy as sp
 
 from .errors import InputError, PrecisionError
 from .exact.cauchy import inertia_of_coefficients
-from .exact.realroots import real_roots, refined_midpoints
+from .exact.realroots import RealRoot, real_roots, refine_interval, refined_midpoints
 from .limits import check_magnitude
 from .models import Polynomial, QuasiPolynomial, as_fraction
 from .numeric.argument import (
@@ -79,10 +80,84 @@ def integer_poly(q: sp.Poly) -> sp.Poly:
 
 
 def nonnegative_roots(q: sp.Poly) -> list:
+    """The roots ω ≥ 0 of a real polynomial, exactly (RealRoots, ascending).
+
+    Axis polynomials are even or odd in ω (|M(iω)|², Re and Im parts of products):
+    then q = ω^e·g(ω²) and the roots are √x for the roots x ≥ 0 of g — isolated at half
+    the degree (flint's complex_roots of a degree-80 polynomial was most of the cost of
+    margins at n = 40)."""
     if q.is_zero or q.degree() <= 0:
         return []
-    return [r for r in real_roots(integer_poly(q))
-            if r.lo >= 0 or (r.hi >= 0 and bool(r.value >= 0))]
+    qi = integer_poly(q)
+    coeffs = [int(c) for c in qi.all_coeffs()]
+    n = len(coeffs) - 1
+    parity = {(n - k) % 2 for k, c in enumerate(coeffs) if c}
+    if len(parity) == 1 and n >= 4:
+        return _square_roots(coeffs, parity.pop())
+    return [r for r in real_roots(qi) if r.lo >= 0 or (r.hi >= 0 and bool(r.value >= 0))]
+
+
+def _square_roots(coeffs: list[int], odd: int) -> list:
+    """Roots ω ≥ 0 of q(ω) = ω^odd·g(ω²) (coefficients of q highest first, only powers
+    of one parity present)."""
+    n = len(coeffs) - 1
+    g = [c for k, c in enumerate(coeffs) if (n - k) % 2 == odd]  # g(x), highest first
+    while g and g[-1] == 0:  # ω² divides: more zero roots
+        g.pop()
+        odd = 1
+    x = sp.Dummy("x")
+    out = [RealRoot(sp.Integer(0), Fraction(0), Fraction(0))] if odd else []
+    if len(g) < 2:
+        return out
+    xs = [r for r in real_roots(sp.Poly(g, x, domain=sp.ZZ))  # g(0) ≠ 0: no root at 0
+          if r.hi > 0 and (r.lo >= 0 or bool(r.value > 0))]
+    x_ivs = [(r.lo, r.hi) for r in xs]
+    if x_ivs and x_ivs[0][0] <= 0 < x_ivs[0][1]:  # a lower end above 0: ω = 0 stays apart
+        sq = [int(c) for c in sp.Poly(g, x, domain=sp.ZZ).sqf_part().all_coeffs()]
+        lo, hi = x_ivs[0]
+        k = 8
+        while lo <= 0:
+            lo, hi = refine_interval(sq, lo, hi, k)
+            k *= 2
+        x_ivs[0] = (lo, hi)
+    bits = 64
+    while True:
+        ivs = [(_sqrt_bound(a, bits, False), _sqrt_bound(b, bits, True)) for a, b in x_ivs]
+        ends = [(Fraction(0), Fraction(0))] * bool(out) + ivs
+        if all(a[1] < b[0] for a, b in zip(ends, ends[1:], strict=False)):
+            break
+        bits *= 2
+    for r, (lo, hi) in zip(xs, ivs, strict=True):
+        if r.lo == r.hi:
+            root = sp.sqrt(sp.Rational(r.lo.numerator, r.lo.denominator))
+            if root.is_Rational:
+                lo = hi = Fraction(int(root.p), int(root.q))
+        out.append(RealRoot(_Sqrt(r), lo, hi))
+    return out
+
+
+class _Sqrt:
+    """√ of a RealRoot's value, built on first use."""
+
+    __slots__ = ("r",)
+
+    def __init__(self, r) -> None:
+        self.r = r
+
+    def __call__(self) -> sp.Expr:
+        return sp.sqrt(self.r.value)
+
+
+def _sqrt_bound(q: Fraction, bits: int, upper: bool) -> Fraction:
+    """A rational ≤ √q (or ≥ √q with ``upper``) within 2^−bits relative."""
+    if q <= 0:
+        return Fraction(0)
+    p, d = q.numerator, q.denominator
+    scale = 4 ** bits
+    s = math.isqrt(p * d * scale)  # √(p/d) = √(p d)/d
+    if upper and s * s != p * d * scale:
+        s += 1
+    return Fraction(s, d * 2**bits)
 
 
 def axis_frequencies(p: Polynomial) -> tuple[sp.Expr, ...]:
@@ -190,7 +265,6 @@ def cut_frequency(P0: list[Fraction], delayed: list[list[Fraction]],
         h = h - len(delayed) * sp.Rational(c.numerator, c.denominator) * abs2(p)
     roots = nonnegative_roots(h)
     top = max((r.hi for r in roots), default=Fraction(0))
-    import math
 
     return max(Fraction(1), Fraction(math.ceil(top * 17) + 1, 16))  # a short rational
 
@@ -218,8 +292,6 @@ def quasi_count(P0: list[Fraction], delayed: list[tuple[list[Fraction], Fraction
         re, im = 1 + (a * c + b * d) / den, (b * c - a * d) / den
         assert B.sign(re) > 0
         lo, hi = B.bounds(B.atan(im / re) * 2 / B.pi())
-    import math
-
     turns = (math.nextafter(head.turns[0] + tail.turns[0] - hi, -math.inf),
              math.nextafter(head.turns[1] + tail.turns[1] - lo, math.inf))
     cert = ArgumentCertificate(quarters=head.quarters + tail.quarters, turns=turns, exact=False,

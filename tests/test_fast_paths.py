@@ -120,3 +120,27 @@ def test_inertia_with_axis_roots_equals_sturm(axis, pairs, rest):
     fast = inertia_of_coefficients(coeffs)
     slow = inertia_of_coefficients(coeffs, method="cauchy")
     assert fast == slow
+
+
+@settings(max_examples=80, deadline=None)
+@given(st.lists(st.integers(-9, 9), min_size=2, max_size=7), st.integers(0, 3))
+def test_axis_roots_through_the_square(coeffs, zeros):
+    """Roots ω ≥ 0 of ω^e·g(ω²) found through g (half the degree) equal sympy's real
+    roots of the polynomial itself: the same count, disjoint isolating intervals, the
+    same values."""
+    from symstab.axis import OMEGA, nonnegative_roots
+
+    w = OMEGA
+    g = sum(c * w ** (2 * k) for k, c in enumerate(coeffs))
+    q = sp.Poly(sp.expand(g * w**zeros), w)
+    if q.is_zero or q.degree() < 1:
+        return
+    roots = nonnegative_roots(q)
+    truth = sorted({x for x in q.real_roots() if x >= 0}, key=float)
+    assert len(roots) == len(truth)
+    for a, b in zip(roots, roots[1:], strict=False):
+        assert a.hi < b.lo
+    for r, t in zip(roots, truth, strict=True):
+        assert sp.Rational(r.lo.numerator, r.lo.denominator) <= t <= \
+            sp.Rational(r.hi.numerator, r.hi.denominator)
+        assert abs(sp.N(r.value, 30) - sp.N(t, 30)) < 1e-20

@@ -265,7 +265,7 @@ def _interval_newton(f, lo: Fraction, hi: Fraction, bits: int) -> Fraction | Non
             flint.arb(flint.fmpq(hi.numerator, hi.denominator)))
         if 0 not in df(X):
             break
-        mid = simplest_between(lo, hi)
+        mid = (lo + hi) / 2
         s = sign(mid)
         if s == 0:
             return mid
