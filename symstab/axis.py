@@ -200,12 +200,14 @@ def polynomial_count(coeffs: list[Fraction], use_flint) -> ArgumentCertificate:
         evaluations=sum(c.evaluations for c, _ in certs))
 
 
-def exact_count(coeffs: list[Fraction], use_flint=None) -> ArgumentCertificate:
+def exact_count(coeffs: list[Fraction], use_flint=None, inertia=None) -> ArgumentCertificate:
     """m = 2Φ/π of a polynomial with no imaginary-axis root (coefficients highest first),
     exactly and without sampling: Φ over ω ∈ [0, ∞) is (π/2)(n − 2R), and the number R
     of right-half-plane roots is the Cauchy index of v/u, here from the exact inertia
-    (Routh signs certified by balls, the exact Sturm sequence as fallback)."""
-    inertia, _ = inertia_of_coefficients(coeffs, use_flint=use_flint)
+    (Routh signs certified by balls, the exact Sturm sequence as fallback), or the
+    ``inertia`` the caller already has."""
+    if inertia is None:
+        inertia, _ = inertia_of_coefficients(coeffs, use_flint=use_flint)
     if inertia.imaginary:  # pragma: no cover - callers remove axis roots first
         raise PrecisionError("a root on the imaginary axis: the increment is undefined",
                              value=coeffs)

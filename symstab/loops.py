@@ -138,7 +138,7 @@ def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
     den = poly_of(M, x)
     inertia_m, _ = inertia_of_coefficients(den.coeffs)
     k = inertia_m.right
-    open_axis = axis_frequencies(den)
+    open_axis = axis_frequencies(den) if inertia_m.imaginary else ()
     samples = _nyquist_samples(tf, K)
     omega_cut = None
     if tau == 0:
@@ -149,13 +149,12 @@ def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
         if len(CL) < 2:
             raise DegenerateError("the closed loop is a constant", value=W)
         cl = poly_of(CL, x)
-        cl_axis = axis_frequencies(cl)
-        if cl_axis:
-            inertia, simple = inertia_of_coefficients(cl.coeffs)
-            return Nyquist(tf, K, k, open_axis, None, inertia.right, cl_axis,
+        inertia, simple = inertia_of_coefficients(cl.coeffs)
+        if inertia.imaginary:  # roots on the axis: no count of the contour, the verdict
+            return Nyquist(tf, K, k, open_axis, None, inertia.right, axis_frequencies(cl),
                            verdict_from_inertia(inertia, simple), None, None, samples,
                            *hidden)
-        cert = exact_count(CL, use_flint) if method == "auto" else \
+        cert = exact_count(CL, use_flint, inertia) if method == "auto" else \
             polynomial_count(CL, use_flint)
         m, n = cert.quarters, len(CL) - 1
     else:
