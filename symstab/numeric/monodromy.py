@@ -120,11 +120,20 @@ def _propagate(done: list[tuple[np.ndarray, np.ndarray]], n: int
     err = np.zeros(count)
     for k in range(len(done) - 1, -1, -1):
         Xp, e = done[k]
-        err += (np.linalg.norm(suffix, 2, axis=(1, 2)) * n * e
-                * np.linalg.norm(prefix[k], 2, axis=(1, 2)))
+        err += _norm2(suffix) * n * e * _norm2(prefix[k])
         suffix = suffix @ Xp
     X = prefix[-1]
     return X, np.maximum(err, 1e-15 * n * np.max(np.abs(X), axis=(1, 2)))
+
+
+def _norm2(X: np.ndarray) -> np.ndarray:
+    """Spectral norms of a stack of matrices: closed form for 2 × 2 (the charts' case,
+    no SVD), else numpy's SVD-based norm."""
+    if X.shape[-1] == 2:
+        f2 = np.sum(X * X, axis=(-2, -1))
+        det = X[..., 0, 0] * X[..., 1, 1] - X[..., 0, 1] * X[..., 1, 0]
+        return np.sqrt((f2 + np.sqrt(np.maximum(f2 * f2 - 4 * det * det, 0.0))) / 2)
+    return np.linalg.norm(X, 2, axis=(-2, -1))
 
 
 GROWTH = 8.0  # largest max |X| accepted on one piece
