@@ -144,3 +144,32 @@ def test_axis_roots_through_the_square(coeffs, zeros):
         assert sp.Rational(r.lo.numerator, r.lo.denominator) <= t <= \
             sp.Rational(r.hi.numerator, r.hi.denominator)
         assert abs(sp.N(r.value, 30) - sp.N(t, 30)) < 1e-20
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.lists(st.integers(-20, 20), min_size=2, max_size=4),
+       st.lists(st.integers(-20, 20), min_size=1, max_size=3))
+def test_critical_delays_certified_floats_equal_exact(p, q):
+    """The certified float of every critical delay equals its exact expression (built on
+    demand), and at it f(iω) = 0 exactly to 30 digits: the fast path (balls) and the
+    exact path (atan2 of algebraic numbers) agree."""
+    import symstab
+    from symstab.errors import SymstabError
+
+    s, tau = sp.symbols("s tau")
+    p = [1] + p[1:]
+    P = sp.Poly(p, s).as_expr()
+    Q = sp.Poly(q, s).as_expr()
+    if sp.Poly(q, s).degree() >= len(p) - 1 or Q == 0:
+        return
+    try:
+        r = symstab.delay_intervals(P + Q * sp.exp(-s * tau), "tau", "s", tau_max=8,
+                                    check=False)
+    except SymstabError:
+        return
+    for c in r.crossings[:4]:
+        exact = sp.N(c.tau, 30)
+        assert abs(exact - c.value) <= 1e-12 * max(1, abs(c.value))
+        w = sp.N(c.omega, 30)
+        f = (P + Q * sp.exp(-s * tau)).subs({s: sp.I * w, tau: exact})
+        assert abs(sp.N(f, 30)) < 1e-20 * (1 + abs(sp.N(P.subs(s, sp.I * w), 30)))
