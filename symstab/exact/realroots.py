@@ -422,11 +422,10 @@ def real_roots(poly: sp.Poly) -> list[RealRoot]:
     """
     if poly.degree() <= 0:
         return []
-    poly = poly.sqf_part()
-    try:
-        roots = _flint_roots(poly) if HAVE_FLINT else _sympy_roots(poly)
+    try:  # flint's factorisation takes repeated factors apart itself
+        roots = _flint_roots(poly) if HAVE_FLINT else _sympy_roots(poly.sqf_part())
     except ArithmeticError:  # a ball that does not isolate: sympy's exact isolation
-        roots = _sympy_roots(poly)
+        roots = _sympy_roots(poly.sqf_part())
 
     def coeffs_of(value: sp.Expr) -> list[int]:
         if isinstance(value, sp.CRootOf):
