@@ -334,7 +334,9 @@ class ArgumentCertificate(Rendered):
         Enclosures computed (including those of discarded lower-precision passes).
     method : str
         ``"certified"`` for this engine; ``"ode"`` for the paper's ODE (3), where
-        ``turns`` is the integrated value ± its estimated error.
+        ``turns`` is the integrated value ± its estimated error; ``"cauchy"`` for the
+        exact count of a polynomial from its exact inertia (no pieces, ``backend``
+        ``"exact"``).
     """
 
     quarters: int

@@ -126,6 +126,9 @@ def _certificate_rows(c) -> list[str]:
         return [rf"method & ODE (3), {c.bits} bits \\",
                 rf"$m$ & ${c.turns[0]:.6g} \ldots {c.turns[1]:.6g}$ \\",
                 rf"margin & {c.margin:.3g} \\"]
+    if c.method == "cauchy":
+        return [r"method & exact inertia (Cauchy index), no sampling \\",
+                rf"$m$ & {c.quarters} \\"]
     return [rf"method & certified ({c.backend} balls, {c.bits} bits) \\",
             rf"quarter turns & {c.quarters}{' (exact)' if c.exact else ''} \\",
             rf"pieces & {len(c.pieces)} \\",

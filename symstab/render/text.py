@@ -94,6 +94,9 @@ def _certificate(c) -> str:
     if c.method == "ode":
         return (f"ODE (3) at {c.bits} bits: m = {c.turns[0]:.6g} .. {c.turns[1]:.6g} "
                 f"(margin {c.margin:.3g} to the nearest wrong integer)")
+    if c.method == "cauchy":
+        return (f"exact: m = {c.quarters} from the exact inertia (the Cauchy index of "
+                "v/u; no sampling)")
     kind = "exact" if c.exact else f"m in [{c.turns[0]:.17g}, {c.turns[1]:.17g}]"
     return (f"certified ({kind}): {c.quarters} quarter turns over {len(c.pieces)} pieces, "
             f"{c.bits}-bit {c.backend} balls, {c.evaluations} enclosures, "
