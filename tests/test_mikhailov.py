@@ -154,7 +154,9 @@ def test_renderings(tmp_path):
     import json
 
     r = symstab.mikhailov("s^3 + 3 s^2 + 3 s + 1")
-    assert "m = 3 quadrants" in str(r) and "certified (exact)" in str(r)
+    assert "m = 3 quadrants" in str(r) and "exact: m = 3 from the exact inertia" in str(r)
+    c = symstab.mikhailov("s^3 + 3 s^2 + 3 s + 1", method="certified")
+    assert "certified (exact)" in str(c) and c.certificate.pieces
     assert r"\Delta \arg" in r.to_latex()
     json.dumps(r.to_dict())
     json.dumps(symstab.interlacing("s^2 + s + 1").to_dict())
