@@ -173,3 +173,64 @@ def test_critical_delays_certified_floats_equal_exact(p, q):
         w = sp.N(c.omega, 30)
         f = (P + Q * sp.exp(-s * tau)).subs({s: sp.I * w, tau: exact})
         assert abs(sp.N(f, 30)) < 1e-20 * (1 + abs(sp.N(P.subs(s, sp.I * w), 30)))
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.lists(st.integers(-9, 9), min_size=1, max_size=4),
+       st.lists(st.integers(-9, 9), min_size=2, max_size=7), st.integers(-5, 5))
+def test_exact_counts_equal_the_ball_engine(num, den, gain):
+    """nyquist and mikhailov: the exact default count (from the inertia) equals the
+    certified ball engine's (method="certified") on random loops and polynomials."""
+    import symstab
+    from symstab.errors import SymstabError
+
+    if den[0] == 0 or gain == 0 or len(num) >= len(den) or not any(num):
+        return
+    try:
+        fast = symstab.nyquist((num, den), "s", gain=gain)
+        slow = symstab.nyquist((num, den), "s", gain=gain, method="certified")
+    except SymstabError:
+        return
+    assert (fast.open_loop_right, fast.encirclements, fast.closed_loop_right, fast.verdict) \
+        == (slow.open_loop_right, slow.encirclements, slow.closed_loop_right, slow.verdict)
+    try:
+        m_fast = symstab.mikhailov(den, "s")
+        m_slow = symstab.mikhailov(den, "s", method="certified")
+    except SymstabError:
+        return
+    assert (m_fast.turns, m_fast.right, m_fast.verdict) == \
+        (m_slow.turns, m_slow.right, m_slow.verdict)
+
+
+@needs_flint
+@settings(max_examples=25, deadline=None)
+@given(st.integers(3, 6), st.data())
+def test_routh_rows_in_lowest_terms_equal_cancel(n, data):
+    """Routh rows reduced by a flint gcd equal the textbook recursion computed
+    independently with sympy, and are in lowest terms."""
+    import symstab
+
+    s, a, b = sp.symbols("s a b")
+    coeff = st.builds(lambda i, j, k: i + j * a + k * b, st.integers(-3, 3),
+                      st.integers(-1, 1), st.integers(-1, 1))
+    cs = data.draw(st.lists(coeff, min_size=n + 1, max_size=n + 1))
+    cs[0] = 1
+    p = sum(c * s**k for k, c in enumerate(reversed(cs)))
+    try:
+        table = symstab.routh(p, "s")
+    except symstab.SymstabError:
+        return
+    rows = table.rows
+    if table.epsilon is not None or table.special:
+        return  # special cases: another test's business
+    expected = [list(rows[0]), list(rows[1])]
+    for i in range(2, len(rows)):  # the textbook recursion, independently, with sympy
+        prev, cur = expected[i - 2], expected[i - 1]
+        expected.append([sp.cancel((cur[0] * (prev[j + 1] if j + 1 < len(prev) else 0)
+                                    - prev[0] * (cur[j + 1] if j + 1 < len(cur) else 0))
+                                   / cur[0]) for j in range(len(rows[i]))])
+    for row, want in zip(rows, expected, strict=True):
+        for entry, w in zip(row, want, strict=True):
+            assert sp.cancel(entry - w) == 0
+            num, den = sp.fraction(sp.together(entry))
+            assert sp.gcd(num, den).is_number  # in lowest terms
