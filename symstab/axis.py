@@ -28,8 +28,9 @@ from .numeric.argument import (
     finitized_axis,
     imaginary_axis,
     reversed_axis,
+    shift_poly,
 )
-from .numeric.intervals import backend
+from .numeric.intervals import HAVE_FLINT, backend
 from .parse import as_polynomial
 from .results import (
     ArgumentCertificate,
@@ -162,7 +163,6 @@ def _sqrt_bound(q: Fraction, bits: int, upper: bool) -> Fraction:
 
 def axis_frequencies(p: Polynomial) -> tuple[sp.Expr, ...]:
     """The exact ω ≥ 0 with p(iω) = 0: the non-negative real roots of gcd(u, v)."""
-    from .numeric.intervals import HAVE_FLINT
 
     if HAVE_FLINT:  # the common case, gcd = 1, without building sympy polynomials
         import flint
@@ -277,7 +277,6 @@ def quasi_count(P0: list[Fraction], delayed: list[tuple[list[Fraction], Fraction
     the engine on [0, Ω], then the exact tail: g = P0(σ + iω)(1 + r) with |r| < 1 beyond
     Ω, so the rest is P0's increment (certified, in μ = 1/ω) minus the principal
     Arg(1 + r(Ω)).  m = n − 2·(roots with Re λ > σ)."""
-    from .numeric.argument import shift_poly
 
     P0s = shift_poly(P0, sigma) if sigma else P0
     shifted = [shift_poly(p, sigma) if sigma else p for p, _ in delayed]

@@ -18,9 +18,23 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
+from . import algebraic, frequency
 from .axis import has_exp
-from .errors import InputError, PrecisionError
+from .errors import InputError, PrecisionError, VariableError
 from .limits import MAX_GRID_POINTS, MAX_GRID_SIDE, check_count
+from .numeric.monodromy import monodromy_batch
+from .parse import as_symbol, parse_expr
+from .periodic import (
+    Monodromy,
+    PeriodicSystem,
+    exact_trace_integral,
+    floquet_from_monodromy,
+    monodromy,
+    perturbation_batch,
+    read_period,
+    stack_entries,
+    symbolic_matrix,
+)
 from .results import Rendered, Verdict
 
 __all__ = ["Chart", "chart", "criterion", "PeriodicCriterion", "VerdictCriterion"]
@@ -260,8 +274,6 @@ class _Bound:
         return np.array(self.f(t, self.x, self.y), dtype=float).reshape(self.n, self.n)
 
     def batch(self, ts: np.ndarray) -> np.ndarray:
-        from .periodic import stack_entries
-
         return stack_entries(self.f(ts, self.x, self.y), ts.shape, self.n)
 
 
@@ -295,10 +307,6 @@ class PeriodicCriterion:
     def _build(self):
         import sympy as sp
 
-        from .errors import VariableError
-        from .parse import as_symbol
-        from .periodic import exact_trace_integral, read_period, symbolic_matrix
-
         A, p1, p2, t, period, var, at = self.args
         tsym, x, y = as_symbol(t), as_symbol(p1), as_symbol(p2)
         Tf, Te = read_period(period)
@@ -312,16 +320,12 @@ class PeriodicCriterion:
         return (f, M.rows, Tf, Te, ti, x, y, description)
 
     def _system(self, a: float, b: float):
-        from .periodic import PeriodicSystem
-
         f, n, Tf, Te, ti, x, y, description = self._compiled or self._compile()
         exact = ti.xreplace({x: a, y: b}) if ti is not None else None
         return PeriodicSystem(_Bound(f, n, a, b), n, Tf, period_exact=Te,
                               trace_integral=exact, description=description)
 
     def __call__(self, a: float, b: float):
-        from .periodic import floquet_from_monodromy, monodromy
-
         return floquet_from_monodromy(monodromy(self._system(a, b)), winding=False)
 
     def row(self, a: float, bs: np.ndarray) -> list:
@@ -329,13 +333,6 @@ class PeriodicCriterion:
         collocation for the whole row, with twice the pieces for the points it does not
         accept (estimate or growth), up to 64; the rest are recomputed one by one.
         PrecisionError instances mark undecided points."""
-        from .numeric.monodromy import monodromy_batch
-        from .periodic import (
-            Monodromy,
-            floquet_from_monodromy,
-            perturbation_batch,
-            stack_entries,
-        )
 
         f, n, Tf = (self._compiled or self._compile())[:3]
 
@@ -377,7 +374,6 @@ class VerdictCriterion:
 
     def __init__(self, f: object, p1: str, p2: str, *, var: str | None = None,
                  at: dict | None = None) -> None:
-        from .parse import parse_expr
 
         names = None  # the names must occur (an error now, not in the sweep)
         if isinstance(f, str):
@@ -393,8 +389,6 @@ class VerdictCriterion:
         self.args = (f, p1, p2, var, dict(at or {}))
 
     def __call__(self, a: float, b: float):
-        from . import algebraic, frequency
-
         f, p1, p2, var, at = self.args
         values = {**at, p1: a, p2: b}
         if has_exp(f):

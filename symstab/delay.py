@@ -25,6 +25,7 @@ from .axis import OMEGA, abs2, certified_right, integer_poly, qpoly, quasi_count
 from .errors import InputError, PrecisionError
 from .exact.cauchy import inertia_of_coefficients
 from .exact.realroots import real_roots, refine_interval, sign_at, simplest_between
+from .frequency import mikhailov, roots_right_of
 from .limits import (
     MAX_INTERVALS,
     MAX_ROOTS,
@@ -37,6 +38,7 @@ from .limits import (
 )
 from .numeric.argument import axis_parts
 from .numeric.intervals import backend
+from .numeric.spectral import spectral_roots
 from .parse import as_quasi_polynomial, as_symbol
 from .results import Rendered
 
@@ -478,9 +480,6 @@ def roots(f: object, var: str | sp.Symbol | None = None, *, count: int = 6,
     (True, 0)
     """
     import mpmath
-
-    from .frequency import mikhailov, roots_right_of
-    from .numeric.spectral import spectral_roots
 
     count = check_count(count, "count", MAX_ROOTS)
     dps = check_dps(dps)

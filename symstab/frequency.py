@@ -38,6 +38,7 @@ from .numeric.argument import (
     argument_increment,
     finitized_axis,
     finitized_polynomial,
+    shift_poly,
 )
 from .parse import as_quasi_polynomial
 from .results import (
@@ -394,7 +395,6 @@ def roots_right_of(q: QuasiPolynomial, sigma, use_flint: bool | None = None) -> 
     P0, delayed = quasi_fractions(q)
     n = q.degree
     if not delayed:
-        from .numeric.argument import shift_poly
 
         inertia, _ = inertia_of_coefficients([sp.Rational(c.numerator, c.denominator)
                                               for c in shift_poly(P0, sigma)])

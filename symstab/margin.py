@@ -24,12 +24,19 @@ from typing import Literal
 import numpy as np
 import sympy as sp
 
+from .algebraic import is_matrix
 from .axis import has_exp
+from .delay import roots
 from .errors import InputError, PrecisionError, VariableError
+from .exact.cauchy import inertia_of_coefficients
+from .exact.charpoly import charpoly_coefficients
+from .frequency import roots_right_of
 from .limits import MAX_MARGIN_DEGREE, check_magnitude, check_positive_real
 from .models import Polynomial, QuasiPolynomial, as_fraction
 from .numeric.argument import disc_count, polyval_exact
-from .results import Rendered, Verdict
+from .parse import as_matrix, as_polynomial, as_quasi_polynomial
+from .periodic import Floquet, Monodromy, charpoly_fractions, perturbation
+from .results import Rendered, Verdict, verdict_from_inertia
 
 __all__ = ["Margin", "stability_margin"]
 
@@ -140,7 +147,6 @@ def disc_inertia(coeffs: list[Fraction]) -> tuple[int, int, int, bool]:
     >>> disc_inertia([Fraction(1), Fraction(-3), Fraction(2)])  # roots 1 and 2
     (0, 1, 1, True)
     """
-    from .exact.cauchy import inertia_of_coefficients
 
     p = [Fraction(c) for c in coeffs]
     minus_one = 0
@@ -266,7 +272,6 @@ def _discrete(coeffs: list[Fraction], tol: Fraction, use_flint, estimate=None) -
 
 def _continuous(q: QuasiPolynomial, tol: Fraction, use_flint, estimate=None) -> tuple[
         Fraction, Fraction, Verdict, int]:
-    from .frequency import roots_right_of
 
     right = _Counts(lambda s: roots_right_of(q, s, use_flint=use_flint))
     at_zero = right(Fraction(0))
@@ -289,8 +294,6 @@ def _continuous(q: QuasiPolynomial, tol: Fraction, use_flint, estimate=None) -> 
     elif at_zero:
         verdict = Verdict.UNSTABLE
     elif not q.delays:  # a polynomial with a root on the axis: exact inertia decides
-        from .exact.cauchy import inertia_of_coefficients
-        from .results import verdict_from_inertia
 
         verdict = verdict_from_inertia(*inertia_of_coefficients(list(q.terms[0][1])))
     else:
@@ -338,12 +341,9 @@ def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
     >>> round(stability_margin("s^2 + 3s + 2", sense="continuous").degree, 10)
     1.0
     """
-    from .parse import as_matrix, as_polynomial, as_quasi_polynomial
-    from .periodic import Floquet, Monodromy
 
     tolf = Fraction(check_positive_real(tol, "tol", 0.5))
     if isinstance(system, Floquet | Monodromy):
-        from .periodic import charpoly_fractions, perturbation
 
         M = system.monodromy if isinstance(system, Floquet) else system
         if sense == "continuous":
@@ -360,7 +360,6 @@ def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
             m = replace(m, verdict=system.verdict, instability_measure=(
                 m.radius - 1 if system.verdict is Verdict.UNSTABLE else None))
         return m
-    from .algebraic import is_matrix
 
     if is_matrix(system):
         A, _ = as_matrix(system)
@@ -369,7 +368,6 @@ def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
         if A.free_symbols:
             raise VariableError(f"the matrix has parameters {sorted(map(str, A.free_symbols))}:"
                                 " give their values with at=", value=A)
-        from .exact.charpoly import charpoly_coefficients
 
         coeffs = _fractions(charpoly_coefficients(A)[0])
         lam = np.linalg.eigvals(np.array(A.tolist(), dtype=float))
@@ -389,7 +387,6 @@ def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
         if not q.delays:
             system = q.delay_free()
         else:
-            from .delay import roots
 
             try:  # the cross-check and the drawing: verified rightmost roots
                 lam = np.array([complex(z) for z in roots(q, count=8, dps=15).roots])

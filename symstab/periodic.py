@@ -25,7 +25,8 @@ import sympy as sp
 from .errors import InputError, MatrixShapeError, PrecisionError, VariableError
 from .limits import MAX_PERIODIC_DIMENSION, check_dps
 from .numeric.argument import disc_count
-from .numeric.monodromy import monodromy_matrix
+from .numeric.intervals import HAVE_FLINT
+from .numeric.monodromy import monodromy_matrix, mp_monodromy
 from .parse import (
     as_matrix,
     as_symbol,
@@ -389,8 +390,6 @@ def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
     if method == "mp":
         import mpmath
 
-        from .numeric.monodromy import mp_monodromy
-
         digits = dps or 30
         _, cols1 = mp_monodromy(system.A.mp, T_arg, system.n, digits)
         X, cols = mp_monodromy(system.A.mp, T_arg, system.n, digits + 10)
@@ -470,7 +469,6 @@ def _exact(x) -> Fraction:
 def charpoly_fractions(B) -> list[Fraction]:
     """det(ρE − B) for the entries of B (floats, or an mpmath matrix) read exactly,
     highest degree first."""
-    from .numeric.intervals import HAVE_FLINT
 
     if hasattr(B, "tolist") and not isinstance(B, np.ndarray):  # mpmath matrix
         n = B.rows

@@ -26,8 +26,9 @@ import sympy as sp
 
 from .errors import InputError, SymstabError, VariableError
 from .models import QuasiPolynomial
+from .numeric.semidiscretization import semidiscrete_monodromy
 from .parse import as_quasi_polynomial, as_symbol, coerce_number
-from .periodic import Floquet, companion_matrix, floquet, multiplier_verdict
+from .periodic import Floquet, check_period, companion_matrix, floquet, multiplier_verdict
 from .results import Rendered, Verdict
 
 __all__ = ["PeriodicReduction", "DelayCheck", "DelayFloquet", "periodic_delay",
@@ -248,7 +249,6 @@ def _delay_law(tau0, a, omega, theta, tsym) -> tuple[sp.Expr, sp.Expr]:
 
 def _direct(P0: list, P1: list, tau: sp.Expr, t: sp.Symbol, period: sp.Expr,
             steps: int) -> DelayFloquet:
-    from .numeric.semidiscretization import semidiscrete_monodromy
 
     n = len(P0) - 1
     if len(P1) - 1 >= n:
@@ -267,7 +267,6 @@ def _direct(P0: list, P1: list, tau: sp.Expr, t: sp.Symbol, period: sp.Expr,
     fB = sp.lambdify(t, B, "numpy")
     ftau = sp.lambdify(t, tau, "numpy")
     T = float(period)
-    from .periodic import check_period
 
     for fn in (fA, fB):  # the coefficients must share the delay's period 2π/ω
         check_period(fn, T)

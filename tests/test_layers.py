@@ -68,3 +68,25 @@ def test_modules_stay_readable_in_size():
     """Split a module when it passes ~600 lines, along the lines a reader looks for."""
     for path in PACKAGE.rglob("*.py"):
         assert len(path.read_text().splitlines()) <= 700, path
+
+
+def test_engines_and_criteria_import_the_package_at_the_top():
+    """No function-local import of a package module to dodge a circle: in the engines
+    and criteria a local import may only bring in the drawing layer (``render``, when a
+    figure is asked for) or an optional dependency."""
+    modules = [*(PACKAGE / "exact").glob("*.py"), *(PACKAGE / "numeric").glob("*.py"),
+               *(PACKAGE / name for name in (
+                   "axis.py", "frequency.py", "loops.py", "delay.py", "margin.py",
+                   "periodic.py", "periodic_delays.py", "charts.py", "algebraic.py",
+                   "numbers.py", "parse.py", "grammar.py", "limits.py"))]
+    for path in modules:
+        tree = ast.parse(path.read_text())
+        for fn in ast.walk(tree):
+            if not isinstance(fn, ast.FunctionDef | ast.AsyncFunctionDef):
+                continue
+            for node in ast.walk(fn):
+                if isinstance(node, ast.ImportFrom) and node.level > 0:
+                    target = node.module or ""
+                    assert target.startswith("render") or target == "" and all(
+                        a.name == "render" for a in node.names), \
+                        f"{path.name}:{node.lineno} imports .{target} inside {fn.name}"
