@@ -318,6 +318,22 @@ def bench_tables() -> None:
             sp.core.cache.clear_cache()
             symstab.routh(p, "s")
         print(f"n = {n}: {ms(best(run, 3))}")
+    print("\n## conditions() of the generic polynomial: Δ_{n−1} by Orlando's resultant, the "
+          "table stopped at Δ_{n−3}, against the full fraction-free table's minors")
+    from symstab.exact.minors import ring_minors
+
+    for n in (11, 12, 13):
+        a = sp.symbols(f"a0:{n + 1}")
+        p = sum(a[k] * s**k for k in range(n + 1))
+        R = sp.ZZ[a]
+
+        def cond(p=p):
+            sp.core.cache.clear_cache()
+            symstab.conditions(p, "s")
+        t = best(cond, 1)
+        tt = best(lambda R=R: ring_minors(list(reversed(R.gens)), R), 1)
+        print(f"n = {n}: conditions {ms(t)} | the full table's minors alone {ms(tt)} | "
+              f"ratio {tt / t:.1f}x")
     print("\n## Exact inertia with imaginary-axis roots vs the stable family, same degree")
     for n in (100, 500):
         stable = sp.Poly(sp.prod([s + sp.Rational(k % 7 + 1, 3) for k in range(n)]), s)

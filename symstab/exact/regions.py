@@ -24,7 +24,7 @@ from ..models import Polynomial
 from ..results import Conditions, Verdict
 from .cauchy import inertia_of_coefficients, verdict_of
 from .domain import integral_coefficients, simplified
-from .minors import last_minor, ring_minors
+from .minors import last_minor, lienard_minors
 from .realroots import gaps, real_roots
 
 __all__ = ["lienard_chipart", "region_1d", "real_roots_of", "boundary_polynomials"]
@@ -45,12 +45,13 @@ def lienard_chipart(p: Polynomial, minors: list | None = None) -> Conditions:
     ring = ic.ring
     n = p.degree
     reuse = minors is not None and ring == p.domain and tuple(ic.coeffs) == tuple(p.domain_coeffs)
-    deltas = list(minors) if reuse else ring_minors(ic.coeffs, ring)
+    deltas = {k: minors[k - 1] for k in range(n - 1, 0, -2)} if reuse else \
+        lienard_minors(ic.coeffs, ring)
     items: list[tuple[str, object, int]] = []
     for k in range(0, n, 2):  # a_0, a_2, …, below a_n
         items.append((f"a{k}", ic.coeffs[n - k], 1))
     for k in range(n - 1, 0, -2):
-        items.append((f"minor {k}", deltas[k - 1], k))
+        items.append((f"minor {k}", deltas[k], k))
     an = ic.coeffs[0]
     an_expr = ring.to_sympy(an)
     known = an_expr.is_positive or an_expr.is_negative
