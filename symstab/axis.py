@@ -129,11 +129,15 @@ def _square_roots(coeffs: list[int], odd: int) -> list:
             break
         bits *= 2
     for r, (lo, hi) in zip(xs, ivs, strict=True):
+        tight = None
         if r.lo == r.hi:
             root = sp.sqrt(sp.Rational(r.lo.numerator, r.lo.denominator))
             if root.is_Rational:
                 lo = hi = Fraction(int(root.p), int(root.q))
-        out.append(RealRoot(_Sqrt(r), lo, hi))
+        elif r.tight is not None and r.tight[0] > 0:  # √ of flint's ball, for refinement
+            tight = (max(lo, _sqrt_bound(r.tight[0], 2 * bits, False)),
+                     min(hi, _sqrt_bound(r.tight[1], 2 * bits, True)))
+        out.append(RealRoot(_Sqrt(r), lo, hi, tight))
     return out
 
 
@@ -324,7 +328,7 @@ def refined_roots(poly: sp.Poly, roots: list, ctx) -> list:
     if not roots:
         return []
     coeffs = [int(c) for c in integer_poly(poly).sqf_part().all_coeffs()]
-    mids = refined_midpoints(coeffs, [(r.lo, r.hi) for r in roots], ctx.prec + 8)
+    mids = refined_midpoints(coeffs, [r.tight or (r.lo, r.hi) for r in roots], ctx.prec + 8)
     return [ctx.mpf(m.numerator) / m.denominator for m in mids]
 
 

@@ -28,11 +28,15 @@ class RealRoot:
     builds it: it is then built on first use, so that callers who only need the
     interval (refinement, signs, samples) never pay for sympy objects."""
 
-    __slots__ = ("_value", "lo", "hi")
+    __slots__ = ("_value", "lo", "hi", "tight")
 
-    def __init__(self, value, lo: Fraction, hi: Fraction) -> None:
+    def __init__(self, value, lo: Fraction, hi: Fraction,
+                 tight: tuple[Fraction, Fraction] | None = None) -> None:
         self._value = value
         self.lo, self.hi = lo, hi
+        #: a narrower isolating interval (flint's ball, before it was widened to few
+        #: bits), the starting point for refinement; None when (lo, hi) is all there is
+        self.tight = tight
 
     @property
     def value(self) -> sp.Expr:
@@ -340,8 +344,8 @@ def _flint_roots(poly: sp.Poly) -> list[RealRoot]:
             out.append(RealRoot(sp.Rational(r.numerator, r.denominator), r, r))
             continue
         balls = [r for r, _ in f.complex_roots() if r.imag == 0]
-        intervals = _coarsened(sorted(_interval_from_ball(b.real, f) for b in balls),
-                               coeffs)
+        tight = sorted(_interval_from_ball(b.real, f) for b in balls)
+        intervals = _coarsened(tight, coeffs)
         if len(coeffs) == 3:  # radicals, as sympy writes them
             expr = sp.Add(*[c * x ** (2 - k) for k, c in enumerate(coeffs)])
             quadratic = sorted((r for r in sp.roots(expr, x) if r.is_real), key=sp.N)
@@ -349,7 +353,7 @@ def _flint_roots(poly: sp.Poly) -> list[RealRoot]:
                                                                   strict=True))
             continue
         for i, (lo, hi) in enumerate(intervals):
-            out.append(RealRoot(_LazyRoot(coeffs, x, i, intervals), lo, hi))
+            out.append(RealRoot(_LazyRoot(coeffs, x, i, intervals), lo, hi, tight[i]))
     return out
 
 
