@@ -175,29 +175,22 @@ def bench_floquet(quick: bool) -> None:
 # ------------------------------------------------------------------ regions
 
 def flint_anchor(n: int) -> float:
-    """The anchor: Δ_{n−1} of ∏(s + i) + K by the fraction-free recursion in flint's
-    fmpz_poly, and flint's root isolation of it (no sympy objects)."""
+    """The anchor: Δ_{n−1} of ∏(s + i) + K by the fraction-free recursion run on
+    python-flint ``fmpz_poly`` entries (symstab's ``ff_rows`` over its flint ring, no
+    sympy objects), and flint's root isolation of it."""
     import flint
 
+    from symstab.exact.domain import fast_ring
+    from symstab.exact.minors import ff_rows
+
+    ring, _, _ = fast_ring(sp.ZZ[sp.Symbol("K")])
     t0 = time.perf_counter()
     c = flint.fmpz_poly([1])
     for i in range(1, n + 1):
         c *= flint.fmpz_poly([i, 1])
     coeffs = [flint.fmpz_poly([int(v)]) for v in c.coeffs()][::-1]
     coeffs[-1] += flint.fmpz_poly([0, 1])
-    rows = [coeffs[0::2], coeffs[1::2]]
-    zero = flint.fmpz_poly([])
-    for i in range(1, n - 1):
-        prev, cur = rows[i - 1], rows[i]
-        d = rows[i - 2][0] if i >= 3 else flint.fmpz_poly([1])
-        width = (n - i - 1) // 2 + 1
-        nxt = []
-        for j in range(width):
-            a = prev[j + 1] if j + 1 < len(prev) else zero
-            b = cur[j + 1] if j + 1 < len(cur) else zero
-            v = cur[0] * a - prev[0] * b
-            nxt.append(v / d if i >= 3 else v)
-        rows.append(nxt)
+    rows, _ = ff_rows(coeffs, ring, stop=n - 1)
     delta = rows[n - 1][0]
     for f, _ in delta.factor()[1]:
         f.complex_roots()
