@@ -142,14 +142,7 @@ def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
     samples = _nyquist_samples(tf, K)
     omega_cut = None
     if tau == 0:
-        CL = padded_sum(M, KN)
-        if len(CL) < len(M):
-            raise DegenerateError(f"the closed loop loses its leading term at K = {K} "
-                                  "(K·N cancels the leading coefficient of M)", value=gain)
-        if len(CL) < 2:
-            raise DegenerateError("the closed loop is a constant", value=W)
-        cl = poly_of(CL, x)
-        inertia, simple = inertia_of_coefficients(cl.coeffs)
+        CL, cl, inertia, simple = _closed_loop(M, KN, x, K, gain, W)
         if inertia.imaginary:  # roots on the axis: no count of the contour, the verdict
             return Nyquist(tf, K, k, open_axis, None, inertia.right, axis_frequencies(cl),
                            verdict_from_inertia(inertia, simple), None, None, samples,
@@ -173,6 +166,21 @@ def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
     verdict = Verdict.ASYMPTOTICALLY_STABLE if Z == 0 else Verdict.UNSTABLE
     return Nyquist(tf, K, k, open_axis, k - Z, Z, (), verdict, cert, omega_cut, samples,
                    *hidden)
+
+
+def _closed_loop(M, KN, x, K, gain, W):
+    """M + K·N of a rational loop: (coefficients, Polynomial, exact inertia, whether its
+    axis roots are simple); DegenerateError when it loses its leading term or is a
+    constant."""
+    CL = padded_sum(M, KN)
+    if len(CL) < len(M):
+        raise DegenerateError(f"the closed loop loses its leading term at K = {K} "
+                              "(K·N cancels the leading coefficient of M)", value=gain)
+    if len(CL) < 2:
+        raise DegenerateError("the closed loop is a constant", value=W)
+    cl = poly_of(CL, x)
+    inertia, simple = inertia_of_coefficients(cl.coeffs)
+    return CL, cl, inertia, simple
 
 
 def _hidden_modes(tf: TransferFunction) -> tuple[sp.Expr | None, Inertia | None]:
@@ -359,7 +367,11 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
     else:
         exact_pc, phase_w = [], _delay_phase_crossovers(loop, mabs, nabs, tau, ctx)
         gain_margins = [float(1 / abs(loop(w))) for w in phase_w]
-    verdict = nyquist(tf, gain=K, use_flint=use_flint).verdict
+    if tau == 0:  # the closed loop's exact inertia is the verdict (as in nyquist)
+        _, _, inertia, simple = _closed_loop(M, KN, tf.var, K, gain, W)
+        verdict = verdict_from_inertia(inertia, simple)
+    else:
+        verdict = nyquist(tf, gain=K, use_flint=use_flint).verdict
     stable = verdict is Verdict.ASYMPTOTICALLY_STABLE
     delay_margin = None
     if stable:

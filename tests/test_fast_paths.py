@@ -258,3 +258,22 @@ def test_lienard_minors_equal_the_table(n, data):
     assert sorted(fast) == list(range(1 if n % 2 == 0 else 2, n, 2))
     for k, v in fast.items():
         assert v == slow[k - 1]
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.lists(st.integers(-9, 9), min_size=1, max_size=3),
+       st.lists(st.integers(-9, 9), min_size=2, max_size=6), st.integers(-5, 5))
+def test_margins_verdict_is_nyquists(num, den, gain):
+    """margins decides closed-loop stability from the exact inertia directly; it is
+    nyquist's verdict."""
+    import symstab
+    from symstab.errors import SymstabError
+
+    if den[0] == 0 or gain == 0 or len(num) >= len(den) or not any(num):
+        return
+    try:
+        n = symstab.nyquist((num, den), "s", gain=gain)
+        m = symstab.margins((num, den), "s", gain=gain)
+    except SymstabError:
+        return
+    assert m.stable == (n.verdict is symstab.Verdict.ASYMPTOTICALLY_STABLE)
