@@ -106,7 +106,7 @@ def _square_roots(coeffs: list[int], odd: int) -> list:
     while g and g[-1] == 0:  # ω² divides: more zero roots
         g.pop()
         odd = 1
-    x = sp.Dummy("x")
+    x = sp.Symbol("x")  # ω² (a CRootOf prints its polynomial in x)
     out = [RealRoot(sp.Integer(0), Fraction(0), Fraction(0))] if odd else []
     if len(g) < 2:
         return out
@@ -317,8 +317,9 @@ def certified_right(cert: ArgumentCertificate, n: int, value: object) -> int:
 
 def qpoly(coeffs: list[Fraction]) -> sp.Poly:
     """An exact polynomial in ω from coefficients lowest degree first."""
-    return sp.Poly([sp.Rational(x.numerator, x.denominator) for x in reversed(coeffs)], OMEGA,
-                   domain=sp.QQ)
+    QQ = sp.QQ
+    return sp.Poly.from_list([QQ(x.numerator, x.denominator) for x in reversed(coeffs)],
+                             OMEGA, domain=QQ)
 
 
 def refined_roots(poly: sp.Poly, roots: list, ctx) -> list:

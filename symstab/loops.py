@@ -361,7 +361,7 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
         exact_pc, phase_w, gain_margins = [], [], []
         for r, w in zip(roots, refined_roots(im, roots, ctx), strict=True):
             if ctx.polyval(re, w) < 0:
-                exact_pc.append(r.value)
+                exact_pc.append(r)
                 phase_w.append(w)
                 gain_margins.append(float(ctx.sqrt(ctx.polyval(m2, w) / ctx.polyval(n2, w))))
     else:
@@ -380,7 +380,7 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
         delay_margin = min(candidates) if candidates else float("inf")
     return Margins(tf, K, tuple(float(w) for w in gains_w), tuple(margins_deg),
                    tuple(float(w) for w in phase_w), tuple(gain_margins), delay_margin, stable,
-                   tuple(r.value for r in crossings), tuple(exact_pc), digits)
+                   tuple(crossings), tuple(exact_pc), digits)
 
 
 def _delay_phase_crossovers(loop, mabs, nabs, tau: Fraction, ctx) -> list:

@@ -575,7 +575,8 @@ class Margins(Rendered):
         Whether the closed loop is asymptotically stable (by :func:`nyquist`).
     exact_gain_crossovers, exact_phase_crossovers : tuple of sympy.Expr
         The crossovers as exact algebraic numbers where they are (no delay for the
-        phase crossovers).
+        phase crossovers); properties over ``gain_crossover_roots`` /
+        ``phase_crossover_roots`` (isolated roots), built when first read.
     digits : int
     """
 
@@ -587,10 +588,23 @@ class Margins(Rendered):
     gain_margins: tuple[float, ...]
     delay_margin: float | None
     stable: bool
-    exact_gain_crossovers: tuple[sp.Expr, ...] = ()
-    exact_phase_crossovers: tuple[sp.Expr, ...] = ()
+    gain_crossover_roots: tuple = field(default=(), repr=False, compare=False,
+                                        metadata={"json": False})
+    phase_crossover_roots: tuple = field(default=(), repr=False, compare=False,
+                                         metadata={"json": False})
     digits: int = 15
-    _json_views = ("wrapped_phase_margins", "phase_margin", "gain_margin")
+    _json_views = ("wrapped_phase_margins", "phase_margin", "gain_margin",
+                   "exact_gain_crossovers", "exact_phase_crossovers")
+
+    @property
+    def exact_gain_crossovers(self) -> tuple[sp.Expr, ...]:
+        """The gain crossovers as exact algebraic numbers (built on first use)."""
+        return tuple(getattr(r, "value", r) for r in self.gain_crossover_roots)
+
+    @property
+    def exact_phase_crossovers(self) -> tuple[sp.Expr, ...]:
+        """The phase crossovers as exact algebraic numbers (no delay; built on first use)."""
+        return tuple(getattr(r, "value", r) for r in self.phase_crossover_roots)
 
     @property
     def phase_margin(self) -> float | None:
