@@ -163,14 +163,34 @@ class DelayIntervals(Rendered):
 def _split(q, tau: sp.Symbol):
     """(P, Q) coefficient lists with f = P + Q e^{−λτ}; one delay, the given symbol."""
     if len(q.terms) != 2 or q.terms[1][0] != tau:
-        raise InputError(f"delay_intervals needs f = P(λ) + Q(λ) e^(-λ {tau}) with one delay "
-                         f"{tau}; got delays {q.delays}", value=q)
+        raise InputError(_several_delays(q, tau), value=q)
     P, Q = q.terms[0][1], q.terms[1][1]
     for c in (*P, *Q):
         if sp.sympify(c).free_symbols:
             raise InputError("the coefficients must be numbers (give values with at=)",
                              value=q)
     return [sp.Rational(c) for c in P], [sp.Rational(c) for c in Q]
+
+
+def _several_delays(q, tau: sp.Symbol) -> str:
+    """Why delay_intervals refuses q, and what answers the question instead."""
+    delays = ", ".join(str(d) for d in q.delays)
+    head = (f"delay_intervals follows one delay term, f = P(λ) + Q(λ) e^(-λ {tau}); this "
+            f"equation has the delays {delays}")
+    ratios = [sp.simplify(d / tau) for d in q.delays]
+    if all(r.is_Integer and r > 0 for r in ratios):
+        return (f"{head}, multiples of one {tau} (commensurate), which it does not follow "
+                f"yet. At a fixed {tau}, mikhailov(f, at={{'{tau}': value}}) gives the "
+                "certified count and roots(f, at=...) the rightmost roots")
+    symbols = sorted({s.name for d in q.delays for s in sp.sympify(d).free_symbols})
+    if len(symbols) >= 2:
+        pair = ", ".join(f"'{s}'" for s in symbols[:2])
+        return (f"{head}, independent delays. symstab.chart(symstab.charts.criterion(f, "
+                f"{pair}), (name, lo, hi, n), (name, lo, hi, n)) maps the certified "
+                "right-half-plane count over a grid of the two (symstab chart on the "
+                "command line); at fixed values mikhailov(f, at=...) decides one point")
+    return (f"{head}. At fixed values of the delays mikhailov(f, at=...) gives the "
+            "certified count and roots(f, at=...) the rightmost roots")
 
 
 def delay_intervals(f: object, tau: str | sp.Symbol = "tau",

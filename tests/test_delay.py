@@ -144,3 +144,14 @@ def test_cli_tau_option(capsys):
 
     assert main(["delay", "s + exp(-s tau)", "--var", "s", "--tau", "1.5"]) == 0
     assert "asymptotically stable" in capsys.readouterr().out
+
+
+def test_several_delays_are_refused_with_what_to_use():
+    """Commensurate delays, two independent delays and incommensurate ones: a clear
+    InputError naming what answers the question instead."""
+    with pytest.raises(symstab.InputError, match="commensurate.*mikhailov"):
+        symstab.delay_intervals("(s + 1 + 2 exp(-s tau))(s + 3 + 4 exp(-s tau))", "tau", "s")
+    with pytest.raises(symstab.InputError, match="independent delays.*charts.criterion"):
+        symstab.delay_intervals("s + exp(-s tau1) + exp(-s tau2)", "tau1", "s")
+    with pytest.raises(symstab.InputError, match="delays tau, 1.*fixed values"):
+        symstab.delay_intervals("s + exp(-s tau) + exp(-s)", "tau", "s")
