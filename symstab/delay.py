@@ -128,6 +128,9 @@ class DelayIntervals(Rendered):
     tau_max : float
     checked : bool
         Whether each interval's count was confirmed by the certified Mikhailov count.
+    crossing_frequencies : tuple of CrossingFrequency
+        The same frequencies with their certified angles and the polynomial F they are
+        roots of.
     """
 
     quasi: Any
@@ -137,6 +140,8 @@ class DelayIntervals(Rendered):
     intervals: tuple[tuple[float, float, int], ...]
     tau_max: float
     checked: bool = True
+    crossing_frequencies: tuple = field(default=(), repr=False, compare=False,
+                                        metadata={"json": False})
 
     _json_views = ("exact_ends",)
 
@@ -282,7 +287,7 @@ def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
                 raise PrecisionError(f"interval ({lo}, {hi}): switches say {count} right roots, "
                                      f"the certified count says {got}", value=(lo, hi))
     return DelayIntervals(q, t, tuple(fr.omega for fr in data), tuple(crossings),
-                          tuple(intervals), float(tau_max), check)
+                          tuple(intervals), float(tau_max), check, tuple(data))
 
 
 def _q(c: Fraction) -> sp.Rational:

@@ -155,3 +155,14 @@ def test_several_delays_are_refused_with_what_to_use():
         symstab.delay_intervals("s + exp(-s tau1) + exp(-s tau2)", "tau1", "s")
     with pytest.raises(symstab.InputError, match="delays tau, 1.*fixed values"):
         symstab.delay_intervals("s + exp(-s tau) + exp(-s)", "tau", "s")
+
+
+def test_text_shows_frequencies_as_numbers_and_their_polynomial():
+    r = symstab.delay_intervals("s^2 + 0.5 s + 1 + 0.6 exp(-s tau)", "tau", "s", tau_max=14)
+    text = str(r)
+    line = next(t for t in text.splitlines() if t.startswith("crossing frequencies"))
+    assert "0.721501093576" in line and "1.1087994282" in line
+    assert "100*omega**4 - 175*omega**2 + 64" in line and "CRootOf" not in line
+    assert "first critical delay: 1.0627809552" in text
+    none = str(symstab.delay_intervals("s + 2 + exp(-s tau)", "tau", "s", tau_max=5))
+    assert "crossing frequencies: none" in none

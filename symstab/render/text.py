@@ -178,9 +178,24 @@ def _margins(m) -> str:
     return "\n".join(out)
 
 
+def _frequencies(r) -> str:
+    """The crossing frequencies as numbers and the polynomial they are the roots of
+    (not the raw CRootOf expressions)."""
+    freqs = getattr(r, "crossing_frequencies", ())
+    if not r.frequencies:
+        return "crossing frequencies: none (|P(iω)| ≠ |Q(iω)| for every ω > 0)"
+    if not freqs:
+        return "crossing frequencies: " + ", ".join(_s(w) for w in r.frequencies)
+    values = ", ".join(f"{sum(fr.omega_bounds) / 2:.12g}" for fr in freqs)
+    F = freqs[0].F.clear_denoms()[1].primitive()[1]
+    if F.LC() < 0:
+        F = -F
+    return (f"crossing frequencies ω: {values} (the positive simple roots of "
+            f"|P(iω)|² − |Q(iω)|² ∝ {_s(F.as_expr())})")
+
+
 def _delay_intervals(r) -> str:
-    out = [f"stability in the delay {r.tau} of {r.quasi}",
-           "crossing frequencies: " + (", ".join(_s(w) for w in r.frequencies) or "none")]
+    out = [f"stability in the delay {r.tau} of {r.quasi}", _frequencies(r)]
     rows = [[f"{lo:.12g}", f"{hi:.12g}", str(n), "stable" if n == 0 else ""]
             for lo, hi, n in r.intervals]
     out.append(table([f"{r.tau} from", "to", "right", ""], rows))
