@@ -17,10 +17,12 @@ import sympy as sp
 
 from . import algebraic, frequency, loops
 from .errors import InputError, SymstabError
+from .exact.balls import HAVE_FLINT
 from .grammar import is_name, normalize_name
 from .limits import MAX_GRID_POINTS, check_count, check_workers
 from .parse import parse_expr
 from .render import exact_digits, jsonable, latex
+from .version import __version__
 
 __all__ = ["main"]
 
@@ -329,6 +331,9 @@ def _common(cmd, input_help: str, var_help: str) -> None:
 
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="symstab", description="Exact stability analysis of linear systems.")
+    parser.add_argument("--version", action="version",
+                        version=f"symstab {__version__} (python-flint "
+                        f"{'yes' if HAVE_FLINT else 'no'})")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     for name in ("charpoly", "stability", *POLY_COMMANDS, *FREQUENCY_COMMANDS):
         cmd = sub.add_parser(name, help=f"{name} of a polynomial"

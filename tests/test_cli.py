@@ -162,3 +162,12 @@ def test_paper(capsys, tmp_path):
     assert "Fig. 3a" in out and (tmp_path / "fig3_delay.png").exists()
     assert "Fig. 5a" in out and "k = 4" in out and "Uniform t vs uniform omega" in out
     assert (tmp_path / "fig5_nyquist.png").exists() and (tmp_path / "nyquist_1.tex").exists()
+
+
+def test_version(capsys):
+    import symstab
+
+    with pytest.raises(SystemExit) as exc:
+        main(["--version"])
+    out, _ = capsys.readouterr()
+    assert exc.value.code == 0 and out.startswith(f"symstab {symstab.__version__} ")
