@@ -21,7 +21,7 @@ from typing import Any
 
 import sympy as sp
 
-from .axis import OMEGA, abs2, certified_right, integer_poly, qpoly, quasi_count
+from .axis import abs2, certified_right, integer_poly, qpoly, quasi_count
 from .errors import InputError, PrecisionError
 from .exact.cauchy import inertia_of_coefficients
 from .exact.realroots import real_roots, refine_interval, sign_at, simplest_between
@@ -262,7 +262,7 @@ def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
                          value=tau_max)
     crossings = []
     for fr in data:
-        for m, value in enumerate(critical_delays(fr, tau_max, digits)):
+        for m, value in enumerate(critical_delays(fr, tau_max)):
             if value > 0:
                 crossings.append(Crossing(fr, m, value, fr.direction))
     crossings.sort(key=lambda c: c.value)
@@ -307,32 +307,52 @@ def crossing_frequencies(P: list[Fraction], Q: list[Fraction]) -> list[CrossingF
         return []
     Fz = integer_poly(F)
     coeffs = [int(c) for c in Fz.all_coeffs()]
-    repeated = Fz.gcd(Fz.diff())
-    rep = [int(c) for c in repeated.sqf_part().all_coeffs()] if repeated.degree() > 0 else None
     d_coeffs = [int(c) for c in Fz.diff().all_coeffs()]
+    parts = (*axis_parts(P), *axis_parts(Q))  # uP, vP, uQ, vQ
+    uP, vP, uQ, vQ = (qpoly(c) for c in parts)
+    im = uP * vQ - vP * uQ  # ∝ Im(−P/Q) on the axis
+    repeated = _common_roots(Fz, Fz.diff())  # roots of F of multiplicity > 1
+    real_at = None if im.is_zero else _common_roots(Fz, im)  # where −P/Q is real
     out = []
     for r in real_roots(Fz):
         if r.hi <= 0:
             continue
-        if rep is not None and (sign_at(rep, r.lo) * sign_at(rep, r.hi) <= 0 if r.lo != r.hi
-                                else sign_at(rep, r.lo) == 0):
+        if _root_in(repeated, r):
             raise PrecisionError(f"a tangential crossing at omega = {r.value} (F'(omega) = "
                                  "0): the direction is not decided by the first derivative",
                                  value=r.value)
         # F changes sign at a simple root: sign F'(ω) = sign F just right of it
         direction = sign_at(coeffs, r.hi) if r.lo != r.hi else sign_at(d_coeffs, r.lo)
-        out.append(_angle(r, coeffs, F, P, Q, direction))
+        exact_real = im.is_zero or _root_in(real_at, r)
+        out.append(_angle(r, coeffs, F, P, Q, parts, direction, exact_real))
     return out
 
 
-def _angle(r, coeffs: list[int], F, P, Q, direction: int, bits: int = 64) -> CrossingFrequency:
+def _common_roots(f: sp.Poly, g: sp.Poly) -> list[int] | None:
+    """The square-free part of gcd(f, g) as integer coefficients, None if constant."""
+    h = f.gcd(g) if g.degree() > 0 else sp.Poly(1, f.gen)
+    if h.degree() <= 0:
+        return None
+    return [int(c) for c in integer_poly(h).sqf_part().all_coeffs()]
+
+
+def _root_in(s: list[int] | None, r) -> bool:
+    """Whether the square-free integer polynomial s vanishes at the root r: s's roots are
+    roots of the polynomial r isolates, so it is so iff s changes sign (or is 0) on r's
+    isolating interval."""
+    if s is None:
+        return False
+    return sign_at(s, r.lo) == 0 if r.lo == r.hi else sign_at(s, r.lo) * sign_at(s, r.hi) <= 0
+
+
+def _angle(r, coeffs: list[int], F, P, Q, parts, direction: int, exact_real: bool,
+           bits: int = 64) -> CrossingFrequency:
     """θ ∈ [0, 2π) with e^{−iθ} = −P(iω)/Q(iω) at the root r, as a ball: ω's interval
     refined by exact bisection and the ratio evaluated in ball arithmetic, precision
-    doubled until the quadrant is certain (an exactly real ratio is decided exactly)."""
-    uP, vP = axis_parts(P)
-    uQ, vQ = axis_parts(Q)
-    lo, hi = r.lo, r.hi
-    exact_real = _ratio_is_real(r, uP, vP, uQ, vQ)
+    doubled until the quadrant is certain (``exact_real``: the ratio is real there,
+    decided exactly by the caller)."""
+    uP, vP, uQ, vQ = parts
+    lo, hi = r.tight or (r.lo, r.hi)
     while True:
         lo, hi = refine_interval(coeffs, lo, hi, bits)
         with backend(bits + 32) as B:
@@ -363,28 +383,7 @@ def _angle(r, coeffs: list[int], F, P, Q, direction: int, bits: int = 64) -> Cro
             raise PrecisionError("the angle of a crossing could not be certified", value=r.value)
 
 
-def _ratio_is_real(r, uP, vP, uQ, vQ) -> bool:
-    """Whether Im(−P/Q) vanishes exactly at the root r: gcd(F, vP·uQ − uP·vQ) has a
-    root in r's isolating interval."""
-    im = qpoly(uP) * qpoly(vQ) - qpoly(vP) * qpoly(uQ)
-    if im.is_zero:
-        return True
-    g = integer_poly(r_poly(r).gcd(im)) if im.degree() > 0 else None
-    if g is None or g.degree() <= 0:
-        return False
-    s = [int(c) for c in g.sqf_part().all_coeffs()]
-    return sign_at(s, r.lo) == 0 if r.lo == r.hi else sign_at(s, r.lo) * sign_at(s, r.hi) < 0
-
-
-def r_poly(r) -> sp.Poly:
-    """The defining polynomial of a RealRoot's exact value, in ω."""
-    v = r.value
-    if isinstance(v, sp.CRootOf):
-        return sp.Poly(v.poly.as_expr().subs(v.poly.gen, OMEGA), OMEGA)
-    return sp.Poly(sp.minimal_polynomial(v, OMEGA), OMEGA)
-
-
-def critical_delays(fr: CrossingFrequency, tau_max: float, digits: int) -> list[float]:
+def critical_delays(fr: CrossingFrequency, tau_max: float) -> list[float]:
     """τ_m = (θ + 2πm)/ω for m = 0, 1, … up to tau_max, as certified floats."""
     out = []
     t_lo, t_hi = fr.theta_bounds

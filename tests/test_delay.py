@@ -166,3 +166,13 @@ def test_text_shows_frequencies_as_numbers_and_their_polynomial():
     assert "first critical delay: 1.0627809552" in text
     none = str(symstab.delay_intervals("s + 2 + exp(-s tau)", "tau", "s", tau_max=5))
     assert "crossing frequencies: none" in none
+
+
+def test_crossing_where_the_ratio_is_exactly_real():
+    """At ω = 2, −P(2i)/Q(2i) = −1 exactly (decided by a gcd, not by a ball that can
+    never exclude 0): θ = π, τ = π/2 + πm, each a crossing into the right half-plane."""
+    r = symstab.delay_intervals("s^3 + s^2 + 4 s + 3 - exp(-s tau)", "tau", "s", tau_max=8)
+    at_two = [c for c in r.crossings if c.omega == 2]
+    assert [c.tau for c in at_two] == [sp.pi / 2, 3 * sp.pi / 2, 5 * sp.pi / 2]
+    assert all(c.direction == 1 for c in at_two)
+    assert r.stable[0] == (0.0, round(float(sp.pi / 2), 12))
