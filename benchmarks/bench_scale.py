@@ -19,17 +19,9 @@ import time
 
 import numpy as np
 import sympy as sp
+from bench_periodic import best  # the scripts' one timer (best of `repeat`)
 
 import symstab
-
-
-def best(f, repeat: int = 3) -> float:
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        f()
-        times.append(time.perf_counter() - t0)
-    return min(times)
 
 
 def ms(t: float) -> str:

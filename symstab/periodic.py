@@ -430,16 +430,14 @@ def perturbation(B: np.ndarray, error: float) -> tuple[np.ndarray, np.ndarray]:
 def perturbation_batch(B: np.ndarray, errors: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """:func:`perturbation` for a stack of matrices (count, n, n) at once (one chart
     row), the same estimates."""
-    count, n, _ = B.shape
+    n = B.shape[1]
     rho, V = np.linalg.eig(B)
-    cond = np.full((count, n), np.inf)
     try:
         W = np.linalg.inv(V)
-        cond = np.linalg.norm(W, axis=2) * np.linalg.norm(V, axis=1)
-    except np.linalg.LinAlgError:  # a defective one: each on its own
-        for k in range(count):
-            cond[k] = perturbation(B[k], 0.0)[1] / max(np.finfo(float).eps *
-                                                        np.linalg.norm(B[k], 2), 1e-300)
+    except np.linalg.LinAlgError:  # a defective one in the row: each on its own
+        pairs = [perturbation(b, float(e)) for b, e in zip(B, errors, strict=True)]
+        return np.array([p[0] for p in pairs]), np.array([p[1] for p in pairs])
+    cond = np.linalg.norm(W, axis=2) * np.linalg.norm(V, axis=1)
     rounding = np.finfo(float).eps * np.linalg.norm(B, 2, axis=(1, 2))
     return rho, cond * (n * np.asarray(errors)[:, None] + rounding[:, None])
 

@@ -277,3 +277,30 @@ def test_margins_verdict_is_nyquists(num, den, gain):
     except SymstabError:
         return
     assert m.stable == (n.verdict is symstab.Verdict.ASYMPTOTICALLY_STABLE)
+
+
+def test_perturbation_batch_equals_one_by_one(monkeypatch):
+    """A chart row's multipliers and estimates at once = the same matrix by matrix, also
+    on the path taken when the eigenvectors of some matrix are singular."""
+    import numpy as np
+
+    from symstab import periodic
+
+    rng = np.random.default_rng(3)
+    B = rng.normal(size=(6, 3, 3))
+    errors = rng.uniform(1e-14, 1e-10, size=6)
+    for batch in (periodic.perturbation_batch(B, errors), None):
+        if batch is None:  # the fallback: inv of the stacked eigenvectors fails
+            def singular(V, inv=np.linalg.inv):  # stacked fails, one by one does not
+                if V.ndim == 3:
+                    raise np.linalg.LinAlgError("singular")
+                return inv(V)
+            monkeypatch.setattr(periodic.np.linalg, "inv", singular)
+            batch = periodic.perturbation_batch(B, errors)
+            monkeypatch.undo()
+        rho, delta = batch
+        for k in range(6):
+            r, d = periodic.perturbation(B[k], float(errors[k]))
+            order, mine = np.argsort(r), np.argsort(rho[k])
+            assert np.allclose(r[order], rho[k][mine])
+            assert np.allclose(d[order], delta[k][mine])

@@ -151,7 +151,7 @@ def last_minor(coeffs, ring):
     poly = flint.fmpz_poly([newton[-1]])
     for k in range(bound - 1, -1, -1):
         poly = poly * flint.fmpz_poly([-k, 1]) + newton[k]
-    return back(poly if n % 8 < 4 else -poly)
+    return back(_orlando_sign(n) * poly)
 
 
 #: from this degree on, the Liénard–Chipart minors of a multivariate ring take
@@ -211,11 +211,14 @@ def _orlando(even, odd, fast, back, n: int):
 
     e = sum((lift(c, j) for j, c in enumerate(even)), ctx.from_dict({}))
     o = sum((lift(c, j) for j, c in enumerate(odd)), ctx.from_dict({}))
-    r = e.resultant(o, names[-1])
-    if (n // 4) % 2:
-        r = -r
+    r = _orlando_sign(n) * e.resultant(o, names[-1])
     flat = fast.ctx.from_dict({m[:k]: int(c) for m, c in r.to_dict().items()})
     return back(flat)
+
+
+def _orlando_sign(n: int) -> int:
+    """Δ_{n−1} = (−1)^⌊n/4⌋ Res_x(e, o) for p(s) = e(s²) + s·o(s²) of degree n."""
+    return -1 if (n // 4) % 2 else 1
 
 
 def _univariate_flint(ring) -> bool:

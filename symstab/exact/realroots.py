@@ -75,17 +75,22 @@ def sign_at(coeffs: list[int], x: Fraction) -> int:
     return (acc > 0) - (acc < 0)
 
 
+def flint_sign(f, x: Fraction) -> int:
+    """Exact sign of the python-flint ``fmpz_poly`` f at a rational x."""
+    import flint
+
+    v = f(flint.fmpq(x.numerator, x.denominator))
+    return (v > 0) - (v < 0)
+
+
 def _interval_from_ball(ball, f) -> tuple[Fraction, Fraction]:
     """The real projection of flint's isolating ball of a simple real root of a
     square-free factor: it holds exactly that root, so the signs at its ends differ.
 
     (The ball is never widened: an absolute floor of 2^-60 and doubling until the signs
     differed looped forever when the ball took in the neighbour −r of a tiny root r.)"""
-    import flint
-
     def sign(x: Fraction) -> int:  # exact, in flint (the ends carry flint's precision)
-        v = f(flint.fmpq(x.numerator, x.denominator))
-        return (v > 0) - (v < 0)
+        return flint_sign(f, x)
 
     mid = _arb_to_fraction(ball.mid())
     rad = _arb_to_fraction(ball.rad())
@@ -194,8 +199,7 @@ def refine_interval(coeffs: list[int], lo: Fraction, hi: Fraction,
         f = flint.fmpz_poly(coeffs[::-1])
 
         def sign(x: Fraction) -> int:
-            v = f(flint.fmpq(x.numerator, x.denominator))
-            return (v > 0) - (v < 0)
+            return flint_sign(f, x)
     else:
         def sign(x: Fraction) -> int:
             return sign_at(coeffs, x)
@@ -260,8 +264,7 @@ def _interval_newton(f, lo: Fraction, hi: Fraction, bits: int) -> Fraction | Non
     df = f.derivative()
 
     def sign(x: Fraction) -> int:
-        v = f(flint.fmpq(x.numerator, x.denominator))
-        return (v > 0) - (v < 0)
+        return flint_sign(f, x)
 
     s_lo = sign(lo)
     for _ in range(64):  # exact bisection until f' has a sign on the interval

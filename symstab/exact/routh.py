@@ -111,6 +111,7 @@ def _textbook_rows(ring: Domain, rows: list[list]) -> tuple[tuple[sp.Expr, ...],
 
     out = [tuple(to(c) for c in rows[0]), tuple(to(c) for c in rows[1])]
     small = ring.is_Numerical or all(len(c.terms()) <= FACTOR_TERMS for r in rows for c in r)
+    fast, to_fast, back = fast_ring(ring)
     for i in range(2, len(rows)):
         scale = rows[i - 1][0]
         if not small:
@@ -120,7 +121,6 @@ def _textbook_rows(ring: Domain, rows: list[list]) -> tuple[tuple[sp.Expr, ...],
             d = field.convert(scale, ring)
             out.append(tuple(field.to_sympy(field.convert(c, ring) / d) for c in rows[i]))
         else:  # r_i = G_i / Δ_{i−1} in lowest terms: a gcd in the ring, not sympy.cancel
-            fast, to_fast, back = fast_ring(ring)
             d = to_fast(scale)
             out.append(tuple(_lowest_terms(ring, fast, to_fast(c), d, back) for c in rows[i]))
     return tuple(out)
