@@ -32,11 +32,11 @@ _LAZY = {
     "Chart": "charts",
     "chart": "charts",
     "DelayIntervals": "delay",
-    "Roots": "delay",
+    "Roots": "delay_roots",
     "delay_intervals": "delay",
     "delay_margin": "delay",
-    "roots": "delay",
-    "spectral_abscissa": "delay",
+    "roots": "delay_roots",
+    "spectral_abscissa": "delay_roots",
     "interlacing": "frequency",
     "mikhailov": "frequency",
     "margins": "loops",
@@ -92,14 +92,8 @@ def __dir__() -> list[str]:
 if TYPE_CHECKING:  # the same names, for type checkers and IDEs
     from .algebraic import charpoly, conditions, hurwitz, inertia, region, routh, stability
     from .charts import Chart, chart
-    from .delay import (
-        DelayIntervals,
-        Roots,
-        delay_intervals,
-        delay_margin,
-        roots,
-        spectral_abscissa,
-    )
+    from .delay import DelayIntervals, delay_intervals, delay_margin
+    from .delay_roots import Roots, roots, spectral_abscissa
     from .frequency import interlacing, mikhailov
     from .loops import margins, nyquist
     from .margin import Margin, stability_margin

@@ -215,7 +215,7 @@ def _frequency(args, at) -> None:
         result = loops.margins(args.input, args.var, gain=args.gain, delay=args.delay,
                                    digits=args.digits)
     elif args.command == "delay":
-        from . import delay
+        from . import delay, delay_roots
 
         if args.tau is not None:
             at = dict(at or {})
@@ -224,7 +224,7 @@ def _frequency(args, at) -> None:
             result = delay.delay_intervals(args.input, args.intervals, args.var, at=at,
                                            tau_max=args.tau_max)
         elif args.roots is not None:
-            result = delay.roots(args.input, args.var, at=at, count=args.roots,
+            result = delay_roots.roots(args.input, args.var, at=at, count=args.roots,
                                  dps=args.dps or 30)
         else:
             result = frequency.mikhailov(args.input, args.var, at=at)

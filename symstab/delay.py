@@ -1,13 +1,13 @@
-"""Stability as a function of the delay (P7–P8): f(λ) = P(λ) + Q(λ)e^{−λτ}.
+"""Stability as a function of the delay (P7–P8): f(λ) = Σ_k P_k(λ) e^{−kλh}.
 
-Roots cross the imaginary axis only at frequencies where |P(iω)| = |Q(iω)|: the
-positive roots of F(ω) = |P(iω)|² − |Q(iω)|², a real polynomial in ω², isolated
-exactly.  At such ω_k, e^{−iω_kτ} = −P(iω_k)/Q(iω_k) fixes θ_k ∈ [0, 2π) and the
-critical delays τ_{k,m} = (θ_k + 2πm)/ω_k; the crossing direction is
-sign Re dλ/dτ = sign F'(ω_k) (Cooke–van den Driessche), the same for every m.  Starting
-from the exact count of the delay-free P + Q at τ = 0+ (no root comes from infinity for
-a retarded equation), the count changes by ±2 at each critical delay; every interval's
-count is then confirmed by the certified Mikhailov count at an interior point.
+One delay (K = 1) or commensurate delays (multiples of one h; a product of single-delay
+factors is the everyday case).  Roots cross the imaginary axis only at the crossings
+(ω, θ) of :mod:`symstab.crossings` — exact crossing frequencies, certified angles and
+the direction of each crossing, the same for every critical delay
+h_m = (θ + 2πm)/ω of one crossing.  Starting from the exact count of the delay-free
+Σ P_k at τ = 0+ (no root comes from infinity for a retarded equation), the count
+changes by ±2 at each critical delay; every interval's count is then confirmed by the
+certified Mikhailov count at an interior point.
 """
 
 from __future__ import annotations
@@ -21,81 +21,41 @@ from typing import Any
 
 import sympy as sp
 
-from .axis import abs2, certified_right, integer_poly, qpoly, quasi_count
+from .axis import certified_right, quasi_count
+from .crossings import (
+    CrossingFrequency,
+    commensurate_crossings,
+    critical_delays,
+    crossing_frequencies,
+)
 from .errors import InputError, PrecisionError
 from .exact.cauchy import inertia_of_coefficients
-from .exact.realroots import real_roots, refine_interval, sign_at, simplest_between
-from .frequency import mikhailov, roots_right_of
-from .limits import (
-    MAX_INTERVALS,
-    MAX_ROOTS,
-    MAX_ROOTS_DEGREE,
-    check_count,
-    check_digits,
-    check_dps,
-    check_positive_real,
-    check_real,
-)
-from .numeric.argument import axis_parts
-from .numeric.intervals import backend
-from .numeric.spectral import spectral_roots
+from .exact.realroots import simplest_between
+from .limits import MAX_INTERVALS, check_digits, check_positive_real
 from .parse import as_quasi_polynomial, as_symbol
 from .results import Rendered
 
-__all__ = ["delay_intervals", "delay_margin", "DelayIntervals", "Crossing", "CrossingFrequency",
-           "crossing_frequencies", "critical_delays", "roots", "Roots",
-           "spectral_abscissa"]
-
-
-class CrossingFrequency:
-    """A crossing frequency ω_k > 0 of P + Q e^{−λτ}: a simple root of the integer
-    polynomial F(ω) = |P(iω)|² − |Q(iω)|² with a rational isolating interval; the angle
-    θ_k ∈ [0, 2π) with e^{−iθ_k} = −P(iω_k)/Q(iω_k), as certified float bounds; and the
-    crossing direction sign F'(ω_k).
-
-    The exact ω (a ``CRootOf``) and θ (an ``atan2`` of algebraic numbers) are sympy
-    expressions built on first use, never on the hot path."""
-
-    def __init__(self, root, F: sp.Poly, P: list[Fraction], Q: list[Fraction],
-                 theta: tuple[float, float], omega: tuple[float, float], direction: int):
-        self.root = root
-        self.F = F
-        self._P, self._Q = P, Q
-        self.theta_bounds = theta
-        self.omega_bounds = omega
-        self.direction = direction
-
-    @cached_property
-    def omega(self) -> sp.Expr:
-        """ω_k exactly (Rational, radical or CRootOf)."""
-        return self.root.value
-
-    @cached_property
-    def theta(self) -> sp.Expr:
-        """θ_k exactly: atan2(−Im r, Re r) mod 2π, r = −P(iω_k)/Q(iω_k)."""
-        w = sp.Dummy("w")
-        Pw = sp.expand(sp.Poly([_q(c) for c in self._P], w).as_expr().subs(w, sp.I * w))
-        Qw = sp.expand(sp.Poly([_q(c) for c in self._Q], w).as_expr().subs(w, sp.I * w))
-        ratio = sp.expand(-Pw / Qw)
-        ratio = ratio.subs(w, self.omega)
-        theta = sp.atan2(-sp.im(ratio), sp.re(ratio))  # in (−π, π]
-        return theta + 2 * sp.pi if sum(self.theta_bounds) > 2 * math.pi else theta
-
-    def __repr__(self) -> str:
-        lo, hi = self.omega_bounds
-        return f"CrossingFrequency(omega={(lo + hi) / 2!r}, direction={self.direction:+d})"
+__all__ = ["delay_intervals", "delay_margin", "DelayIntervals", "Crossing", "DelayMargin",
+           "CrossingFrequency"]
 
 
 @dataclass(frozen=True)
 class Crossing:
-    """A pair of roots ±iω crossing the axis at the critical delay τ = (θ + 2πm)/ω
-    ≈ ``value`` (a certified float); ``direction`` +1 into the right half-plane, −1 out
-    of it.  ``omega`` and ``tau`` are the exact sympy values, built when first read."""
+    """A critical delay: a pair of roots ±iω crosses the axis at τ = L(θ + 2πm)/ω
+    (L = ``frequency.scale``, 1 unless the delays are multiples of τ/L).
+
+    ``value`` is a certified float (``bounds`` enclose the exact τ); ``direction`` +1
+    into the right half-plane, −1 out of it; ``frequency`` the crossing frequency with
+    its defining polynomial.  ``exact`` (= ``tau``) and ``omega`` are the sympy values,
+    built when first read; ``str()`` shows the number and where it comes from.
+    """
 
     frequency: CrossingFrequency = field(repr=False, metadata={"json": False})
     m: int
     value: float
     direction: int
+    bounds: tuple[float, float] = field(default=(math.nan, math.nan), repr=False,
+                                        compare=False, metadata={"json": False})
 
     _json_views = ("omega", "tau")
 
@@ -105,8 +65,66 @@ class Crossing:
 
     @property
     def tau(self) -> sp.Expr:
-        """The critical delay exactly, (θ_k + 2πm)/ω_k."""
-        return (self.frequency.theta + 2 * sp.pi * self.m) / self.frequency.omega
+        """The critical delay exactly, L(θ + 2πm)/ω."""
+        fr = self.frequency
+        return sp.Rational(fr.scale.numerator, fr.scale.denominator) * \
+            (fr.theta + 2 * sp.pi * self.m) / fr.omega
+
+    @property
+    def exact(self) -> sp.Expr:
+        return self.tau
+
+    def __float__(self) -> float:
+        return self.value
+
+    def __str__(self) -> str:
+        from .render import text
+
+        return text.critical_delay(self)
+
+
+@dataclass(frozen=True, eq=False)
+class DelayMargin:
+    """The delay margin: the supremum of τ* with asymptotic stability on [0, τ*).
+
+    ``value`` a certified float (``inf`` when no root ever crosses, 0 when unstable at
+    τ = 0); ``crossing`` the first critical delay (None in those two cases); ``exact``
+    the sympy value, built on first use.  Compares equal to its exact value."""
+
+    value: float
+    crossing: Crossing | None = None
+
+    @property
+    def exact(self) -> sp.Expr:
+        if self.crossing is not None:
+            return self.crossing.tau
+        return sp.oo if self.value == math.inf else sp.Integer(0)
+
+    def __float__(self) -> float:
+        return self.value
+
+    def __eq__(self, other: object) -> bool:
+        if isinstance(other, DelayMargin):
+            return self.value == other.value and (self.crossing is None) == \
+                (other.crossing is None) and self.exact == other.exact
+        if isinstance(other, sp.Basic | int | Fraction):
+            return bool(self.exact == sp.sympify(other))
+        if isinstance(other, float):
+            return self.value == other
+        return NotImplemented
+
+    __hash__ = None  # type: ignore[assignment]
+
+    def __str__(self) -> str:
+        if self.crossing is None:
+            return "oo (no root ever crosses)" if self.value == math.inf else \
+                "0 (not asymptotically stable at tau = 0)"
+        return str(self.crossing)
+
+    def __repr__(self) -> str:
+        if self.crossing is None:
+            return f"DelayMargin({self.exact})"
+        return f"DelayMargin({self.value!r})"
 
 
 @dataclass(frozen=True, repr=False)
@@ -165,35 +183,43 @@ class DelayIntervals(Rendered):
         return f"DelayIntervals({self.quasi}, stable={self.stable})"
 
 
-def _split(q, tau: sp.Symbol):
-    """(P, Q) coefficient lists with f = P + Q e^{−λτ}; one delay, the given symbol."""
-    if len(q.terms) != 2 or q.terms[1][0] != tau:
-        raise InputError(_several_delays(q, tau), value=q)
-    P, Q = q.terms[0][1], q.terms[1][1]
-    for c in (*P, *Q):
-        if sp.sympify(c).free_symbols:
+def _terms(q, tau: sp.Symbol) -> tuple[list[list[Fraction]], Fraction, list[Fraction]]:
+    """f = Σ_k P_k(λ) e^{−kλh} with τ = L·h: (P_0, …, P_K, L, the delays' ratios τ_j/τ).
+    Every delay must be a positive rational multiple of the symbol; otherwise the
+    refusal says what answers the question instead."""
+    ratios = []
+    for d, _ in q.terms[1:]:
+        r = sp.simplify(d / tau)
+        if not (r.is_Rational and r > 0):
+            raise InputError(_several_delays(q, tau), value=q)
+        ratios.append(Fraction(int(r.p), int(r.q)))
+    for _, cs in q.terms:
+        if any(sp.sympify(c).free_symbols for c in cs):
             raise InputError("the coefficients must be numbers (give values with at=)",
                              value=q)
-    return [sp.Rational(c) for c in P], [sp.Rational(c) for c in Q]
+    den = math.lcm(*(r.denominator for r in ratios))
+    ks = [int(r * den) for r in ratios]
+    g = math.gcd(*ks)
+    ks = [k // g for k in ks]
+    P: list[list[Fraction]] = [[Fraction(0)] for _ in range(max(ks) + 1)]
+    P[0] = [Fraction(sp.Rational(c).p, sp.Rational(c).q) for c in q.terms[0][1]]
+    for k, (_, cs) in zip(ks, q.terms[1:], strict=True):
+        P[k] = [Fraction(sp.Rational(c).p, sp.Rational(c).q) for c in cs]
+    return P, Fraction(g, den), ratios
 
 
 def _several_delays(q, tau: sp.Symbol) -> str:
     """Why delay_intervals refuses q, and what answers the question instead."""
     delays = ", ".join(str(d) for d in q.delays)
-    head = (f"delay_intervals follows one delay term, f = P(λ) + Q(λ) e^(-λ {tau}); this "
-            f"equation has the delays {delays}")
-    ratios = [sp.simplify(d / tau) for d in q.delays]
-    if all(r.is_Integer and r > 0 for r in ratios):
-        return (f"{head}, multiples of one {tau} (commensurate), which it does not follow "
-                f"yet. At a fixed {tau}, mikhailov(f, at={{'{tau}': value}}) gives the "
-                "certified count and roots(f, at=...) the rightmost roots")
+    head = (f"delay_intervals follows delays that are rational multiples of one symbol "
+            f"({tau}: f = sum P_k(λ) e^(-k λ {tau})); this equation has the delays {delays}")
     symbols = sorted({s.name for d in q.delays for s in sp.sympify(d).free_symbols})
-    if len(symbols) >= 2:
-        pair = ", ".join(f"'{s}'" for s in symbols[:2])
-        return (f"{head}, independent delays. symstab.chart(symstab.charts.criterion(f, "
-                f"{pair}), (name, lo, hi, n), (name, lo, hi, n)) maps the certified "
-                "right-half-plane count over a grid of the two (symstab chart on the "
-                "command line); at fixed values mikhailov(f, at=...) decides one point")
+    if len(symbols) == 2 and len(q.delays) == 2:
+        pair = ", ".join(f"'{s}'" for s in symbols)
+        return (f"{head}, two independent delays: symstab.delay_region(f, ({pair}), "
+                "bounds) gives the stability crossing curves and the stable cells in the "
+                "plane of the two (symstab delay F --region on the command line); at fixed "
+                "values mikhailov(f, at=...) decides one point")
     return (f"{head}. At fixed values of the delays mikhailov(f, at=...) gives the "
             "certified count and roots(f, at=...) the rightmost roots")
 
@@ -202,13 +228,16 @@ def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
                     var: str | sp.Symbol | None = None, *, at: Mapping | None = None,
                     tau_max: float | None = None, digits: int = 12,
                     check: bool = True) -> DelayIntervals:
-    """The τ-intervals of asymptotic stability of P(λ) + Q(λ)e^{−λτ}, with the number of
-    right-half-plane roots on every interval.
+    """The τ-intervals of asymptotic stability of a retarded equation with one delay or
+    commensurate delays, f(λ) = Σ_k P_k(λ) e^{−kλτ}, with the number of right-half-plane
+    roots on every interval.
 
     Parameters
     ----------
     f : str, sympy expression or QuasiPolynomial
-        With the delay as a symbol: ``"s^2 + 0.5 s + 1 + 0.6 exp(-s tau)"``.
+        With the delay as a symbol: ``"s^2 + 0.5 s + 1 + 0.6 exp(-s tau)"``, or products
+        and powers such as ``"(s + 1 + 2 exp(-s tau)) (s + 3 + 4 exp(-s tau))"`` (delays
+        τ and 2τ); every delay a positive rational multiple of ``tau``.
     tau : str or Symbol
         The delay symbol.
     var : str or Symbol, optional
@@ -226,6 +255,14 @@ def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
     -------
     DelayIntervals
 
+    Raises
+    ------
+    InputError
+        Delays that are not multiples of one symbol (with what to use instead).
+    PrecisionError
+        λ = 0 a root for every delay, roots on the axis at τ = 0, or a crossing that
+        is tangential or of multiplicity > 1 (reported, never guessed).
+
     Examples
     --------
     >>> r = delay_intervals("s^2 + 0.5 s + 1 + 0.6 exp(-s tau)", "tau", "s", tau_max=14)
@@ -233,28 +270,35 @@ def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
     [(0.0, 1.062781), (3.460185, 6.729437), (12.168675, 12.396094)]
     >>> delay_intervals("s + exp(-s tau)", "tau", "s", tau_max=3).crossings[0].tau
     pi/2
+
+    Two delayed loops in series: the stable set is the intersection of the factors'.
+
+    >>> r = delay_intervals("(s + 1 + 2 exp(-s tau)) (s + 3 + 4 exp(-s tau))", "tau", "s")
+    >>> [(round(a, 6), round(b, 6)) for a, b in r.stable]
+    [(0.0, 0.914243)]
     """
     digits = check_digits(digits)
     if tau_max is not None:
         tau_max = check_positive_real(tau_max, "tau_max")
     t = as_symbol(tau)
     q = as_quasi_polynomial(f, var, at=at)
-    if not any(d == t for d in q.delays):
+    if not any(t in sp.sympify(d).free_symbols for d in q.delays):
         raise InputError(f"{t} is not the delay of {q}", value=f)
-    P, Q = _split(q, t)
-    if P[-1] + Q[-1] == 0:
+    P, L, ratios = _terms(q, t)
+    if sum(p[-1] for p in P) == 0:
         raise PrecisionError("f(0) = 0 for every delay: lambda = 0 is a root on the "
                              "imaginary axis", value=q)
     inertia, _ = inertia_of_coefficients(q.delay_free().coeffs)
     if inertia.imaginary:
         raise PrecisionError("the delay-free equation (tau = 0) has roots on the axis", value=q)
-    data = crossing_frequencies(P, Q)
-    firsts = [sum(fr.theta_bounds) / sum(fr.omega_bounds) for fr in data]
+    data = crossing_frequencies(P[0], P[1], L) if len(P) == 2 else \
+        commensurate_crossings(P, L)
+    firsts = [float(L) * sum(fr.theta_bounds) / sum(fr.omega_bounds) for fr in data]
     if tau_max is None:
-        periods = [4 * math.pi / sum(fr.omega_bounds) for fr in data]
+        periods = [float(L) * 4 * math.pi / sum(fr.omega_bounds) for fr in data]
         tau_max = 10 * max([a + p for a, p in zip(firsts, periods, strict=True)] or [1.0])
     # the number of critical delays below tau_max, before any is built
-    expected = sum(max(0.0, (tau_max - a) * fr.omega_bounds[1] / (2 * math.pi)) + 1
+    expected = sum(max(0.0, (tau_max - a) * fr.omega_bounds[1] / (2 * math.pi * float(L))) + 1
                    for a, fr in zip(firsts, data, strict=True))
     if expected > MAX_INTERVALS:
         raise InputError(f"tau_max = {tau_max:g} gives about {int(expected)} critical delays; "
@@ -262,9 +306,9 @@ def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
                          value=tau_max)
     crossings = []
     for fr in data:
-        for m, value in enumerate(critical_delays(fr, tau_max)):
+        for m, (value, lo, hi) in enumerate(critical_delays(fr, tau_max)):
             if value > 0:
-                crossings.append(Crossing(fr, m, value, fr.direction))
+                crossings.append(Crossing(fr, m, value, fr.direction, (lo, hi)))
     crossings.sort(key=lambda c: c.value)
     right = inertia.right
     ends = [0.0] + [c.value for c in crossings] + [float(tau_max)]
@@ -278,10 +322,14 @@ def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
         if hi > lo:
             intervals.append((round(lo, digits), round(hi, digits), n))
     if check:
-        n = len(P) - 1
+        n = len(P[0]) - 1
+        P0 = P[0]
+        delayed = [[Fraction(sp.Rational(c).p, sp.Rational(c).q) for c in cs]
+                   for _, cs in q.terms[1:]]
         for lo, hi, count in intervals:
             mid = simplest_between(Fraction(lo), Fraction(hi))
-            cert, _ = quasi_count(P, [(Q, mid)], None)
+            cert, _ = quasi_count(P0, [(p, r * mid) for p, r in
+                                       zip(delayed, ratios, strict=True)], None)
             got = certified_right(cert, n, q)
             if got != count:
                 raise PrecisionError(f"interval ({lo}, {hi}): switches say {count} right roots, "
@@ -290,120 +338,11 @@ def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
                           tuple(intervals), float(tau_max), check, tuple(data))
 
 
-def _q(c: Fraction) -> sp.Rational:
-    return sp.Rational(c.numerator, c.denominator)
-
-
-def crossing_frequencies(P: list[Fraction], Q: list[Fraction]) -> list[CrossingFrequency]:
-    """The crossing frequencies of P + Q e^{−λτ} (coefficients highest first): positive
-    simple roots of F = |P(iω)|² − |Q(iω)|², each with its certified angle θ and the
-    direction sign F'(ω) (Cooke–van den Driessche).  A multiple root of F (a tangential
-    crossing) is a PrecisionError: the first derivative does not decide it."""
-    F = abs2(P) - abs2(Q)
-    if F.is_zero:
-        raise InputError("|P(i omega)| = |Q(i omega)| for every omega: the equation is "
-                         "not retarded-generic (roots on the axis for every delay)", value=P)
-    if F.degree() <= 0:
-        return []
-    Fz = integer_poly(F)
-    coeffs = [int(c) for c in Fz.all_coeffs()]
-    d_coeffs = [int(c) for c in Fz.diff().all_coeffs()]
-    parts = (*axis_parts(P), *axis_parts(Q))  # uP, vP, uQ, vQ
-    uP, vP, uQ, vQ = (qpoly(c) for c in parts)
-    im = uP * vQ - vP * uQ  # ∝ Im(−P/Q) on the axis
-    repeated = _common_roots(Fz, Fz.diff())  # roots of F of multiplicity > 1
-    real_at = None if im.is_zero else _common_roots(Fz, im)  # where −P/Q is real
-    out = []
-    for r in real_roots(Fz):
-        if r.hi <= 0:
-            continue
-        if _root_in(repeated, r):
-            raise PrecisionError(f"a tangential crossing at omega = {r.value} (F'(omega) = "
-                                 "0): the direction is not decided by the first derivative",
-                                 value=r.value)
-        # F changes sign at a simple root: sign F'(ω) = sign F just right of it
-        direction = sign_at(coeffs, r.hi) if r.lo != r.hi else sign_at(d_coeffs, r.lo)
-        exact_real = im.is_zero or _root_in(real_at, r)
-        out.append(_angle(r, coeffs, F, P, Q, parts, direction, exact_real))
-    return out
-
-
-def _common_roots(f: sp.Poly, g: sp.Poly) -> list[int] | None:
-    """The square-free part of gcd(f, g) as integer coefficients, None if constant."""
-    h = f.gcd(g) if g.degree() > 0 else sp.Poly(1, f.gen)
-    if h.degree() <= 0:
-        return None
-    return [int(c) for c in integer_poly(h).sqf_part().all_coeffs()]
-
-
-def _root_in(s: list[int] | None, r) -> bool:
-    """Whether the square-free integer polynomial s vanishes at the root r: s's roots are
-    roots of the polynomial r isolates, so it is so iff s changes sign (or is 0) on r's
-    isolating interval."""
-    if s is None:
-        return False
-    return sign_at(s, r.lo) == 0 if r.lo == r.hi else sign_at(s, r.lo) * sign_at(s, r.hi) <= 0
-
-
-def _angle(r, coeffs: list[int], F, P, Q, parts, direction: int, exact_real: bool,
-           bits: int = 64) -> CrossingFrequency:
-    """θ ∈ [0, 2π) with e^{−iθ} = −P(iω)/Q(iω) at the root r, as a ball: ω's interval
-    refined by exact bisection and the ratio evaluated in ball arithmetic, precision
-    doubled until the quadrant is certain (``exact_real``: the ratio is real there,
-    decided exactly by the caller)."""
-    uP, vP, uQ, vQ = parts
-    lo, hi = r.tight or (r.lo, r.hi)
-    while True:
-        lo, hi = refine_interval(coeffs, lo, hi, bits)
-        with backend(bits + 32) as B:
-            w = B.hull(lo, hi)
-            a, b = B.peval(B.poly(uP), w), B.peval(B.poly(vP), w)
-            c, d = B.peval(B.poly(uQ), w), B.peval(B.poly(vQ), w)
-            den = c * c + d * d
-            x = -(a * c + b * d) / den  # Re r,  r = −P/Q = e^{−iθ}
-            y = (b * c - a * d) / den   # −Im r
-            sx, sy = B.sign(x), B.sign(y)
-            pi = B.pi()
-            theta = None
-            if exact_real:  # y = 0 exactly: θ = 0 or π
-                if sx:
-                    theta = B.num(Fraction(0)) if sx > 0 else pi
-            elif sx and sy:
-                base = B.atan(y / x)
-                theta = base if sx > 0 and sy > 0 else base + pi if sx < 0 else base + 2 * pi
-            elif sy:  # x ≈ 0: θ = π/2 − atan(x/y) (+π when y < 0)
-                theta = pi / 2 - B.atan(x / y) + (0 if sy > 0 else pi)
-            if theta is not None:
-                t_lo, t_hi = B.bounds(theta)
-                w_lo, w_hi = B.bounds(w)
-                if t_hi - t_lo <= 1e-14 * max(1.0, abs(t_hi)) and w_hi - w_lo <= 1e-14 * w_hi:
-                    return CrossingFrequency(r, F, P, Q, (t_lo, t_hi), (w_lo, w_hi), direction)
-        bits *= 2
-        if bits > 1 << 16:  # pragma: no cover - |r| = 1 keeps one part away from 0
-            raise PrecisionError("the angle of a crossing could not be certified", value=r.value)
-
-
-def critical_delays(fr: CrossingFrequency, tau_max: float) -> list[float]:
-    """τ_m = (θ + 2πm)/ω for m = 0, 1, … up to tau_max, as certified floats."""
-    out = []
-    t_lo, t_hi = fr.theta_bounds
-    w_lo, w_hi = fr.omega_bounds
-    m = 0
-    while True:
-        lo = (t_lo + 2 * math.pi * m) / w_hi
-        hi = (t_hi + 2 * math.pi * m) / w_lo
-        value = (lo + hi) / 2
-        if lo > tau_max:
-            return out
-        out.append(value)
-        m += 1
-
-
 def delay_margin(f: object, tau: str | sp.Symbol = "tau", var: str | sp.Symbol | None = None,
-                 *, at: Mapping | None = None) -> sp.Expr:
-    """The first critical delay: the supremum of τ* with asymptotic stability on [0, τ*)
-    (exact where sympy can write it); ``oo`` when no root ever crosses, 0 when unstable
-    at τ = 0.
+                 *, at: Mapping | None = None) -> DelayMargin:
+    """The first critical delay: the supremum of τ* with asymptotic stability on [0, τ*);
+    ``inf`` when no root ever crosses, 0 when unstable at τ = 0.  One delay or
+    commensurate delays, as :func:`delay_intervals`.
 
     Parameters
     ----------
@@ -414,181 +353,21 @@ def delay_margin(f: object, tau: str | sp.Symbol = "tau", var: str | sp.Symbol |
 
     Returns
     -------
-    sympy.Expr
+    DelayMargin
+        ``value`` (certified float), ``exact`` (sympy, on demand), ``crossing``.
 
     Examples
     --------
-    >>> delay_margin("s + 2 exp(-s tau)", "tau", "s")
-    pi/4
+    >>> m = delay_margin("s + 2 exp(-s tau)", "tau", "s")
+    >>> m.exact, round(m.value, 12)
+    (pi/4, 0.785398163397)
+    >>> m == sp.pi / 4
+    True
     """
     r = delay_intervals(f, tau, var, at=at, check=False)
     if not r.intervals or r.intervals[0][2] != 0:
-        return sp.Integer(0)
-    return r.crossings[0].tau if r.crossings else sp.oo
-
-
-@dataclass(frozen=True, repr=False)
-class Roots(Rendered):
-    """Rightmost characteristic roots of a quasi-polynomial.
-
-    Attributes
-    ----------
-    quasi : QuasiPolynomial
-    roots : tuple of mpmath.mpc
-        Refined by Newton's method to ``dps`` digits (the residual checked), by decreasing real
-        part; conjugates both listed.
-    dps : int
-    right : int
-        Roots with Re λ > 0 by the certified Mikhailov count.
-    sigma : fractions.Fraction
-        A line Re λ = σ below the reported roots and above the next one found.
-    verified : bool
-        Whether the roots reported with Re λ > σ are exactly as many as the certified
-        argument principle on the line Re λ = σ counts: then none is missed there.
-    """
-
-    quasi: Any
-    roots: tuple
-    dps: int
-    right: int
-    verified: bool
-    sigma: Fraction = Fraction(0)
-
-    @property
-    def spectral_abscissa(self):
-        """The largest real part among the roots found."""
-        return max(r.real for r in self.roots)
-
-    def __repr__(self) -> str:
-        return f"Roots({self.quasi}, {len(self.roots)} roots, verified={self.verified})"
-
-
-def roots(f: object, var: str | sp.Symbol | None = None, *, count: int = 6,
-          region: float | None = None, dps: int = 30, at: Mapping | None = None,
-          N: int = 48) -> Roots:
-    """The rightmost roots of a retarded quasi-polynomial, to ``dps`` digits.
-
-    Initial approximations from a Chebyshev collocation of the delay equation
-    (:mod:`symstab.numeric.spectral`), refined by Newton's method in mpmath, and
-    *verified*: the number of roots right of a line Re λ = σ just below the reported ones
-    is counted by the certified argument principle on that line, so none is missed.
-
-    Parameters
-    ----------
-    f : str, sympy expression or QuasiPolynomial
-    var : str or Symbol, optional
-    count : int
-        How many rightmost roots (conjugates counted separately).
-    region : float, optional
-        Instead of ``count``: every root with Re λ > ``region`` (their number is the
-        certified count on that line).
-    dps : int
-        Digits of the refined roots.
-    at : mapping, optional
-    N : int
-        Collocation points.
-
-    Returns
-    -------
-    Roots
-
-    Examples
-    --------
-    >>> r = roots("s + exp(-s)", count=2, dps=25)
-    >>> import mpmath
-    >>> with mpmath.workdps(30):  # the rightmost pair: Lambert W_0(−1), W_{−1}(−1)
-    ...     w = [mpmath.lambertw(-1, k) for k in (0, -1)]
-    ...     print(all(min(abs(z - v) for v in w) < 1e-24 for z in r.roots))
-    True
-    >>> r.verified, r.right
-    (True, 0)
-    """
-    import mpmath
-
-    count = check_count(count, "count", MAX_ROOTS)
-    dps = check_dps(dps)
-    if region is not None:
-        region = check_real(region, "region")
-    q = as_quasi_polynomial(f, var, at=at)
-    if not q.is_numeric:
-        raise InputError("roots needs numeric delays and coefficients (use at=)", value=q)
-    if q.degree > MAX_ROOTS_DEGREE:
-        raise InputError(f"roots of an equation of degree {q.degree} are beyond the documented "
-                         f"limit {MAX_ROOTS_DEGREE}", value=q.degree)
-    terms = [(float(t), [float(c) for c in cs]) for t, cs in q.terms]
-    guesses = spectral_roots(terms, N=N)[: 4 * count + 12]
-    ctx = mpmath.mp.clone()
-    ctx.dps = dps + 10
-    exact = [(ctx.mpf(sp.Rational(t).p) / sp.Rational(t).q,
-              [ctx.mpf(sp.Rational(c).p) / sp.Rational(c).q for c in cs]) for t, cs in q.terms]
-
-    def fn(z):
-        return sum(ctx.polyval(c, z) * ctx.exp(-t * z) for t, c in exact)
-
-    found: list = []
-    for g in guesses:
-        try:
-            z = ctx.findroot(fn, ctx.mpc(g.real, g.imag), tol=ctx.mpf(10) ** (-2 * dps))
-        except (ValueError, ZeroDivisionError):
-            continue
-        if abs(fn(z)) > ctx.mpf(10) ** (-dps) * (1 + abs(z)) ** q.degree:
-            continue
-        if all(abs(z - w) > ctx.mpf(10) ** (-dps // 2) for w in found):
-            found.append(z)
-    found.sort(key=lambda z: (-float(z.real), float(z.imag)))
-    if region is not None:  # every root right of the given line, however many
-        sigma = Fraction(region).limit_denominator(10**9)
-        want = roots_right_of(q, sigma)
-        if want > len(guesses):
-            return roots(q, count=want, dps=dps, N=2 * N, region=region)
-        keep = [z for z in found if float(z.real) > sigma]
-        ctx.dps = dps
-        right = mikhailov(q).right if len(q.terms) > 1 else \
-            inertia_of_coefficients(q.terms[0][1])[0].right
-        return Roots(q, tuple(ctx.mpc(z) for z in keep), dps, right, len(keep) == want,
-                     sigma)
-    # a line Re λ = σ below the roots reported and above the next one found
-    keep = found[:count]
-    while len(keep) < len(found) and abs(found[len(keep)].real - keep[-1].real) < 1e-12:
-        keep = found[: len(keep) + 1]  # never split a conjugate pair
-    last = float(keep[-1].real) if keep else 0.0
-    below = [float(z.real) for z in found[len(keep):] if float(z.real) < last - 1e-9]
-    sigma = Fraction((last + below[0]) / 2 if below else last - 0.5).limit_denominator(10**6)
-    if sigma > 0:
-        sigma = Fraction(0)  # at least the right half-plane
-    try:
-        certified_sigma = roots_right_of(q, sigma)
-    except PrecisionError:
-        certified_sigma = None
-    if len(q.terms) > 1:
-        certified = mikhailov(q).right
-    else:
-        certified = inertia_of_coefficients(q.terms[0][1])[0].right
-    ctx.dps = dps
-    verified = certified_sigma is not None and \
-        sum(1 for z in keep if float(z.real) > sigma) == certified_sigma
-    found = keep
-    return Roots(q, tuple(ctx.mpc(z) for z in found), dps, certified, bool(verified), sigma)
-
-
-def spectral_abscissa(f: object, var: str | sp.Symbol | None = None, *,
-                      at: Mapping | None = None, dps: int = 20) -> Any:
-    """The largest real part of a characteristic root (from :func:`roots`).
-
-    Parameters
-    ----------
-    f : str, sympy expression or QuasiPolynomial
-    var : str or Symbol, optional
-    at : mapping, optional
-    dps : int
-
-    Returns
-    -------
-    mpmath.mpf
-
-    Examples
-    --------
-    >>> float(spectral_abscissa("s + exp(-s)"))  # Re W_0(−1)
-    -0.31813150520476413
-    """
-    return roots(f, var, count=2, dps=check_dps(dps), at=at).spectral_abscissa
+        return DelayMargin(0.0)
+    if not r.crossings:
+        return DelayMargin(math.inf)
+    first = r.crossings[0]
+    return DelayMargin(first.value, first)

@@ -26,7 +26,7 @@ import sympy as sp
 
 from .algebraic import is_matrix
 from .axis import has_exp
-from .delay import roots
+from .delay_roots import roots
 from .errors import InputError, PrecisionError, VariableError
 from .exact.cauchy import inertia_of_coefficients
 from .exact.charpoly import charpoly_coefficients

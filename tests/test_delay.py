@@ -61,8 +61,8 @@ def test_rendering_plot_and_cli(tmp_path, capsys):
 
 
 def test_bad_input():
-    with pytest.raises(InputError, match="one delay"):
-        symstab.delay_intervals("s + exp(-s tau) + exp(-2 s tau)", "tau", "s")
+    with pytest.raises(InputError, match="multiples of one symbol"):
+        symstab.delay_intervals("s + exp(-s tau) + exp(-sqrt(2) s tau)", "tau", "s")
     with pytest.raises(InputError, match="not the delay"):
         symstab.delay_intervals("s + exp(-s)", "tau", "s")
 
@@ -147,11 +147,9 @@ def test_cli_tau_option(capsys):
 
 
 def test_several_delays_are_refused_with_what_to_use():
-    """Commensurate delays, two independent delays and incommensurate ones: a clear
-    InputError naming what answers the question instead."""
-    with pytest.raises(symstab.InputError, match="commensurate.*mikhailov"):
-        symstab.delay_intervals("(s + 1 + 2 exp(-s tau))(s + 3 + 4 exp(-s tau))", "tau", "s")
-    with pytest.raises(symstab.InputError, match="independent delays.*charts.criterion"):
+    """Two independent delays and incommensurate ones: a clear InputError naming what
+    answers the question instead (commensurate ones are followed: test_commensurate)."""
+    with pytest.raises(symstab.InputError, match="independent delays.*delay_region"):
         symstab.delay_intervals("s + exp(-s tau1) + exp(-s tau2)", "tau1", "s")
     with pytest.raises(symstab.InputError, match="delays tau, 1.*fixed values"):
         symstab.delay_intervals("s + exp(-s tau) + exp(-s)", "tau", "s")
@@ -162,7 +160,7 @@ def test_text_shows_frequencies_as_numbers_and_their_polynomial():
     text = str(r)
     line = next(t for t in text.splitlines() if t.startswith("crossing frequencies"))
     assert "0.721501093576" in line and "1.1087994282" in line
-    assert "100*omega**4 - 175*omega**2 + 64" in line and "CRootOf" not in line
+    assert "100ω^4 − 175ω^2 + 64" in line and "CRootOf" not in line
     assert "first critical delay: 1.0627809552" in text
     none = str(symstab.delay_intervals("s + 2 + exp(-s tau)", "tau", "s", tau_max=5))
     assert "crossing frequencies: none" in none

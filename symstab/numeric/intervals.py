@@ -70,6 +70,9 @@ class Backend:
         """Whether the ball is exactly the number 0."""
         raise NotImplementedError
 
+    def sqrt(self, x):  # pragma: no cover - interface
+        raise NotImplementedError
+
     def atan(self, x):  # pragma: no cover - interface
         raise NotImplementedError
 
@@ -140,6 +143,9 @@ class _Flint(Backend):
     def atan(self, x):
         return x.atan()
 
+    def sqrt(self, x):
+        return x.sqrt()
+
     def cos(self, x):
         return x.cos()
 
@@ -205,6 +211,9 @@ class _Mpmath(Backend):
 
     def atan(self, x):
         return self.iv.atan2(x, self.iv.mpf(1))
+
+    def sqrt(self, x):
+        return self.iv.sqrt(x)
 
     def cos(self, x):
         return self.iv.cos(x)

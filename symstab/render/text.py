@@ -9,7 +9,7 @@ import sympy as sp
 
 from . import RENDERERS, complex_text
 
-__all__ = ["render", "table"]
+__all__ = ["render", "table", "polynomial_text", "algebraic_value", "critical_delay"]
 
 
 def table(header: list[str] | None, rows: list[list[str]]) -> str:
@@ -27,6 +27,66 @@ def table(header: list[str] | None, rows: list[list[str]]) -> str:
 
 def _s(x) -> str:
     return sp.sstr(x)
+
+
+def polynomial_text(coeffs: list[int], var: str = "ω", terms: int = 4) -> str:
+    """An integer polynomial (highest degree first) as ``ω^10 + 5ω^8 − 3ω + 1``; after
+    ``terms`` terms the rest is ``…`` (with the degree stated when cut).
+
+    >>> polynomial_text([1, 0, -2, 3])
+    'ω^3 − 2ω + 3'
+    >>> polynomial_text([2, 1, 1, 1, 1, 1], terms=2)
+    '2ω^5 + ω^4 + … (degree 5)'
+    """
+    n = len(coeffs) - 1
+    parts = []
+    shown = [(n - k, c) for k, c in enumerate(coeffs) if c]
+    for j, (e, c) in enumerate(shown[:terms]):
+        mag = abs(c)
+        body = (f"{mag}" if mag != 1 or e == 0 else "") + \
+            (var if e >= 1 else "") + (f"^{e}" if e >= 2 else "")
+        sign = ("−" if c < 0 else "") if j == 0 else (" − " if c < 0 else " + ")
+        parts.append(sign + body)
+    if len(shown) > terms:
+        parts.append(f" + … (degree {n})")
+    return "".join(parts) or "0"
+
+
+def _decimal(x, upward: bool, digits: int = 10) -> str:
+    """A rational as a decimal: exact when short, else rounded outward."""
+    from decimal import ROUND_CEILING, ROUND_FLOOR, Context, Decimal
+
+    exact = Decimal(x.numerator) / Decimal(x.denominator) if x.denominator & \
+        (x.denominator - 1) == 0 else None  # dyadic: finite decimal
+    if exact is not None and len(exact.as_tuple().digits) <= digits:
+        return f"{exact.normalize():f}" if exact else "0"
+    ctx = Context(prec=digits, rounding=ROUND_CEILING if upward else ROUND_FLOOR)
+    d = ctx.divide(Decimal(x.numerator), Decimal(x.denominator))
+    return f"{d.normalize():f}"
+
+
+def algebraic_value(value: float, F, interval, var: str = "ω") -> str:
+    """A real algebraic number as its value and where it is exactly:
+    ``0.4626… (root of ω^10 + 5ω^8 + … in (0.46, 0.47))``."""
+    F = F.clear_denoms()[1].primitive()[1] if F.degree() > 0 else F
+    coeffs = [int(c) for c in F.all_coeffs()]
+    if coeffs and coeffs[0] < 0:
+        coeffs = [-c for c in coeffs]
+    lo, hi = interval
+    where = f"= {_decimal(lo, False)}" if lo == hi else \
+        f"in ({_decimal(lo, False)}, {_decimal(hi, True)})"
+    return f"{value:.12g} (root of {polynomial_text(coeffs, var)} {where})"
+
+
+def critical_delay(c) -> str:
+    """``1.0627 = (θ + 2π·1)/ω, θ = 0.95, ω = 0.89 (root of … in …)``."""
+    fr = c.frequency
+    theta = sum(fr.theta_bounds) / 2
+    scale = "" if fr.scale == 1 else f"{fr.scale}·"
+    turn = f" + 2π·{c.m}" if c.m else ""
+    formula = f"{scale}(θ{turn})/ω" if (turn or scale) else "θ/ω"
+    return (f"{c.value:.12g} = {formula}, θ = {theta:.12g}, "
+            f"ω = {algebraic_value(fr.value, fr.F, fr.interval)}")
 
 
 def _routh(t) -> str:
@@ -183,15 +243,18 @@ def _frequencies(r) -> str:
     (not the raw CRootOf expressions)."""
     freqs = getattr(r, "crossing_frequencies", ())
     if not r.frequencies:
-        return "crossing frequencies: none (|P(iω)| ≠ |Q(iω)| for every ω > 0)"
+        return "crossing frequencies: none (no root reaches the imaginary axis)"
     if not freqs:
         return "crossing frequencies: " + ", ".join(_s(w) for w in r.frequencies)
-    values = ", ".join(f"{sum(fr.omega_bounds) / 2:.12g}" for fr in freqs)
+    values = ", ".join(f"{fr.value:.12g}" for fr in freqs)
     F = freqs[0].F.clear_denoms()[1].primitive()[1]
-    if F.LC() < 0:
-        F = -F
-    return (f"crossing frequencies ω: {values} (the positive simple roots of "
-            f"|P(iω)|² − |Q(iω)|² ∝ {_s(F.as_expr())})")
+    coeffs = [int(c) for c in F.all_coeffs()]
+    if coeffs[0] < 0:
+        coeffs = [-c for c in coeffs]
+    what = "|P(iω)|² − |Q(iω)|²" if len(r.quasi.terms) == 2 else \
+        "the resultant in z = e^(-iωh) of f(iω, z) and its reflection"
+    return (f"crossing frequencies ω: {values} (positive roots of {what} ∝ "
+            f"{polynomial_text(coeffs, terms=6)})")
 
 
 def _delay_intervals(r) -> str:
@@ -200,10 +263,7 @@ def _delay_intervals(r) -> str:
             for lo, hi, n in r.intervals]
     out.append(table([f"{r.tau} from", "to", "right", ""], rows))
     if r.crossings:
-        first = r.crossings[0]
-        exact = _s(first.tau)  # shown when it is short (a rational multiple of π, …)
-        out.append(f"first critical delay: {first.value:.12g}" +
-                   (f" = {exact}" if len(exact) <= 60 else ""))
+        out.append(f"first critical delay: {r.crossings[0]}")
     if r.checked:
         out.append("every count confirmed by the certified Mikhailov count")
     return "\n".join(out)
