@@ -205,7 +205,7 @@ def _terms(q, tau: sp.Symbol) -> tuple[list[list[Fraction]], Fraction, list[Frac
     P[0] = [Fraction(sp.Rational(c).p, sp.Rational(c).q) for c in q.terms[0][1]]
     for k, (_, cs) in zip(ks, q.terms[1:], strict=True):
         P[k] = [Fraction(sp.Rational(c).p, sp.Rational(c).q) for c in cs]
-    return P, Fraction(g, den), ratios
+    return P, Fraction(den, g), ratios
 
 
 def _several_delays(q, tau: sp.Symbol) -> str:

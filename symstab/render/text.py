@@ -73,8 +73,9 @@ def algebraic_value(value: float, F, interval, var: str = "ω") -> str:
     if coeffs and coeffs[0] < 0:
         coeffs = [-c for c in coeffs]
     lo, hi = interval
-    where = f"= {_decimal(lo, False)}" if lo == hi else \
-        f"in ({_decimal(lo, False)}, {_decimal(hi, True)})"
+    if lo == hi:  # a rational root: the number says it all
+        return f"{lo.numerator}" if lo.denominator == 1 else f"{lo.numerator}/{lo.denominator}"
+    where = f"in ({_decimal(lo, False)}, {_decimal(hi, True)})"
     return f"{value:.12g} (root of {polynomial_text(coeffs, var)} {where})"
 
 
@@ -84,7 +85,7 @@ def critical_delay(c) -> str:
     theta = sum(fr.theta_bounds) / 2
     scale = "" if fr.scale == 1 else f"{fr.scale}·"
     turn = f" + 2π·{c.m}" if c.m else ""
-    formula = f"{scale}(θ{turn})/ω" if (turn or scale) else "θ/ω"
+    formula = f"{scale}(θ{turn})/ω" if turn else f"{scale}θ/ω"
     return (f"{c.value:.12g} = {formula}, θ = {theta:.12g}, "
             f"ω = {algebraic_value(fr.value, fr.F, fr.interval)}")
 
