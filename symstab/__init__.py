@@ -35,6 +35,9 @@ _LAZY = {
     "Roots": "delay_roots",
     "delay_intervals": "delay",
     "delay_margin": "delay",
+    "DelayMargin": "delay",
+    "delay_region": "delay_plane",
+    "DelayRegion": "delay_plane",
     "roots": "delay_roots",
     "spectral_abscissa": "delay_roots",
     "interlacing": "frequency",
@@ -92,7 +95,8 @@ def __dir__() -> list[str]:
 if TYPE_CHECKING:  # the same names, for type checkers and IDEs
     from .algebraic import charpoly, conditions, hurwitz, inertia, region, routh, stability
     from .charts import Chart, chart
-    from .delay import DelayIntervals, delay_intervals, delay_margin
+    from .delay import DelayIntervals, DelayMargin, delay_intervals, delay_margin
+    from .delay_plane import DelayRegion, delay_region
     from .delay_roots import Roots, roots, spectral_abscissa
     from .frequency import interlacing, mikhailov
     from .loops import margins, nyquist
@@ -138,6 +142,9 @@ __all__ = [
     "delay_intervals",
     "delay_margin",
     "DelayIntervals",
+    "DelayMargin",
+    "delay_region",
+    "DelayRegion",
     "roots",
     "spectral_abscissa",
     "Roots",

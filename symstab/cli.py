@@ -220,7 +220,22 @@ def _frequency(args, at) -> None:
         if args.tau is not None:
             at = dict(at or {})
             at["tau"] = args.tau
-        if args.intervals:
+        if args.region:
+            from . import delay_plane
+
+            names = [t.strip() for t in args.region.split(",")]
+            if len(names) != 2:
+                raise InputError(f"--region takes two delay symbols TAU1,TAU2, got "
+                                 f"{args.region!r}", value=args.region)
+            box = ((0, 10), (0, 10))
+            if args.bounds:
+                ends = [parse_expr(b).expr for b in args.bounds.split(",")]
+                if len(ends) != 4 or not all(e.is_number for e in ends):
+                    raise InputError("--bounds takes four numbers LO1,HI1,LO2,HI2, got "
+                                     f"{args.bounds!r}", value=args.bounds)
+                box = ((ends[0], ends[1]), (ends[2], ends[3]))
+            result = delay_plane.delay_region(args.input, names, box, args.var, at=at)
+        elif args.intervals:
             result = delay.delay_intervals(args.input, args.intervals, args.var, at=at,
                                            tau_max=args.tau_max)
         elif args.roots is not None:
@@ -357,6 +372,10 @@ def build_parser() -> argparse.ArgumentParser:
             cmd.add_argument("--intervals", metavar="TAU",
                              help="stability intervals in the delay TAU (a symbol)")
             cmd.add_argument("--tau-max", type=float, help="follow switches up to here")
+            cmd.add_argument("--region", metavar="TAU1,TAU2",
+                             help="cells and crossing curves in the plane of two delays")
+            cmd.add_argument("--bounds", help="tau1lo,tau1hi,tau2lo,tau2hi for --region "
+                             "(default 0,10,0,10)")
             cmd.add_argument("--roots", type=int, metavar="N", help="the N rightmost roots")
             cmd.add_argument("--tau", help="value of the delay symbol tau (like --at tau=...)")
             cmd.add_argument("--dps", type=int, help="digits of the roots")

@@ -76,7 +76,8 @@ def test_engines_and_criteria_import_the_package_at_the_top():
     figure is asked for) or an optional dependency."""
     modules = [*(PACKAGE / "exact").glob("*.py"), *(PACKAGE / "numeric").glob("*.py"),
                *(PACKAGE / name for name in (
-                   "axis.py", "frequency.py", "loops.py", "delay.py", "margin.py",
+                   "axis.py", "frequency.py", "loops.py", "delay.py", "margin.py", "crossings.py",
+                   "delay_roots.py", "delay_plane.py",
                    "periodic.py", "periodic_delays.py", "charts.py", "algebraic.py",
                    "numbers.py", "parse.py", "grammar.py", "limits.py"))]
     for path in modules:

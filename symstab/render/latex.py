@@ -215,6 +215,18 @@ def _delay_intervals(r) -> str:
     return "\n".join(lines)
 
 
+def _delay_region(r) -> str:
+    t1, t2 = r.taus
+    lines = [r"\begin{tabular}{rrrr}", r"\toprule",
+             rf"${_l(t1)}$ & ${_l(t2)}$ & right-half-plane roots & area \\", r"\midrule"]
+    for cell in sorted(r.cells, key=lambda x: (x.right, -x.area))[:40]:
+        lines.append(rf"{float(cell.sample[0]):.6g} & {float(cell.sample[1]):.6g} & "
+                     rf"{cell.right}{' (stable)' if cell.right == 0 else ''} & "
+                     rf"{100 * cell.area:.1f}\,\% \\")
+    lines += [r"\bottomrule", r"\end{tabular}"]
+    return "\n".join(lines)
+
+
 def _roots(r) -> str:
     import mpmath
 

@@ -224,6 +224,38 @@ def delay_counts(r, ax=None):
     return ax
 
 
+def delay_region(r, ax=None, **kwargs):
+    """The (τ1, τ2) plane: crossing curves, stable cells shaded, counts in the cells."""
+    import numpy as np
+
+    ax = _axes(ax)
+    (a, b), (c, d) = r.bounds
+    zero = r.counts == 0
+    near = zero.copy()  # the pixels of a curve take the shade of a stable neighbour
+    for axis in (0, 1):
+        for shift in (1, -1):
+            near |= np.roll(zero, shift, axis=axis) & (r.counts < 0)
+    stable = np.where(near, 1.0, np.nan)
+    ax.imshow(stable.T, origin="lower", extent=(a, b, c, d), aspect="auto", cmap="Greens",
+              alpha=0.45, vmin=0, vmax=1.4, interpolation="nearest")
+    style = {"color": "k", "lw": 0.8, **kwargs}
+    for k, cu in enumerate(r.curves):
+        ax.plot(cu.tau1, cu.tau2, **({**style, "label": style.get("label")} if k == 0
+                                     else {**style, "label": None}))
+    for cell in r.cells:
+        if cell.area >= 0.004:
+            x, y = (float(v) for v in cell.sample)
+            ax.annotate(str(cell.right), (x, y), ha="center", va="center", fontsize=8,
+                        color="darkgreen" if cell.right == 0 else "darkred")
+    ax.set_xlim(a, b)
+    ax.set_ylim(c, d)
+    ax.set_xlabel(f"${latex.math(r.taus[0])}$")
+    ax.set_ylabel(f"${latex.math(r.taus[1])}$")
+    ax.set_title("stability crossing curves; right-half-plane roots per cell (0: stable)",
+                 fontsize=9)
+    return ax
+
+
 def floquet(f, ax=None, *, three_d: bool = False):
     """Fig. 4: the hodograph F(α) = det(B − e^{iα}E), α ∈ [0, 2π], flat (with the origin,
     which it winds around once per multiplier inside the circle) or as a 3-D curve with

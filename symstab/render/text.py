@@ -270,6 +270,34 @@ def _delay_intervals(r) -> str:
     return "\n".join(out)
 
 
+def _delay_region(r) -> str:
+    (a, b), (c, d) = r.bounds
+    t1, t2 = r.taus
+    out = [f"stability in the delays ({t1}, {t2}) of {r.quasi}",
+           f"box: {t1} in [{a:g}, {b:g}], {t2} in [{c:g}, {d:g}]"]
+    if r.crossing_set:
+        parts = " ∪ ".join(f"[{lo:.12g}, {hi:.12g}]" for lo, hi in r.crossing_set)
+        coeffs = [int(x) for x in r.heron.all_coeffs()]
+        if coeffs[0] < 0:
+            coeffs = [-x for x in coeffs]
+        out.append(f"crossing set Ω: ω in {parts} (where H(ω) ≥ 0, the triangle |P0|, |P1|, "
+                   f"|P2| closes; ends are roots of {polynomial_text(coeffs, terms=5)})")
+    else:
+        out.append("crossing set Ω: empty (|P0|, |P1|, |P2| never close a triangle: no root "
+                   "reaches the axis for any delays)")
+    pieces = sum(1 for _ in r.curves)
+    out.append(f"crossing curves: {pieces} copies (branch, u, v) in the box")
+    rows = [[f"{float(cell.sample[0]):.6g}", f"{float(cell.sample[1]):.6g}", str(cell.right),
+             f"{100 * cell.area:.1f} %", "stable" if cell.right == 0 else ""]
+            for cell in sorted(r.cells, key=lambda x: (x.right, -x.area))[:40]]
+    out.append(table([f"{t1}", f"{t2}", "right", "area", ""], rows))
+    if len(r.cells) > 40:
+        out.append(f"… and {len(r.cells) - 40} smaller cells")
+    out.append(f"asymptotically stable on {100 * r.stable_area:.1f} % of the box; each count "
+               f"certified at its sample point ({r.resolution}² grid)")
+    return "\n".join(out)
+
+
 def _roots(r) -> str:
     import mpmath
 
