@@ -17,7 +17,7 @@ from pathlib import Path
 
 import sympy as sp
 
-from . import algebraic, delay, frequency, loops
+from . import algebraic, delay, delay_plane, frequency, loops
 from .render.latex import document
 
 __all__ = ["run", "EXAMPLES", "FIG1", "FIG3", "FIG4", "FIG5", "finitization_timing",
@@ -39,6 +39,10 @@ FIG1 = ([1, 5, 10, 10, 5, 1], [4, 5, 10, 10, 5, 1])
 # Fig. 3: one 5th-order delay equation; a_k + b_k are the coefficients of (λ+1)^5 for
 # every τ (the same sum of coefficients); stable on [0, 1.4439…), so at τ = 0.3, not at 5.3.
 FIG3 = "λ^5 + 5λ^4 + 10λ^3 + 6λ^2 + 3λ + 1 + (4λ^2 + 2λ) exp(-λ τ)"
+#: two delayed loops in series (delays τ and 2τ): commensurate
+SERIES = "(λ + 1 + 2 exp(-λ τ)) (λ + 3 + 4 exp(-λ τ))"
+#: Fig. 3's equation with its two delayed terms given their own delays (τ1 = τ2 is Fig. 3)
+FIG3_TWO = "λ^5 + 5λ^4 + 10λ^3 + 6λ^2 + 3λ + 1 + 4λ^2 exp(-λ tau1) + 2λ exp(-λ tau2)"
 # Fig. 5: an open loop with k = 4 right-half-plane poles, M = (λ²−2λ+2)(λ²−λ+3)(λ+1);
 # N chosen so that M + N = (λ+1)(λ+2)(λ+3)(λ+4)(λ+5): stable at K = 1, unstable at K = 1/10.
 FIG5 = ("(17λ^4 + 81λ^3 + 226λ^2 + 276λ + 114)/(λ^5 - 2λ^4 + 4λ^3 - λ^2 - 2λ + 6)",
@@ -145,6 +149,16 @@ def run(out: str | Path = "paper-output", *, echo=print) -> dict[str, str]:
     switches = delay.delay_intervals(FIG3, "tau", "lambda", tau_max=8)
     echo(str(switches))
     latex["delay_intervals"] = switches.to_latex()
+    series = delay.delay_intervals(SERIES, "tau", "lambda", tau_max=6)
+    echo(f"\n-- commensurate delays (tau and 2 tau): {SERIES}")
+    echo(str(series))
+    latex["delay_series"] = series.to_latex()
+    _figure(series, folder / "fig3_series.png", echo)
+    two = delay_plane.delay_region(FIG3_TWO, ("tau1", "tau2"), ((0, 8), (0, 8)), "lambda")
+    echo(f"\n-- two independent delays (the diagonal tau1 = tau2 is Fig. 3): {FIG3_TWO}")
+    echo(str(two))
+    latex["delay_region"] = two.to_latex()
+    _figure(two, folder / "fig3_two_delays.png", echo)
 
     echo(_section("P13. Nyquist with finitization (Fig. 5, k = 4)"))
     fig5 = []

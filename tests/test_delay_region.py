@@ -197,3 +197,14 @@ def test_random_two_delay_equations(p0, b1, c1, b2):
             n += 1
         if n >= 4:
             break
+
+
+def test_the_diagonal_is_the_paper_fig3_one_delay_equation():
+    """τ1 = τ2 = τ turns the paper's two-delay split back into Fig. 3's equation."""
+    from symstab.paper import FIG3, FIG3_TWO
+
+    one = symstab.delay_intervals(FIG3, "tau", "lambda", tau_max=8)
+    r = symstab.delay_region(FIG3_TWO, ("tau1", "tau2"), ((0, 8), (0, 8)), "lambda")
+    for lo, hi, n in one.intervals:
+        for x in np.linspace(lo + 0.05, hi - 0.05, 9):
+            assert r.right_at(x, x) == n
