@@ -104,5 +104,68 @@ def main():
           "the paper reads off the nearest integer)")
 
 
+def _commensurate(rng: random.Random) -> tuple[str, list]:
+    """Degree 4, delays tau and 2 tau (K = 2), stable at tau = 0."""
+    while True:
+        p0 = [1] + [rng.randint(1, 9) for _ in range(4)]
+        p1 = [rng.randint(-3, 3) for _ in range(3)]
+        p2 = [rng.randint(-3, 3) for _ in range(2)]
+        f = (f"{poly(p0)} + ({poly(p1)}) exp(-s tau) + ({poly(p2)}) exp(-2 s tau)")
+        try:
+            symstab.delay_intervals(f, "tau", "s", tau_max=1, check=False)
+        except symstab.SymstabError:
+            continue
+        if symstab.inertia(poly(np.add(p0, [0, 0] + list(np.add(p1, [0] + p2)))),
+                           "s").right == 0:
+            return f, [p0, p1, p2]
+
+
+def poly(c) -> str:
+    n = len(c) - 1
+    return " + ".join(f"({int(a)}) s^{n - k}" for k, a in enumerate(c))
+
+
+def delays_at_full_width(quick: bool) -> None:
+    rng = random.Random(11)
+    print("\n## Commensurate delays: degree 4, delays tau and 2 tau, tau_max = 10")
+    print(f"{'system':>6} {'symstab s':>10} {'intervals':>9} {'sweep 400 s':>12} {'ratio':>7}")
+    worst = 0.0
+    for i in range(3 if quick else 8):
+        f, (p0, p1, p2) = _commensurate(rng)
+        t0 = time.perf_counter()
+        r = symstab.delay_intervals(f, "tau", "s", tau_max=10)
+        dt = time.perf_counter() - t0
+        worst = max(worst, dt)
+        t0 = time.perf_counter()
+        for tau in np.linspace(0.0125, 10, 400):  # what a user would do: a sweep
+            spectral_roots([(0.0, p0), (tau, p1), (2 * tau, p2)], N=40)
+        ds = time.perf_counter() - t0
+        print(f"{i:>6} {dt:>10.3f} {len(r.intervals):>9} {ds:>12.3f} {ds / dt:>7.1f}")
+    print(f"worst {worst:.3f} s (goal < 1 s); the sweep resolves nothing finer than 0.025 "
+          "and certifies nothing")
+    print("\n## Two independent delays: degree 3 in [0, 10]^2")
+    f = "s^3 + 2 s^2 + 3 s + 1 + (0.5 s + 0.8) exp(-s tau1) + 0.7 exp(-s tau2)"
+    for res in (150, 300):
+        t0 = time.perf_counter()
+        r = symstab.delay_region(f, bounds=((0, 10), (0, 10)), var="s", resolution=res)
+        dt = time.perf_counter() - t0
+        print(f"delay_region, {res}^2 grid: {dt:.2f} s, {len(r.cells)} cells, "
+              f"{len(r.curves)} curve copies (goal < 10 s)")
+    f2 = "s^2 + s + 2 + exp(-s tau1) + exp(-s tau2)"
+    t0 = time.perf_counter()
+    r = symstab.delay_region(f2, bounds=((0, 10), (0, 10)), var="s")
+    dt = time.perf_counter() - t0
+    print(f"delay_region of {f2}, 300^2 grid: {dt:.2f} s, {len(r.cells)} cells")
+    n = 20 if quick else 40
+    t0 = time.perf_counter()
+    for x in np.linspace(0.125, 9.875, n):
+        for y in np.linspace(0.125, 9.875, n):
+            spectral_roots([(0.0, [1, 1, 2]), (x, [1]), (y, [1])], N=40)
+    ds = time.perf_counter() - t0
+    print(f"collocation chart {n}x{n} (uncertified, grid spacing {9.75 / (n - 1):.2f}): "
+          f"{ds:.2f} s — {ds / dt:.1f}x the certified cells")
+
+
 if __name__ == "__main__":
     main()
+    delays_at_full_width("--quick" in __import__("sys").argv)

@@ -28,7 +28,7 @@ import sympy as sp
 
 from .axis import abs2, integer_poly, qpoly
 from .errors import InputError, PrecisionError
-from .exact.elimination import W, UnitCircleSystem, square_free_integer, vanishes_at
+from .exact.elimination import UnitCircleSystem, W, square_free_integer, vanishes_at
 from .exact.realroots import real_roots, refine_interval, sign_at
 from .numeric.argument import axis_parts
 from .numeric.intervals import backend
