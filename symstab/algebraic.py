@@ -17,13 +17,16 @@ from .exact.charpoly import (
     matrix_verdict,
     rational_charpoly,
 )
+from .exact.circle import cayley, circle_inertia, circle_verdict, matrix_circle_verdict
 from .exact.hurwitz import hurwitz_table
 from .exact.region2d import region_2d
 from .exact.regions import lienard_chipart, region_1d
 from .exact.routh import routh_table
-from .models import Polynomial
+from .models import Polynomial, StateSpace, TransferFunction
 from .parse import as_matrix, as_polynomial, as_symbol, rational_rows, substitute
+from .readers import is_model, read_model
 from .results import (
+    CircleInertia,
     Conditions,
     HurwitzMatrix,
     Inertia,
@@ -36,6 +39,54 @@ from .results import (
 __all__ = ["charpoly", "routh", "hurwitz", "inertia", "stability", "conditions", "region"]
 
 Values = Mapping[object, object] | None
+Sense = Literal["continuous", "discrete"] | None
+
+
+def _sense(sense: object, own: str | None, what: str) -> str:
+    if sense is not None and sense not in ("continuous", "discrete"):
+        raise InputError(f"sense is 'continuous' (roots left of the imaginary axis) or "
+                         f"'discrete' (inside the unit circle), got {sense!r}", value=sense)
+    if sense is not None and own is not None and sense != own:
+        raise InputError(f"a {own}-time system given to {what} with sense={sense!r}",
+                         value=sense)
+    return sense or own or "continuous"
+
+
+def _characteristic(p: object, var, at: Values, sense: object, what: str
+                    ) -> tuple[Polynomial, str, sp.Matrix | None]:
+    """(characteristic polynomial, sense, state matrix or None) of any system input: a
+    polynomial, a square matrix, a state-space or transfer-function model (symstab's or
+    python-control's, scipy's, sympy's, an (A, B, C, D) tuple)."""
+    if is_model(p):
+        model = read_model(p)
+        own = "discrete" if model.dt is not None else "continuous"
+        if isinstance(model, StateSpace):
+            M = model.A
+            if at:
+                M = M.applyfunc(lambda e: substitute(e, at)[0])
+            coeffs, _ = charpoly_coefficients(sp.Matrix(M))
+            v = var if var is not None else ("z" if own == "discrete" else "lambda")
+            return as_polynomial(coeffs, v), _sense(sense, own, what), sp.Matrix(M)
+        assert isinstance(model, TransferFunction)
+        return (as_polynomial(list(model.den), var if var is not None else model.var, at=at),
+                _sense(sense, own, what), None)
+    if is_matrix(p):
+        M, _ = as_matrix(p)
+        if at:
+            M = M.applyfunc(lambda e: substitute(e, at)[0])
+        coeffs, _ = charpoly_coefficients(M)
+        return as_polynomial(coeffs, var or "lambda"), _sense(sense, None, what), M
+    return as_polynomial(p, var, at=at), _sense(sense, None, what), None
+
+
+def _continuous_only(p: object, var, at: Values, what: str) -> Polynomial:
+    poly, sense, _ = _characteristic(p, var, at, None, what)
+    if sense == "discrete":
+        raise InputError(f"{what} is a continuous-time criterion (roots left of the "
+                         "imaginary axis); for a discrete system use stability, inertia, "
+                         "conditions or region, which follow the sample time (or "
+                         "sense='discrete')", value=p)
+    return poly
 
 
 def charpoly(A: object, var: str | sp.Symbol = "lambda") -> sp.Poly:
@@ -72,6 +123,13 @@ def charpoly(A: object, var: str | sp.Symbol = "lambda") -> sp.Poly:
     operations, exact, no expression swell for symbolic entries.
     """
     v = as_symbol(var)
+    if is_model(A):
+        model = read_model(A)
+        if not isinstance(model, StateSpace):
+            raise InputError("charpoly takes a matrix or a state-space model; a transfer "
+                             "function's characteristic polynomial is its denominator",
+                             value=A)
+        A = sp.Matrix(model.A)
     rows = rational_rows(A) if HAVE_FLINT else None
     if rows is not None:  # plain numbers: straight to flint, no sympy object per entry
         coeffs, integral = rational_charpoly(rows)
@@ -119,7 +177,7 @@ def routh(p: object, var: str | sp.Symbol | None = None, *, at: Values = None) -
     minors and their ratios); special cases use the fraction field, with ε signs
     taken exactly as ε → 0+ and axis roots counted by Sturm sequences in ω².
     """
-    return routh_table(as_polynomial(p, var, at=at))
+    return routh_table(_continuous_only(p, var, at, "routh"))
 
 
 def hurwitz(p: object, var: str | sp.Symbol | None = None, *, at: Values = None
@@ -142,12 +200,14 @@ def hurwitz(p: object, var: str | sp.Symbol | None = None, *, at: Values = None
     >>> h.minors, h.verdict.name
     ((3, 8, 8), 'ASYMPTOTICALLY_STABLE')
     """
-    return hurwitz_table(as_polynomial(p, var, at=at))
+    return hurwitz_table(_continuous_only(p, var, at, "hurwitz"))
 
 
 def inertia(p: object, var: str | sp.Symbol | None = None, *, at: Values = None,
-            method: Literal["auto", "cauchy"] = "auto") -> Inertia:
-    """Exact numbers of roots left of, on, and right of the imaginary axis.
+            method: Literal["auto", "cauchy"] = "auto", sense: Sense = None
+            ) -> Inertia | CircleInertia:
+    """Exact numbers of roots left of, on, and right of the imaginary axis — or, in
+    discrete time, inside, on and outside the unit circle.
 
     Parameters
     ----------
@@ -157,15 +217,21 @@ def inertia(p: object, var: str | sp.Symbol | None = None, *, at: Values = None,
         ``"auto"``: a Routh pass in certified ball arithmetic (python-flint ``arb``
         or mpmath intervals), with exact arithmetic where a sign cannot be
         certified; ``"cauchy"``: the exact Cauchy-index method only.
+    sense : {"continuous", "discrete"}, optional
+        Default: the system's own (a model with a sample time is discrete), else
+        continuous.  Discrete counts come from the bilinear map w = (z − 1)/(z + 1)
+        and the exact inertia of the transformed polynomial.
 
     Returns
     -------
-    Inertia
+    Inertia or CircleInertia
 
     Examples
     --------
     >>> inertia("(s^2 + 1)(s - 2)(s + 3)")
     Inertia(left=1, imaginary=2, right=1)
+    >>> inertia("(z - 1/2)(z + 1)(z - 3)", sense="discrete")
+    CircleInertia(inside=1, on=1, outside=1)
 
     Notes
     -----
@@ -174,7 +240,10 @@ def inertia(p: object, var: str | sp.Symbol | None = None, *, at: Values = None,
     """
     if method not in ("auto", "cauchy"):
         raise InputError(f"unknown method {method!r}; use 'auto' or 'cauchy'", value=method)
-    poly = _numeric(as_polynomial(p, var, at=at), "inertia")
+    poly, sense, _ = _characteristic(p, var, at, sense, "inertia")
+    poly = _numeric(poly, "inertia")
+    if sense == "discrete":
+        return circle_inertia(poly)[0]
     return inertia_of_coefficients(poly.coeffs, method=method)[0]
 
 
@@ -186,16 +255,23 @@ def _numeric(p: Polynomial, what: str) -> Polynomial:
     return p
 
 
-def stability(system: object, var: str | sp.Symbol | None = None, *, at: Values = None
-              ) -> Verdict | Conditions:
-    """The verdict for a polynomial or a square matrix; conditions if it has parameters.
+def stability(system: object, var: str | sp.Symbol | None = None, *, at: Values = None,
+              sense: Sense = None) -> Verdict | Conditions:
+    """The verdict for a polynomial, a square matrix or a system model; conditions if it
+    has parameters.
 
     Parameters
     ----------
-    system : polynomial input (see :func:`routh`) or a matrix (nested lists, sympy
-        Matrix, numpy array)
+    system : polynomial input (see :func:`routh`), a matrix (nested lists, sympy
+        Matrix, numpy array), or a system: :class:`~symstab.StateSpace`, a
+        python-control ``ss``/``tf``, a scipy.signal ``lti``/``dlti``, a
+        sympy.physics.control ``TransferFunction``/``StateSpace``, an ``(A, B, C, D)``
+        tuple (its characteristic polynomial det(λE − A), or the denominator)
     var, at
         As for :func:`routh`.
+    sense : {"continuous", "discrete"}, optional
+        Default: the system's own (a sample time makes it discrete: Schur stability,
+        eigenvalues inside the unit circle), else continuous.
 
     Returns
     -------
@@ -211,21 +287,21 @@ def stability(system: object, var: str | sp.Symbol | None = None, *, at: Values 
     'UNSTABLE'
     >>> stability("s^2 + a s + 1", var="s")
     Conditions(a > 0)
+    >>> stability(StateSpace(sp.Matrix([[0, 1], [-0.5, 1]]), sp.Matrix([0, 1]),
+    ...                      sp.Matrix([[1, 0]]), sp.Matrix([[0]]), dt=1)).name
+    'ASYMPTOTICALLY_STABLE'
     """
-    if is_matrix(system):
-        M, floats = as_matrix(system)
-        if at:
-            M = M.applyfunc(lambda e: substitute(e, at)[0])
-        coeffs, _ = charpoly_coefficients(M)
-        p = as_polynomial(coeffs, "lambda")
-        if p.params:
-            return conditions(p)
-        inert, _ = inertia_of_coefficients(p.coeffs)
-        return matrix_verdict(M, inert, list(p.coeffs))
-    p = as_polynomial(system, var, at=at)
+    p, sense, M = _characteristic(system, var, at, sense, "stability")
     if p.params:
-        return conditions(p)
+        return conditions(p, sense=sense)
+    if sense == "discrete":
+        counts, simple = circle_inertia(p)
+        if M is not None:
+            return matrix_circle_verdict(M, counts, list(p.coeffs))
+        return circle_verdict(counts, simple)
     inert, simple = inertia_of_coefficients(p.coeffs)
+    if M is not None:
+        return matrix_verdict(M, inert, list(p.coeffs))
     return verdict_from_inertia(inert, simple)
 
 
@@ -240,8 +316,8 @@ def is_matrix(x: object) -> bool:
 
 
 def conditions(p: object, var: str | sp.Symbol | None = None,
-               params: Sequence[str | sp.Symbol] | None = None, *, at: Values = None
-               ) -> Conditions:
+               params: Sequence[str | sp.Symbol] | None = None, *, at: Values = None,
+               sense: Sense = None) -> Conditions:
     """Necessary and sufficient stability conditions (Liénard–Chipart).
 
     Parameters
@@ -250,6 +326,10 @@ def conditions(p: object, var: str | sp.Symbol | None = None,
         As for :func:`routh`.
     params : sequence of names, optional
         Check that these are the parameters (the others must be fixed with ``at``).
+    sense : {"continuous", "discrete"}, optional
+        ``"discrete"``: Schur stability (roots inside the unit circle) — the conditions
+        of the bilinear transform q(w) = (1 − w)^n p((1 + w)/(1 − w)), which is Hurwitz
+        of full degree exactly when p is Schur.
 
     Returns
     -------
@@ -263,21 +343,32 @@ def conditions(p: object, var: str | sp.Symbol | None = None,
     (a0*a3, a2*a3, -a0*a3 + a1*a2)
     >>> conditions("s^3 + 3s^2 + 3s + 1 + K", var="s").factors
     (K + 1, 8 - K)
+    >>> conditions("z^2 + a z + b", var="z", sense="discrete").factors  # the triangle
+    (a + b + 1, 1 - b, -a + b + 1)
     """
-    poly = as_polynomial(p, var, at=at)
+    poly, sense, _ = _characteristic(p, var, at, sense, "conditions")
     if params is not None:
         wanted = {as_symbol(s).name for s in params}
         extra = {s.name for s in poly.params} - wanted
         if extra:
             raise VariableError(f"parameters {sorted(extra)} are not among {sorted(wanted)}; "
                                 "fix them with at=", value=p)
+    if sense == "discrete":
+        lead = poly.coeffs[0]
+        flip = bool(lead.is_negative)
+        source = Polynomial(tuple(-c for c in poly.coeffs), poly.var, poly.params,
+                            poly.floats_converted) if flip else poly
+        # with a positive leading coefficient a Schur polynomial has p(1) > 0 and
+        # (−1)^n p(−1) > 0: the transform's both ends positive
+        c = lienard_chipart(cayley(source), lead_positive=bool(source.coeffs[0].is_positive))
+        return Conditions(c.polynomial, c.factors, c.kinds, "discrete", poly)
     return lienard_chipart(poly)
 
 
 def region(p: object, var: str | sp.Symbol | None = None,
            param: str | sp.Symbol | Sequence[str | sp.Symbol] | None = None, *,
-           at: Values = None, bounds: Sequence[Sequence[object]] | None = None
-           ) -> sp.Set | Region2D:
+           at: Values = None, bounds: Sequence[Sequence[object]] | None = None,
+           sense: Sense = None) -> sp.Set | Region2D:
     """The exact set of parameter values giving asymptotic stability.
 
     Parameters
@@ -289,6 +380,8 @@ def region(p: object, var: str | sp.Symbol | None = None,
         exact algebraic endpoints). Two parameters: a :class:`Region2D`.
     bounds : ((lo, hi), (lo, hi)), optional
         The box for two parameters (default ((-10, 10), (-10, 10))).
+    sense : {"continuous", "discrete"}, optional
+        ``"discrete"``: the region of Schur stability (see :func:`conditions`).
 
     Returns
     -------
@@ -300,8 +393,12 @@ def region(p: object, var: str | sp.Symbol | None = None,
     Interval.open(-1, 8)
     >>> region("s^2 + K s + K - 2", "s", "K")
     Interval.open(2, oo)
+    >>> region("z^2 - z + K", "z", "K", sense="discrete")
+    Interval.open(0, 1)
     """
-    poly = as_polynomial(p, var, at=at)
+    poly, sense, _ = _characteristic(p, var, at, sense, "region")
+    if sense == "discrete":
+        poly = cayley(poly)
     if param is None:
         if len(poly.params) not in (1, 2):
             raise VariableError("name the parameter(s) of the region", value=p)

@@ -15,8 +15,10 @@ from sympy.polys.constructor import construct_domain
 from sympy.polys.domains import Domain
 
 from .errors import InputError
+from .numbers import coerce_number, exact_matrix
 
-__all__ = ["Polynomial", "TransferFunction", "QuasiPolynomial", "exact_entry", "as_fraction"]
+__all__ = ["Polynomial", "TransferFunction", "QuasiPolynomial", "StateSpace", "exact_entry",
+           "as_fraction", "sample_time"]
 
 _HOW = ("models hold exact sympy data; read strings, floats and other input with "
         "symstab.as_polynomial / as_transfer_function / as_quasi_polynomial (strings go "
@@ -132,6 +134,107 @@ class Polynomial:
         return str(self.as_expr())
 
 
+def sample_time(dt: object) -> sp.Rational | None:
+    """A sample time as the models keep it: None (or 0) continuous, a positive exact
+    rational discrete; anything else is an InputError.
+
+    >>> sample_time(None), sample_time(0), sample_time(Fraction(1, 10))
+    (None, None, 1/10)
+    """
+    if dt is None or (not isinstance(dt, bool) and isinstance(dt, int | Fraction | sp.Rational)
+                      and dt == 0):
+        return None
+    if isinstance(dt, bool) or isinstance(dt, str):
+        raise InputError(f"the sample time dt must be None (continuous) or a positive "
+                         f"number, got {dt!r}", value=dt)
+    value, _ = coerce_number(dt)
+    if not value.is_Rational:
+        raise InputError(f"the sample time dt must be a rational number, got {dt!r}",
+                         value=dt)
+    if value == 0:
+        return None
+    if not value > 0:
+        raise InputError(f"the sample time dt must be positive, got {dt}", value=dt)
+    return value
+
+
+@dataclass(frozen=True)
+class StateSpace:
+    """A linear system x' = Ax + Bu, y = Cx + Du (``dt`` None), or
+    x[k+1] = Ax[k] + Bu[k], y[k] = Cx[k] + Du[k] with sample time ``dt`` > 0.
+
+    Attributes
+    ----------
+    A, B, C, D : sympy.ImmutableMatrix
+        Exact entries (numbers or expressions in parameters); A is n × n, B n × m,
+        C p × n, D p × m.  Given as sympy matrices, nested lists or numpy arrays;
+        floats become the exact binary rationals they hold.
+    dt : sympy.Rational or None
+        None: continuous time; a positive rational: discrete, with that sample time.
+    floats_converted : bool
+        True when floats were replaced by the exact binary rationals they hold.
+
+    Examples
+    --------
+    >>> S = StateSpace(sp.Matrix([[0, 1], [-2, -3]]), sp.Matrix([0, 1]),
+    ...                sp.Matrix([[1, 0]]), sp.Matrix([[0]]))
+    >>> S.shape, S.is_discrete
+    ((2, 1, 1), False)
+    """
+
+    A: sp.ImmutableMatrix
+    B: sp.ImmutableMatrix
+    C: sp.ImmutableMatrix
+    D: sp.ImmutableMatrix
+    dt: sp.Rational | None = None
+    floats_converted: bool = False
+
+    def __post_init__(self) -> None:
+        mats = {}
+        floats = self.floats_converted
+        for name in ("A", "B", "C", "D"):
+            M = getattr(self, name)
+            if isinstance(M, str):
+                raise InputError(f"{name} must be a matrix (a sympy Matrix, nested lists or "
+                                 f"an array), not a string", value=M)
+            m, f = exact_matrix(M, what=name)
+            floats |= f
+            mats[name] = sp.ImmutableMatrix(m)
+            object.__setattr__(self, name, mats[name])
+        object.__setattr__(self, "floats_converted", floats)
+        A, B, C, D = (mats[k] for k in "ABCD")
+        n = A.rows
+        if A.cols != n or n == 0:
+            raise InputError(f"A must be square and not empty, got {A.rows}×{A.cols}", value=A)
+        if B.rows != n:
+            raise InputError(f"B must have n = {n} rows (as A), got {B.rows}", value=B)
+        if C.cols != n:
+            raise InputError(f"C must have n = {n} columns (as A), got {C.cols}", value=C)
+        if D.shape != (C.rows, B.cols):
+            raise InputError(f"D must be {C.rows}×{B.cols} (outputs × inputs), got "
+                             f"{D.rows}×{D.cols}", value=D)
+        object.__setattr__(self, "dt", sample_time(self.dt))
+
+    @property
+    def shape(self) -> tuple[int, int, int]:
+        """(states, inputs, outputs)."""
+        return self.A.rows, self.B.cols, self.C.rows
+
+    @property
+    def is_discrete(self) -> bool:
+        return self.dt is not None
+
+    @property
+    def params(self) -> tuple[sp.Symbol, ...]:
+        syms = set().union(*(M.free_symbols for M in (self.A, self.B, self.C, self.D)))
+        return tuple(sorted(syms, key=lambda x: x.name))
+
+    def transfer_matrix(self, var: sp.Symbol) -> sp.Matrix:
+        """C (var·E − A)^{−1} B + D, exactly (for small systems)."""
+        n = self.A.rows
+        return sp.simplify(self.C * (var * sp.eye(n) - self.A).inv() * self.B + self.D)
+
+
 @dataclass(frozen=True)
 class TransferFunction:
     """An open loop W(λ) = N(λ)/M(λ) · e^{−λτ} with exact rational coefficients.
@@ -146,6 +249,9 @@ class TransferFunction:
         τ ≥ 0 of an exact delay factor e^{−λτ} (no Padé approximation).
     floats_converted : bool
         True when floats were replaced by the exact binary rationals they hold.
+    dt : sympy.Rational or None
+        None: continuous time (λ = s); a positive rational: a discrete transfer function
+        in z with that sample time.
     """
 
     num: tuple[sp.Rational, ...]
@@ -153,8 +259,10 @@ class TransferFunction:
     var: sp.Symbol
     delay: sp.Rational = sp.Integer(0)
     floats_converted: bool = False
+    dt: sp.Rational | None = None
 
     def __post_init__(self) -> None:
+        object.__setattr__(self, "dt", sample_time(self.dt))
         for name in ("num", "den"):
             values = _entries(getattr(self, name), f"{name} coefficient")
             if not values or any(not c.is_Rational for c in values):

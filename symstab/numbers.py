@@ -9,6 +9,7 @@ plain numbers.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Sequence
 from decimal import Decimal
 from fractions import Fraction
 from numbers import Complex, Integral, Real
@@ -18,7 +19,7 @@ import mpmath
 import numpy as np
 import sympy as sp
 
-from .errors import InputError
+from .errors import InputError, MatrixShapeError
 from .grammar import parse_expr
 from .limits import MAX_NUMBER_BITS, MAX_NUMBER_DIGITS
 
@@ -128,9 +129,10 @@ def refuse_system_model(obj: object) -> None:
     top = module.split(".")[0]
     if top in ("control", "scipy", "harold") or module.startswith("sympy.physics.control"):
         raise InputError(
-            f"a {type(obj).__name__} model ({module}) is not read here: pass its "
-            "characteristic polynomial or state matrix A (stability, inertia, routh), or a "
-            "single-input single-output continuous transfer function (nyquist, margins)",
+            f"a {type(obj).__name__} model ({module}) is not read here: stability, inertia, "
+            "charpoly, routh, hurwitz, conditions and region read system models (state space "
+            "or transfer function, continuous or discrete), nyquist and margins continuous "
+            "single-input single-output loops; elsewhere pass the characteristic polynomial",
             value=obj)
 
 
@@ -196,3 +198,40 @@ def rational_rows(A: object) -> list[list[int | Fraction]] | None:
                 return None
         out.append(row)
     return out
+
+
+def exact_matrix(A: object, *, square: bool = False, what: str = "matrix"
+                 ) -> tuple[sp.Matrix, bool]:
+    """A matrix of exact entries from a sympy Matrix, nested sequences or a numpy array
+    (floats → the binary rationals they hold), and whether it had floats; a 1-D
+    sequence of numbers is one column.  Shapes are checked (``square``)."""
+    if isinstance(A, np.ndarray) and A.ndim not in (1, 2):
+        raise MatrixShapeError(f"a {what} array must be two-dimensional, got shape {A.shape}",
+                               value=A)
+    if isinstance(A, sp.MatrixBase) or hasattr(A, "tolist"):
+        rows = A.tolist()
+    elif isinstance(A, Sequence) and not isinstance(A, str):
+        rows = [list(r) if isinstance(r, Iterable) and not isinstance(r, str) else r for r in A]
+    elif isinstance(A, int | float | Fraction | sp.Expr):
+        rows = [[A]]
+    else:
+        raise InputError(f"not a {what}: {A!r}", value=A)
+    if rows and not square and all(not isinstance(r, list) for r in rows):
+        rows = [[r] for r in rows]  # a vector: one column
+    if not rows or not all(isinstance(r, list) for r in rows):
+        raise MatrixShapeError(f"a {what} needs at least one row, each a sequence", value=A)
+    n, m = len(rows), len(rows[0])
+    if square and any(len(r) != n for r in rows):
+        lengths = sorted({len(r) for r in rows})
+        raise MatrixShapeError(f"{what} is not square: {n} rows of lengths {lengths}", value=A)
+    if any(len(r) != m for r in rows):
+        raise MatrixShapeError(f"{what} is ragged: rows of lengths "
+                               f"{sorted({len(r) for r in rows})}", value=A)
+    floats = False
+    entries = []
+    for r in rows:
+        for x in r:
+            value, was_float = coerce_number(x)
+            floats |= was_float
+            entries.append(value)
+    return sp.Matrix(n, m, entries), floats

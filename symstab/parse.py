@@ -21,15 +21,17 @@ from .errors import (
 )
 from .grammar import Parsed, fraction_as_typed, is_name, parse_expr, symbol
 from .limits import MAX_DEGREE
-from .models import Polynomial, QuasiPolynomial, TransferFunction
+from .models import Polynomial, QuasiPolynomial, StateSpace, TransferFunction
 from .numbers import (
     coerce_number,
+    exact_matrix,
     from_sympy,
     irrational_constant,
     rational_rows,
     refuse_irrational,
     refuse_system_model,
 )
+from .readers import is_model, read_model
 
 __all__ = ["parse_expr", "as_polynomial", "as_expr", "as_symbol", "as_matrix", "rational_rows",
            "coerce_number",
@@ -59,31 +61,7 @@ def as_matrix(A: object) -> tuple[sp.Matrix, bool]:
         raise InputError("a matrix is given as a sympy Matrix, nested lists or an array, "
                          "or on the command line as rows separated by ';'", value=A)
     refuse_system_model(A)
-    if isinstance(A, np.ndarray) and A.ndim != 2:
-        raise MatrixShapeError(f"a matrix array must be two-dimensional, got shape {A.shape}",
-                               value=A)
-    if isinstance(A, sp.MatrixBase):
-        rows = A.tolist()
-    elif hasattr(A, "tolist"):
-        rows = A.tolist()
-    elif isinstance(A, Sequence):
-        rows = [list(r) if isinstance(r, Iterable) and not isinstance(r, str) else r for r in A]
-    else:
-        raise InputError(f"not a matrix: {A!r}", value=A)
-    if not rows or not all(isinstance(r, list) for r in rows):
-        raise MatrixShapeError("a matrix needs at least one row, each a sequence", value=A)
-    n = len(rows)
-    if any(len(r) != n for r in rows):
-        lengths = sorted({len(r) for r in rows})
-        raise MatrixShapeError(f"matrix is not square: {n} rows of lengths {lengths}", value=A)
-    floats = False
-    entries = []
-    for r in rows:
-        for x in r:
-            value, was_float = coerce_number(x)
-            floats |= was_float
-            entries.append(value)
-    return sp.Matrix(n, n, entries), floats
+    return exact_matrix(A, square=True)
 
 
 def substitute(expr: sp.Expr, at: Mapping[object, object] | None) -> tuple[sp.Expr, bool]:
@@ -265,6 +243,25 @@ def _split_delay(expr: sp.Expr, x: sp.Symbol, value) -> tuple[sp.Expr, sp.Ration
     return rest, tau
 
 
+def siso_transfer_function(S: StateSpace, var: sp.Symbol) -> TransferFunction:
+    """C (sE − A)^{−1} B + D of a single-input single-output state-space model with
+    numeric entries, exactly (numerator and denominator as computed, not cancelled:
+    a hidden mode stays a pole)."""
+    if S.shape[1:] != (1, 1):
+        raise InputError(f"a loop with {S.shape[1]} inputs and {S.shape[2]} outputs: "
+                         "nyquist and margins take single-input single-output loops", value=S)
+    if S.params:
+        raise InputError("the state-space loop has parameters; give values first", value=S)
+    n = S.A.rows
+    M = var * sp.eye(n) - sp.Matrix(S.A)
+    den = M.det(method="berkowitz")
+    num = sp.expand((sp.Matrix(S.C) * M.adjugate(method="berkowitz") * sp.Matrix(S.B))[0]
+                    + S.D[0] * den)
+    return TransferFunction(tuple(sp.Poly(num, var).all_coeffs()),
+                            tuple(sp.Poly(den, var).all_coeffs()), var, sp.Integer(0),
+                            S.floats_converted)
+
+
 def as_transfer_function(W: object, var: str | sp.Symbol | None = None, *,
                          delay: object = 0) -> TransferFunction:
     """Coerce an open loop to a :class:`~symstab.models.TransferFunction`.
@@ -293,25 +290,24 @@ def as_transfer_function(W: object, var: str | sp.Symbol | None = None, *,
     extra, floats = coerce_number(delay)
     if not extra.is_Rational or extra < 0:
         raise InputError(f"delay must be a number >= 0, got {delay!r}", value=delay)
-    if isinstance(W, TransferFunction):
+    if isinstance(W, TransferFunction) and W.dt is None:
         if extra == 0:
             return W
         return TransferFunction(W.num, W.den, W.var, W.delay + extra,
                                 W.floats_converted or floats)
-    kind = type(W).__module__
     x = as_symbol(var) if var is not None else sp.Symbol("lambda")
-    if kind.startswith("control") and hasattr(W, "num") and hasattr(W, "den"):
-        if getattr(W, "dt", 0) not in (0, None):
-            raise InputError("a discrete-time python-control system (dt != 0)", value=W)
-        if len(W.num) != 1 or len(W.num[0]) != 1:
-            raise InputError("only single-input single-output systems", value=W)
-        num, den = list(W.num[0][0]), list(W.den[0][0])
-        tau = sp.Integer(0)
-    elif kind.startswith("sympy.physics.control") and type(W).__name__ == "TransferFunction":
-        x = W.var
-        num = sp.Poly(W.num, x).all_coeffs()
-        den = sp.Poly(W.den, x).all_coeffs()
-        tau = sp.Integer(0)
+    if is_model(W):
+        model = read_model(W, x if var is not None else None)
+        if model.dt is not None:
+            raise InputError("a discrete-time loop (sample time dt = "
+                             f"{model.dt}): nyquist and margins follow continuous loops; "
+                             "stability(...) decides the discrete system", value=W)
+        if isinstance(model, StateSpace):
+            model = siso_transfer_function(model, x)
+        num, den = list(model.num), list(model.den)
+        x = model.var
+        floats |= model.floats_converted
+        tau = model.delay
     elif isinstance(W, str | sp.Basic):
         # the loop as typed: a factor shared by N and M is kept (a hidden mode)
         if isinstance(W, str):

@@ -24,6 +24,7 @@ __all__ = [
     "verdict_from_inertia",
     "Verdict",
     "Inertia",
+    "CircleInertia",
     "RouthEvent",
     "RouthTable",
     "HurwitzMatrix",
@@ -85,6 +86,40 @@ class Inertia:
 
     def __str__(self) -> str:
         return f"left {self.left}, imaginary {self.imaginary}, right {self.right}"
+
+
+@dataclass(frozen=True)
+class CircleInertia:
+    """Root counts with multiplicity relative to the unit circle (discrete time):
+    (inside, on, outside); they add up to the degree.
+
+    Examples
+    --------
+    >>> CircleInertia(2, 0, 1).degree
+    3
+    """
+
+    inside: int
+    on: int
+    outside: int
+
+    def __post_init__(self) -> None:
+        for name in ("inside", "on", "outside"):
+            object.__setattr__(self, name, int(getattr(self, name)))
+
+    def __iter__(self) -> Iterator[int]:
+        return iter((self.inside, self.on, self.outside))
+
+    @property
+    def degree(self) -> int:
+        return self.inside + self.on + self.outside
+
+    def to_dict(self) -> dict[str, int]:
+        return {"inside": self.inside, "on": self.on, "outside": self.outside}
+
+    def __str__(self) -> str:
+        return (f"inside the unit circle {self.inside}, on it {self.on}, "
+                f"outside {self.outside}")
 
 
 def verdict_from_inertia(inertia: Inertia, axis_simple: bool) -> Verdict:
@@ -215,6 +250,10 @@ class Conditions(Rendered):
     polynomial: Polynomial
     factors: tuple[sp.Expr, ...]
     kinds: tuple[str, ...] = ()
+    #: "discrete": Schur stability of ``source`` (roots inside the unit circle), the
+    #: conditions being those of ``polynomial`` = its bilinear (Cayley) transform
+    sense: str = "continuous"
+    source: Polynomial | None = None
 
     @property
     def inequalities(self) -> tuple[sp.Basic, ...]:

@@ -307,11 +307,19 @@ def _system_models():
     return models
 
 
-def test_system_models_not_read_yet_get_a_clear_error():
+def test_system_models_where_they_are_not_read_get_a_clear_error():
+    """The algebraic entry points read system models (tests/test_systems.py); the other
+    criteria, a discrete system in a continuous-only one, and MIMO transfer matrices
+    (not read yet) are one-line InputErrors."""
     for model in _system_models():
-        for call in (symstab.stability, symstab.nyquist, symstab.margins, symstab.routh,
-                     symstab.inertia, symstab.mikhailov, symstab.charpoly,
-                     lambda m: symstab.floquet(m, "t", 1)):
+        discrete = getattr(model, "dt", None) not in (None, 0)
+        mimo = type(model).__name__ == "TransferFunctionMatrix"
+        calls = [symstab.mikhailov, lambda m: symstab.floquet(m, "t", 1)]
+        if discrete or mimo:
+            calls += [symstab.routh, symstab.hurwitz, symstab.nyquist, symstab.margins]
+        if mimo:
+            calls += [symstab.stability, symstab.inertia, symstab.charpoly]
+        for call in calls:
             with pytest.raises(symstab.InputError) as info:
                 call(model)
             assert "\n" not in str(info.value)

@@ -30,11 +30,15 @@ from .realroots import gaps, real_roots
 __all__ = ["lienard_chipart", "region_1d", "real_roots_of", "boundary_polynomials"]
 
 
-def lienard_chipart(p: Polynomial, minors: list | None = None) -> Conditions:
+def lienard_chipart(p: Polynomial, minors: list | None = None,
+                    lead_positive: bool = False) -> Conditions:
     """Liénard–Chipart conditions of p, computed in ZZ or ZZ[params].
 
     ``minors``: Δ1..Δn of ``p.domain_coeffs`` in ``p.domain`` when the caller already has
     them (a regular symbolic Routh table); used when that ring is already integral.
+    ``lead_positive``: the caller knows that stability requires a_n > 0 (the bilinear
+    transform of a Schur polynomial with a positive leading coefficient): a_n > 0 is then
+    one more condition and the others are not multiplied by a_n.
     """
     if p.degree > MAX_TABLE_DEGREE:
         raise InputError(f"Liénard–Chipart conditions of degree {p.degree} are beyond the "
@@ -54,6 +58,9 @@ def lienard_chipart(p: Polynomial, minors: list | None = None) -> Conditions:
         items.append((f"minor {k}", deltas[k], k))
     an = ic.coeffs[0]
     an_expr = ring.to_sympy(an)
+    if lead_positive and not (an_expr.is_positive or an_expr.is_negative):
+        items.append(("a" + str(n), an, 0))
+        an_expr = sp.Integer(1)  # from here on: as if a_n > 0
     known = an_expr.is_positive or an_expr.is_negative
     sign = ring.one if an_expr.is_positive or not known else -ring.one
     an_factor = simplified(an, ring)  # an_expr up to a positive constant
