@@ -49,6 +49,7 @@ _LAZY = {
     "Polynomial": "models",
     "QuasiPolynomial": "models",
     "TransferFunction": "models",
+    "StateSpace": "models",
     "as_polynomial": "parse",
     "parse_expr": "parse",
     "Floquet": "periodic",
@@ -66,6 +67,7 @@ _LAZY = {
     "Conditions": "results",
     "HurwitzMatrix": "results",
     "Inertia": "results",
+    "CircleInertia": "results",
     "Interlacing": "results",
     "Margins": "results",
     "Mikhailov": "results",
@@ -101,7 +103,7 @@ if TYPE_CHECKING:  # the same names, for type checkers and IDEs
     from .frequency import interlacing, mikhailov
     from .loops import margins, nyquist
     from .margin import Margin, stability_margin
-    from .models import Polynomial, QuasiPolynomial, TransferFunction
+    from .models import Polynomial, QuasiPolynomial, StateSpace, TransferFunction
     from .parse import as_polynomial, parse_expr
     from .periodic import Floquet, Monodromy, PeriodicSystem, floquet, monodromy, periodic_system
     from .periodic_delays import (
@@ -115,6 +117,7 @@ if TYPE_CHECKING:  # the same names, for type checkers and IDEs
         ArgumentCertificate,
         Conditions,
         HurwitzMatrix,
+        CircleInertia,
         Inertia,
         Interlacing,
         Margins,
@@ -179,6 +182,8 @@ __all__ = [
     "Nyquist",
     "Margins",
     "TransferFunction",
+    "StateSpace",
+    "CircleInertia",
     "QuasiPolynomial",
     "SymstabError",
     "ParseError",

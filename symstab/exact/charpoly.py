@@ -15,7 +15,8 @@ from sympy.polys.matrices import DomainMatrix
 from ..results import Inertia, Verdict, verdict_from_inertia
 from .balls import HAVE_FLINT
 
-__all__ = ["charpoly_coefficients", "charpoly_domain", "rational_charpoly", "matrix_verdict"]
+__all__ = ["charpoly_coefficients", "charpoly_domain", "rational_charpoly", "matrix_verdict",
+           "poly_at_matrix"]
 
 
 def charpoly_domain(A: sp.Matrix) -> tuple[list, DomainMatrix]:
@@ -81,7 +82,7 @@ def _flint_charpoly(M: DomainMatrix) -> list:
     return [K(int(c.p), int(c.q)) for c in reversed(poly.coeffs())]
 
 
-def _poly_at_matrix(coeffs: list, M: DomainMatrix) -> DomainMatrix:
+def poly_at_matrix(coeffs: list, M: DomainMatrix) -> DomainMatrix:
     n = M.shape[0]
     K = M.domain
     result = DomainMatrix.zeros((n, n), K)
@@ -107,6 +108,6 @@ def matrix_verdict(A: sp.Matrix, inertia: Inertia, coeffs: list[sp.Expr]) -> Ver
     h = p.gcd(sp.Poly(p.as_expr().subs(x, -x), x, domain=sp.QQ))
     s = h.sqf_part()
     M = DomainMatrix.from_Matrix(A).convert_to(sp.QQ)
-    rank = _poly_at_matrix(s.all_coeffs(), M).rank()
+    rank = poly_at_matrix(s.all_coeffs(), M).rank()
     semisimple = rank == A.rows - h.degree()
     return Verdict.MARGINALLY_STABLE if semisimple else Verdict.UNSTABLE

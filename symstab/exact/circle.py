@@ -20,6 +20,7 @@ from sympy.polys.matrices import DomainMatrix
 from ..models import Polynomial
 from ..results import CircleInertia, Verdict
 from .cauchy import inertia_of_coefficients
+from .charpoly import poly_at_matrix
 
 __all__ = ["cayley", "circle_inertia", "circle_verdict", "unit_circle_factor",
            "matrix_circle_verdict"]
@@ -83,9 +84,5 @@ def matrix_circle_verdict(A: sp.Matrix, counts: CircleInertia, coeffs: list) -> 
     h = unit_circle_factor(coeffs)
     s = h.sqf_part()
     M = DomainMatrix.from_Matrix(A).convert_to(sp.QQ)
-    acc = DomainMatrix.zeros(M.shape, sp.QQ)
-    eye = DomainMatrix.eye(M.shape[0], sp.QQ)
-    for c in s.all_coeffs():  # Horner: acc = acc·M + c·E
-        acc = acc * M + eye * sp.QQ(c)
-    semisimple = acc.rank() == A.rows - h.degree()
+    semisimple = poly_at_matrix(s.all_coeffs(), M).rank() == A.rows - h.degree()
     return Verdict.MARGINALLY_STABLE if semisimple else Verdict.UNSTABLE
