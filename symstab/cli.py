@@ -147,7 +147,7 @@ def _run(args) -> None:
     if args.command == "stability":
         text = args.input
         system = _matrix(text) if ";" in text or text.strip().startswith("[") else text
-        result = algebraic.stability(system, args.var, at=at)
+        result = algebraic.stability(system, args.var, at=at, sense=_sense(args))
         if isinstance(result, algebraic.Verdict):
             if args.json:
                 _print_json(jsonable.document("Verdict", verdict=result))
@@ -167,14 +167,16 @@ def _run(args) -> None:
                     raise InputError("--bounds takes four numbers LO1,HI1,LO2,HI2, got "
                                      f"{args.bounds!r}", value=args.bounds)
                 bounds = ((ends[0], ends[1]), (ends[2], ends[3]))
-            result = algebraic.region(args.input, args.var, params, at=at, bounds=bounds)
+            result = algebraic.region(args.input, args.var, params, at=at, bounds=bounds,
+                                      sense=_sense(args))
             _emit(result, args)
             if args.plot:
                 _save_plot(result, args.plot)
             return
         if params and len(params) > 2:
             raise InputError(f"--param takes one or two names, got {args.param!r}")
-        result = algebraic.region(args.input, args.var, params[0] if params else None, at=at)
+        result = algebraic.region(args.input, args.var, params[0] if params else None, at=at,
+                                  sense=_sense(args))
         if args.plot:
             raise InputError("--plot: a one-parameter region is an interval, with no figure; "
                              "give two parameters (--param a,b)")
@@ -191,14 +193,28 @@ def _run(args) -> None:
         _periodic(args, at)
         return
     func = getattr(algebraic, args.command)
-    result = func(args.input, args.var, at=at)
+    if args.command in ("inertia", "conditions"):
+        result = func(args.input, args.var, at=at, sense=_sense(args))
+    else:
+        result = func(args.input, args.var, at=at)
     if args.command == "inertia":
         if args.json:
-            _print_json(jsonable.document("Inertia", **result.to_dict()))
+            _print_json(jsonable.document(type(result).__name__, **result.to_dict()))
         else:
             print(result)
         return
     _emit(result, args)
+
+
+def _sense(args) -> str | None:
+    """--dt H: a discrete-time system (the polynomial in z, Schur stability)."""
+    dt = getattr(args, "dt", None)
+    if dt is None:
+        return None
+    value = parse_expr(dt).expr
+    if not (value.is_number and value.is_real and value > 0):
+        raise InputError(f"--dt takes a positive sample time, got {dt!r}", value=dt)
+    return "discrete"
 
 
 def _frequency(args, at) -> None:
@@ -354,6 +370,9 @@ def build_parser() -> argparse.ArgumentParser:
         cmd = sub.add_parser(name, help=f"{name} of a polynomial"
                              if name not in ("charpoly",) else "det(A - lambda E) of a matrix")
         _common(cmd, "polynomial, or matrix rows separated by ';'", "characteristic variable")
+        if name in ("stability", "inertia", "conditions", "region"):
+            cmd.add_argument("--dt", metavar="H", help="discrete time with sample time H: "
+                             "roots inside the unit circle (the polynomial in z)")
         if name == "region":
             cmd.add_argument("--param", help="parameter, or two separated by a comma")
             cmd.add_argument("--bounds", help="k1lo,k1hi,k2lo,k2hi for two parameters")

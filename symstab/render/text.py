@@ -134,6 +134,16 @@ def _hurwitz(h) -> str:
 
 
 def _conditions(c) -> str:
+    if getattr(c, "sense", "continuous") == "discrete":
+        n = c.polynomial.degree
+        names = {"a0": "q(0) = p(1)", f"a{n}": f"leading coefficient of q: (-1)^{n} p(-1)"}
+        lines = [f"Schur stable (every root inside the unit circle) iff all of, for "
+                 f"p = {c.source}",
+                 f"(Liénard–Chipart for its bilinear transform q(w) = (1 - w)^{n} "
+                 f"p((1 + w)/(1 - w)) = {c.polynomial}):"]
+        lines += [f"  {_s(f)} > 0    [{names.get(k, k + ' of q')}]"
+                  for f, k in zip(c.factors, c.kinds, strict=False)]
+        return "\n".join(lines)
     lines = [f"stable iff all of ({c.polynomial}):"]
     lines += [f"  {_s(f)} > 0    [{k}]" for f, k in zip(c.factors, c.kinds, strict=False)]
     return "\n".join(lines)
