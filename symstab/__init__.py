@@ -25,6 +25,7 @@ _LAZY = {
     "charpoly": "algebraic",
     "conditions": "algebraic",
     "hurwitz": "algebraic",
+    "jury": "algebraic",
     "inertia": "algebraic",
     "region": "algebraic",
     "routh": "algebraic",
@@ -67,6 +68,7 @@ _LAZY = {
     "Conditions": "results",
     "HurwitzMatrix": "results",
     "Inertia": "results",
+    "JuryTable": "results",
     "CircleInertia": "results",
     "Interlacing": "results",
     "Margins": "results",
@@ -95,7 +97,16 @@ def __dir__() -> list[str]:
 
 
 if TYPE_CHECKING:  # the same names, for type checkers and IDEs
-    from .algebraic import charpoly, conditions, hurwitz, inertia, region, routh, stability
+    from .algebraic import (
+        charpoly,
+        conditions,
+        hurwitz,
+        inertia,
+        jury,
+        region,
+        routh,
+        stability,
+    )
     from .charts import Chart, chart
     from .delay import DelayIntervals, DelayMargin, delay_intervals, delay_margin
     from .delay_plane import DelayRegion, delay_region
@@ -115,11 +126,12 @@ if TYPE_CHECKING:  # the same names, for type checkers and IDEs
     )
     from .results import (
         ArgumentCertificate,
+        CircleInertia,
         Conditions,
         HurwitzMatrix,
-        CircleInertia,
         Inertia,
         Interlacing,
+        JuryTable,
         Margins,
         Mikhailov,
         Nyquist,
@@ -134,6 +146,7 @@ __all__ = [
     "charpoly",
     "routh",
     "hurwitz",
+    "jury",
     "inertia",
     "stability",
     "conditions",
@@ -172,6 +185,7 @@ __all__ = [
     "Verdict",
     "Inertia",
     "RouthTable",
+    "JuryTable",
     "RouthEvent",
     "HurwitzMatrix",
     "Conditions",

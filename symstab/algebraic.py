@@ -19,6 +19,7 @@ from .exact.charpoly import (
 )
 from .exact.circle import cayley, circle_inertia, circle_verdict, matrix_circle_verdict
 from .exact.hurwitz import hurwitz_table
+from .exact.jury import jury_table
 from .exact.region2d import region_2d
 from .exact.regions import lienard_chipart, region_1d
 from .exact.routh import routh_table
@@ -30,13 +31,15 @@ from .results import (
     Conditions,
     HurwitzMatrix,
     Inertia,
+    JuryTable,
     Region2D,
     RouthTable,
     Verdict,
     verdict_from_inertia,
 )
 
-__all__ = ["charpoly", "routh", "hurwitz", "inertia", "stability", "conditions", "region"]
+__all__ = ["charpoly", "routh", "hurwitz", "jury", "inertia", "stability", "conditions",
+           "region"]
 
 Values = Mapping[object, object] | None
 Sense = Literal["continuous", "discrete"] | None
@@ -201,6 +204,40 @@ def hurwitz(p: object, var: str | sp.Symbol | None = None, *, at: Values = None
     ((3, 8, 8), 'ASYMPTOTICALLY_STABLE')
     """
     return hurwitz_table(_continuous_only(p, var, at, "hurwitz"))
+
+
+def jury(p: object, var: str | sp.Symbol | None = None, *, at: Values = None) -> JuryTable:
+    """The discrete-time stability table of a polynomial in z (Bistritz's tabulation, the
+    modern form of Jury's test): roots inside the unit circle, exactly.
+
+    Parameters
+    ----------
+    p, var, at
+        As for :func:`routh`: a polynomial, a matrix (its characteristic polynomial), or
+        a system model; a continuous-time model is refused.
+
+    Returns
+    -------
+    JuryTable
+        ``rows`` T_n … T_0, ``values_at_one`` (Schur stable iff one sign), exact
+        ``inertia`` (inside / on / outside) and ``verdict``; with parameters the rows in
+        them and the ``conditions``.
+
+    Examples
+    --------
+    >>> t = jury("z^3 - 1.2 z^2 + 0.5 z - 0.1")
+    >>> t.verdict.name, t.inertia
+    ('ASYMPTOTICALLY_STABLE', CircleInertia(inside=3, on=0, outside=0))
+    >>> jury("z^2 + z + 2").inertia
+    CircleInertia(inside=0, on=0, outside=2)
+    """
+    poly, sense, _ = _characteristic(p, var, at, "discrete", "jury")
+    table = jury_table(poly)
+    if poly.params:
+        c = conditions(poly, sense="discrete")
+        return JuryTable(table.polynomial, table.rows, table.values_at_one, None, None,
+                         table.singular_row, table.singular_kind, c)
+    return table
 
 
 def inertia(p: object, var: str | sp.Symbol | None = None, *, at: Values = None,

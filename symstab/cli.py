@@ -26,7 +26,7 @@ from .version import __version__
 
 __all__ = ["main"]
 
-POLY_COMMANDS = ("routh", "hurwitz", "inertia", "conditions", "region")
+POLY_COMMANDS = ("routh", "hurwitz", "jury", "inertia", "conditions", "region")
 FREQUENCY_COMMANDS = ("mikhailov", "interlacing", "nyquist", "margins", "delay")
 PERIODIC_COMMANDS = ("floquet", "margin", "chart")
 

@@ -25,6 +25,7 @@ __all__ = [
     "Verdict",
     "Inertia",
     "CircleInertia",
+    "JuryTable",
     "RouthEvent",
     "RouthTable",
     "HurwitzMatrix",
@@ -223,6 +224,43 @@ class RouthTable(Rendered):
 
     def __repr__(self) -> str:
         return f"RouthTable({self.polynomial}, verdict={self.verdict})"
+
+
+@dataclass(frozen=True, repr=False)
+class JuryTable(Rendered):
+    """The discrete-time table (Bistritz's tabulation) of a polynomial in z.
+
+    Attributes
+    ----------
+    polynomial : Polynomial
+    rows : tuple of tuples
+        T_n, T_{n−1}, …, T_0: symmetric polynomials, coefficients highest degree first.
+    values_at_one : tuple
+        T_k(1): p is Schur stable iff they all have one sign (normal case).
+    inertia : CircleInertia or None
+        Exact counts inside / on / outside the unit circle (numeric coefficients).
+    verdict : Verdict or None
+    singular_row : int or None
+        The k where the table became singular (T_k ≡ 0: ``"zero_row"``; T_k(0) = 0:
+        ``"zero_constant"``; T_k(1) = 0: ``"zero_at_one"``); the counts then come from
+        the exact bilinear map.
+    singular_kind : str or None
+    conditions : Conditions or None
+        With parameters: the Schur stability conditions (see ``conditions``).
+    """
+
+    polynomial: Polynomial
+    rows: tuple[tuple[sp.Expr, ...], ...]
+    values_at_one: tuple[sp.Expr, ...]
+    inertia: CircleInertia | None
+    verdict: Verdict | None
+    singular_row: int | None = None
+    singular_kind: str | None = None
+    conditions: Conditions | None = None
+
+    def __repr__(self) -> str:
+        return (f"JuryTable({self.polynomial}, verdict="
+                f"{self.verdict.name if self.verdict else None})")
 
 
 @dataclass(frozen=True, repr=False)

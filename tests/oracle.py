@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import pytest
 import sympy as sp
 from hypothesis import strategies as st
 
@@ -66,3 +67,20 @@ def flint_inertia(coeffs):
         else:
             return None
     return L, I, R
+
+
+def flint_counts(coeffs):
+    """Inside / on / outside by python-flint's certified complex roots (None if a ball
+    straddles the circle)."""
+    flint = pytest.importorskip("flint")
+    p = flint.fmpz_poly(list(reversed(coeffs)))
+    inside = on = outside = 0
+    for root, mult in p.complex_roots():
+        r = abs(root)
+        if r < 1:
+            inside += mult
+        elif r > 1:
+            outside += mult
+        else:
+            return None
+    return inside, on, outside

@@ -12,6 +12,7 @@ import pytest
 import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from oracle import flint_counts
 
 import symstab
 from symstab import StateSpace
@@ -108,23 +109,6 @@ def test_discrete_polynomial_counts_known_cases():
     assert symstab.stability("(z^2 + 1)(z - 1/3)", sense="discrete") is \
         symstab.Verdict.MARGINALLY_STABLE
     assert tuple(symstab.inertia("z^5", sense="discrete")) == (5, 0, 0)
-
-
-def flint_counts(coeffs):
-    """Inside / on / outside by python-flint's certified complex roots (None if a ball
-    straddles the circle)."""
-    flint = pytest.importorskip("flint")
-    p = flint.fmpz_poly(list(reversed(coeffs)))
-    inside = on = outside = 0
-    for root, mult in p.complex_roots():
-        r = abs(root)
-        if r < 1:
-            inside += mult
-        elif r > 1:
-            outside += mult
-        else:
-            return None
-    return inside, on, outside
 
 
 @settings(max_examples=60, deadline=None)

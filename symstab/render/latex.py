@@ -110,6 +110,18 @@ def _conditions(c) -> str:
     return r"\begin{gather*}" + "\n" + body + "\n" + r"\end{gather*}"
 
 
+def _jury(t) -> str:
+    n = t.polynomial.degree
+    width = max(len(r) for r in t.rows)
+    lines = [r"\begin{tabular}{l" + "r" * width + "r}", r"\toprule",
+             " & ".join(["row", *[""] * width, r"$T_k(1)$"]) + r" \\", r"\midrule"]
+    for k, (row, v) in enumerate(zip(t.rows, t.values_at_one, strict=True)):
+        cells = [f"${_l(c)}$" for c in row] + [""] * (width - len(row))
+        lines.append(" & ".join([f"$T_{{{n - k}}}$", *cells, f"${_l(v)}$"]) + r" \\")
+    lines += [r"\bottomrule", r"\end{tabular}"]
+    return "\n".join(lines)
+
+
 def _region2d(r) -> str:
     k1, k2 = r.params
     lines = [r"\begin{tabular}{lllr}", r"\toprule",

@@ -103,6 +103,28 @@ def _routh(t) -> str:
     return "\n".join(out)
 
 
+def _jury(t) -> str:
+    var = t.polynomial.var
+    n = t.polynomial.degree
+    width = max(len(r) for r in t.rows)
+    rows = [[f"T{n - k}", *(_s(c) for c in row), *[""] * (width - len(row)),
+             f"T{n - k}(1) = {_s(v)}"]
+            for k, (row, v) in enumerate(zip(t.rows, t.values_at_one, strict=True))]
+    out = [f"discrete-time (Bistritz) table of {t.polynomial} in {var}", table(None, rows)]
+    if t.singular_row is not None:
+        what = {"zero_row": "a row of zeros (reciprocal factors)",
+                "zero_constant": "T_k(0) = 0", "zero_at_one": "T_k(1) = 0"}[t.singular_kind]
+        out.append(f"singular at T{t.singular_row}: {what}; counts from the exact bilinear "
+                   "map")
+    if t.inertia is not None:
+        out.append(f"roots: {t.inertia}")
+        out.append(f"verdict: {t.verdict}")
+    if t.conditions is not None:
+        out.append("Schur stable iff: " + ", ".join(f"{_s(f)} > 0"
+                                                    for f in t.conditions.factors))
+    return "\n".join(out)
+
+
 def _summary(t) -> list[str]:
     lines = []
     if t.inertia is not None:

@@ -1,0 +1,75 @@
+"""The discrete-time table (Bistritz's tabulation, the modern Jury test), exact.
+
+For p(z) of degree n with reciprocal p*(z) = zⁿp(1/z), the rows are symmetric
+polynomials T_k of degree k:
+
+    T_n = p + p*,   T_{n−1} = (p − p*)/(z − 1),
+    T_{k−1} = [δ_k (1 + z) T_k − T_{k+1}] / z,   δ_k = T_{k+1}(0)/T_k(0).
+
+In the normal case (every T_k(0) ≠ 0 and every T_k(1) ≠ 0) p has no root on the unit
+circle and exactly ν = Var{T_n(1), …, T_0(1)} roots outside it (Bistritz 1984): p is
+Schur stable iff all T_k(1) have one sign.  The arithmetic is exact (the coefficients'
+field: rationals, or rational functions of the parameters).  A singular table — a
+vanishing T_k(0) or T_k(1), which the test cannot pass — is stopped and marked; the
+counts then come from the exact bilinear map (:mod:`symstab.exact.circle`).
+"""
+
+from __future__ import annotations
+
+from ..models import Polynomial
+from ..results import JuryTable
+from .circle import circle_inertia, circle_verdict
+
+__all__ = ["jury_table"]
+
+
+def _rows(coeffs: list, K) -> tuple[list[list], int | None, str | None]:
+    """T_n, …, T_0 (each highest degree first; symmetric, so either order) over the
+    field K, and where/why the table became singular."""
+    p = list(coeffs)
+    n = len(p) - 1
+    ps = list(reversed(p))
+    Tn = [a + b for a, b in zip(p, ps, strict=True)]
+    d = [a - b for a, b in zip(p, ps, strict=True)]
+    q, acc = [], K.zero  # d / (z − 1) by synthetic division (d(1) = 0)
+    for x in d[:-1]:
+        acc = acc + x
+        q.append(acc)
+    rows = [Tn, q or [K.zero]]
+    if n == 0:
+        return [Tn], None, None
+    for k in range(n - 1, 0, -1):
+        Tk, Tk1 = rows[-1], rows[-2]
+        if all(x == K.zero for x in Tk):
+            return rows, k, "zero_row"
+        if Tk[-1] == K.zero:
+            return rows, k, "zero_constant"
+        delta = K.quo(Tk1[-1], Tk[-1])
+        shifted = [*Tk, K.zero]
+        onepz = [a + b for a, b in zip(shifted, [K.zero, *Tk], strict=True)]  # (1 + z) T_k
+        num = [delta * a - b for a, b in zip(onepz, Tk1, strict=True)]
+        rows.append(num[1:-1])  # both ends cancel (symmetry): divided by z, degree k − 1
+    return rows, None, None
+
+
+def jury_table(p: Polynomial) -> JuryTable:
+    """The Bistritz table of p with its exact verdict (numeric) or the rows in the
+    parameters (symbolic)."""
+    ring = p.domain
+    K = ring.get_field() if ring.is_Ring else ring
+    coeffs = [K.convert_from(c, ring) for c in p.domain_coeffs]
+    rows, stop, kind = _rows(coeffs, K)
+    values = [sum(r, K.zero) for r in rows]  # T_k(1)
+    as_expr = [[K.to_sympy(x) for x in r] for r in rows]
+    at_one = [K.to_sympy(v) for v in values]
+    if p.params:
+        return JuryTable(p, tuple(tuple(r) for r in as_expr), tuple(at_one), None, None,
+                         stop, kind)
+    if stop is None and any(v == 0 for v in at_one):
+        stop, kind = next(p.degree - j for j, v in enumerate(at_one) if v == 0), "zero_at_one"
+    counts, simple = circle_inertia(p)
+    if stop is None:
+        outside = sum(1 for a, b in zip(at_one, at_one[1:], strict=False) if (a > 0) != (b > 0))
+        assert (counts.inside, counts.on, counts.outside) == (p.degree - outside, 0, outside)
+    return JuryTable(p, tuple(tuple(r) for r in as_expr), tuple(at_one), counts,
+                     circle_verdict(counts, simple), stop, kind)
