@@ -41,13 +41,8 @@ from .numeric.argument import (
     shift_poly,
 )
 from .parse import as_quasi_polynomial
-from .results import (
-    ArgumentCertificate,
-    Interlacing,
-    Mikhailov,
-    Verdict,
-    verdict_from_inertia,
-)
+from .results import Verdict, verdict_from_inertia
+from .results_frequency import ArgumentCertificate, Interlacing, Mikhailov
 
 __all__ = ["mikhailov", "interlacing", "roots_right_of"]
 

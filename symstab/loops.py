@@ -38,13 +38,8 @@ from .numeric.argument import (
 from .numeric.intervals import HAVE_FLINT
 from .numeric.response import polynomial_ratio, root_modulus_bounds
 from .parse import as_transfer_function, coerce_number
-from .results import (
-    Inertia,
-    Margins,
-    Nyquist,
-    Verdict,
-    verdict_from_inertia,
-)
+from .results import Inertia, Verdict, verdict_from_inertia
+from .results_frequency import Margins, Nyquist
 
 __all__ = ["nyquist", "margins", "low_frequency_quarters"]
 

@@ -35,7 +35,8 @@ from .parse import (
     refuse_system_model,
     substitute,
 )
-from .results import ArgumentCertificate, Rendered, Verdict
+from .results import Rendered, Verdict
+from .results_frequency import ArgumentCertificate
 
 __all__ = ["Monodromy", "Floquet", "PeriodicSystem", "periodic_system", "monodromy",
            "floquet", "companion_matrix", "multiplier_verdict"]

@@ -12,7 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import symstab
-from symstab.results import wrap_degrees
+from symstab.results_frequency import wrap_degrees
 
 s = sp.Symbol("s")
 

@@ -1,0 +1,339 @@
+"""Results of the frequency criteria: the argument certificate, Mikhailov's hodograph,
+the interlacing test, Nyquist's criterion and the loop margins (split from
+:mod:`symstab.results`; like it, no engine is imported)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import sympy as sp
+
+from .models import Polynomial
+from .results import Inertia, Rendered, Verdict
+
+__all__ = ["ArgumentCertificate", "Mikhailov", "Interlacing", "Nyquist", "Margins",
+           "wrap_degrees"]
+
+
+@dataclass(frozen=True, repr=False)
+class ArgumentCertificate(Rendered):
+    """How a certified argument increment Φ was obtained.
+
+    Attributes
+    ----------
+    quarters : int
+        The exact part of Φ in units of π/2 (the chart switches of the pieces).
+    turns : (float, float)
+        An enclosure of 2Φ/π: ``quarters`` plus the atan terms at the two ends of the
+        path (both exactly 0 for a polynomial on the finitized axis).
+    exact : bool
+        Whether the end terms vanish exactly, so that Φ = quarters·π/2 exactly.
+    bits : int
+        The working precision that certified every piece.
+    backend : str
+        ``"flint"`` (python-flint balls) or ``"mpmath"`` (mpmath intervals).
+    pieces : tuple of (lo, hi, chart, sign)
+        The parameter intervals (exact dyadic rationals); on each the real part
+        (``chart="u"``) or the imaginary part (``"v"``) has the certified ``sign``.
+    evaluations : int
+        Enclosures computed (including those of discarded lower-precision passes).
+    method : str
+        ``"certified"`` for this engine; ``"ode"`` for the paper's ODE (3), where
+        ``turns`` is the integrated value ± its estimated error; ``"cauchy"`` for the
+        exact count of a polynomial from its exact inertia (no pieces, ``backend``
+        ``"exact"``).
+    """
+
+    quarters: int
+    turns: tuple[float, float]
+    exact: bool
+    bits: int
+    backend: str
+    pieces: tuple = field(default=(), compare=False)
+    evaluations: int = 0
+    method: str = "certified"
+
+    @property
+    def nearest(self) -> int:
+        """The integer nearest to the middle of ``turns``."""
+        return round((self.turns[0] + self.turns[1]) / 2)
+
+    @property
+    def margin(self) -> float:
+        """Distance (in turns, units of π/2) from the enclosure to the nearest *wrong*
+        integer: 1.0 for an exact count, > 0.5 needed by the paper's ODE rule."""
+        if self.exact:
+            return 1.0
+        k = self.nearest
+        return min(self.turns[0] - (k - 1), (k + 1) - self.turns[1])
+
+    def __repr__(self) -> str:
+        return (f"ArgumentCertificate(quarters={self.quarters}, exact={self.exact}, "
+                f"pieces={len(self.pieces)}, bits={self.bits}, backend={self.backend!r})")
+
+
+@dataclass(frozen=True, repr=False)
+class Mikhailov(Rendered):
+    """Mikhailov's criterion (P4, P6): the argument increment of f(iω), ω ∈ [0, ∞).
+
+    Attributes
+    ----------
+    polynomial : Polynomial or QuasiPolynomial
+    n : int
+        The degree (of the delay-free part for a quasi-polynomial).
+    angle : sympy.Expr or None
+        Φ = m·π/2 (exact); None when f has a zero on the imaginary axis.
+    turns : int or None
+        m = 2Φ/π, the number of quadrants passed (counter-clockwise positive).
+    right : int
+        Roots with Re λ > 0: (n − m)/2, or from exact inertia when ``on_axis``.
+    verdict : Verdict
+    on_axis : tuple of sympy.Expr
+        The frequencies ω ≥ 0 with f(iω) = 0 (exact), where the hodograph passes
+        through the origin and no count is defined.
+    method : str
+        ``"certified"``, ``"ode"`` or ``"exact"`` (Cauchy index).
+    certificate : ArgumentCertificate or None
+    finitized : bool
+        Whether the drawing uses g(t) = (1 − t)^n f(i t/(1 − t)) (P6).
+    samples : (t, g(t)) and (ω, f(iω)) numpy arrays for drawing
+    """
+
+    polynomial: Any
+    n: int
+    angle: sp.Expr | None
+    turns: int | None
+    right: int
+    verdict: Verdict
+    on_axis: tuple[sp.Expr, ...] = ()
+    method: str = "certified"
+    certificate: ArgumentCertificate | None = None
+    finitized: bool = True
+    samples: dict = field(default_factory=dict, compare=False)
+
+    def plot(self, ax=None, *, finitized: bool | None = None):
+        """The hodograph with the origin marked and the turn count shown."""
+        from .render import plots
+
+        return plots.mikhailov(self, ax=ax,
+                               finitized=self.finitized if finitized is None else finitized)
+
+    def __repr__(self) -> str:
+        return (f"Mikhailov({self.polynomial}, turns={self.turns}, right={self.right}, "
+                f"verdict={self.verdict.name})")
+
+
+@dataclass(frozen=True, repr=False)
+class Interlacing(Rendered):
+    """The interlacing form of Mikhailov's criterion (P5, Hermite–Biehler).
+
+    f(iω) = u(ω) + i·v(ω); f (with a_n > 0) is asymptotically stable iff a_0·a_1 > 0
+    and the non-negative roots of u and v are real, simple and alternate,
+    0 = ω_0 < ω_1 < … < ω_{n−1}, n of them in all.
+
+    Attributes
+    ----------
+    polynomial : Polynomial
+    u, v : sympy.Expr
+        Real and imaginary parts of f(iω) as polynomials in ``omega``.
+    u_roots, v_roots : tuple of sympy.Expr
+        Their distinct non-negative real roots, exact, ascending.
+    alternate : bool
+        Whether the roots alternate as required (n in all, starting with v's root 0).
+    verdict : Verdict
+        Asymptotically stable exactly when ``alternate`` and a_0·a_1 > 0; otherwise
+        the exact verdict (marginal or unstable) from exact inertia.
+    """
+
+    polynomial: Polynomial
+    u: sp.Expr
+    v: sp.Expr
+    u_roots: tuple[sp.Expr, ...]
+    v_roots: tuple[sp.Expr, ...]
+    alternate: bool
+    verdict: Verdict
+
+    def plot(self, ax=None):
+        """u(ω) and v(ω) with their roots marked."""
+        from .render import plots
+
+        return plots.interlacing(self, ax=ax)
+
+    @property
+    def sequence(self) -> tuple[tuple[str, sp.Expr], ...]:
+        """All roots ascending, each labelled ``"u"`` or ``"v"``."""
+        both = [("u", r) for r in self.u_roots] + [("v", r) for r in self.v_roots]
+        return tuple(sorted(both, key=lambda x: (x[1], x[0])))
+
+    def __repr__(self) -> str:
+        return f"Interlacing({self.polynomial}, alternate={self.alternate})"
+
+
+@dataclass(frozen=True, repr=False)
+class Nyquist(Rendered):
+    """Nyquist's criterion (P13) for the loop K·W(λ)·e^{−λτ} closed by unit feedback.
+
+    Attributes
+    ----------
+    open_loop : TransferFunction
+    gain : sympy.Rational
+    open_loop_right : int
+        k: open-loop poles with Re λ > 0 (exact inertia of M).
+    open_loop_axis : tuple of sympy.Expr
+        Frequencies ω ≥ 0 of open-loop poles on the imaginary axis (exact).  The
+        Nyquist contour passes them by small semicircles to the *right*, so they count
+        as left-half-plane poles (not in k).
+    encirclements : int or None
+        Counter-clockwise encirclements of −1 by K·W(iω)e^{−iωτ}, ω from −∞ to ∞
+        (along the indented contour): k − Z.  None when the plot passes through −1.
+    closed_loop_right : int or None
+        Z: closed-loop roots (of M + K·N·e^{−λτ}) with Re λ > 0.
+    closed_loop_axis : tuple of sympy.Expr
+        Frequencies ω ≥ 0 of closed-loop roots on the axis (the plot passes through −1).
+    verdict : Verdict
+        Of the closed loop: marginal (not unstable) when its only boundary roots are
+        simple axis roots.
+    certificate : ArgumentCertificate or None
+        Of the closed-loop count (certified argument increment).
+    omega_cut : sympy.Rational or None
+        With a delay: the frequency Ω beyond which ``|K·N(iω)| < |M(iω)|``, so that the rest
+        of the increment is M's plus a principal value (the exact tail).
+    samples : ω, t and K·W values for drawing
+    hidden_modes : sympy.Expr or None
+        The factor that N and M share (monic), when they are not coprime: modes that the
+        loop's input or output does not see.  Nothing is cancelled — the closed-loop
+        polynomial M + K·N keeps the factor, so :attr:`verdict` is of **internal**
+        stability; an unstable shared factor makes it unstable whatever the plot shows.
+    hidden_inertia : Inertia or None
+        Roots of :attr:`hidden_modes` left, on and right of the imaginary axis.
+    """
+
+    open_loop: Any
+    gain: sp.Expr
+    open_loop_right: int
+    open_loop_axis: tuple[sp.Expr, ...]
+    encirclements: int | None
+    closed_loop_right: int | None
+    closed_loop_axis: tuple[sp.Expr, ...]
+    verdict: Verdict
+    certificate: ArgumentCertificate | None = None
+    omega_cut: sp.Expr | None = None
+    samples: dict = field(default_factory=dict, compare=False)
+    hidden_modes: sp.Expr | None = None
+    hidden_inertia: Inertia | None = None
+
+    @property
+    def indentation(self) -> str:
+        return "right" if self.open_loop_axis else "none"
+
+    def plot(self, ax=None, *, finitized: bool = False):
+        """The Nyquist diagram with −1 marked and arrows for direction."""
+        from .render import plots
+
+        return plots.nyquist(self, ax=ax, finitized=finitized)
+
+    def __repr__(self) -> str:
+        return (f"Nyquist({self.open_loop}, gain={self.gain}, k={self.open_loop_right}, "
+                f"encirclements={self.encirclements}, Z={self.closed_loop_right})")
+
+
+def wrap_degrees(angle: float) -> float:
+    """An angle in degrees reduced to (−180, 180].
+
+    >>> wrap_degrees(404.5), wrap_degrees(-180.0), wrap_degrees(180.0)
+    (44.5, 180.0, 180.0)
+    """
+    x = math.fmod(angle, 360.0)
+    if x <= -180.0:
+        x += 360.0
+    elif x > 180.0:
+        x -= 360.0
+    return x
+
+
+@dataclass(frozen=True, repr=False)
+class Margins(Rendered):
+    """Gain, phase and delay margins of the loop K·W(λ)·e^{−λτ} (unit feedback).
+
+    Attributes
+    ----------
+    open_loop : TransferFunction
+    gain : sympy.Rational
+    gain_crossovers : tuple of float
+        Every ω > 0 with ``|K W(iω)| = 1`` (roots of ``|M(iω)|² − K²|N(iω)|²``, isolated
+        exactly, refined to ``digits``).
+    phase_margins : tuple of float
+        At each gain crossover: 180° + the **unwrapped** phase φ(ω_c) of K W(iω) in
+        degrees, MATLAB's convention: φ is the continuous Bode phase that starts at the
+        exact low-frequency asymptote (−90° per pole at the origin, +90° per zero at
+        the origin, +180° when the low-frequency gain is negative), the delay's −ωτ
+        included, −180° per axis pole passed on the right — not reduced modulo 360°.
+        :attr:`wrapped_phase_margins` has them in (−180°, 180°].
+    phase_crossovers : tuple of float
+        Every ω > 0 where K W(iω) is real and negative.
+    gain_margins : tuple of float
+        ``1/|K W(iω)|`` at each phase crossover (a factor; 20·log10 for dB).
+    delay_margin : float or None
+        The smallest extra delay that destabilises the closed loop (min over gain
+        crossovers of (phase margin mod 360°)/ω); None when it is not stable.
+    stable : bool
+        Whether the closed loop is asymptotically stable (by :func:`nyquist`).
+    exact_gain_crossovers, exact_phase_crossovers : tuple of sympy.Expr
+        The crossovers as exact algebraic numbers where they are (no delay for the
+        phase crossovers); properties over ``gain_crossover_roots`` /
+        ``phase_crossover_roots`` (isolated roots), built when first read.
+    digits : int
+    """
+
+    open_loop: Any
+    gain: sp.Expr
+    gain_crossovers: tuple[float, ...]
+    phase_margins: tuple[float, ...]
+    phase_crossovers: tuple[float, ...]
+    gain_margins: tuple[float, ...]
+    delay_margin: float | None
+    stable: bool
+    gain_crossover_roots: tuple = field(default=(), repr=False, compare=False,
+                                        metadata={"json": False})
+    phase_crossover_roots: tuple = field(default=(), repr=False, compare=False,
+                                         metadata={"json": False})
+    digits: int = 15
+    _json_views = ("wrapped_phase_margins", "phase_margin", "gain_margin",
+                   "exact_gain_crossovers", "exact_phase_crossovers")
+
+    @property
+    def exact_gain_crossovers(self) -> tuple[sp.Expr, ...]:
+        """The gain crossovers as exact algebraic numbers (built on first use)."""
+        return tuple(getattr(r, "value", r) for r in self.gain_crossover_roots)
+
+    @property
+    def exact_phase_crossovers(self) -> tuple[sp.Expr, ...]:
+        """The phase crossovers as exact algebraic numbers (no delay; built on first use)."""
+        return tuple(getattr(r, "value", r) for r in self.phase_crossover_roots)
+
+    @property
+    def phase_margin(self) -> float | None:
+        """The smallest phase margin (degrees, unwrapped), None without a crossover."""
+        return min(self.phase_margins) if self.phase_margins else None
+
+    @property
+    def wrapped_phase_margins(self) -> tuple[float, ...]:
+        """The phase margins reduced to (−180°, 180°] (python-control's view)."""
+        return tuple(wrap_degrees(pm) for pm in self.phase_margins)
+
+    def plot(self, ax=None):
+        """A Bode diagram (gain in dB, unwrapped phase) with the crossovers marked."""
+        from .render import plots
+
+        return plots.bode(self, ax=ax)
+
+    @property
+    def gain_margin(self) -> float | None:
+        """The smallest gain margin (factor), None without a phase crossover."""
+        return min(self.gain_margins) if self.gain_margins else None
+
+    def __repr__(self) -> str:
+        return (f"Margins({self.open_loop}, gain_margin={self.gain_margin}, "
+                f"phase_margin={self.phase_margin}, delay_margin={self.delay_margin})")
