@@ -58,7 +58,7 @@ def main():
     done = 0
     for terms in systems:
         t0 = time.perf_counter()
-        q = symstab.QuasiPolynomial.parse(expression(terms), "s")
+        q = symstab.as_quasi_polynomial(expression(terms), "s")
         t_parse += time.perf_counter() - t0
         t0 = time.perf_counter()
         try:
@@ -87,7 +87,7 @@ def main():
     for i, terms in enumerate(systems[: 3 if args.quick else 6]):
         f = expression(terms)
         r = symstab.mikhailov(f, "s")
-        q = symstab.QuasiPolynomial.parse(f, "s")
+        q = symstab.as_quasi_polynomial(f, "s")
         from symstab.frequency import _quasi_ode
 
         P0 = [Fraction(str(c)) for c in q.terms[0][1]]

@@ -52,6 +52,10 @@ _LAZY = {
     "TransferFunction": "models",
     "StateSpace": "models",
     "as_polynomial": "parse",
+    "as_quasi_polynomial": "parse",
+    "quasi_from_form2": "parse",
+    "quasi_from_matrices": "parse",
+    "as_transfer_function": "parse",
     "parse_expr": "parse",
     "Floquet": "periodic",
     "Monodromy": "periodic",
@@ -115,7 +119,14 @@ if TYPE_CHECKING:  # the same names, for type checkers and IDEs
     from .loops import margins, nyquist
     from .margin import Margin, stability_margin
     from .models import Polynomial, QuasiPolynomial, StateSpace, TransferFunction
-    from .parse import as_polynomial, parse_expr
+    from .parse import (
+        as_polynomial,
+        as_quasi_polynomial,
+        as_transfer_function,
+        parse_expr,
+        quasi_from_form2,
+        quasi_from_matrices,
+    )
     from .periodic import Floquet, Monodromy, PeriodicSystem, floquet, monodromy, periodic_system
     from .periodic_delays import (
         DelayCheck,
@@ -183,6 +194,10 @@ __all__ = [
     "DelayFloquet",
     "parse_expr",
     "as_polynomial",
+    "as_quasi_polynomial",
+    "quasi_from_form2",
+    "quasi_from_matrices",
+    "as_transfer_function",
     "Polynomial",
     "Verdict",
     "Inertia",

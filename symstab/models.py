@@ -320,31 +320,6 @@ class QuasiPolynomial:
         object.__setattr__(self, "terms", tuple(terms))
         _symbol(self.var)
 
-    @classmethod
-    def parse(cls, f, var=None, *, at=None) -> QuasiPolynomial:
-        """From an expression or string; see :func:`symstab.parse.as_quasi_polynomial`.
-
-        >>> QuasiPolynomial.parse("s + exp(-s)").delays
-        (1,)
-        """
-        from .parse import as_quasi_polynomial
-
-        return as_quasi_polynomial(f, var, at=at)
-
-    @classmethod
-    def from_form2(cls, a, b, *, var="lambda") -> QuasiPolynomial:
-        """The paper's form (2); see :func:`symstab.parse.quasi_from_form2`."""
-        from .parse import quasi_from_form2
-
-        return quasi_from_form2(a, b, var=var)
-
-    @classmethod
-    def from_matrices(cls, A0, delayed, *, var="lambda") -> QuasiPolynomial:
-        """det(λE − A0 − Σ A_j e^{−λτ_j}); see :func:`symstab.parse.quasi_from_matrices`."""
-        from .parse import quasi_from_matrices
-
-        return quasi_from_matrices(A0, delayed, var=var)
-
     @property
     def degree(self) -> int:
         """n: the degree of the delay-free part P_0."""

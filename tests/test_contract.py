@@ -172,7 +172,7 @@ def _calls(payload):
     yield lambda: symstab.delay_floquet(payload, "1", var="s")
     yield lambda: symstab.chart(lambda a, b: True, (payload, 0, 1, 2), ("b", 0, 1, 2))
     yield lambda: symstab.charts.criterion(payload, "a", "b")
-    yield lambda: QuasiPolynomial.parse(payload)
+    yield lambda: symstab.as_quasi_polynomial(payload)
     yield lambda: symstab.parse_expr(payload)
     yield lambda: symstab.as_polynomial([payload])
     yield lambda: symstab.nyquist("1/(s + 1)", gain=payload)

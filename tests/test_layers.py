@@ -91,3 +91,43 @@ def test_engines_and_criteria_import_the_package_at_the_top():
                     assert target.startswith("render") or target == "" and all(
                         a.name == "render" for a in node.names), \
                         f"{path.name}:{node.lineno} imports .{target} inside {fn.name}"
+
+
+def test_no_import_circles():
+    """The package's module-level imports form a DAG (no circle to dodge with a local
+    import): a depth-first search over ``from .x import``."""
+    def module_of(path: Path) -> str:
+        rel = path.relative_to(PACKAGE.parent).with_suffix("")
+        parts = list(rel.parts)
+        if parts[-1] == "__init__":
+            parts.pop()
+        return ".".join(parts)
+
+    graph: dict[str, set[str]] = {}
+    for path in PACKAGE.rglob("*.py"):
+        name = module_of(path)
+        package = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
+        deps = set()
+        for node in ast.parse(path.read_text()).body:  # module level only
+            if isinstance(node, ast.ImportFrom) and node.level > 0:
+                base = package.split(".")
+                base = base[: len(base) - node.level + 1]
+                target = ".".join(base + ([node.module] if node.module else []))
+                deps.add(target)
+        graph[name] = deps
+    for name in graph:
+        graph[name] = {d for d in graph[name] if d in graph and d != "symstab"}
+    state: dict[str, int] = {}
+
+    def visit(n: str, stack: list[str]) -> None:
+        state[n] = 1
+        for d in graph[n]:
+            if state.get(d) == 1:
+                raise AssertionError("import circle: " + " -> ".join([*stack, n, d]))
+            if not state.get(d):
+                visit(d, [*stack, n])
+        state[n] = 2
+
+    for n in graph:
+        if not state.get(n):
+            visit(n, [])
