@@ -51,6 +51,7 @@ _LAZY = {
     "QuasiPolynomial": "models",
     "TransferFunction": "models",
     "StateSpace": "models",
+    "TransferMatrix": "models",
     "as_polynomial": "parse",
     "as_quasi_polynomial": "parse",
     "quasi_from_form2": "parse",
@@ -78,6 +79,7 @@ _LAZY = {
     "Margins": "results_frequency",
     "Mikhailov": "results_frequency",
     "Nyquist": "results_frequency",
+    "MimoNyquist": "results_frequency",
     "Region2D": "results",
     "RouthEvent": "results",
     "RouthTable": "results",
@@ -118,7 +120,13 @@ if TYPE_CHECKING:  # the same names, for type checkers and IDEs
     from .frequency import interlacing, mikhailov
     from .loops import margins, nyquist
     from .margin import Margin, stability_margin
-    from .models import Polynomial, QuasiPolynomial, StateSpace, TransferFunction
+    from .models import (
+        Polynomial,
+        QuasiPolynomial,
+        StateSpace,
+        TransferFunction,
+        TransferMatrix,
+    )
     from .parse import (
         as_polynomial,
         as_quasi_polynomial,
@@ -214,6 +222,7 @@ __all__ = [
     "Margins",
     "TransferFunction",
     "StateSpace",
+    "TransferMatrix",
     "CircleInertia",
     "QuasiPolynomial",
     "SymstabError",

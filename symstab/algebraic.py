@@ -23,7 +23,8 @@ from .exact.jury import jury_table
 from .exact.region2d import region_2d
 from .exact.regions import lienard_chipart, region_1d
 from .exact.routh import routh_table
-from .models import Polynomial, StateSpace, TransferFunction
+from .exact.transfer import pole_polynomial
+from .models import Polynomial, StateSpace, TransferFunction, TransferMatrix
 from .parse import as_matrix, as_polynomial, as_symbol, rational_rows, substitute
 from .readers import is_model, read_model
 from .results import (
@@ -70,6 +71,10 @@ def _characteristic(p: object, var, at: Values, sense: object, what: str
             coeffs, _ = charpoly_coefficients(sp.Matrix(M))
             v = var if var is not None else ("z" if own == "discrete" else "lambda")
             return as_polynomial(coeffs, v), _sense(sense, own, what), sp.Matrix(M)
+        if isinstance(model, TransferMatrix):  # its poles: the McMillan denominator
+            poles = pole_polynomial(sp.Matrix(model.entries), model.var)
+            return (as_polynomial(poles.all_coeffs(), var if var is not None else model.var),
+                    _sense(sense, own, what), None)
         assert isinstance(model, TransferFunction)
         return (as_polynomial(list(model.den), var if var is not None else model.var, at=at),
                 _sense(sense, own, what), None)

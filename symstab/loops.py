@@ -29,6 +29,7 @@ from .axis import (
 from .errors import DegenerateError, InputError, PrecisionError
 from .exact.cauchy import inertia_of_coefficients
 from .limits import check_digits, check_magnitude
+from .mimo import loop_at_a_time, mimo_nyquist
 from .models import TransferFunction, as_fraction
 from .numeric.argument import (
     argument_increment,
@@ -38,8 +39,9 @@ from .numeric.argument import (
 from .numeric.intervals import HAVE_FLINT
 from .numeric.response import polynomial_ratio, root_modulus_bounds
 from .parse import as_transfer_function, coerce_number
+from .readers import is_mimo
 from .results import Inertia, Verdict, verdict_from_inertia
-from .results_frequency import Margins, Nyquist
+from .results_frequency import Margins, MimoNyquist, Nyquist
 
 __all__ = ["nyquist", "margins", "low_frequency_quarters"]
 
@@ -80,8 +82,8 @@ def _nyquist_samples(tf: TransferFunction, K, count: int = 1500) -> dict:
 
 
 def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
-            delay: object = 0, method: str = "auto",
-            use_flint: bool | None = None) -> Nyquist:
+            delay: object = 0, method: str = "auto", use_flint: bool | None = None,
+            feedback: object = None) -> Nyquist | MimoNyquist:
     """Nyquist's criterion (P13) for K·W(λ)·e^{−λτ} in a unit negative-feedback loop.
 
     The closed loop is asymptotically stable iff the Nyquist plot encircles −1
@@ -110,10 +112,16 @@ def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
         With a delay both use the certified engine and its exact tail.
     use_flint : bool, optional
         Force or forbid python-flint balls (same answers).
+    feedback : matrix, optional
+        For a multi-input multi-output loop (a transfer matrix as rows
+        ``"1/(s+1), 2/(s+3); 0, 1/(s+2)"``, nested lists, a sympy Matrix, a
+        python-control or sympy transfer matrix, a state-space model with several inputs
+        or outputs): u = −K y with this K (default the identity), and the generalized
+        Nyquist criterion (:func:`symstab.mimo.mimo_nyquist`).
 
     Returns
     -------
-    Nyquist
+    Nyquist or MimoNyquist
         ``open_loop_right`` k, ``encirclements``, ``closed_loop_right`` Z, ``verdict``.
 
     Examples
@@ -125,6 +133,11 @@ def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
     >>> r.open_loop_axis, r.indentation, r.closed_loop_right
     ((1,), 'right', 0)
     """
+    if is_mimo(W) or feedback is not None:
+        if coerce_number(gain)[0] != 1 or coerce_number(delay)[0] != 0:
+            raise InputError("a multi-input multi-output loop takes feedback=K (no gain= "
+                             "or delay=)", value=W)
+        return mimo_nyquist(W, var, feedback=feedback, method=method, use_flint=use_flint)
     if method not in ("auto", "certified"):
         raise InputError(f"unknown method {method!r}: use auto or certified", value=method)
     tf, K, M, KN, tau = _loop(W, var, gain, delay)
@@ -275,7 +288,8 @@ def low_frequency_quarters(num: list[Fraction], den: list[Fraction]) -> int:
 
 
 def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
-            delay: object = 0, digits: int = 15, use_flint: bool | None = None) -> Margins:
+            delay: object = 0, digits: int = 15, use_flint: bool | None = None,
+            channel: int | None = None) -> Margins:
     """Gain, phase and delay margins of K·W(λ)·e^{−λτ}, every crossover, unwrapped phase.
 
     Parameters
@@ -290,6 +304,10 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
     digits : int
         Digits to which crossover frequencies are refined.
     use_flint : bool, optional
+    channel : int, optional
+        For a multi-input multi-output loop: the loop-at-a-time margins of this channel
+        (0-based), the loop broken there with every other loop closed
+        (:func:`symstab.mimo.loop_at_a_time`).
 
     Returns
     -------
@@ -311,6 +329,11 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
     import mpmath
 
     digits = check_digits(digits)
+    if channel is not None or is_mimo(W):
+        if channel is None:
+            raise InputError("a multi-input multi-output loop: give channel=i for the "
+                             "loop-at-a-time margins of channel i", value=W)
+        W, var = loop_at_a_time(W, channel, var), None
     tf, K, M, KN, tau = _loop(W, var, gain, delay)
     if K == 0:
         raise InputError(f"gain must be a non-zero number, got {gain!r}", value=gain)

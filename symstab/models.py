@@ -17,7 +17,8 @@ from sympy.polys.domains import Domain
 from .errors import InputError
 from .numbers import coerce_number, exact_matrix
 
-__all__ = ["Polynomial", "TransferFunction", "QuasiPolynomial", "StateSpace", "exact_entry",
+__all__ = ["Polynomial", "TransferFunction", "TransferMatrix", "QuasiPolynomial", "StateSpace",
+           "exact_entry",
            "as_fraction", "sample_time"]
 
 _HOW = ("models hold exact sympy data; read strings, floats and other input with "
@@ -233,6 +234,54 @@ class StateSpace:
         """C (var·E − A)^{−1} B + D, exactly (for small systems)."""
         n = self.A.rows
         return sp.simplify(self.C * (var * sp.eye(n) - self.A).inv() * self.B + self.D)
+
+
+@dataclass(frozen=True)
+class TransferMatrix:
+    """A square or rectangular matrix of proper rational functions of ``var`` with exact
+    rational coefficients: a multi-input multi-output open loop L(λ).
+
+    Examples
+    --------
+    >>> s = sp.Symbol("s")
+    >>> L = TransferMatrix(sp.Matrix([[1 / (s + 1), 2 / (s + 3)], [0, 1 / (s + 2)]]), s)
+    >>> L.shape
+    (2, 2)
+    """
+
+    entries: sp.ImmutableMatrix
+    var: sp.Symbol
+    floats_converted: bool = False
+    dt: sp.Rational | None = None
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.entries, sp.MatrixBase) or 0 in self.entries.shape:
+            raise InputError(f"entries must be a non-empty sympy Matrix: {_HOW}",
+                             value=self.entries)
+        _symbol(self.var)
+        x = self.var
+        out = []
+        for e in self.entries:
+            e = exact_entry(e, "entry")
+            num, den = sp.fraction(sp.cancel(sp.together(e)))
+            if (num.free_symbols | den.free_symbols) - {x}:
+                raise InputError(f"the entry {e} has symbols other than {x}: give values "
+                                 "first", value=e)
+            if not (num.is_polynomial(x) and den.is_polynomial(x)):
+                raise InputError(f"the entry {e} is not a rational function of {x}", value=e)
+            if sp.degree(num, x) > sp.degree(den, x):
+                raise InputError(f"the entry {e} is improper (numerator degree above the "
+                                 "denominator's)", value=e)
+            if any(not c.is_Rational for c in sp.Poly(num, x).all_coeffs() +
+                   sp.Poly(den, x).all_coeffs()):
+                raise InputError(f"the entry {e} must have rational coefficients", value=e)
+            out.append(e)
+        object.__setattr__(self, "entries", sp.ImmutableMatrix(*self.entries.shape, out))
+        object.__setattr__(self, "dt", sample_time(self.dt))
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return self.entries.shape
 
 
 @dataclass(frozen=True)

@@ -12,17 +12,18 @@ import numpy as np
 import sympy as sp
 
 from .errors import InputError
-from .models import StateSpace, TransferFunction
+from .grammar import parse_expr
+from .models import StateSpace, TransferFunction, TransferMatrix
 from .numbers import coerce_number, exact_matrix, from_sympy
 
-__all__ = ["read_model", "is_model"]
+__all__ = ["read_model", "is_model", "is_mimo", "as_transfer_matrix"]
 
 _SYSTEM_MODULES = ("control", "scipy.signal", "sympy.physics.control", "harold")
 
 
 def is_model(obj: object) -> bool:
     """Whether obj is a system model this module reads (or a symstab model)."""
-    if isinstance(obj, StateSpace | TransferFunction):
+    if isinstance(obj, StateSpace | TransferFunction | TransferMatrix):
         return True
     if _is_abcd(obj):
         return True
@@ -109,7 +110,7 @@ def read_model(obj: object, var: sp.Symbol | None = None):
     [ 0,  1],
     [-2, -3]]), None)
     """
-    if isinstance(obj, StateSpace | TransferFunction):
+    if isinstance(obj, StateSpace | TransferFunction | TransferMatrix):
         return obj
     if _is_abcd(obj):
         return _ss(*obj[:4], obj[4] if len(obj) == 5 else None)
@@ -133,11 +134,17 @@ def _control(obj, name: str, var):
     if hasattr(obj, "A") and hasattr(obj, "B"):
         return _ss(obj.A, obj.B, obj.C, obj.D, dt)
     if hasattr(obj, "num") and hasattr(obj, "den"):
+        x = _variable(var, _dt(dt))
         if obj.ninputs != 1 or obj.noutputs != 1:
-            raise InputError(f"a {obj.noutputs}×{obj.ninputs} python-control transfer "
-                             "function: multi-input multi-output transfer matrices are read "
-                             "as state space (control.ss(G)) for stability", value=obj)
-        return _tf(obj.num[0][0], obj.den[0][0], _variable(var, _dt(dt)), dt)
+            entries, floats = [], False
+            for i in range(obj.noutputs):
+                for j in range(obj.ninputs):
+                    tf = _tf(obj.num[i][j], obj.den[i][j], x, dt)
+                    floats |= tf.floats_converted
+                    entries.append(sp.Poly(tf.num, x).as_expr() / sp.Poly(tf.den, x).as_expr())
+            return TransferMatrix(sp.Matrix(obj.noutputs, obj.ninputs, entries), x, floats,
+                                  _dt(dt))
+        return _tf(obj.num[0][0], obj.den[0][0], x, dt)
     raise InputError(f"a python-control {name} is not a linear system model this reads",
                      value=obj)
 
@@ -169,6 +176,99 @@ def _sympy(obj, name: str):
         return TransferFunction(tuple(n), tuple(d), var, sp.Integer(0), f1 or f2, None)
     if name == "StateSpace":
         return _ss(obj.A, obj.B, obj.C, obj.D, None)
-    raise InputError(f"a sympy.physics.control {name}: read as a TransferFunction or "
-                     "StateSpace (multi-input transfer matrices: convert to state space)",
-                     value=obj)
+    if name == "TransferFunctionMatrix":
+        rows = [[from_sympy(sp.sympify(tf.num))[0] / from_sympy(sp.sympify(tf.den))[0]
+                 for tf in row] for row in obj.args[0]]
+        return TransferMatrix(sp.Matrix(rows), obj.var)
+    raise InputError(f"a sympy.physics.control {name} is not a linear system model this "
+                     "reads (TransferFunction, TransferFunctionMatrix, StateSpace)", value=obj)
+
+
+def _split_top(text: str, sep: str) -> list[str]:
+    """Split at ``sep`` outside parentheses."""
+    out, depth, cur = [], 0, []
+    for ch in text:
+        depth += ch == "("
+        depth -= ch == ")"
+        if ch == sep and depth == 0:
+            out.append("".join(cur))
+            cur = []
+        else:
+            cur.append(ch)
+    out.append("".join(cur))
+    return out
+
+
+def is_mimo(obj: object) -> bool:
+    """Whether obj is a multi-input multi-output loop: a transfer matrix (any form), a
+    state-space model with more than one input or output, or rows of transfer functions
+    (``"1/(s+1), 2/(s+3); 0, 1/(s+2)"`` or nested lists)."""
+    if isinstance(obj, str):
+        return len(_split_top(obj, ";")) > 1 or len(_split_top(obj, ",")) > 1
+    if isinstance(obj, list | tuple) and obj and all(isinstance(r, list | tuple) for r in obj) \
+            and not _is_abcd(obj) and not (len(obj) == 2 and all(
+                not isinstance(c, list | tuple | str) for r in obj for c in r)):
+        return True
+    if isinstance(obj, sp.MatrixBase):
+        return True
+    if is_model(obj):
+        try:
+            model = read_model(obj)
+        except InputError:
+            return False
+        if isinstance(model, TransferMatrix):
+            return True
+        return isinstance(model, StateSpace) and model.shape[1:] != (1, 1)
+    return False
+
+
+def as_transfer_matrix(obj: object, var: sp.Symbol | None = None):
+    """A MIMO loop as a :class:`TransferMatrix` or a :class:`StateSpace` (kept: its
+    realization is used exactly).  Strings go through the strict grammar, entry by
+    entry."""
+    if is_model(obj):
+        model = read_model(obj, var)
+        if isinstance(model, TransferFunction):
+            x = model.var
+            return TransferMatrix(sp.Matrix([[sp.Poly(model.num, x).as_expr() /
+                                              sp.Poly(model.den, x).as_expr()]]), x,
+                                  model.floats_converted, model.dt)
+        return model
+    if isinstance(obj, str):
+        rows = [[cell.strip() for cell in _split_top(r, ",")] for r in _split_top(obj, ";")]
+    elif isinstance(obj, sp.MatrixBase):
+        rows = obj.tolist()
+    elif isinstance(obj, list | tuple):
+        rows = [list(r) for r in obj]
+    else:
+        raise InputError(f"cannot read a transfer matrix from {type(obj).__name__}",
+                         value=obj)
+    if not rows or any(len(r) != len(rows[0]) for r in rows):
+        raise InputError("the rows of a transfer matrix must have the same length",
+                         value=obj)
+    entries, floats = [], False
+    for r in rows:
+        for cell in r:
+            if isinstance(cell, str):
+                if not cell:
+                    raise InputError("an empty entry in the transfer matrix", value=obj)
+                parsed = parse_expr(cell)
+                entries.append(parsed.expr)
+                floats |= parsed.had_decimals
+            else:
+                e, f = coerce_number(cell) if not isinstance(cell, sp.Basic) else \
+                    from_sympy(cell)
+                entries.append(e)
+                floats |= f
+    M = sp.Matrix(len(rows), len(rows[0]), entries)
+    symbols = set().union(*(e.free_symbols for e in entries)) if entries else set()
+    if var is not None:
+        x = var
+    elif len(symbols) == 1:
+        x = next(iter(symbols))
+    elif not symbols:
+        x = sp.Symbol("s")
+    else:
+        raise InputError(f"the transfer matrix has the symbols {sorted(map(str, symbols))}: "
+                         "name the variable with var=", value=obj)
+    return TransferMatrix(M, x, floats)

@@ -13,8 +13,8 @@ import sympy as sp
 from .models import Polynomial
 from .results import Inertia, Rendered, Verdict
 
-__all__ = ["ArgumentCertificate", "Mikhailov", "Interlacing", "Nyquist", "Margins",
-           "wrap_degrees"]
+__all__ = ["ArgumentCertificate", "Mikhailov", "Interlacing", "Nyquist", "MimoNyquist",
+           "Margins", "wrap_degrees"]
 
 
 @dataclass(frozen=True, repr=False)
@@ -337,3 +337,60 @@ class Margins(Rendered):
     def __repr__(self) -> str:
         return (f"Margins({self.open_loop}, gain_margin={self.gain_margin}, "
                 f"phase_margin={self.phase_margin}, delay_margin={self.delay_margin})")
+
+
+@dataclass(frozen=True, repr=False)
+class MimoNyquist(Rendered):
+    """The generalized Nyquist criterion for a multi-input multi-output loop L·K in unit
+    negative feedback (u = −K y).
+
+    Attributes
+    ----------
+    loop : TransferMatrix or StateSpace
+    feedback : sympy.Matrix
+        K (the identity by default).
+    open_loop_poles : Polynomial
+        φ_ol: det(λE − A) of a state-space loop (every mode), or the McMillan
+        denominator (least common denominator of all minors) of a transfer matrix.
+    closed_loop : Polynomial
+        φ_cl = φ_ol · det(I + L K): the closed-loop characteristic polynomial.
+    open_loop_right : int
+        P: roots of φ_ol with Re λ > 0 (exact).
+    open_loop_axis : tuple of sympy.Expr
+        Frequencies of open-loop poles on the axis (the contour passes them on the right).
+    encirclements : int or None
+        N = P − Z: counter-clockwise encirclements of 0 by det(I + L(iω)K), ω from −∞
+        to ∞; None when a closed-loop root is on the axis.
+    closed_loop_right : int or None
+        Z: closed-loop roots with Re λ > 0 (exact inertia of φ_cl).
+    closed_loop_axis : tuple of sympy.Expr
+    verdict : Verdict
+    certificate : ArgumentCertificate or None
+        Of the winding of φ_cl (exact, or the certified engine with method="certified").
+    samples : dict
+        ω, the characteristic loci (eigenvalues of L(iω)K) and det(I + L(iω)K).
+    """
+
+    loop: Any
+    feedback: Any
+    open_loop_poles: Polynomial
+    closed_loop: Polynomial
+    open_loop_right: int
+    open_loop_axis: tuple[sp.Expr, ...]
+    encirclements: int | None
+    closed_loop_right: int | None
+    closed_loop_axis: tuple[sp.Expr, ...]
+    verdict: Verdict
+    certificate: ArgumentCertificate | None = None
+    samples: dict = field(default_factory=dict, compare=False, metadata={"json": False})
+
+    def plot(self, ax=None, **kwargs):
+        """The characteristic loci (eigenvalues of L(iω)K, ω ≥ 0 and its mirror) with
+        the point −1."""
+        from .render import plots
+
+        return plots.characteristic_loci(self, ax=ax, **kwargs)
+
+    def __repr__(self) -> str:
+        return (f"MimoNyquist(P={self.open_loop_right}, N={self.encirclements}, "
+                f"Z={self.closed_loop_right}, {self.verdict.name})")

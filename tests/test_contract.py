@@ -308,17 +308,17 @@ def _system_models():
 
 
 def test_system_models_where_they_are_not_read_get_a_clear_error():
-    """The algebraic entry points read system models (tests/test_systems.py); the other
-    criteria, a discrete system in a continuous-only one, and MIMO transfer matrices
-    (not read yet) are one-line InputErrors."""
+    """The algebraic entry points and the loops read system models (tests/test_systems.py,
+    tests/test_mimo.py); the other criteria, a discrete system in a continuous-only one,
+    and MIMO margins without a channel are one-line InputErrors."""
     for model in _system_models():
         discrete = getattr(model, "dt", None) not in (None, 0)
         mimo = type(model).__name__ == "TransferFunctionMatrix"
         calls = [symstab.mikhailov, lambda m: symstab.floquet(m, "t", 1)]
-        if discrete or mimo:
+        if discrete:
             calls += [symstab.routh, symstab.hurwitz, symstab.nyquist, symstab.margins]
         if mimo:
-            calls += [symstab.stability, symstab.inertia, symstab.charpoly]
+            calls += [symstab.margins, symstab.charpoly]
         for call in calls:
             with pytest.raises(symstab.InputError) as info:
                 call(model)

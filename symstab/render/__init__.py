@@ -42,7 +42,7 @@ RENDERERS = {
     "DelayIntervals": "_delay_intervals", "Roots": "_roots", "Monodromy": "_monodromy",
     "Floquet": "_floquet", "Margin": "_margin", "PeriodicReduction": "_reduction",
     "DelayCheck": "_delay_check", "DelayFloquet": "_delay_floquet", "Chart": "_chart",
-    "DelayRegion": "_delay_region", "JuryTable": "_jury",
+    "DelayRegion": "_delay_region", "JuryTable": "_jury", "MimoNyquist": "_mimo_nyquist",
 }
 
 

@@ -122,6 +122,19 @@ def _jury(t) -> str:
     return "\n".join(lines)
 
 
+def _mimo_nyquist(r) -> str:
+    N = "--" if r.encirclements is None else str(r.encirclements)
+    Z = "--" if r.closed_loop_right is None else str(r.closed_loop_right)
+    lines = [r"\begin{tabular}{ll}", r"\toprule",
+             rf"open-loop poles $\varphi_{{ol}}$ & ${_l(r.open_loop_poles.as_expr())}$ \\",
+             rf"closed loop $\varphi_{{cl}}$ & ${_l(r.closed_loop.as_expr())}$ \\",
+             rf"$P$ (open loop, right) & {r.open_loop_right} \\",
+             rf"$N$ (encirclements of 0 by $\det(I + LK)$) & {N} \\",
+             rf"$Z = P - N$ & {Z} \\",
+             rf"verdict & {r.verdict} \\", r"\bottomrule", r"\end{tabular}"]
+    return "\n".join(lines)
+
+
 def _region2d(r) -> str:
     k1, k2 = r.params
     lines = [r"\begin{tabular}{lllr}", r"\toprule",

@@ -224,6 +224,34 @@ def delay_counts(r, ax=None):
     return ax
 
 
+def characteristic_loci(r, ax=None, **kwargs):
+    """The characteristic loci of a MIMO loop (eigenvalues of L(iω)K) with −1 marked."""
+    import numpy as np
+
+    ax = _axes(ax)
+    loci = r.samples.get("loci")
+    if loci is not None:
+        for j in range(loci.shape[1]):
+            z = loci[:, j]
+            line, = ax.plot(z.real, z.imag, **{"lw": 1.2, **kwargs,
+                                                "label": kwargs.get("label", f"λ{j + 1}")})
+            ax.plot(z.real, -z.imag, color=line.get_color(), lw=0.6, ls="--")
+    ax.plot([-1], [0], "r+", ms=12, mew=2)
+    finite = np.abs(loci[np.isfinite(loci)]) if loci is not None else np.array([1.0])
+    lim = min(max(2.0, float(np.percentile(finite, 95)) * 1.1 if finite.size else 2.0), 50)
+    ax.set_xlim(-lim, lim)
+    ax.set_ylim(-lim, lim)
+    ax.set_aspect("equal", adjustable="box")
+    ax.axhline(0, color="0.8", lw=0.5)
+    ax.axvline(0, color="0.8", lw=0.5)
+    ax.set_xlabel(r"$\mathrm{Re}$")
+    ax.set_ylabel(r"$\mathrm{Im}$")
+    ax.set_title(f"characteristic loci: P = {r.open_loop_right}, N = {r.encirclements}, "
+                 f"Z = {r.closed_loop_right}", fontsize=9)
+    ax.legend(loc="best", fontsize=8)
+    return ax
+
+
 def delay_region(r, ax=None, **kwargs):
     """The (τ1, τ2) plane: crossing curves, stable cells shaded, counts in the cells."""
     import numpy as np

@@ -253,6 +253,27 @@ def _nyquist(r) -> str:
     return "\n".join(out)
 
 
+def _mimo_nyquist(r) -> str:
+    loop = r.loop
+    size = "×".join(map(str, loop.shape)) if hasattr(loop, "entries") else \
+        f"{loop.shape[2]}×{loop.shape[1]} state-space ({loop.shape[0]} states)"
+    out = [f"generalized Nyquist criterion, {size} loop, u = -K y with K = "
+           f"{_s(r.feedback.tolist())}",
+           f"open-loop poles φ_ol = {r.open_loop_poles}: P = {r.open_loop_right} in the "
+           "right half-plane" + (f", on the axis at ω = {', '.join(map(_s, r.open_loop_axis))}"
+                                 " (passed on the right)" if r.open_loop_axis else ""),
+           f"closed loop φ_cl = φ_ol·det(I + L K) = {r.closed_loop}"]
+    if r.encirclements is None:
+        out.append(f"det(I + L K) passes through 0: closed-loop roots on the axis at ω = "
+                   f"{', '.join(map(_s, r.closed_loop_axis))}")
+    else:
+        out.append(f"det(I + L(iω)K) encircles 0 N = {r.encirclements} times "
+                   f"counter-clockwise: Z = P − N = {r.closed_loop_right} closed-loop "
+                   "roots in the right half-plane")
+    out.append(f"verdict: {r.verdict}")
+    return "\n".join(out)
+
+
 def _margins(m) -> str:
     out = [f"margins of the loop {_loop(m)}"]
     rows = [["gain crossover", f"{w:.{m.digits}g}",

@@ -1,0 +1,194 @@
+"""Multi-input multi-output loops: the generalized Nyquist criterion, exactly.
+
+For the loop L(λ)K in unit negative feedback (K a constant matrix, the identity by
+default) the return difference is det(I + L(λ)K) = φ_cl(λ)/φ_ol(λ) (see
+:mod:`symstab.exact.transfer`): φ_ol the open-loop pole polynomial (det(λE − A) for a
+state-space loop, every mode; the McMillan denominator for a transfer matrix), φ_cl the
+closed-loop characteristic polynomial.  Along the Nyquist contour (poles on the axis
+passed on the right) det(I + L K) winds N = P − Z times counter-clockwise round 0, P and
+Z the right-half-plane roots of φ_ol and φ_cl; both counts are exact inertia (Cauchy
+index), and ``method="certified"`` recounts Z with the certified ball engine.  The
+characteristic loci — the eigenvalues of L(iω)K — are the picture.
+"""
+
+from __future__ import annotations
+
+from itertools import permutations
+
+import numpy as np
+import sympy as sp
+
+from .axis import axis_frequencies, exact_count, poly_of, polynomial_count
+from .errors import InputError, PrecisionError
+from .exact.cauchy import inertia_of_coefficients
+from .exact.charpoly import charpoly_coefficients
+from .exact.transfer import closed_loop_matrix, closed_loop_polynomial, pole_polynomial
+from .models import StateSpace, TransferFunction, as_fraction
+from .numbers import exact_matrix
+from .readers import as_transfer_matrix
+from .results import Verdict, verdict_from_inertia
+from .results_frequency import MimoNyquist
+
+__all__ = ["mimo_nyquist", "loop_at_a_time"]
+
+
+def _feedback(K, size: tuple[int, int]) -> sp.Matrix:
+    """K (inputs × outputs) for u = −K y; the identity by default."""
+    m, p = size
+    if K is None:
+        if m != p:
+            raise InputError(f"a {p}×{m} loop (outputs × inputs) is not square: give "
+                             "feedback=K with K inputs × outputs", value=size)
+        return sp.eye(m)
+    M, _ = exact_matrix(K, what="feedback")
+    if M.shape != (m, p):
+        raise InputError(f"feedback must be {m}×{p} (inputs × outputs), got "
+                         f"{M.rows}×{M.cols}", value=K)
+    if M.free_symbols:
+        raise InputError("feedback must be numeric", value=K)
+    return M
+
+
+def _polys(loop, K: sp.Matrix, x: sp.Symbol) -> tuple[sp.Poly, sp.Poly]:
+    """(φ_ol, φ_cl) exactly, both with rational coefficients."""
+    if isinstance(loop, StateSpace):
+        if loop.params:
+            raise InputError("the state-space loop has parameters; give values first",
+                             value=loop)
+        A, B, C, D = (sp.Matrix(M) for M in (loop.A, loop.B, loop.C, loop.D))
+        Acl, detF = closed_loop_matrix(A, B, C, D, K)
+        ol, _ = charpoly_coefficients(A)
+        cl, _ = charpoly_coefficients(Acl)
+        return (sp.Poly(ol, x, domain=sp.QQ),
+                sp.Poly([c * detF for c in cl], x, domain=sp.QQ))
+    L = sp.Matrix(loop.entries)
+    poles = pole_polynomial(L, x)
+    return poles, closed_loop_polynomial(L, K, x, poles)
+
+
+def _loci(loop, K: sp.Matrix, x: sp.Symbol, count: int = 600) -> dict:
+    """ω, the eigenvalues of L(iω)K (continued branch by branch) and det(I + L K)."""
+    if isinstance(loop, StateSpace):
+        A, B, C, D = (np.array(sp.Matrix(M).evalf(), dtype=float)
+                      for M in (loop.A, loop.B, loop.C, loop.D))
+        n = A.shape[0]
+        poles = np.linalg.eigvals(A) if n else np.array([])
+
+        def L_at(w):
+            return C @ np.linalg.solve(1j * w * np.eye(n) - A, B) + D
+    else:
+        f = sp.lambdify(x, sp.Matrix(loop.entries), "numpy")
+        den = pole_polynomial(sp.Matrix(loop.entries), x)
+        poles = np.roots([float(c) for c in den.all_coeffs()]) if den.degree() > 0 else \
+            np.array([])
+
+        def L_at(w):
+            return np.array(f(1j * w), dtype=complex)
+    Kf = np.array(K.evalf(), dtype=float)
+    mags = np.abs(poles[np.abs(poles) > 0]) if len(poles) else np.array([1.0])
+    lo = max(1e-3 * (mags.min() if mags.size else 1.0), 1e-6)
+    hi = 1e3 * max(mags.max() if mags.size else 1.0, 1.0)
+    w = np.logspace(np.log10(lo), np.log10(hi), count)
+    p = Kf.shape[1]
+    eig = np.full((count, p), np.nan, dtype=complex)
+    det = np.full(count, np.nan, dtype=complex)
+    prev = None
+    for k, wk in enumerate(w):
+        with np.errstate(all="ignore"):
+            try:
+                G = L_at(wk) @ Kf
+            except np.linalg.LinAlgError:  # a pole on the axis: an off-scale point
+                prev = None
+                continue
+        if not np.isfinite(G).all():
+            prev = None
+            continue
+        ev = np.linalg.eigvals(G)
+        if prev is not None and p <= 6:  # continue each branch from the last point
+            best = min(permutations(range(p)),
+                       key=lambda perm: sum(abs(ev[i] - prev[j]) for j, i in enumerate(perm)))
+            ev = ev[list(best)]
+        eig[k] = ev
+        det[k] = np.linalg.det(np.eye(p) + G)
+        prev = ev
+    return {"omega": w, "loci": eig, "det": det}
+
+
+def mimo_nyquist(L: object, var: str | sp.Symbol | None = None, *, feedback: object = None,
+                 method: str = "auto", use_flint: bool | None = None) -> MimoNyquist:
+    """The generalized Nyquist criterion for a multi-input multi-output loop (called by
+    :func:`symstab.nyquist` for such loops); see the module docstring."""
+    if method not in ("auto", "certified"):
+        raise InputError(f"unknown method {method!r}: use auto or certified", value=method)
+    x = sp.Symbol(str(var)) if var is not None else None
+    loop = as_transfer_matrix(L, x)
+    if loop.dt is not None:
+        raise InputError(f"a discrete-time loop (dt = {loop.dt}): the generalized Nyquist "
+                         "criterion here follows continuous loops; stability(...) decides "
+                         "the discrete closed loop", value=L)
+    if isinstance(loop, TransferFunction):  # pragma: no cover - read as 1×1 above
+        raise AssertionError
+    if isinstance(loop, StateSpace):
+        x = x or sp.Symbol("s")
+        size = (loop.shape[1], loop.shape[2])  # inputs, outputs
+    else:
+        x = loop.var
+        size = (loop.shape[1], loop.shape[0])
+    K = _feedback(feedback, size)
+    ol, cl = _polys(loop, K, x)
+    if cl.degree() < 1:
+        raise InputError("the closed-loop polynomial is a constant", value=L)
+    ol_p = poly_of([as_fraction(c) for c in ol.all_coeffs()], x)
+    cl_coeffs = [as_fraction(c) for c in cl.all_coeffs()]
+    cl_p = poly_of(cl_coeffs, x)
+    inertia_ol, _ = inertia_of_coefficients(ol_p.coeffs)
+    inertia_cl, simple = inertia_of_coefficients(cl_p.coeffs)
+    P = inertia_ol.right
+    open_axis = axis_frequencies(ol_p) if inertia_ol.imaginary else ()
+    samples = _loci(loop, K, x)
+    if inertia_cl.imaginary:
+        return MimoNyquist(loop, K, ol_p, cl_p, P, open_axis, None, inertia_cl.right,
+                           axis_frequencies(cl_p), verdict_from_inertia(inertia_cl, simple),
+                           None, samples)
+    cert = exact_count(cl_coeffs, use_flint, inertia_cl) if method == "auto" else \
+        polynomial_count(cl_coeffs, use_flint)
+    n = len(cl_coeffs) - 1
+    if (n - cert.quarters) % 2:  # pragma: no cover - the count of a real polynomial
+        raise PrecisionError("the closed-loop count is not an integer", value=cert.quarters)
+    Z = (n - cert.quarters) // 2
+    if Z != inertia_cl.right:
+        raise PrecisionError(f"the certified winding says Z = {Z}, the exact inertia "
+                             f"{inertia_cl.right}", value=Z)
+    verdict = Verdict.ASYMPTOTICALLY_STABLE if Z == 0 else Verdict.UNSTABLE
+    return MimoNyquist(loop, K, ol_p, cl_p, P, open_axis, P - Z, Z, (), verdict, cert, samples)
+
+
+def loop_at_a_time(L: object, channel: int, var: str | sp.Symbol | None = None
+                   ) -> TransferFunction:
+    """The loop seen at channel i with every other loop closed (unit negative
+    feedback): l_i = L_ii − L_{i,r} (I + L_{r,r})^{−1} L_{r,i}, exactly, as a
+    single-input single-output transfer function (for :func:`symstab.margins`)."""
+    x = sp.Symbol(str(var)) if var is not None else None
+    loop = as_transfer_matrix(L, x)
+    if isinstance(loop, StateSpace):
+        x = x or sp.Symbol("s")
+        M = loop.transfer_matrix(x)
+    else:
+        x = loop.var
+        M = sp.Matrix(loop.entries)
+    p, m = M.shape
+    if p != m:
+        raise InputError(f"loop-at-a-time margins need a square loop, got {p}×{m}", value=L)
+    if not isinstance(channel, int) or isinstance(channel, bool) or not 0 <= channel < p:
+        raise InputError(f"channel must be an integer 0 … {p - 1}, got {channel!r}",
+                         value=channel)
+    rest = [k for k in range(p) if k != channel]
+    li = M[channel, channel]
+    if rest:
+        Lrr = M.extract(rest, rest)
+        li -= (M.extract([channel], rest) * (sp.eye(len(rest)) + Lrr).inv() *
+               M.extract(rest, [channel]))[0]
+    num, den = sp.fraction(sp.cancel(sp.together(li)))
+    lead = sp.Poly(den, x).LC()
+    return TransferFunction(tuple(c / lead for c in sp.Poly(num, x).all_coeffs()),
+                            tuple(c / lead for c in sp.Poly(den, x).all_coeffs()), x)

@@ -1,0 +1,140 @@
+"""Multi-input multi-output loops: the generalized Nyquist criterion and loop-at-a-time
+margins.  Oracles: the SISO answers channel by channel for diagonal loops, the exact
+closed-loop inertia of a state-space realization (Sylvester's identity) against the
+transfer-matrix route (McMillan denominator), the certified engine against the exact
+count."""
+
+import numpy as np
+import pytest
+import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import symstab
+from symstab.errors import InputError
+
+s = sp.Symbol("s")
+
+
+@pytest.mark.parametrize("entries", [
+    ["4/(s+1)^3", "1/(s+2)"],
+    ["2/(s-1)", "1/(s^2 + s + 1)"],
+    ["10/((s+1)(s+2))", "3/(s - 2)", "1/(s+5)"],
+    ["0.5 (s - 1)/(s + 1)^2", "5/(s^2 + 0.2 s + 1)"],
+])
+def test_diagonal_loops_are_the_siso_answers(entries):
+    n = len(entries)
+    rows = "; ".join(", ".join(e if i == j else "0" for j in range(n)) for i, e in
+                     enumerate(entries))
+    r = symstab.nyquist(rows)
+    siso = [symstab.nyquist(e) for e in entries]
+    assert r.open_loop_right == sum(x.open_loop_right for x in siso)
+    assert r.closed_loop_right == sum(x.closed_loop_right for x in siso)
+    assert r.encirclements == sum(x.encirclements for x in siso)
+    assert (r.verdict is symstab.Verdict.ASYMPTOTICALLY_STABLE) == \
+        all(x.verdict is symstab.Verdict.ASYMPTOTICALLY_STABLE for x in siso)
+    for i in range(len(siso)):
+        m = symstab.margins(rows, channel=i)
+        assert m.gain_margins == pytest.approx(symstab.margins(entries[i]).gain_margins)
+
+
+def _minimal(A, B, C) -> bool:
+    n = A.rows
+    ctrb = sp.Matrix.hstack(*[A**k * B for k in range(n)])
+    obsv = sp.Matrix.vstack(*[C * A**k for k in range(n)])
+    return ctrb.rank() == n and obsv.rank() == n
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.integers(2, 3), st.integers(2, 3), st.data())
+def test_transfer_matrix_route_equals_state_space_route(n_states, size, data):
+    """Random integer (A, B, C, D), stable or not: Z of the state-space loop (exact
+    inertia of A − B(I + D)⁻¹C) = Z of its transfer matrix (McMillan denominator and
+    det(I + L)), and the certified engine agrees."""
+    n = n_states + size - 1
+    ints = st.integers(-3, 3)
+    A = sp.Matrix(n, n, data.draw(st.lists(ints, min_size=n * n, max_size=n * n)))
+    B = sp.Matrix(n, size, data.draw(st.lists(ints, min_size=n * size, max_size=n * size)))
+    C = sp.Matrix(size, n, data.draw(st.lists(ints, min_size=n * size, max_size=n * size)))
+    D = sp.zeros(size, size)
+    S = symstab.StateSpace(A, B, C, D)
+    try:
+        r_ss = symstab.nyquist(S)
+    except symstab.SymstabError:
+        return
+    if not _minimal(A, B, C):  # hidden modes: only the state-space route sees them
+        return
+    L = S.transfer_matrix(s)
+    r_tf = symstab.nyquist(L, "s")
+    assert r_tf.closed_loop_right == r_ss.closed_loop_right
+    assert r_tf.open_loop_right == r_ss.open_loop_right
+    if r_ss.encirclements is not None:
+        cert = symstab.nyquist(S, method="certified")
+        assert cert.closed_loop_right == r_ss.closed_loop_right
+        Acl = A - B * C
+        eig = np.linalg.eigvals(np.array(Acl, dtype=float))
+        if np.all(np.abs(eig.real) > 1e-6):
+            assert r_ss.closed_loop_right == int(np.sum(eig.real > 0))
+
+
+def test_readers_agree():
+    control = pytest.importorskip("control")
+    import sympy.physics.control as spc
+
+    rows = "1/(s+1), 2/(s+3); 1/(s+2), 1/(s-1)"
+    ref = symstab.nyquist(rows)
+    G = control.tf([[[1], [2]], [[1], [1]]], [[[1, 1], [1, 3]], [[1, 2], [1, -1]]])
+    T = spc.TransferFunctionMatrix([[spc.TransferFunction(1, s + 1, s),
+                                     spc.TransferFunction(2, s + 3, s)],
+                                    [spc.TransferFunction(1, s + 2, s),
+                                     spc.TransferFunction(1, s - 1, s)]])
+    nested = [["1/(s+1)", "2/(s+3)"], ["1/(s+2)", "1/(s-1)"]]
+    for loop in (G, T, nested, sp.Matrix([[1 / (s + 1), 2 / (s + 3)],
+                                          [1 / (s + 2), 1 / (s - 1)]])):
+        r = symstab.nyquist(loop)
+        assert (r.open_loop_right, r.closed_loop_right, r.encirclements) == \
+            (ref.open_loop_right, ref.closed_loop_right, ref.encirclements)
+
+
+def test_feedback_gain_matrix_and_known_case():
+    # L = [[1/(s-1), 0], [0, 1/(s+1)]] with K = 2I: s - 1 + 2 = s + 1, stable
+    r = symstab.nyquist("1/(s-1), 0; 0, 1/(s+1)", feedback=[[2, 0], [0, 2]])
+    assert (r.open_loop_right, r.encirclements, r.closed_loop_right) == (1, 1, 0)
+    assert r.verdict is symstab.Verdict.ASYMPTOTICALLY_STABLE
+    # a non-square 1×2 plant with a 2×1 controller
+    r = symstab.nyquist("1/(s+1), 1/(s+2)", feedback=[[1], [1]])
+    assert r.closed_loop_right == 0
+    text = str(r)
+    assert "generalized Nyquist" in text and r"\toprule" in r.to_latex()
+
+
+@pytest.mark.parametrize("call, match", [
+    (lambda: symstab.nyquist("1/(s+1), 1/(s+2)"), "not square"),
+    (lambda: symstab.nyquist("1/(s+1), 0; 0, 1/(s+2)", feedback=[[1, 0]]), "feedback must be"),
+    (lambda: symstab.nyquist("1/(s+1), 0; 0, 1/(s+2)", gain=2), "feedback=K"),
+    (lambda: symstab.nyquist("1/(s+1), 2; 1/(s+2)"), "same length"),
+    (lambda: symstab.nyquist("s^2/(s+1), 0; 0, 1"), "improper"),
+    (lambda: symstab.margins("1/(s+1), 0; 0, 1/(s+2)"), "channel="),
+    (lambda: symstab.margins("1/(s+1), 0; 0, 1/(s+2)", channel=2), "channel must be"),
+    (lambda: symstab.nyquist("1/(s+a), 0; 0, 1/(s+2)"), "symbols"),
+])
+def test_bad_input(call, match):
+    with pytest.raises(InputError, match=match):
+        call()
+
+
+def test_plot_and_cli(tmp_path, capsys):
+    r = symstab.nyquist("4/(s+1)^3, 0.5/(s+2); 0, 1/(s+3)")
+    ax = r.plot()
+    ax.figure.savefig(tmp_path / "loci.png")
+    assert (tmp_path / "loci.png").stat().st_size > 5000
+    from symstab.cli import main
+
+    assert main(["nyquist", "1/(s+1), 2/(s+3); 0, 1/(s+2)"]) == 0
+    assert "Z = P − N = 0" in capsys.readouterr().out
+
+
+def test_stability_of_a_transfer_matrix_is_its_poles():
+    L = symstab.TransferMatrix(sp.Matrix([[1 / (s + 1), 2 / (s + 3)], [0, 1 / (s - 2)]]), s)
+    assert symstab.stability(L) is symstab.Verdict.UNSTABLE
+    assert tuple(symstab.inertia(L)) == (2, 0, 1)
