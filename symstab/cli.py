@@ -206,6 +206,14 @@ def _run(args) -> None:
     _emit(result, args)
 
 
+def _dt(args):
+    """--dt H for a loop: the sample time, exact (a discrete loop in z)."""
+    if getattr(args, "dt", None) is None:
+        return None
+    _sense(args)
+    return parse_expr(args.dt).expr
+
+
 def _sense(args) -> str | None:
     """--dt H: a discrete-time system (the polynomial in z, Schur stability)."""
     dt = getattr(args, "dt", None)
@@ -224,12 +232,13 @@ def _frequency(args, at) -> None:
     elif args.command == "nyquist":
         if at:
             raise InputError("nyquist takes numeric open loops (no --at)", value=at)
-        result = loops.nyquist(args.input, args.var, gain=args.gain, delay=args.delay)
+        result = loops.nyquist(args.input, args.var, gain=args.gain, delay=args.delay,
+                               dt=_dt(args))
     elif args.command == "margins":
         if at:
             raise InputError("margins takes numeric open loops (no --at)", value=at)
         result = loops.margins(args.input, args.var, gain=args.gain, delay=args.delay,
-                                   digits=args.digits)
+                               digits=args.digits, dt=_dt(args))
     elif args.command == "delay":
         from . import delay, delay_roots
 
@@ -385,6 +394,7 @@ def build_parser() -> argparse.ArgumentParser:
                              help="draw f(i omega) instead of the finite spiral")
             cmd.add_argument("--plot", metavar="FILE", help="save the hodograph")
         if name in ("nyquist", "margins"):
+            cmd.add_argument("--dt", metavar="H", help="a discrete loop in z with sample time H")
             cmd.add_argument("--gain", default="1", help="loop gain K (exact)")
             cmd.add_argument("--delay", default="0", help="delay tau >= 0 (exact)")
         if name == "delay":

@@ -26,11 +26,12 @@ from .axis import (
     quasi_count,
     refined_roots,
 )
+from .discrete_loops import bilinear_loop, discrete_result
 from .errors import DegenerateError, InputError, PrecisionError
 from .exact.cauchy import inertia_of_coefficients
 from .limits import check_digits, check_magnitude
 from .mimo import loop_at_a_time, mimo_nyquist
-from .models import TransferFunction, as_fraction
+from .models import TransferFunction, as_fraction, sample_time
 from .numeric.argument import (
     argument_increment,
     axis_parts,
@@ -46,9 +47,21 @@ from .results_frequency import Margins, MimoNyquist, Nyquist
 __all__ = ["nyquist", "margins", "low_frequency_quarters"]
 
 
-def _loop(W, var, gain, delay):
-    """(tf, K, M, K·N, τ) of an open loop K·W·e^{−λτ}, exact (for nyquist and margins)."""
+def _loop(W, var, gain, delay, dt=None):
+    """(tf, K, M, K·N, τ) of an open loop K·W·e^{−λτ}, exact (for nyquist and margins);
+    with ``dt`` the loop is discrete (in z) with that sample time."""
     tf = as_transfer_function(W, var, delay=delay)
+    if dt is not None:
+        h = sample_time(coerce_number(dt)[0])
+        if h is None:
+            raise InputError("dt must be a positive sample time", value=dt)
+        if tf.dt is not None and tf.dt != h:
+            raise InputError(f"the loop has the sample time {tf.dt}, dt={dt} says otherwise",
+                             value=dt)
+        if tf.delay:
+            raise InputError("a delay on a discrete loop: multiply the loop by z^-d "
+                             "(d samples) instead", value=delay)
+        tf = TransferFunction(tf.num, tf.den, tf.var, sp.Integer(0), tf.floats_converted, h)
     K, _ = coerce_number(gain)
     if not K.is_Rational:
         raise InputError(f"gain must be a number, got {gain!r}", value=gain)
@@ -83,7 +96,7 @@ def _nyquist_samples(tf: TransferFunction, K, count: int = 1500) -> dict:
 
 def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
             delay: object = 0, method: str = "auto", use_flint: bool | None = None,
-            feedback: object = None) -> Nyquist | MimoNyquist:
+            feedback: object = None, dt: object = None) -> Nyquist | MimoNyquist:
     """Nyquist's criterion (P13) for K·W(λ)·e^{−λτ} in a unit negative-feedback loop.
 
     The closed loop is asymptotically stable iff the Nyquist plot encircles −1
@@ -118,6 +131,10 @@ def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
         python-control or sympy transfer matrix, a state-space model with several inputs
         or outputs): u = −K y with this K (default the identity), and the generalized
         Nyquist criterion (:func:`symstab.mimo.mimo_nyquist`).
+    dt : number, optional
+        A discrete loop in z with this sample time (a model with a sample time is
+        discrete by itself): the path is the unit circle z = e^{iωh}, ω ∈ [0, π/h], the
+        counts are outside the circle (:mod:`symstab.discrete_loops`).
 
     Returns
     -------
@@ -140,7 +157,10 @@ def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
         return mimo_nyquist(W, var, feedback=feedback, method=method, use_flint=use_flint)
     if method not in ("auto", "certified"):
         raise InputError(f"unknown method {method!r}: use auto or certified", value=method)
-    tf, K, M, KN, tau = _loop(W, var, gain, delay)
+    tf, K, M, KN, tau = _loop(W, var, gain, delay, dt)
+    if tf.dt is not None:
+        r = nyquist(bilinear_loop(tf), gain=K, method=method, use_flint=use_flint)
+        return discrete_result(r, tf, K)
     x = tf.var
     hidden = _hidden_modes(tf)
     den = poly_of(M, x)
@@ -289,7 +309,7 @@ def low_frequency_quarters(num: list[Fraction], den: list[Fraction]) -> int:
 
 def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
             delay: object = 0, digits: int = 15, use_flint: bool | None = None,
-            channel: int | None = None) -> Margins:
+            channel: int | None = None, dt: object = None) -> Margins:
     """Gain, phase and delay margins of K·W(λ)·e^{−λτ}, every crossover, unwrapped phase.
 
     Parameters
@@ -308,6 +328,10 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
         For a multi-input multi-output loop: the loop-at-a-time margins of this channel
         (0-based), the loop broken there with every other loop closed
         (:func:`symstab.mimo.loop_at_a_time`).
+    dt : number, optional
+        A discrete loop in z with this sample time: crossovers in rad/s on
+        ω ∈ (0, π/h), exact through the bilinear map; the delay margin in seconds
+        (``delay_margin``) and in samples (``delay_margin_samples``).
 
     Returns
     -------
@@ -334,9 +358,12 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
             raise InputError("a multi-input multi-output loop: give channel=i for the "
                              "loop-at-a-time margins of channel i", value=W)
         W, var = loop_at_a_time(W, channel, var), None
-    tf, K, M, KN, tau = _loop(W, var, gain, delay)
+    tf, K, M, KN, tau = _loop(W, var, gain, delay, dt)
     if K == 0:
         raise InputError(f"gain must be a non-zero number, got {gain!r}", value=gain)
+    if tf.dt is not None:
+        m = margins(bilinear_loop(tf), gain=K, digits=digits, use_flint=use_flint)
+        return discrete_result(m, tf, K)
     ctx = mpmath.mp.clone()
     ctx.dps = digits + 25
     mu, mv = (qpoly(c) for c in axis_parts(M))

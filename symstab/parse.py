@@ -299,9 +299,15 @@ def as_transfer_function(W: object, var: str | sp.Symbol | None = None, *,
     if is_model(W):
         model = read_model(W, x if var is not None else None)
         if model.dt is not None:
-            raise InputError("a discrete-time loop (sample time dt = "
-                             f"{model.dt}): nyquist and margins follow continuous loops; "
-                             "stability(...) decides the discrete system", value=W)
+            if extra:
+                raise InputError("a delay on a discrete loop: multiply the loop by z^-d "
+                                 "(d samples) instead", value=delay)
+            if isinstance(model, StateSpace):
+                model = siso_transfer_function(model, sp.Symbol("z"))
+                return TransferFunction(model.num, model.den, model.var, sp.Integer(0),
+                                        model.floats_converted, W.dt if hasattr(W, "dt")
+                                        else read_model(W).dt)
+            return model
         if isinstance(model, StateSpace):
             model = siso_transfer_function(model, x)
         num, den = list(model.num), list(model.den)

@@ -300,8 +300,18 @@ class Margins(Rendered):
     phase_crossover_roots: tuple = field(default=(), repr=False, compare=False,
                                          metadata={"json": False})
     digits: int = 15
+    #: the sample time of a discrete loop (None: continuous); frequencies in rad/s
+    dt: sp.Expr | None = None
     _json_views = ("wrapped_phase_margins", "phase_margin", "gain_margin",
-                   "exact_gain_crossovers", "exact_phase_crossovers")
+                   "exact_gain_crossovers", "exact_phase_crossovers", "delay_margin_samples")
+
+    @property
+    def delay_margin_samples(self) -> float | None:
+        """A discrete loop's delay margin in sample periods (MATLAB's convention for
+        discrete systems); None for a continuous loop or without a delay margin."""
+        if self.dt is None or self.delay_margin is None:
+            return None
+        return self.delay_margin / float(self.dt)
 
     @property
     def exact_gain_crossovers(self) -> tuple[sp.Expr, ...]:

@@ -162,8 +162,8 @@ def test_nyquist_and_margins_read_models():
     assert symstab.nyquist(loop).verdict is symstab.nyquist("4/(s+1)^3").verdict
     m = symstab.margins(control.ss(*control.ssdata(loop)))
     assert m.gain_margins[0] == pytest.approx(2.0)
-    with pytest.raises(InputError, match="discrete-time loop"):
-        symstab.nyquist(control.tf([1], [1, 0.5], 0.1))
+    d = symstab.nyquist(control.tf([0.25], [1, 0.5], 0.1))  # discrete: z + 3/4, stable
+    assert d.verdict is symstab.Verdict.ASYMPTOTICALLY_STABLE and d.open_loop.dt is not None
 
 
 def test_parameters_in_a_state_space_model():

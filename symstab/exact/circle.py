@@ -26,7 +26,8 @@ __all__ = ["cayley", "circle_inertia", "circle_verdict", "unit_circle_factor",
            "matrix_circle_verdict"]
 
 
-def cayley(p: Polynomial, var: sp.Symbol | None = None) -> Polynomial:
+def cayley(p: Polynomial, var: sp.Symbol | None = None, degree: int | None = None
+           ) -> Polynomial:
     """q(w) = (1 − w)^n p((1 + w)/(1 − w)) (exact, parameters kept), full degree n with
     a zero leading coefficient trimmed only when it is identically zero.
 
@@ -35,10 +36,13 @@ def cayley(p: Polynomial, var: sp.Symbol | None = None) -> Polynomial:
     (3/2, 1/2)
     """
     w = var or sp.Symbol("w")
-    n = p.degree
+    n = p.degree if degree is None else degree  # as a polynomial of formal degree n
+    if n < p.degree:
+        raise ValueError("degree below the polynomial's")  # pragma: no cover
     one_plus, one_minus = sp.Poly(1 + w, w), sp.Poly(1 - w, w)
     total = [sp.Integer(0)] * (n + 1)  # highest degree first
-    for k, a in enumerate(p.coeffs):  # a is the coefficient of z^(n − k)
+    coeffs_z = [sp.Integer(0)] * (n - p.degree) + list(p.coeffs)
+    for k, a in enumerate(coeffs_z):  # a is the coefficient of z^(n − k)
         basis = (one_plus ** (n - k) * one_minus ** k).all_coeffs()
         basis = [0] * (n + 1 - len(basis)) + basis
         total = [t + a * b for t, b in zip(total, basis, strict=True)]

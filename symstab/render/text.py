@@ -225,21 +225,27 @@ def _loop(r) -> str:
 
 
 def _nyquist(r) -> str:
-    out = [f"Nyquist criterion for the loop {_loop(r)} (unit negative feedback)",
-           f"open-loop poles in the right half-plane: k = {r.open_loop_right}"]
+    dt = getattr(r.open_loop, "dt", None)
+    region = "outside the unit circle" if dt is not None else "in the right half-plane"
+    boundary = "unit circle" if dt is not None else "axis"
+    head = f"Nyquist criterion for the loop {_loop(r)} (unit negative feedback)"
+    if dt is not None:
+        head += f", discrete with sample time h = {float(dt):.12g}: z = e^(iωh), ω in [0, π/h]"
+    out = [head, f"open-loop poles {region}: k = {r.open_loop_right}"]
     if r.open_loop_axis:
-        out.append("open-loop poles on the axis at omega = "
+        out.append(f"open-loop poles on the {boundary} at omega = "
                    + ", ".join(_s(w) for w in r.open_loop_axis)
-                   + ": passed by semicircles to the right (counted as left)")
+                   + (": passed on the outside (counted inside)" if dt is not None else
+                      ": passed by semicircles to the right (counted as left)"))
     if r.closed_loop_axis:
-        out.append("closed-loop roots on the axis at omega = "
+        out.append(f"closed-loop roots on the {boundary} at omega = "
                    + ", ".join(_s(w) for w in r.closed_loop_axis)
                    + ": the plot passes through -1")
     else:
         out.append(f"counter-clockwise encirclements of -1: {r.encirclements}"
                    f" (needed for stability: {r.open_loop_right})")
     if r.closed_loop_right is not None:
-        out.append(f"closed-loop roots in the right half-plane: Z = {r.closed_loop_right}")
+        out.append(f"closed-loop roots {region}: Z = {r.closed_loop_right}")
     if r.hidden_modes is not None:
         h = r.hidden_inertia
         out.append(f"numerator and denominator share the factor {_s(r.hidden_modes)} (not "
@@ -275,7 +281,10 @@ def _mimo_nyquist(r) -> str:
 
 
 def _margins(m) -> str:
-    out = [f"margins of the loop {_loop(m)}"]
+    dt = getattr(m, "dt", None)
+    out = [f"margins of the loop {_loop(m)}" + (
+        f", discrete with sample time h = {float(dt):.12g} (frequencies in rad/s, up to π/h)"
+        if dt is not None else "")]
     rows = [["gain crossover", f"{w:.{m.digits}g}",
              f"phase margin {pm:.6f} deg (unwrapped; {pw:.6f} wrapped)"]
             for w, pm, pw in zip(m.gain_crossovers, m.phase_margins, m.wrapped_phase_margins,
@@ -287,8 +296,13 @@ def _margins(m) -> str:
         out.append(table(["", "omega", ""], rows))
     else:
         out.append("no gain or phase crossover")
-    out.append(f"delay margin: {m.delay_margin}" if m.stable else
-               "closed loop not asymptotically stable: no delay margin")
+    if not m.stable:
+        out.append("closed loop not asymptotically stable: no delay margin")
+    elif dt is not None:
+        out.append(f"delay margin: {m.delay_margin:.10g} s = {m.delay_margin_samples:.10g} "
+                   "samples")
+    else:
+        out.append(f"delay margin: {m.delay_margin}")
     return "\n".join(out)
 
 
