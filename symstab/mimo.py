@@ -13,6 +13,7 @@ characteristic loci — the eigenvalues of L(iω)K — are the picture.
 
 from __future__ import annotations
 
+from functools import partial
 from itertools import permutations
 
 import numpy as np
@@ -145,7 +146,7 @@ def mimo_nyquist(L: object, var: str | sp.Symbol | None = None, *, feedback: obj
     inertia_cl, simple = inertia_of_coefficients(cl_p.coeffs)
     P = inertia_ol.right
     open_axis = axis_frequencies(ol_p) if inertia_ol.imaginary else ()
-    samples = _loci(loop, K, x)
+    samples = partial(_loci, loop, K, x)
     if inertia_cl.imaginary:
         return MimoNyquist(loop, K, ol_p, cl_p, P, open_axis, None, inertia_cl.right,
                            axis_frequencies(cl_p), verdict_from_inertia(inertia_cl, simple),

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any
 
 import sympy as sp
@@ -392,7 +393,13 @@ class MimoNyquist(Rendered):
     closed_loop_axis: tuple[sp.Expr, ...]
     verdict: Verdict
     certificate: ArgumentCertificate | None = None
-    samples: dict = field(default_factory=dict, compare=False, metadata={"json": False})
+    sampler: Any = field(default=None, repr=False, compare=False, metadata={"json": False})
+
+    @cached_property
+    def samples(self) -> dict:
+        """ω, the characteristic loci and det(I + L(iω)K), computed when first read (for
+        the figure; the verdict never needs them)."""
+        return self.sampler() if self.sampler is not None else {}
 
     def plot(self, ax=None, **kwargs):
         """The characteristic loci (eigenvalues of L(iω)K, ω ≥ 0 and its mirror) with

@@ -15,40 +15,43 @@ from __future__ import annotations
 from itertools import combinations
 
 import sympy as sp
+from sympy.polys.matrices import DomainMatrix
 
 from ..errors import DegenerateError
 
 __all__ = ["pole_polynomial", "closed_loop_polynomial", "closed_loop_matrix"]
 
 
-def _denominator(e: sp.Expr, x: sp.Symbol) -> sp.Poly:
-    return sp.Poly(sp.fraction(sp.cancel(sp.together(e)))[1], x)
+def _field_matrix(L: sp.Matrix, x: sp.Symbol) -> tuple[DomainMatrix, object]:
+    """L over the field QQ(x) (sparse fraction arithmetic, cancelled by gcds: no sympy
+    expression per operation)."""
+    K = sp.QQ.frac_field(x)
+    return DomainMatrix.from_list_sympy(*L.shape, L.tolist()).convert_to(K), K
 
 
 def pole_polynomial(L: sp.Matrix, x: sp.Symbol) -> sp.Poly:
     """The least common denominator of every minor of L (monic, exact)."""
-    p, m = L.shape
-    acc = sp.Poly(1, x, domain=sp.QQ)
+    M, K = _field_matrix(L, x)
+    p, m = M.shape
+    acc = K.field.ring.one
     for k in range(1, min(p, m) + 1):
         for rows in combinations(range(p), k):
             for cols in combinations(range(m), k):
-                minor = L.extract(list(rows), list(cols)).det(method="berkowitz") \
-                    if k > 1 else L[rows[0], cols[0]]
-                acc = acc.lcm(_denominator(minor, x).set_domain(sp.QQ))
-    return acc.monic()
+                acc = acc.lcm(M.extract(list(rows), list(cols)).det().denom)
+    return sp.Poly(acc.monic().as_expr(), x, domain=sp.QQ)
 
 
 def closed_loop_polynomial(L: sp.Matrix, K: sp.Matrix, x: sp.Symbol,
                            poles: sp.Poly) -> sp.Poly:
     """φ_L · det(I + L K) as a polynomial (exact)."""
-    n = L.rows
-    d = (sp.eye(n) + L * K).det(method="berkowitz")
-    num, den = sp.fraction(sp.cancel(sp.together(d * poles.as_expr())))
-    q, r = sp.div(sp.Poly(num, x, domain=sp.QQ), sp.Poly(den, x, domain=sp.QQ))
-    if not r.is_zero or q.is_zero:
-        raise DegenerateError("det(I + L K) vanishes identically: the loop is not well "
-                              "posed", value=L)
-    return q
+    M, F = _field_matrix(L, x)
+    G = M * DomainMatrix.from_list_sympy(*K.shape, K.tolist()).convert_to(F)
+    d = (DomainMatrix.eye(G.shape[0], F) + G).det() * F.from_sympy(poles.as_expr())
+    num, den = d.numer.as_expr(), d.denom.as_expr()
+    if sp.Poly(den, x).degree() > 0 or num == 0:
+        raise DegenerateError("det(I + L K) vanishes identically, or the pole polynomial "
+                              "does not clear it: the loop is not well posed", value=L)
+    return sp.Poly(num / den, x, domain=sp.QQ)
 
 
 def closed_loop_matrix(A, B, C, D, K) -> tuple[sp.Matrix, sp.Expr]:
