@@ -238,7 +238,7 @@ def _frequency(args, at) -> None:
         if at:
             raise InputError("margins takes numeric open loops (no --at)", value=at)
         result = loops.margins(args.input, args.var, gain=args.gain, delay=args.delay,
-                               digits=args.digits, dt=_dt(args))
+                               digits=args.digits, dt=_dt(args), channel=args.channel)
     elif args.command == "delay":
         from . import delay, delay_roots
 
@@ -412,6 +412,8 @@ def build_parser() -> argparse.ArgumentParser:
             cmd.add_argument("--plot", metavar="FILE", help="save a figure")
         if name == "margins":
             cmd.add_argument("--digits", type=int, default=15, help="digits of crossovers")
+            cmd.add_argument("--channel", type=int, metavar="I",
+                             help="loop-at-a-time margins of channel I of a MIMO loop")
     for name, text in (("floquet", "Floquet multipliers of a periodic system (P10)"),
                        ("margin", "stability margin / instability measure (P12)"),
                        ("chart", "a stability chart over two parameters")):
