@@ -81,8 +81,9 @@ def discrete(quick: bool) -> None:
     for p in polys:
         exact = symstab.inertia(p, "z", sense="discrete").inside
         wrong += int(np.sum(np.abs(np.roots(p)) < 1)) != exact
-    line = (f"Schur counts, degree 40, {len(polys)} polynomials: symstab {1e3 * t_s / len(polys):.1f}"
-            f" ms each (exact), numpy roots {1e3 * t_n / len(polys):.2f} ms each "
+    k = len(polys)
+    line = (f"Schur counts, degree 40, {k} polynomials: symstab {1e3 * t_s / k:.1f}"
+            f" ms each (exact), numpy roots {1e3 * t_n / k:.2f} ms each "
             f"(disagrees on {wrong})")
     try:
         import flint
