@@ -13,19 +13,29 @@ characteristic loci — the eigenvalues of L(iω)K — are the picture.
 
 from __future__ import annotations
 
+import math
 from functools import partial
-from itertools import permutations
+from itertools import combinations, permutations
 
 import numpy as np
 import sympy as sp
 
-from .axis import axis_frequencies, exact_count, poly_of, polynomial_count
+from .axis import (
+    axis_frequencies,
+    certified_right,
+    exact_count,
+    poly_of,
+    polynomial_count,
+    quasi_count,
+    quasi_fractions,
+)
 from .errors import InputError, PrecisionError
 from .exact.cauchy import inertia_of_coefficients
 from .exact.charpoly import charpoly_coefficients
 from .exact.transfer import closed_loop_matrix, closed_loop_polynomial, pole_polynomial
 from .models import StateSpace, TransferFunction, as_fraction
 from .numbers import exact_matrix
+from .parse import as_quasi_polynomial
 from .readers import as_transfer_matrix
 from .results import Verdict, verdict_from_inertia
 from .results_frequency import MimoNyquist
@@ -48,6 +58,44 @@ def _feedback(K, size: tuple[int, int]) -> sp.Matrix:
     if M.free_symbols:
         raise InputError("feedback must be numeric", value=K)
     return M
+
+
+_Z = sp.Dummy("z")
+
+
+def _groups(expr: sp.Expr, x: sp.Symbol) -> dict[int, sp.Expr]:
+    """A rational function of x and Z = e^{−hx} (Z only in numerators) grouped by the
+    power of Z: {k: coefficient, a rational function of x}, each in lowest terms."""
+    num, den = sp.fraction(sp.together(expr))
+    out = {}
+    for (k,), c in sp.Poly(sp.expand(num), _Z).terms():
+        out[k] = sp.cancel(c / den)
+    return out
+
+
+def _delayed_loop(loop, K: sp.Matrix, x: sp.Symbol):
+    """(φ_ol, the closed-loop quasi-polynomial φ_ol·det(I + L K)) of a loop with channel
+    delays, all multiples of h (their gcd): e^{−τx} = Z^{τ/h}.  φ_ol is the lcm of the
+    denominators of every minor's terms grouped by delay (differently delayed terms never
+    cancel)."""
+    taus = [sp.Rational(t) for t in loop.delays if t != 0]
+    h = sp.Rational(math.gcd(*(t.p for t in taus)), math.lcm(*(t.q for t in taus)))
+    L = sp.Matrix(loop.entries).multiply_elementwise(
+        sp.Matrix(loop.delays).applyfunc(lambda t: _Z ** int(t / h)))
+    p, m = L.shape
+    acc = sp.Poly(1, x, domain=sp.QQ)
+    for k in range(1, min(p, m) + 1):
+        for rows in combinations(range(p), k):
+            for cols in combinations(range(m), k):
+                minor = L.extract(list(rows), list(cols)).det(method="berkowitz")
+                for r in _groups(minor, x).values():
+                    acc = acc.lcm(sp.Poly(sp.fraction(r)[1], x, domain=sp.QQ))
+    acc = acc.monic()
+    d = (sp.eye(p) + L * K).det(method="berkowitz")
+    total = sp.Integer(0)
+    for k, r in _groups(d * acc.as_expr(), x).items():
+        total += sp.cancel(r) * sp.exp(-k * h * x)
+    return acc, as_quasi_polynomial(total, x)
 
 
 def _polys(loop, K: sp.Matrix, x: sp.Symbol) -> tuple[sp.Poly, sp.Poly]:
@@ -78,7 +126,11 @@ def _loci(loop, K: sp.Matrix, x: sp.Symbol, count: int = 600) -> dict:
         def L_at(w):
             return C @ np.linalg.solve(1j * w * np.eye(n) - A, B) + D
     else:
-        f = sp.lambdify(x, sp.Matrix(loop.entries), "numpy")
+        entries = sp.Matrix(loop.entries)
+        if getattr(loop, "delays", None) is not None:
+            entries = entries.multiply_elementwise(
+                sp.Matrix(loop.delays).applyfunc(lambda t: sp.exp(-t * x)))
+        f = sp.lambdify(x, entries, "numpy")
         den = pole_polynomial(sp.Matrix(loop.entries), x)
         poles = np.roots([float(c) for c in den.all_coeffs()]) if den.degree() > 0 else \
             np.array([])
@@ -136,6 +188,8 @@ def mimo_nyquist(L: object, var: str | sp.Symbol | None = None, *, feedback: obj
         x = loop.var
         size = (loop.shape[1], loop.shape[0])
     K = _feedback(feedback, size)
+    if getattr(loop, "delays", None) is not None:
+        return _delayed_nyquist(loop, K, x)
     ol, cl = _polys(loop, K, x)
     if cl.degree() < 1:
         raise InputError("the closed-loop polynomial is a constant", value=L)
@@ -162,6 +216,24 @@ def mimo_nyquist(L: object, var: str | sp.Symbol | None = None, *, feedback: obj
                              f"{inertia_cl.right}", value=Z)
     verdict = Verdict.ASYMPTOTICALLY_STABLE if Z == 0 else Verdict.UNSTABLE
     return MimoNyquist(loop, K, ol_p, cl_p, P, open_axis, P - Z, Z, (), verdict, cert, samples)
+
+
+def _delayed_nyquist(loop, K: sp.Matrix, x: sp.Symbol) -> MimoNyquist:
+    """The criterion with delays on the channels: Z by the certified count of the
+    closed-loop quasi-polynomial (engine on [0, Ω] and the exact tail)."""
+    ol, q = _delayed_loop(loop, K, x)
+    ol_p = poly_of([as_fraction(c) for c in ol.all_coeffs()], x)
+    inertia_ol, _ = inertia_of_coefficients(ol_p.coeffs)
+    P = inertia_ol.right
+    open_axis = axis_frequencies(ol_p) if inertia_ol.imaginary else ()
+    P0, delayed = quasi_fractions(q)
+    if sum(c[-1] for c, _ in delayed) + P0[-1] == 0:
+        raise PrecisionError("the closed loop has the root λ = 0", value=q)
+    cert, _ = quasi_count(P0, delayed, None)
+    Z = certified_right(cert, len(P0) - 1, q)
+    verdict = Verdict.ASYMPTOTICALLY_STABLE if Z == 0 else Verdict.UNSTABLE
+    sampler = partial(_loci, loop, K, x)
+    return MimoNyquist(loop, K, ol_p, q, P, open_axis, P - Z, Z, (), verdict, cert, sampler)
 
 
 def loop_at_a_time(L: object, channel: int, var: str | sp.Symbol | None = None

@@ -253,8 +253,17 @@ class TransferMatrix:
     var: sp.Symbol
     floats_converted: bool = False
     dt: sp.Rational | None = None
+    #: τ_ij ≥ 0: channel (i, j) is entries[i, j]·e^{−λτ_ij} (None: no delays)
+    delays: sp.ImmutableMatrix | None = None
 
     def __post_init__(self) -> None:
+        if self.delays is not None:
+            D = sp.ImmutableMatrix(self.delays)
+            if D.shape != self.entries.shape or any(
+                    not (exact_entry(t, "delay").is_Rational and t >= 0) for t in D):
+                raise InputError("delays must be a matrix of the entries' shape with exact "
+                                 "delays >= 0", value=self.delays)
+            object.__setattr__(self, "delays", None if all(t == 0 for t in D) else D)
         if not isinstance(self.entries, sp.MatrixBase) or 0 in self.entries.shape:
             raise InputError(f"entries must be a non-empty sympy Matrix: {_HOW}",
                              value=self.entries)

@@ -260,7 +260,6 @@ def as_transfer_matrix(obj: object, var: sp.Symbol | None = None):
                     from_sympy(cell)
                 entries.append(e)
                 floats |= f
-    M = sp.Matrix(len(rows), len(rows[0]), entries)
     symbols = set().union(*(e.free_symbols for e in entries)) if entries else set()
     if var is not None:
         x = var
@@ -271,4 +270,26 @@ def as_transfer_matrix(obj: object, var: sp.Symbol | None = None):
     else:
         raise InputError(f"the transfer matrix has the symbols {sorted(map(str, symbols))}: "
                          "name the variable with var=", value=obj)
-    return TransferMatrix(M, x, floats)
+    parts = [_delayed(e, x) for e in entries]
+    n, m = len(rows), len(rows[0])
+    return TransferMatrix(sp.Matrix(n, m, [r for r, _ in parts]), x, floats,
+                          delays=sp.Matrix(n, m, [t for _, t in parts]))
+
+
+def _delayed(e: sp.Expr, x: sp.Symbol) -> tuple[sp.Expr, sp.Expr]:
+    """An entry r(x)·e^{−τx} as (r, τ): one exact delay τ ≥ 0 per channel."""
+    exps = [a for a in e.atoms(sp.exp) if a.has(x)]
+    if not exps:
+        return e, sp.Integer(0)
+    tau = sp.Integer(0)
+    for a in exps:
+        arg = sp.expand(a.args[0])
+        c = arg.coeff(x)
+        if sp.expand(arg - c * x) != 0 or not c.is_Rational or c > 0:
+            raise InputError(f"a channel delay is a factor exp(-tau {x}) with tau >= 0, got "
+                             f"{a}", value=e)
+        tau += -c
+    r = sp.cancel(sp.powsimp(e * sp.exp(tau * x)))
+    if r.has(sp.exp):
+        raise InputError(f"one delay factor per channel: {e}", value=e)
+    return r, tau

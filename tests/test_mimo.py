@@ -138,3 +138,34 @@ def test_stability_of_a_transfer_matrix_is_its_poles():
     L = symstab.TransferMatrix(sp.Matrix([[1 / (s + 1), 2 / (s + 3)], [0, 1 / (s - 2)]]), s)
     assert symstab.stability(L) is symstab.Verdict.UNSTABLE
     assert tuple(symstab.inertia(L)) == (2, 0, 1)
+
+
+@pytest.mark.parametrize("entries", [
+    ["2 exp(-0.5 s)/(s+1)", "1/(s+3)"],
+    ["2 exp(-2 s)/(s+1)", "exp(-0.2 s)/(s^2 + s + 1)"],
+    ["0.5 exp(-s)/(s-0.2)", "1/(s+2)"],
+])
+def test_delayed_diagonal_loops_are_the_siso_answers(entries):
+    rows = f"{entries[0]}, 0; 0, {entries[1]}"
+    r = symstab.nyquist(rows)
+    siso = [symstab.nyquist(e) for e in entries]
+    assert r.closed_loop_right == sum(x.closed_loop_right for x in siso)
+    assert r.open_loop_right == sum(x.open_loop_right for x in siso)
+    assert r.certificate is not None and not r.certificate.exact
+
+
+def test_coupled_delayed_loop_against_the_hand_made_quasi_polynomial():
+    """L = [[1/(s+1), 0.5 e^{-s}/(s+2)], [0.3 e^{-2s}/(s+1), 2 e^{-0.3 s}/(s+3)]]:
+    (s+1)(s+2)(s+3)·det(I + L) written out by hand, counted by mikhailov."""
+    r = symstab.nyquist("1/(s+1), 0.5 exp(-s)/(s+2); 0.3 exp(-2 s)/(s+1), "
+                        "2 exp(-0.3 s)/(s+3)")
+    hand = ("(s+1)(s+2)(s+3) + (s+2)(s+3) + 2 (s+1)(s+2) exp(-0.3 s) + 2 (s+2) exp(-0.3 s)"
+            " - 0.15 (s+3) exp(-3 s)")
+    assert r.closed_loop_right == symstab.mikhailov(hand, "s").right
+    assert r.open_loop_poles.degree == 3
+    for k in (4, 8):  # a larger gain on the delayed channel destabilises
+        g = symstab.nyquist(f"1/(s+1), 0.5 exp(-s)/(s+2); 0.3 exp(-2 s)/(s+1), "
+                            f"{k} exp(-0.3 s)/(s+3)")
+        assert g.closed_loop_right == symstab.mikhailov(
+            f"(s+1)(s+2)(s+3) + (s+2)(s+3) + {k} (s+1)(s+2) exp(-0.3 s) + {k} (s+2) "
+            "exp(-0.3 s) - 0.15 (s+3) exp(-3 s)", "s").right
