@@ -69,3 +69,23 @@ def test_models_and_refusals():
     with pytest.raises(InputError, match="continuous-time system"):
         symstab.jury(symstab.StateSpace([[0, 1], [-0.5, 1]], [[0], [1]], [[1, 0]], [[0]]))
     assert symstab.jury([[0.5, 1], [0, 0.25]]).verdict is symstab.Verdict.ASYMPTOTICALLY_STABLE
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.integers(-9, 9), min_size=2, max_size=16).filter(lambda c: c[0] != 0))
+def test_table_counts_agree_with_the_paper_p10_argument_principle(coeffs):
+    """The certified argument principle on |z| = 1 (the paper's P10 engine) counts the
+    same roots inside as the exact table."""
+    from fractions import Fraction
+
+    from symstab.errors import PrecisionError
+    from symstab.numeric.argument import disc_count
+
+    t = symstab.jury(coeffs, "z")
+    if t.inertia.on:
+        return
+    try:
+        inside, _ = disc_count([Fraction(c) for c in coeffs])
+    except PrecisionError:  # a root within rounding of the circle: the engine declines
+        return
+    assert inside == t.inertia.inside
