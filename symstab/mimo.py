@@ -261,7 +261,11 @@ def loop_at_a_time(L: object, channel: int, var: str | sp.Symbol | None = None
         Lrr = M.extract(rest, rest)
         li -= (M.extract([channel], rest) * (sp.eye(len(rest)) + Lrr).inv() *
                M.extract(rest, [channel]))[0]
+    if getattr(loop, "delays", None) is not None:
+        raise InputError("loop-at-a-time margins of a loop with channel delays are not "
+                         "followed; nyquist(...) gives its certified verdict", value=L)
     num, den = sp.fraction(sp.cancel(sp.together(li)))
     lead = sp.Poly(den, x).LC()
     return TransferFunction(tuple(c / lead for c in sp.Poly(num, x).all_coeffs()),
-                            tuple(c / lead for c in sp.Poly(den, x).all_coeffs()), x)
+                            tuple(c / lead for c in sp.Poly(den, x).all_coeffs()), x,
+                            dt=loop.dt)

@@ -169,3 +169,15 @@ def test_coupled_delayed_loop_against_the_hand_made_quasi_polynomial():
         assert g.closed_loop_right == symstab.mikhailov(
             f"(s+1)(s+2)(s+3) + (s+2)(s+3) + {k} (s+1)(s+2) exp(-0.3 s) + {k} (s+2) "
             "exp(-0.3 s) - 0.15 (s+3) exp(-3 s)", "s").right
+
+
+def test_discrete_mimo_margins_per_channel_and_refusals():
+    control = pytest.importorskip("control")
+    G = control.tf([[[0.5], [0]], [[0], [0.2]]], [[[1, -0.5], [1]], [[1], [1, -1]]], 0.1)
+    m = symstab.margins(G, channel=1)
+    ref = symstab.margins(control.tf([0.2], [1, -1], 0.1))
+    assert m.dt is not None and m.phase_margin == pytest.approx(ref.phase_margin)
+    with pytest.raises(InputError, match="discrete-time loop"):
+        symstab.nyquist(G)
+    with pytest.raises(InputError, match="channel delays"):
+        symstab.margins("exp(-s)/(s+1), 0; 0, 1/(s+2)", channel=0)
