@@ -135,12 +135,23 @@ class Rendered:
             return latex.render(self)
 
     def _repr_latex_(self) -> str | None:
-        from .render import exact_digits, latex
+        """Display math that MathJax renders (an ``array``, no booktabs)."""
+        from .render import exact_digits, notebook
 
         try:
             with exact_digits():
-                return latex.render_inline(self)
+                return notebook.notebook_latex(self)
         except SymstabError:  # a name LaTeX cannot typeset: the notebook shows the text
+            return None
+
+    def _repr_html_(self) -> str | None:
+        """An HTML table (math as MathJax ``\\( … \\)``) with the text folded below."""
+        from .render import exact_digits, notebook
+
+        try:
+            with exact_digits():
+                return notebook.notebook_html(self)
+        except SymstabError:
             return None
 
     def __str__(self) -> str:

@@ -1,0 +1,129 @@
+"""Notebook display: every result's ``_repr_latex_`` goes through a real MathJax
+(mathjax-full under node: .ci/run installs it and sets SYMSTAB_MATHJAX) without an
+error, and every ``_repr_html_`` is well-formed HTML with its table."""
+
+import json
+import os
+import shutil
+import subprocess
+from html.parser import HTMLParser
+from pathlib import Path
+
+import pytest
+
+import symstab
+from symstab.render import RENDERERS
+
+HERE = Path(__file__).parent
+
+
+def every_result():
+    """One result (or more) of every kind that has a renderer."""
+    out = [
+        symstab.routh("s^5 + 2s^4 + 2s^3 + 4s^2 + 11s + 10"),
+        symstab.routh("s^3 + 3s^2 + 2s + K", var="s"),
+        symstab.hurwitz("a3 s^3 + a2 s^2 + a1 s + a0", var="s"),
+        symstab.conditions("s^4 + a s^3 + b s^2 + s + 1", var="s"),
+        symstab.conditions("z^2 + a z + b", var="z", sense="discrete"),
+        symstab.region("s^3 + a s^2 + b s + 1", "s", ("a", "b"), bounds=((-1, 4), (-1, 4))),
+        symstab.mikhailov("s^3 + 3s^2 + 3s + 1"),
+        symstab.mikhailov("s^2 + s + 1", method="ode"),
+        symstab.mikhailov("s^2 + s + 1").certificate,
+        symstab.interlacing("s^4 + 10s^3 + 35s^2 + 50s + 24"),
+        symstab.nyquist("2 exp(-10 s)/(s + 1)"),
+        symstab.nyquist("(s + 0.5)/((s^2 + 1)(s + 2))"),
+        symstab.nyquist("1/(s+1), 2/(s+3); 0, 1/(s+2)"),
+        symstab.margins("4 exp(-5 s)/(s + 1)^3"),
+        symstab.margins("0.2/(z - 1)", dt=0.1),
+        symstab.delay_intervals("s^2 + 0.5 s + 1 + 0.6 exp(-s tau)", "tau", "s", tau_max=14),
+        symstab.delay_region("s^2 + s + 2 + exp(-s tau1) + exp(-s tau2)", var="s",
+                             bounds=((0, 6), (0, 6)), resolution=60),
+        symstab.roots("s + exp(-s)", count=2, dps=15),
+        symstab.jury("z^3 - 1.2 z^2 + 0.5 z - 0.1"),
+        symstab.jury("z^2 + a z + b", "z"),
+        symstab.floquet("s^2 + 0.2 s + 2 - 0.4 cos(2t)", "t", "pi"),
+        symstab.stability_margin("s^2 + 3s + 2", sense="continuous"),
+        symstab.periodic_delay("s + exp(-s tau)", "1.2", order=2, var="s"),
+        symstab.chart(symstab.charts.criterion("s^2 + a s + b", "a", "b"), ("a", -1, 1, 3),
+                      ("b", -1, 1, 3), progress=False),
+    ]
+    red = out[-2]
+    out += [red.check(steps=40), symstab.monodromy([[0, 1], ["-2 + 0.4 cos(2t)", "-0.2"]], "t",
+                                                   "pi"),
+            symstab.delay_floquet("s + exp(-s tau)", "1.2", "0.1", var="s", steps=40)]
+    return out
+
+
+@pytest.fixture(scope="module")
+def results():
+    return every_result()
+
+
+def test_every_kind_is_covered(results):
+    kinds = {type(r).__name__ for r in results}
+    assert set(RENDERERS) <= kinds, set(RENDERERS) - kinds
+
+
+def _mathjax() -> Path | None:
+    where = os.environ.get("SYMSTAB_MATHJAX")
+    for cand in ([Path(where)] if where else []) + [HERE / "js" / "node_modules"]:
+        if (cand / "mathjax-full").is_dir():
+            return cand
+    if where:
+        pytest.fail(f"SYMSTAB_MATHJAX={where} has no mathjax-full")
+    return None
+
+
+def test_repr_latex_renders_in_mathjax(results):
+    modules = _mathjax()
+    if modules is None or shutil.which("node") is None:
+        pytest.skip("mathjax-full under node not installed (.ci/run installs it)")
+    pieces, owners = [], []
+    for r in results:
+        tex = r._repr_latex_()
+        assert tex and r"\begin{tabular}" not in tex and r"\toprule" not in tex, type(r)
+        for chunk in tex.split("$$"):
+            if chunk.strip():
+                pieces.append(chunk)
+                owners.append(type(r).__name__)
+    out = subprocess.run(["node", str(HERE / "js" / "mathjax_check.js")], input=json.dumps(pieces),
+                         capture_output=True, text=True, timeout=300,
+                         env={**os.environ, "NODE_PATH": str(modules)})
+    assert out.returncode == 0, out.stderr[-2000:]
+    errors = [(o, p[:200], e) for o, p, e in zip(owners, pieces, json.loads(out.stdout),
+                                                 strict=True) if e]
+    assert not errors, errors[:5]
+
+
+class _Checker(HTMLParser):
+    VOID = {"br", "hr", "img", "meta", "input"}
+
+    def __init__(self):
+        super().__init__()
+        self.stack, self.tags = [], []
+
+    def handle_starttag(self, tag, attrs):
+        self.tags.append(tag)
+        if tag not in self.VOID:
+            self.stack.append(tag)
+
+    def handle_endtag(self, tag):
+        assert self.stack and self.stack[-1] == tag, (tag, self.stack)
+        self.stack.pop()
+
+
+def test_repr_html_is_well_formed_with_a_table(results):
+    for r in results:
+        page = r._repr_html_()
+        checker = _Checker()
+        checker.feed(page)
+        checker.close()
+        assert not checker.stack, (type(r), checker.stack)
+        assert "details" in checker.tags
+        if r"\begin{tabular}" in r.to_latex():
+            assert "table" in checker.tags and "td" in checker.tags, type(r)
+        assert "$" not in page.replace("\\$", ""), type(r)  # math as \( \), never $
+
+
+def test_to_latex_stays_booktabs_for_papers(results):
+    assert r"\toprule" in symstab.routh("s^3 + 3s^2 + 3s + 1").to_latex()
