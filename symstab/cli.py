@@ -369,16 +369,98 @@ def _common(cmd, input_help: str, var_help: str) -> None:
     out.add_argument("--latex", action="store_true", help="LaTeX output")
 
 
+_POLY_INPUT = ("a polynomial (\"s^3 + 3s^2 + 3s + 1\", coefficients allowed as parameters), or "
+               "a square matrix as rows separated by ';' (\"0 1; -2 -3\")")
+_LOOP_INPUT = ("an open loop W(s): \"4/(s+1)^3\", \"2 exp(-10 s)/(s + 1)\" (an exact delay), a "
+               "discrete loop in z with --dt, or a MIMO loop as rows of transfer functions "
+               "(\"1/(s+1), 2/(s+3); 0, 1/(s+2)\")")
+#: command → (what it does, what INPUT is, examples)
+_HELP = {
+    "charpoly": ("The characteristic polynomial det(A - lambda E) of a square matrix (exact).",
+                 "a square matrix as rows separated by ';' (\"0 1; -k -3\")",
+                 ['symstab charpoly "0 1; -2 -3"', 'symstab charpoly "0 1; -k -3" --latex']),
+    "stability": ("The verdict (asymptotically / marginally stable, unstable) of a polynomial or "
+                  "matrix, or the stability conditions when it has parameters.", _POLY_INPUT,
+                  ['symstab stability "s^3 + 3s^2 + 3s + 1"', 'symstab stability "0 1; -1 0"',
+                   'symstab stability "s^2 + a s + b" --var s',
+                   'symstab stability "z^2 - z + 0.5" --dt 1   # discrete: inside |z| = 1']),
+    "routh": ("The Routh table with its special cases, exact counts and verdict (symbolic: the "
+              "conditions and where a pivot vanishes).", _POLY_INPUT,
+              ['symstab routh "s^5 + 2s^4 + 2s^3 + 4s^2 + 11s + 10"',
+               'symstab routh "s^3 + 3s^2 + 2s + K" --var s --latex']),
+    "hurwitz": ("The Hurwitz matrix and its leading minors.", _POLY_INPUT,
+                ['symstab hurwitz "s^3 + 3s^2 + 3s + 1"']),
+    "jury": ("The discrete-time table (Bistritz's tabulation): roots inside the unit circle.",
+             "a polynomial in z, a matrix, or a model",
+             ['symstab jury "z^3 - 1.2 z^2 + 0.5 z - 0.1"',
+              'symstab jury "z^2 + a z + b" --var z']),
+    "inertia": ("Exact numbers of roots left of / on / right of the imaginary axis (with --dt: "
+                "inside / on / outside the unit circle).", _POLY_INPUT,
+                ['symstab inertia "(s^2 + 1)(s - 2)(s + 3)"',
+                 'symstab inertia "(z - 1/2)(z + 1)(z - 3)" --dt 1']),
+    "conditions": ("Necessary and sufficient stability conditions in the parameters "
+                   "(Liénard–Chipart; with --dt the discrete ones).", _POLY_INPUT,
+                   ['symstab conditions "s^3 + a s^2 + b s + 1" --var s',
+                    'symstab conditions "z^2 + a z + b" --var z --dt 1']),
+    "region": ("The exact set of parameter values giving stability: an interval set in one "
+               "parameter, a certified cell decomposition in two.", _POLY_INPUT,
+               ['symstab region "s^3 + 3s^2 + 3s + 1 + K" --var s --param K',
+                'symstab region "s^3 + a s^2 + b s + 1" --var s --param a,b '
+                '--bounds=-1,4,-1,4 --plot region.png']),
+    "mikhailov": ("Mikhailov's criterion: the certified argument increment of f(i omega) "
+                  "(also for delay equations).", "a polynomial or a quasi-polynomial "
+                  "(\"s + exp(-s)\")",
+                  ['symstab mikhailov "s^5 + 2s^4 + 3s^3 + 4s^2 + 5s + 6" --plot hodograph.png',
+                   'symstab mikhailov "s^2 + 0.5 s + 1 + 0.6 exp(-1.2 s)"']),
+    "interlacing": ("The interlacing (Hermite–Biehler) form of Mikhailov's criterion.",
+                    "a polynomial", ['symstab interlacing "s^3 + 2s^2 + 3s + 1"']),
+    "nyquist": ("Nyquist's criterion for a loop in unit negative feedback (generalized for "
+                "MIMO loops; on the unit circle with --dt).", _LOOP_INPUT,
+                ['symstab nyquist "2 exp(-10 s)/(s + 1)"',
+                 'symstab nyquist "(s/2-1/2)/(s^2-s)" --gain 7',
+                 'symstab nyquist "1/(s+1), 2/(s+3); 0, 1/(s+2)"',
+                 'symstab nyquist "2/(z - 0.5)" --dt 1']),
+    "margins": ("Gain, phase (unwrapped) and delay margins with every crossover, exact.",
+                _LOOP_INPUT, ['symstab margins "1/(s + 1)^3" --gain 4',
+                              'symstab margins "0.2/(z - 1)" --dt 0.1',
+                              'symstab margins "4/(s+1)^3, 0.5/(s+2); 0, 1/(s+3)" --channel 0']),
+    "delay": ("Delay equations: the certified count at fixed delays, the stability intervals in "
+              "one (or commensurate) delay, the plane of two delays, or the rightmost roots.",
+              "a quasi-polynomial with the delay(s) as symbols or numbers",
+              ['symstab delay "s + exp(-2 s)"',
+               'symstab delay "s^2 + 0.5 s + 1 + 0.6 exp(-s tau)" --var s --intervals tau '
+               '--tau-max 14',
+               'symstab delay "s^2 + s + 2 + exp(-s tau1) + exp(-s tau2)" --var s '
+               '--region tau1,tau2',
+               'symstab delay "s + exp(-s)" --roots 6 --dps 25']),
+    "floquet": ("Floquet multipliers of a periodic system (monodromy matrix, certified count "
+                "inside the unit circle).", "", ['symstab floquet "s^2 + 0.2 s + 2 - 0.4 cos(2t)" '
+                                                 '--period pi --plot fig4.png --three-d']),
+    "margin": ("The stability margin / instability measure (bisection on the radius), or with "
+               "--continuous the stability degree.", "",
+               ['symstab margin "s^2 + 0.2 s + 2 - 0.4 cos(2t)" --period pi',
+                'symstab margin "s^2 + 3s + 2" --continuous']),
+    "chart": ("A stability chart: the certified verdict over a grid of two parameters.", "",
+              ['symstab chart "s^2 + a s + b" --p1 a:-1:1:21 --p2 b:-1:1:21 --plot chart.png']),
+}
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="symstab", description="Exact stability analysis of linear systems.")
+    parser = _Parser(prog="symstab", description="Exact and certified stability analysis of "
+                     "linear dynamical systems: polynomials, matrices, loops, delay and "
+                     "periodic equations.", epilog="symstab COMMAND --help shows each "
+                     "command's input and examples.")
     parser.add_argument("--version", action="version",
                         version=f"symstab {__version__} (python-flint "
                         f"{'yes' if HAVE_FLINT else 'no'})")
-    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser,
+                                metavar="COMMAND")
     for name in ("charpoly", "stability", *POLY_COMMANDS, *FREQUENCY_COMMANDS):
-        cmd = sub.add_parser(name, help=f"{name} of a polynomial"
-                             if name not in ("charpoly",) else "det(A - lambda E) of a matrix")
-        _common(cmd, "polynomial, or matrix rows separated by ';'", "characteristic variable")
+        what, inp, examples = _HELP[name]
+        cmd = sub.add_parser(name, help=what, description=what,
+                             epilog="examples:\n" + "\n".join(f"  {e}" for e in examples),
+                             formatter_class=argparse.RawDescriptionHelpFormatter)
+        _common(cmd, inp, "the variable (inferred when the input has one symbol)")
         if name in ("stability", "inertia", "conditions", "region"):
             cmd.add_argument("--dt", metavar="H", help="discrete time with sample time H: "
                              "roots inside the unit circle (the polynomial in z)")
@@ -414,10 +496,11 @@ def build_parser() -> argparse.ArgumentParser:
             cmd.add_argument("--digits", type=int, default=15, help="digits of crossovers")
             cmd.add_argument("--channel", type=int, metavar="I",
                              help="loop-at-a-time margins of channel I of a MIMO loop")
-    for name, text in (("floquet", "Floquet multipliers of a periodic system (P10)"),
-                       ("margin", "stability margin / instability measure (P12)"),
-                       ("chart", "a stability chart over two parameters")):
-        cmd = sub.add_parser(name, help=text)
+    for name in ("floquet", "margin", "chart"):
+        text, _, examples = _HELP[name]
+        cmd = sub.add_parser(name, help=text, description=text,
+                             epilog="examples:\n" + "\n".join(f"  {e}" for e in examples),
+                             formatter_class=argparse.RawDescriptionHelpFormatter)
         _common(cmd, "matrix rows in t separated by ';', a scalar equation in the derivative "
                 "(\"s^2 + 2 - 0.4 cos(2t)\"), or a polynomial",
                 "derivative / characteristic variable")
@@ -437,7 +520,9 @@ def build_parser() -> argparse.ArgumentParser:
             cmd.add_argument("--p2", required=True, metavar="NAME:LO:HI:N")
             cmd.add_argument("--workers", type=int, default=1, help="processes (default 1)")
         cmd.add_argument("--plot", metavar="FILE", help="save a figure")
-    paper = sub.add_parser("paper", help="reproduce the paper's examples")
+    paper = sub.add_parser("paper", help="reproduce the paper's examples (text, LaTeX, "
+                           "figures)", description="Reproduce every example of the paper: "
+                           "text on stdout, a LaTeX document and figures in --out.")
     paper.add_argument("--out", default="paper-output", help="output folder")
     return parser
 

@@ -171,3 +171,31 @@ def test_version(capsys):
         main(["--version"])
     out, _ = capsys.readouterr()
     assert exc.value.code == 0 and out.startswith(f"symstab {symstab.__version__} ")
+
+
+def test_every_help_example_runs(tmp_path, monkeypatch, capsys):
+    """The examples in ``symstab COMMAND --help`` are true: each one exits 0."""
+    import shlex
+
+    from symstab.cli import _HELP, main
+
+    monkeypatch.chdir(tmp_path)
+    ran = 0
+    for _, _, examples in _HELP.values():
+        for line in examples:
+            argv = shlex.split(line.split("#")[0])[1:]
+            assert main(argv) == 0, line
+            ran += 1
+    capsys.readouterr()
+    assert ran >= 25
+
+
+def test_help_names_the_input_of_each_command(capsys):
+    from symstab.cli import main
+
+    for name, needle in (("nyquist", "open loop"), ("jury", "polynomial in z"),
+                         ("charpoly", "square matrix"), ("delay", "quasi-polynomial")):
+        with pytest.raises(SystemExit):
+            main([name, "--help"])
+        out = capsys.readouterr().out
+        assert needle in out and "examples:" in out, name
