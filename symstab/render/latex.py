@@ -14,7 +14,7 @@ import sympy as sp
 from ..errors import InputError
 from . import RENDERERS, complex_text
 
-__all__ = ["render", "render_inline", "document", "math", "latex_name"]
+__all__ = ["render", "render_inline", "document", "math", "latex_name", "typeset_numbers"]
 
 _GREEK_NAMES = {"lamda": "lambda", "final sigma": "varsigma", "theta symbol": "vartheta",
                 "phi symbol": "varphi", "rho symbol": "varrho", "pi symbol": "varpi",
@@ -59,6 +59,9 @@ def math(x) -> str:
         return sp.latex(x)
     names = {s: latex_name(s.name) for s in x.free_symbols
              if isinstance(s, sp.Symbol) and not s.name.isascii()}
+    for s in x.free_symbols:  # one epsilon glyph in tables and notes: ε
+        if isinstance(s, sp.Symbol) and s.name == "epsilon":
+            names[s] = r"\varepsilon"
     return sp.latex(x, symbol_names=names) if names else sp.latex(x)
 
 
@@ -146,6 +149,17 @@ def _region2d(r) -> str:
     return "\n".join(lines)
 
 
+def _verification_row(c) -> list[str]:
+    """One row saying how the count was obtained (the engine's internals — pieces,
+    enclosures, margins — stay in the certificate's own table, text and JSON)."""
+    if c.method == "ode":
+        return [rf"verification & the paper's ODE (3), {c.bits}-bit arithmetic \\"]
+    if c.method == "cauchy":
+        return [r"verification & exact (Cauchy index), no sampling \\"]
+    what = "exact" if c.exact else "certified ball arithmetic"
+    return [rf"verification & {what} \\"]
+
+
 def _certificate_rows(c) -> list[str]:
     if c.method == "ode":
         return [rf"method & ODE (3), {c.bits} bits \\",
@@ -180,7 +194,7 @@ def _mikhailov(m) -> str:
         rows += [rf"$\Delta \arg f(i\omega)$ & ${_l(m.angle)}$ \\",
                  rf"$m$ & {m.turns} \\", rf"right-half-plane roots & {m.right} \\"]
     if m.certificate is not None:
-        rows += _certificate_rows(m.certificate)
+        rows += _verification_row(m.certificate)
     rows.append(rf"verdict & {m.verdict} \\")
     return _two_column(rows)
 
@@ -212,7 +226,7 @@ def _nyquist(r) -> str:
     if r.omega_cut is not None:
         rows.append(rf"exact tail past $\Omega$ & ${_l(r.omega_cut)}$ \\")
     if r.certificate is not None:
-        rows += _certificate_rows(r.certificate)
+        rows += _verification_row(r.certificate)
     rows.append(rf"verdict & {r.verdict} \\")
     return _two_column(rows)
 
@@ -331,12 +345,54 @@ def _chart(c) -> str:
     return _two_column(rows)
 
 
+_NUMBER = re.compile(r"(?<![\w.\\{^_])(-?\d+(?:\.\d+)?)(?:e([+-]?\d+))?(?![\w.])")
+
+
+def _typeset(text: str) -> str:
+    """Numbers in prose as math: ``-6`` → ``$-6$``, ``1.0e-11`` → ``$1.0\times10^{-11}$``."""
+    def one(m):
+        mant, exp = m.group(1), m.group(2)
+        body = mant if exp is None else rf"{mant}\times10^{{{int(exp)}}}"
+        return f"${body}$"
+    return _NUMBER.sub(one, text)
+
+
+def typeset_numbers(fragment: str) -> str:
+    r"""Every number outside math (in table cells and prose) typeset as math; the table
+    structure (column specs, ``\multicolumn`` arguments) untouched.
+
+    >>> print(typeset_numbers("gain & -6 & 1.0e-11"))
+    gain & $-6$ & $1.0\times10^{-11}$
+    """
+    out = []
+    display = False  # inside a display-math environment (gather*, align*, …)
+    for line in fragment.split("\n"):
+        if re.match(r"\s*\\begin\{(gather|align|equation|multline)", line):
+            display = True
+        if display:
+            out.append(line)
+            display = not re.match(r"\s*\\end\{(gather|align|equation|multline)", line)
+            continue
+        if line.lstrip().startswith("\\") and not line.lstrip().startswith("\\multicolumn"):
+            out.append(line)  # \begin{tabular}{lrr}, \toprule, …
+            continue
+        parts = []
+        for k, piece in enumerate(re.split(r"(?<!\\)\$", line)):
+            if k % 2:  # inside $…$
+                parts.append(piece)
+                continue
+            m = re.match(r"(\s*\\multicolumn\{\d+\}\{[^}]*\}\{)(.*)", piece)
+            parts.append(m.group(1) + _typeset(m.group(2)) if m else _typeset(piece))
+        out.append("$".join(parts))
+    return "\n".join(out).replace("$$", "")
+
+
 def render(obj) -> str:
     """The LaTeX fragment of a result object (or a sympy Set)."""
     if isinstance(obj, sp.Basic):
         return f"${_l(obj)}$"
     kind = type(obj).__name__
-    return globals()[RENDERERS[kind]](obj)
+    return typeset_numbers(globals()[RENDERERS[kind]](obj))
 
 
 def render_inline(obj) -> str:
