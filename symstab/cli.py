@@ -151,6 +151,8 @@ def _run(args) -> None:
         if isinstance(result, algebraic.Verdict):
             if args.json:
                 _print_json(jsonable.document("Verdict", verdict=result))
+            elif args.latex:
+                print(rf"\textbf{{verdict:}} {result}")
             else:
                 print(result)
         else:
@@ -200,6 +202,12 @@ def _run(args) -> None:
     if args.command == "inertia":
         if args.json:
             _print_json(jsonable.document(type(result).__name__, **result.to_dict()))
+        elif args.latex:
+            names = list(result.to_dict())
+            print("\n".join([r"\begin{tabular}{" + "r" * len(names) + "}", r"\toprule",
+                             " & ".join(names) + r" \\", r"\midrule",
+                             " & ".join(f"${v}$" for v in result.to_dict().values()) + r" \\",
+                             r"\bottomrule", r"\end{tabular}"]))
         else:
             print(result)
         return

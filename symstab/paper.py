@@ -18,7 +18,7 @@ from pathlib import Path
 import sympy as sp
 
 from . import algebraic, delay, delay_plane, frequency, loops
-from .render.latex import document
+from .render.latex import paper_document
 
 __all__ = ["run", "EXAMPLES", "FIG1", "FIG3", "FIG4", "FIG5", "finitization_timing",
            "fig4_system"]
@@ -79,49 +79,98 @@ def _section(title: str) -> str:
     return f"\n{title}\n{'=' * len(title)}"
 
 
+class _Doc:
+    """The paper document as it is built: sections, tables with captions and labels,
+    figures, prose; every table also kept as a fragment ``{name: latex}``."""
+
+    def __init__(self, folder: Path, echo) -> None:
+        self.folder, self.echo = folder, echo
+        self.parts: list[tuple] = []
+        self.latex: dict[str, str] = {}
+
+    def section(self, title: str, text: str = "") -> None:
+        self.parts.append(("section", title, text))
+
+    def table(self, name: str, result, caption: str) -> None:
+        tex = result if isinstance(result, str) else result.to_latex()
+        self.latex[name] = tex
+        self.parts.append(("table", name, tex, caption))
+
+    def text(self, tex: str) -> None:
+        self.parts.append(("text", tex))
+
+    def figure(self, name: str, result, caption: str, **kwargs) -> None:
+        if _figure(result, self.folder / name, self.echo, **kwargs):
+            self.parts.append(("figure", name, caption))
+
+
 def run(out: str | Path = "paper-output", *, echo=print) -> dict[str, str]:
-    """Print every algebraic example and write its LaTeX; returns {name: latex}."""
+    """Print every example of the paper, write its LaTeX fragments, the figures (PNG and
+    PDF) and ``paper.tex``, a document with a section per criterion; returns
+    {name: latex}."""
     folder = Path(out)
     folder.mkdir(parents=True, exist_ok=True)
-    latex: dict[str, str] = {}
+    doc = _Doc(folder, echo)
 
     echo(_section("P1. Characteristic polynomial det(A - λE)"))
     A = sp.Matrix(MATRIX)
     poly = algebraic.charpoly(A)
     echo(f"A = {A.tolist()}\ndet(A - λE) = {sp.sstr(poly.as_expr())}")
     echo(f"verdict: {algebraic.stability(A)}")
-    latex["charpoly"] = (f"$A = {sp.latex(A)}$, \\quad "
-                         f"$\\det(A - \\lambda E) = {sp.latex(poly.as_expr())}$")
-    table = algebraic.routh(poly)
-    echo(str(table))
-    latex["charpoly_routh"] = table.to_latex()
+    doc.section("The characteristic polynomial",
+                rf"A stable $4 \times 4$ system $\dot x = Ax$ with $A = {sp.latex(A)}$ has "
+                rf"$\det(A - \lambda E) = {sp.latex(poly.as_expr())}$ (Berkowitz, exact); its "
+                r"Routh table is Table~\ref{tab:charpoly_routh}.")
+    doc.table("charpoly_routh", algebraic.routh(poly),
+              r"Routh table of $\det(A - \lambda E)$.")
 
     echo(_section("P2-P3. Routh and Hurwitz criteria"))
+    doc.section("Routh and Hurwitz criteria",
+                r"Three quintics: a stable one, a zero pivot (the $\varepsilon$-method, "
+                r"Table~\ref{tab:routh_1}) and a row of zeros (the auxiliary polynomial, "
+                r"Table~\ref{tab:routh_2}), each with its Hurwitz minors.")
     for i, (name, text) in enumerate(EXAMPLES.items()):
         echo(f"\n-- {name}: {text}")
         table, hw = algebraic.routh(text), algebraic.hurwitz(text)
         echo(str(table))
         echo(f"Hurwitz minors: {', '.join(sp.sstr(m) for m in hw.minors)}  ->  {hw.verdict}")
-        latex[f"routh_{i}"] = table.to_latex()
-        latex[f"hurwitz_{i}"] = hw.to_latex()
+        p = sp.latex(table.polynomial.as_expr())
+        label = name.replace("ε", r"$\varepsilon$")
+        doc.table(f"routh_{i}", table, f"Routh table, {label}: ${p}$.")
+        doc.table(f"hurwitz_{i}", hw, f"Hurwitz matrix and minors, {label}.")
 
     echo(_section("Symbolic coefficients: conditions and regions"))
     table = algebraic.routh(PARAMETRIC, "lambda")
     echo(str(table))
-    latex["routh_symbolic"] = table.to_latex()
     conds = algebraic.conditions(GENERIC_CUBIC, "lambda")
     echo(str(conds))
-    latex["conditions_cubic"] = conds.to_latex()
     reg = algebraic.region(REGION, "lambda", "K")
     echo(f"region of {REGION} in K: {sp.sstr(reg)}")
-    latex["region"] = f"$K \\in {sp.latex(reg)}$"
     text, params, bounds = TWO_PARAMETERS
     reg2 = algebraic.region(text, "lambda", params, bounds=bounds)
     echo(str(reg2))
-    latex["region2d"] = reg2.to_latex()
-    _figure(reg2, folder / "region2d.png", echo)
+    cubic = sp.latex(algebraic.as_polynomial(REGION, "lambda").as_expr())
+    doc.section("Symbolic coefficients: conditions and regions",
+                r"With free parameters the tables give conditions (Table~\ref{tab:routh_symbolic}"
+                r", Liénard--Chipart for the general cubic below) and exact regions: "
+                rf"${cubic}$ is stable exactly for $K \in {sp.latex(reg)}$; "
+                r"Figure~\ref{fig:region2d} and Table~\ref{tab:region2d} decompose a plane of "
+                r"two parameters.")
+    doc.table("routh_symbolic", table, f"Routh table with a parameter: "
+              f"${sp.latex(table.polynomial.as_expr())}$.")
+    doc.text(r"Stability conditions of the general cubic: " + conds.to_latex())
+    doc.latex["conditions_cubic"] = conds.to_latex()
+    doc.latex["region"] = f"$K \\in {sp.latex(reg)}$"
+    doc.table("region2d", reg2, "Cells of the two-parameter region, each with its certified "
+              "right-half-plane count at a rational sample point.")
+    doc.figure("region2d", reg2, f"Stability region of ${sp.latex(reg2.polynomial.as_expr())}$ "
+               "in $(a, b)$.")
 
     echo(_section("P4-P6, P9. Mikhailov: finite hodographs (Fig. 1), interlacing, ODE (3)"))
+    doc.section("Mikhailov's criterion",
+                r"The finite hodographs of Fig.~1 (Figure~\ref{fig:fig1_mikhailov}): two "
+                r"quintics differing in $a_5$ only, the argument increment exact, and the "
+                r"interlacing form (Tables~\ref{tab:mikhailov_0}--\ref{tab:interlacing_1}).")
     fig1 = []
     for i, coeffs in enumerate(FIG1):
         r = frequency.mikhailov(coeffs)
@@ -132,56 +181,78 @@ def run(out: str | Path = "paper-output", *, echo=print) -> dict[str, str]:
              f" -> {ode.turns} (agrees: {ode.turns == r.turns})")
         inter = frequency.interlacing(coeffs)
         echo(str(inter))
-        latex[f"mikhailov_{i}"] = r.to_latex()
-        latex[f"interlacing_{i}"] = inter.to_latex()
+        doc.table(f"mikhailov_{i}", r, f"Mikhailov's criterion, Fig.~1{'ab'[i]} "
+                  f"($a_5 = {coeffs[0]}$).")
+        doc.table(f"interlacing_{i}", inter, f"Interlacing, Fig.~1{'ab'[i]}.")
         fig1.append(r)
-    _figure(fig1, folder / "fig1_mikhailov.png", echo)
+    doc.figure("fig1_mikhailov", fig1, "Fig.~1: the finitized Mikhailov hodographs.")
 
     echo(_section("P7-P8. Delay equations: Fig. 3 (tau = 0.3 stable, tau = 5.3 unstable)"))
+    doc.section("Delay equations",
+                r"Fig.~3 (Figure~\ref{fig:fig3_delay}): one quintic with a delayed term, "
+                r"stable at $\tau = 0.3$ and not at $5.3$; the stability switches in $\tau$ "
+                r"(Table~\ref{tab:delay_intervals}); two delayed loops in series "
+                r"(commensurate delays, Table~\ref{tab:delay_series}); and the plane of two "
+                r"independent delays whose diagonal is Fig.~3 "
+                r"(Figure~\ref{fig:fig3_two_delays}).")
     fig3 = []
     for i, tau in enumerate(("0.3", "5.3")):
         r = frequency.mikhailov(FIG3, "lambda", at={"tau": tau})
         echo(f"\n-- Fig. 3{'ab'[i]}: tau = {tau}")
         echo(str(r))
-        latex[f"delay_mikhailov_{i}"] = r.to_latex()
+        doc.table(f"delay_mikhailov_{i}", r, rf"Fig.~3{'ab'[i]}: $\tau = {tau}$.")
         fig3.append(r)
-    _figure(fig3, folder / "fig3_delay.png", echo)
+    doc.figure("fig3_delay", fig3, r"Fig.~3: hodographs at $\tau = 0.3$ and $\tau = 5.3$.")
     switches = delay.delay_intervals(FIG3, "tau", "lambda", tau_max=8)
     echo(str(switches))
-    latex["delay_intervals"] = switches.to_latex()
+    doc.table("delay_intervals", switches, r"Stability intervals in $\tau$ of Fig.~3's "
+              "equation, each count confirmed by the certified count.")
     series = delay.delay_intervals(SERIES, "tau", "lambda", tau_max=6)
     echo(f"\n-- commensurate delays (tau and 2 tau): {SERIES}")
     echo(str(series))
-    latex["delay_series"] = series.to_latex()
-    _figure(series, folder / "fig3_series.png", echo)
+    doc.table("delay_series", series, r"Two delayed loops in series, "
+              r"$(\lambda + 1 + 2e^{-\lambda\tau})(\lambda + 3 + 4e^{-\lambda\tau})$: "
+              r"delays $\tau$ and $2\tau$.")
+    doc.figure("fig3_series", series, r"Right-half-plane roots against $\tau$, two loops in "
+               "series.")
     two = delay_plane.delay_region(FIG3_TWO, ("tau1", "tau2"), ((0, 8), (0, 8)), "lambda")
     echo(f"\n-- two independent delays (the diagonal tau1 = tau2 is Fig. 3): {FIG3_TWO}")
     echo(str(two))
-    latex["delay_region"] = two.to_latex()
-    _figure(two, folder / "fig3_two_delays.png", echo)
+    doc.table("delay_region", two, r"Cells in the plane $(\tau_1, \tau_2)$ of two delays.")
+    doc.figure("fig3_two_delays", two, r"Fig.~3's equation with two delays: crossing curves "
+               r"and stable cells (the diagonal $\tau_1 = \tau_2$ is Fig.~3).")
 
     echo(_section("P13. Nyquist with finitization (Fig. 5, k = 4)"))
+    doc.section("Nyquist's criterion",
+                r"Fig.~5: an open loop with $k = 4$ right-half-plane poles, closed-loop "
+                r"stable at $K = 1$ and not at $K = 1/10$ (Tables~\ref{tab:nyquist_0}, "
+                r"\ref{tab:nyquist_1}; Figure~\ref{fig:fig5_nyquist}); an exact delay "
+                r"without a Padé approximant (Table~\ref{tab:nyquist_delay}).")
     fig5 = []
     for i, gain in enumerate(FIG5[1]):
         r = loops.nyquist(FIG5[0], gain=gain)
         echo(f"\n-- Fig. 5{'ab'[i]}: K = {gain}")
         echo(str(r))
-        latex[f"nyquist_{i}"] = r.to_latex()
+        doc.table(f"nyquist_{i}", r, f"Nyquist's criterion, Fig.~5{'ab'[i]}: "
+                  f"$K = {sp.latex(sp.nsimplify(gain))}$.")
         fig5.append(r)
-    _figure(fig5, folder / "fig5_nyquist.png", echo, finitized=True)
+    doc.figure("fig5_nyquist", fig5, "Fig.~5: the finitized Nyquist diagrams.", finitized=True)
     echo("\nThe paper's timing claim (omega in [0, 1000]: 0.875 s; t in [0, 1): 0.016 s):")
     for line in finitization_timing(FIG5[0]):
         echo("  " + line)
     delayed = loops.nyquist("2 exp(-10 λ)/(λ + 1)")
     echo("\n-- exact delay, no Pade: 2 e^(-10 λ)/(λ + 1)")
     echo(str(delayed))
-    latex["nyquist_delay"] = delayed.to_latex()
+    doc.table("nyquist_delay", delayed, r"Nyquist's criterion for "
+              r"$2e^{-10\lambda}/(\lambda + 1)$, the delay exact.")
 
-    _periodic(folder, latex, echo)
+    _periodic(doc)
 
+    latex = doc.latex
     for name, body in latex.items():
         (folder / f"{name}.tex").write_text(body + "\n", encoding="utf-8")
-    (folder / "paper.tex").write_text(document(*latex.values()), encoding="utf-8")
+    (folder / "paper.tex").write_text(
+        paper_document(doc.parts, title="symstab: the examples of the paper"), encoding="utf-8")
     echo(f"\nLaTeX written to {folder}/ ({len(latex)} fragments and paper.tex)")
     return latex
 
@@ -241,7 +312,7 @@ def finitization_timing(W: str, tolerance: float = 0.01) -> list[str]:
     return out
 
 
-def _periodic(folder: Path, latex: dict[str, str], echo) -> None:
+def _periodic(doc: _Doc) -> None:
     import numpy as np
 
     from .charts import chart, criterion
@@ -249,27 +320,35 @@ def _periodic(folder: Path, latex: dict[str, str], echo) -> None:
     from .periodic import floquet
     from .periodic_delays import periodic_delay
 
+    echo = doc.echo
     echo(_section("P10. A 7th-order periodic system: Floquet multipliers, Fig. 4"))
+    doc.section("Periodic systems",
+                r"A 7th-order periodic system with exact multipliers (Table~\ref{tab:floquet_fig4},"
+                r" Figure~\ref{fig:fig4_hodograph}); its stability margin and, shifted, an "
+                r"instability measure (Tables~\ref{tab:margin_fig4}, "
+                r"\ref{tab:margin_fig4_shifted}); the Taylor reduction of a periodic delay; "
+                r"a Mathieu chart (Figure~\ref{fig:mathieu_chart}).")
     A, t, B = fig4_system()
     F = floquet(A, t, 2 * sp.pi)
     echo(str(F))
     exact = np.array([complex(z) for z in (sp.exp(2 * sp.pi * lam) for lam in B.eigenvals())])
     gap = max(min(abs(z - e) for e in exact) for z in F.multipliers)
     echo(f"exact multipliers e^(2 pi lambda_k(B)): largest distance {gap:.1e}")
-    latex["floquet_fig4"] = F.to_latex()
-    _figure(F, folder / "fig4_hodograph.png", echo, pair=True)
+    doc.table("floquet_fig4", F, "Floquet multipliers of the 7th-order system (Fig.~4).")
+    doc.figure("fig4_hodograph", F, "Fig.~4: the hodograph of $\\det(B - e^{i\\alpha}E)$, "
+               "flat and unwound in 3-D.", pair=True)
 
     echo(_section("P12. Stability margin and instability measure (dichotomy)"))
     m = stability_margin(F)
     echo(str(m))
     echo(f"exact margin e^(-pi/10) = {float(sp.exp(-sp.pi / 10)):.12g}")
-    latex["margin_fig4"] = m.to_latex()
+    doc.table("margin_fig4", m, "Stability margin of the 7th-order system (dichotomy).")
     A2, _, _ = fig4_system(sp.Rational(1, 10))
     m2 = stability_margin(floquet(A2, t, 2 * sp.pi))
     echo("\n-- the same system with B + E/10:")
     echo(str(m2))
     echo(f"exact measure e^(pi/10) - 1 = {float(sp.exp(sp.pi / 10) - 1):.12g}")
-    latex["margin_fig4_shifted"] = m2.to_latex()
+    doc.table("margin_fig4_shifted", m2, "Instability measure of the shifted system.")
 
     echo(_section("P11. Periodic delay y' = -y(t - tau(t)): Taylor reduction vs the delay "
                   "equation"))
@@ -280,24 +359,30 @@ def _periodic(folder: Path, latex: dict[str, str], echo) -> None:
             c = r.check()
             echo(f"tau = {tau0} + {amp} cos t, order {order}: {sp.sstr(r.equation)} = 0; "
                  f"estimate {r.error_estimate:.3g}\n  {c.message}")
-            latex[f"taylor_{tau0}_{order}"] = c.to_latex()
+            doc.table(f"taylor_{tau0}_{order}", c, rf"Taylor reduction of order {order}, "
+                      rf"$\tau(t) = {tau0} + {amp}\cos t$, against the delay equation.")
 
     echo(_section("Stability chart: the Mathieu equation y'' + (a - 2q cos 2t) y = 0"))
     mathieu = chart(criterion("s^2 + a - 2 q cos(2t)", "a", "q", period="pi"),
                     ("a", -2, 12, 57), ("q", 0, 6, 25), progress=False,
                     label="spectral radius")
     echo(repr(mathieu))
-    _figure(mathieu, folder / "mathieu_chart.png", echo)
+    doc.figure("mathieu_chart", mathieu, "A stability chart of the Mathieu equation "
+               "(certified spectral radius of the monodromy matrix).")
 
 
-def _figure(result, path: Path, echo, **kwargs) -> None:
+def _figure(result, path: Path, echo, **kwargs) -> bool:
+    """Save ``path``.png and ``path``.pdf; False without matplotlib."""
     from .render import plots
 
     if not plots.available():
         echo("(matplotlib not installed: figures skipped; pip install symstab[plot])")
-        return
-    if isinstance(result, list):
-        plots.save_row(result, path, **kwargs)
-    else:
-        plots.save(result, path, **kwargs)
-    echo(f"figure: {path}")
+        return False
+    for suffix in (".png", ".pdf"):
+        target = path.with_suffix(suffix)
+        if isinstance(result, list):
+            plots.save_row(result, target, **kwargs)
+        else:
+            plots.save(result, target, **kwargs)
+    echo(f"figure: {path.with_suffix('.png')} (and .pdf)")
+    return True

@@ -199,3 +199,14 @@ def test_help_names_the_input_of_each_command(capsys):
             main([name, "--help"])
         out = capsys.readouterr().out
         assert needle in out and "examples:" in out, name
+
+
+def test_every_latex_output_is_latex(capsys):
+    from symstab.cli import main
+
+    for argv in (["inertia", "(s^2+1)(s-2)"], ["stability", "s + 1"],
+                 ["inertia", "z - 2", "--dt", "1"], ["routh", "s^3 + 3s^2 + 3s + 1"],
+                 ["stability", "s^2 + a s + 1", "--var", "s"]):
+        assert main([*argv, "--latex"]) == 0
+        out = capsys.readouterr().out
+        assert "\\" in out or "$" in out, argv

@@ -49,8 +49,35 @@ def test_all_results_compile(tmp_path, in_ci):
 
 
 def test_paper_document_compiles(tmp_path, in_ci):
+    """paper.tex is a real document: sections, floating tables and figures with captions
+    and labels, every reference resolved (two passes, no undefined reference)."""
     run(tmp_path, echo=lambda *a: None)
-    _compile(tmp_path, (tmp_path / "paper.tex").read_text(), in_ci)
+    body = (tmp_path / "paper.tex").read_text()
+    assert body.count(r"\section{") >= 6 and r"\begin{table}" in body and r"\caption{" in body
+    if (tmp_path / "fig1_mikhailov.pdf").exists():
+        assert r"\includegraphics[width=\linewidth]{fig1_mikhailov.pdf}" in body
+    assert r"\toprule" in body and "pieces" not in body and "enclosures" not in body
+    _compile(tmp_path, body, in_ci)
+    result = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error",
+                             "doc.tex"], cwd=tmp_path, capture_output=True, text=True,
+                            timeout=120)
+    log = (tmp_path / "doc.log").read_text(errors="replace")
+    assert result.returncode == 0 and "undefined" not in log.lower(), log[-2000:]
+
+
+def test_latex_document_of_user_results(tmp_path, in_ci):
+    body = symstab.latex_document(symstab.routh("s^3 + 3s^2 + 3s + 1"),
+                                  r"A paragraph with $x^2$.",
+                                  symstab.margins("4/(s + 1)^3"), title="Results")
+    assert r"\label{tab:1}" in body and r"\label{tab:2}" in body and r"\title{Results}" in body
+    _compile(tmp_path, body, in_ci)
+
+
+def test_numbers_are_typeset():
+    tex = symstab.margins("4/(s + 1)^3").to_latex()
+    assert "$0.3842501695$" in tex and "& 1.2" not in tex
+    tex = symstab.floquet("s^2 + 0.2 s + 2 - 0.4 cos(2t)", "t", "pi").to_latex()
+    assert r"\times10^{-" in tex and "e-1" not in tex
 
 
 def test_names_latex_cannot_typeset_are_refused_not_written_raw():

@@ -12,9 +12,10 @@ import unicodedata
 import sympy as sp
 
 from ..errors import InputError
-from . import RENDERERS, complex_text
+from . import RENDERERS, complex_text, text
 
-__all__ = ["render", "render_inline", "document", "math", "latex_name", "typeset_numbers"]
+__all__ = ["render", "render_inline", "document", "math", "latex_name", "typeset_numbers",
+           "paper_document", "latex_document"]
 
 _GREEK_NAMES = {"lamda": "lambda", "final sigma": "varsigma", "theta symbol": "vartheta",
                 "phi symbol": "varphi", "rho symbol": "varrho", "pi symbol": "varpi",
@@ -403,6 +404,86 @@ def render_inline(obj) -> str:
     if kind == "HurwitzMatrix":
         return "$" + _l(obj.matrix) + "$"
     return render(obj)
+
+
+_PREAMBLE = ("\\documentclass{article}\n\\usepackage[utf8]{inputenc}\n"
+             "\\usepackage{amsmath}\n\\usepackage{amssymb}\n\\usepackage{booktabs}\n"
+             "\\usepackage{graphicx}\n\\usepackage[margin=2cm]{geometry}\n")
+
+
+def _table_env(tex: str, caption: str, label: str) -> str:
+    """A result's fragment as a floating table: the tabular (scaled to the text width when
+    wider), the notes after it, the caption and the label."""
+    body = tex
+    if r"\begin{tabular}" in tex:
+        start, end = tex.index(r"\begin{tabular}"), tex.index(r"\end{tabular}") + 13
+        body = (tex[:start] + "\\resizebox{\\ifdim\\width>\\linewidth\\linewidth"
+                "\\else\\width\\fi}{!}{" + tex[start:end] + "}" + tex[end:])
+    return ("\\begin{table}[htbp]\n\\centering\n" + body + f"\n\\caption{{{caption}}}"
+            f"\\label{{{label}}}\n\\end{{table}}")
+
+
+def paper_document(parts: list[tuple], title: str) -> str:
+    """A complete document from (\"section\", title, text), (\"table\", name, tex, caption),
+    (\"figure\", name, caption) and (\"text\", tex) parts: sections, floating tables and
+    figures (``name.pdf``) with captions and labels ``tab:name`` / ``fig:name``."""
+    out = [_PREAMBLE, f"\\title{{{title}}}\n\\date{{}}\n\\begin{{document}}\n\\maketitle\n"]
+    for part in parts:
+        kind = part[0]
+        if kind == "section":
+            out.append(f"\\section{{{part[1]}}}\n{part[2]}\n")
+        elif kind == "table":
+            out.append(_table_env(part[2], part[3], f"tab:{part[1]}") + "\n")
+        elif kind == "figure":
+            out.append("\\begin{figure}[htbp]\n\\centering\n\\includegraphics[width="
+                       f"\\linewidth]{{{part[1]}.pdf}}\n\\caption{{{part[2]}}}"
+                       f"\\label{{fig:{part[1]}}}\n\\end{{figure}}\n")
+        else:
+            out.append(part[1] + "\n")
+    out.append("\\end{document}\n")
+    return "\n".join(out)
+
+
+def latex_document(*results, title: str | None = None, captions=None) -> str:
+    r"""A complete LaTeX document of results — each a floating table with a caption and
+    the label ``tab:1``, ``tab:2``, … — for a paper or a report.
+
+    Parameters
+    ----------
+    *results : result objects (anything with ``to_latex``), or strings (LaTeX prose)
+    title : str, optional
+    captions : sequence of str, optional
+        One per result (default: what the result is, from its text view).
+
+    Returns
+    -------
+    str
+        Compiles with pdflatex (amsmath, booktabs, graphicx).
+
+    Examples
+    --------
+    >>> import symstab
+    >>> tex = symstab.latex_document(symstab.routh("s^3 + 3s^2 + 3s + 1"), title="Routh")
+    >>> r"\label{tab:1}" in tex and tex.rstrip().endswith(r"\end{document}")
+    True
+    """
+    parts: list[tuple] = []
+    k = 0
+    for item in results:
+        if isinstance(item, str):
+            parts.append(("text", item))
+            continue
+        k += 1
+        cap = captions[k - 1] if captions is not None else _default_caption(item)
+        parts.append(("table", str(k), item.to_latex(), cap))
+    head = title or "symstab results"
+    return paper_document(parts, head)
+
+
+def _default_caption(result) -> str:
+    first = text.render(result).split("\n", 1)[0]
+    return first.replace("\\", "").replace("_", "\\_").replace("%", "\\%").replace(
+        "&", "\\&").replace("#", "\\#").replace("^", "\\^{}").replace("**", "\\^{}")
 
 
 def document(*fragments: str) -> str:
