@@ -172,11 +172,11 @@ class DelayIntervals(Rendered):
         """The τ-intervals of asymptotic stability (open, except a closed 0)."""
         return tuple((lo, hi) for lo, hi, n in self.intervals if n == 0)
 
-    def plot(self, ax=None):
-        """The number of right-half-plane roots against τ (a step plot)."""
+    def plot(self, ax=None, **kwargs):
+        """The number of right-half-plane roots against τ (a step plot, integer ticks)."""
         from .render import plots
 
-        return plots.delay_counts(self, ax=ax)
+        return plots.delay_counts(self, ax=ax, **kwargs)
 
     def __repr__(self) -> str:
         return f"DelayIntervals({self.quasi}, stable={self.stable})"

@@ -53,6 +53,13 @@ class Roots(Rendered):
         """The largest real part among the roots found."""
         return max(r.real for r in self.roots)
 
+    def plot(self, ax=None, **kwargs):
+        """A root map: the roots, the imaginary axis and the line Re λ = σ right of which
+        the count is verified."""
+        from .render import plots
+
+        return plots.roots_map(self, ax=ax, **kwargs)
+
     def __repr__(self) -> str:
         return f"Roots({self.quasi}, {len(self.roots)} roots, verified={self.verified})"
 

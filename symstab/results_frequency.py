@@ -114,12 +114,14 @@ class Mikhailov(Rendered):
     finitized: bool = True
     samples: dict = field(default_factory=dict, compare=False)
 
-    def plot(self, ax=None, *, finitized: bool | None = None):
-        """The hodograph with the origin marked and the turn count shown."""
+    def plot(self, ax=None, *, finitized: bool | None = None, **kwargs):
+        """The hodograph with the origin marked and the turn count shown; ``kwargs``
+        (``color``, ``label``, ``linestyle``) go to the curve."""
         from .render import plots
 
         return plots.mikhailov(self, ax=ax,
-                               finitized=self.finitized if finitized is None else finitized)
+                               finitized=self.finitized if finitized is None else finitized,
+                               **kwargs)
 
     def __repr__(self) -> str:
         return (f"Mikhailov({self.polynomial}, turns={self.turns}, right={self.right}, "
@@ -229,11 +231,13 @@ class Nyquist(Rendered):
     def indentation(self) -> str:
         return "right" if self.open_loop_axis else "none"
 
-    def plot(self, ax=None, *, finitized: bool = False):
-        """The Nyquist diagram with −1 marked and arrows for direction."""
+    def plot(self, ax=None, *, finitized: bool = False, scale: str = "auto", **kwargs):
+        """The Nyquist diagram with −1 marked and arrows for direction; ``scale="log"``
+        compresses the radius (r ↦ log(1 + r)) so that −1 stays visible next to a pole on
+        the axis (``"auto"``: when the plot is large); ``kwargs`` go to the curve."""
         from .render import plots
 
-        return plots.nyquist(self, ax=ax, finitized=finitized)
+        return plots.nyquist(self, ax=ax, finitized=finitized, scale=scale, **kwargs)
 
     def __repr__(self) -> str:
         return (f"Nyquist({self.open_loop}, gain={self.gain}, k={self.open_loop_right}, "
@@ -334,11 +338,12 @@ class Margins(Rendered):
         """The phase margins reduced to (−180°, 180°] (python-control's view)."""
         return tuple(wrap_degrees(pm) for pm in self.phase_margins)
 
-    def plot(self, ax=None):
-        """A Bode diagram (gain in dB, unwrapped phase) with the crossovers marked."""
+    def plot(self, ax=None, **kwargs):
+        """A Bode diagram (gain in dB, unwrapped phase) with the crossovers marked;
+        returns both axes as ``(gain, phase)``."""
         from .render import plots
 
-        return plots.bode(self, ax=ax)
+        return plots.bode(self, ax=ax, **kwargs)
 
     @property
     def gain_margin(self) -> float | None:

@@ -444,13 +444,14 @@ def paper_document(parts: list[tuple], title: str) -> str:
     return "\n".join(out)
 
 
-def latex_document(*results, title: str | None = None, captions=None) -> str:
+def latex_document(*results: object, title: str | None = None,
+                   captions: list[str] | None = None) -> str:
     r"""A complete LaTeX document of results — each a floating table with a caption and
     the label ``tab:1``, ``tab:2``, … — for a paper or a report.
 
     Parameters
     ----------
-    *results : result objects (anything with ``to_latex``), or strings (LaTeX prose)
+    results : result objects (anything with ``to_latex``), or strings (LaTeX prose)
     title : str, optional
     captions : sequence of str, optional
         One per result (default: what the result is, from its text view).

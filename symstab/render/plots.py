@@ -2,11 +2,16 @@
 
 from __future__ import annotations
 
+from typing import Any, NamedTuple
+
+import sympy as sp
+
 from ..numeric.response import polynomial_ratio
 from . import latex
 
-__all__ = ["region2d", "mikhailov", "nyquist", "interlacing", "bode", "hodograph", "save",
-           "save_row", "available", "delay_counts", "floquet", "chart", "margin"]
+__all__ = ["region2d", "mikhailov", "nyquist", "interlacing", "bode", "BodeAxes", "hodograph",
+           "save", "save_row", "available", "delay_counts", "roots_map", "floquet", "chart",
+           "margin", "characteristic_loci", "delay_region"]
 
 
 
@@ -86,11 +91,13 @@ def region2d(r, ax=None, n: int = 200):
     return ax
 
 
-def hodograph(ax, z, *, label: str | None = None, arrows: int = 6, color: str = "C0") -> None:
-    """A complex curve z (numpy array) with direction arrows along it."""
+def hodograph(ax, z, *, label: str | None = None, arrows: int = 6, color: str = "C0",
+              **kwargs) -> None:
+    """A complex curve z (numpy array) with direction arrows along it; ``kwargs`` go to
+    the line (``linestyle``, ``lw``, …)."""
     import numpy as np
 
-    ax.plot(z.real, z.imag, color=color, lw=1.2, label=label)
+    ax.plot(z.real, z.imag, **{"color": color, "lw": 1.2, "label": label, **kwargs})
     if len(z) < 3:
         return
     for k in np.linspace(0, len(z) - 2, arrows + 2, dtype=int)[1:-1]:
@@ -104,47 +111,83 @@ def _origin(ax) -> None:
     ax.plot([0], [0], "k+", ms=10, mew=1.5)
 
 
-def mikhailov(m, ax=None, *, finitized: bool = True):
-    """Mikhailov's hodograph: the finite spiral g(t) (P6) or f(iω) over [0, ω_max]."""
+def _outside_legend(ax) -> None:
+    """The legend beside the axes, never on the data."""
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0, fontsize=8,
+              frameon=False)
+
+
+def _title_of(expr) -> str:
+    """A title from the LaTeX of the input (mathtext), shortened when very long."""
+    tex = latex.math(expr)
+    return f"${tex}$" if len(tex) <= 90 else ""
+
+
+def mikhailov(m, ax=None, *, finitized: bool = True, **kwargs):
+    """Mikhailov's hodograph: the finite spiral g(t) (P6) or f(iω) over [0, ω_max];
+    ``kwargs`` (``color``, ``label``, ``linestyle``) go to the curve."""
     ax = _axes(ax)
     z = m.samples["g"] if finitized else m.samples["f"]
-    name = "(1-t)^n f(it/(1-t))" if finitized else "f(i omega)"
-    hodograph(ax, z, label=name)
-    ax.plot([z[0].real], [z[0].imag], "o", color="C0", ms=4)
+    name = r"$(1-t)^n f\left(\frac{it}{1-t}\right)$" if finitized else r"$f(i\omega)$"
+    color = kwargs.pop("color", "C0")
+    hodograph(ax, z, label=kwargs.pop("label", name), color=color, **kwargs)
+    ax.plot([z[0].real], [z[0].imag], "o", color=color, ms=4)
     _origin(ax)
+    head = _title_of(m.polynomial.as_expr())
     if m.turns is not None:
         way = "counter-clockwise" if m.turns > 0 else "clockwise" if m.turns < 0 else "none"
-        ax.set_title(f"m = {m.turns} quadrants ({way}), n = {m.n}\n"
-                     f"{m.right} right-half-plane roots", fontsize=10)
+        ax.set_title(f"{head}\nm = {m.turns} ({way}), n = {m.n}: {m.right} roots right",
+                     fontsize=9)
     else:
-        ax.set_title("passes through 0: roots on the imaginary axis")
-    ax.set_xlabel("Re")
-    ax.set_ylabel("Im")
-    ax.legend(loc="best", fontsize=8)
+        ax.set_title(f"{head}\npasses through 0: roots on the imaginary axis", fontsize=9)
+    ax.set_xlabel(r"$\mathrm{Re}\,f$")
+    ax.set_ylabel(r"$\mathrm{Im}\,f$")
+    _outside_legend(ax)
     return ax
 
 
-def nyquist(r, ax=None, *, finitized: bool = False):
+def nyquist(r, ax=None, *, finitized: bool = False, scale: str = "auto", **kwargs):
     """The Nyquist diagram K·W(iω)e^{−iωτ}: ω ≥ 0 solid, ω ≤ 0 (the mirror) dashed,
-    −1 marked; sampled in ω log-spaced, or in t with ω = t/(1 − t) (the paper's view)."""
+    −1 marked; sampled in ω log-spaced, or in t with ω = t/(1 − t) (the paper's view).
+
+    ``scale="log"`` draws the radius compressed, r ↦ log(1 + r) (the angle kept), so that
+    a plot that runs off to infinity at a pole on the axis keeps −1 (at −log 2) and its
+    neighbourhood visible; ``"auto"`` does so when the plot is large next to 1.
+    ``kwargs`` (``color``, ``label``, ``linestyle``) go to the curve: two loops can share
+    one diagram."""
     import numpy as np
 
     ax = _axes(ax)
     z = r.samples["Wt"] if finitized else r.samples["W"]
-    hodograph(ax, z, label="omega >= 0")
-    mirror = np.conj(z[::-1])
-    ax.plot(mirror.real, mirror.imag, "--", color="C0", lw=0.8, alpha=0.7, label="omega <= 0")
-    ax.plot([-1], [0], "rx", ms=9, mew=2, label="-1")
+    finite = np.abs(z[np.isfinite(z)])
+    if scale == "auto":
+        scale = "log" if finite.size and (r.open_loop_axis or finite.max() > 50) else "linear"
+
+    def radial(w):
+        if scale != "log":
+            return w
+        with np.errstate(invalid="ignore", divide="ignore"):
+            return np.where(w == 0, 0, w / np.abs(w) * np.log1p(np.abs(w)))
+    zz = radial(z)
+    color = kwargs.pop("color", "C0")
+    hodograph(ax, zz, label=kwargs.pop("label", r"$\omega \geq 0$"), color=color, **kwargs)
+    mirror = np.conj(zz[::-1])
+    ax.plot(mirror.real, mirror.imag, "--", color=color, lw=0.8, alpha=0.7,
+            label=r"$\omega \leq 0$")
+    m1 = radial(np.array([-1.0 + 0j]))[0]
+    ax.plot([m1.real], [0], "rx", ms=9, mew=2, label="$-1$")
     ax.axhline(0, color="0.6", lw=0.6)
     ax.axvline(0, color="0.6", lw=0.6)
+    where = r"$\log(1 + |W|)$ radial scale" + "\n" if scale == "log" else ""
     if r.encirclements is not None:
-        ax.set_title(f"k = {r.open_loop_right}, encirclements of -1 = {r.encirclements} (ccw)\n"
-                     f"closed loop: Z = {r.closed_loop_right} ({r.verdict})", fontsize=10)
+        ax.set_title(f"{where}k = {r.open_loop_right}, N = {r.encirclements} (ccw round $-1$)"
+                     f"\nZ = {r.closed_loop_right}: {r.verdict}", fontsize=9)
     else:
-        ax.set_title(f"passes through -1: closed-loop roots on the axis ({r.verdict})")
-    ax.set_xlabel("Re")
-    ax.set_ylabel("Im")
-    ax.legend(loc="best", fontsize=8)
+        ax.set_title(f"{where}through $-1$: closed-loop roots on the axis\n{r.verdict}",
+                     fontsize=9)
+    ax.set_xlabel(r"$\mathrm{Re}$")
+    ax.set_ylabel(r"$\mathrm{Im}$")
+    _outside_legend(ax)
     return ax
 
 
@@ -162,52 +205,67 @@ def interlacing(r, ax=None):
     u = np.asarray(sp.lambdify(omega, r.u, "numpy")(w), dtype=float) * np.ones_like(w)
     v = np.asarray(sp.lambdify(omega, r.v, "numpy")(w), dtype=float) * np.ones_like(w)
     scale = 1 + w ** r.polynomial.degree
-    ax.plot(w, u / scale, label="u(omega) / (1 + omega^n)")
-    ax.plot(w, v / scale, label="v(omega) / (1 + omega^n)")
+    ax.plot(w, u / scale, label=r"$u(\omega) / (1 + \omega^n)$")
+    ax.plot(w, v / scale, label=r"$v(\omega) / (1 + \omega^n)$")
     for lab, x in r.sequence:
         ax.plot([float(x)], [0], "o" if lab == "u" else "s", color="C0" if lab == "u" else "C1")
     ax.axhline(0, color="0.6", lw=0.6)
-    ax.set_xlabel("omega")
+    ax.set_xlabel(r"$\omega$")
     ax.set_title(f"roots {'alternate' if r.alternate else 'do not alternate'}: {r.verdict}",
                  fontsize=10)
-    ax.legend(loc="best", fontsize=8)
+    _outside_legend(ax)
     return ax
 
 
-def bode(m, ax=None):
-    """Gain (dB) and unwrapped phase (degrees) of K·W(iω)e^{−iωτ}, crossovers marked."""
+class BodeAxes(NamedTuple):
+    """The two axes of a Bode diagram."""
+
+    gain: Any
+    phase: Any
+
+
+def bode(m, ax=None, **kwargs) -> BodeAxes:
+    """Gain (dB) and unwrapped phase (degrees) of K·W(iω)e^{−iωτ} — or of K·W(e^{iωh}) for
+    a discrete loop, up to π/h — crossovers marked; returns both axes."""
     import numpy as np
 
     ax = _axes(ax)
     tf = m.open_loop
     num = [float(c) for c in tf.num]
     den = [float(c) for c in tf.den]
+    h = getattr(m, "dt", None)
     marks = list(m.gain_crossovers) + list(m.phase_crossovers) + [1.0]
-    w = np.logspace(np.log10(min(marks) / 30), np.log10(max(marks) * 10), 2000)
-    z = float(m.gain) * polynomial_ratio(num, den, 1j * w)
-    ax.semilogx(w, 20 * np.log10(np.abs(z)), color="C0", label="|K W| (dB)")
-    ax.axhline(0, color="C0", lw=0.6, ls=":")
+    top = np.pi / float(h) if h is not None else max(marks) * 10
+    w = np.logspace(np.log10(min(marks) / 30), np.log10(top), 2000, endpoint=h is None)
+    point = np.exp(1j * w * float(h)) if h is not None else 1j * w
+    z = float(m.gain) * polynomial_ratio(num, den, point)
+    color = kwargs.pop("color", "C0")
+    ax.semilogx(w, 20 * np.log10(np.abs(z)), **{"color": color, "label": "gain", **kwargs})
+    ax.axhline(0, color=color, lw=0.6, ls=":")
     for x in m.gain_crossovers:
-        ax.axvline(x, color="C0", lw=0.6, ls="--")
-    ax.set_xlabel("omega")
-    ax.set_ylabel("gain (dB)", color="C0")
+        ax.axvline(x, color=color, lw=0.6, ls="--")
+    ax.set_xlabel(r"$\omega$ (rad/s)")
+    ax.set_ylabel(r"$20 \log_{10} |K W|$ (dB)", color=color)
     ax2 = ax.twinx()
     phase = np.degrees(np.unwrap(np.angle(z))) - np.degrees(w * float(tf.delay))
     if m.phase_margins:  # anchor the drawn phase on the certified unwrapped value
         k = int(np.argmin(np.abs(w - m.gain_crossovers[0])))
         phase += 360 * round((m.phase_margins[0] - 180 - phase[k]) / 360)
-    ax2.semilogx(w, phase, color="C1", label="phase (deg, unwrapped)")
+    ax2.semilogx(w, phase, color="C1", label="phase")
     for x in m.phase_crossovers:
         ax2.axvline(x, color="C1", lw=0.6, ls="--")
-    ax2.set_ylabel("phase (deg)", color="C1")
+    ax2.set_ylabel(r"$\arg K W$ (deg, unwrapped)", color="C1")
     pm = f"{m.phase_margin:.1f}" if m.phase_margin is not None else "none"
     gm = f"{m.gain_margin:.3g}" if m.gain_margin is not None else "none"
-    ax.set_title(f"phase margin {pm} deg, gain margin {gm}", fontsize=10)
-    return ax
+    ax.set_title(f"phase margin {pm}°, gain margin {gm}", fontsize=10)
+    return BodeAxes(ax, ax2)
 
 
-def delay_counts(r, ax=None):
-    """Right-half-plane roots N against the delay τ, stable intervals shaded."""
+def delay_counts(r, ax=None, **kwargs):
+    """Right-half-plane roots N against the delay τ, stable intervals shaded; integer
+    ticks for the count; ``kwargs`` go to the step line."""
+    from matplotlib.ticker import MaxNLocator
+
     ax = _axes(ax)
     xs, ys = [], []
     for lo, hi, n in r.intervals:
@@ -215,12 +273,34 @@ def delay_counts(r, ax=None):
         ys += [n, n]
         if n == 0:
             ax.axvspan(lo, hi, color="green", alpha=0.15)
-    ax.plot(xs, ys, color="C0")
+    ax.plot(xs, ys, **{"color": "C0", **kwargs})
     for c in r.crossings:
         ax.axvline(c.value, color="C1" if c.direction > 0 else "C2", lw=0.5, ls=":")
-    ax.set_xlabel(f"{r.tau}")
+    ax.yaxis.set_major_locator(MaxNLocator(integer=True))
+    ax.set_ylim(bottom=-0.2)
+    ax.set_xlabel(f"${latex.math(r.tau)}$")
     ax.set_ylabel("roots in the right half-plane")
-    ax.set_title(f"stability switches of {r.quasi}", fontsize=9)
+    ax.set_title(_title_of(r.quasi.as_expr()) or "stability switches", fontsize=9)
+    return ax
+
+
+def roots_map(r, ax=None, **kwargs):
+    """The rightmost roots in the complex plane with the line Re λ = σ below which the
+    count was verified (none missed right of it) and the imaginary axis."""
+    import numpy as np
+
+    ax = _axes(ax)
+    z = np.array([complex(x) for x in r.roots])
+    ax.plot(z.real, z.imag, **{"marker": "o", "ls": "none", "color": "C0",
+                               "label": "roots", **kwargs})
+    ax.axvline(0, color="0.4", lw=0.8)
+    ax.axvline(float(r.sigma), color="C2", lw=0.8, ls="--",
+               label=rf"$\mathrm{{Re}}\,\lambda = {float(r.sigma):.3g}$"
+               + (" (verified)" if r.verified else " (not verified)"))
+    ax.set_xlabel(r"$\mathrm{Re}\,\lambda$")
+    ax.set_ylabel(r"$\mathrm{Im}\,\lambda$")
+    ax.set_title(f"{len(z)} rightmost roots; {r.right} in the right half-plane", fontsize=9)
+    _outside_legend(ax)
     return ax
 
 
@@ -345,8 +425,8 @@ def chart(c, ax=None, *, threshold: float | None = None):
         if level is not None and len(c.x) > 1 and len(c.y) > 1:
             X, Y = np.meshgrid(c.x, c.y, indexing="ij")
             ax.contour(X, Y, v, levels=[level], colors="w", linewidths=0.8)
-    ax.set_xlabel(c.names[0])
-    ax.set_ylabel(c.names[1])
+    ax.set_xlabel(f"${latex.math(sp.Symbol(c.names[0]))}$")
+    ax.set_ylabel(f"${latex.math(sp.Symbol(c.names[1]))}$")
     shown = "verdicts" if (c.verdicts >= 0).any() else c.label
     ax.set_title(f"{shown} over {len(c.x)}×{len(c.y)} points", fontsize=10)
     return ax

@@ -1,0 +1,59 @@
+"""Figures fit to print: mathtext labels, integer ticks for counts, styles passed to the
+lines, both Bode axes, a root map, −1 visible next to axis poles."""
+
+import numpy as np
+import pytest
+
+import symstab
+
+matplotlib = pytest.importorskip("matplotlib")
+from matplotlib.figure import Figure  # noqa: E402
+
+
+def ax():
+    return Figure().add_subplot()
+
+
+def test_mathtext_labels_and_titles_from_latex():
+    a = symstab.mikhailov("s^3 + 2s^2 + 3s + 1").plot(ax=ax())
+    assert a.get_xlabel().startswith("$") and "$" in a.get_title()
+    assert all("omega" not in t.get_text() for t in a.get_legend().get_texts())
+    b = symstab.delay_intervals("s + exp(-s tau)", "tau", "s", tau_max=6).plot(ax=ax())
+    assert b.get_xlabel() == r"$\tau$" and "**" not in b.get_title()
+
+
+def test_count_axes_have_integer_ticks():
+    a = symstab.delay_intervals("s^2 + 0.5 s + 1 + 0.6 exp(-s tau)", "tau", "s",
+                                tau_max=14).plot(ax=ax())
+    ticks = [t for t in a.get_yticks() if a.get_ylim()[0] <= t <= a.get_ylim()[1]]
+    assert ticks and all(float(t).is_integer() for t in ticks)
+
+
+def test_styles_go_to_the_lines_and_two_loops_share_a_diagram():
+    a = ax()
+    symstab.nyquist("4/(s+1)^3").plot(ax=a, color="C3", label="K = 4", linestyle="-.")
+    symstab.nyquist("2/(s+1)^3").plot(ax=a, color="C4", label="K = 2")
+    labels = [t.get_text() for t in a.get_legend().get_texts()]
+    assert "K = 4" in labels and "K = 2" in labels
+    assert any(line.get_linestyle() == "-." for line in a.get_lines())
+    assert a.get_legend().get_bbox_to_anchor().x0 > a.bbox.x1 - 1  # beside the data
+
+
+def test_bode_returns_both_axes_and_discrete_loops_end_at_pi_over_h():
+    axes = symstab.margins("4/(s+1)^3").plot(ax=ax())
+    assert axes.gain is not axes.phase and "dB" in axes.gain.get_ylabel()
+    d = symstab.margins("0.2/(z - 1)", dt=0.1).plot(ax=ax())
+    assert max(d.gain.get_lines()[0].get_xdata()) < np.pi / 0.1
+
+
+def test_nyquist_near_axis_poles_keeps_minus_one_visible():
+    r = symstab.nyquist("(s + 0.5)/((s^2 + 1)(s + 2))")
+    a = r.plot(ax=ax())
+    assert "log" in a.get_title()
+    x0, x1 = a.get_xlim()
+    assert x0 < -np.log(2) < x1 and (x1 - x0) < 20
+
+
+def test_roots_map():
+    a = symstab.roots("s + exp(-s)", count=4).plot(ax=ax())
+    assert "verified" in " ".join(t.get_text() for t in a.get_legend().get_texts())
