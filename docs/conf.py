@@ -13,3 +13,23 @@ autodoc_member_order = "bysource"
 html_theme = "alabaster"
 exclude_patterns = ["_build"]
 nitpicky = False
+
+
+def _cli_reference() -> None:
+    """docs/_generated/cli.txt: every command's --help, from the parser itself."""
+    import pathlib
+
+    from symstab.cli import help_texts
+
+    text = []
+    for name, body in help_texts():
+        if name != "symstab":
+            title = f"symstab {name}"
+            text += [title, "-" * len(title), ""]
+        text += ["::", "", *("    " + line for line in body.splitlines()), ""]
+    folder = pathlib.Path(__file__).parent / "_generated"
+    folder.mkdir(exist_ok=True)
+    (folder / "cli.txt").write_text("\n".join(text), encoding="utf-8")
+
+
+_cli_reference()

@@ -535,6 +535,15 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def help_texts() -> list[tuple[str, str]]:
+    """[("symstab", main help), (command, its --help), …] for the documentation."""
+    parser = build_parser()
+    out = [("symstab", parser.format_help())]
+    for action in parser._subparsers._group_actions:  # the one sub-command action
+        out += [(name, sub.format_help()) for name, sub in action.choices.items()]
+    return out
+
+
 # the library's keyword advice, in the command line's words
 _ADVICE = (("with var=", "with --var"), ("(var=)", "(--var)"), ("with at=", "with --at NAME=VALUE"),
            ("(use at=)", "(use --at NAME=VALUE)"), ("(at=)", "(--at NAME=VALUE)"),
