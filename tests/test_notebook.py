@@ -127,3 +127,16 @@ def test_repr_html_is_well_formed_with_a_table(results):
 
 def test_to_latex_stays_booktabs_for_papers(results):
     assert r"\toprule" in symstab.routh("s^3 + 3s^2 + 3s + 1").to_latex()
+
+
+def test_every_result_compiles_inside_latex_document(results, tmp_path, in_ci):
+    """Every kind's to_latex() in one latex_document, compiled by pdflatex."""
+    if shutil.which("pdflatex") is None:
+        if in_ci:
+            pytest.fail("pdflatex missing in CI (.ci/run installs texlive)")
+        pytest.skip("pdflatex not installed")
+    body = symstab.latex_document(*results, title="every result")
+    (tmp_path / "all.tex").write_text(body, encoding="utf-8")
+    out = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "all.tex"],
+                         cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stdout[-3000:]

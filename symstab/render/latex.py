@@ -15,7 +15,7 @@ from ..errors import InputError
 from . import RENDERERS, complex_text, text
 
 __all__ = ["render", "render_inline", "document", "math", "latex_name", "typeset_numbers",
-           "paper_document", "latex_document"]
+           "paper_document", "latex_document", "text_to_latex"]
 
 _GREEK_NAMES = {"lamda": "lambda", "final sigma": "varsigma", "theta symbol": "vartheta",
                 "phi symbol": "varphi", "rho symbol": "varrho", "pi symbol": "varpi",
@@ -481,10 +481,43 @@ def latex_document(*results: object, title: str | None = None,
     return paper_document(parts, head)
 
 
+_TEXT_SYMBOLS = {"−": "-", "–": "--", "≈": r"$\approx$", "≥": r"$\geq$", "≤": r"$\leq$",
+                 "≠": r"$\neq$", "∪": r"$\cup$", "·": r"$\cdot$", "×": r"$\times$",
+                 "→": r"$\to$", "…": r"\ldots{}", "²": r"$^2$", "³": r"$^3$", "√": r"$\surd$",
+                 "∞": r"$\infty$", "°": r"$^\circ$", "±": r"$\pm$", "∈": r"$\in$"}
+
+
+def text_to_latex(text: str) -> str:
+    """Plain (Unicode) text as LaTeX prose: specials escaped, Greek letters and math signs
+    as commands, what pdflatex cannot typeset dropped.
+
+    >>> print(text_to_latex("ω ≈ 0.5 (50% of π/h)"))
+    $\\omega$ $\\approx$ 0.5 (50\\% of $\\pi$/h)
+    """
+    out = []
+    for ch in text.replace("**", "^"):
+        if ch in "\\":
+            out.append(r"\textbackslash{}")
+        elif ch in "&%$#_{}":
+            out.append("\\" + ch)
+        elif ch in "^~":
+            out.append(r"\^{}" if ch == "^" else r"\~{}")
+        elif ch in _TEXT_SYMBOLS:
+            out.append(_TEXT_SYMBOLS[ch])
+        elif ch.isascii() or unicodedata.category(ch).startswith("L") and ord(ch) < 0x250 \
+                and "GREEK" not in unicodedata.name(ch, ""):
+            out.append(ch)
+        elif "GREEK" in unicodedata.name(ch, ""):
+            try:
+                out.append(f"${latex_name(ch)}$")
+            except InputError:
+                continue
+        # anything else (box drawing, CJK, …) is left out
+    return "".join(out)
+
+
 def _default_caption(result) -> str:
-    first = text.render(result).split("\n", 1)[0]
-    return first.replace("\\", "").replace("_", "\\_").replace("%", "\\%").replace(
-        "&", "\\&").replace("#", "\\#").replace("^", "\\^{}").replace("**", "\\^{}")
+    return text_to_latex(text.render(result).split("\n", 1)[0])
 
 
 def document(*fragments: str) -> str:
