@@ -17,13 +17,30 @@ from sympy.polys.domains import Domain
 from .errors import InputError
 from .numbers import coerce_number, exact_matrix
 
-__all__ = ["Polynomial", "TransferFunction", "TransferMatrix", "QuasiPolynomial", "StateSpace",
+__all__ = ["display_number", "Polynomial", "TransferFunction", "TransferMatrix", "QuasiPolynomial", "StateSpace",
            "exact_entry",
            "as_fraction", "sample_time"]
 
 _HOW = ("models hold exact sympy data; read strings, floats and other input with "
         "symstab.as_polynomial / as_transfer_function / as_quasi_polynomial (strings go "
         "through the strict grammar, never sympify)")
+
+
+def display_number(c: sp.Expr, floats_converted: bool = False) -> str:
+    """How to show an exact coefficient: sympy's text, except that a binary rational that
+    came from a float (``floats_converted``) is shown as that float's shortest decimal
+    (``0.1``, not ``3602879701896397/36028797018963968``).
+
+    >>> display_number(sp.Rational(0.1), True), display_number(sp.Rational(1, 3), True)
+    ('0.1', '1/3')
+    """
+    if floats_converted and c.is_Rational and not c.is_Integer:
+        q = int(c.q)
+        if q & (q - 1) == 0 and q >= 1 << 10:  # a binary fraction of a float
+            f = float(c)
+            if sp.Rational(f) == c:
+                return repr(f)
+    return sp.sstr(c)
 
 
 def exact_entry(x: object, what: str = "coefficient") -> sp.Expr:
@@ -132,7 +149,31 @@ class Polynomial:
         return sp.Poly(self.as_expr(), self.var)
 
     def __str__(self) -> str:
-        return str(self.as_expr())
+        """Highest degree first, as polynomials are written (``s**3 + 3*s**2 + 2*s + K``,
+        not sympy's ``K + s**3 + …``); a float input shown as the user wrote it."""
+        n = self.degree
+        terms = []
+        for k, c in enumerate(self.coeffs):
+            if c == 0:
+                continue
+            e = n - k
+            power = "" if e == 0 else str(self.var) if e == 1 else f"{self.var}**{e}"
+            sign = ""
+            if not c.is_Number and c.could_extract_minus_sign():
+                sign, c = "-", -c
+            text = display_number(c, self.floats_converted)
+            if sign and c.is_Add and not power:
+                text = f"({text})"
+            if power:
+                if text == "1":
+                    text = power
+                elif text == "-1":
+                    text = "-" + power
+                else:
+                    text = (f"({text})" if c.is_Add else text) + "*" + power
+            terms.append(sign + text)
+        out = " + ".join(terms) or "0"
+        return out.replace("+ -", "- ")
 
 
 def sample_time(dt: object) -> sp.Rational | None:

@@ -7,6 +7,7 @@ import math
 import numpy as np
 import sympy as sp
 
+from ..models import display_number
 from . import RENDERERS, complex_text
 
 __all__ = ["render", "table", "polynomial_text", "algebraic_value", "critical_delay"]
@@ -90,10 +91,19 @@ def critical_delay(c) -> str:
             f"ω = {algebraic_value(fr.value, fr.F, fr.interval)}")
 
 
+def _entry(c, floats: bool) -> str:
+    """A table entry; with float input, a long exact rational is shown rounded (≈)."""
+    if floats and isinstance(c, sp.Rational) and not c.is_Integer and len(sp.sstr(c)) > 16:
+        return display_number(c, True) if display_number(c, True) != sp.sstr(c) else \
+            f"≈{float(c):.12g}"
+    return _s(c)
+
+
 def _routh(t) -> str:
     var = t.polynomial.var
-    rows = [[f"{var}^{k}", *(_s(c) for c in row)] for k, row in zip(t.powers, t.rows,
-                                                                     strict=True)]
+    floats = t.polynomial.floats_converted
+    rows = [[f"{var}^{k}", *(_entry(c, floats) for c in row)]
+            for k, row in zip(t.powers, t.rows, strict=True)]
     out = [f"Routh table of {t.polynomial}", table(None, rows)]
     for e in t.special:
         what = ("zero pivot replaced by epsilon -> 0+" if e.kind == "zero_pivot"
@@ -140,7 +150,8 @@ def _summary(t) -> list[str]:
         lines.append("table not valid where any of these vanishes: "
                      + ", ".join(_s(d) for d in t.degenerate))
     if t.polynomial.floats_converted:
-        lines.append("note: floats were read as the exact rationals they hold")
+        lines.append("note: floats were read as the exact rationals they hold (computed "
+                     "exactly; entries marked ≈ are those values rounded for display)")
     return lines
 
 
