@@ -17,9 +17,8 @@ from sympy.polys.domains import Domain
 from .errors import InputError
 from .numbers import coerce_number, exact_matrix
 
-__all__ = ["display_number", "Polynomial", "TransferFunction", "TransferMatrix", "QuasiPolynomial", "StateSpace",
-           "exact_entry",
-           "as_fraction", "sample_time"]
+__all__ = ["display_number", "Polynomial", "TransferFunction", "TransferMatrix",
+           "QuasiPolynomial", "StateSpace", "exact_entry", "as_fraction", "sample_time"]
 
 _HOW = ("models hold exact sympy data; read strings, floats and other input with "
         "symstab.as_polynomial / as_transfer_function / as_quasi_polynomial (strings go "
