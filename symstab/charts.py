@@ -168,6 +168,10 @@ class Chart(Rendered):
     verdicts: np.ndarray = field(compare=False)
     label: str = "value"
 
+    def to_numpy(self) -> np.ndarray:
+        """The values on the grid, shape (len(x), len(y)) (a copy)."""
+        return np.array(self.values, dtype=float)
+
     @property
     def stable(self) -> np.ndarray:
         """Boolean grid: asymptotically stable cells."""

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
+import numpy as np
 import sympy as sp
 
 from .errors import InputError, PrecisionError
@@ -52,6 +53,10 @@ class Roots(Rendered):
     def spectral_abscissa(self):
         """The largest real part among the roots found."""
         return max(r.real for r in self.roots)
+
+    def to_numpy(self) -> np.ndarray:
+        """The roots as a complex numpy array (rounded to double precision)."""
+        return np.array([complex(z) for z in self.roots], dtype=complex)
 
     def plot(self, ax=None, **kwargs):
         """A root map: the roots, the imaginary axis and the line Re λ = σ right of which

@@ -383,6 +383,26 @@ class TransferFunction:
         w = poly(self.num) / poly(self.den)
         return w * sp.exp(-self.delay * x) if self.delay else w
 
+    def to_control(self):
+        """The loop as a python-control ``TransferFunction`` (floats; the delay, which
+        python-control cannot hold exactly, refused)."""
+        import control  # optional dependency
+
+        if self.delay:
+            raise InputError("python-control has no exact delay: use control.pade on the "
+                             "rational part, or keep the delay in symstab", value=self)
+        args = ([float(c) for c in self.num], [float(c) for c in self.den])
+        return control.tf(*args, float(self.dt)) if self.dt is not None else control.tf(*args)
+
+    def to_sympy(self):
+        """The loop as a sympy.physics.control ``TransferFunction`` (exact; a delay factor
+        kept in the numerator)."""
+        from sympy.physics.control import TransferFunction as SympyTF
+
+        x = self.var
+        num = sp.Poly(self.num, x).as_expr() * (sp.exp(-self.delay * x) if self.delay else 1)
+        return SympyTF(num, sp.Poly(self.den, x).as_expr(), x)
+
     def __str__(self) -> str:
         return str(self.as_expr())
 

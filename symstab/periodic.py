@@ -305,6 +305,10 @@ class Monodromy(Rendered):
     mp: Any = field(default=None, compare=False)
     dps: int | None = None
 
+    def to_numpy(self) -> np.ndarray:
+        """The monodromy matrix as a float numpy array (a copy)."""
+        return np.array(self.matrix, dtype=float)
+
     @property
     def multipliers(self) -> np.ndarray:
         """Eigenvalues of the matrix (floating point; :func:`floquet` adds the verdict)."""
@@ -517,6 +521,10 @@ class Floquet(Rendered):
     reason: str
     winding: int | None = None
     certificate: ArgumentCertificate | None = None
+
+    def to_numpy(self) -> np.ndarray:
+        """The Floquet multipliers as a complex numpy array."""
+        return np.array(self.multipliers, dtype=complex)
 
     @property
     def exponents(self) -> tuple[complex, ...]:

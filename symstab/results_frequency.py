@@ -231,6 +231,19 @@ class Nyquist(Rendered):
     def indentation(self) -> str:
         return "right" if self.open_loop_axis else "none"
 
+    def loop(self, closed: bool = False):
+        """K·W as a symstab ``TransferFunction``, or the closed loop K W/(1 + K W)
+        (rational loops; exact, nothing cancelled)."""
+        return _loop_model(self.open_loop, self.gain, closed)
+
+    def to_control(self, closed: bool = False):
+        """The loop (or the closed loop) as a python-control transfer function."""
+        return self.loop(closed).to_control()
+
+    def to_sympy(self, closed: bool = False):
+        """The loop (or the closed loop) as a sympy.physics.control transfer function."""
+        return self.loop(closed).to_sympy()
+
     def plot(self, ax=None, *, finitized: bool = False, scale: str = "auto", **kwargs):
         """The Nyquist diagram with −1 marked and arrows for direction; ``scale="log"``
         compresses the radius (r ↦ log(1 + r)) so that −1 stays visible next to a pole on
@@ -310,6 +323,18 @@ class Margins(Rendered):
     _json_views = ("wrapped_phase_margins", "phase_margin", "gain_margin",
                    "exact_gain_crossovers", "exact_phase_crossovers", "delay_margin_samples")
 
+    def loop(self, closed: bool = False):
+        """K·W as a symstab ``TransferFunction``, or the closed loop K W/(1 + K W)."""
+        return _loop_model(self.open_loop, self.gain, closed)
+
+    def to_control(self, closed: bool = False):
+        """The loop (or the closed loop) as a python-control transfer function."""
+        return self.loop(closed).to_control()
+
+    def to_sympy(self, closed: bool = False):
+        """The loop (or the closed loop) as a sympy.physics.control transfer function."""
+        return self.loop(closed).to_sympy()
+
     @property
     def delay_margin_samples(self) -> float | None:
         """A discrete loop's delay margin in sample periods (MATLAB's convention for
@@ -353,6 +378,30 @@ class Margins(Rendered):
     def __repr__(self) -> str:
         return (f"Margins({self.open_loop}, gain_margin={self.gain_margin}, "
                 f"phase_margin={self.phase_margin}, delay_margin={self.delay_margin})")
+
+
+def _loop_model(tf, gain, closed: bool):
+    """K·W, or K·N/(M + K·N) (the closed loop, exact) as a ``TransferFunction``."""
+    from .models import TransferFunction
+
+    K = sp.Rational(gain)
+    num = [K * c for c in tf.num]
+    if not closed:
+        return TransferFunction(tuple(num), tuple(tf.den), tf.var, tf.delay,
+                                tf.floats_converted, tf.dt)
+    if tf.delay:
+        from .errors import InputError
+
+        raise InputError("the closed loop of a delayed loop is not a rational transfer "
+                         "function", value=tf)
+    n = max(len(num), len(tf.den))
+    pad = [sp.Integer(0)] * (n - len(num)) + num
+    den = [sp.Integer(0)] * (n - len(tf.den)) + list(tf.den)
+    cl = [a + b for a, b in zip(pad, den, strict=True)]
+    while cl and cl[0] == 0:
+        cl.pop(0)
+    return TransferFunction(tuple(num), tuple(cl), tf.var, sp.Integer(0), tf.floats_converted,
+                            tf.dt)
 
 
 @dataclass(frozen=True, repr=False)

@@ -8,6 +8,7 @@ discrete regions against the exact counts at sample points.
 
 from fractions import Fraction
 
+import numpy as np
 import pytest
 import sympy as sp
 from hypothesis import given, settings
@@ -175,3 +176,21 @@ def test_parameters_in_a_state_space_model():
     Sd = StateSpace(sp.Matrix([[0, 1], [-k, 1]]), sp.Matrix([0, 1]), sp.Matrix([[1, 0]]),
                     sp.Matrix([[0]]), dt=1)
     assert symstab.region(Sd, param="k") == sp.Interval.open(0, 1)
+
+
+def test_results_back_out():
+    control = pytest.importorskip("control")
+    r = symstab.nyquist("4/(s+1)^3")
+    assert r.to_control().dcgain() == pytest.approx(4.0)
+    closed = r.to_control(closed=True)
+    assert sorted(np.round(closed.poles().real, 6)) == sorted(
+        np.round(np.roots([1, 3, 3, 5]).real, 6))
+    assert r.to_sympy(closed=True).den == s**3 + 3 * s**2 + 3 * s + 5
+    m = symstab.margins("0.2/(z - 1)", dt=0.1)
+    assert m.to_control().dt == pytest.approx(0.1)
+    roots = symstab.roots("s + exp(-s)", count=2).to_numpy()
+    assert roots.dtype == complex and roots.shape == (2,)
+    F = symstab.floquet("s^2 + 0.2 s + 2 - 0.4 cos(2t)", "t", "pi")
+    assert F.to_numpy().shape == (2,) and F.monodromy.to_numpy().shape == (2, 2)
+    with pytest.raises(InputError, match="exact delay"):
+        symstab.nyquist("exp(-s)/(s+1)").to_control()
