@@ -179,7 +179,7 @@ def test_parameters_in_a_state_space_model():
 
 
 def test_results_back_out():
-    control = pytest.importorskip("control")
+    pytest.importorskip("control")
     r = symstab.nyquist("4/(s+1)^3")
     assert r.to_control().dcgain() == pytest.approx(4.0)
     closed = r.to_control(closed=True)
