@@ -37,12 +37,12 @@ def save(result, path, **kwargs) -> None:
     from matplotlib.figure import Figure
 
     if kwargs.pop("pair", False):  # Fig. 4: the flat hodograph and its 3-D version
-        fig = Figure(figsize=(12, 5))
+        fig = Figure(figsize=(12, 5), layout="constrained")
         result.plot(ax=fig.add_subplot(1, 2, 1))
         result.plot(ax=fig.add_subplot(1, 2, 2, projection="3d"), three_d=True)
         fig.savefig(path, dpi=120, bbox_inches="tight")
         return
-    fig = Figure(figsize=(6, 5))
+    fig = Figure(figsize=(6, 5), layout="constrained")
     ax = fig.add_subplot(projection="3d") if kwargs.get("three_d") else fig.add_subplot()
     result.plot(ax=ax, **kwargs)
     ax.figure.savefig(path, dpi=120, bbox_inches="tight")
@@ -52,7 +52,7 @@ def save_row(results, path, **kwargs) -> None:
     """Several results side by side (e.g. the paper's Fig. 1 pair) in one image."""
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=(6 * len(results), 5))
+    fig = Figure(figsize=(6 * len(results), 5), layout="constrained")
     for k, result in enumerate(results):
         result.plot(ax=fig.add_subplot(1, len(results), k + 1), **kwargs)
     fig.savefig(path, dpi=120, bbox_inches="tight")
@@ -63,7 +63,8 @@ def _axes(ax):
         return ax
     import matplotlib.pyplot as plt  # headless machines fall back to Agg by themselves
 
-    return plt.figure(figsize=(6, 5)).add_subplot()
+    # constrained layout makes room for the legends set beside the axes
+    return plt.figure(figsize=(6, 5), layout="constrained").add_subplot()
 
 
 def region2d(r, ax=None, n: int = 200):
