@@ -25,6 +25,7 @@ from .exact.regions import lienard_chipart, region_1d
 from .exact.routh import routh_table
 from .exact.transfer import pole_polynomial
 from .models import Polynomial, StateSpace, TransferFunction, TransferMatrix
+from .numbers import reading_floats
 from .parse import as_matrix, as_polynomial, as_symbol, rational_rows, substitute
 from .readers import is_model, read_model
 from .results import (
@@ -97,7 +98,7 @@ def _continuous_only(p: object, var, at: Values, what: str) -> Polynomial:
     return poly
 
 
-def charpoly(A: object, var: str | sp.Symbol = "lambda") -> sp.Poly:
+def charpoly(A: object, var: str | sp.Symbol = "lambda", *, floats: str = "binary") -> sp.Poly:
     """The characteristic polynomial det(A − λE) of a square matrix (P1).
 
     Parameters
@@ -107,6 +108,9 @@ def charpoly(A: object, var: str | sp.Symbol = "lambda") -> sp.Poly:
         parameters.
     var : str or sympy.Symbol
         Name of the characteristic variable.
+    floats : {"binary", "decimal"}
+        How float input is read: ``"binary"`` (default) the exact value the float holds,
+        ``"decimal"`` the decimal it prints as (0.1 → 1/10, as the string "0.1" is).
 
     Returns
     -------
@@ -130,27 +134,29 @@ def charpoly(A: object, var: str | sp.Symbol = "lambda") -> sp.Poly:
     Berkowitz's division-free algorithm over the entries' domain: O(n^4) ring
     operations, exact, no expression swell for symbolic entries.
     """
-    v = as_symbol(var)
-    if is_model(A):
-        model = read_model(A)
-        if not isinstance(model, StateSpace):
-            raise InputError("charpoly takes a matrix or a state-space model; a transfer "
-                             "function's characteristic polynomial is its denominator",
-                             value=A)
-        A = sp.Matrix(model.A)
-    rows = rational_rows(A) if HAVE_FLINT else None
-    if rows is not None:  # plain numbers: straight to flint, no sympy object per entry
-        coeffs, integral = rational_charpoly(rows)
-        if integral:
-            return sp.Poly.from_list([sp.ZZ(c) for c in coeffs], v, domain=sp.ZZ)
-        return sp.Poly.from_list([sp.QQ(c.numerator, c.denominator) for c in map(Fraction, coeffs)],
-                                 v, domain=sp.QQ)
-    M, _ = as_matrix(A)
-    coeffs, dm = charpoly_domain(M)
-    return sp.Poly.from_list(coeffs, v, domain=dm.domain)
+    with reading_floats(floats):
+        v = as_symbol(var)
+        if is_model(A):
+            model = read_model(A)
+            if not isinstance(model, StateSpace):
+                raise InputError("charpoly takes a matrix or a state-space model; a transfer "
+                                 "function's characteristic polynomial is its denominator",
+                                 value=A)
+            A = sp.Matrix(model.A)
+        rows = rational_rows(A) if HAVE_FLINT else None
+        if rows is not None:  # plain numbers: straight to flint, no sympy object per entry
+            coeffs, integral = rational_charpoly(rows)
+            if integral:
+                return sp.Poly.from_list([sp.ZZ(c) for c in coeffs], v, domain=sp.ZZ)
+            return sp.Poly.from_list([sp.QQ(c.numerator, c.denominator)
+                                      for c in map(Fraction, coeffs)], v, domain=sp.QQ)
+        M, _ = as_matrix(A)
+        coeffs, dm = charpoly_domain(M)
+        return sp.Poly.from_list(coeffs, v, domain=dm.domain)
 
 
-def routh(p: object, var: str | sp.Symbol | None = None, *, at: Values = None) -> RouthTable:
+def routh(p: object, var: str | sp.Symbol | None = None, *, at: Values = None,
+          floats: str = "binary") -> RouthTable:
     """The Routh table of a polynomial (P2) and what it says.
 
     Parameters
@@ -161,6 +167,9 @@ def routh(p: object, var: str | sp.Symbol | None = None, *, at: Values = None) -
         The variable; inferred when p has exactly one free symbol.
     at : mapping, optional
         Parameter values to substitute first.
+    floats : {"binary", "decimal"}
+        How float input is read: ``"binary"`` (default) the exact value the float holds,
+        ``"decimal"`` the decimal it prints as (0.1 → 1/10, as the string "0.1" is).
 
     Returns
     -------
@@ -185,17 +194,21 @@ def routh(p: object, var: str | sp.Symbol | None = None, *, at: Values = None) -
     minors and their ratios); special cases use the fraction field, with ε signs
     taken exactly as ε → 0+ and axis roots counted by Sturm sequences in ω².
     """
-    return routh_table(_continuous_only(p, var, at, "routh"))
+    with reading_floats(floats):
+        return routh_table(_continuous_only(p, var, at, "routh"))
 
 
-def hurwitz(p: object, var: str | sp.Symbol | None = None, *, at: Values = None
-            ) -> HurwitzMatrix:
+def hurwitz(p: object, var: str | sp.Symbol | None = None, *, at: Values = None,
+            floats: str = "binary") -> HurwitzMatrix:
     """The Hurwitz matrix and its leading principal minors Δ1..Δn (P3).
 
     Parameters
     ----------
     p, var, at
         As for :func:`routh`.
+    floats : {"binary", "decimal"}
+        How float input is read: ``"binary"`` (default) the exact value the float holds,
+        ``"decimal"`` the decimal it prints as (0.1 → 1/10, as the string "0.1" is).
 
     Returns
     -------
@@ -208,10 +221,12 @@ def hurwitz(p: object, var: str | sp.Symbol | None = None, *, at: Values = None
     >>> h.minors, h.verdict.name
     ((3, 8, 8), 'ASYMPTOTICALLY_STABLE')
     """
-    return hurwitz_table(_continuous_only(p, var, at, "hurwitz"))
+    with reading_floats(floats):
+        return hurwitz_table(_continuous_only(p, var, at, "hurwitz"))
 
 
-def jury(p: object, var: str | sp.Symbol | None = None, *, at: Values = None) -> JuryTable:
+def jury(p: object, var: str | sp.Symbol | None = None, *, at: Values = None,
+         floats: str = "binary") -> JuryTable:
     """The discrete-time stability table of a polynomial in z (Bistritz's tabulation, the
     modern form of Jury's test): roots inside the unit circle, exactly.
 
@@ -220,6 +235,9 @@ def jury(p: object, var: str | sp.Symbol | None = None, *, at: Values = None) ->
     p, var, at
         As for :func:`routh`: a polynomial, a matrix (its characteristic polynomial), or
         a system model; a continuous-time model is refused.
+    floats : {"binary", "decimal"}
+        How float input is read: ``"binary"`` (default) the exact value the float holds,
+        ``"decimal"`` the decimal it prints as (0.1 → 1/10, as the string "0.1" is).
 
     Returns
     -------
@@ -236,18 +254,19 @@ def jury(p: object, var: str | sp.Symbol | None = None, *, at: Values = None) ->
     >>> jury("z^2 + z + 2").inertia
     CircleInertia(inside=0, on=0, outside=2)
     """
-    poly, sense, _ = _characteristic(p, var, at, "discrete", "jury")
-    table = jury_table(poly)
-    if poly.params:
-        c = conditions(poly, sense="discrete")
-        return JuryTable(table.polynomial, table.rows, table.values_at_one, None, None,
-                         table.singular_row, table.singular_kind, c)
-    return table
+    with reading_floats(floats):
+        poly, sense, _ = _characteristic(p, var, at, "discrete", "jury")
+        table = jury_table(poly)
+        if poly.params:
+            c = conditions(poly, sense="discrete")
+            return JuryTable(table.polynomial, table.rows, table.values_at_one, None, None,
+                             table.singular_row, table.singular_kind, c)
+        return table
 
 
 def inertia(p: object, var: str | sp.Symbol | None = None, *, at: Values = None,
-            method: Literal["auto", "cauchy"] = "auto", sense: Sense = None
-            ) -> Inertia | CircleInertia:
+            method: Literal["auto", "cauchy"] = "auto", sense: Sense = None,
+            floats: str = "binary") -> Inertia | CircleInertia:
     """Exact numbers of roots left of, on, and right of the imaginary axis — or, in
     discrete time, inside, on and outside the unit circle.
 
@@ -263,6 +282,9 @@ def inertia(p: object, var: str | sp.Symbol | None = None, *, at: Values = None,
         Default: the system's own (a model with a sample time is discrete), else
         continuous.  Discrete counts come from the bilinear map w = (z − 1)/(z + 1)
         and the exact inertia of the transformed polynomial.
+    floats : {"binary", "decimal"}
+        How float input is read: ``"binary"`` (default) the exact value the float holds,
+        ``"decimal"`` the decimal it prints as (0.1 → 1/10, as the string "0.1" is).
 
     Returns
     -------
@@ -280,13 +302,14 @@ def inertia(p: object, var: str | sp.Symbol | None = None, *, at: Values = None,
     Independent of :func:`routh`: axis and symmetric roots from gcd(p(λ), p(−λ)),
     the rest from the Cauchy index of v/u by Sturm sequences.
     """
-    if method not in ("auto", "cauchy"):
-        raise InputError(f"unknown method {method!r}; use 'auto' or 'cauchy'", value=method)
-    poly, sense, _ = _characteristic(p, var, at, sense, "inertia")
-    poly = _numeric(poly, "inertia")
-    if sense == "discrete":
-        return circle_inertia(poly)[0]
-    return inertia_of_coefficients(poly.coeffs, method=method)[0]
+    with reading_floats(floats):
+        if method not in ("auto", "cauchy"):
+            raise InputError(f"unknown method {method!r}; use 'auto' or 'cauchy'", value=method)
+        poly, sense, _ = _characteristic(p, var, at, sense, "inertia")
+        poly = _numeric(poly, "inertia")
+        if sense == "discrete":
+            return circle_inertia(poly)[0]
+        return inertia_of_coefficients(poly.coeffs, method=method)[0]
 
 
 def _numeric(p: Polynomial, what: str) -> Polynomial:
@@ -298,7 +321,7 @@ def _numeric(p: Polynomial, what: str) -> Polynomial:
 
 
 def stability(system: object, var: str | sp.Symbol | None = None, *, at: Values = None,
-              sense: Sense = None) -> Verdict | Conditions:
+              sense: Sense = None, floats: str = "binary") -> Verdict | Conditions:
     """The verdict for a polynomial, a square matrix or a system model; conditions if it
     has parameters.
 
@@ -314,6 +337,9 @@ def stability(system: object, var: str | sp.Symbol | None = None, *, at: Values 
     sense : {"continuous", "discrete"}, optional
         Default: the system's own (a sample time makes it discrete: Schur stability,
         eigenvalues inside the unit circle), else continuous.
+    floats : {"binary", "decimal"}
+        How float input is read: ``"binary"`` (default) the exact value the float holds,
+        ``"decimal"`` the decimal it prints as (0.1 → 1/10, as the string "0.1" is).
 
     Returns
     -------
@@ -333,18 +359,19 @@ def stability(system: object, var: str | sp.Symbol | None = None, *, at: Values 
     ...                      sp.Matrix([[1, 0]]), sp.Matrix([[0]]), dt=1)).name
     'ASYMPTOTICALLY_STABLE'
     """
-    p, sense, M = _characteristic(system, var, at, sense, "stability")
-    if p.params:
-        return conditions(p, sense=sense)
-    if sense == "discrete":
-        counts, simple = circle_inertia(p)
+    with reading_floats(floats):
+        p, sense, M = _characteristic(system, var, at, sense, "stability")
+        if p.params:
+            return conditions(p, sense=sense)
+        if sense == "discrete":
+            counts, simple = circle_inertia(p)
+            if M is not None:
+                return matrix_circle_verdict(M, counts, list(p.coeffs))
+            return circle_verdict(counts, simple)
+        inert, simple = inertia_of_coefficients(p.coeffs)
         if M is not None:
-            return matrix_circle_verdict(M, counts, list(p.coeffs))
-        return circle_verdict(counts, simple)
-    inert, simple = inertia_of_coefficients(p.coeffs)
-    if M is not None:
-        return matrix_verdict(M, inert, list(p.coeffs))
-    return verdict_from_inertia(inert, simple)
+            return matrix_verdict(M, inert, list(p.coeffs))
+        return verdict_from_inertia(inert, simple)
 
 
 def is_matrix(x: object) -> bool:
@@ -359,7 +386,7 @@ def is_matrix(x: object) -> bool:
 
 def conditions(p: object, var: str | sp.Symbol | None = None,
                params: Sequence[str | sp.Symbol] | None = None, *, at: Values = None,
-               sense: Sense = None) -> Conditions:
+               sense: Sense = None, floats: str = "binary") -> Conditions:
     """Necessary and sufficient stability conditions (Liénard–Chipart).
 
     Parameters
@@ -372,6 +399,9 @@ def conditions(p: object, var: str | sp.Symbol | None = None,
         ``"discrete"``: Schur stability (roots inside the unit circle) — the conditions
         of the bilinear transform q(w) = (1 − w)^n p((1 + w)/(1 − w)), which is Hurwitz
         of full degree exactly when p is Schur.
+    floats : {"binary", "decimal"}
+        How float input is read: ``"binary"`` (default) the exact value the float holds,
+        ``"decimal"`` the decimal it prints as (0.1 → 1/10, as the string "0.1" is).
 
     Returns
     -------
@@ -388,29 +418,30 @@ def conditions(p: object, var: str | sp.Symbol | None = None,
     >>> conditions("z^2 + a z + b", var="z", sense="discrete").factors  # the triangle
     (a + b + 1, 1 - b, -a + b + 1)
     """
-    poly, sense, _ = _characteristic(p, var, at, sense, "conditions")
-    if params is not None:
-        wanted = {as_symbol(s).name for s in params}
-        extra = {s.name for s in poly.params} - wanted
-        if extra:
-            raise VariableError(f"parameters {sorted(extra)} are not among {sorted(wanted)}; "
-                                "fix them with at=", value=p)
-    if sense == "discrete":
-        lead = poly.coeffs[0]
-        flip = bool(lead.is_negative)
-        source = Polynomial(tuple(-c for c in poly.coeffs), poly.var, poly.params,
-                            poly.floats_converted) if flip else poly
-        # with a positive leading coefficient a Schur polynomial has p(1) > 0 and
-        # (−1)^n p(−1) > 0: the transform's both ends positive
-        c = lienard_chipart(cayley(source), lead_positive=bool(source.coeffs[0].is_positive))
-        return Conditions(c.polynomial, c.factors, c.kinds, "discrete", poly)
-    return lienard_chipart(poly)
+    with reading_floats(floats):
+        poly, sense, _ = _characteristic(p, var, at, sense, "conditions")
+        if params is not None:
+            wanted = {as_symbol(s).name for s in params}
+            extra = {s.name for s in poly.params} - wanted
+            if extra:
+                raise VariableError(f"parameters {sorted(extra)} are not among {sorted(wanted)}; "
+                                    "fix them with at=", value=p)
+        if sense == "discrete":
+            lead = poly.coeffs[0]
+            flip = bool(lead.is_negative)
+            source = Polynomial(tuple(-c for c in poly.coeffs), poly.var, poly.params,
+                                poly.floats_converted) if flip else poly
+            # with a positive leading coefficient a Schur polynomial has p(1) > 0 and
+            # (−1)^n p(−1) > 0: the transform's both ends positive
+            c = lienard_chipart(cayley(source), lead_positive=bool(source.coeffs[0].is_positive))
+            return Conditions(c.polynomial, c.factors, c.kinds, "discrete", poly)
+        return lienard_chipart(poly)
 
 
 def region(p: object, var: str | sp.Symbol | None = None,
            param: str | sp.Symbol | Sequence[str | sp.Symbol] | None = None, *,
            at: Values = None, bounds: Sequence[Sequence[object]] | None = None,
-           sense: Sense = None) -> sp.Set | Region2D:
+           sense: Sense = None, floats: str = "binary") -> sp.Set | Region2D:
     """The exact set of parameter values giving asymptotic stability.
 
     Parameters
@@ -424,6 +455,9 @@ def region(p: object, var: str | sp.Symbol | None = None,
         The box for two parameters (default ((-10, 10), (-10, 10))).
     sense : {"continuous", "discrete"}, optional
         ``"discrete"``: the region of Schur stability (see :func:`conditions`).
+    floats : {"binary", "decimal"}
+        How float input is read: ``"binary"`` (default) the exact value the float holds,
+        ``"decimal"`` the decimal it prints as (0.1 → 1/10, as the string "0.1" is).
 
     Returns
     -------
@@ -438,21 +472,22 @@ def region(p: object, var: str | sp.Symbol | None = None,
     >>> region("z^2 - z + K", "z", "K", sense="discrete")
     Interval.open(0, 1)
     """
-    poly, sense, _ = _characteristic(p, var, at, sense, "region")
-    if sense == "discrete":
-        poly = cayley(poly)
-    if param is None:
-        if len(poly.params) not in (1, 2):
-            raise VariableError("name the parameter(s) of the region", value=p)
-        names = poly.params
-    elif isinstance(param, str | sp.Symbol):
-        names = (as_symbol(param),)
-    else:
-        names = tuple(as_symbol(s) for s in param)
-    symbols = {s.name: s for s in poly.params}
-    resolved = tuple(symbols.get(s.name, s) for s in names)
-    if len(resolved) == 1:
-        return region_1d(poly, resolved[0])
-    if len(resolved) == 2:
-        return region_2d(poly, resolved, bounds)
-    raise InputError("region takes one or two parameters", value=param)
+    with reading_floats(floats):
+        poly, sense, _ = _characteristic(p, var, at, sense, "region")
+        if sense == "discrete":
+            poly = cayley(poly)
+        if param is None:
+            if len(poly.params) not in (1, 2):
+                raise VariableError("name the parameter(s) of the region", value=p)
+            names = poly.params
+        elif isinstance(param, str | sp.Symbol):
+            names = (as_symbol(param),)
+        else:
+            names = tuple(as_symbol(s) for s in param)
+        symbols = {s.name: s for s in poly.params}
+        resolved = tuple(symbols.get(s.name, s) for s in names)
+        if len(resolved) == 1:
+            return region_1d(poly, resolved[0])
+        if len(resolved) == 2:
+            return region_2d(poly, resolved, bounds)
+        raise InputError("region takes one or two parameters", value=param)

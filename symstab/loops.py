@@ -32,6 +32,7 @@ from .exact.cauchy import inertia_of_coefficients
 from .limits import check_digits, check_magnitude
 from .mimo import loop_at_a_time, mimo_nyquist
 from .models import TransferFunction, as_fraction, sample_time
+from .numbers import reading_floats
 from .numeric.argument import (
     argument_increment,
     axis_parts,
@@ -96,7 +97,8 @@ def _nyquist_samples(tf: TransferFunction, K, count: int = 1500) -> dict:
 
 def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
             delay: object = 0, method: str = "auto", use_flint: bool | None = None,
-            feedback: object = None, dt: object = None) -> Nyquist | MimoNyquist:
+            feedback: object = None, dt: object = None,
+            floats: str = "binary") -> Nyquist | MimoNyquist:
     """Nyquist's criterion (P13) for K·W(λ)·e^{−λτ} in a unit negative-feedback loop.
 
     The closed loop is asymptotically stable iff the Nyquist plot encircles −1
@@ -135,6 +137,9 @@ def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
         A discrete loop in z with this sample time (a model with a sample time is
         discrete by itself): the path is the unit circle z = e^{iωh}, ω ∈ [0, π/h], the
         counts are outside the circle (:mod:`symstab.discrete_loops`).
+    floats : {"binary", "decimal"}
+        How float input is read: ``"binary"`` (default) the exact value the float holds,
+        ``"decimal"`` the decimal it prints as (0.1 → 1/10, as the string "0.1" is).
 
     Returns
     -------
@@ -150,50 +155,51 @@ def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
     >>> r.open_loop_axis, r.indentation, r.closed_loop_right
     ((1,), 'right', 0)
     """
-    if is_mimo(W) or feedback is not None:
-        if coerce_number(gain)[0] != 1 or coerce_number(delay)[0] != 0:
-            raise InputError("a multi-input multi-output loop takes feedback=K (no gain= "
-                             "or delay=)", value=W)
-        return mimo_nyquist(W, var, feedback=feedback, method=method, use_flint=use_flint)
-    if method not in ("auto", "certified"):
-        raise InputError(f"unknown method {method!r}: use auto or certified", value=method)
-    tf, K, M, KN, tau = _loop(W, var, gain, delay, dt)
-    if tf.dt is not None:
-        r = nyquist(bilinear_loop(tf), gain=K, method=method, use_flint=use_flint)
-        return discrete_result(r, tf, K)
-    x = tf.var
-    hidden = _hidden_modes(tf)
-    den = poly_of(M, x)
-    inertia_m, _ = inertia_of_coefficients(den.coeffs)
-    k = inertia_m.right
-    open_axis = axis_frequencies(den) if inertia_m.imaginary else ()
-    samples = _nyquist_samples(tf, K)
-    omega_cut = None
-    if tau == 0:
-        CL, cl, inertia, simple = _closed_loop(M, KN, x, K, gain, W)
-        if inertia.imaginary:  # roots on the axis: no count of the contour, the verdict
-            return Nyquist(tf, K, k, open_axis, None, inertia.right, axis_frequencies(cl),
-                           verdict_from_inertia(inertia, simple), None, None, samples,
-                           *hidden)
-        cert = exact_count(CL, use_flint, inertia) if method == "auto" else \
-            polynomial_count(CL, use_flint)
-        m, n = cert.quarters, len(CL) - 1
-    else:
-        if Fraction(M[-1]) + KN[-1] == 0:
-            return Nyquist(tf, K, k, open_axis, None, None, (sp.Integer(0),),
-                           _delay_zero_verdict(), None, None, samples, *hidden)
-        critical_delay_check(M, KN, tau)
-        cert, omega = _delay_count(M, KN, tau, use_flint)
-        omega_cut = sp.Rational(omega.numerator, omega.denominator)
-        n = len(M) - 1
-        m = cert.nearest
-        if cert.margin <= 0 or (n - m) % 2:
-            raise PrecisionError(f"the closed-loop count is not certain (m in {cert.turns})",
-                                 value=cert.turns)
-    Z = (n - m) // 2
-    verdict = Verdict.ASYMPTOTICALLY_STABLE if Z == 0 else Verdict.UNSTABLE
-    return Nyquist(tf, K, k, open_axis, k - Z, Z, (), verdict, cert, omega_cut, samples,
-                   *hidden)
+    with reading_floats(floats):
+        if is_mimo(W) or feedback is not None:
+            if coerce_number(gain)[0] != 1 or coerce_number(delay)[0] != 0:
+                raise InputError("a multi-input multi-output loop takes feedback=K (no gain= "
+                                 "or delay=)", value=W)
+            return mimo_nyquist(W, var, feedback=feedback, method=method, use_flint=use_flint)
+        if method not in ("auto", "certified"):
+            raise InputError(f"unknown method {method!r}: use auto or certified", value=method)
+        tf, K, M, KN, tau = _loop(W, var, gain, delay, dt)
+        if tf.dt is not None:
+            r = nyquist(bilinear_loop(tf), gain=K, method=method, use_flint=use_flint)
+            return discrete_result(r, tf, K)
+        x = tf.var
+        hidden = _hidden_modes(tf)
+        den = poly_of(M, x)
+        inertia_m, _ = inertia_of_coefficients(den.coeffs)
+        k = inertia_m.right
+        open_axis = axis_frequencies(den) if inertia_m.imaginary else ()
+        samples = _nyquist_samples(tf, K)
+        omega_cut = None
+        if tau == 0:
+            CL, cl, inertia, simple = _closed_loop(M, KN, x, K, gain, W)
+            if inertia.imaginary:  # roots on the axis: no count of the contour, the verdict
+                return Nyquist(tf, K, k, open_axis, None, inertia.right, axis_frequencies(cl),
+                               verdict_from_inertia(inertia, simple), None, None, samples,
+                               *hidden)
+            cert = exact_count(CL, use_flint, inertia) if method == "auto" else \
+                polynomial_count(CL, use_flint)
+            m, n = cert.quarters, len(CL) - 1
+        else:
+            if Fraction(M[-1]) + KN[-1] == 0:
+                return Nyquist(tf, K, k, open_axis, None, None, (sp.Integer(0),),
+                               _delay_zero_verdict(), None, None, samples, *hidden)
+            critical_delay_check(M, KN, tau)
+            cert, omega = _delay_count(M, KN, tau, use_flint)
+            omega_cut = sp.Rational(omega.numerator, omega.denominator)
+            n = len(M) - 1
+            m = cert.nearest
+            if cert.margin <= 0 or (n - m) % 2:
+                raise PrecisionError(f"the closed-loop count is not certain (m in {cert.turns})",
+                                     value=cert.turns)
+        Z = (n - m) // 2
+        verdict = Verdict.ASYMPTOTICALLY_STABLE if Z == 0 else Verdict.UNSTABLE
+        return Nyquist(tf, K, k, open_axis, k - Z, Z, (), verdict, cert, omega_cut, samples,
+                       *hidden)
 
 
 def _closed_loop(M, KN, x, K, gain, W):
@@ -309,7 +315,8 @@ def low_frequency_quarters(num: list[Fraction], den: list[Fraction]) -> int:
 
 def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
             delay: object = 0, digits: int = 15, use_flint: bool | None = None,
-            channel: int | None = None, dt: object = None) -> Margins:
+            channel: int | None = None, dt: object = None,
+            floats: str = "binary") -> Margins:
     """Gain, phase and delay margins of K·W(λ)·e^{−λτ}, every crossover, unwrapped phase.
 
     Parameters
@@ -332,6 +339,9 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
         A discrete loop in z with this sample time: crossovers in rad/s on
         ω ∈ (0, π/h), exact through the bilinear map; the delay margin in seconds
         (``delay_margin``) and in samples (``delay_margin_samples``).
+    floats : {"binary", "decimal"}
+        How float input is read: ``"binary"`` (default) the exact value the float holds,
+        ``"decimal"`` the decimal it prints as (0.1 → 1/10, as the string "0.1" is).
 
     Returns
     -------
@@ -350,82 +360,83 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
     >>> round(m.gain_margin, 12), m.exact_phase_crossovers
     (2.0, (sqrt(3),))
     """
-    import mpmath
+    with reading_floats(floats):
+        import mpmath
 
-    digits = check_digits(digits)
-    if channel is not None or is_mimo(W):
-        if channel is None:
-            raise InputError("a multi-input multi-output loop: give channel=i for the "
-                             "loop-at-a-time margins of channel i", value=W)
-        W, var = loop_at_a_time(W, channel, var), None
-    tf, K, M, KN, tau = _loop(W, var, gain, delay, dt)
-    if K == 0:
-        raise InputError(f"gain must be a non-zero number, got {gain!r}", value=gain)
-    if tf.dt is not None:
-        m = margins(bilinear_loop(tf), gain=K, digits=digits, use_flint=use_flint)
-        return discrete_result(m, tf, K)
-    ctx = mpmath.mp.clone()
-    ctx.dps = digits + 25
-    mu, mv = (qpoly(c) for c in axis_parts(M))
-    nu, nv = (qpoly(c) for c in axis_parts(KN))
-    mabs, nabs = mu**2 + mv**2, nu**2 + nv**2
-    m_c = [ctx.mpf(c.numerator) / c.denominator for c in M]
-    n_c = [ctx.mpf(c.numerator) / c.denominator for c in KN]
-    t = ctx.mpf(tau.numerator) / tau.denominator
+        digits = check_digits(digits)
+        if channel is not None or is_mimo(W):
+            if channel is None:
+                raise InputError("a multi-input multi-output loop: give channel=i for the "
+                                 "loop-at-a-time margins of channel i", value=W)
+            W, var = loop_at_a_time(W, channel, var), None
+        tf, K, M, KN, tau = _loop(W, var, gain, delay, dt)
+        if K == 0:
+            raise InputError(f"gain must be a non-zero number, got {gain!r}", value=gain)
+        if tf.dt is not None:
+            m = margins(bilinear_loop(tf), gain=K, digits=digits, use_flint=use_flint)
+            return discrete_result(m, tf, K)
+        ctx = mpmath.mp.clone()
+        ctx.dps = digits + 25
+        mu, mv = (qpoly(c) for c in axis_parts(M))
+        nu, nv = (qpoly(c) for c in axis_parts(KN))
+        mabs, nabs = mu**2 + mv**2, nu**2 + nv**2
+        m_c = [ctx.mpf(c.numerator) / c.denominator for c in M]
+        n_c = [ctx.mpf(c.numerator) / c.denominator for c in KN]
+        t = ctx.mpf(tau.numerator) / tau.denominator
 
-    def loop(w):
-        return ctx.polyval(n_c, 1j * w) / ctx.polyval(m_c, 1j * w) * ctx.exp(-1j * w * t)
+        def loop(w):
+            return ctx.polyval(n_c, 1j * w) / ctx.polyval(m_c, 1j * w) * ctx.exp(-1j * w * t)
 
-    # gain crossovers: exact roots of |M|² − |K N|², refined
-    h = mabs - nabs
-    crossings = [r for r in nonnegative_roots(h) if r.hi > 0 and not r.is_zero] \
-        if not h.is_zero else []
-    gains_w = refined_roots(h, crossings, ctx)
-    phase_n, phase_m = _Phase(KN, use_flint), _Phase(M, use_flint)
-    start = low_frequency_quarters(KN, M)
-    margins_deg = []
-    for w in gains_w:
-        b = Fraction(ctx.nstr(w, digits + 20, strip_zeros=False).replace("mpf", ""))
-        q = (start + (phase_n.quarters_at(b) - phase_n.start)
-             - (phase_m.quarters_at(b) - phase_m.start))
-        phi = q * ctx.pi / 2 - w * t
-        margins_deg.append(float(180 + phi * 180 / ctx.pi))
-    # phase crossovers: K W(iω) real negative
-    if tau == 0:
-        im = nv * mu - nu * mv  # Im(K N · conj M)
-        roots = []
-        if not im.is_zero:  # not where M(iω) = 0 (axis poles) or N(iω) = 0 (W = 0)
-            bad = {r.value for r in nonnegative_roots(im.gcd(mabs * nabs))}
-            roots = [r for r in nonnegative_roots(im)
-                     if r.hi > 0 and not r.is_zero and not (bad and r.value in bad)]
-        # there K W(iω) is real, of the sign of Re(K N · conj M), and 1/|K W| = |M|/|K N|:
-        # real polynomials in ω (no complex evaluation of the loop)
-        re = [ctx.mpf(c.p) / c.q for c in (nu * mu + nv * mv).all_coeffs()]
-        m2 = [ctx.mpf(c.p) / c.q for c in mabs.all_coeffs()]
-        n2 = [ctx.mpf(c.p) / c.q for c in nabs.all_coeffs()]
-        exact_pc, phase_w, gain_margins = [], [], []
-        for r, w in zip(roots, refined_roots(im, roots, ctx), strict=True):
-            if ctx.polyval(re, w) < 0:
-                exact_pc.append(r)
-                phase_w.append(w)
-                gain_margins.append(float(ctx.sqrt(ctx.polyval(m2, w) / ctx.polyval(n2, w))))
-    else:
-        exact_pc, phase_w = [], _delay_phase_crossovers(loop, mabs, nabs, tau, ctx)
-        gain_margins = [float(1 / abs(loop(w))) for w in phase_w]
-    if tau == 0:  # the closed loop's exact inertia is the verdict (as in nyquist)
-        _, _, inertia, simple = _closed_loop(M, KN, tf.var, K, gain, W)
-        verdict = verdict_from_inertia(inertia, simple)
-    else:
-        verdict = nyquist(tf, gain=K, use_flint=use_flint).verdict
-    stable = verdict is Verdict.ASYMPTOTICALLY_STABLE
-    delay_margin = None
-    if stable:
-        candidates = [float(((ctx.mpf(pm) * ctx.pi / 180) % (2 * ctx.pi)) / w)
-                      for pm, w in zip(margins_deg, gains_w, strict=True)]
-        delay_margin = min(candidates) if candidates else float("inf")
-    return Margins(tf, K, tuple(float(w) for w in gains_w), tuple(margins_deg),
-                   tuple(float(w) for w in phase_w), tuple(gain_margins), delay_margin, stable,
-                   tuple(crossings), tuple(exact_pc), digits)
+        # gain crossovers: exact roots of |M|² − |K N|², refined
+        h = mabs - nabs
+        crossings = [r for r in nonnegative_roots(h) if r.hi > 0 and not r.is_zero] \
+            if not h.is_zero else []
+        gains_w = refined_roots(h, crossings, ctx)
+        phase_n, phase_m = _Phase(KN, use_flint), _Phase(M, use_flint)
+        start = low_frequency_quarters(KN, M)
+        margins_deg = []
+        for w in gains_w:
+            b = Fraction(ctx.nstr(w, digits + 20, strip_zeros=False).replace("mpf", ""))
+            q = (start + (phase_n.quarters_at(b) - phase_n.start)
+                 - (phase_m.quarters_at(b) - phase_m.start))
+            phi = q * ctx.pi / 2 - w * t
+            margins_deg.append(float(180 + phi * 180 / ctx.pi))
+        # phase crossovers: K W(iω) real negative
+        if tau == 0:
+            im = nv * mu - nu * mv  # Im(K N · conj M)
+            roots = []
+            if not im.is_zero:  # not where M(iω) = 0 (axis poles) or N(iω) = 0 (W = 0)
+                bad = {r.value for r in nonnegative_roots(im.gcd(mabs * nabs))}
+                roots = [r for r in nonnegative_roots(im)
+                         if r.hi > 0 and not r.is_zero and not (bad and r.value in bad)]
+            # there K W(iω) is real, of the sign of Re(K N · conj M), and 1/|K W| = |M|/|K N|:
+            # real polynomials in ω (no complex evaluation of the loop)
+            re = [ctx.mpf(c.p) / c.q for c in (nu * mu + nv * mv).all_coeffs()]
+            m2 = [ctx.mpf(c.p) / c.q for c in mabs.all_coeffs()]
+            n2 = [ctx.mpf(c.p) / c.q for c in nabs.all_coeffs()]
+            exact_pc, phase_w, gain_margins = [], [], []
+            for r, w in zip(roots, refined_roots(im, roots, ctx), strict=True):
+                if ctx.polyval(re, w) < 0:
+                    exact_pc.append(r)
+                    phase_w.append(w)
+                    gain_margins.append(float(ctx.sqrt(ctx.polyval(m2, w) / ctx.polyval(n2, w))))
+        else:
+            exact_pc, phase_w = [], _delay_phase_crossovers(loop, mabs, nabs, tau, ctx)
+            gain_margins = [float(1 / abs(loop(w))) for w in phase_w]
+        if tau == 0:  # the closed loop's exact inertia is the verdict (as in nyquist)
+            _, _, inertia, simple = _closed_loop(M, KN, tf.var, K, gain, W)
+            verdict = verdict_from_inertia(inertia, simple)
+        else:
+            verdict = nyquist(tf, gain=K, use_flint=use_flint).verdict
+        stable = verdict is Verdict.ASYMPTOTICALLY_STABLE
+        delay_margin = None
+        if stable:
+            candidates = [float(((ctx.mpf(pm) * ctx.pi / 180) % (2 * ctx.pi)) / w)
+                          for pm, w in zip(margins_deg, gains_w, strict=True)]
+            delay_margin = min(candidates) if candidates else float("inf")
+        return Margins(tf, K, tuple(float(w) for w in gains_w), tuple(margins_deg),
+                       tuple(float(w) for w in phase_w), tuple(gain_margins), delay_margin, stable,
+                       tuple(crossings), tuple(exact_pc), digits)
 
 
 def _delay_phase_crossovers(loop, mabs, nabs, tau: Fraction, ctx) -> list:

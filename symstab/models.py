@@ -39,6 +39,14 @@ def display_number(c: sp.Expr, floats_converted: bool = False) -> str:
             f = float(c)
             if sp.Rational(f) == c:
                 return repr(f)
+        while q % 2 == 0:
+            q //= 2
+        while q % 5 == 0:
+            q //= 5
+        if q == 1:  # a terminating decimal (typed as "0.1", or floats="decimal")
+            f = float(c)
+            if sp.Rational(repr(f)) == c and len(repr(f)) <= 14:
+                return repr(f)
     return sp.sstr(c)
 
 

@@ -8,8 +8,10 @@ plain numbers.
 
 from __future__ import annotations
 
+import contextvars
 import math
 from collections.abc import Iterable, Sequence
+from contextlib import contextmanager
 from decimal import Decimal
 from fractions import Fraction
 from numbers import Complex, Integral, Real
@@ -23,8 +25,32 @@ from .errors import InputError, MatrixShapeError
 from .grammar import parse_expr
 from .limits import MAX_NUMBER_BITS, MAX_NUMBER_DIGITS
 
-__all__ = ["coerce_number", "from_sympy", "irrational_constant", "refuse_irrational",
-           "refuse_system_model", "rational_rows"]
+__all__ = ["coerce_number", "reading_floats", "from_sympy", "irrational_constant",
+           "refuse_irrational", "refuse_system_model", "rational_rows", "exact_matrix"]
+
+
+_FLOATS: contextvars.ContextVar[str] = contextvars.ContextVar("symstab_floats",
+                                                              default="binary")
+
+
+@contextmanager
+def reading_floats(mode: str = "binary"):
+    """Within the block, floats are read as the exact binary rationals they hold
+    (``"binary"``, the default: 0.1 is 3602879701896397/36028797018963968) or as the
+    decimals they print as (``"decimal"``: 0.1 is 1/10, as a string "0.1" always is).
+
+    >>> with reading_floats("decimal"):
+    ...     coerce_number(0.1)[0]
+    1/10
+    """
+    if mode not in ("binary", "decimal"):
+        raise InputError(f"floats is 'binary' (the exact value of the float) or 'decimal' "
+                         f"(the decimal it prints as), got {mode!r}", value=mode)
+    token = _FLOATS.set(mode)
+    try:
+        yield
+    finally:
+        _FLOATS.reset(token)
 
 
 def coerce_number(x: object) -> tuple[sp.Expr, bool]:
@@ -64,6 +90,10 @@ def coerce_number(x: object) -> tuple[sp.Expr, bool]:
         p, q = x.as_integer_ratio()
         return _sized(sp.Rational(p, q), x), True
     if isinstance(x, Real):
+        if _FLOATS.get() == "decimal" and isinstance(x, float | np.floating):
+            if not math.isfinite(float(x)):
+                raise InputError(f"coefficient is not finite: {x!r}", value=x)
+            return _sized(sp.Rational(repr(float(x))), x), True
         return _sized(_exact_real(x), x), True
     if isinstance(x, Complex | np.complexfloating):
         raise InputError(f"complex coefficient {x!r}: only real coefficients are supported",
@@ -148,7 +178,9 @@ def from_sympy(x: sp.Basic) -> tuple[sp.Expr, bool]:
     floats = x.atoms(sp.Float)
     if not floats:
         return x, False
-    return x.xreplace({f: sp.Rational(f) for f in floats}), True
+    decimal = _FLOATS.get() == "decimal"
+    return x.xreplace({f: sp.Rational(repr(float(f))) if decimal else sp.Rational(f)
+                       for f in floats}), True
 
 
 def rational_rows(A: object) -> list[list[int | Fraction]] | None:

@@ -149,3 +149,19 @@ def test_errors_share_one_base():
                 symstab.VariableError, symstab.DegenerateError, symstab.MatrixShapeError,
                 symstab.PrecisionError):
         assert issubclass(cls, symstab.SymstabError)
+
+
+def test_floats_read_as_binary_or_as_decimal():
+    import numpy as np
+
+    c = np.array([1, 0.1, 0.2, 0.3])
+    binary = symstab.routh(c)
+    decimal = symstab.routh(c, floats="decimal")
+    assert decimal.polynomial.coeffs[1] == sp.Rational(1, 10)
+    assert binary.polynomial.coeffs[1] == sp.Rational(0.1) != sp.Rational(1, 10)
+    assert "0.1*lambda**2" in str(binary) and "3602879701896397" not in str(binary)
+    assert "-2.8" in str(decimal) and "≈" in str(binary)  # exact −14/5 vs a long rational
+    assert symstab.margins("1/(s + 0.1)^3", gain=0.002, floats="decimal").open_loop.den[-1] \
+        == sp.Rational(1, 1000)
+    with pytest.raises(symstab.InputError, match="binary.*decimal"):
+        symstab.stability([1, 0.5], floats="dec")

@@ -93,9 +93,12 @@ def critical_delay(c) -> str:
 
 def _entry(c, floats: bool) -> str:
     """A table entry; with float input, a long exact rational is shown rounded (≈)."""
-    if floats and isinstance(c, sp.Rational) and not c.is_Integer and len(sp.sstr(c)) > 16:
-        return display_number(c, True) if display_number(c, True) != sp.sstr(c) else \
-            f"≈{float(c):.12g}"
+    if floats and isinstance(c, sp.Rational) and not c.is_Integer:
+        shown = display_number(c, True)
+        if shown != sp.sstr(c):
+            return shown
+        if len(shown) > 16:
+            return f"≈{float(c):.12g}"
     return _s(c)
 
 
@@ -150,8 +153,9 @@ def _summary(t) -> list[str]:
         lines.append("table not valid where any of these vanishes: "
                      + ", ".join(_s(d) for d in t.degenerate))
     if t.polynomial.floats_converted:
-        lines.append("note: floats were read as the exact rationals they hold (computed "
-                     "exactly; entries marked ≈ are those values rounded for display)")
+        lines.append("note: decimals and floats were read exactly (floats as the binary "
+                     "rationals they hold unless floats='decimal'); entries marked ≈ are "
+                     "exact values rounded for display")
     return lines
 
 
