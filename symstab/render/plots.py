@@ -329,7 +329,7 @@ def characteristic_loci(r, ax=None, **kwargs):
     ax.set_ylabel(r"$\mathrm{Im}$")
     ax.set_title(f"characteristic loci: P = {r.open_loop_right}, N = {r.encirclements}, "
                  f"Z = {r.closed_loop_right}", fontsize=9)
-    ax.legend(loc="best", fontsize=8)
+    _outside_legend(ax)
     return ax
 
 
@@ -381,15 +381,15 @@ def floquet(f, ax=None, *, three_d: bool = False):
             raise ValueError("three_d=True needs 3-D axes: add_subplot(projection='3d')")
         ax.plot(F.real, F.imag, alpha / (2 * np.pi), lw=1.2)
         ax.plot([0, 0], [0, 0], [0, 1], "k--", lw=0.8)
-        ax.set_zlabel("α / 2π")
+        ax.set_zlabel(r"$\alpha / 2\pi$")
     else:
         ax = _axes(ax)
-        hodograph(ax, F, label="det(B - exp(i alpha) E)")
+        hodograph(ax, F, label=r"$\det(B - e^{i\alpha}E)$")
         ax.plot([F[0].real], [F[0].imag], "o", color="C0", ms=4)
         _origin(ax)
-        ax.legend(loc="best", fontsize=8)
-    ax.set_xlabel("Re")
-    ax.set_ylabel("Im")
+        _outside_legend(ax)
+    ax.set_xlabel(r"$\mathrm{Re}$")
+    ax.set_ylabel(r"$\mathrm{Im}$")
     n = len(f.multipliers)
     turns = f.winding if f.winding is not None else f.inside
     ax.set_title(f"{turns} of {n} turns around 0: {f.verdict}\n"
@@ -415,7 +415,7 @@ def chart(c, ax=None, *, threshold: float | None = None):
                              ("#a6d96a", "marginally stable"), ("#f4f4f4", "unstable"),
                              ("#bbbbbb", "undecided")):
             ax.plot([], [], "s", color=colour, label=name)
-        ax.legend(loc="upper right", fontsize=7, framealpha=0.8)
+        _outside_legend(ax)
     else:
         v = np.array(c.values, dtype=float)
         positive = np.nanmin(v) > 0 if np.isfinite(v).any() else False
@@ -442,7 +442,7 @@ def margin(m, ax=None):
     z = np.array(m.roots, dtype=complex)
     if m.sense == "discrete":
         a = np.linspace(0, 2 * np.pi, 400)
-        ax.plot(np.cos(a), np.sin(a), "k--", lw=0.8, label="|rho| = 1")
+        ax.plot(np.cos(a), np.sin(a), "k--", lw=0.8, label=r"$|\rho| = 1$")
         name = "R0" if m.instability_measure is not None else "r0"
         ax.plot(m.radius * np.cos(a), m.radius * np.sin(a), "C1", lw=1.2,
                 label=f"{name} = {m.radius:.10g}")
@@ -451,14 +451,14 @@ def margin(m, ax=None):
                  if m.instability_measure is not None else f"stability margin r0 = "
                  f"{m.radius:.6g}")
     else:
-        ax.axvline(0, color="k", ls="--", lw=0.8, label="Re = 0")
+        ax.axvline(0, color="k", ls="--", lw=0.8, label=r"$\mathrm{Re} = 0$")
         ax.axvline(m.abscissa, color="C1", lw=1.2, label=f"max Re = {m.abscissa:.10g}")
         title = (f"stability degree {m.degree:.6g}" if m.degree is not None else
                  f"spectral abscissa {m.abscissa:.6g}")
     if z.size:
         ax.plot(z.real, z.imag, "x", color="C0", ms=7, label="roots")
-    ax.set_xlabel("Re")
-    ax.set_ylabel("Im")
+    ax.set_xlabel(r"$\mathrm{Re}$")
+    ax.set_ylabel(r"$\mathrm{Im}$")
     ax.set_title(f"{title}: {m.verdict}", fontsize=10)
-    ax.legend(loc="best", fontsize=8)
+    _outside_legend(ax)
     return ax
