@@ -51,6 +51,8 @@ _LAZY = {
     "QuasiPolynomial": "models",
     "TransferFunction": "models",
     "StateSpace": "models",
+    "robust": "robust",
+    "Robust": "robust",
     "TransferMatrix": "models",
     "as_polynomial": "parse",
     "as_quasi_polynomial": "parse",
@@ -162,6 +164,7 @@ if TYPE_CHECKING:  # the same names, for type checkers and IDEs
         Mikhailov,
         Nyquist,
     )
+    from .robust import Robust, robust
 
 __all__ = [
     "__version__",
@@ -225,6 +228,8 @@ __all__ = [
     "TransferFunction",
     "StateSpace",
     "TransferMatrix",
+    "robust",
+    "Robust",
     "CircleInertia",
     "QuasiPolynomial",
     "SymstabError",

@@ -139,6 +139,17 @@ def _mimo_nyquist(r) -> str:
     return "\n".join(lines)
 
 
+def _robust(r) -> str:
+    lines = [r"\begin{tabular}{llr}", r"\toprule",
+             r"vertex & polynomial & right-half-plane roots \\", r"\midrule"]
+    for k, (p, i) in enumerate(zip(r.kharitonov, r.inertias, strict=True)):
+        lines.append(rf"$K_{{{k + 1}}}$ & ${_l(p.as_expr())}$ & {i.right} \\")
+    lines += [r"\bottomrule", r"\end{tabular}"]
+    tail = ("robustly stable" if r.robust else
+            f"not robustly stable: ${_l(r.member.as_expr())}$ is not asymptotically stable")
+    return "\n".join(lines) + "\n\n" + tail
+
+
 def _region2d(r) -> str:
     k1, k2 = r.params
     lines = [r"\begin{tabular}{lllr}", r"\toprule",

@@ -295,6 +295,22 @@ def _mimo_nyquist(r) -> str:
     return "\n".join(out)
 
 
+def _robust(r) -> str:
+    ivs = ", ".join(f"[{_s(lo)}, {_s(hi)}]" if lo != hi else _s(lo) for lo, hi in r.bounds)
+    out = [f"Kharitonov's theorem for the interval polynomial in {r.var} with coefficients "
+           f"(highest degree first) {ivs}", f"premise: {r.premise}"]
+    rows = [[f"K{k + 1}", str(p), str(i), "stable" if not (i.right or i.imaginary) else ""]
+            for k, (p, i) in enumerate(zip(r.kharitonov, r.inertias, strict=True))]
+    out.append(table(["", "vertex polynomial", "roots", ""], rows))
+    if r.robust:
+        out.append("verdict: ROBUSTLY STABLE (every member of the box is asymptotically "
+                   "stable)")
+    else:
+        out.append(f"verdict: NOT ROBUSTLY STABLE; the member {r.member} has roots "
+                   f"{r.member_inertia}")
+    return "\n".join(out)
+
+
 def _margins(m) -> str:
     dt = getattr(m, "dt", None)
     out = [f"margins of the loop {_loop(m)}" + (

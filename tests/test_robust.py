@@ -1,0 +1,66 @@
+"""Kharitonov's theorem: exact vertex verdicts against random members of the box, a
+closed form for cubics, and the theorem's premise refused when it fails."""
+
+import random
+
+import pytest
+import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import symstab
+from symstab.exact.cauchy import inertia_of_coefficients
+
+
+def stable(coeffs) -> bool:
+    inert, _ = inertia_of_coefficients([sp.Rational(c) for c in coeffs])
+    return inert.left == len(coeffs) - 1
+
+
+@st.composite
+def boxes(draw):
+    n = draw(st.integers(1, 8))
+    out = [(1, draw(st.integers(1, 3)))]
+    for _ in range(n):
+        lo = draw(st.integers(1, 12))
+        out.append((lo, lo + draw(st.integers(0, 4))))
+    return [(sp.Rational(a, 2), sp.Rational(b, 2)) for a, b in out]
+
+
+@settings(max_examples=60, deadline=None)
+@given(boxes(), st.integers(0, 10**6))
+def test_random_interval_polynomials(box, seed):
+    r = symstab.robust(box)
+    if r.robust:
+        rng = random.Random(seed)
+        for _ in range(200):
+            member = [sp.Rational(rng.randint(0, 64), 64) * (hi - lo) + lo for lo, hi in box]
+            assert stable(member), member
+    else:
+        m = r.member.coeffs
+        assert all(lo <= c <= hi for c, (lo, hi) in zip(m, box, strict=True))
+        assert not stable(m) and (r.member_inertia.right or r.member_inertia.imaginary)
+
+
+@pytest.mark.parametrize("a2, a1, a0", [((2, 3), (2, 3), (1, 2)), ((2, 3), (2, 3), (1, 5)),
+                                        ((1, 4), (3, 5), (2, 3)), ((1, 4), (1, 5), (2, 3)),
+                                        ((2, 2), (2, 2), (4, 4))])
+def test_cubic_closed_form(a2, a1, a0):
+    """s³ + a2 s² + a1 s + a0 with positive intervals: every member is stable iff the
+    worst case of the Hurwitz condition a2·a1 > a0 holds, min a2 · min a1 > max a0."""
+    r = symstab.robust("s^3 + a2 s^2 + a1 s + a0", {"a2": a2, "a1": a1, "a0": a0}, "s")
+    assert r.robust == (a2[0] * a1[0] > a0[1])
+
+
+def test_output_and_premise():
+    r = symstab.robust([(1, 1), (2, 3), (2, 3), (1, 5)])
+    assert "NOT ROBUSTLY STABLE" in str(r) and r"\toprule" in r.to_latex()
+    assert r.to_dict()["robust"] is False and "never 0" in r.premise
+    with pytest.raises(symstab.InputError, match="contains 0"):
+        symstab.robust([(-1, 1), (1, 2), (1, 2)])
+    with pytest.raises(symstab.InputError, match="edge theorem"):
+        symstab.robust("s^2 + a s + a", {"a": (1, 2)}, "s")
+    with pytest.raises(symstab.InputError, match="no interval"):
+        symstab.robust("s^2 + a s + b", {"a": (1, 2)}, "s")
+    with pytest.raises(symstab.InputError, match="lo > hi"):
+        symstab.robust([(1, 1), (3, 2), (1, 2)])
