@@ -52,6 +52,8 @@ _LAZY = {
     "TransferFunction": "models",
     "StateSpace": "models",
     "robust": "robust",
+    "root_locus": "root_locus",
+    "RootLocus": "root_locus",
     "Robust": "robust",
     "TransferMatrix": "models",
     "as_polynomial": "parse",
@@ -165,6 +167,7 @@ if TYPE_CHECKING:  # the same names, for type checkers and IDEs
         Nyquist,
     )
     from .robust import Robust, robust
+    from .root_locus import RootLocus, root_locus
 
 __all__ = [
     "__version__",
@@ -230,6 +233,8 @@ __all__ = [
     "TransferMatrix",
     "robust",
     "Robust",
+    "root_locus",
+    "RootLocus",
     "CircleInertia",
     "QuasiPolynomial",
     "SymstabError",

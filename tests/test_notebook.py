@@ -42,6 +42,7 @@ def every_result():
         symstab.jury("z^3 - 1.2 z^2 + 0.5 z - 0.1"),
         symstab.jury("z^2 + a z + b", "z"),
         symstab.robust([(1, 1), (2, 3), (2, 3), (1, 5)]),
+        symstab.root_locus("1/(s (s + 1) (s + 2))"),
         symstab.floquet("s^2 + 0.2 s + 2 - 0.4 cos(2t)", "t", "pi"),
         symstab.stability_margin("s^2 + 3s + 2", sense="continuous"),
         symstab.periodic_delay("s + exp(-s tau)", "1.2", order=2, var="s"),

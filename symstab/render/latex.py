@@ -150,6 +150,16 @@ def _robust(r) -> str:
     return "\n".join(lines) + "\n\n" + tail
 
 
+def _root_locus(r) -> str:
+    K = _l(r.gain)
+    lines = [r"\begin{tabular}{ll}", r"\toprule", rf"${K}$ at the crossing & $\omega$ \\",
+             r"\midrule"]
+    for k, w in r.crossings:
+        lines.append(rf"${_l(k)}$ & ${_l(w)}$ \\")
+    lines += [r"\bottomrule", r"\end{tabular}"]
+    return "\n".join(lines) + f"\n\nstable for ${K} \\in {_l(r.stable)}$"
+
+
 def _region2d(r) -> str:
     k1, k2 = r.params
     lines = [r"\begin{tabular}{lllr}", r"\toprule",

@@ -333,6 +333,39 @@ def characteristic_loci(r, ax=None, **kwargs):
     return ax
 
 
+def root_locus(r, ax=None, **kwargs):
+    """The branches with the poles (×), zeros (○) and the exact events marked."""
+    import numpy as np
+
+    ax = _axes(ax)
+    roots = r.samples["roots"]
+    style = {"color": "C0", "lw": 1.2, **kwargs}
+    for j in range(roots.shape[1]):
+        ax.plot(roots[:, j].real, roots[:, j].imag, **({**style, "label": style.get("label")}
+                                                      if j == 0 else
+                                                      {**style, "label": None}))
+    tf = r.loop
+    poles = np.roots([float(c) for c in tf.den])
+    zeros = np.roots([float(c) for c in tf.num]) if len(tf.num) > 1 else np.array([])
+    ax.plot(poles.real, poles.imag, "kx", ms=8, label="poles")
+    if zeros.size:
+        ax.plot(zeros.real, zeros.imag, "ko", mfc="none", ms=7, label="zeros")
+    for _, w in r.crossings:
+        ax.plot([0, 0], [float(w), -float(w)], "rs", ms=5)
+    ax.plot([], [], "rs", ms=5, label="axis crossings (exact)")
+    for s0, k in r.breakaways:
+        if float(k) >= 0:  # the K ≥ 0 locus drawn
+            ax.plot([float(s0)], [0], "g^", ms=6)
+    ax.axvline(0, color="0.6", lw=0.6)
+    ax.axhline(0, color="0.6", lw=0.6)
+    ax.set_xlabel(r"$\mathrm{Re}\,s$")
+    ax.set_ylabel(r"$\mathrm{Im}\,s$")
+    ax.set_title(f"root locus; stable for ${latex.math(r.gain)} \\in {latex.math(r.stable)}$",
+                 fontsize=9)
+    _outside_legend(ax)
+    return ax
+
+
 def delay_region(r, ax=None, **kwargs):
     """The (τ1, τ2) plane: crossing curves, stable cells shaded, counts in the cells."""
     import numpy as np

@@ -311,6 +311,31 @@ def _robust(r) -> str:
     return "\n".join(out)
 
 
+def _root_locus(r) -> str:
+    K = r.gain
+    out = [f"root locus of {K}*({r.loop}) in unit negative feedback"]
+    def short(x) -> str:  # the exact value when it reads, else where it is
+        if isinstance(x, sp.CRootOf):
+            return "root of " + polynomial_text([int(c) for c in x.poly.all_coeffs()],
+                                                str(x.poly.gen), terms=5)
+        text = _s(x)
+        return text if len(text) <= 40 and "CRootOf" not in text else "(algebraic)"
+    rows = [[short(k), f"{float(k):.12g}", short(w), f"{float(w):.12g}"]
+            for k, w in r.crossings]
+    out.append("imaginary-axis crossings (exact; .crossings holds the values):")
+    out.append(table([str(K), "", "omega", ""], rows) if rows else "  none")
+    if r.breakaways:
+        out.append("breakaway / break-in points (real roots of N'D - ND'):")
+        out.append(table(["s", "", str(K), ""], [[short(s0), f"{float(s0):.12g}", short(k),
+                                                  f"{float(k):.12g}"]
+                                                 for s0, k in r.breakaways]))
+    if r.centroid is not None:
+        out.append(f"asymptotes: centroid {_s(r.centroid)}, angles "
+                   + ", ".join(_s(a) for a in r.angles))
+    out.append(f"asymptotically stable for {K} in {_s(r.stable)}")
+    return "\n".join(out)
+
+
 def _margins(m) -> str:
     dt = getattr(m, "dt", None)
     out = [f"margins of the loop {_loop(m)}" + (

@@ -1,0 +1,62 @@
+"""Root locus events, exact: axis-crossing gains are the end points of region() in K,
+breakaway points are exact roots of N'D − ND'."""
+
+import pytest
+import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import symstab
+
+s = sp.Symbol("s")
+
+
+def ends(S) -> set:
+    out = set()
+    for part in (S.args if isinstance(S, sp.Union) else [S]):
+        if isinstance(part, sp.Interval):
+            out |= {e for e in (part.start, part.end) if e.is_finite}
+    return out
+
+
+@pytest.mark.parametrize("loop", ["1/(s (s + 1) (s + 2))", "(s + 3)/(s (s + 1) (s^2 + 4 s + 8))",
+                                  "(s + 1)/(s^2 (s + 4))", "1/((s + 1)^4)"])
+def test_crossing_gains_are_the_region_ends(loop):
+    r = symstab.root_locus(loop)
+    gains = [float(k) for k, _ in r.crossings]
+    for e in ends(r.stable):
+        assert min(abs(float(e) - g) for g in gains) < 1e-12, (e, gains)
+
+
+def test_breakaways_are_exact_roots():
+    r = symstab.root_locus("1/(s (s + 1) (s + 2))")
+    N, D = sp.Integer(1), s * (s + 1) * (s + 2)
+    for s0, k in r.breakaways:
+        assert sp.simplify((sp.diff(N, s) * D - N * sp.diff(D, s)).subs(s, s0)) == 0
+        assert sp.simplify(k + D.subs(s, s0) / N) == 0
+    assert r.centroid == -1 and len(r.angles) == 3
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.lists(st.integers(0, 6), min_size=3, max_size=5), st.integers(1, 5))
+def test_random_loops(den_tail, z):
+    den = sp.Poly([1] + den_tail, s)
+    loop = (s + z) / den.as_expr()
+    try:
+        r = symstab.root_locus(loop, "s")
+    except symstab.SymstabError:
+        return
+    gains = [float(k) for k, _ in r.crossings]
+    for e in ends(r.stable):
+        assert gains and min(abs(float(e) - g) for g in gains) < 1e-9
+
+
+def test_output_and_refusals(tmp_path):
+    r = symstab.root_locus("(s + 3)/(s (s + 1) (s^2 + 4 s + 8))")
+    text = str(r)
+    assert "CRootOf" not in text and "stable for K" in text
+    assert r"\toprule" in r.to_latex()
+    ax = r.plot()
+    ax.figure.savefig(tmp_path / "rl.png")
+    with pytest.raises(symstab.InputError, match="no delay"):
+        symstab.root_locus("exp(-s)/(s + 1)")
