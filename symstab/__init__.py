@@ -55,6 +55,7 @@ _LAZY = {
     "root_locus": "root_locus",
     "RootLocus": "root_locus",
     "Robust": "robust",
+    "RobustEdges": "robust",
     "TransferMatrix": "models",
     "as_polynomial": "parse",
     "as_quasi_polynomial": "parse",
@@ -166,7 +167,7 @@ if TYPE_CHECKING:  # the same names, for type checkers and IDEs
         Mikhailov,
         Nyquist,
     )
-    from .robust import Robust, robust
+    from .robust import Robust, RobustEdges, robust
     from .root_locus import RootLocus, root_locus
 
 __all__ = [
@@ -233,6 +234,7 @@ __all__ = [
     "TransferMatrix",
     "robust",
     "Robust",
+    "RobustEdges",
     "root_locus",
     "RootLocus",
     "CircleInertia",

@@ -16,9 +16,11 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from itertools import product
 
 import sympy as sp
 
+from .algebraic import region
 from .errors import InputError
 from .exact.cauchy import inertia_of_coefficients
 from .models import Polynomial
@@ -26,7 +28,7 @@ from .numbers import coerce_number
 from .parse import as_polynomial, as_symbol
 from .results import Inertia, Rendered
 
-__all__ = ["robust", "Robust", "kharitonov_polynomials"]
+__all__ = ["robust", "Robust", "RobustEdges", "kharitonov_polynomials"]
 
 _PATTERNS = {"K1": "lluu", "K2": "uull", "K3": "luul", "K4": "ullu"}
 
@@ -112,16 +114,111 @@ def _from_polynomial(p: object, bounds: Mapping, var) -> tuple[list, sp.Symbol]:
             out.append((sp.Rational(c), sp.Rational(c)))
             continue
         if not (isinstance(c, sp.Symbol) and c.name not in used):
-            raise InputError(f"the coefficient {c} is not a single parameter: Kharitonov's "
-                             "theorem is for independent coefficient intervals (a family "
-                             "affine in shared parameters needs the edge theorem)", value=c)
+            raise _NotInterval(c)
         used.add(c.name)
         out.append(_interval(names[c.name], c.name))
     return out, poly.var
 
 
+class _NotInterval(Exception):
+    """A coefficient that is not one independent parameter: not an interval polynomial."""
+
+
+@dataclass(frozen=True, repr=False)
+class RobustEdges(Rendered):
+    """The edge theorem for a family affine in parameters over a box.
+
+    Attributes
+    ----------
+    polynomial : Polynomial
+        p(s, q), affine in the parameters.
+    params : tuple of Symbol
+    box : tuple of (lo, hi)
+    edges : tuple of (free parameter, fixed values, stable set of the free parameter)
+        Every edge of the box, with the exact set of the free parameter's values for
+        which the edge polynomial is asymptotically stable.
+    robust : bool
+    member : Polynomial or None
+        A member (a point of the box) that is not asymptotically stable, with
+        ``member_inertia`` its exact counts, and ``point`` the parameter values.
+    """
+
+    polynomial: Polynomial
+    params: tuple[sp.Symbol, ...]
+    box: tuple[tuple[sp.Rational, sp.Rational], ...]
+    edges: tuple
+    robust: bool
+    member: Polynomial | None
+    member_inertia: Inertia | None
+    point: dict | None
+
+    def __repr__(self) -> str:
+        return f"RobustEdges({'ROBUSTLY_STABLE' if self.robust else 'NOT_ROBUSTLY_STABLE'})"
+
+
+def _edges(p: object, bounds: Mapping, var) -> RobustEdges:
+    """Every edge of the box checked exactly by the one-parameter region machinery."""
+    poly = as_polynomial(p, var)
+    params = poly.params
+    names = {as_symbol(k).name: v for k, v in bounds.items()}
+    missing = [q.name for q in params if q.name not in names]
+    if missing:
+        raise InputError(f"no interval for {', '.join(missing)}", value=bounds)
+    for c in poly.coeffs:
+        if sp.Poly(c, *params).total_degree() > 1:
+            raise InputError(f"the coefficient {c} is not affine in the parameters: the edge "
+                             "theorem does not apply (multilinear families); map the box "
+                             "with symstab.chart instead", value=c)
+    box = tuple(_interval(names[q.name], q.name) for q in params)
+    lead = poly.coeffs[0]
+    lead_values = [lead.subs(dict(zip(params, v, strict=True)))
+                   for v in product(*box)]
+    if min(lead_values) <= 0 <= max(lead_values):
+        raise InputError("the leading coefficient can vanish on the box: the degree drops "
+                         "and the edge theorem does not apply", value=lead)
+    edges, member, member_inertia, point = [], None, None, None
+    for i, q in enumerate(params):
+        others = [j for j in range(len(params)) if j != i]
+        for fixed in product(*(box[j] for j in others)):
+            values = dict(zip((params[j] for j in others), fixed, strict=True))
+            edge = sp.expand(poly.as_expr().subs(values))
+            lo, hi = box[i]
+            stable = region(edge, poly.var, q) if edge.has(q) else (
+                sp.S.Reals if _stable(edge, poly.var) else sp.S.EmptySet)
+            edges.append((q, values, stable))
+            bad = sp.Interval(lo, hi) - stable
+            if member is None and bad is not sp.S.EmptySet:
+                t = _a_point(bad)
+                here = {**values, q: t}
+                m = as_polynomial(sp.expand(poly.as_expr().subs(here)), poly.var)
+                inert, _ = inertia_of_coefficients(m.coeffs)
+                member, member_inertia, point = m, inert, here
+    return RobustEdges(poly, params, box, tuple(edges), member is None, member,
+                       member_inertia, point)
+
+
+def _stable(expr: sp.Expr, x: sp.Symbol) -> bool:
+    inert, _ = inertia_of_coefficients(as_polynomial(expr, x).coeffs)
+    return not (inert.right or inert.imaginary)
+
+
+def _a_point(S: sp.Set) -> sp.Rational:
+    """A rational point of a non-empty set of reals (an end when it belongs)."""
+    part = S.args[0] if isinstance(S, sp.Union) else S
+    if isinstance(part, sp.FiniteSet):
+        return sp.nsimplify(min(part))
+    lo, hi = part.start, part.end
+    if lo in part and lo.is_Rational:
+        return lo
+    if hi in part and hi.is_Rational:
+        return hi
+    mid = (lo + hi) / 2
+    return sp.Rational(sp.nsimplify(mid)) if mid.is_Rational else \
+        sp.Rational(sp.Float(mid, 30)).limit_denominator(10**12)
+
+
 def robust(p: object, bounds: Mapping | None = None, var: str | sp.Symbol | None = None
-           ) -> Robust:
+           ) -> Robust | RobustEdges:
     """Is the interval polynomial stable for every coefficient in its box? Kharitonov's
     theorem, each vertex decided by exact inertia.
 
@@ -137,9 +234,11 @@ def robust(p: object, bounds: Mapping | None = None, var: str | sp.Symbol | None
 
     Returns
     -------
-    Robust
-        ``robust``, the four Kharitonov polynomials with their exact inertias, and when
-        not robust a destabilising member with its exact counts.
+    Robust or RobustEdges
+        For an interval polynomial: ``robust``, the four Kharitonov polynomials with their
+        exact inertias, and when not robust a destabilising member with its exact counts.
+        For coefficients affine in shared parameters: the edge theorem — every edge of the
+        box decided exactly by the one-parameter region, and a destabilising point.
 
     Raises
     ------
@@ -155,9 +254,15 @@ def robust(p: object, bounds: Mapping | None = None, var: str | sp.Symbol | None
     >>> r = robust([(1, 1), (2, 3), (2, 3), (1, 5)])
     >>> r.robust, r.member.coeffs, r.member_inertia.right
     (False, (1, 2, 2, 5), 2)
+    >>> robust("s^3 + (2 + q) s^2 + (1 + q + r) s + r", {"q": (0, 1), "r": (1, 2)},
+    ...        "s").robust
+    True
     """
     if bounds is not None:
-        intervals, x = _from_polynomial(p, bounds, var)
+        try:
+            intervals, x = _from_polynomial(p, bounds, var)
+        except _NotInterval:  # coefficients share parameters: affine family, edges
+            return _edges(p, bounds, var)
     else:
         if isinstance(p, str) or not isinstance(p, Sequence) or len(p) < 2:
             raise InputError("give a polynomial with bounds={name: (lo, hi)}, or a sequence "

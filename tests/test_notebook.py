@@ -43,6 +43,7 @@ def every_result():
         symstab.jury("z^2 + a z + b", "z"),
         symstab.robust([(1, 1), (2, 3), (2, 3), (1, 5)]),
         symstab.root_locus("1/(s (s + 1) (s + 2))"),
+        symstab.robust("s^3 + (1 + q) s^2 + (1 + r) s + 3 r", {"q": (0, 1), "r": (1, 2)}, "s"),
         symstab.floquet("s^2 + 0.2 s + 2 - 0.4 cos(2t)", "t", "pi"),
         symstab.stability_margin("s^2 + 3s + 2", sense="continuous"),
         symstab.periodic_delay("s + exp(-s tau)", "1.2", order=2, var="s"),

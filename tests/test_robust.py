@@ -58,9 +58,38 @@ def test_output_and_premise():
     assert r.to_dict()["robust"] is False and "never 0" in r.premise
     with pytest.raises(symstab.InputError, match="contains 0"):
         symstab.robust([(-1, 1), (1, 2), (1, 2)])
-    with pytest.raises(symstab.InputError, match="edge theorem"):
-        symstab.robust("s^2 + a s + a", {"a": (1, 2)}, "s")
+    shared = symstab.robust("s^2 + a s + a", {"a": (1, 2)}, "s")  # affine: edge theorem
+    assert isinstance(shared, symstab.RobustEdges) and shared.robust
     with pytest.raises(symstab.InputError, match="no interval"):
         symstab.robust("s^2 + a s + b", {"a": (1, 2)}, "s")
     with pytest.raises(symstab.InputError, match="lo > hi"):
         symstab.robust([(1, 1), (3, 2), (1, 2)])
+
+
+@pytest.mark.parametrize("f, box", [
+    ("s^3 + (2 + q) s^2 + (1 + q + r) s + r", {"q": (0, 1), "r": (1, 2)}),
+    ("s^3 + (1 + q) s^2 + (1 + r) s + 3 r", {"q": (0, 1), "r": (1, 2)}),
+    ("s^4 + (3 + q) s^3 + (4 + r) s^2 + (2 + q) s + 1 + r", {"q": (0, 2), "r": (0, 1)}),
+    ("s^2 + (q - r) s + 1 + q", {"q": (0, 1), "r": (0, 1)}),
+])
+def test_edge_theorem_against_a_grid_of_exact_verdicts(f, box):
+    r = symstab.robust(f, box, "s")
+    grid = []
+    (q0, q1), (r0, r1) = box["q"], box["r"]
+    for i in range(11):
+        for j in range(11):
+            q = sp.Rational(q0) + (sp.Rational(q1) - q0) * sp.Rational(i, 10)
+            rr = sp.Rational(r0) + (sp.Rational(r1) - r0) * sp.Rational(j, 10)
+            grid.append(symstab.stability(f, "s", at={"q": q, "r": rr})
+                        is symstab.Verdict.ASYMPTOTICALLY_STABLE)
+    if r.robust:
+        assert all(grid)
+    else:
+        assert not stable(r.member.coeffs)
+        q, rr = r.point[sp.Symbol("q")], r.point[sp.Symbol("r")]
+        assert q0 <= q <= q1 and r0 <= rr <= r1
+
+
+def test_edge_theorem_refuses_multilinear_families():
+    with pytest.raises(symstab.InputError, match="multilinear"):
+        symstab.robust("s^2 + q r s + 1 + q", {"q": (0, 1), "r": (0, 1)}, "s")

@@ -43,7 +43,7 @@ RENDERERS = {
     "Floquet": "_floquet", "Margin": "_margin", "PeriodicReduction": "_reduction",
     "DelayCheck": "_delay_check", "DelayFloquet": "_delay_floquet", "Chart": "_chart",
     "DelayRegion": "_delay_region", "JuryTable": "_jury", "MimoNyquist": "_mimo_nyquist",
-    "Robust": "_robust", "RootLocus": "_root_locus",
+    "Robust": "_robust", "RootLocus": "_root_locus", "RobustEdges": "_robust_edges",
 }
 
 

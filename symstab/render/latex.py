@@ -160,6 +160,18 @@ def _root_locus(r) -> str:
     return "\n".join(lines) + f"\n\nstable for ${K} \\in {_l(r.stable)}$"
 
 
+def _robust_edges(r) -> str:
+    lines = [r"\begin{tabular}{lll}", r"\toprule", r"edge & fixed & stable for \\",
+             r"\midrule"]
+    for q, fixed, stable in r.edges:
+        at = ", ".join(f"${_l(k)} = {_l(v)}$" for k, v in fixed.items())
+        lines.append(rf"${_l(q)}$ free & {at} & ${_l(stable)}$ \\")
+    lines += [r"\bottomrule", r"\end{tabular}"]
+    tail = "robustly stable" if r.robust else \
+        f"not robustly stable: ${_l(r.member.as_expr())}$ is not asymptotically stable"
+    return "\n".join(lines) + "\n\n" + tail
+
+
 def _region2d(r) -> str:
     k1, k2 = r.params
     lines = [r"\begin{tabular}{lllr}", r"\toprule",

@@ -336,6 +336,26 @@ def _root_locus(r) -> str:
     return "\n".join(out)
 
 
+def _robust_edges(r) -> str:
+    box = ", ".join(f"{q} in [{_s(lo)}, {_s(hi)}]" for q, (lo, hi) in
+                    zip(r.params, r.box, strict=True))
+    out = [f"edge theorem for {r.polynomial} (affine in the parameters), box {box}"]
+    rows = []
+    for q, fixed, stable in r.edges:
+        at = ", ".join(f"{k} = {_s(v)}" for k, v in fixed.items())
+        lo, hi = r.box[r.params.index(q)]
+        ok = sp.Interval(lo, hi).is_subset(stable)
+        rows.append([f"{q} free", at, _s(stable), "stable" if ok else "NOT stable"])
+    out.append(table(["edge", "fixed", "stable for", ""], rows))
+    if r.robust:
+        out.append("verdict: ROBUSTLY STABLE (every exposed edge stable exactly)")
+    else:
+        at = ", ".join(f"{k} = {_s(v)}" for k, v in r.point.items())
+        out.append(f"verdict: NOT ROBUSTLY STABLE; at {at} the member {r.member} has roots "
+                   f"{r.member_inertia}")
+    return "\n".join(out)
+
+
 def _margins(m) -> str:
     dt = getattr(m, "dt", None)
     out = [f"margins of the loop {_loop(m)}" + (
