@@ -174,8 +174,25 @@ class Interlacing(Rendered):
         return f"Interlacing({self.polynomial}, alternate={self.alternate})"
 
 
+class _LoopModels:
+    """The loop of a result with ``open_loop`` and ``gain``, back out as models."""
+
+    def loop(self, closed: bool = False):
+        """K·W as a symstab ``TransferFunction``, or the closed loop K W/(1 + K W)
+        (rational loops; exact, nothing cancelled)."""
+        return _loop_model(self.open_loop, self.gain, closed)
+
+    def to_control(self, closed: bool = False):
+        """The loop (or the closed loop) as a python-control transfer function."""
+        return self.loop(closed).to_control()
+
+    def to_sympy(self, closed: bool = False):
+        """The loop (or the closed loop) as a sympy.physics.control transfer function."""
+        return self.loop(closed).to_sympy()
+
+
 @dataclass(frozen=True, repr=False)
-class Nyquist(Rendered):
+class Nyquist(_LoopModels, Rendered):
     """Nyquist's criterion (P13) for the loop K·W(λ)·e^{−λτ} closed by unit feedback.
 
     Attributes
@@ -231,19 +248,6 @@ class Nyquist(Rendered):
     def indentation(self) -> str:
         return "right" if self.open_loop_axis else "none"
 
-    def loop(self, closed: bool = False):
-        """K·W as a symstab ``TransferFunction``, or the closed loop K W/(1 + K W)
-        (rational loops; exact, nothing cancelled)."""
-        return _loop_model(self.open_loop, self.gain, closed)
-
-    def to_control(self, closed: bool = False):
-        """The loop (or the closed loop) as a python-control transfer function."""
-        return self.loop(closed).to_control()
-
-    def to_sympy(self, closed: bool = False):
-        """The loop (or the closed loop) as a sympy.physics.control transfer function."""
-        return self.loop(closed).to_sympy()
-
     def plot(self, ax=None, *, finitized: bool = False, scale: str = "auto", **kwargs):
         """The Nyquist diagram with −1 marked and arrows for direction; ``scale="log"``
         compresses the radius (r ↦ log(1 + r)) so that −1 stays visible next to a pole on
@@ -272,7 +276,7 @@ def wrap_degrees(angle: float) -> float:
 
 
 @dataclass(frozen=True, repr=False)
-class Margins(Rendered):
+class Margins(_LoopModels, Rendered):
     """Gain, phase and delay margins of the loop K·W(λ)·e^{−λτ} (unit feedback).
 
     Attributes
@@ -322,18 +326,6 @@ class Margins(Rendered):
     dt: sp.Expr | None = None
     _json_views = ("wrapped_phase_margins", "phase_margin", "gain_margin",
                    "exact_gain_crossovers", "exact_phase_crossovers", "delay_margin_samples")
-
-    def loop(self, closed: bool = False):
-        """K·W as a symstab ``TransferFunction``, or the closed loop K W/(1 + K W)."""
-        return _loop_model(self.open_loop, self.gain, closed)
-
-    def to_control(self, closed: bool = False):
-        """The loop (or the closed loop) as a python-control transfer function."""
-        return self.loop(closed).to_control()
-
-    def to_sympy(self, closed: bool = False):
-        """The loop (or the closed loop) as a sympy.physics.control transfer function."""
-        return self.loop(closed).to_sympy()
 
     @property
     def delay_margin_samples(self) -> float | None:
