@@ -51,11 +51,11 @@ _LAZY = {
     "QuasiPolynomial": "models",
     "TransferFunction": "models",
     "StateSpace": "models",
-    "robust": "robust",
-    "root_locus": "root_locus",
-    "RootLocus": "root_locus",
-    "Robust": "robust",
-    "RobustEdges": "robust",
+    "robust": "interval",
+    "root_locus": "locus",
+    "RootLocus": "locus",
+    "Robust": "interval",
+    "RobustEdges": "interval",
     "TransferMatrix": "models",
     "as_polynomial": "parse",
     "as_quasi_polynomial": "parse",
@@ -124,6 +124,8 @@ if TYPE_CHECKING:  # the same names, for type checkers and IDEs
     from .delay_plane import DelayRegion, delay_region
     from .delay_roots import Roots, roots, spectral_abscissa
     from .frequency import interlacing, mikhailov
+    from .interval import Robust, RobustEdges, robust
+    from .locus import RootLocus, root_locus
     from .loops import margins, nyquist
     from .margin import Margin, stability_margin
     from .models import (
@@ -167,8 +169,6 @@ if TYPE_CHECKING:  # the same names, for type checkers and IDEs
         Mikhailov,
         Nyquist,
     )
-    from .robust import Robust, RobustEdges, robust
-    from .root_locus import RootLocus, root_locus
 
 __all__ = [
     "__version__",

@@ -131,3 +131,14 @@ def test_no_import_circles():
     for n in graph:
         if not state.get(n):
             visit(n, [])
+
+
+def test_no_module_is_named_like_a_public_function():
+    """Importing a submodule sets it as an attribute of the package: a module named like a
+    public function (symstab.robust, symstab.delay_region) would replace that function."""
+    import symstab
+
+    modules = {p.stem for p in PACKAGE.glob("*.py")} | {p.name for p in PACKAGE.iterdir()
+                                                         if p.is_dir()}
+    clash = modules & {name for name in symstab.__all__ if callable(getattr(symstab, name))}
+    assert not clash, clash
