@@ -16,6 +16,7 @@ from .errors import (
     PrecisionError,
     SymstabError,
     VariableError,
+    shown,
 )
 from .version import __version__
 
@@ -96,7 +97,7 @@ _LAZY = {
 def __getattr__(name: str):
     module = _LAZY.get(name)
     if module is None:
-        raise AttributeError(f"module 'symstab' has no attribute {name!r}")
+        raise AttributeError(f"module 'symstab' has no attribute {shown(name)}")
     import importlib
 
     value = getattr(importlib.import_module(f".{module}", __name__), name)

@@ -8,7 +8,7 @@ from typing import Literal
 
 import sympy as sp
 
-from .errors import InputError, VariableError
+from .errors import InputError, VariableError, shown
 from .exact.balls import HAVE_FLINT
 from .exact.cauchy import inertia_of_coefficients
 from .exact.charpoly import (
@@ -50,9 +50,9 @@ Sense = Literal["continuous", "discrete"] | None
 def _sense(sense: object, own: str | None, what: str) -> str:
     if sense is not None and sense not in ("continuous", "discrete"):
         raise InputError(f"sense is 'continuous' (roots left of the imaginary axis) or "
-                         f"'discrete' (inside the unit circle), got {sense!r}", value=sense)
+                         f"'discrete' (inside the unit circle), got {shown(sense)}", value=sense)
     if sense is not None and own is not None and sense != own:
-        raise InputError(f"a {own}-time system given to {what} with sense={sense!r}",
+        raise InputError(f"a {own}-time system given to {what} with sense={shown(sense)}",
                          value=sense)
     return sense or own or "continuous"
 
@@ -304,7 +304,8 @@ def inertia(p: object, var: str | sp.Symbol | None = None, *, at: Values = None,
     """
     with reading_floats(floats):
         if method not in ("auto", "cauchy"):
-            raise InputError(f"unknown method {method!r}; use 'auto' or 'cauchy'", value=method)
+            raise InputError(f"unknown method {shown(method)}; use 'auto' or 'cauchy'",
+                             value=method)
         poly, sense, _ = _characteristic(p, var, at, sense, "inertia")
         poly = _numeric(poly, "inertia")
         if sense == "discrete":

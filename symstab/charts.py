@@ -20,7 +20,7 @@ import sympy as sp
 
 from . import algebraic, frequency
 from .axis import has_exp
-from .errors import InputError, PrecisionError, VariableError
+from .errors import InputError, PrecisionError, VariableError, shown
 from .limits import MAX_GRID_POINTS, MAX_GRID_SIDE, check_count
 from .numeric.monodromy import monodromy_batch
 from .parse import as_symbol, parse_expr
@@ -44,14 +44,15 @@ _CODES = {Verdict.ASYMPTOTICALLY_STABLE: 0, Verdict.MARGINALLY_STABLE: 1, Verdic
 
 def _axis(p: object, which: str) -> tuple[str, np.ndarray]:
     if not isinstance(p, Sequence) or isinstance(p, str) or len(p) not in (2, 4):
-        raise InputError(f"{which} must be (name, lo, hi, n) or (name, values), got {p!r}",
+        raise InputError(f"{which} must be (name, lo, hi, n) or (name, values), got {shown(p)}",
                          value=p)
     name = str(p[0])
     if len(p) == 4:
         try:
             lo, hi, n = float(p[1]), float(p[2]), p[3]
         except (TypeError, ValueError):
-            raise InputError(f"{which}: the ends must be numbers, got {p!r}", value=p) from None
+            raise InputError(f"{which}: the ends must be numbers, got {shown(p)}",
+                             value=p) from None
         if not isinstance(n, int) or n < 1 or not np.isfinite([lo, hi]).all():
             raise InputError(f"{which}: need finite ends and an integer count ≥ 1", value=p)
         check_count(n, f"{which}: the number of points", MAX_GRID_SIDE)
@@ -59,7 +60,7 @@ def _axis(p: object, which: str) -> tuple[str, np.ndarray]:
     try:
         values = np.asarray(p[1], dtype=float).ravel()
     except (TypeError, ValueError):
-        raise InputError(f"{which}: the values must be numbers, got {p!r}", value=p) from None
+        raise InputError(f"{which}: the values must be numbers, got {shown(p)}", value=p) from None
     if values.size == 0 or not np.isfinite(values).all():
         raise InputError(f"{which}: the values must be finite and not empty", value=p)
     check_count(values.size, f"{which}: the number of points", MAX_GRID_SIDE)
@@ -237,7 +238,7 @@ def chart(f: Callable, p1: object, p2: object, *, executor: Executor | None = No
     """
     (n1, xs), (n2, ys) = _axis(p1, "p1"), _axis(p2, "p2")
     if n1 == n2:
-        raise InputError(f"p1 and p2 are the same parameter {n1!r}", value=n1)
+        raise InputError(f"p1 and p2 are the same parameter {shown(n1)}", value=n1)
     check_count(len(xs) * len(ys), "the number of grid points", MAX_GRID_POINTS)
     if not callable(f):
         raise InputError("f must be a callable f(x, y)", value=f)
@@ -388,7 +389,7 @@ class VerdictCriterion:
         if names is not None:
             missing = [p for p in (p1, p2) if p not in names]
             if missing:
-                raise InputError(f"parameter {', '.join(missing)} does not occur in {f!r}",
+                raise InputError(f"parameter {', '.join(missing)} does not occur in {shown(f)}",
                                  value=f)
         self.args = (f, p1, p2, var, dict(at or {}))
 

@@ -16,7 +16,7 @@ import numpy as np
 import sympy as sp
 
 from . import algebraic, frequency, loops
-from .errors import InputError, SymstabError
+from .errors import InputError, SymstabError, shown
 from .exact.balls import HAVE_FLINT
 from .grammar import is_name, normalize_name
 from .limits import MAX_GRID_POINTS, check_count, check_workers
@@ -59,11 +59,11 @@ def _values(pairs: Sequence[str] | None) -> dict[str, str] | None:
         name, sep, value = item.partition("=")
         name = name.strip()
         if not sep or not is_name(name):
-            raise InputError(f"--at takes NAME=VALUE, got {item!r}", value=item)
+            raise InputError(f"--at takes NAME=VALUE, got {shown(item)}", value=item)
         number = parse_expr(value.strip()).expr
         if not (number.is_number and number.is_extended_real):
             raise InputError(f"--at {name}=...: the value must be a real number, got "
-                             f"{value.strip()!r}", value=item)
+                             f"{shown(value.strip())}", value=item)
         out[name] = value.strip()
     return out
 
@@ -109,7 +109,7 @@ def _check_plot(args, result=None) -> None:
     ext = os.path.splitext(path)[1].lstrip(".").lower()
     formats = plots.formats()
     if ext not in formats:
-        raise InputError(f"--plot: unknown figure format {ext or '(none)'!r}; use one of "
+        raise InputError(f"--plot: unknown figure format {shown(ext or '(none)')}; use one of "
                          f"{', '.join(sorted(formats))}", value=path)
 
 
@@ -167,7 +167,7 @@ def _run(args) -> None:
                 if len(ends) != 4 or not all(e.is_number and e.is_extended_real
                                              for e in ends):
                     raise InputError("--bounds takes four numbers LO1,HI1,LO2,HI2, got "
-                                     f"{args.bounds!r}", value=args.bounds)
+                                     f"{shown(args.bounds)}", value=args.bounds)
                 bounds = ((ends[0], ends[1]), (ends[2], ends[3]))
             result = algebraic.region(args.input, args.var, params, at=at, bounds=bounds,
                                       sense=_sense(args))
@@ -176,7 +176,7 @@ def _run(args) -> None:
                 _save_plot(result, args.plot)
             return
         if params and len(params) > 2:
-            raise InputError(f"--param takes one or two names, got {args.param!r}")
+            raise InputError(f"--param takes one or two names, got {shown(args.param)}")
         result = algebraic.region(args.input, args.var, params[0] if params else None, at=at,
                                   sense=_sense(args))
         if args.plot:
@@ -229,7 +229,7 @@ def _sense(args) -> str | None:
         return None
     value = parse_expr(dt).expr
     if not (value.is_number and value.is_real and value > 0):
-        raise InputError(f"--dt takes a positive sample time, got {dt!r}", value=dt)
+        raise InputError(f"--dt takes a positive sample time, got {shown(dt)}", value=dt)
     return "discrete"
 
 
@@ -259,13 +259,13 @@ def _frequency(args, at) -> None:
             names = [t.strip() for t in args.region.split(",")]
             if len(names) != 2:
                 raise InputError(f"--region takes two delay symbols TAU1,TAU2, got "
-                                 f"{args.region!r}", value=args.region)
+                                 f"{shown(args.region)}", value=args.region)
             box = ((0, 10), (0, 10))
             if args.bounds:
                 ends = [parse_expr(b).expr for b in args.bounds.split(",")]
                 if len(ends) != 4 or not all(e.is_number for e in ends):
                     raise InputError("--bounds takes four numbers LO1,HI1,LO2,HI2, got "
-                                     f"{args.bounds!r}", value=args.bounds)
+                                     f"{shown(args.bounds)}", value=args.bounds)
                 box = ((ends[0], ends[1]), (ends[2], ends[3]))
             result = delay_plane.delay_region(args.input, names, box, args.var, at=at)
         elif args.intervals:
@@ -320,7 +320,7 @@ def _periodic(args, at) -> None:
     p1, p2 = (_range(r, flag) for r, flag in ((args.p1, "--p1"), (args.p2, "--p2")))
     workers = check_workers(args.workers)
     if p1[0] == p2[0]:
-        raise InputError(f"--p1 and --p2 name the same parameter {p1[0]!r}")
+        raise InputError(f"--p1 and --p2 name the same parameter {shown(p1[0])}")
     check_count(p1[3] * p2[3], "the number of grid points", MAX_GRID_POINTS)
     criterion = charts.criterion(_system_input(args.input), p1[0], p2[0], t=args.t,
                                  period=args.period, var=args.var, at=at)
@@ -344,7 +344,7 @@ def _periodic(args, at) -> None:
 def _range(text: str | None, flag: str) -> tuple[str, float, float, int]:
     parts = (text or "").split(":")
     if len(parts) != 4:
-        raise InputError(f"{flag} takes NAME:LO:HI:N, got {text!r}", value=text)
+        raise InputError(f"{flag} takes NAME:LO:HI:N, got {shown(text)}", value=text)
     try:
         lo, hi = (float(parse_expr(x).expr.evalf()) for x in parts[1:3])
         n = int(parts[3])

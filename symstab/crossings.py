@@ -27,7 +27,7 @@ from functools import cached_property
 import sympy as sp
 
 from .axis import abs2, integer_poly, qpoly
-from .errors import InputError, PrecisionError
+from .errors import InputError, PrecisionError, shown
 from .exact.elimination import UnitCircleSystem, W, square_free_integer, vanishes_at
 from .exact.realroots import real_roots, refine_interval, sign_at
 from .numeric.argument import axis_parts
@@ -96,7 +96,7 @@ class CrossingFrequency:
         return text.algebraic_value(self.value, self.F, self.interval, "ω")
 
     def __repr__(self) -> str:
-        return f"CrossingFrequency(omega={self.value!r}, direction={self.direction:+d})"
+        return f"CrossingFrequency(omega={shown(self.value)}, direction={self.direction:+d})"
 
 
 class _SingleTheta:

@@ -27,7 +27,7 @@ from .crossings import (
     critical_delays,
     crossing_frequencies,
 )
-from .errors import InputError, PrecisionError
+from .errors import InputError, PrecisionError, shown
 from .exact.cauchy import inertia_of_coefficients
 from .exact.realroots import simplest_between
 from .limits import MAX_INTERVALS, check_digits, check_positive_real
@@ -123,7 +123,7 @@ class DelayMargin:
     def __repr__(self) -> str:
         if self.crossing is None:
             return f"DelayMargin({self.exact})"
-        return f"DelayMargin({self.value!r})"
+        return f"DelayMargin({shown(self.value)})"
 
 
 @dataclass(frozen=True, repr=False)

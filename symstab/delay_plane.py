@@ -154,8 +154,8 @@ def _bounds(bounds) -> tuple[tuple[float, float], tuple[float, float]]:
     try:
         (a, b), (c, d) = bounds
         out = ((float(a), float(b)), (float(c), float(d)))
-    except (TypeError, ValueError) as e:
-        raise InputError("bounds are ((tau1_lo, tau1_hi), (tau2_lo, tau2_hi))",
+    except (TypeError, ValueError, OverflowError) as e:
+        raise InputError("bounds are ((tau1_lo, tau1_hi), (tau2_lo, tau2_hi)) of finite numbers",
                          value=bounds) from e
     for lo, hi in out:
         if not (math.isfinite(lo) and math.isfinite(hi) and 0 <= lo < hi):

@@ -20,6 +20,22 @@ __all__ = [
 ]
 
 
+def shown(x: Any, limit: int = 200) -> str:
+    """``repr(x)`` for an error message: short, and never itself an error — an integer
+    beyond Python's int-to-str limit (4,300 digits) is described by its size.
+
+    >>> shown(10**5000), shown("ab")
+    ('<an integer of 16610 bits>', "'ab'")
+    """
+    if isinstance(x, int) and not isinstance(x, bool) and x.bit_length() > 10_000:
+        return f"<an integer of {x.bit_length()} bits>"
+    try:
+        text = repr(x)
+    except (ValueError, OverflowError):  # a sympy Integer of that size, and the like
+        return f"<a {type(x).__name__} too large to print>"
+    return text if len(text) <= limit else text[: limit - 1] + "…"
+
+
 class SymstabError(Exception):
     """Base class of every error raised by symstab."""
 

@@ -29,7 +29,7 @@ from .axis import (
     quasi_count,
     quasi_fractions,
 )
-from .errors import InputError, PrecisionError
+from .errors import InputError, PrecisionError, shown
 from .exact.cauchy import inertia_of_coefficients, verdict_of
 from .limits import check_dps, check_positive_real
 from .models import Polynomial, QuasiPolynomial
@@ -159,7 +159,7 @@ def mikhailov(f: object, var: str | sp.Symbol | None = None, *, finitized: bool 
     (2,)
     """
     if method not in ("auto", "certified", "ode", "exact", "epsilon"):
-        raise InputError(f"unknown method {method!r}: use auto, certified, ode, exact or "
+        raise InputError(f"unknown method {shown(method)}: use auto, certified, ode, exact or "
                          "epsilon", value=method)
     if dps is not None:
         dps = check_dps(dps)
@@ -284,7 +284,7 @@ def _mikhailov_quasi(q: QuasiPolynomial, method: str, finitized: bool, omega_max
         raise InputError(f"mikhailov needs numeric delays and coefficients; {q} has "
                          "symbols (give values with at=)", value=q)
     if method not in ("auto", "certified", "ode", "epsilon"):
-        raise InputError(f"method {method!r} is for polynomials; quasi-polynomials use "
+        raise InputError(f"method {shown(method)} is for polynomials; quasi-polynomials use "
                          "certified, ode or epsilon", value=method)
     P0, delayed = quasi_fractions(q)
     if sum(p[-1] for p, _ in delayed) + P0[-1] == 0:

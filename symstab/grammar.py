@@ -38,7 +38,7 @@ from fractions import Fraction
 
 import sympy as sp
 
-from .errors import InputError, ParseError
+from .errors import InputError, ParseError, shown
 from .limits import (
     MAX_DEGREE,
     MAX_EXPONENT,
@@ -154,7 +154,7 @@ def _tokenize(text: str) -> list[_Token]:
                 end += 1
             raw = text[pos:end]
             if not is_name(raw):
-                raise ParseError(f"{raw!r} is not a name (letters, ASCII digits, '_')",
+                raise ParseError(f"{shown(raw)} is not a name (letters, ASCII digits, '_')",
                                  text=text, position=pos)
             tokens.append(_Token("name", normalize_name(raw), pos))
             pos = end
@@ -165,10 +165,10 @@ def _tokenize(text: str) -> list[_Token]:
             pos = m.end()
             continue
         if unicodedata.category(ch).startswith("N"):
-            raise ParseError(f"unsupported character {ch!r}: Unicode digits, fractions and "
+            raise ParseError(f"unsupported character {shown(ch)}: Unicode digits, fractions and "
                              "number signs are not numbers here (use ASCII digits, 1/2, "
                              "and ^ or superscripts ⁰-⁹ for powers)", text=text, position=pos)
-        raise ParseError(f"unexpected character {ch!r}", text=text, position=pos)
+        raise ParseError(f"unexpected character {shown(ch)}", text=text, position=pos)
     tokens.append(_Token("end", "", len(text)))
     return tokens
 
@@ -282,8 +282,8 @@ class _Parser:
 
     def error(self, message: str, tok: _Token | None = None) -> ParseError:
         tok = tok or self.tok
-        shown = tok.text or "end of input"
-        return ParseError(f"{message} (found {shown!r})", text=self.text, position=tok.pos)
+        found = tok.text or "end of input"
+        return ParseError(f"{message} (found {shown(found)})", text=self.text, position=tok.pos)
 
     def accept(self, *texts: str) -> _Token | None:
         if self.tok.kind == "op" and self.tok.text in texts:
@@ -293,7 +293,7 @@ class _Parser:
 
     def expect(self, text: str) -> None:
         if not self.accept(text):
-            raise self.error(f"expected {text!r}")
+            raise self.error(f"expected {shown(text)}")
 
     def enter(self, tok: _Token) -> None:
         self.depth += 1

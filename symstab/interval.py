@@ -21,7 +21,7 @@ from itertools import product
 import sympy as sp
 
 from .algebraic import region
-from .errors import InputError
+from .errors import InputError, shown
 from .exact.cauchy import inertia_of_coefficients
 from .models import Polynomial
 from .numbers import coerce_number
@@ -94,9 +94,9 @@ def _interval(x: object, what: str) -> tuple[sp.Rational, sp.Rational]:
     else:
         lo = hi = coerce_number(x)[0]
     if not (lo.is_Rational and hi.is_Rational):
-        raise InputError(f"{what}: the bounds must be exact real numbers, got {x!r}", value=x)
+        raise InputError(f"{what}: the bounds must be exact real numbers, got {shown(x)}", value=x)
     if lo > hi:
-        raise InputError(f"{what}: lo > hi in {x!r}", value=x)
+        raise InputError(f"{what}: lo > hi in {shown(x)}", value=x)
     return sp.Rational(lo), sp.Rational(hi)
 
 

@@ -13,7 +13,7 @@ from numbers import Integral, Real
 
 import sympy as sp
 
-from .errors import InputError
+from .errors import InputError, shown
 
 __all__ = [
     "MAX_LENGTH", "MAX_NESTING", "MAX_EXPONENT", "MAX_DEGREE", "MAX_TABLE_DEGREE",
@@ -72,7 +72,7 @@ def max_workers() -> int:
 
 def _integer(value: object, name: str) -> int:
     if isinstance(value, bool) or not isinstance(value, Integral):
-        raise InputError(f"{name} must be an integer, got {value!r}", value=value)
+        raise InputError(f"{name} must be an integer, got {shown(value)}", value=value)
     return int(value)
 
 
@@ -120,7 +120,7 @@ def _real_value(x: object, name: str) -> float:
     if isinstance(x, sp.Basic) and x.is_number and x.is_extended_real:
         x = float(x)
     if isinstance(x, bool) or not isinstance(x, Real):
-        raise InputError(f"{name} must be a real number, got {x!r}", value=x)
+        raise InputError(f"{name} must be a real number, got {shown(x)}", value=x)
     try:
         return float(x)
     except (OverflowError, ValueError):
@@ -137,10 +137,10 @@ def check_positive_real(x: object, name: str, limit: float = math.inf,
     v = _real_value(x, name)
     if not math.isfinite(v) or v < 0 or (v == 0 and not allow_zero):
         need = ">= 0" if allow_zero else "> 0"
-        raise InputError(f"{name} must be a finite number {need}, got {x!r}", value=x)
+        raise InputError(f"{name} must be a finite number {need}, got {shown(x)}", value=x)
     if v > limit:
         raise InputError(f"{name} must be at most {limit:g} (the documented limit), "
-                         f"got {x!r}", value=x)
+                         f"got {shown(x)}", value=x)
     return v
 
 
@@ -152,7 +152,7 @@ def check_real(x: object, name: str) -> float:
     """
     v = _real_value(x, name)
     if not math.isfinite(v):
-        raise InputError(f"{name} must be finite, got {x!r}", value=x)
+        raise InputError(f"{name} must be finite, got {shown(x)}", value=x)
     return v
 
 

@@ -27,7 +27,7 @@ from .axis import (
     refined_roots,
 )
 from .discrete_loops import bilinear_loop, discrete_result
-from .errors import DegenerateError, InputError, PrecisionError
+from .errors import DegenerateError, InputError, PrecisionError, shown
 from .exact.cauchy import inertia_of_coefficients
 from .limits import check_digits, check_magnitude
 from .mimo import loop_at_a_time, mimo_nyquist
@@ -65,7 +65,7 @@ def _loop(W, var, gain, delay, dt=None):
         tf = TransferFunction(tf.num, tf.den, tf.var, sp.Integer(0), tf.floats_converted, h)
     K, _ = coerce_number(gain)
     if not K.is_Rational:
-        raise InputError(f"gain must be a number, got {gain!r}", value=gain)
+        raise InputError(f"gain must be a number, got {shown(gain)}", value=gain)
     Kf = as_fraction(K)
     M = check_magnitude([as_fraction(c) for c in tf.den], "denominator coefficient")
     KN = check_magnitude([Kf * as_fraction(c) for c in tf.num], "coefficient of K N")
@@ -162,7 +162,7 @@ def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
                                  "or delay=)", value=W)
             return mimo_nyquist(W, var, feedback=feedback, method=method, use_flint=use_flint)
         if method not in ("auto", "certified"):
-            raise InputError(f"unknown method {method!r}: use auto or certified", value=method)
+            raise InputError(f"unknown method {shown(method)}: use auto or certified", value=method)
         tf, K, M, KN, tau = _loop(W, var, gain, delay, dt)
         if tf.dt is not None:
             r = nyquist(bilinear_loop(tf), gain=K, method=method, use_flint=use_flint)
@@ -371,7 +371,7 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
             W, var = loop_at_a_time(W, channel, var), None
         tf, K, M, KN, tau = _loop(W, var, gain, delay, dt)
         if K == 0:
-            raise InputError(f"gain must be a non-zero number, got {gain!r}", value=gain)
+            raise InputError(f"gain must be a non-zero number, got {shown(gain)}", value=gain)
         if tf.dt is not None:
             m = margins(bilinear_loop(tf), gain=K, digits=digits, use_flint=use_flint)
             return discrete_result(m, tf, K)

@@ -29,7 +29,7 @@ from .axis import (
     quasi_count,
     quasi_fractions,
 )
-from .errors import InputError, PrecisionError
+from .errors import InputError, PrecisionError, shown
 from .exact.cauchy import inertia_of_coefficients
 from .exact.charpoly import charpoly_coefficients
 from .exact.transfer import closed_loop_matrix, closed_loop_polynomial, pole_polynomial
@@ -172,7 +172,7 @@ def mimo_nyquist(L: object, var: str | sp.Symbol | None = None, *, feedback: obj
     """The generalized Nyquist criterion for a multi-input multi-output loop (called by
     :func:`symstab.nyquist` for such loops); see the module docstring."""
     if method not in ("auto", "certified"):
-        raise InputError(f"unknown method {method!r}: use auto or certified", value=method)
+        raise InputError(f"unknown method {shown(method)}: use auto or certified", value=method)
     x = sp.Symbol(str(var)) if var is not None else None
     loop = as_transfer_matrix(L, x)
     if loop.dt is not None:
@@ -253,7 +253,7 @@ def loop_at_a_time(L: object, channel: int, var: str | sp.Symbol | None = None
     if p != m:
         raise InputError(f"loop-at-a-time margins need a square loop, got {p}×{m}", value=L)
     if not isinstance(channel, int) or isinstance(channel, bool) or not 0 <= channel < p:
-        raise InputError(f"channel must be an integer 0 … {p - 1}, got {channel!r}",
+        raise InputError(f"channel must be an integer 0 … {p - 1}, got {shown(channel)}",
                          value=channel)
     rest = [k for k in range(p) if k != channel]
     li = M[channel, channel]

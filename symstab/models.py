@@ -14,7 +14,7 @@ import sympy as sp
 from sympy.polys.constructor import construct_domain
 from sympy.polys.domains import Domain
 
-from .errors import InputError
+from .errors import InputError, shown
 from .numbers import coerce_number, exact_matrix
 
 __all__ = ["display_number", "Polynomial", "TransferFunction", "TransferMatrix",
@@ -64,7 +64,7 @@ def exact_entry(x: object, what: str = "coefficient") -> sp.Expr:
         return sp.Integer(x)
     if isinstance(x, Fraction):
         return sp.Rational(x.numerator, x.denominator)
-    raise InputError(f"{what} {x!r} of type {type(x).__name__} is not exact: {_HOW}", value=x)
+    raise InputError(f"{what} {shown(x)} of type {type(x).__name__} is not exact: {_HOW}", value=x)
 
 
 def as_fraction(c: object) -> Fraction:
@@ -88,7 +88,7 @@ def _entries(values: object, what: str) -> tuple[sp.Expr, ...]:
 
 def _symbol(x: object, what: str = "variable") -> sp.Symbol:
     if not isinstance(x, sp.Symbol):
-        raise InputError(f"the {what} must be a sympy Symbol, got {x!r}: {_HOW}", value=x)
+        raise InputError(f"the {what} must be a sympy Symbol, got {shown(x)}: {_HOW}", value=x)
     return x
 
 
@@ -195,10 +195,10 @@ def sample_time(dt: object) -> sp.Rational | None:
         return None
     if isinstance(dt, bool) or isinstance(dt, str):
         raise InputError(f"the sample time dt must be None (continuous) or a positive "
-                         f"number, got {dt!r}", value=dt)
+                         f"number, got {shown(dt)}", value=dt)
     value, _ = coerce_number(dt)
     if not value.is_Rational:
-        raise InputError(f"the sample time dt must be a rational number, got {dt!r}",
+        raise InputError(f"the sample time dt must be a rational number, got {shown(dt)}",
                          value=dt)
     if value == 0:
         return None

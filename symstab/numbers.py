@@ -21,7 +21,7 @@ import mpmath
 import numpy as np
 import sympy as sp
 
-from .errors import InputError, MatrixShapeError
+from .errors import InputError, MatrixShapeError, shown
 from .grammar import parse_expr
 from .limits import MAX_NUMBER_BITS, MAX_NUMBER_DIGITS
 
@@ -45,7 +45,7 @@ def reading_floats(mode: str = "binary"):
     """
     if mode not in ("binary", "decimal"):
         raise InputError(f"floats is 'binary' (the exact value of the float) or 'decimal' "
-                         f"(the decimal it prints as), got {mode!r}", value=mode)
+                         f"(the decimal it prints as), got {shown(mode)}", value=mode)
     token = _FLOATS.set(mode)
     try:
         yield
@@ -72,7 +72,7 @@ def coerce_number(x: object) -> tuple[sp.Expr, bool]:
     True
     """
     if isinstance(x, bool | np.bool_):
-        raise InputError(f"a boolean is not a coefficient: {x!r}", value=x)
+        raise InputError(f"a boolean is not a coefficient: {shown(x)}", value=x)
     if isinstance(x, sp.Basic):
         return from_sympy(x)
     if isinstance(x, str):
@@ -84,38 +84,38 @@ def coerce_number(x: object) -> tuple[sp.Expr, bool]:
         return _sized(sp.Rational(int(x.numerator), int(x.denominator)), x), False
     if isinstance(x, Decimal):
         if not x.is_finite():
-            raise InputError(f"coefficient is not finite: {x!r}", value=x)
+            raise InputError(f"coefficient is not finite: {shown(x)}", value=x)
         if abs(x.as_tuple().exponent) > 4 * MAX_NUMBER_DIGITS:
-            raise InputError(f"{x!r} is beyond the documented size of numbers", value=x)
+            raise InputError(f"{shown(x)} is beyond the documented size of numbers", value=x)
         p, q = x.as_integer_ratio()
         return _sized(sp.Rational(p, q), x), True
     if isinstance(x, Real):
         if _FLOATS.get() == "decimal" and isinstance(x, float | np.floating):
             if not math.isfinite(float(x)):
-                raise InputError(f"coefficient is not finite: {x!r}", value=x)
+                raise InputError(f"coefficient is not finite: {shown(x)}", value=x)
             return _sized(sp.Rational(repr(float(x))), x), True
         return _sized(_exact_real(x), x), True
     if isinstance(x, Complex | np.complexfloating):
-        raise InputError(f"complex coefficient {x!r}: only real coefficients are supported",
+        raise InputError(f"complex coefficient {shown(x)}: only real coefficients are supported",
                          value=x)
-    raise InputError(f"unsupported coefficient {x!r} of type {type(x).__name__}", value=x)
+    raise InputError(f"unsupported coefficient {shown(x)} of type {type(x).__name__}", value=x)
 
 
 def _exact_real(x: Real) -> sp.Rational:
     """The exact value of a binary floating-point number of any width."""
     if isinstance(x, mpmath.mpf):
         if not mpmath.isfinite(x):
-            raise InputError(f"coefficient is not finite: {x!r}", value=x)
+            raise InputError(f"coefficient is not finite: {shown(x)}", value=x)
         man, exp = x.man_exp
         return sp.Integer(int(man)) * sp.Integer(2) ** int(exp)
     ratio = getattr(x, "as_integer_ratio", None)
     if ratio is None:
-        raise InputError(f"cannot convert {x!r} of type {type(x).__name__} exactly; give "
+        raise InputError(f"cannot convert {shown(x)} of type {type(x).__name__} exactly; give "
                          "it as a float, a Fraction or a string", value=x)
     try:
         p, q = ratio()
     except (OverflowError, ValueError):
-        raise InputError(f"coefficient is not finite: {x!r}", value=x) from None
+        raise InputError(f"coefficient is not finite: {shown(x)}", value=x) from None
     return sp.Rational(int(p), int(q))
 
 
@@ -240,14 +240,16 @@ def exact_matrix(A: object, *, square: bool = False, what: str = "matrix"
     if isinstance(A, np.ndarray) and A.ndim not in (1, 2):
         raise MatrixShapeError(f"a {what} array must be two-dimensional, got shape {A.shape}",
                                value=A)
-    if isinstance(A, sp.MatrixBase) or hasattr(A, "tolist"):
+    if isinstance(A, np.generic):  # a numpy scalar (its tolist is a Python number)
+        rows = [[A]]
+    elif isinstance(A, sp.MatrixBase) or hasattr(A, "tolist"):
         rows = A.tolist()
     elif isinstance(A, Sequence) and not isinstance(A, str):
         rows = [list(r) if isinstance(r, Iterable) and not isinstance(r, str) else r for r in A]
-    elif isinstance(A, int | float | Fraction | sp.Expr):
+    elif isinstance(A, int | float | Fraction | sp.Expr | np.generic):
         rows = [[A]]
     else:
-        raise InputError(f"not a {what}: {A!r}", value=A)
+        raise InputError(f"not a {what}: {shown(A)}", value=A)
     if rows and not square and all(not isinstance(r, list) for r in rows):
         rows = [[r] for r in rows]  # a vector: one column
     if not rows or not all(isinstance(r, list) for r in rows):

@@ -18,6 +18,7 @@ from .errors import (
     MatrixShapeError,
     NotPolynomialError,
     VariableError,
+    shown,
 )
 from .grammar import Parsed, fraction_as_typed, is_name, parse_expr, symbol
 from .limits import MAX_DEGREE
@@ -52,7 +53,7 @@ def as_symbol(var: str | sp.Symbol) -> sp.Symbol:
         return var
     if isinstance(var, str) and is_name(var):
         return symbol(var)
-    raise VariableError(f"not a variable name: {var!r}", value=var)
+    raise VariableError(f"not a variable name: {shown(var)}", value=var)
 
 
 def as_matrix(A: object) -> tuple[sp.Matrix, bool]:
@@ -184,7 +185,7 @@ def as_polynomial(p: object, var: str | sp.Symbol | None = None, *,
         v = as_symbol(var) if var is not None else sp.Symbol("lambda")
         return _from_coefficients([c for c, _ in values], v, at, floats)
     refuse_system_model(p)
-    raise InputError(f"cannot read a polynomial from {type(p).__name__}: {p!r}", value=p)
+    raise InputError(f"cannot read a polynomial from {type(p).__name__}: {shown(p)}", value=p)
 
 
 def _from_expression(expr: sp.Expr, var, at, floats: bool) -> Polynomial:
@@ -289,7 +290,7 @@ def as_transfer_function(W: object, var: str | sp.Symbol | None = None, *,
     """
     extra, floats = coerce_number(delay)
     if not extra.is_Rational or extra < 0:
-        raise InputError(f"delay must be a number >= 0, got {delay!r}", value=delay)
+        raise InputError(f"delay must be a number >= 0, got {shown(delay)}", value=delay)
     if isinstance(W, TransferFunction) and W.dt is None:
         if extra == 0:
             return W

@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from .errors import InputError, MatrixShapeError, PrecisionError, VariableError
+from .errors import InputError, MatrixShapeError, PrecisionError, VariableError, shown
 from .limits import MAX_PERIODIC_DIMENSION, check_dps
 from .numeric.argument import disc_count
 from .numeric.intervals import HAVE_FLINT
@@ -320,7 +320,7 @@ class Monodromy(Rendered):
         return float(np.max(np.abs(self.multipliers)))
 
     def __repr__(self) -> str:
-        return f"Monodromy(n={self.system.n}, method={self.method!r}, error={self.error:.2g})"
+        return f"Monodromy(n={self.system.n}, method={shown(self.method)}, error={self.error:.2g})"
 
 
 def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
@@ -372,12 +372,12 @@ def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
         check_dps(dps)
         method = "mp"
     if method not in METHODS:
-        raise InputError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}",
+        raise InputError(f"unknown method {shown(method)}; choose one of {', '.join(METHODS)}",
                          value=method)
     if not isinstance(steps, int) or isinstance(steps, bool) or steps < 1:
-        raise InputError(f"steps must be a positive integer, got {steps!r}", value=steps)
+        raise InputError(f"steps must be a positive integer, got {shown(steps)}", value=steps)
     if not (isinstance(rtol, float | int) and 0 < rtol < 1):
-        raise InputError(f"rtol must be a number in (0, 1), got {rtol!r}", value=rtol)
+        raise InputError(f"rtol must be a number in (0, 1), got {shown(rtol)}", value=rtol)
     if method == "mp" and system.matrix is None:
         raise InputError("method 'mp' needs A(t) as a sympy matrix (it is recompiled for "
                          "mpmath)")

@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from .errors import InputError, SymstabError, VariableError
+from .errors import InputError, SymstabError, VariableError, shown
 from .models import QuasiPolynomial
 from .numeric.semidiscretization import semidiscrete_monodromy
 from .parse import as_quasi_polynomial, as_symbol, coerce_number
@@ -167,7 +167,7 @@ def periodic_delay(f: object, tau0: object, a: object = 0, omega: object = 1,
     0.18
     """
     if not isinstance(order, int) or isinstance(order, bool) or order < 1:
-        raise InputError(f"order must be an integer ≥ 1, got {order!r}", value=order)
+        raise InputError(f"order must be an integer ≥ 1, got {shown(order)}", value=order)
     tsym = as_symbol(t)
     q, P0c, P1c = _split(f, var, delay, at)
     s = q.var

@@ -11,6 +11,7 @@ from typing import Any
 
 import sympy as sp
 
+from .errors import shown
 from .models import Polynomial
 from .results import Inertia, Rendered, Verdict
 
@@ -72,7 +73,7 @@ class ArgumentCertificate(Rendered):
 
     def __repr__(self) -> str:
         return (f"ArgumentCertificate(quarters={self.quarters}, exact={self.exact}, "
-                f"pieces={len(self.pieces)}, bits={self.bits}, backend={self.backend!r})")
+                f"pieces={len(self.pieces)}, bits={self.bits}, backend={shown(self.backend)})")
 
 
 @dataclass(frozen=True, repr=False)

@@ -344,3 +344,40 @@ def test_tiny_roots_are_isolated_without_hanging():
     m = symstab.margins(([9.264096231363615e-139], [0, 464, 418, -378, -44799, 0, 0.0, 0]))
     assert time.perf_counter() - start < 5
     assert len(m.gain_crossovers) == 1 and 0 < m.gain_crossovers[0] < 1e-40
+
+
+NEW_ENTRY_POINTS = {
+    "delay_region": lambda x: symstab.delay_region(x, var="s"),
+    "delay_region bounds": lambda x: symstab.delay_region(
+        "s + 2 + exp(-s tau1) + exp(-s tau2)", bounds=((0, x), (0, 1))),
+    "commensurate tau_max": lambda x: symstab.delay_intervals(
+        "s + exp(-s tau) + exp(-2 s tau)", "tau", "s", tau_max=x),
+    "robust": lambda x: symstab.robust(x),
+    "robust bounds": lambda x: symstab.robust("s^2 + a s + 1", {"a": x}, "s"),
+    "root_locus": lambda x: symstab.root_locus(x),
+    "jury": lambda x: symstab.jury(x),
+    "inertia discrete": lambda x: symstab.inertia(x, sense="discrete"),
+    "StateSpace": lambda x: symstab.StateSpace(x, [[1]], [[1]], [[0]]),
+    "StateSpace dt": lambda x: symstab.StateSpace([[0]], [[1]], [[1]], [[0]], dt=x),
+    "MIMO entry": lambda x: symstab.nyquist([["1/(s+1)", x], ["0", "1/(s+2)"]]),
+    "MIMO feedback": lambda x: symstab.nyquist("1/(s+1), 0; 0, 1/(s+2)", feedback=x),
+    "discrete margins dt": lambda x: symstab.margins("0.2/(z - 1)", dt=x),
+    "channel": lambda x: symstab.margins("1/(s+1), 0; 0, 1/(s+2)", channel=x),
+    "floats": lambda x: symstab.routh([1, 0.5, 1], floats=x),
+    "latex_document": lambda x: symstab.latex_document(x),
+    "sense": lambda x: symstab.stability("s + 1", sense=x),
+}
+NASTY = [10**5000, "(" * 500 + "s" + ")" * 500, "__import__('os')", float("nan"), float("inf"),
+         object(), np.longdouble(1) + np.longdouble(2) ** -60, [[1, 2], [3]], {"a": 1}, None,
+         "s +", -1e308]
+
+
+@pytest.mark.parametrize("name", sorted(NEW_ENTRY_POINTS))
+def test_new_entry_points_raise_only_symstab_errors(name):
+    """Huge numbers, deep nesting, code, NaN, wrong types, wide floats: a SymstabError (with
+    a message that can itself be printed) or an answer — nothing else."""
+    for x in NASTY:
+        try:
+            NEW_ENTRY_POINTS[name](x)
+        except symstab.SymstabError as e:
+            assert len(str(e)) < 2000

@@ -15,6 +15,7 @@ from fractions import Fraction
 
 import sympy as sp
 
+from ..errors import shown
 from .balls import HAVE_FLINT
 
 __all__ = ["RealRoot", "real_roots", "gaps", "refine_interval", "refined_midpoints", "sign_at",
@@ -61,7 +62,7 @@ class RealRoot:
         return hash((self.lo, self.hi))
 
     def __repr__(self) -> str:
-        return f"RealRoot({self.value!r}, {self.lo!r}, {self.hi!r})"
+        return f"RealRoot({shown(self.value)}, {shown(self.lo)}, {shown(self.hi)})"
 
 
 def sign_at(coeffs: list[int], x: Fraction) -> int:

@@ -19,7 +19,7 @@ from itertools import combinations
 
 import sympy as sp
 
-from ..errors import InputError
+from ..errors import InputError, shown
 from ..models import Polynomial
 from ..parse import coerce_number
 from ..results import Region2D, RegionCell
@@ -35,7 +35,7 @@ def _rational(x) -> sp.Rational:
         return sp.Rational(x.numerator, x.denominator)
     value, _ = coerce_number(x)
     if not value.is_Rational:
-        raise InputError(f"bounds must be rational numbers, got {x!r}", value=x)
+        raise InputError(f"bounds must be rational numbers, got {shown(x)}", value=x)
     return value
 
 

@@ -16,6 +16,8 @@ from collections.abc import Callable
 
 import numpy as np
 
+from ..errors import shown
+
 __all__ = ["monodromy_matrix", "monodromy_batch", "sample"]
 
 
@@ -279,4 +281,4 @@ def monodromy_matrix(A: Callable, T: float, n: int, *, method: str = "collocatio
         X1, _ = mp_monodromy(A_mp, T, n, dps)
         X2, _ = mp_monodromy(A_mp, T, n, dps + 10)
         return X2, float(np.max(np.abs(X2 - X1)))
-    raise ValueError(f"unknown method {method!r}")
+    raise ValueError(f"unknown method {shown(method)}")

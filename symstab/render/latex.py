@@ -11,7 +11,7 @@ import unicodedata
 
 import sympy as sp
 
-from ..errors import InputError
+from ..errors import InputError, shown
 from . import RENDERERS, complex_text, text
 
 __all__ = ["render", "render_inline", "document", "math", "latex_name", "typeset_numbers",
@@ -47,8 +47,9 @@ def latex_name(name: str) -> str:
         elif ch.isalpha() and 0xC0 <= ord(ch) <= 0x17F:
             texts.append(ch)
         else:
-            raise InputError(f"the name {name!r} has the character {ch!r}, which LaTeX cannot "
-                             "typeset here: rename the symbol (ASCII or Greek)", value=name)
+            raise InputError(f"the name {shown(name)} has the character {shown(ch)}, which "
+                             "LaTeX cannot typeset here: rename the symbol (ASCII or Greek)",
+                             value=name)
     if texts:  # a name with Latin-1 letters: upright text, as typed
         return r"\text{" + name + "}"
     return sp.latex(sp.Symbol("".join(ascii_name)))
@@ -507,6 +508,9 @@ def latex_document(*results: object, title: str | None = None,
         if isinstance(item, str):
             parts.append(("text", item))
             continue
+        if type(item).__name__ not in RENDERERS:
+            raise InputError(f"latex_document takes symstab results and LaTeX strings, not a "
+                             f"{type(item).__name__}", value=item)
         k += 1
         cap = captions[k - 1] if captions is not None else _default_caption(item)
         parts.append(("table", str(k), item.to_latex(), cap))
