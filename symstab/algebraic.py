@@ -66,12 +66,9 @@ def _characteristic(p: object, var, at: Values, sense: object, what: str
         model = read_model(p)
         own = "discrete" if model.dt is not None else "continuous"
         if isinstance(model, StateSpace):
-            M = model.A
-            if at:
-                M = M.applyfunc(lambda e: substitute(e, at)[0])
-            coeffs, _ = charpoly_coefficients(sp.Matrix(M))
             v = var if var is not None else ("z" if own == "discrete" else "lambda")
-            return as_polynomial(coeffs, v), _sense(sense, own, what), sp.Matrix(M)
+            poly, M = _matrix_characteristic(sp.Matrix(model.A), at, v)
+            return poly, _sense(sense, own, what), M
         if isinstance(model, TransferMatrix):  # its poles: the McMillan denominator
             poles = pole_polynomial(sp.Matrix(model.entries), model.var)
             return (as_polynomial(poles.all_coeffs(), var if var is not None else model.var),
@@ -80,12 +77,17 @@ def _characteristic(p: object, var, at: Values, sense: object, what: str
         return (as_polynomial(list(model.den), var if var is not None else model.var, at=at),
                 _sense(sense, own, what), None)
     if is_matrix(p):
-        M, _ = as_matrix(p)
-        if at:
-            M = M.applyfunc(lambda e: substitute(e, at)[0])
-        coeffs, _ = charpoly_coefficients(M)
-        return as_polynomial(coeffs, var or "lambda"), _sense(sense, None, what), M
+        poly, M = _matrix_characteristic(as_matrix(p)[0], at, var or "lambda")
+        return poly, _sense(sense, None, what), M
     return as_polynomial(p, var, at=at), _sense(sense, None, what), None
+
+
+def _matrix_characteristic(M: sp.Matrix, at: Values, var) -> tuple[Polynomial, sp.Matrix]:
+    """det(M − λE) with the values ``at`` substituted first, and that matrix."""
+    if at:
+        M = M.applyfunc(lambda e: substitute(e, at)[0])
+    coeffs, _ = charpoly_coefficients(M)
+    return as_polynomial(coeffs, var), M
 
 
 def _continuous_only(p: object, var, at: Values, what: str) -> Polynomial:

@@ -31,6 +31,7 @@ from .errors import InputError, PrecisionError, shown
 from .exact.cauchy import inertia_of_coefficients
 from .exact.realroots import simplest_between
 from .limits import MAX_INTERVALS, check_digits, check_positive_real
+from .models import as_fraction
 from .parse import as_quasi_polynomial, as_symbol
 from .results import Rendered
 
@@ -201,9 +202,9 @@ def _terms(q, tau: sp.Symbol) -> tuple[list[list[Fraction]], Fraction, list[Frac
     g = math.gcd(*ks)
     ks = [k // g for k in ks]
     P: list[list[Fraction]] = [[Fraction(0)] for _ in range(max(ks) + 1)]
-    P[0] = [Fraction(sp.Rational(c).p, sp.Rational(c).q) for c in q.terms[0][1]]
+    P[0] = [as_fraction(c) for c in q.terms[0][1]]
     for k, (_, cs) in zip(ks, q.terms[1:], strict=True):
-        P[k] = [Fraction(sp.Rational(c).p, sp.Rational(c).q) for c in cs]
+        P[k] = [as_fraction(c) for c in cs]
     return P, Fraction(den, g), ratios
 
 
@@ -323,7 +324,7 @@ def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
     if check:
         n = len(P[0]) - 1
         P0 = P[0]
-        delayed = [[Fraction(sp.Rational(c).p, sp.Rational(c).q) for c in cs]
+        delayed = [[as_fraction(c) for c in cs]
                    for _, cs in q.terms[1:]]
         for lo, hi, count in intervals:
             mid = simplest_between(Fraction(lo), Fraction(hi))

@@ -35,6 +35,7 @@ from .axis import abs2, certified_right, integer_poly, nonnegative_roots, quasi_
 from .errors import DegenerateError, InputError, PrecisionError
 from .exact.realroots import refine_interval, sign_at, simplest_between
 from .limits import check_count
+from .models import as_fraction
 from .parse import as_quasi_polynomial, as_symbol
 from .results import Rendered
 
@@ -146,7 +147,7 @@ def _split(q, taus: tuple[sp.Symbol, sp.Symbol]):
         if any(sp.sympify(c).free_symbols for c in cs):
             raise InputError("the coefficients must be numbers (give values with at=)",
                              value=q)
-        P.append([Fraction(int(sp.Rational(c).p), int(sp.Rational(c).q)) for c in cs])
+        P.append([as_fraction(c) for c in cs])
     return P, ratios
 
 

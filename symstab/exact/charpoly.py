@@ -16,7 +16,7 @@ from ..results import Inertia, Verdict, verdict_from_inertia
 from .balls import HAVE_FLINT
 
 __all__ = ["charpoly_coefficients", "charpoly_domain", "rational_charpoly", "matrix_verdict",
-           "poly_at_matrix"]
+           "poly_at_matrix", "boundary_semisimple"]
 
 
 def charpoly_domain(A: sp.Matrix) -> tuple[list, DomainMatrix]:
@@ -106,8 +106,12 @@ def matrix_verdict(A: sp.Matrix, inertia: Inertia, coeffs: list[sp.Expr]) -> Ver
     x = sp.Dummy("x")
     p = sp.Poly(coeffs, x, domain=sp.QQ)
     h = p.gcd(sp.Poly(p.as_expr().subs(x, -x), x, domain=sp.QQ))
-    s = h.sqf_part()
+    return Verdict.MARGINALLY_STABLE if boundary_semisimple(A, h) else Verdict.UNSTABLE
+
+
+def boundary_semisimple(A: sp.Matrix, h: sp.Poly) -> bool:
+    """Whether the eigenvalues of A that are roots of h (the boundary factor of its
+    characteristic polynomial) are semisimple: with s the square-free part of h,
+    ker s(A) is the sum of their eigenspaces, so they are iff rank s(A) = n − deg h."""
     M = DomainMatrix.from_Matrix(A).convert_to(sp.QQ)
-    rank = poly_at_matrix(s.all_coeffs(), M).rank()
-    semisimple = rank == A.rows - h.degree()
-    return Verdict.MARGINALLY_STABLE if semisimple else Verdict.UNSTABLE
+    return poly_at_matrix(h.sqf_part().all_coeffs(), M).rank() == A.rows - h.degree()

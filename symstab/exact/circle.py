@@ -15,12 +15,11 @@ parameter regions of q are therefore those of p.  No float anywhere.
 from __future__ import annotations
 
 import sympy as sp
-from sympy.polys.matrices import DomainMatrix
 
 from ..models import Polynomial
-from ..results import CircleInertia, Verdict
+from ..results import CircleInertia, Inertia, Verdict, verdict_from_inertia
 from .cauchy import inertia_of_coefficients
-from .charpoly import poly_at_matrix
+from .charpoly import boundary_semisimple
 
 __all__ = ["cayley", "circle_inertia", "circle_verdict", "unit_circle_factor",
            "matrix_circle_verdict"]
@@ -64,11 +63,9 @@ def circle_inertia(p: Polynomial) -> tuple[CircleInertia, bool]:
 
 
 def circle_verdict(counts: CircleInertia, simple: bool) -> Verdict:
-    if counts.outside:
-        return Verdict.UNSTABLE
-    if not counts.on:
-        return Verdict.ASYMPTOTICALLY_STABLE
-    return Verdict.MARGINALLY_STABLE if simple else Verdict.UNSTABLE
+    """The verdict of counts inside / on / outside the circle: the half-plane rule with
+    the circle for the axis."""
+    return verdict_from_inertia(Inertia(*counts), simple)
 
 
 def unit_circle_factor(coeffs: list[sp.Expr]) -> sp.Poly:
@@ -85,8 +82,5 @@ def matrix_circle_verdict(A: sp.Matrix, counts: CircleInertia, coeffs: list) -> 
     semisimple — rank s(A) = n − deg h for s the square-free part of h."""
     if counts.outside or not counts.on:
         return circle_verdict(counts, True)
-    h = unit_circle_factor(coeffs)
-    s = h.sqf_part()
-    M = DomainMatrix.from_Matrix(A).convert_to(sp.QQ)
-    semisimple = poly_at_matrix(s.all_coeffs(), M).rank() == A.rows - h.degree()
+    semisimple = boundary_semisimple(A, unit_circle_factor(coeffs))
     return Verdict.MARGINALLY_STABLE if semisimple else Verdict.UNSTABLE
