@@ -57,6 +57,8 @@ _LAZY = {
     "RootLocus": "locus",
     "Robust": "interval",
     "RobustEdges": "interval",
+    "pid_region": "pid",
+    "PidRegion": "pid",
     "TransferMatrix": "models",
     "as_polynomial": "parse",
     "as_quasi_polynomial": "parse",
@@ -152,6 +154,7 @@ if TYPE_CHECKING:  # the same names, for type checkers and IDEs
         delay_floquet,
         periodic_delay,
     )
+    from .pid import PidRegion, pid_region
     from .results import (
         CircleInertia,
         Conditions,
@@ -238,6 +241,8 @@ __all__ = [
     "RobustEdges",
     "root_locus",
     "RootLocus",
+    "pid_region",
+    "PidRegion",
     "CircleInertia",
     "QuasiPolynomial",
     "SymstabError",

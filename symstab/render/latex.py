@@ -173,6 +173,25 @@ def _robust_edges(r) -> str:
     return "\n".join(lines) + "\n\n" + tail
 
 
+def _pid_region(r) -> str:
+    free = "(k_i, k_d)" if r.kind == "PID" else "k_i" if r.kind == "PI" else "k_d"
+    lines = [r"\begin{tabular}{rlr}", r"\toprule",
+             rf"$k_p$ & stable {'polygon, vertices' if r.kind == 'PID' else 'interval'} "
+             rf"${free}$ & exact check at \\", r"\midrule"]
+    for sl in r.slices:
+        pieces = [(", ".join(f"$({float(a):.6g}, {float(b):.6g})$" for a, b in p.vertices),
+                   f"$({_l(sp.Rational(p.sample[0]))}, {_l(sp.Rational(p.sample[1]))})$")
+                  for p in sl.polygons]
+        pieces += [(f"$({float(lo):.10g}, {float(hi):.10g})$", f"${_l(sp.Rational(t))}$")
+                   for lo, hi, t, _ in sl.intervals]
+        if not pieces:
+            pieces = [("none", "")]
+        for k, (what, at) in enumerate(pieces):
+            lines.append(f"{'$' + _l(sl.kp) + '$' if k == 0 else ''} & {what} & {at} \\\\")
+    lines += [r"\bottomrule", r"\end{tabular}"]
+    return "\n".join(lines)
+
+
 def _region2d(r) -> str:
     k1, k2 = r.params
     lines = [r"\begin{tabular}{lllr}", r"\toprule",

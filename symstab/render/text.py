@@ -356,6 +356,44 @@ def _robust_edges(r) -> str:
     return "\n".join(out)
 
 
+def _pid_region(r) -> str:
+    names = {"PID": "kp + ki/s + kd s", "PI": "kp + ki/s", "PD": "kp + kd s"}
+    free = ("ki", "kd") if r.kind == "PID" else ("ki",) if r.kind == "PI" else ("kd",)
+    win = ", ".join(f"{n} in [{_s(lo)}, {_s(hi)}]" for n, (lo, hi) in
+                    zip(free, r.window, strict=True))
+    out = [f"{r.kind} gains stabilising {r.plant} in unit negative feedback, "
+           f"C = {names[r.kind]}; window {win}"]
+    for sl in r.slices:
+        freq = ", ".join("deg drop" if ln.omega is None else f"{float(ln.omega):.6g}"
+                         for ln in sl.lines)
+        head = f"kp = {_s(sl.kp)}: boundary lines at omega = {freq or 'none'}"
+        if sl.unstable_because:
+            out.append(f"{head}; no gain stabilises: {sl.unstable_because}")
+            continue
+        out.append(head)
+        rows = []
+        for k, p in enumerate(sl.polygons):
+            verts = "  ".join(f"({float(a):.6g}, {float(b):.6g})" for a, b in p.vertices)
+            rows.append([str(k + 1), verts + ("  [clipped]" if p.clipped else ""),
+                         f"({_s(p.sample[0])}, {_s(p.sample[1])})", str(p.inertia.left)])
+        for k, (lo, hi, t, inert) in enumerate(sl.intervals):
+            rows.append([str(k + 1), f"({float(lo):.10g}, {float(hi):.10g})", _s(t),
+                         str(inert.left)])
+        header = ["", "stable polygon: vertices (ki, kd)" if r.kind == "PID" else
+                  f"stable interval of {free[0]}", "exact check at", "left roots"]
+        out.append(table(header, rows) if rows else "  no stabilising gains")
+        if sl.unresolved:
+            out.append(f"  ({sl.unresolved} cells thinner than 2^-40 of the window not "
+                       "resolved)")
+    if "kp_range" in r.__dict__:
+        ranges = r.kp_range
+        out.append("kp range with stabilising gains: " + (
+            ", ".join(str(k) for k in ranges) if ranges else "empty (no stabilising "
+            f"{r.kind} controller)") + ("" if all(k.exact_lo and k.exact_hi for k in ranges)
+                                       else "  ([a, b]: an end bracketed by bisection)"))
+    return "\n".join(out)
+
+
 def _margins(m) -> str:
     dt = getattr(m, "dt", None)
     out = [f"margins of the loop {_loop(m)}" + (

@@ -1,0 +1,210 @@
+"""Stabilising PID gains (the signature method, exact): random points inside every
+polygon are stable by exact inertia and random points outside are not, for plants of
+degree ≤ 5 with and without right-half-plane zeros; PI and PD intervals; the kp range
+against an independent exact oracle (the two-parameter region of the closed loop)."""
+
+import random
+from fractions import Fraction as F
+
+import pytest
+import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import symstab
+from symstab.exact.cauchy import inertia_of_coefficients
+
+s = sp.Symbol("s")
+
+HDB = "(s^3 - 4 s^2 + s + 2)/(s^5 + 8 s^4 + 32 s^3 + 46 s^2 + 46 s + 17)"
+
+
+def closed_loop_stable(num, den, kp, ki, kd, kind="PID") -> bool:
+    N, D = sp.Poly(num, s), sp.Poly(den, s)
+    if kind == "PD":
+        delta = D * 1 + sp.Poly(kp + kd * s, s) * N
+    else:
+        delta = sp.Poly(s, s) * D + sp.Poly(kd * s**2 + kp * s + ki, s) * N
+    full = max(D.degree() + (kind != "PD"), N.degree() + (2 if kind == "PID" else 1))
+    if delta.degree() < full:
+        return False
+    inert, _ = inertia_of_coefficients(delta.all_coeffs())
+    return not (inert.right or inert.imaginary)
+
+
+def inside(poly, p) -> bool:
+    v = poly.vertices
+    return all((v[(i + 1) % len(v)][0] - v[i][0]) * (p[1] - v[i][1]) -
+               (v[(i + 1) % len(v)][1] - v[i][1]) * (p[0] - v[i][0]) > 0
+               for i in range(len(v)))
+
+
+def check_slice(r, num, den, rng, points=120):
+    (a, b), (c, d) = r.window
+    for sl in r.slices:
+        for poly in sl.polygons:  # interior points of every polygon: stable
+            for _ in range(8):
+                w = [rng.random() + 1e-3 for _ in poly.vertices]
+                p = tuple(sum(F(wk).limit_denominator(1000) * v[j] for wk, v in
+                              zip(w, poly.vertices, strict=True)) /
+                          sum(F(wk).limit_denominator(1000) for wk in w) for j in (0, 1))
+                assert closed_loop_stable(num, den, sl.kp, *p), (sl.kp, p)
+        for _ in range(points):  # points of the window: stable iff in a polygon
+            p = (a + (b - a) * F(rng.randint(1, 999), 1000),
+                 c + (d - c) * F(rng.randint(1, 999), 1000))
+            assert closed_loop_stable(num, den, sl.kp, *p) == \
+                any(inside(q, p) for q in sl.polygons), (sl.kp, p)
+
+
+@pytest.mark.parametrize("plant,kps", [
+    (HDB, [-6, -1, 0, 1, 3]),                                # RHP zeros, degree 5
+    ("(s - 1)/(s^3 + 4 s^2 + 5 s + 2)", [-2, -1, F(-1, 2)]),   # an RHP zero
+    ("(s + 2)/(s^4 + 2 s^3 + 3 s^2 + s + 1)", [F(1, 2), 1, 2]),
+    ("1/(s^2 - s + 1)", [2, 5]),                             # unstable plant
+    ("(s^2 + 2 s + 3)/(s^3 + s^2 + 2 s + 1)", [1, 4]),        # relative degree 1
+])
+def test_polygons_against_exact_inertia(plant, kps):
+    tf = symstab.as_transfer_function(plant, "s")
+    num = sp.Poly(list(tf.num), s).as_expr()
+    den = sp.Poly(list(tf.den), s).as_expr()
+    r = symstab.pid_region(plant, kp=kps)
+    assert len(r.slices) == len(kps)
+    check_slice(r, num, den, random.Random(7))
+
+
+@st.composite
+def plants(draw):
+    n = draw(st.integers(1, 4))
+    m = draw(st.integers(0, n - 1))
+    den = [1] + [draw(st.integers(-5, 9)) for _ in range(n)]
+    num = [draw(st.integers(1, 4)) * draw(st.sampled_from([1, -1]))] + \
+        [draw(st.integers(-4, 4)) for _ in range(m)]
+    if num[-1] == 0:
+        num[-1] = 1
+    return num, den
+
+
+@settings(max_examples=25, deadline=None)
+@given(plants(), st.integers(-4, 4), st.integers(0, 10**6))
+def test_random_plants(plant, kp, seed):
+    num, den = plant
+    N = sp.Poly(num, s)
+    D = sp.Poly(den, s)
+    if sp.gcd(N, D).degree() > 0:
+        return
+    r = symstab.pid_region((num, den), kp=kp, var="s")
+    check_slice(r, N.as_expr(), D.as_expr(), random.Random(seed), points=40)
+
+
+@pytest.mark.parametrize("kind", ["PI", "PD"])
+def test_one_gain_intervals(kind):
+    num, den = s**3 - 4 * s**2 + s + 2, s**5 + 8 * s**4 + 32 * s**3 + 46 * s**2 + 46 * s + 17
+    r = symstab.pid_region(HDB, kp=[-3, 0, 2], kind=kind)
+    (lo, hi), = r.window
+    rng = random.Random(3)
+    for sl in r.slices:
+        for _ in range(150):
+            t = lo + (hi - lo) * F(rng.randint(1, 9999), 10000)
+            gains = (t, 0) if kind == "PI" else (0, t)
+            assert closed_loop_stable(num, den, sl.kp, *gains, kind=kind) == \
+                any(a < t < b for a, b, _, _ in sl.intervals), (sl.kp, t)
+
+
+def test_pi_closed_form():
+    # s(s^2 + 3s + 2) + (kp s + ki): s^3 + 3s^2 + (2 + kp)s + ki, stable iff 0 < ki < 3(2 + kp)
+    r = symstab.pid_region("1/(s^2 + 3 s + 2)", kp=[0, 1, 4], kind="PI")
+    for sl, top in zip(r.slices, [6, 9, 18], strict=True):
+        (lo, hi, _, _), = sl.intervals
+        assert (lo, hi) == (0, top)
+
+
+def test_kp_range_exact_ends():
+    r = symstab.pid_region(HDB, kp=0)
+    (k,) = r.kp_range
+    assert k.exact_lo and k.exact_hi
+    assert k.lo == sp.Rational(-17, 2)  # the degree-0 end: −D(0)/N(0)
+    assert abs(float(k.hi) - 4.2333660975) < 1e-9
+    tf = symstab.as_transfer_function(HDB, "s")
+    num = sp.Poly(list(tf.num), s).as_expr()
+    den = sp.Poly(list(tf.den), s).as_expr()
+    # just inside the ends some gains stabilise; just outside none (exact slices)
+    eps = F(1, 10**6)
+    for kp, expect in [(F(-17, 2) + eps, True), (F(-17, 2) - eps, False),
+                       (F(sp.Rational(sp.N(k.hi, 30))) - eps, True),
+                       (F(sp.Rational(sp.N(k.hi, 30))) + eps, False)]:
+        sl = symstab.pid_region(HDB, kp=kp).slices[0]
+        assert (not sl.empty) == expect, kp
+        if expect:
+            p = sl.polygons[0].sample
+            assert closed_loop_stable(num, den, kp, *p)
+
+
+def test_pi_kp_range_against_the_two_parameter_region():
+    plant = "(s^2 - 2 s + 5)/(s^4 + s^3 + 3 s^2 + s + 1)"
+    r = symstab.pid_region(plant, kp=0, kind="PI")
+    (k,) = r.kp_range
+    # the oracle: the exact (kp, ki) region of the closed loop, its stable cells' kp span
+    reg = symstab.region("s*(s^4 + s^3 + 3*s^2 + s + 1) + (kp*s + ki)*(s^2 - 2*s + 5)", "s",
+                         ["kp", "ki"], bounds=((-1, 1), (-1, 1)))
+    spans = [c.k1 for c in reg.cells if c.stable]
+    lo = min(float(a) for a, _ in spans)
+    hi = max(float(b) for _, b in spans)
+    assert k.lo == sp.Rational(-1, 5) and float(k.lo) == lo
+    assert k.exact_lo and not k.exact_hi  # the upper end is a coincidence: bracketed
+    assert float(k.hi_bracket[0]) <= hi <= float(k.hi_bracket[1])
+    assert float(k.hi_bracket[1] - k.hi_bracket[0]) < 1e-8
+
+
+def test_vertices_are_exact_line_intersections():
+    r = symstab.pid_region(HDB, kp=1)
+    sl = r.slices[0]
+    (poly,) = sl.polygons
+    for (i, j), v in zip(poly.vertex_lines, poly.vertices, strict=True):
+        for k in (i, j):
+            if k >= 0:  # on the boundary line k, to the lines' precision
+                a, b, c = sl.lines[k].coeffs
+                assert abs(a * v[0] + b * v[1] + c) < F(1, 2**80)
+    # the ki = 0 edge: the ω = 0 line (δ(0) = ki N(0))
+    assert sl.lines[0].omega == 0 and sl.lines[0].coeffs[1:] == (0, 0)
+
+
+def test_text_latex_json_plot(tmp_path):
+    r = symstab.pid_region(HDB, kp=[0, 1])
+    text = str(r)
+    assert "stable polygon" in text and "kp = 1" in text
+    assert r.kp_range
+    assert "kp range with stabilising gains: (-17/2, 4.23336609759)" in str(r)
+    assert r"\toprule" in r.to_latex()
+    doc = r.to_dict()
+    assert doc["type"] == "PidRegion" and len(doc["slices"]) == 2
+    import matplotlib
+
+    matplotlib.use("Agg")
+    ax = r.plot()
+    assert hasattr(ax, "zaxis")  # two slices stack in 3-D
+    ax = r.plot(slice=1)
+    assert ax.get_xlabel() == "$k_i$"
+
+
+def test_no_stabilising_gains():
+    # an integrator-free plant with a zero at the origin: δ(0) = 0 for every gain
+    r = symstab.pid_region("s/(s^2 + s + 1)", kp=1)
+    assert r.slices[0].empty
+    assert "no stabilising gains" in str(r) or "none stable" in str(r)
+
+
+@pytest.mark.parametrize("plant,kw,match", [
+    ("(s^2 + 1)/(s + 1)", {}, "proper"),
+    ("1/(s + 1)", {"kind": "PIDF"}, "kind"),
+    ("1/(s + 1)", {"bounds": {"ki": (1, 0), "kd": (0, 1)}}, "lo < hi"),
+    ("1/(s + 1)", {"bounds": {"ki": (1, 1), "kd": (0, 1)}}, "lo < hi"),
+    ("1/(s + 1)", {"bounds": {"kq": (0, 1)}}, "kq"),
+    ("1/(s + 1)", {"bounds": {"ki": (0, 1)}}, "kd"),
+    ("exp(-s)/(s + 1)", {}, "delay"),
+    ("0/(s + 1)", {}, "constant|zero"),
+    ("1/(s + 1)", {"kp": []}, "at least one"),
+    ("1/(s + 1)", {"kp": "pi"}, "exact"),
+])
+def test_bad_input(plant, kw, match):
+    with pytest.raises(symstab.InputError, match=match):
+        symstab.pid_region(plant, **{"kp": 1, **kw})
