@@ -6,7 +6,6 @@ Exit status 0 on success, 2 on bad input with a one-line message on stderr.
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import sys
 import warnings
@@ -16,6 +15,14 @@ import numpy as np
 import sympy as sp
 
 from . import algebraic, frequency, loops
+from .cli_common import Parser as _Parser
+from .cli_common import add_common as _common
+from .cli_common import check_plot as _check_plot
+from .cli_common import emit as _emit
+from .cli_common import parse_range as _range
+from .cli_common import print_json as _print_json
+from .cli_common import save_plot as _save_plot
+from .cli_design import DESIGN_HELP, add_design_commands, run_design
 from .errors import InputError, SymstabError, shown
 from .exact.balls import HAVE_FLINT
 from .grammar import is_name, normalize_name
@@ -29,11 +36,6 @@ __all__ = ["main"]
 POLY_COMMANDS = ("routh", "hurwitz", "jury", "inertia", "conditions", "region")
 FREQUENCY_COMMANDS = ("mikhailov", "interlacing", "nyquist", "margins", "delay")
 PERIODIC_COMMANDS = ("floquet", "margin", "chart")
-
-
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str):  # one line, status 2
-        self.exit(2, f"symstab: error: {message}\n")
 
 
 def _matrix(text: str) -> list[list[sp.Expr]]:
@@ -86,50 +88,10 @@ def _check_at(at: dict | None, system, extra: Sequence[str] = ()) -> None:
                          f"(it has {', '.join(sorted(names)) or 'none'})", value=missing)
 
 
-def _check_plot(args, result=None) -> None:
-    """--plot FILE: a name, an existing folder, a format matplotlib writes — checked before
-    any work; and, once the result is there, that it has a figure."""
-    path = getattr(args, "plot", None)
-    if path is None:
-        return
-    if result is not None:
-        if not hasattr(result, "plot"):
-            raise InputError(f"--plot: a {type(result).__name__} result has no figure (a "
-                             "one-parameter region is an interval; plot two parameters)")
-        return
-    if not path.strip():
-        raise InputError("--plot needs a file name, e.g. --plot figure.png")
-    folder = os.path.dirname(os.path.abspath(path))
-    if not os.path.isdir(folder):
-        raise InputError(f"--plot: the folder {folder} does not exist", value=path)
-    from .render import plots
-
-    if not plots.available():
-        raise InputError("--plot needs matplotlib: pip install 'symstab[plot]'", value=path)
-    ext = os.path.splitext(path)[1].lstrip(".").lower()
-    formats = plots.formats()
-    if ext not in formats:
-        raise InputError(f"--plot: unknown figure format {shown(ext or '(none)')}; use one of "
-                         f"{', '.join(sorted(formats))}", value=path)
-
-
-def _print_json(data, indent: int | None = None) -> None:
-    """Strict JSON: a NaN or an infinity that slipped through is an error, not output."""
-    print(json.dumps(data, indent=indent, allow_nan=False))
-
-
-def _emit(result, args) -> None:
-    if args.json:
-        data = result.to_dict() if hasattr(result, "to_dict") else \
-            jsonable.document(type(result).__name__, value=result)
-        _print_json(data, indent=2)
-    elif args.latex:
-        print(result.to_latex() if hasattr(result, "to_latex") else f"${latex.math(result)}$")
-    else:
-        print(result)
-
-
 def _run(args) -> None:
+    if args.command in DESIGN_HELP:
+        run_design(args)
+        return
     at = _values(args.at)
     _check_plot(args)
     if args.command != "charpoly":
@@ -341,42 +303,6 @@ def _periodic(args, at) -> None:
         _save_plot(result, args.plot)
 
 
-def _range(text: str | None, flag: str) -> tuple[str, float, float, int]:
-    parts = (text or "").split(":")
-    if len(parts) != 4:
-        raise InputError(f"{flag} takes NAME:LO:HI:N, got {shown(text)}", value=text)
-    try:
-        lo, hi = (float(parse_expr(x).expr.evalf()) for x in parts[1:3])
-        n = int(parts[3])
-    except (ValueError, TypeError):
-        raise InputError(f"{flag}: LO and HI must be numbers and N an integer",
-                         value=text) from None
-    return parts[0].strip(), lo, hi, n
-
-
-def _save_plot(result, path: str, **kwargs) -> None:
-    from .render import plots
-
-    if not hasattr(result, "plot"):
-        raise InputError(f"--plot: a {type(result).__name__} result has no figure")
-    try:
-        plots.save(result, path, **kwargs)
-    except OSError as exc:
-        raise InputError(f"--plot: cannot write {path}: {exc.strerror or exc}",
-                         value=path) from None
-
-
-def _common(cmd, input_help: str, var_help: str) -> None:
-    """The arguments every analysis command takes: INPUT, --var, --at, --json | --latex."""
-    cmd.add_argument("input", help=input_help)
-    cmd.add_argument("--var", help=var_help)
-    cmd.add_argument("--at", action="append", metavar="NAME=VALUE",
-                     help="substitute a parameter value (repeatable)")
-    out = cmd.add_mutually_exclusive_group()
-    out.add_argument("--json", action="store_true", help="JSON output (to_dict)")
-    out.add_argument("--latex", action="store_true", help="LaTeX output")
-
-
 _POLY_INPUT = ("a polynomial (\"s^3 + 3s^2 + 3s + 1\", coefficients allowed as parameters), or "
                "a square matrix as rows separated by ';' (\"0 1; -2 -3\")")
 _LOOP_INPUT = ("an open loop W(s): \"4/(s+1)^3\", \"2 exp(-10 s)/(s + 1)\" (an exact delay), a "
@@ -528,6 +454,7 @@ def build_parser() -> argparse.ArgumentParser:
             cmd.add_argument("--p2", required=True, metavar="NAME:LO:HI:N")
             cmd.add_argument("--workers", type=int, default=1, help="processes (default 1)")
         cmd.add_argument("--plot", metavar="FILE", help="save a figure")
+    add_design_commands(sub)
     paper = sub.add_parser("paper", help="reproduce the paper's examples (text, LaTeX, "
                            "figures)", description="Reproduce every example of the paper: "
                            "text on stdout, a LaTeX document and figures in --out.")

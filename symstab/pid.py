@@ -53,6 +53,7 @@ class PidRegion(Rendered):
     window: tuple
     slices: tuple[PidSlice, ...]
     _data: Any = field(default=None, compare=False, metadata={"json": False})
+    _json_views = ("kp_range",)
 
     @functools.cached_property
     def kp_range(self) -> tuple:
@@ -65,6 +66,11 @@ class PidRegion(Rendered):
         """Exact: is the closed loop asymptotically stable at these gains?"""
         return stable_at(self._data, *(exact_gain(v, n) for v, n in
                                      ((kp, "kp"), (ki, "ki"), (kd, "kd"))))
+
+    @property
+    def plot_3d(self) -> bool:
+        """Whether the default figure is 3-D (several PID slices stacked over kp)."""
+        return self.kind == "PID" and len(self.slices) > 1
 
     def plot(self, ax=None, **kwargs):
         """The stable polygons (intervals) of each slice; several slices stack in 3-D."""
@@ -170,6 +176,7 @@ def pid_region(plant: object, kp: object = None, bounds: object = None, *,
     if len(tf.num) > len(tf.den):
         raise InputError("the plant is not proper (deg N > deg D)", value=plant)
     data = PidPlant(tf, kind)
+    window = _window(bounds, kind)
     if kp is None:
         values = _spread(data, slices)
     else:
@@ -178,7 +185,6 @@ def pid_region(plant: object, kp: object = None, bounds: object = None, *,
             raise InputError("kp: give at least one value", value=kp)
         values = [exact_gain(v, "kp") for v in seq]
     found = [boundary_lines(data, v) for v in values]
-    window = _window(bounds, kind)
     wide = window or auto_window([f[0] for f in found], kind)
     out = tuple(slice_at(data, v, lines, always, wide)
                 for v, (lines, always) in zip(values, found, strict=True))
@@ -211,14 +217,13 @@ def _spread(data: PidPlant, count: int) -> list[Fraction]:
     ranges = kp_range(data)
     if not ranges:
         return []
-    lo = max(float(ranges[0].lo), float(ranges[-1].hi) - 100) if ranges[0].lo.is_infinite \
-        else float(ranges[0].lo)
-    hi = min(float(ranges[-1].hi), lo + 100) if ranges[-1].hi.is_infinite \
-        else float(ranges[-1].hi)
-    if lo == -math.inf:
-        lo = hi - 10
-    if hi == math.inf:
-        hi = lo + 10
+    lo, hi = float(ranges[0].lo), float(ranges[-1].hi)
+    if math.isinf(lo) and math.isinf(hi):  # every kp: around 0
+        lo, hi = -10.0, 10.0
+    elif math.isinf(lo):
+        lo = hi - max(10.0, abs(hi))
+    elif math.isinf(hi):
+        hi = lo + max(10.0, abs(lo))
     step = (hi - lo) / (count + 1)
     digits = max(0, 1 - math.floor(math.log10(step))) if step > 0 else 3
     vals = [Fraction(round((lo + step * (k + 1)) * 10**digits), 10**digits)

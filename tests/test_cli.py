@@ -178,10 +178,11 @@ def test_every_help_example_runs(tmp_path, monkeypatch, capsys):
     import shlex
 
     from symstab.cli import _HELP, main
+    from symstab.cli_design import DESIGN_HELP
 
     monkeypatch.chdir(tmp_path)
     ran = 0
-    for _, _, examples in _HELP.values():
+    for _, _, examples in [*_HELP.values(), *DESIGN_HELP.values()]:
         for line in examples:
             argv = shlex.split(line.split("#")[0])[1:]
             assert main(argv) == 0, line

@@ -43,6 +43,8 @@ def every_result():
         symstab.jury("z^2 + a z + b", "z"),
         symstab.robust([(1, 1), (2, 3), (2, 3), (1, 5)]),
         symstab.root_locus("1/(s (s + 1) (s + 2))"),
+        symstab.pid_region("(s - 1)/(s^3 + 4 s^2 + 5 s + 2)", kp=[-1, 0]),
+        symstab.pid_region("1/(s^2 + 3 s + 2)", kp=1, kind="PI"),
         symstab.robust("s^3 + (1 + q) s^2 + (1 + r) s + 3 r", {"q": (0, 1), "r": (1, 2)}, "s"),
         symstab.floquet("s^2 + 0.2 s + 2 - 0.4 cos(2t)", "t", "pi"),
         symstab.stability_margin("s^2 + 3s + 2", sense="continuous"),

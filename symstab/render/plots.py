@@ -43,7 +43,9 @@ def save(result, path, **kwargs) -> None:
         fig.savefig(path, dpi=120, bbox_inches="tight")
         return
     fig = Figure(figsize=(6, 5), layout="constrained")
-    ax = fig.add_subplot(projection="3d") if kwargs.get("three_d") else fig.add_subplot()
+    # a result whose default figure is 3-D says so (several PID slices stack over kp)
+    three_d = kwargs.get("three_d", getattr(result, "plot_3d", False))
+    ax = fig.add_subplot(projection="3d") if three_d else fig.add_subplot()
     result.plot(ax=ax, **kwargs)
     ax.figure.savefig(path, dpi=120, bbox_inches="tight")
 
