@@ -21,14 +21,15 @@ from itertools import product
 import sympy as sp
 
 from .algebraic import region
-from .errors import InputError, shown
-from .exact.cauchy import inertia_of_coefficients
+from .errors import InputError, SymstabError, shown
+from .exact.cauchy import complex_inertia, inertia_of_coefficients
 from .models import Polynomial
 from .numbers import coerce_number
 from .parse import as_polynomial, as_symbol
 from .results import Inertia, Rendered
 
-__all__ = ["robust", "Robust", "RobustEdges", "kharitonov_polynomials"]
+__all__ = ["robust", "Robust", "RobustEdges", "kharitonov_polynomials",
+           "complex_kharitonov_polynomials"]
 
 _PATTERNS = {"K1": "lluu", "K2": "uull", "K3": "luul", "K4": "ullu"}
 
@@ -53,6 +54,10 @@ class Robust(Rendered):
         polynomial), with ``member_inertia`` its exact counts.
     premise : str
         The theorem's premise, as checked.
+    names : tuple of str
+        The vertex names: K1…K4, or for complex coefficients K1+…K4+ (the corners of the
+        value rectangles for ω ≥ 0) and K1−…K4− (ω ≤ 0).  ``bounds`` then holds
+        ((re lo, re hi), (im lo, im hi)) per coefficient.
     """
 
     bounds: tuple[tuple[sp.Rational, sp.Rational], ...]
@@ -63,6 +68,7 @@ class Robust(Rendered):
     member: Polynomial | None
     member_inertia: Inertia | None
     premise: str
+    names: tuple[str, ...] = ("K1", "K2", "K3", "K4")
 
     @property
     def verdict(self) -> str:
@@ -86,6 +92,74 @@ def kharitonov_polynomials(bounds: Sequence[tuple[sp.Rational, sp.Rational]]
         coeffs = [lo if pattern[k % 4] == "l" else hi for k, (lo, hi) in enumerate(low_first)]
         out[name] = list(reversed(coeffs))
     return out
+
+
+def complex_kharitonov_polynomials(bounds: Sequence) -> dict[str, list[sp.Expr]]:
+    """The eight vertex polynomials of a complex interval polynomial, each coefficient
+    α_k + iβ_k with α_k, β_k in their intervals; ``bounds`` per coefficient (highest
+    degree first) ((α lo, α hi), (β lo, β hi)).
+
+    For ω ≥ 0 (and again for ω ≤ 0) the value set p(iω) is a rectangle: its real part
+    takes α_k (k even) or β_k (k odd) with the sign of Re(i^k ω^k)/Im, its imaginary part
+    the other; each corner is one polynomial (Kharitonov, 1978).  K1 is the (min, min)
+    corner, K2 (max, max), K3 (min, max), K4 (max, min).
+
+    >>> K = complex_kharitonov_polynomials([((1, 1), (0, 0)), ((1, 2), (0, 1))])
+    >>> K["K1+"], K["K2-"]
+    ([1, 1], [1, 2 + I])
+    """
+    low_first = list(reversed(bounds))
+    corners = {"K1": (0, 0), "K2": (1, 1), "K3": (0, 1), "K4": (1, 0)}
+    out = {}
+    for sign, tag in ((1, "+"), (-1, "-")):
+        for name, (re_max, im_max) in corners.items():
+            coeffs = []
+            for k, ((a_lo, a_hi), (b_lo, b_hi)) in enumerate(low_first):
+                m = sp.I**k * sign**k
+                c, d = sp.re(m), sp.im(m)
+                if c != 0:  # α_k in the real part (times c), β_k in the imaginary (times c)
+                    a = (a_hi if (c > 0) == bool(re_max) else a_lo)
+                    b = (b_hi if (c > 0) == bool(im_max) else b_lo)
+                else:  # β_k in the real part (times −d), α_k in the imaginary (times d)
+                    b = (b_hi if (-d > 0) == bool(re_max) else b_lo)
+                    a = (a_hi if (d > 0) == bool(im_max) else a_lo)
+                coeffs.append(sp.Rational(a) + sp.I * sp.Rational(b))
+            out[name + tag] = list(reversed(coeffs))
+    return out
+
+
+def _is_complex_item(x: object) -> bool:
+    return isinstance(x, tuple | list) and len(x) == 2 and all(
+        isinstance(v, tuple | list) for v in x)
+
+
+def _robust_complex(items: Sequence, x: sp.Symbol) -> Robust:
+    bounds = []
+    for k, c in enumerate(items):
+        if _is_complex_item(c):
+            bounds.append((_interval(c[0], f"coefficient {k} (real part)"),
+                           _interval(c[1], f"coefficient {k} (imaginary part)")))
+        else:
+            bounds.append((_interval(c, f"coefficient {k}"), (sp.Integer(0), sp.Integer(0))))
+    (a_lo, a_hi), (b_lo, b_hi) = bounds[0]
+    if a_lo <= 0 <= a_hi and b_lo <= 0 <= b_hi:
+        raise InputError("the leading coefficient's rectangle contains 0: the degree drops "
+                         "inside the box and Kharitonov's theorem does not apply",
+                         value=items[0])
+    premise = (f"degree {len(bounds) - 1} throughout the box (0 outside the leading "
+               "coefficient's rectangle); real and imaginary parts independent intervals")
+    polys, inertias, names = [], [], []
+    member = member_inertia = None
+    for name, coeffs in complex_kharitonov_polynomials(bounds).items():
+        poly = Polynomial(tuple(coeffs), x)
+        inert = complex_inertia(coeffs)
+        polys.append(poly)
+        inertias.append(inert)
+        names.append(name)
+        if member is None and (inert.right or inert.imaginary):
+            member, member_inertia = poly, inert
+    return Robust(tuple(bounds), x, tuple(polys), tuple(inertias), member is None, member,
+                  member_inertia, premise, tuple(names))
 
 
 def _interval(x: object, what: str) -> tuple[sp.Rational, sp.Rational]:
@@ -197,6 +271,16 @@ def _edges(p: object, bounds: Mapping, var) -> RobustEdges:
                        member_inertia, point)
 
 
+def _is_complex_number(c: object) -> bool:
+    if isinstance(c, tuple | list | str):
+        return False
+    try:
+        v = coerce_number(c)[0]
+    except SymstabError:
+        return False
+    return bool(v.is_number and not v.is_extended_real)
+
+
 def _stable(expr: sp.Expr, x: sp.Symbol) -> bool:
     inert, _ = inertia_of_coefficients(as_polynomial(expr, x).coeffs)
     return not (inert.right or inert.imaginary)
@@ -268,8 +352,10 @@ def robust(p: object, bounds: Mapping | None = None, var: str | sp.Symbol | None
             raise InputError("give a polynomial with bounds={name: (lo, hi)}, or a sequence "
                              "of coefficient intervals (lo, hi), highest degree first",
                              value=p)
-        intervals = [_interval(c, f"coefficient {k}") for k, c in enumerate(p)]
         x = as_symbol(var) if var is not None else sp.Symbol("s")
+        if any(_is_complex_item(c) or _is_complex_number(c) for c in p):
+            return _robust_complex(p, x)
+        intervals = [_interval(c, f"coefficient {k}") for k, c in enumerate(p)]
     lo, hi = intervals[0]
     if lo <= 0 <= hi:
         raise InputError(f"the leading coefficient's interval [{lo}, {hi}] contains 0: the "

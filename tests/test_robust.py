@@ -93,3 +93,69 @@ def test_edge_theorem_against_a_grid_of_exact_verdicts(f, box):
 def test_edge_theorem_refuses_multilinear_families():
     with pytest.raises(symstab.InputError, match="multilinear"):
         symstab.robust("s^2 + q r s + 1 + q", {"q": (0, 1), "r": (0, 1)}, "s")
+
+
+@st.composite
+def complex_boxes(draw):
+    n = draw(st.integers(1, 5))
+    out = [((2, 2 + draw(st.integers(0, 2))), (0, draw(st.integers(0, 1))))]
+    for _ in range(n):
+        lo = draw(st.integers(1, 12))
+        blo = draw(st.integers(-3, 3))
+        out.append(((lo, lo + draw(st.integers(0, 3))), (blo, blo + draw(st.integers(0, 2)))))
+    return [((sp.Rational(a, 2), sp.Rational(b, 2)), (sp.Rational(c, 2), sp.Rational(d, 2)))
+            for (a, b), (c, d) in out]
+
+
+def complex_stable(coeffs) -> bool:
+    from symstab.exact.cauchy import complex_inertia
+
+    inert = complex_inertia(coeffs)
+    return inert.left == len(coeffs) - 1
+
+
+@settings(max_examples=40, deadline=None)
+@given(complex_boxes(), st.integers(0, 10**6))
+def test_complex_interval_polynomials(box, seed):
+    """The eight polynomials: when robust, random members (exact, complex) are stable;
+    when not, the reported member is exactly not stable and belongs to the box."""
+    r = symstab.robust(box)
+    assert len(r.kharitonov) == 8 and r.names[0] == "K1+"
+    rng = random.Random(seed)
+    if r.robust:
+        for _ in range(60):
+            member = [(sp.Rational(rng.randint(0, 16), 16) * (ah - al) + al) +
+                      sp.I * (sp.Rational(rng.randint(0, 16), 16) * (bh - bl) + bl)
+                      for (al, ah), (bl, bh) in box]
+            assert complex_stable(member), member
+    else:
+        m = r.member.coeffs
+        assert not complex_stable(m)
+        for c, ((al, ah), (bl, bh)) in zip(m, box, strict=True):
+            assert al <= sp.re(c) <= ah and bl <= sp.im(c) <= bh
+
+
+def test_complex_family_with_real_box_agrees_with_the_four_polynomials():
+    box = [(1, 1), (2, 3), (2, 3), (1, 5)]
+    real = symstab.robust(box)
+    cplx = symstab.robust([((lo, hi), (0, 0)) for lo, hi in box])
+    assert real.robust == cplx.robust is False
+    assert {p.coeffs for p in real.kharitonov} == {p.coeffs for p in cplx.kharitonov}
+
+
+def test_complex_box_found_unstable_by_a_corner():
+    # s^2 + s + (1 + iγ): roots (−1 ± sqrt(−3 − 4iγ))/2, stable iff Re sqrt(−3 − 4iγ) < 1,
+    # i.e. sqrt(9 + 16γ²) − 3 < 2: |γ| < 1.  The box decides at the boundary exactly.
+    g = sp.Rational(99, 100)
+    assert symstab.robust([(1, 1), (1, 1), ((1, 1), (-g, g))]).robust
+    edge = symstab.robust([(1, 1), (1, 1), ((1, 1), (-1, 1))])
+    assert not edge.robust and edge.member_inertia.imaginary == 1
+    assert complex_stable([1, 1, 1 + sp.I / 2]) and not complex_stable([1, 1, 1 + 3 * sp.I])
+    r = symstab.robust([(1, 1), (1, 1), ((1, 1), (-3, 3))])
+    assert not r.robust and not complex_stable(r.member.coeffs)
+    assert "K1+" in str(r) and r"K_{1}^{+}" in r.to_latex()
+
+
+def test_complex_leading_rectangle_with_zero_is_refused():
+    with pytest.raises(symstab.InputError, match="rectangle contains 0"):
+        symstab.robust([((-1, 1), (-1, 1)), (1, 2)])

@@ -24,7 +24,7 @@ import sympy as sp
 from ..results import Inertia, Verdict, verdict_from_inertia
 from .balls import HAVE_FLINT, routh_right_count
 
-__all__ = ["inertia_of_coefficients", "axis_roots", "cauchy_inertia"]
+__all__ = ["complex_inertia", "inertia_of_coefficients", "axis_roots", "cauchy_inertia"]
 
 _W = sp.Dummy("w")
 
@@ -195,6 +195,28 @@ def inertia_of_coefficients(coeffs: Sequence, *, method: str = "auto",
             return Inertia(n - right, 0, right), True
     return cauchy_inertia(sp.Poly(ints, sp.Dummy("x"), domain=sp.QQ),
                           use_balls=method == "auto", use_flint=use_flint)
+
+
+def complex_inertia(coeffs: Sequence) -> Inertia:
+    """Exact inertia of a polynomial with Gaussian-rational coefficients (highest degree
+    first): p·p̄ (p̄ with conjugated coefficients) has real coefficients and the roots of
+    p with their conjugates — the same real parts — so each of its counts is twice p's.
+
+    >>> import sympy as sp
+    >>> complex_inertia([1, -sp.I])          # s − i: the root i on the axis
+    Inertia(left=0, imaginary=1, right=0)
+    >>> complex_inertia([1, 1 + sp.I, 2])
+    Inertia(left=2, imaginary=0, right=0)
+    """
+    x = sp.Dummy("x")
+    cs = [sp.nsimplify(c) for c in coeffs]
+    p = sp.Poly(cs, x, domain=sp.QQ_I)
+    q = p * sp.Poly([sp.conjugate(c) for c in cs], x, domain=sp.QQ_I)
+    real = [sp.re(c) for c in q.all_coeffs()]
+    if any(sp.im(c) != 0 for c in q.all_coeffs()):  # pragma: no cover - p·p̄ is real
+        raise ArithmeticError("p times its conjugate is not real")
+    inert, _ = inertia_of_coefficients(real)
+    return Inertia(inert.left // 2, inert.imaginary // 2, inert.right // 2)
 
 
 def verdict_of(p) -> Verdict:

@@ -143,8 +143,9 @@ def _mimo_nyquist(r) -> str:
 def _robust(r) -> str:
     lines = [r"\begin{tabular}{llr}", r"\toprule",
              r"vertex & polynomial & right-half-plane roots \\", r"\midrule"]
-    for k, (p, i) in enumerate(zip(r.kharitonov, r.inertias, strict=True)):
-        lines.append(rf"$K_{{{k + 1}}}$ & ${_l(p.as_expr())}$ & {i.right} \\")
+    for name, p, i in zip(r.names, r.kharitonov, r.inertias, strict=True):
+        sub = name[1:].replace("+", "^{+}").replace("-", "^{-}")
+        lines.append(rf"$K_{{{sub[0]}}}{sub[1:]}$ & ${_l(p.as_expr())}$ & {i.right} \\")
     lines += [r"\bottomrule", r"\end{tabular}"]
     tail = ("robustly stable" if r.robust else
             f"not robustly stable: ${_l(r.member.as_expr())}$ is not asymptotically stable")

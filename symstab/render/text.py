@@ -296,11 +296,16 @@ def _mimo_nyquist(r) -> str:
 
 
 def _robust(r) -> str:
-    ivs = ", ".join(f"[{_s(lo)}, {_s(hi)}]" if lo != hi else _s(lo) for lo, hi in r.bounds)
+    def iv(pair) -> str:
+        lo, hi = pair
+        if isinstance(lo, tuple):  # complex: real and imaginary intervals
+            return f"{iv(lo)} + i{iv(hi)}" if hi != (0, 0) else iv(lo)
+        return f"[{_s(lo)}, {_s(hi)}]" if lo != hi else _s(lo)
+    ivs = ", ".join(iv(b) for b in r.bounds)
     out = [f"Kharitonov's theorem for the interval polynomial in {r.var} with coefficients "
            f"(highest degree first) {ivs}", f"premise: {r.premise}"]
-    rows = [[f"K{k + 1}", str(p), str(i), "stable" if not (i.right or i.imaginary) else ""]
-            for k, (p, i) in enumerate(zip(r.kharitonov, r.inertias, strict=True))]
+    rows = [[name, str(p), str(i), "stable" if not (i.right or i.imaginary) else ""]
+            for name, p, i in zip(r.names, r.kharitonov, r.inertias, strict=True)]
     out.append(table(["", "vertex polynomial", "roots", ""], rows))
     if r.robust:
         out.append("verdict: ROBUSTLY STABLE (every member of the box is asymptotically "
