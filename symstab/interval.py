@@ -226,8 +226,52 @@ class RobustEdges(Rendered):
     member_inertia: Inertia | None
     point: dict | None
 
+    def value_sets(self, omegas) -> list:
+        """The value set {p(iω, q) : q in the box} at each ω: for a family affine in q it
+        is the convex polygon spanned by the images of the box's vertices; returned as
+        the vertex images (complex numpy arrays, hull order)."""
+        import numpy as np
+
+        expr = self.polynomial.as_expr()
+        f = sp.lambdify((self.polynomial.var, *self.params), expr, "numpy")
+        corners = list(product(*((float(lo), float(hi)) for lo, hi in self.box)))
+        out = []
+        for w in omegas:
+            z = np.array([complex(f(1j * float(w), *c)) for c in corners])
+            out.append(_hull(z))
+        return out
+
+    def plot(self, ax=None, **kwargs):
+        """The value sets p(iω, box) at several frequencies with the origin: the family is
+        robustly stable iff no value set contains 0 (zero exclusion) — the edge theorem's
+        exact verdict is in the title."""
+        from .render import plots_design
+
+        return plots_design.value_sets(self, ax=ax, **kwargs)
+
     def __repr__(self) -> str:
         return f"RobustEdges({'ROBUSTLY_STABLE' if self.robust else 'NOT_ROBUSTLY_STABLE'})"
+
+
+def _hull(z):
+    """The convex hull of points in the plane (complex), counter-clockwise (monotone
+    chain)."""
+    pts = sorted(set((float(p.real), float(p.imag)) for p in z))
+    if len(pts) <= 2:
+        return [complex(*p) for p in pts]
+
+    def cross(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+    lower, upper = [], []
+    for p in pts:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
+            lower.pop()
+        lower.append(p)
+    for p in reversed(pts):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
+            upper.pop()
+        upper.append(p)
+    return [complex(*p) for p in lower[:-1] + upper[:-1]]
 
 
 def _edges(p: object, bounds: Mapping, var) -> RobustEdges:

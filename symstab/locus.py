@@ -60,9 +60,9 @@ class RootLocus(Rendered):
     def plot(self, ax=None, **kwargs):
         """The branches (numerically, by continuation in K) with poles, zeros and the
         exact events marked."""
-        from .render import plots
+        from .render import plots_design
 
-        return plots.root_locus(self, ax=ax, **kwargs)
+        return plots_design.root_locus(self, ax=ax, **kwargs)
 
     def __repr__(self) -> str:
         return f"RootLocus({self.loop}, stable for {self.gain} in {self.stable})"

@@ -74,9 +74,9 @@ class PidRegion(Rendered):
 
     def plot(self, ax=None, **kwargs):
         """The stable polygons (intervals) of each slice; several slices stack in 3-D."""
-        from .render import plots
+        from .render import plots_design
 
-        return plots.pid_region(self, ax=ax, **kwargs)
+        return plots_design.pid_region(self, ax=ax, **kwargs)
 
     def __repr__(self) -> str:
         n = sum(len(s.polygons) + len(s.intervals) for s in self.slices)

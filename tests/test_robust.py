@@ -159,3 +159,28 @@ def test_complex_box_found_unstable_by_a_corner():
 def test_complex_leading_rectangle_with_zero_is_refused():
     with pytest.raises(symstab.InputError, match="rectangle contains 0"):
         symstab.robust([((-1, 1), (-1, 1)), (1, 2)])
+
+
+def _contains_origin(poly) -> bool:
+    n = len(poly)
+    crosses = [(poly[(i + 1) % n] - poly[i]).real * (-poly[i].imag) -
+               (poly[(i + 1) % n] - poly[i]).imag * (-poly[i].real) for i in range(n)]
+    return all(c > 0 for c in crosses)
+
+
+def test_value_sets_and_zero_exclusion(tmp_path):
+    import numpy as np
+
+    good = symstab.robust("s^3 + (2 + q) s^2 + (1 + q + r) s + r", {"q": (0, 1), "r": (1, 2)},
+                          "s")
+    bad = symstab.robust("s^3 + (1 + q) s^2 + (1 + r) s + 3 r", {"q": (0, 1), "r": (1, 2)},
+                         "s")
+    omegas = np.linspace(0.01, 4, 400)
+    assert not any(_contains_origin(v) for v in good.value_sets(omegas))
+    assert any(_contains_origin(v) for v in bad.value_sets(omegas))
+    # the destabilising point's polynomial has an axis root where its value set holds 0
+    import matplotlib
+
+    matplotlib.use("Agg")
+    ax = bad.plot()
+    assert "NOT robustly stable" in ax.get_title()
