@@ -26,7 +26,7 @@ from .exact.realroots import real_roots
 from .parse import as_symbol, as_transfer_function
 from .results import Rendered
 
-__all__ = ["root_locus", "RootLocus"]
+__all__ = ["root_locus", "RootLocus", "ratio_at_root"]
 
 
 @dataclass(frozen=True, repr=False)
@@ -94,6 +94,29 @@ def _branches(num, den, k_max: float, count: int = 400) -> dict:
     return {"K": ks, "roots": out}
 
 
+def ratio_at_root(P, Q, root: sp.Expr, x: sp.Symbol) -> sp.Expr | None:
+    """P(root)/Q(root) exactly, None where Q vanishes: the rational function reduced modulo
+    the minimal polynomial f of the root (Q·Q⁻¹ ≡ 1 mod f), a polynomial in the root of
+    degree < deg f — no ``simplify``.
+
+    >>> x = sp.Symbol("x")
+    >>> ratio_at_root(x**3 + 1, x + 1, sp.sqrt(2), x)
+    3 - sqrt(2)
+    """
+    P = sp.Poly(P, x, domain=sp.QQ)
+    Q = sp.Poly(Q, x, domain=sp.QQ)
+    if root.is_Rational:
+        q = Q.eval(root)
+        return None if q == 0 else P.eval(root) / q
+    f = sp.Poly(root.poly.as_expr(), root.poly.gen, domain=sp.QQ).replace(x) \
+        if isinstance(root, sp.CRootOf) else sp.Poly(sp.minimal_polynomial(root, x), x,
+                                                      domain=sp.QQ)
+    if sp.gcd(Q, f).degree() > 0:  # f irreducible: Q(root) = 0
+        return None
+    value = (P * sp.invert(Q, f)).rem(f).as_expr().subs(x, root)
+    return value if isinstance(root, sp.CRootOf) else sp.expand(value)
+
+
 def root_locus(W: object, var: str | sp.Symbol | None = None, *, gain: str = "K",
                k_max: float | None = None) -> RootLocus:
     """The root locus of K·W(s) in unit negative feedback, its events exact.
@@ -152,28 +175,23 @@ def root_locus(W: object, var: str | sp.Symbol | None = None, *, gain: str = "K"
             if r.hi < 0:
                 continue
             om = r.value
-            nu = sp.simplify(Nu.subs(w, om))
-            if nu != 0:
-                k = sp.simplify(-Du.subs(w, om) / nu)
-            else:
-                nv = sp.simplify(Nv.subs(w, om))
-                if nv == 0:
+            k = ratio_at_root(-Du, Nu, om, w)
+            if k is None:
+                k = ratio_at_root(-Dv, Nv, om, w)
+                if k is None:
                     continue
-                k = sp.simplify(-Dv.subs(w, om) / nv)
-            if k.is_real:
-                events.append((k, om))
+            events.append((k, om))
     elif N.eval(0) != 0:  # constant crossing polynomial: only ω = 0 can cross
-        events.append((sp.simplify(-D.eval(0) / N.eval(0)), sp.Integer(0)))
+        events.append((-D.eval(0) / N.eval(0), sp.Integer(0)))
     events.sort(key=lambda e: -float(e[0]))
     dK = sp.Poly(N.diff(x) * D - N * D.diff(x), x)
     breaks = []
     if dK.degree() > 0:
         for r in real_roots(dK.clear_denoms()[1].set_domain(sp.ZZ)):
             s0 = r.value
-            nval = N.as_expr().subs(x, s0)
-            if sp.simplify(nval) == 0:
-                continue
-            breaks.append((s0, sp.simplify(-D.as_expr().subs(x, s0) / nval)))
+            k = ratio_at_root(-D.as_expr(), N.as_expr(), s0, x)
+            if k is not None:
+                breaks.append((s0, k))
     n, m = D.degree(), N.degree()
     if n > m:
         dn, nm = D.all_coeffs(), N.all_coeffs()

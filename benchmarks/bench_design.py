@@ -1,0 +1,109 @@
+"""Benchmarks for robust stability and design (issue 15), side by side, ratios printed.
+
+Run:  python benchmarks/bench_design.py [--quick]
+
+1. Kharitonov for a degree-6 interval polynomial (exact, four vertices) against the
+   sampling a user would otherwise do: 200 random members through numpy.roots (which
+   proves nothing about the members not drawn).
+2. One PID slice of a degree-4 plant (exact polygons) against a 100 × 100 grid of
+   numpy.roots verdicts over the same window (a picture, no certificate).
+3. A degree-8 root locus with exact events against python-control's root_locus_map
+   (numeric branches, no events), when python-control is installed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+import symstab
+
+
+def best(f, repeat: int = 5) -> float:
+    out = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        f()
+        out.append(time.perf_counter() - t0)
+    return min(out)
+
+
+def kharitonov(quick: bool) -> None:
+    print("## Kharitonov, degree 6 (goal 20 ms)")
+    box = [(1, 1), (6, 7), (15, 16), (20, 21), (15, 16), (6, 7), (1, 2)]
+    r = symstab.robust(box)
+    t = best(lambda: symstab.robust(box), 5 if quick else 20)
+    rng = np.random.default_rng(0)
+
+    def sample():
+        for _ in range(200):
+            c = [rng.uniform(lo, hi) for lo, hi in box]
+            np.all(np.roots(c).real < 0)
+    t_np = best(sample, 3 if quick else 10)
+    print(f"verdict {r.verdict}: symstab.robust {1e3 * t:.2f} ms; 200 numpy.roots members "
+          f"{1e3 * t_np:.2f} ms (ratio {t_np / t:.2f})")
+
+
+PLANT4 = "(s^2 - 2 s + 5)/(s^4 + 6 s^3 + 13 s^2 + 12 s + 4)"
+
+
+def pid(quick: bool) -> None:
+    print("## One PID slice, degree-4 plant with RHP zeros (goal 0.5 s)")
+    r = symstab.pid_region(PLANT4, kp=1)
+    t = best(lambda: symstab.pid_region(PLANT4, kp=1), 3 if quick else 10)
+    (a, b), (c, d) = r.window
+    ki = np.linspace(float(a), float(b), 100)
+    kd = np.linspace(float(c), float(d), 100)
+    num = np.array([1.0, -2.0, 5.0])
+    den = np.array([1.0, 6.0, 13.0, 12.0, 4.0])
+
+    def grid():
+        for x in ki:
+            for y in kd:
+                delta = np.polyadd(np.polymul([1, 0], den), np.polymul([y, 1.0, x], num))
+                np.all(np.roots(delta).real < 0)
+    t_grid = best(grid, 1 if quick else 3)
+    n = len(r.slices[0].polygons)
+    print(f"{n} exact polygon(s): symstab {1e3 * t:.1f} ms; 100 x 100 numpy.roots grid "
+          f"{1e3 * t_grid:.1f} ms (ratio {t_grid / t:.1f})")
+    t_range = best(lambda: symstab.pid_region(PLANT4, kp=1).kp_range, 1 if quick else 3)
+    print(f"kp range {', '.join(str(k) for k in r.kp_range)}: {1e3 * t_range:.0f} ms")
+
+
+LOOP8 = "(s + 1) (s + 3)/(s (s + 2) (s + 4) (s + 5) (s^2 + 2 s + 5) (s^2 + s + 8))"
+
+
+def locus(quick: bool) -> None:
+    print("## Root locus with exact events, degree 8 (goal 1 s)")
+    r = symstab.root_locus(LOOP8)
+    t = best(lambda: symstab.root_locus(LOOP8), 2 if quick else 5)
+    print(f"{len(r.crossings)} crossings, {len(r.breakaways)} breakaway points, stable for "
+          f"K in {r.stable}: symstab {1e3 * t:.0f} ms")
+    try:
+        import control
+    except ImportError:
+        print("python-control not installed: no comparison")
+        return
+    tf = r.loop.to_control() if hasattr(r.loop, "to_control") else None
+    if tf is None:
+        num = [float(v) for v in r.loop.num]
+        den = [float(v) for v in r.loop.den]
+        tf = control.tf(num, den)
+    fn = getattr(control, "root_locus_map", None)
+    if fn is None:
+        print("python-control without root_locus_map: no comparison")
+        return
+    t_c = best(lambda: fn(tf), 2 if quick else 5)
+    print(f"python-control root_locus_map (numeric branches, no events) {1e3 * t_c:.0f} ms "
+          f"(ratio {t_c / t:.2f})")
+
+
+if __name__ == "__main__":
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true")
+    args = ap.parse_args()
+    kharitonov(args.quick)
+    pid(args.quick)
+    locus(args.quick)
