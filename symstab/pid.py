@@ -57,9 +57,9 @@ class PidRegion(Rendered):
 
     @functools.cached_property
     def kp_range(self) -> tuple:
-        """The kp for which some (ki, kd) stabilise: open intervals (lo, hi, exact) —
-        ``exact`` False when an end was located by bisection (then lo/hi bracket it to
-        2^-30); ends are exact algebraic numbers (sympy) otherwise, ±oo when unbounded."""
+        """The kp for which some (ki, kd) stabilise: open intervals
+        (:class:`~symstab.pid_range.KpInterval`) with exact algebraic ends (±oo when
+        unbounded); see :mod:`symstab.pid_range`."""
         return kp_range(self._data)
 
     def stable_at(self, kp, ki=0, kd=0) -> bool:

@@ -2,8 +2,11 @@
 
 The frequencies of a slice are the roots of P + kp Q (P = Re(D conj N), Q = |N|²); their
 number changes only where kp = −P/Q has a critical value (a real root of P'Q − PQ', or
-ω = 0, ∞) and where the degree of δ drops — exact algebraic numbers.  Between them the
-slice is probed; a structural interval whose probes disagree is bisected to a bracket.
+ω = 0, ∞) and where the degree of δ drops; inside those intervals a stabilising polygon
+appears or vanishes only where boundary lines meet three at a point (:func:`kp_events`,
+by subresultants and resultants).  Between consecutive breakpoints one exact slice decides:
+every end is an exact algebraic number.  Beyond the elimination's reach (closed-loop degree
+> 9) the intervals are probed and their ends bisected to brackets, flagged.
 """
 
 from __future__ import annotations
@@ -14,18 +17,24 @@ from typing import Any
 
 import sympy as sp
 
-from .exact.realroots import real_roots, simplest_between
+from .exact.realroots import RealRoot, real_roots, refine_interval, simplest_between
+from .exact.subresultants import psc
 from .models import as_fraction
 from .numbers import coerce_number
 from .pid_slices import PidPlant, auto_window, boundary_lines, slice_at
 
-__all__ = ["KpInterval", "kp_critical", "kp_range"]
+__all__ = ["KpInterval", "kp_critical", "kp_events", "kp_range"]
+
+_P, _I, _D = sp.symbols("k_p k_i k_d")
+#: elimination only up to this closed-loop degree (beyond it: brackets by bisection)
+EVENTS_UP_TO = 9
 
 @dataclass(frozen=True)
 class KpInterval:
     """An open interval of kp with a non-empty stabilising set.  ``lo``/``hi`` are exact
-    (sympy; ±oo when unbounded) when ``exact_lo``/``exact_hi``; otherwise the end lies in
-    the bracket ``lo_bracket``/``hi_bracket`` (bisection to 2^-30 of the scale)."""
+    (sympy; ±oo when unbounded) when ``exact_lo``/``exact_hi`` — always, up to closed-loop
+    degree 9; otherwise the end lies in the bracket ``lo_bracket``/``hi_bracket``
+    (bisection to 2^-30 of the scale)."""
 
     lo: Any
     hi: Any
@@ -89,16 +98,22 @@ def _nonempty(data: PidPlant, kp: Fraction) -> bool:
 
 
 def _probes(lo: Fraction | None, hi: Fraction | None) -> list[Fraction]:
+    """Probe points of a structural interval, the first and last within 2^-30 of its
+    finite ends (so that an end is called exact only when the set reaches it)."""
     if lo is None and hi is None:
         return [Fraction(-8), Fraction(-1), Fraction(0), Fraction(1), Fraction(8)]
     if lo is None or hi is None:
         end = hi if lo is None else lo
         s = max(Fraction(1), abs(end))
         sign = -1 if lo is None else 1
-        return sorted(end + sign * s * t for t in (Fraction(1, 8), Fraction(1), Fraction(8)))
-    return [simplest_between(lo + (hi - lo) * a, lo + (hi - lo) * b)
-            for a, b in ((Fraction(1, 16), Fraction(1, 8)), (Fraction(7, 16), Fraction(9, 16)),
-                         (Fraction(7, 8), Fraction(15, 16)))]
+        near = end + sign * s / 2**30
+        return sorted([near, *(end + sign * s * t for t in (Fraction(1, 8), Fraction(1),
+                                                            Fraction(8)))])
+    eps = (hi - lo) / 2**30
+    return [lo + eps, *(simplest_between(lo + (hi - lo) * a, lo + (hi - lo) * b)
+                        for a, b in ((Fraction(1, 16), Fraction(1, 8)),
+                                     (Fraction(7, 16), Fraction(9, 16)),
+                                     (Fraction(7, 8), Fraction(15, 16)))), hi - eps]
 
 
 def _bisect(data: PidPlant, a: Fraction, b: Fraction, good_a: bool) -> tuple[Fraction, Fraction]:
@@ -112,7 +127,168 @@ def _bisect(data: PidPlant, a: Fraction, b: Fraction, good_a: bool) -> tuple[Fra
     return a, b
 
 
+def _even_odd(coeffs: list) -> tuple[list, list]:
+    """δ(s) = E(s²) + s·O(s²): the coefficient lists of E and O (highest first)."""
+    low = list(reversed(coeffs))
+    E = list(reversed(low[0::2])) or [0]
+    O = list(reversed(low[1::2])) or [0]
+    return E, O
+
+
+def _trim(c: list) -> list:
+    while len(c) > 1 and sp.expand(c[0]) == 0:
+        c = c[1:]
+    return c
+
+
+def kp_events(data: PidPlant) -> list[sp.Poly]:
+    """Polynomials in kp whose real roots hold every kp where a stabilising polygon
+    (interval) can appear or vanish inside a structural interval: boundary lines meeting
+    three at a point (two points meeting, for PI/PD).  At such a point δ has the roots of
+    the lines at once: s = 0 (ki = 0, the line ω = 0), the degree drop, or two (three)
+    pairs ±iω — E and O of δ = E(s²) + sO(s²) share a factor of that degree, i.e. the
+    principal subresultant coefficients psc_0 … vanish.  Each case eliminates the free
+    gains by resultants; extraneous roots only add probes.
+    """
+    gains = {"PID": (_I, _D), "PI": (_I,), "PD": (_D,)}[data.kind]
+    d = data.A0.as_expr() + _P * data.A1.as_expr() + _I * data.B.as_expr() + \
+        _D * data.C.as_expr()
+    delta = sp.Poly(d, data.s)
+    coeffs = [sp.expand(c) for c in delta.all_coeffs()]
+    if len(coeffs) - 1 > EVENTS_UP_TO:
+        raise OverflowError("closed loop of high degree: no elimination")
+    # the degree-drop line, when the top coefficient is affine in the free gains
+    top = coeffs[0]
+    drop = None
+    free = [g for g in gains if top.has(g)]
+    if free:
+        drop = {free[-1]: sp.solve(top, free[-1])[0]}
+    cases = []  # (substitution, number of pairs, remaining free gains)
+    lines_needed = 3 if data.kind == "PID" else 2
+    zero_line = data.kind != "PD" and data.N.eval(0) != 0
+    for use_zero in ((False, True) if zero_line else (False,)):
+        for use_drop in ((False, True) if drop else (False,)):
+            sub = {}
+            if use_zero:
+                sub[_I] = 0
+            if use_drop:
+                sub.update(drop)
+            pairs = lines_needed - use_zero - use_drop
+            rest = [g for g in gains if g not in sub]
+            if pairs >= 1 and len(rest) == pairs - 1:
+                cases.append((sub, pairs, rest))
+    out = []
+    for sub, pairs, rest in cases:
+        c = _trim([sp.expand(x.subs(sub)) for x in coeffs])
+        E, O = _even_odd(c)
+        if min(len(E), len(O)) - 1 < pairs:
+            continue
+        eqs = [sp.expand(psc(E, O, j)) for j in range(pairs)]
+        eqs = [e for e in eqs if e != 0]
+        if not eqs:
+            continue
+        for g in rest:  # eliminate the free gains one by one
+            nxt = []
+            for e1, e2 in zip(eqs, eqs[1:], strict=False):
+                r = sp.resultant(e1, e2, g) if e1.has(g) and e2.has(g) else \
+                    (e1 if not e1.has(g) else e2)
+                if r != 0:
+                    nxt.append(sp.expand(r))
+            eqs = nxt
+        for e in eqs:
+            if e.free_symbols <= {_P} and e.has(_P):
+                out.append(sp.Poly(e, _P))
+    return out
+
+
+def _candidates(data: PidPlant) -> list[RealRoot] | None:
+    """Exact real roots of every event polynomial and the structural critical values'
+    polynomials, ascending and distinct; None when elimination is out of reach."""
+    try:
+        polys = kp_events(data)
+    except OverflowError:
+        return None
+    prod = sp.Poly(1, _P)
+    for p in polys:
+        prod *= p.clear_denoms()[1].primitive()[1]
+    if prod.degree() <= 0:
+        return []
+    sqf = prod.sqf_part().set_domain(sp.ZZ)
+    coeffs = [int(c) for c in sqf.all_coeffs()]
+    out = []
+    for r in real_roots(sqf):  # tight intervals: breakpoints from other sources separate
+        lo, hi = refine_interval(coeffs, r.lo, r.hi, 120)
+        out.append(RealRoot(r.value, lo, hi))
+    return out
+
+
 def kp_range(data: PidPlant) -> tuple[KpInterval, ...]:
+    """The kp with a non-empty stabilising set: open intervals between exact breakpoints
+    (structural critical values and the events of :func:`kp_events`), each decided by one
+    exact slice; by probes and bisection when elimination is out of reach."""
+    crit = kp_critical(data)
+    events = _candidates(data)
+    if events is None:
+        return _kp_range_probed(data, crit)
+    points: list[tuple[Fraction, Fraction, Any]] = []  # isolating (lo, hi), exact value
+    for c in crit:
+        if c.is_Rational:
+            q = as_fraction(c)
+            points.append((q, q, c))
+        else:
+            v = Fraction(sp.Rational(sp.N(c, 50)))
+            points.append((v - Fraction(1, 10**40), v + Fraction(1, 10**40), c))
+    points += [(r.lo, r.hi, r) for r in events]
+    points.sort(key=lambda t: (t[0] + t[1]) / 2)
+    merged_pts: list = []
+    for lo, hi, v in points:  # the same number from two sources: one breakpoint
+        if merged_pts and lo <= merged_pts[-1][1]:
+            a, b, w = merged_pts[-1]
+            if _same(v, w):
+                merged_pts[-1] = (max(a, lo), min(b, hi), w if isinstance(w, sp.Basic) else v)
+                continue
+            return _kp_range_probed(data, crit)  # overlapping, undecided: the safe path
+        merged_pts.append((lo, hi, v))
+    ends = [None] + merged_pts + [None]
+    pieces = []
+    for left, right in zip(ends, ends[1:], strict=False):
+        a = left[1] if left else None
+        b = right[0] if right else None
+        probe = simplest_between(a, b)
+        if _nonempty(data, probe):
+            lo = _exact(left, -sp.oo)
+            hi = _exact(right, sp.oo)
+            if pieces and pieces[-1][1] is left and _across(data, left):
+                pieces[-1] = (pieces[-1][0], right, pieces[-1][2], hi)
+            else:
+                pieces.append((left, right, lo, hi))
+    return tuple(KpInterval(lo, hi) for _, _, lo, hi in pieces)
+
+
+def _same(v, w) -> bool:
+    x = v.value if isinstance(v, RealRoot) else v
+    y = w.value if isinstance(w, RealRoot) else w
+    return bool(sp.simplify(x - y) == 0)
+
+
+def _exact(point, inf):
+    if point is None:
+        return inf
+    v = point[2]
+    return v.value if isinstance(v, RealRoot) else v
+
+
+def _across(data: PidPlant, point) -> bool:
+    """Whether the slice at the breakpoint itself is non-empty (exact when the breakpoint
+    is rational; an irrational one joins its two sides: a polygon that shrinks to a point
+    and grows again at an irrational kp is not told apart)."""
+    lo, hi, v = point
+    if lo == hi:
+        return _nonempty(data, lo)
+    return True
+
+
+def _kp_range_probed(data: PidPlant, crit: list) -> tuple[KpInterval, ...]:
     crit = kp_critical(data)
     approx = [Fraction(sp.Rational(sp.N(c, 40))) if not c.is_Rational else as_fraction(c)
               for c in crit]

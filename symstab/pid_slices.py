@@ -157,10 +157,10 @@ class PidPlant:
 
 
 def stable_at(data: PidPlant, kp: Fraction, ki: Fraction, kd: Fraction) -> bool:
-    return _isstable_at(_inertia(data, kp, ki, kd))
+    return _is_stable(_inertia(data, kp, ki, kd))
 
 
-def _isstable_at(inert: Inertia | None) -> bool:
+def _is_stable(inert: Inertia | None) -> bool:
     return inert is not None and not (inert.right or inert.imaginary)
 
 
@@ -299,7 +299,7 @@ def slice_at(data: PidPlant, kp: Fraction, lines: list[PidLine], always: str | N
                 unresolved += 1
                 continue
             inert = _inertia(data, kp, p[0], p[1])
-            if _isstable_at(inert):
+            if _is_stable(inert):
                 polys.append(_polygon(cell, p, inert))
         return PidSlice(q, tuple(lines), tuple(polys), (), unresolved, None)
     lo, hi = window[0]
@@ -311,7 +311,7 @@ def slice_at(data: PidPlant, kp: Fraction, lines: list[PidLine], always: str | N
         t = simplest_between(left, right)
         ki, kd = (t, zero) if data.kind == "PI" else (zero, t)
         inert = _inertia(data, kp, ki, kd)
-        if _isstable_at(inert):
+        if _is_stable(inert):
             pieces.append((left, right, t, inert))
     return PidSlice(q, tuple(lines), (), tuple(pieces), 0, None)
 

@@ -150,9 +150,48 @@ def test_pi_kp_range_against_the_two_parameter_region():
     lo = min(float(a) for a, _ in spans)
     hi = max(float(b) for _, b in spans)
     assert k.lo == sp.Rational(-1, 5) and float(k.lo) == lo
-    assert k.exact_lo and not k.exact_hi  # the upper end is a coincidence: bracketed
-    assert float(k.hi_bracket[0]) <= hi <= float(k.hi_bracket[1])
-    assert float(k.hi_bracket[1] - k.hi_bracket[0]) < 1e-8
+    # the upper end is where two boundary points meet (δ with two axis pairs): exact
+    assert k.exact_hi and sp.simplify(k.hi - (sp.sqrt(15) / 6 - sp.Rational(1, 2))) == 0
+    assert abs(float(k.hi) - hi) < 1e-12
+
+
+@pytest.mark.parametrize("plant", [HDB, "(s - 1)/(s^3 + 4 s^2 + 5 s + 2)",
+                                   "(s^2 - 2 s + 5)/(s^4 + s^3 + 3 s^2 + s + 1)",
+                                   "(s + 2)/(s^4 + 2 s^3 + 3 s^2 + s + 1)"])
+@pytest.mark.parametrize("kind", ["PID", "PI", "PD"])
+def test_kp_range_ends_by_exact_slices(plant, kind):
+    """Every end is exact, and exact slices 1e-6 inside are non-empty, 1e-6 outside empty
+    (the probing of the first version called the PI range of the second plant
+    (−4.07, 2): the set starts at −18/5, where two boundary points meet)."""
+    r = symstab.pid_region(plant, kp=0, kind=kind)
+    eps = F(1, 10**6)
+    for k in r.kp_range:
+        assert k.exact_lo and k.exact_hi
+        for end, inward in ((k.lo, 1), (k.hi, -1)):
+            if end.is_infinite:
+                continue
+            x = F(sp.Rational(sp.N(end, 40)))
+            inside = symstab.pid_region(plant, kp=x + inward * eps, kind=kind).slices[0]
+            outside = symstab.pid_region(plant, kp=x - inward * eps, kind=kind).slices[0]
+            assert not inside.empty, (end, "inside")
+            if not any(float(j.lo) < float(x - inward * eps) < float(j.hi)
+                       for j in r.kp_range):
+                assert outside.empty, (end, "outside")
+
+
+def test_pi_range_starts_where_two_points_meet():
+    r = symstab.pid_region("(s - 1)/(s^3 + 4 s^2 + 5 s + 2)", kp=0, kind="PI")
+    (k,) = r.kp_range
+    assert (k.lo, k.hi) == (sp.Rational(-18, 5), 2)
+
+
+def test_principal_subresultants():
+    from symstab.exact.subresultants import psc
+
+    f, g = [1, 3, 2], [1, 4, 3]          # (x+1)(x+2), (x+1)(x+3)
+    assert psc(f, g, 0) == 0 and psc(f, g, 1) != 0
+    x = sp.Symbol("x")
+    assert psc([1, 0, -1], [1, 5], 0) == sp.resultant(x**2 - 1, x + 5, x)
 
 
 def test_vertices_are_exact_line_intersections():
@@ -208,3 +247,31 @@ def test_no_stabilising_gains():
 def test_bad_input(plant, kw, match):
     with pytest.raises(symstab.InputError, match=match):
         symstab.pid_region(plant, **{"kp": 1, **kw})
+
+
+@settings(max_examples=12, deadline=None)
+@given(plants(), st.sampled_from(["PID", "PI", "PD"]))
+def test_random_kp_ranges(plant, kind):
+    """Random plants: every kp range end exact, the slice just inside non-empty and a kp
+    between two ranges (or beyond the last) empty."""
+    num, den = plant
+    if sp.gcd(sp.Poly(num, s), sp.Poly(den, s)).degree() > 0:
+        return
+    r = symstab.pid_region((num, den), kp=0, var="s", kind=kind)
+    ranges = r.kp_range
+    eps = F(1, 10**5)
+    for k in ranges:
+        assert k.exact_lo and k.exact_hi
+        lo = None if k.lo.is_infinite else F(sp.Rational(sp.N(k.lo, 40)))
+        hi = None if k.hi.is_infinite else F(sp.Rational(sp.N(k.hi, 40)))
+        if lo is not None and hi is not None and hi - lo < 4 * eps:
+            continue
+        for x in ([lo + eps] if lo is not None else []) + ([hi - eps] if hi is not None else []):
+            assert not symstab.pid_region((num, den), kp=x, var="s",
+                                          kind=kind).slices[0].empty, (k, x)
+    for a, b in zip(ranges, ranges[1:], strict=False):
+        gap = (float(a.hi) + float(b.lo)) / 2
+        if float(b.lo) - float(a.hi) > 1e-3:
+            x = F(gap).limit_denominator(10**6)
+            assert symstab.pid_region((num, den), kp=x, var="s",
+                                      kind=kind).slices[0].empty, (a, b, x)
