@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from fractions import Fraction
 from itertools import product
 
 import sympy as sp
@@ -23,12 +24,12 @@ import sympy as sp
 from .algebraic import region
 from .errors import InputError, SymstabError, shown
 from .exact.cauchy import complex_inertia, inertia_of_coefficients
-from .models import Polynomial
+from .models import Polynomial, as_fraction
 from .numbers import coerce_number
 from .parse import as_polynomial, as_symbol
 from .results import Inertia, Rendered
 
-__all__ = ["robust", "Robust", "RobustEdges", "kharitonov_polynomials",
+__all__ = ["robust", "Robust", "RobustEdges", "ZeroExclusion", "kharitonov_polynomials",
            "complex_kharitonov_polynomials"]
 
 _PATTERNS = {"K1": "lluu", "K2": "uull", "K3": "luul", "K4": "ullu"}
@@ -241,6 +242,24 @@ class RobustEdges(Rendered):
             out.append(_hull(z))
         return out
 
+    def zero_exclusion(self, max_pieces: int = 20000) -> ZeroExclusion:
+        """An independent, exact check of the verdict: the centre of the box is stable
+        and 0 lies outside every value set p(iω, box), ω in [0, R] (R a root-modulus
+        bound of the whole family, beyond which no value set can hold 0).  On each piece
+        [a, b] of the ω axis one rational direction d separates all the box vertices'
+        images, Re(d̄·p_v(iω)) > 0, proved by an exact Taylor bound around the midpoint;
+        pieces that fail are halved.
+
+        Examples
+        --------
+        >>> r = robust("s^3 + (2 + q) s^2 + (1 + q + r) s + r", {"q": (0, 1), "r": (1, 2)},
+        ...            "s")
+        >>> z = r.zero_exclusion()
+        >>> z.excluded, z.centre_stable
+        (True, True)
+        """
+        return _zero_exclusion(self, max_pieces)
+
     def plot(self, ax=None, **kwargs):
         """The value sets p(iω, box) at several frequencies with the origin: the family is
         robustly stable iff no value set contains 0 (zero exclusion) — the edge theorem's
@@ -251,6 +270,130 @@ class RobustEdges(Rendered):
 
     def __repr__(self) -> str:
         return f"RobustEdges({'ROBUSTLY_STABLE' if self.robust else 'NOT_ROBUSTLY_STABLE'})"
+
+
+@dataclass(frozen=True)
+class ZeroExclusion:
+    """The zero-exclusion certificate of an affine family (see
+    :meth:`RobustEdges.zero_exclusion`).
+
+    ``excluded``: 0 outside every value set on [0, bound], each of ``pieces`` (a, b)
+    certified by the rational direction in ``directions``; ``failed`` the ω-interval
+    where separation failed (0 in or within 2^-40 of a value set) when not excluded.
+    """
+
+    bound: Fraction
+    pieces: tuple[tuple[Fraction, Fraction], ...]
+    directions: tuple[tuple[Fraction, Fraction], ...]
+    centre_stable: bool
+    failed: tuple[Fraction, Fraction] | None
+
+    @property
+    def excluded(self) -> bool:
+        return self.failed is None
+
+    def __str__(self) -> str:
+        if self.failed is None:
+            return (f"zero excluded on [0, {float(self.bound):.6g}]: {len(self.pieces)} "
+                    "pieces, each separated exactly; the centre of the box is "
+                    + ("stable" if self.centre_stable else "NOT stable"))
+        a, b = self.failed
+        return f"zero not excluded: a value set holds 0 near omega in [{float(a):.10g}, " \
+               f"{float(b):.10g}]"
+
+
+def _axis_parts(coeffs_high_first) -> tuple[list[Fraction], list[Fraction]]:
+    """U, V (lowest degree first) with p(iω) = U(ω) + iV(ω)."""
+    low = [as_fraction(c) for c in reversed(coeffs_high_first)]
+    U = [(c if j % 4 == 0 else -c) if j % 2 == 0 else Fraction(0) for j, c in enumerate(low)]
+    V = [(c if j % 4 == 1 else -c) if j % 2 == 1 else Fraction(0) for j, c in enumerate(low)]
+    return U, V
+
+
+def _taylor_lower(g: list[Fraction], m: Fraction, r: Fraction) -> Fraction:
+    """A lower bound of g (lowest degree first) on [m − r, m + r]: the Taylor
+    coefficients at m, exactly, then c0 − Σ|c_k| r^k."""
+    c = list(g)
+    n = len(c)
+    for i in range(n):  # Taylor shift by m (synthetic division, exact)
+        for j in range(n - 2, i - 1, -1):
+            c[j] += m * c[j + 1]
+    return c[0] - sum(abs(ck) * r**k for k, ck in enumerate(c) if k)
+
+
+def _zero_exclusion(r: RobustEdges, max_pieces: int) -> ZeroExclusion:
+    params, box = r.params, r.box
+    expr = r.polynomial.as_expr()
+    x = r.polynomial.var
+    verts = []
+    for v in product(*box):
+        coeffs = sp.Poly(expr.subs(dict(zip(params, v, strict=True))), x).all_coeffs()
+        verts.append(_axis_parts(coeffs))
+    centre = {q: (lo + hi) / 2 for q, (lo, hi) in zip(params, box, strict=True)}
+    c_coeffs = sp.Poly(expr.subs(centre), x).all_coeffs()
+    inert, _ = inertia_of_coefficients(c_coeffs)
+    # a root-modulus bound of every member (Cauchy): 1 + max|a_k| / min|a_n| over the box
+    coeff_polys = sp.Poly(expr, x).all_coeffs()
+    values = [[abs(as_fraction(sp.sympify(c).subs(dict(zip(params, v, strict=True)))))
+               for v in product(*box)] for c in coeff_polys]
+    lead = min(values[0])
+    bound = 1 + max((max(vs) for vs in values[1:]), default=Fraction(0)) / lead
+
+    def ev(p, w):
+        out = Fraction(0)
+        for ck in reversed(p):
+            out = out * w + ck
+        return out
+    todo = [(Fraction(0), bound)]
+    pieces, dirs = [], []
+    floor = bound / 2**40
+    while todo:
+        a, b = todo.pop()
+        m, rad = (a + b) / 2, (b - a) / 2
+        near = _nearest_to_origin([complex(float(ev(U, m)), float(ev(V, m)))
+                                   for U, V in verts])
+        if near is None:  # 0 in the value set at m: not robust near here
+            return ZeroExclusion(bound, tuple(pieces), tuple(dirs), not (inert.right or
+                                 inert.imaginary), (a, b))
+        scale = max(abs(near.real), abs(near.imag))
+        dr = Fraction(round(near.real / scale * 2**20), 2**20)
+        di = Fraction(round(near.imag / scale * 2**20), 2**20)
+        ok = all(_taylor_lower([dr * u + di * v for u, v in zip(U, V, strict=True)], m, rad)
+                 > 0 for U, V in verts)
+        if ok:
+            pieces.append((a, b))
+            dirs.append((dr, di))
+            continue
+        if b - a < floor or len(pieces) + len(todo) > max_pieces:
+            return ZeroExclusion(bound, tuple(pieces), tuple(dirs), not (inert.right or
+                                 inert.imaginary), (a, b))
+        todo += [(m, b), (a, m)]
+    pieces_sorted = sorted(zip(pieces, dirs, strict=True))
+    return ZeroExclusion(bound, tuple(p for p, _ in pieces_sorted),
+                         tuple(d for _, d in pieces_sorted),
+                         not (inert.right or inert.imaginary), None)
+
+
+def _nearest_to_origin(points: list[complex]) -> complex | None:
+    """The point of the convex hull nearest to 0 (the best separating direction), None
+    when 0 is inside (floats: only a direction; the separation is then proved exactly)."""
+    hull = _hull(points)
+    if len(hull) >= 3:
+        n = len(hull)
+        if all(((hull[(i + 1) % n] - hull[i]).conjugate() * (-hull[i])).imag > 0
+               for i in range(n)):
+            return None
+    best = min(hull, key=abs)
+    for i in range(len(hull)):
+        p, q = hull[i], hull[(i + 1) % len(hull)]
+        e = q - p
+        if abs(e) == 0:
+            continue
+        t = max(0.0, min(1.0, -(p.conjugate() * e).real / abs(e) ** 2))
+        c = p + t * e
+        if abs(c) < abs(best):
+            best = c
+    return best if abs(best) > 0 else None
 
 
 def _hull(z):

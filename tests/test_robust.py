@@ -88,6 +88,29 @@ def test_edge_theorem_against_a_grid_of_exact_verdicts(f, box):
         assert not stable(r.member.coeffs)
         q, rr = r.point[sp.Symbol("q")], r.point[sp.Symbol("r")]
         assert q0 <= q <= q1 and r0 <= rr <= r1
+    # the independent exact check: zero exclusion along ω (and a stable centre)
+    z = r.zero_exclusion()
+    assert (z.excluded and z.centre_stable) == r.robust, str(z)
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.lists(st.integers(-3, 6), min_size=6, max_size=6), st.integers(0, 3),
+       st.integers(1, 3))
+def test_zero_exclusion_agrees_with_the_edge_theorem(c, q1, r1):
+    """Random affine cubics in (q, r): the exact edge verdict and the exact zero-exclusion
+    sweep (plus a stable centre) agree, unless the sweep stops at a value set touching 0
+    (a boundary case, where it must have found the family not robust)."""
+    f = (f"s^3 + ({c[0] + 4} + q) s^2 + ({c[1] + 4} + {c[2]} q + r) s + "
+         f"{c[3] + 4} + {c[4]} q + {c[5]} r")
+    try:
+        r = symstab.robust(f, {"q": (0, q1), "r": (0, r1)}, "s")
+    except symstab.InputError:
+        return
+    z = r.zero_exclusion()
+    if r.robust:
+        assert z.excluded and z.centre_stable
+    else:
+        assert not (z.excluded and z.centre_stable)
 
 
 def test_edge_theorem_refuses_multilinear_families():
