@@ -36,7 +36,8 @@ DESIGN_HELP = {
             ['symstab pid "(s - 1)/(s^3 + 4 s^2 + 5 s + 2)" --kp -1',
              'symstab pid "(s^3 - 4 s^2 + s + 2)/(s^5 + 8 s^4 + 32 s^3 + 46 s^2 + 46 s + 17)" '
              '--kp=-6:3:4 --plot pid.png',
-             'symstab pid "1/(s^2 + 3 s + 2)" --kind PI --kp 1']),
+             'symstab pid "1/(s^2 + 3 s + 2)" --kind PI --kp 1',
+             'symstab pid "exp(-s)/(s^2 + 3 s + 2)" --kp 1 --bounds ki=-1:3,kd=-2:2']),
 }
 
 
@@ -129,7 +130,8 @@ def run_design(args) -> None:
         bounds = _pairs(args.bounds, "--bounds") if args.bounds else None
         result = pid_region(args.input, kp=_kp_values(args.kp), bounds=bounds,
                             kind=args.kind, var=args.var)
-        _ = result.kp_range  # shown with the slices
+        if not result.plant.delay:
+            _ = result.kp_range  # shown with the slices
     emit(result, args)
     if args.plot:
         save_plot(result, args.plot)

@@ -18,6 +18,7 @@ import sympy as sp
 
 from .errors import InputError, shown
 from .parse import as_transfer_function
+from .pid_delay import DelayedPidPlant
 from .pid_range import kp_range
 from .pid_slices import (
     KINDS,
@@ -53,13 +54,19 @@ class PidRegion(Rendered):
     window: tuple
     slices: tuple[PidSlice, ...]
     _data: Any = field(default=None, compare=False, metadata={"json": False})
-    _json_views = ("kp_range",)
+
+    @property
+    def _json_views(self) -> tuple[str, ...]:  # the kp range, for rational plants
+        return () if self.plant.delay else ("kp_range",)
 
     @functools.cached_property
     def kp_range(self) -> tuple:
         """The kp for which some (ki, kd) stabilise: open intervals
         (:class:`~symstab.pid_range.KpInterval`) with exact algebraic ends (±oo when
         unbounded); see :mod:`symstab.pid_range`."""
+        if isinstance(self._data, DelayedPidPlant):
+            raise InputError("the kp range is computed for rational plants; with a delay, "
+                             "give the kp values of the slices")
         return kp_range(self._data)
 
     def stable_at(self, kp, ki=0, kd=0) -> bool:
@@ -164,10 +171,6 @@ def pid_region(plant: object, kp: object = None, bounds: object = None, *,
         raise InputError(f"kind must be one of {', '.join(KINDS)}, got {shown(kind)}",
                          value=kind)
     tf = as_transfer_function(plant, var)
-    if tf.delay:
-        raise InputError("pid_region takes rational plants; a plant with a delay is not "
-                         "handled yet (use delay_intervals / chart on the closed loop)",
-                         value=plant)
     if tf.dt is not None:
         raise InputError("pid_region designs continuous-time controllers; the plant is "
                          "discrete", value=plant)
@@ -175,8 +178,14 @@ def pid_region(plant: object, kp: object = None, bounds: object = None, *,
         raise InputError("the plant is zero: no controller acts on it", value=plant)
     if len(tf.num) > len(tf.den):
         raise InputError("the plant is not proper (deg N > deg D)", value=plant)
-    data = PidPlant(tf, kind)
     window = _window(bounds, kind)
+    if tf.delay:
+        if window is None or kp is None:
+            raise InputError("a plant with a delay has infinitely many boundary lines: give "
+                             "the window (bounds=) and the kp values (kp=)", value=plant)
+        data = DelayedPidPlant(tf, kind, window)
+    else:
+        data = PidPlant(tf, kind)
     if kp is None:
         values = _spread(data, slices)
     else:

@@ -30,7 +30,7 @@ from typing import Any
 
 import sympy as sp
 
-from .errors import InputError, shown
+from .errors import InputError, PrecisionError, shown
 from .exact.arrangement import Cell, cells, interior_point
 from .exact.cauchy import inertia_of_coefficients
 from .exact.realroots import RealRoot, real_roots, refine_interval, simplest_between
@@ -39,7 +39,8 @@ from .numbers import coerce_number
 from .results import Inertia
 
 __all__ = ["PidLine", "PidPolygon", "PidSlice", "PidPlant", "KINDS", "boundary_lines",
-           "slice_at", "stable_at", "auto_window", "nice_end", "exact_gain"]
+           "slice_at", "stable_at", "auto_window", "nice_end", "exact_gain", "axis_parts",
+           "round_bits"]
 
 _BITS = 96  # frequencies refined to 2^-96: the lines' positions, not the verdicts
 _MARGIN = Fraction(1, 2**40)  # cells thinner than this (relative) are not resolved
@@ -107,7 +108,7 @@ def exact_gain(v: object, name: str) -> Fraction:
     return as_fraction(x)
 
 
-def _axis(p: sp.Poly, w: sp.Symbol) -> tuple[sp.Poly, sp.Poly]:
+def axis_parts(p: sp.Poly, w: sp.Symbol) -> tuple[sp.Poly, sp.Poly]:
     """Real and imaginary parts of p(iω) as polynomials in ω."""
     re, im = [], []
     for (k,), a in p.terms():
@@ -135,17 +136,32 @@ class PidPlant:
         else:
             self.A0, self.A1, self.B = S * D, S * N, N
             self.C = S * S * N if kind == "PID" else sp.Poly(0, s, domain=sp.QQ)
-        Nr, Ni = _axis(N, w)
+        Nr, Ni = axis_parts(N, w)
         self.Q = Nr**2 + Ni**2
 
         def times_conj_n(p: sp.Poly) -> tuple[sp.Poly, sp.Poly]:
-            pr, pi = _axis(p, w)
+            pr, pi = axis_parts(p, w)
             return pr * Nr + pi * Ni, pi * Nr - pr * Ni
         self.Z0, self.Z1, self.GB, self.GC = (times_conj_n(p) for p in
                                               (self.A0, self.A1, self.B, self.C))
         # the part (0 real, 1 imaginary) free of the gains gives the frequencies
         self.fixed = 1 if kind != "PD" else 0
         self.other = 1 - self.fixed
+
+    def inertia(self, kp: Fraction, ki: Fraction, kd: Fraction) -> Inertia | None:
+        """Exact counts of δ at these gains; None where its degree drops (an ill-posed
+        loop).  (A plant with a delay counts by the certified argument instead, and
+        raises PrecisionError when a count is not certain.)"""
+        coeffs = self.coefficients(kp, ki, kd)
+        full = max(self.A0.degree(), self.A1.degree(), self.B.degree(), self.C.degree())
+        if len(coeffs) - 1 < full:
+            return None
+        return inertia_of_coefficients(coeffs)[0]
+
+    def boundary(self, kp: Fraction) -> tuple[list[PidLine], str | None]:
+        """The boundary lines of the slice at kp, and why no gain stabilises when one
+        reason decides the whole slice (else None)."""
+        return _rational_boundary(self, kp)
 
     def coefficients(self, kp: Fraction, ki: Fraction, kd: Fraction) -> list[Fraction]:
         """δ at these gains, highest degree first."""
@@ -157,7 +173,9 @@ class PidPlant:
 
 
 def stable_at(data: PidPlant, kp: Fraction, ki: Fraction, kd: Fraction) -> bool:
-    return _is_stable(_inertia(data, kp, ki, kd))
+    """Whether the closed loop is asymptotically stable at these gains (exact, or
+    certified for a plant with a delay)."""
+    return _is_stable(data.inertia(kp, ki, kd))
 
 
 def _is_stable(inert: Inertia | None) -> bool:
@@ -192,7 +210,8 @@ def _value(p: sp.Poly, x: Fraction) -> Fraction:
     return out
 
 
-def _round(x: Fraction, bits: int = _BITS) -> Fraction:
+def round_bits(x: Fraction, bits: int = _BITS) -> Fraction:
+    """x to ``bits`` significant bits (a dyadic rational; lines' positions only)."""
     if x == 0 or x.denominator.bit_length() <= bits:
         return x
     e = max(0, bits - max(0, abs(x).numerator.bit_length() - x.denominator.bit_length()))
@@ -202,6 +221,10 @@ def _round(x: Fraction, bits: int = _BITS) -> Fraction:
 def boundary_lines(data: PidPlant, kp: Fraction) -> tuple[list[PidLine], str | None]:
     """The boundary lines of one slice, and why no gain stabilises when that is decided
     for the whole slice at once (else None)."""
+    return data.boundary(kp)
+
+
+def _rational_boundary(data: PidPlant, kp: Fraction) -> tuple[list[PidLine], str | None]:
     q = sp.Rational(kp.numerator, kp.denominator)
     o = data.other
     Zo = data.Z0[o] + data.Z1[o] * q
@@ -222,7 +245,7 @@ def boundary_lines(data: PidPlant, kp: Fraction) -> tuple[list[PidLine], str | N
             if c == 0:
                 always = "a closed-loop root at s = 0 for every gain"
             continue
-        out.append(PidLine(r.value, (_round(a), _round(b), _round(c))))
+        out.append(PidLine(r.value, (round_bits(a), round_bits(b), round_bits(c))))
     # the degree-drop line: the top coefficient of δ, affine in the free gains
     top = max(data.A0.degree(), data.A1.degree(), data.B.degree(), data.C.degree())
 
@@ -298,7 +321,11 @@ def slice_at(data: PidPlant, kp: Fraction, lines: list[PidLine], always: str | N
             if p is None:
                 unresolved += 1
                 continue
-            inert = _inertia(data, kp, p[0], p[1])
+            try:
+                inert = data.inertia(kp, p[0], p[1])
+            except PrecisionError:
+                unresolved += 1
+                continue
             if _is_stable(inert):
                 polys.append(_polygon(cell, p, inert))
         return PidSlice(q, tuple(lines), tuple(polys), (), unresolved, None)
@@ -306,23 +333,18 @@ def slice_at(data: PidPlant, kp: Fraction, lines: list[PidLine], always: str | N
     points = sorted({-c / (a or b) for a, b, c in (ln.coeffs for ln in lines)})
     points = [t for t in points if lo < t < hi]
     ends = [lo, *points, hi]
-    pieces = []
+    pieces, unresolved = [], 0
     for left, right in zip(ends, ends[1:], strict=False):
         t = simplest_between(left, right)
         ki, kd = (t, zero) if data.kind == "PI" else (zero, t)
-        inert = _inertia(data, kp, ki, kd)
+        try:
+            inert = data.inertia(kp, ki, kd)
+        except PrecisionError:
+            unresolved += 1
+            continue
         if _is_stable(inert):
             pieces.append((left, right, t, inert))
-    return PidSlice(q, tuple(lines), (), tuple(pieces), 0, None)
-
-
-def _inertia(data: PidPlant, kp: Fraction, ki: Fraction, kd: Fraction) -> Inertia | None:
-    """Exact counts of δ at these gains; None where its degree drops (ill-posed loop)."""
-    coeffs = data.coefficients(kp, ki, kd)
-    full = max(data.A0.degree(), data.A1.degree(), data.B.degree(), data.C.degree())
-    if len(coeffs) - 1 < full:
-        return None
-    return inertia_of_coefficients(coeffs)[0]
+    return PidSlice(q, tuple(lines), (), tuple(pieces), unresolved, None)
 
 
 def _polygon(cell: Cell, sample, inert: Inertia) -> PidPolygon:

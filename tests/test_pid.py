@@ -275,3 +275,59 @@ def test_random_kp_ranges(plant, kind):
             x = F(gap).limit_denominator(10**6)
             assert symstab.pid_region((num, den), kp=x, var="s",
                                       kind=kind).slices[0].empty, (a, b, x)
+
+
+DELAYED = [
+    ("exp(-s)/(s^2 + 3 s + 2)", "1", "s^2 + 3*s + 2", 1, 1, {"ki": (-1, 3), "kd": (-2, 2)}),
+    ("(1 - s) exp(-2 s)/(s^3 + 4 s^2 + 5 s + 2)", "1 - s", "s^3 + 4*s^2 + 5*s + 2", 2,
+     F(1, 2), {"ki": (-1, 2), "kd": (-1, 1)}),
+]
+
+
+@pytest.mark.parametrize("plant,num,den,L,kp,bounds", DELAYED)
+def test_delayed_plant_against_certified_counts(plant, num, den, L, kp, bounds):
+    """With a delay: random points of the window are stable iff inside a polygon, by the
+    certified Mikhailov count of the closed-loop quasi-polynomial (parsed afresh)."""
+    r = symstab.pid_region(plant, kp=kp, bounds=bounds)
+    sl = r.slices[0]
+    assert sl.polygons and sl.lines[0].omega == 0
+    (a, b), (c, d) = r.window
+    rng = random.Random(11)
+    for _ in range(25):
+        p = (a + (b - a) * F(rng.randint(1, 99), 100), c + (d - c) * F(rng.randint(1, 99), 100))
+        if p[0] == 0:  # on the line ki = 0: a root at s = 0
+            continue
+        f = f"s*({den}) + ({p[1]}*s^2 + {kp}*s + {p[0]})*({num})*exp(-{L}*s)"
+        stable = symstab.mikhailov(f, "s").verdict is symstab.Verdict.ASYMPTOTICALLY_STABLE
+        assert stable == any(inside(q, p) for q in sl.polygons), p
+        assert r.stable_at(kp, *p) == stable
+
+
+@pytest.mark.parametrize("kind,bounds", [("PI", {"ki": (-1, 3)}), ("PD", {"kd": (-3, 3)})])
+def test_delayed_pi_pd(kind, bounds):
+    plant, num, den, L = "exp(-s)/(s^2 + 3 s + 2)", "1", "s^2 + 3*s + 2", 1
+    r = symstab.pid_region(plant, kp=1, bounds=bounds, kind=kind)
+    (lo, hi), = r.window
+    rng = random.Random(5)
+    for _ in range(20):
+        t = lo + (hi - lo) * F(rng.randint(1, 999), 1000)
+        if t == 0 and kind == "PI":
+            continue
+        if kind == "PI":
+            f = f"s*({den}) + (s + {t})*({num})*exp(-{L}*s)"
+        else:
+            f = f"{den} + (1 + {t}*s)*({num})*exp(-{L}*s)"
+        stable = symstab.mikhailov(f, "s").verdict is symstab.Verdict.ASYMPTOTICALLY_STABLE
+        assert stable == any(a < t < b for a, b, _, _ in r.slices[0].intervals), t
+
+
+def test_delayed_plant_limits():
+    with pytest.raises(symstab.InputError, match="window"):
+        symstab.pid_region("exp(-s)/(s^2 + 3 s + 2)", kp=1)
+    with pytest.raises(symstab.InputError, match="neutral"):
+        symstab.pid_region("exp(-s)/(s + 2)", kp=1, bounds={"ki": (0, 1), "kd": (0, 1)})
+    r = symstab.pid_region("exp(-s)/(s^2 + 3 s + 2)", kp=1, bounds={"ki": (0, 1),
+                                                                     "kd": (0, 1)})
+    with pytest.raises(symstab.InputError, match="kp range"):
+        _ = r.kp_range
+    assert "certified count" in str(r)

@@ -112,10 +112,10 @@ def pid_region(r, ax=None, *, slice: int | None = None, three_d: bool | None = N
     for k, p in enumerate(sl.polygons):
         v = np.array([(float(a), float(b)) for a, b in p.vertices])
         ax.fill(v[:, 0], v[:, 1], color="C2", alpha=0.45, lw=1.2, ec="C2",
-                label="stable (exact)" if k == 0 else None)
+                label="stable" if k == 0 else None)
         ax.plot(v[:, 0], v[:, 1], "o", color="C2", ms=3)
         ax.plot([float(p.sample[0])], [float(p.sample[1])], "k+", ms=7,
-                label="exact check" if k == 0 else None)
+                label="checked (exact count)" if k == 0 else None)
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
     ax.set_xlabel("$k_i$")

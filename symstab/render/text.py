@@ -368,6 +368,9 @@ def _pid_region(r) -> str:
                     zip(free, r.window, strict=True))
     out = [f"{r.kind} gains stabilising {r.plant} in unit negative feedback, "
            f"C = {names[r.kind]}; window {win}"]
+    if r.plant.delay:
+        out.append("(a plant with a delay: the lines of the window's frequencies, each cell "
+                   "checked by the certified count of the quasi-polynomial)")
     for sl in r.slices:
         freq = ", ".join("deg drop" if ln.omega is None else f"{float(ln.omega):.6g}"
                          for ln in sl.lines)
