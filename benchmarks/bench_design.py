@@ -7,7 +7,8 @@ Run:  python benchmarks/bench_design.py [--quick]
    proves nothing about the members not drawn).
 2. One PID slice of a degree-4 plant (exact polygons) against a 100 × 100 grid of
    numpy.roots verdicts over the same window (a picture, no certificate).
-3. A degree-8 root locus with exact events against python-control's root_locus_map
+3. One PID slice of a plant with a delay (certified counts) against a Padé grid.
+4. A degree-8 root locus with exact events against python-control's root_locus_map
    (numeric branches, no events), when python-control is installed.
 """
 
@@ -72,6 +73,29 @@ def pid(quick: bool) -> None:
     print(f"kp range {', '.join(str(k) for k in r.kp_range)}: {1e3 * t_range:.0f} ms")
 
 
+def pid_delay(quick: bool) -> None:
+    print("## One PID slice of a plant with a delay, e^(-s)/(s^2 + 3 s + 2)")
+    plant, bounds = "exp(-s)/(s^2 + 3 s + 2)", {"ki": (-1, 3), "kd": (-2, 2)}
+    r = symstab.pid_region(plant, kp=1, bounds=bounds)
+    t = best(lambda: symstab.pid_region(plant, kp=1, bounds=bounds), 2 if quick else 5)
+    # what a user would do otherwise: a Pade approximation and numpy.roots on a grid
+    num_p, den_p = np.array([1.0, -6.0, 12.0]), np.array([1.0, 6.0, 12.0])  # Pade (2,2)
+    ki = np.linspace(-1, 3, 60)
+    kd = np.linspace(-2, 2, 60)
+    den = np.polymul([1.0, 3.0, 2.0], den_p)
+
+    def grid():
+        for x in ki:
+            for y in kd:
+                delta = np.polyadd(np.polymul([1, 0], den), np.polymul([y, 1.0, x], num_p))
+                np.all(np.roots(delta).real < 0)
+    t_grid = best(grid, 1 if quick else 3)
+    print(f"{len(r.slices[0].lines)} lines, {len(r.slices[0].polygons)} polygon, every cell "
+          f"by a certified quasi-polynomial count: symstab {1e3 * t:.0f} ms; a 60 x 60 grid "
+          f"of Pade(2,2) + numpy.roots verdicts (uncertified, approximate) {1e3 * t_grid:.0f} ms "
+          f"(ratio {t_grid / t:.1f})")
+
+
 LOOP8 = "(s + 1) (s + 3)/(s (s + 2) (s + 4) (s + 5) (s^2 + 2 s + 5) (s^2 + s + 8))"
 
 
@@ -106,4 +130,5 @@ if __name__ == "__main__":
     args = ap.parse_args()
     kharitonov(args.quick)
     pid(args.quick)
+    pid_delay(args.quick)
     locus(args.quick)
