@@ -164,7 +164,9 @@ def _robust_complex(items: Sequence, x: sp.Symbol) -> Robust:
 
 
 def _interval(x: object, what: str) -> tuple[sp.Rational, sp.Rational]:
-    if isinstance(x, tuple | list) and len(x) == 2:
+    if isinstance(x, tuple | list) and len(x) != 2:
+        raise InputError(f"{what}: an interval is a pair (lo, hi), got {shown(x)}", value=x)
+    if isinstance(x, tuple | list):
         lo, hi = (coerce_number(v)[0] for v in x)
     else:
         lo = hi = coerce_number(x)[0]
@@ -178,10 +180,7 @@ def _interval(x: object, what: str) -> tuple[sp.Rational, sp.Rational]:
 def _from_polynomial(p: object, bounds: Mapping, var) -> tuple[list, sp.Symbol]:
     """Intervals of a polynomial whose coefficients are numbers or single parameters."""
     poly = as_polynomial(p, var)
-    names = {as_symbol(k).name: v for k, v in bounds.items()}
-    missing = [s.name for s in poly.params if s.name not in names]
-    if missing:
-        raise InputError(f"no interval for {', '.join(missing)}", value=bounds)
+    names = _bound_names(poly, bounds)
     out = []
     used = set()
     for c in poly.coeffs:
@@ -193,6 +192,20 @@ def _from_polynomial(p: object, bounds: Mapping, var) -> tuple[list, sp.Symbol]:
         used.add(c.name)
         out.append(_interval(names[c.name], c.name))
     return out, poly.var
+
+
+def _bound_names(poly: Polynomial, bounds: Mapping) -> dict:
+    """Parameter name → interval; every parameter needs one and every name must occur."""
+    names = {as_symbol(k).name: v for k, v in bounds.items()}
+    have = {q.name for q in poly.params}
+    missing = sorted(have - set(names))
+    if missing:
+        raise InputError(f"no interval for {', '.join(missing)}", value=bounds)
+    extra = sorted(set(names) - have)
+    if extra:
+        raise InputError(f"{', '.join(extra)} not in the polynomial {poly} (a typo?)",
+                         value=bounds)
+    return names
 
 
 class _NotInterval(Exception):
@@ -421,10 +434,7 @@ def _edges(p: object, bounds: Mapping, var) -> RobustEdges:
     """Every edge of the box checked exactly by the one-parameter region machinery."""
     poly = as_polynomial(p, var)
     params = poly.params
-    names = {as_symbol(k).name: v for k, v in bounds.items()}
-    missing = [q.name for q in params if q.name not in names]
-    if missing:
-        raise InputError(f"no interval for {', '.join(missing)}", value=bounds)
+    names = _bound_names(poly, bounds)
     for c in poly.coeffs:
         if sp.Poly(c, *params).total_degree() > 1:
             raise InputError(f"the coefficient {c} is not affine in the parameters: the edge "

@@ -207,3 +207,16 @@ def test_value_sets_and_zero_exclusion(tmp_path):
     matplotlib.use("Agg")
     ax = bad.plot()
     assert "NOT robustly stable" in ax.get_title()
+
+
+@pytest.mark.parametrize("args,match", [
+    (("s^2 + a s + 1", {"a": (1, 2), "b": (0, 1)}, "s"), "b not in the polynomial"),
+    (("s^3 + (1 + q) s^2 + q s + 1", {"q": (0, 1), "z": (0, 1)}, "s"), "z not in"),
+    (("s^2 + a s + 1", {"a": ()}, "s"), "pair"),
+    (([(1, 1), ()],), "pair"),
+    (([],), "sequence of coefficient intervals"),
+    (("s^2 + a s + 1", {"a": (2, 1)}, "s"), "lo > hi"),
+])
+def test_bad_boxes(args, match):
+    with pytest.raises(symstab.InputError, match=match):
+        symstab.robust(*args)
