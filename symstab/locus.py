@@ -22,11 +22,11 @@ import sympy as sp
 
 from .algebraic import region
 from .errors import InputError
-from .exact.realroots import real_roots
+from .exact.realroots import ratio_at_root, real_roots
 from .parse import as_symbol, as_transfer_function
 from .results import Rendered
 
-__all__ = ["root_locus", "RootLocus", "ratio_at_root"]
+__all__ = ["root_locus", "RootLocus"]
 
 
 @dataclass(frozen=True, repr=False)
@@ -92,29 +92,6 @@ def _branches(num, den, k_max: float, count: int = 400) -> dict:
         out[j] = r
         prev = r
     return {"K": ks, "roots": out}
-
-
-def ratio_at_root(P, Q, root: sp.Expr, x: sp.Symbol) -> sp.Expr | None:
-    """P(root)/Q(root) exactly, None where Q vanishes: the rational function reduced modulo
-    the minimal polynomial f of the root (Q·Q⁻¹ ≡ 1 mod f), a polynomial in the root of
-    degree < deg f — no ``simplify``.
-
-    >>> x = sp.Symbol("x")
-    >>> ratio_at_root(x**3 + 1, x + 1, sp.sqrt(2), x)
-    3 - sqrt(2)
-    """
-    P = sp.Poly(P, x, domain=sp.QQ)
-    Q = sp.Poly(Q, x, domain=sp.QQ)
-    if root.is_Rational:
-        q = Q.eval(root)
-        return None if q == 0 else P.eval(root) / q
-    f = sp.Poly(root.poly.as_expr(), root.poly.gen, domain=sp.QQ).replace(x) \
-        if isinstance(root, sp.CRootOf) else sp.Poly(sp.minimal_polynomial(root, x), x,
-                                                      domain=sp.QQ)
-    if sp.gcd(Q, f).degree() > 0:  # f irreducible: Q(root) = 0
-        return None
-    value = (P * sp.invert(Q, f)).rem(f).as_expr().subs(x, root)
-    return value if isinstance(root, sp.CRootOf) else sp.expand(value)
 
 
 def root_locus(W: object, var: str | sp.Symbol | None = None, *, gain: str = "K",

@@ -17,6 +17,7 @@ from typing import Any
 import sympy as sp
 
 from .errors import InputError, shown
+from .exact.realroots import canonical_algebraic
 from .parse import as_transfer_function
 from .pid_delay import DelayedPidPlant
 from .pid_range import kp_range
@@ -27,6 +28,7 @@ from .pid_slices import (
     auto_window,
     boundary_lines,
     exact_gain,
+    exact_line,
     nice_end,
     slice_at,
     stable_at,
@@ -73,6 +75,38 @@ class PidRegion(Rendered):
         """Exact: is the closed loop asymptotically stable at these gains?"""
         return stable_at(self._data, *(exact_gain(v, n) for v, n in
                                      ((kp, "kp"), (ki, "ki"), (kd, "kd"))))
+
+    def exact_vertices(self, slice: int = 0, polygon: int = 0) -> list[tuple[sp.Expr, sp.Expr]]:
+        """The vertices (ki, kd) of a stable polygon as exact algebraic numbers (sympy):
+        each the intersection of its two exact boundary lines (rational plants).
+
+        Examples
+        --------
+        >>> r = pid_region("(s - 1)/(s^3 + 4 s^2 + 5 s + 2)", kp=-1)
+        >>> r.exact_vertices()
+        [(0, -sqrt(13)), (0, sqrt(13)), (-3, -4)]
+        """
+        if self.plant.delay:
+            raise InputError("exact vertices are algebraic for rational plants; with a "
+                             "delay they are transcendental (the certified values are in "
+                             ".vertices)")
+        sl = self.slices[slice]
+        p = sl.polygons[polygon]
+        one, zero = sp.Integer(1), sp.Integer(0)
+        (x0, x1), (y0, y1) = ((sp.Rational(a.numerator, a.denominator),
+                               sp.Rational(b.numerator, b.denominator)) for a, b in self.window)
+        lines = {-1: (one, zero, -x0), -2: (one, zero, -x1), -3: (zero, one, -y0),
+                 -4: (zero, one, -y1)}
+        out = []
+        for i, j in p.vertex_lines:
+            for k in (i, j):
+                if k not in lines:
+                    lines[k] = exact_line(self._data, sl.kp, sl.lines[k])
+            (a1, b1, c1), (a2, b2, c2) = lines[i], lines[j]
+            det = sp.expand(a1 * b2 - a2 * b1)
+            out.append((canonical_algebraic((b1 * c2 - b2 * c1) / det),
+                        canonical_algebraic((a2 * c1 - a1 * c2) / det)))
+        return out
 
     @property
     def plot_3d(self) -> bool:

@@ -33,14 +33,20 @@ import sympy as sp
 from .errors import InputError, PrecisionError, shown
 from .exact.arrangement import Cell, cells, interior_point
 from .exact.cauchy import inertia_of_coefficients
-from .exact.realroots import RealRoot, real_roots, refine_interval, simplest_between
+from .exact.realroots import (
+    RealRoot,
+    ratio_at_root,
+    real_roots,
+    refine_interval,
+    simplest_between,
+)
 from .models import as_fraction
 from .numbers import coerce_number
 from .results import Inertia
 
 __all__ = ["PidLine", "PidPolygon", "PidSlice", "PidPlant", "KINDS", "boundary_lines",
            "slice_at", "stable_at", "auto_window", "nice_end", "exact_gain", "axis_parts",
-           "round_bits"]
+           "exact_line", "round_bits"]
 
 _BITS = 96  # frequencies refined to 2^-96: the lines' positions, not the verdicts
 _MARGIN = Fraction(1, 2**40)  # cells thinner than this (relative) are not resolved
@@ -216,6 +222,23 @@ def round_bits(x: Fraction, bits: int = _BITS) -> Fraction:
         return x
     e = max(0, bits - max(0, abs(x).numerator.bit_length() - x.denominator.bit_length()))
     return Fraction(round(x * 2**e), 2**e)
+
+
+def exact_line(data: PidPlant, kp: sp.Rational, line: PidLine) -> tuple[sp.Expr, ...]:
+    """The exact coefficients (a, b, c) of a boundary line of a rational plant: at an
+    axis root ω (an algebraic number) the ratios of polynomials in ω, reduced modulo its
+    minimal polynomial; the degree-drop line is rational already."""
+    if line.omega is None:
+        return tuple(sp.Rational(v.numerator, v.denominator) for v in line.coeffs)
+    o = data.other
+    Zo = (data.Z0[o] + data.Z1[o] * kp).as_expr()
+    out = []
+    for P in (data.GB[o].as_expr(), data.GC[o].as_expr(), Zo):
+        v = ratio_at_root(P, data.Q.as_expr(), line.omega, data.w)
+        if v is None:  # pragma: no cover - the zeros of N on the axis are not lines
+            raise InputError("a boundary line at a zero of N", value=line.omega)
+        out.append(v)
+    return tuple(out)
 
 
 def boundary_lines(data: PidPlant, kp: Fraction) -> tuple[list[PidLine], str | None]:

@@ -205,6 +205,12 @@ def test_vertices_are_exact_line_intersections():
                 assert abs(a * v[0] + b * v[1] + c) < F(1, 2**80)
     # the ki = 0 edge: the ω = 0 line (δ(0) = ki N(0))
     assert sl.lines[0].omega == 0 and sl.lines[0].coeffs[1:] == (0, 0)
+    # exact vertices: algebraic numbers, equal to the computed ones to their precision
+    for (x, y), v in zip(r.exact_vertices(), poly.vertices, strict=True):
+        assert abs(x.evalf(40) - sp.Rational(v[0])) < 1e-25
+        assert abs(y.evalf(40) - sp.Rational(v[1])) < 1e-25
+    assert symstab.pid_region("(s - 1)/(s^3 + 4 s^2 + 5 s + 2)", kp=-1).exact_vertices() \
+        == [(0, -sp.sqrt(13)), (0, sp.sqrt(13)), (-3, -4)]
 
 
 def test_text_latex_json_plot(tmp_path):

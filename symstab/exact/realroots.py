@@ -19,7 +19,7 @@ from ..errors import shown
 from .balls import HAVE_FLINT
 
 __all__ = ["RealRoot", "real_roots", "gaps", "refine_interval", "refined_midpoints", "sign_at",
-           "simplest_between"]
+           "simplest_between", "ratio_at_root", "canonical_algebraic"]
 
 
 class RealRoot:
@@ -483,3 +483,58 @@ def gaps(roots: list[RealRoot], lo=None, hi=None) -> list[tuple]:
         else:
             samples.append((a + b) / 2)
     return [(edges[i], edges[i + 1], samples[i]) for i in range(len(samples))]
+
+
+def ratio_at_root(P, Q, root: sp.Expr, x: sp.Symbol) -> sp.Expr | None:
+    """P(root)/Q(root) exactly, None where Q vanishes: the rational function reduced modulo
+    the minimal polynomial f of the root (Q·Q⁻¹ ≡ 1 mod f), a polynomial in the root of
+    degree < deg f — no ``simplify``.
+
+    >>> x = sp.Symbol("x")
+    >>> ratio_at_root(x**3 + 1, x + 1, sp.sqrt(2), x)
+    3 - sqrt(2)
+    """
+    P = sp.Poly(P, x, domain=sp.QQ)
+    Q = sp.Poly(Q, x, domain=sp.QQ)
+    if root.is_Rational:
+        q = Q.eval(root)
+        return None if q == 0 else P.eval(root) / q
+    f = sp.Poly(root.poly.as_expr(), root.poly.gen, domain=sp.QQ).replace(x) \
+        if isinstance(root, sp.CRootOf) else sp.Poly(sp.minimal_polynomial(root, x), x,
+                                                      domain=sp.QQ)
+    if sp.gcd(Q, f).degree() > 0:  # f irreducible: Q(root) = 0
+        return None
+    value = (P * sp.invert(Q, f)).rem(f).as_expr().subs(x, root)
+    return value if isinstance(root, sp.CRootOf) else sp.expand(value)
+
+
+def canonical_algebraic(e: sp.Expr, max_degree: int = 24) -> sp.Expr:
+    """A real algebraic number written canonically: a rational, a quadratic surd, or
+    ``CRootOf(m, k)`` of its minimal polynomial m — instead of a rational expression in
+    several ``CRootOf`` (which sympy does not simplify).  Left as it is when the degrees
+    of the roots it involves multiply past ``max_degree``.
+
+    >>> w = sp.Symbol("w")
+    >>> a, b = sp.CRootOf(w**4 - 8*w**2 + 3, 2), sp.CRootOf(w**4 - 8*w**2 + 3, 3)
+    >>> canonical_algebraic((3*b**2 - 3*a**2)/(b**2 - a**2)), canonical_algebraic(3/b**2 - 4)
+    (3, -sqrt(13))
+    """
+    e = sp.sympify(e)
+    if e.is_Rational:
+        return e
+    roots = e.atoms(sp.CRootOf)
+    bound = 1
+    for r in roots:
+        bound *= r.poly.degree()
+    if bound > max_degree:
+        return e
+    x = sp.Symbol("x")
+    m = sp.Poly(sp.minimal_polynomial(e, x), x)
+    value = e.evalf(50)
+    if m.degree() == 1:
+        return -m.all_coeffs()[1] / m.all_coeffs()[0]
+    if m.degree() == 2:
+        cands = sp.solve(m.as_expr(), x)
+    else:
+        cands = [sp.CRootOf(m, k) for k in range(sp.polys.polytools.count_roots(m))]
+    return min(cands, key=lambda c: abs(c.evalf(50) - value))

@@ -371,6 +371,9 @@ def _pid_region(r) -> str:
     if r.plant.delay:
         out.append("(a plant with a delay: the lines of the window's frequencies, each cell "
                    "checked by the certified count of the quasi-polynomial)")
+    else:
+        out.append("(each cell checked by the exact inertia of the closed loop; the vertices "
+                   "as algebraic numbers: .exact_vertices(slice, polygon))")
     for sl in r.slices:
         freq = ", ".join("deg drop" if ln.omega is None else f"{float(ln.omega):.6g}"
                          for ln in sl.lines)
