@@ -26,7 +26,7 @@ import sympy as sp
 
 from .axis import certified_right, quasi_count
 from .errors import InputError, PrecisionError
-from .exact.realroots import real_roots
+from .exact.realroots import bisect_sign, real_roots
 from .models import as_fraction
 from .pid_slices import PidLine, PidPlant, axis_parts, round_bits
 from .results import Inertia
@@ -232,17 +232,7 @@ class DelayedPidPlant(PidPlant):
         def sign(x: Fraction) -> int:
             v = self._F(kpi, _num(x, iv), iv)
             return 1 if v.a > 0 else -1 if v.b < 0 else 0
-        sa = sign(a)
-        while b - a > Fraction(1, 2**90) * max(1, b):
-            m = (a + b) / 2
-            sm = sign(m)
-            if sm == 0:
-                return m, m
-            if sm == sa:
-                a = m
-            else:
-                b = m
-        return a, b
+        return bisect_sign(sign, a, b, Fraction(1, 2**90) * max(1, b))
 
     def inertia(self, kp: Fraction, ki: Fraction, kd: Fraction) -> Inertia | None:
         P0 = [as_fraction(c) for c in self.A0.all_coeffs()]

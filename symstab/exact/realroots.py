@@ -19,7 +19,7 @@ from ..errors import shown
 from .balls import HAVE_FLINT
 
 __all__ = ["RealRoot", "real_roots", "gaps", "refine_interval", "refined_midpoints", "sign_at",
-           "simplest_between", "ratio_at_root", "canonical_algebraic"]
+           "simplest_between", "ratio_at_root", "canonical_algebraic", "bisect_sign"]
 
 
 class RealRoot:
@@ -204,8 +204,18 @@ def refine_interval(coeffs: list[int], lo: Fraction, hi: Fraction,
     else:
         def sign(x: Fraction) -> int:
             return sign_at(coeffs, x)
+    return bisect_sign(sign, lo, hi, Fraction(1, 2**bits) * max(1, abs(lo)))
+
+
+def bisect_sign(sign, lo: Fraction, hi: Fraction, eps: Fraction) -> tuple[Fraction, Fraction]:
+    """Halve (lo, hi), on which ``sign`` (−1, 0, 1; 0 when the point is the root or its
+    sign is not certain) changes once, until it is at most ``eps`` wide.
+
+    >>> bisect_sign(lambda x: (x * x > 2) - (x * x < 2), Fraction(1), Fraction(2),
+    ...             Fraction(1, 8))
+    (Fraction(11, 8), Fraction(3, 2))
+    """
     s_lo = sign(lo)
-    eps = Fraction(1, 2**bits) * max(1, abs(lo))
     while hi - lo > eps:
         mid = (lo + hi) / 2
         s = sign(mid)
