@@ -32,7 +32,8 @@ DESIGN_HELP = {
     "pid": ("Stabilising PID (PI, PD) gains of a plant, exactly: for each kp the stable "
             "polygons in (ki, kd) (intervals for PI/PD), each checked by exact inertia, and "
             "the kp range with stabilising gains.",
-            "a proper rational plant N(s)/D(s): \"(s - 1)/(s^3 + 4 s^2 + 5 s + 2)\"",
+            "a proper plant N(s)/D(s), optionally with a delay exp(-L s): "
+            "\"(s - 1)/(s^3 + 4 s^2 + 5 s + 2)\" (with a delay, give --kp and --bounds)",
             ['symstab pid "(s - 1)/(s^3 + 4 s^2 + 5 s + 2)" --kp -1',
              'symstab pid "(s^3 - 4 s^2 + s + 2)/(s^5 + 8 s^4 + 32 s^3 + 46 s^2 + 46 s + 17)" '
              '--kp=-6:3:4 --plot pid.png',

@@ -48,9 +48,9 @@ def test_import_is_light():
 def test_every_result_kind_has_a_text_and_a_latex_renderer():
     from symstab.render import RENDERERS, latex, text
 
-    for kind, name in RENDERERS.items():
-        assert callable(getattr(text, name)), kind
-        assert callable(getattr(latex, name)), kind
+    for kind in RENDERERS:
+        assert callable(text.renderer_for(kind)), kind
+        assert callable(latex.renderer_for(kind)), kind
 
 
 def test_no_module_imports_another_modules_private_names():

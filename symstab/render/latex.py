@@ -11,60 +11,14 @@ import unicodedata
 
 import sympy as sp
 
-from ..errors import InputError, shown
-from . import RENDERERS, complex_text, text
+from ..errors import InputError
+from . import RENDERERS, complex_text, latex_design, text
+from .latex_math import latex_name, math
 
-__all__ = ["render", "render_inline", "document", "math", "latex_name", "typeset_numbers",
-           "paper_document", "latex_document", "text_to_latex"]
-
-_GREEK_NAMES = {"lamda": "lambda", "final sigma": "varsigma", "theta symbol": "vartheta",
-                "phi symbol": "varphi", "rho symbol": "varrho", "pi symbol": "varpi",
-                "lunate epsilon symbol": "epsilon", "kappa symbol": "varkappa"}
+__all__ = ["render", "renderer_for", "render_inline", "document", "math", "latex_name",
+           "typeset_numbers", "paper_document", "latex_document", "text_to_latex"]
 
 
-def latex_name(name: str) -> str:
-    r"""The LaTeX of a symbol name, non-ASCII letters included: Greek letters become their
-    commands (``α₁`` was read as ``α1``: ``lpha_{1}``), Latin letters with diacritics
-    ``	ext{…}``; a character LaTeX cannot typeset (CJK, Cyrillic, symbols) is refused
-    rather than written raw into a document that will not compile.
-
-    >>> latex_name("α1"), latex_name("ß"), latex_name("K")
-    ('\\alpha_{1}', '\\text{ß}', 'K')
-    """
-    if name.isascii():
-        return sp.latex(sp.Symbol(name))
-    ascii_name, texts = [], []
-    for ch in name:
-        if ch.isascii():
-            ascii_name.append(ch)
-            continue
-        uname = unicodedata.name(ch, "").lower()
-        m = re.fullmatch(r"greek (small|capital) letter (.+)", uname) or \
-            re.fullmatch(r"greek ()(.+)", uname)
-        if m and m.group(2) in _GREEK_NAMES or m and re.fullmatch(r"[a-z]+", m.group(2)):
-            letter = _GREEK_NAMES.get(m.group(2), m.group(2))
-            ascii_name.append(letter.capitalize() if m.group(1) == "capital" else letter)
-        elif ch.isalpha() and 0xC0 <= ord(ch) <= 0x17F:
-            texts.append(ch)
-        else:
-            raise InputError(f"the name {shown(name)} has the character {shown(ch)}, which "
-                             "LaTeX cannot typeset here: rename the symbol (ASCII or Greek)",
-                             value=name)
-    if texts:  # a name with Latin-1 letters: upright text, as typed
-        return r"\text{" + name + "}"
-    return sp.latex(sp.Symbol("".join(ascii_name)))
-
-
-def math(x) -> str:
-    """sympy's LaTeX of x with every symbol name typeset by :func:`latex_name`."""
-    if not isinstance(x, sp.Basic):
-        return sp.latex(x)
-    names = {s: latex_name(s.name) for s in x.free_symbols
-             if isinstance(s, sp.Symbol) and not s.name.isascii()}
-    for s in x.free_symbols:  # one epsilon glyph in tables and notes: ε
-        if isinstance(s, sp.Symbol) and s.name == "epsilon":
-            names[s] = r"\varepsilon"
-    return sp.latex(x, symbol_names=names) if names else sp.latex(x)
 
 
 def _l(x) -> str:
@@ -137,59 +91,6 @@ def _mimo_nyquist(r) -> str:
              rf"$N$ (encirclements of 0 by $\det(I + LK)$) & {N} \\",
              rf"$Z = P - N$ & {Z} \\",
              rf"verdict & {r.verdict} \\", r"\bottomrule", r"\end{tabular}"]
-    return "\n".join(lines)
-
-
-def _robust(r) -> str:
-    lines = [r"\begin{tabular}{llr}", r"\toprule",
-             r"vertex & polynomial & right-half-plane roots \\", r"\midrule"]
-    for name, p, i in zip(r.names, r.kharitonov, r.inertias, strict=True):
-        sub = name[1:].replace("+", "^{+}").replace("-", "^{-}")
-        lines.append(rf"$K_{{{sub[0]}}}{sub[1:]}$ & ${_l(p.as_expr())}$ & {i.right} \\")
-    lines += [r"\bottomrule", r"\end{tabular}"]
-    tail = ("robustly stable" if r.robust else
-            f"not robustly stable: ${_l(r.member.as_expr())}$ is not asymptotically stable")
-    return "\n".join(lines) + "\n\n" + tail
-
-
-def _root_locus(r) -> str:
-    K = _l(r.gain)
-    lines = [r"\begin{tabular}{ll}", r"\toprule", rf"${K}$ at the crossing & $\omega$ \\",
-             r"\midrule"]
-    for k, w in r.crossings:
-        lines.append(rf"${_l(k)}$ & ${_l(w)}$ \\")
-    lines += [r"\bottomrule", r"\end{tabular}"]
-    return "\n".join(lines) + f"\n\nstable for ${K} \\in {_l(r.stable)}$"
-
-
-def _robust_edges(r) -> str:
-    lines = [r"\begin{tabular}{lll}", r"\toprule", r"edge & fixed & stable for \\",
-             r"\midrule"]
-    for q, fixed, stable in r.edges:
-        at = ", ".join(f"${_l(k)} = {_l(v)}$" for k, v in fixed.items())
-        lines.append(rf"${_l(q)}$ free & {at} & ${_l(stable)}$ \\")
-    lines += [r"\bottomrule", r"\end{tabular}"]
-    tail = "robustly stable" if r.robust else \
-        f"not robustly stable: ${_l(r.member.as_expr())}$ is not asymptotically stable"
-    return "\n".join(lines) + "\n\n" + tail
-
-
-def _pid_region(r) -> str:
-    free = "(k_i, k_d)" if r.kind == "PID" else "k_i" if r.kind == "PI" else "k_d"
-    lines = [r"\begin{tabular}{rlr}", r"\toprule",
-             rf"$k_p$ & stable {'polygon, vertices' if r.kind == 'PID' else 'interval'} "
-             rf"${free}$ & exact check at \\", r"\midrule"]
-    for sl in r.slices:
-        pieces = [(", ".join(f"$({float(a):.6g}, {float(b):.6g})$" for a, b in p.vertices),
-                   f"$({_l(sp.Rational(p.sample[0]))}, {_l(sp.Rational(p.sample[1]))})$")
-                  for p in sl.polygons]
-        pieces += [(f"$({float(lo):.10g}, {float(hi):.10g})$", f"${_l(sp.Rational(t))}$")
-                   for lo, hi, t, _ in sl.intervals]
-        if not pieces:
-            pieces = [("none", "")]
-        for k, (what, at) in enumerate(pieces):
-            lines.append(f"{'$' + _l(sl.kp) + '$' if k == 0 else ''} & {what} & {at} \\\\")
-    lines += [r"\bottomrule", r"\end{tabular}"]
     return "\n".join(lines)
 
 
@@ -446,8 +347,13 @@ def render(obj) -> str:
     """The LaTeX fragment of a result object (or a sympy Set)."""
     if isinstance(obj, sp.Basic):
         return f"${_l(obj)}$"
-    kind = type(obj).__name__
-    return typeset_numbers(globals()[RENDERERS[kind]](obj))
+    return typeset_numbers(renderer_for(type(obj).__name__)(obj))
+
+
+def renderer_for(kind: str):
+    """The LaTeX renderer of a result kind (here, or in :mod:`.latex_design`)."""
+    name = RENDERERS[kind]
+    return globals().get(name) or getattr(latex_design, name.lstrip("_"))
 
 
 def render_inline(obj) -> str:
@@ -574,6 +480,9 @@ def text_to_latex(text: str) -> str:
 
 
 def _default_caption(result) -> str:
+    own = getattr(latex_design, "caption_" + type(result).__name__, None)
+    if own is not None:
+        return own(result)
     return text_to_latex(text.render(result).split("\n", 1)[0])
 
 

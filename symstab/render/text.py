@@ -8,49 +8,15 @@ import numpy as np
 import sympy as sp
 
 from ..models import display_number
-from . import RENDERERS, complex_text
+from . import RENDERERS, complex_text, text_design
+from .tables import polynomial_text, table
 
-__all__ = ["render", "table", "polynomial_text", "algebraic_value", "critical_delay"]
-
-
-def table(header: list[str] | None, rows: list[list[str]]) -> str:
-    """Align string cells in columns (left-aligned, two spaces apart)."""
-    allrows = ([header] if header else []) + rows
-    width = max(len(r) for r in allrows)
-    cells = [r + [""] * (width - len(r)) for r in allrows]
-    sizes = [max(len(r[j]) for r in cells) for j in range(width)]
-    lines = ["  ".join(c.ljust(s) for c, s in zip(r, sizes, strict=True)).rstrip()
-             for r in cells]
-    if header:
-        lines.insert(1, "  ".join("-" * s for s in sizes))
-    return "\n".join(lines)
+__all__ = ["render", "renderer_for", "table", "polynomial_text", "algebraic_value",
+           "critical_delay"]
 
 
 def _s(x) -> str:
     return sp.sstr(x)
-
-
-def polynomial_text(coeffs: list[int], var: str = "ω", terms: int = 4) -> str:
-    """An integer polynomial (highest degree first) as ``ω^10 + 5ω^8 − 3ω + 1``; after
-    ``terms`` terms the rest is ``…`` (with the degree stated when cut).
-
-    >>> polynomial_text([1, 0, -2, 3])
-    'ω^3 − 2ω + 3'
-    >>> polynomial_text([2, 1, 1, 1, 1, 1], terms=2)
-    '2ω^5 + ω^4 + … (degree 5)'
-    """
-    n = len(coeffs) - 1
-    parts = []
-    shown = [(n - k, c) for k, c in enumerate(coeffs) if c]
-    for j, (e, c) in enumerate(shown[:terms]):
-        mag = abs(c)
-        body = (f"{mag}" if mag != 1 or e == 0 else "") + \
-            (var if e >= 1 else "") + (f"^{e}" if e >= 2 else "")
-        sign = ("−" if c < 0 else "") if j == 0 else (" − " if c < 0 else " + ")
-        parts.append(sign + body)
-    if len(shown) > terms:
-        parts.append(f" + … (degree {n})")
-    return "".join(parts) or "0"
 
 
 def _decimal(x, upward: bool, digits: int = 10) -> str:
@@ -295,116 +261,6 @@ def _mimo_nyquist(r) -> str:
     return "\n".join(out)
 
 
-def _robust(r) -> str:
-    def iv(pair) -> str:
-        lo, hi = pair
-        if isinstance(lo, tuple):  # complex: real and imaginary intervals
-            return f"{iv(lo)} + i{iv(hi)}" if hi != (0, 0) else iv(lo)
-        return f"[{_s(lo)}, {_s(hi)}]" if lo != hi else _s(lo)
-    ivs = ", ".join(iv(b) for b in r.bounds)
-    out = [f"Kharitonov's theorem for the interval polynomial in {r.var} with coefficients "
-           f"(highest degree first) {ivs}", f"premise: {r.premise}"]
-    rows = [[name, str(p), str(i), "stable" if not (i.right or i.imaginary) else ""]
-            for name, p, i in zip(r.names, r.kharitonov, r.inertias, strict=True)]
-    out.append(table(["", "vertex polynomial", "roots", ""], rows))
-    if r.robust:
-        out.append("verdict: ROBUSTLY STABLE (every member of the box is asymptotically "
-                   "stable)")
-    else:
-        out.append(f"verdict: NOT ROBUSTLY STABLE; the member {r.member} has roots "
-                   f"{r.member_inertia}")
-    return "\n".join(out)
-
-
-def _root_locus(r) -> str:
-    K = r.gain
-    out = [f"root locus of {K}*({r.loop}) in unit negative feedback"]
-    def short(x) -> str:  # the exact value when it reads, else where it is
-        if isinstance(x, sp.CRootOf):
-            return "root of " + polynomial_text([int(c) for c in x.poly.all_coeffs()],
-                                                str(x.poly.gen), terms=5)
-        text = _s(x)
-        return text if len(text) <= 40 and "CRootOf" not in text else "(algebraic)"
-    rows = [[short(k), f"{float(k):.12g}", short(w), f"{float(w):.12g}"]
-            for k, w in r.crossings]
-    out.append("imaginary-axis crossings (exact; .crossings holds the values):")
-    out.append(table([str(K), "", "omega", ""], rows) if rows else "  none")
-    if r.breakaways:
-        out.append("breakaway / break-in points (real roots of N'D - ND'):")
-        out.append(table(["s", "", str(K), ""], [[short(s0), f"{float(s0):.12g}", short(k),
-                                                  f"{float(k):.12g}"]
-                                                 for s0, k in r.breakaways]))
-    if r.centroid is not None:
-        out.append(f"asymptotes: centroid {_s(r.centroid)}, angles "
-                   + ", ".join(_s(a) for a in r.angles))
-    out.append(f"asymptotically stable for {K} in {_s(r.stable)}")
-    return "\n".join(out)
-
-
-def _robust_edges(r) -> str:
-    box = ", ".join(f"{q} in [{_s(lo)}, {_s(hi)}]" for q, (lo, hi) in
-                    zip(r.params, r.box, strict=True))
-    out = [f"edge theorem for {r.polynomial} (affine in the parameters), box {box}"]
-    rows = []
-    for q, fixed, stable in r.edges:
-        at = ", ".join(f"{k} = {_s(v)}" for k, v in fixed.items())
-        lo, hi = r.box[r.params.index(q)]
-        ok = sp.Interval(lo, hi).is_subset(stable)
-        rows.append([f"{q} free", at, _s(stable), "stable" if ok else "NOT stable"])
-    out.append(table(["edge", "fixed", "stable for", ""], rows))
-    if r.robust:
-        out.append("verdict: ROBUSTLY STABLE (every exposed edge stable exactly)")
-    else:
-        at = ", ".join(f"{k} = {_s(v)}" for k, v in r.point.items())
-        out.append(f"verdict: NOT ROBUSTLY STABLE; at {at} the member {r.member} has roots "
-                   f"{r.member_inertia}")
-    return "\n".join(out)
-
-
-def _pid_region(r) -> str:
-    names = {"PID": "kp + ki/s + kd s", "PI": "kp + ki/s", "PD": "kp + kd s"}
-    free = ("ki", "kd") if r.kind == "PID" else ("ki",) if r.kind == "PI" else ("kd",)
-    win = ", ".join(f"{n} in [{_s(lo)}, {_s(hi)}]" for n, (lo, hi) in
-                    zip(free, r.window, strict=True))
-    out = [f"{r.kind} gains stabilising {r.plant} in unit negative feedback, "
-           f"C = {names[r.kind]}; window {win}"]
-    if r.plant.delay:
-        out.append("(a plant with a delay: the lines of the window's frequencies, each cell "
-                   "checked by the certified count of the quasi-polynomial)")
-    else:
-        out.append("(each cell checked by the exact inertia of the closed loop; the vertices "
-                   "as algebraic numbers: .exact_vertices(slice, polygon))")
-    for sl in r.slices:
-        freq = ", ".join("deg drop" if ln.omega is None else f"{float(ln.omega):.6g}"
-                         for ln in sl.lines)
-        head = f"kp = {_s(sl.kp)}: boundary lines at omega = {freq or 'none'}"
-        if sl.unstable_because:
-            out.append(f"{head}; no gain stabilises: {sl.unstable_because}")
-            continue
-        out.append(head)
-        rows = []
-        for k, p in enumerate(sl.polygons):
-            verts = "  ".join(f"({float(a):.6g}, {float(b):.6g})" for a, b in p.vertices)
-            rows.append([str(k + 1), verts + ("  [clipped]" if p.clipped else ""),
-                         f"({_s(p.sample[0])}, {_s(p.sample[1])})", str(p.inertia.left)])
-        for k, (lo, hi, t, inert) in enumerate(sl.intervals):
-            rows.append([str(k + 1), f"({float(lo):.10g}, {float(hi):.10g})", _s(t),
-                         str(inert.left)])
-        header = ["", "stable polygon: vertices (ki, kd)" if r.kind == "PID" else
-                  f"stable interval of {free[0]}", "exact check at", "left roots"]
-        out.append(table(header, rows) if rows else "  no stabilising gains")
-        if sl.unresolved:
-            out.append(f"  ({sl.unresolved} cells thinner than 2^-40 of the window not "
-                       "resolved)")
-    if "kp_range" in r.__dict__:
-        ranges = r.kp_range
-        out.append("kp range with stabilising gains: " + (
-            ", ".join(str(k) for k in ranges) if ranges else "empty (no stabilising "
-            f"{r.kind} controller)") + ("" if all(k.exact_lo and k.exact_hi for k in ranges)
-                                       else "  ([a, b]: an end bracketed by bisection)"))
-    return "\n".join(out)
-
-
 def _margins(m) -> str:
     dt = getattr(m, "dt", None)
     out = [f"margins of the loop {_loop(m)}" + (
@@ -589,5 +445,10 @@ def _chart(c) -> str:
 
 def render(obj) -> str:
     """The readable text view of a result object."""
-    kind = type(obj).__name__
-    return globals()[RENDERERS[kind]](obj)
+    return renderer_for(type(obj).__name__)(obj)
+
+
+def renderer_for(kind: str):
+    """The text renderer of a result kind (here, or in :mod:`.text_design`)."""
+    name = RENDERERS[kind]
+    return globals().get(name) or getattr(text_design, name.lstrip("_"))
