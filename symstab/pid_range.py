@@ -192,11 +192,15 @@ def kp_events(data: PidPlant) -> list[sp.Poly]:
             for e1, e2 in zip(eqs, eqs[1:], strict=False):
                 r = sp.resultant(e1, e2, g) if e1.has(g) and e2.has(g) else \
                     (e1 if not e1.has(g) else e2)
-                if r != 0:
-                    nxt.append(sp.expand(r))
+                r = sp.expand(r)
+                if r == 0:  # a common factor: a curve of events, not finitely many
+                    raise OverflowError("degenerate elimination")
+                nxt.append(r)
             eqs = nxt
         for e in eqs:
-            if e.free_symbols <= {_P} and e.has(_P):
+            if not e.free_symbols <= {_P}:  # pragma: no cover - every gain eliminated
+                raise OverflowError("elimination left a gain")
+            if e.has(_P):
                 out.append(sp.Poly(e, _P))
     return out
 
@@ -279,13 +283,34 @@ def _exact(point, inf):
 
 
 def _across(data: PidPlant, point) -> bool:
-    """Whether the slice at the breakpoint itself is non-empty (exact when the breakpoint
-    is rational; an irrational one joins its two sides: a polygon that shrinks to a point
-    and grows again at an irrational kp is not told apart)."""
+    """Whether the slice at a breakpoint between two non-empty intervals is non-empty
+    itself: exact when the breakpoint is rational; at an irrational one, the stable
+    measure (area or length, exact) of slices at 2^-40 and 2^-50 of the scale on both
+    sides: a piece that shrinks with the distance is one that vanishes at the breakpoint
+    (then the intervals stay apart)."""
     lo, hi, v = point
     if lo == hi:
         return _nonempty(data, lo)
+    c = (lo + hi) / 2
+    scale = max(Fraction(1), abs(c))
+    for side in (1, -1):
+        near, nearer = (_measure(data, c + side * scale / 2**k) for k in (40, 50))
+        if near == 0 or nearer < near / 16:
+            return False
     return True
+
+
+def _measure(data: PidPlant, kp: Fraction) -> Fraction:
+    lines, always = boundary_lines(data, kp)
+    if always:
+        return Fraction(0)
+    sl = slice_at(data, kp, lines, None, auto_window([lines], data.kind))
+    area = Fraction(0)
+    for p in sl.polygons:
+        v = p.vertices
+        area += abs(sum(v[i - 1][0] * v[i][1] - v[i][0] * v[i - 1][1]
+                        for i in range(len(v)))) / 2
+    return area + sum((b - a for a, b, _, _ in sl.intervals), Fraction(0))
 
 
 def _kp_range_probed(data: PidPlant, crit: list) -> tuple[KpInterval, ...]:
