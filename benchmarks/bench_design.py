@@ -15,20 +15,11 @@ Run:  python benchmarks/bench_design.py [--quick]
 from __future__ import annotations
 
 import argparse
-import time
 
 import numpy as np
+from bench_periodic import best  # the scripts' one timer (best of `repeat`)
 
 import symstab
-
-
-def best(f, repeat: int = 5) -> float:
-    out = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        f()
-        out.append(time.perf_counter() - t0)
-    return min(out)
 
 
 def kharitonov(quick: bool) -> None:
@@ -50,6 +41,15 @@ def kharitonov(quick: bool) -> None:
 PLANT4 = "(s^2 - 2 s + 5)/(s^4 + 6 s^3 + 13 s^2 + 12 s + 4)"
 
 
+def grid_verdicts(num, den, ki, kd, kp: float = 1.0) -> None:
+    """The grid a user would otherwise draw: numpy.roots of s·D + (kd s² + kp s + ki)·N at
+    every (ki, kd) (uncertified)."""
+    for x in ki:
+        for y in kd:
+            delta = np.polyadd(np.polymul([1, 0], den), np.polymul([y, kp, x], num))
+            np.all(np.roots(delta).real < 0)
+
+
 def pid(quick: bool) -> None:
     print("## One PID slice, degree-4 plant with RHP zeros (goal 0.5 s)")
     r = symstab.pid_region(PLANT4, kp=1)
@@ -59,13 +59,7 @@ def pid(quick: bool) -> None:
     kd = np.linspace(float(c), float(d), 100)
     num = np.array([1.0, -2.0, 5.0])
     den = np.array([1.0, 6.0, 13.0, 12.0, 4.0])
-
-    def grid():
-        for x in ki:
-            for y in kd:
-                delta = np.polyadd(np.polymul([1, 0], den), np.polymul([y, 1.0, x], num))
-                np.all(np.roots(delta).real < 0)
-    t_grid = best(grid, 1 if quick else 3)
+    t_grid = best(lambda: grid_verdicts(num, den, ki, kd), 1 if quick else 3)
     n = len(r.slices[0].polygons)
     print(f"{n} exact polygon(s): symstab {1e3 * t:.1f} ms; 100 x 100 numpy.roots grid "
           f"{1e3 * t_grid:.1f} ms (ratio {t_grid / t:.1f})")
@@ -83,13 +77,7 @@ def pid_delay(quick: bool) -> None:
     ki = np.linspace(-1, 3, 60)
     kd = np.linspace(-2, 2, 60)
     den = np.polymul([1.0, 3.0, 2.0], den_p)
-
-    def grid():
-        for x in ki:
-            for y in kd:
-                delta = np.polyadd(np.polymul([1, 0], den), np.polymul([y, 1.0, x], num_p))
-                np.all(np.roots(delta).real < 0)
-    t_grid = best(grid, 1 if quick else 3)
+    t_grid = best(lambda: grid_verdicts(num_p, den, ki, kd), 1 if quick else 3)
     print(f"{len(r.slices[0].lines)} lines, {len(r.slices[0].polygons)} polygon, every cell "
           f"by a certified quasi-polynomial count: symstab {1e3 * t:.0f} ms; a 60 x 60 grid "
           f"of Pade(2,2) + numpy.roots verdicts (uncertified, approximate) {1e3 * t_grid:.0f} ms "

@@ -15,22 +15,12 @@ from __future__ import annotations
 
 import argparse
 import random
-import time
 import warnings
 
 import numpy as np
+from bench_periodic import best  # the scripts' one timer (best of `repeat`)
 
 import symstab
-
-
-def best(f, repeat: int = 5) -> float:
-    out = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        f()
-        out.append(time.perf_counter() - t0)
-    return min(out)
-
 
 MIMO = ("4/(s+1)^3, 1/((s+2)(s+3)), 0; 0.5/(s+1), 2/(s^2+s+1), 1/(s+4); "
         "0, 1/((s+5)(s+6)), 3/(s^2+2 s+2)")
