@@ -17,8 +17,6 @@ quasi-polynomial at a rational interior point (the argument engine).
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-from contextlib import contextmanager
 from fractions import Fraction
 
 import mpmath
@@ -28,6 +26,7 @@ from .axis import certified_right, quasi_count
 from .errors import InputError, PrecisionError
 from .exact.realroots import bisect_sign, real_roots
 from .models import as_fraction
+from .numeric.intervals import backend
 from .pid_slices import PidLine, PidPlant, axis_parts, round_bits
 from .results import Inertia
 
@@ -41,29 +40,17 @@ def _coeffs_low(p: sp.Poly) -> list[Fraction]:
         Fraction(0)]
 
 
-def _horner(coeffs_low: list, x, ctx=mpmath):
-    """Horner in the arithmetic of ``ctx`` (mpmath or mpmath.iv); rational coefficients
-    enter as enclosures num/den."""
-    out = ctx.mpf(0)
+def _horner(coeffs_low: list, x):
+    """Horner in mpmath (the lines' positions, not the verdicts)."""
+    out = mpmath.mpf(0)
     for c in reversed(coeffs_low):
-        out = out * x + _num(c, ctx)
+        out = out * x + _num(c)
     return out
 
 
-def _num(c, ctx):
+def _num(c) -> mpmath.mpf:
     c = Fraction(c)
-    return ctx.mpf(c.numerator) / c.denominator
-
-
-@contextmanager
-def _iv_prec(bits: int) -> Iterator[None]:
-    """mpmath.iv at ``bits`` inside the block, its precision restored after."""
-    old = mpmath.iv.prec
-    mpmath.iv.prec = bits
-    try:
-        yield
-    finally:
-        mpmath.iv.prec = old
+    return mpmath.mpf(c.numerator) / c.denominator
 
 
 def _to_fraction(x: mpmath.mpf) -> Fraction:
@@ -108,29 +95,33 @@ class DelayedPidPlant(PidPlant):
                 self.ints[name + "/w"] = _coeffs_low(q)
         self.divide = divide
 
-    # -- the kp-only part and its roots -------------------------------------------------
-    def _F(self, kp, x, ctx):
-        """F(ω)/ω (PI/PID) or F(ω) (PD) in the arithmetic of ``ctx`` (mpmath or iv)."""
+    # -- the kp-only part and its roots (certified, in the engines' ball backend) -------
+    def _parts(self, B, derivative: bool = False):
+        """Z0r, Z0i, Z1 (divided by ω for PI/PID) as ball polynomials, or their
+        derivatives."""
         suffix = "/w" if self.divide else ""
-        Zr = _horner(self.ints["Z0r" + suffix], x, ctx)
-        Zi = _horner(self.ints["Z0i" + suffix], x, ctx)
-        Z1 = _horner(self.ints["Z1f" + suffix], x, ctx)
-        c, s = ctx.cos(x * _num(self.L, ctx)), ctx.sin(x * _num(self.L, ctx))
+        out = []
+        for name in ("Z0r", "Z0i", "Z1f"):
+            c = self.ints[name + suffix]
+            if derivative:
+                c = [k * v for k, v in enumerate(c)][1:] or [Fraction(0)]
+            out.append(B.poly(c))
+        return out
+
+    def _F(self, B, polys, kp, x):
+        """F(ω)/ω (PI/PID) or F(ω) (PD) on the ball x."""
+        Zr, Zi, Z1 = (B.peval(p, x) for p in polys)
+        L = B.num(self.L)
+        c, s = B.cos(x * L), B.sin(x * L)
         if self.fixed == 1:
             return Zr * s + Zi * c + kp * Z1
         return Zr * c - Zi * s + kp * Z1
 
-    def _dF(self, kp, x, ctx):
-        suffix = "/w" if self.divide else ""
-
-        def d(coeffs):
-            return [k * c for k, c in enumerate(coeffs)][1:] or [Fraction(0)]
-        Zr, Zi = self.ints["Z0r" + suffix], self.ints["Z0i" + suffix]
-        Z1 = self.ints["Z1f" + suffix]
-        zr, zi, dzr, dzi = (_horner(p, x, ctx) for p in (Zr, Zi, d(Zr), d(Zi)))
-        dz1 = _horner(d(Z1), x, ctx)
-        L = _num(self.L, ctx)
-        c, s = ctx.cos(x * L), ctx.sin(x * L)
+    def _dF(self, B, polys, dpolys, kp, x):
+        zr, zi, _ = (B.peval(p, x) for p in polys)
+        dzr, dzi, dz1 = (B.peval(p, x) for p in dpolys)
+        L = B.num(self.L)
+        c, s = B.cos(x * L), B.sin(x * L)
         if self.fixed == 1:  # (Zr s + Zi c)' = Zr' s + Zr L c + Zi' c − Zi L s
             return dzr * s + zr * L * c + dzi * c - zi * L * s + kp * dz1
         return dzr * c - zr * L * s - dzi * s - zi * L * c + kp * dz1
@@ -158,23 +149,16 @@ class DelayedPidPlant(PidPlant):
     def roots(self, kp: Fraction) -> list[tuple[Fraction, Fraction]]:
         """Isolating intervals of the roots of F on [0, Ω] (certified: each holds exactly
         one root — a sign change and a derivative enclosure free of 0)."""
-        iv = mpmath.iv
         top = self.omega_max(kp)
         out = []
         stack = [(Fraction(0), top)]
         pieces = 0
-        with mpmath.workprec(120), _iv_prec(120):
-            kpi = _num(kp, iv)
+        with backend(120) as B:
+            polys, dpolys, k = self._parts(B), self._parts(B, True), B.num(kp)
 
-            def enc(f, a, b):
-                x = iv.mpf([_num(a, iv).a, _num(b, iv).b])
-                return f(kpi, x, iv)
-
-            def sign(a):
-                v = enc(self._F, a, a)
-                return 1 if v.a > 0 else -1 if v.b < 0 else 0
-            f0 = sign(Fraction(0))
-            if f0 == 0:
+            def sign(a: Fraction) -> int:
+                return B.sign(self._F(B, polys, k, B.num(a)))
+            if sign(Fraction(0)) == 0:
                 raise PrecisionError("F(0) = 0 at this kp: a closed-loop root at s = 0 for "
                                      "every gain, or a tangency at ω = 0", value=kp)
             while stack:
@@ -183,11 +167,10 @@ class DelayedPidPlant(PidPlant):
                 if pieces > _MAX_PIECES:
                     raise PrecisionError("the roots of the kp part could not be isolated "
                                          "(a double root?)", value=kp)
-                v = enc(self._F, a, b)
-                if v.a > 0 or v.b < 0:
+                x = B.hull(a, b)
+                if B.sign(self._F(B, polys, k, x)):
                     continue
-                dv = enc(self._dF, a, b)
-                if dv.a > 0 or dv.b < 0:
+                if B.sign(self._dF(B, polys, dpolys, k, x)):
                     sa, sb = sign(a), sign(b)
                     if sa and sb:
                         if sa != sb:
@@ -210,29 +193,24 @@ class DelayedPidPlant(PidPlant):
                 a, b = self._refine(kp, a, b)
                 om = (a + b) / 2
                 x = mpmath.mpf(om.numerator) / om.denominator
-                L = _num(self.L, mpmath)
+                L = _num(self.L)
                 c, s = mpmath.cos(x * L), mpmath.sin(x * L)
                 Zr, Zi = (_horner(self.ints[k], x) for k in ("Z0r", "Z0i"))
                 other = Zr * c - Zi * s if self.other == 0 else Zr * s + Zi * c
                 Q = _horner(self.ints["Q"], x)
-                Zo = other + _num(kp, mpmath) * _horner(self.ints["Z1o"], x)
+                Zo = other + _num(kp) * _horner(self.ints["Z1o"], x)
                 coeffs = tuple(round_bits(_to_fraction(v / Q)) for v in
                                (_horner(self.ints["Bo"], x), _horner(self.ints["Co"], x), Zo))
                 lines.append(PidLine(sp.Rational(om.numerator, om.denominator), coeffs))
         return lines, None
 
     def _refine(self, kp, a: Fraction, b: Fraction) -> tuple[Fraction, Fraction]:
-        iv = mpmath.iv
-        with _iv_prec(160):
-            return self._bisect(_num(kp, iv), a, b)
+        with backend(160) as B:
+            polys, k = self._parts(B), B.num(kp)
 
-    def _bisect(self, kpi, a: Fraction, b: Fraction) -> tuple[Fraction, Fraction]:
-        iv = mpmath.iv
-
-        def sign(x: Fraction) -> int:
-            v = self._F(kpi, _num(x, iv), iv)
-            return 1 if v.a > 0 else -1 if v.b < 0 else 0
-        return bisect_sign(sign, a, b, Fraction(1, 2**90) * max(1, b))
+            def sign(x: Fraction) -> int:
+                return B.sign(self._F(B, polys, k, B.num(x)))
+            return bisect_sign(sign, a, b, Fraction(1, 2**90) * max(1, b))
 
     def inertia(self, kp: Fraction, ki: Fraction, kd: Fraction) -> Inertia | None:
         P0 = [as_fraction(c) for c in self.A0.all_coeffs()]
