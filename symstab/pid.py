@@ -29,7 +29,7 @@ from .pid_slices import (
     boundary_lines,
     exact_gain,
     exact_line,
-    nice_end,
+    padded_range,
     slice_at,
     stable_at,
 )
@@ -245,11 +245,8 @@ def _fitted(slices: tuple[PidSlice, ...], wide: tuple) -> tuple:
     pts += [(hi,) for sl in slices for _, hi, _, _ in sl.intervals]
     out = []
     for d in range(dims):
-        vals = [p[d] for p in pts]
-        lo, hi = min(vals), max(vals)
-        pad = (hi - lo) / 4 if hi > lo else Fraction(1)
-        out.append((max(wide[d][0], nice_end(lo - pad, False)),
-                    min(wide[d][1], nice_end(hi + pad, True))))
+        lo, hi = padded_range([p[d] for p in pts])
+        out.append((max(wide[d][0], lo), min(wide[d][1], hi)))
     return tuple(out)
 
 

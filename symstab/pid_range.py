@@ -305,12 +305,8 @@ def _measure(data: PidPlant, kp: Fraction) -> Fraction:
     if always:
         return Fraction(0)
     sl = slice_at(data, kp, lines, None, auto_window([lines], data.kind))
-    area = Fraction(0)
-    for p in sl.polygons:
-        v = p.vertices
-        area += abs(sum(v[i - 1][0] * v[i][1] - v[i][0] * v[i - 1][1]
-                        for i in range(len(v)))) / 2
-    return area + sum((b - a for a, b, _, _ in sl.intervals), Fraction(0))
+    return sum((p.area for p in sl.polygons), Fraction(0)) + \
+        sum((b - a for a, b, _, _ in sl.intervals), Fraction(0))
 
 
 def _kp_range_probed(data: PidPlant, crit: list) -> tuple[KpInterval, ...]:

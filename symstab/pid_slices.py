@@ -45,7 +45,7 @@ from .numbers import coerce_number
 from .results import Inertia
 
 __all__ = ["PidLine", "PidPolygon", "PidSlice", "PidPlant", "KINDS", "boundary_lines",
-           "slice_at", "stable_at", "auto_window", "nice_end", "exact_gain", "axis_parts",
+           "slice_at", "stable_at", "auto_window", "padded_range", "exact_gain", "axis_parts",
            "exact_line", "round_bits"]
 
 _BITS = 96  # frequencies refined to 2^-96: the lines' positions, not the verdicts
@@ -84,10 +84,11 @@ class PidPolygon:
     clipped: bool
 
     @property
-    def area(self) -> float:
+    def area(self) -> Fraction:
+        """The exact area (shoelace; the vertices are counter-clockwise)."""
         v = self.vertices
-        return float(sum(v[i - 1][0] * v[i][1] - v[i][0] * v[i - 1][1]
-                         for i in range(len(v))) / 2)
+        return sum((v[i - 1][0] * v[i][1] - v[i][0] * v[i - 1][1] for i in range(len(v))),
+                   Fraction(0)) / 2
 
 
 @dataclass(frozen=True)
@@ -292,7 +293,7 @@ def _refined(r: RealRoot) -> tuple[Fraction, Fraction]:
     return refine_interval(coeffs, lo, hi, _BITS + 8)
 
 
-def nice_end(x: Fraction, up: bool) -> Fraction:
+def _nice_end(x: Fraction, up: bool) -> Fraction:
     """x rounded outward to two significant decimal digits (a readable window end)."""
     if x == 0:
         return x
@@ -321,13 +322,15 @@ def auto_window(all_lines: list[list[PidLine]], kind: str) -> tuple:
         else:
             pts += [(-c / (a or b),) for a, b, c in L]
     dims = 2 if kind == "PID" else 1
-    out = []
-    for d in range(dims):
-        vals = [p[d] for p in pts] + [Fraction(0)]
-        lo, hi = min(vals), max(vals)
-        pad = (hi - lo) / 4 if hi > lo else Fraction(1)
-        out.append((nice_end(lo - pad, False), nice_end(hi + pad, True)))
-    return tuple(out)
+    return tuple(padded_range([p[d] for p in pts] + [Fraction(0)]) for d in range(dims))
+
+
+def padded_range(vals: list[Fraction]) -> tuple[Fraction, Fraction]:
+    """(lo, hi) holding the values with a quarter of their span (1 when they coincide)
+    on each side, rounded outward to readable ends."""
+    lo, hi = min(vals), max(vals)
+    pad = (hi - lo) / 4 if hi > lo else Fraction(1)
+    return _nice_end(lo - pad, False), _nice_end(hi + pad, True)
 
 
 def slice_at(data: PidPlant, kp: Fraction, lines: list[PidLine], always: str | None,
