@@ -310,7 +310,8 @@ def _measure(data: PidPlant, kp: Fraction) -> Fraction:
 
 
 def _kp_range_probed(data: PidPlant, crit: list) -> tuple[KpInterval, ...]:
-    crit = kp_critical(data)
+    """The kp range without the event polynomials: each structural interval probed, a
+    change between probes bisected to a bracket (flagged), the structural ends exact."""
     approx = [Fraction(sp.Rational(sp.N(c, 40))) if not c.is_Rational else as_fraction(c)
               for c in crit]
     ends: list = [None, *approx, None]

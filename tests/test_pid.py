@@ -337,3 +337,18 @@ def test_delayed_plant_limits():
     with pytest.raises(symstab.InputError, match="kp range"):
         _ = r.kp_range
     assert "certified count" in str(r)
+
+
+def test_probed_kp_range_when_elimination_is_out_of_reach(monkeypatch):
+    """Past the elimination's degree the range is probed: the structural ends stay exact,
+    an event end is a bracket flagged as such — and it holds the exact end."""
+    import symstab.pid_range as pr
+
+    plant = "(s - 1)/(s^3 + 4 s^2 + 5 s + 2)"
+    exact = symstab.pid_region(plant, kp=0, kind="PI").kp_range
+    monkeypatch.setattr(pr, "EVENTS_UP_TO", 0)
+    probed = symstab.pid_region(plant, kp=0, kind="PI").kp_range
+    (e,), (p,) = exact, probed
+    assert p.exact_hi and p.hi == e.hi == 2
+    assert not p.exact_lo and p.lo_bracket[0] <= F(-18, 5) <= p.lo_bracket[1]
+    assert "[" in str(p)
