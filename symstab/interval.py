@@ -26,6 +26,7 @@ from .errors import InputError, SymstabError, shown
 from .exact.cauchy import complex_inertia, inertia_of_coefficients
 from .models import Polynomial, as_fraction
 from .numbers import coerce_number
+from .numeric.argument import axis_parts
 from .parse import as_polynomial, as_symbol
 from .results import Inertia, Rendered
 
@@ -315,14 +316,6 @@ class ZeroExclusion:
                f"{float(b):.10g}]"
 
 
-def _axis_parts(coeffs_high_first) -> tuple[list[Fraction], list[Fraction]]:
-    """U, V (lowest degree first) with p(iω) = U(ω) + iV(ω)."""
-    low = [as_fraction(c) for c in reversed(coeffs_high_first)]
-    U = [(c if j % 4 == 0 else -c) if j % 2 == 0 else Fraction(0) for j, c in enumerate(low)]
-    V = [(c if j % 4 == 1 else -c) if j % 2 == 1 else Fraction(0) for j, c in enumerate(low)]
-    return U, V
-
-
 def _taylor_lower(g: list[Fraction], m: Fraction, r: Fraction) -> Fraction:
     """A lower bound of g (lowest degree first) on [m − r, m + r]: the Taylor
     coefficients at m, exactly, then c0 − Σ|c_k| r^k."""
@@ -341,7 +334,7 @@ def _zero_exclusion(r: RobustEdges, max_pieces: int) -> ZeroExclusion:
     verts = []
     for v in product(*box):
         coeffs = sp.Poly(expr.subs(dict(zip(params, v, strict=True))), x).all_coeffs()
-        verts.append(_axis_parts(coeffs))
+        verts.append(axis_parts([as_fraction(c) for c in coeffs]))
     centre = {q: (lo + hi) / 2 for q, (lo, hi) in zip(params, box, strict=True)}
     c_coeffs = sp.Poly(expr.subs(centre), x).all_coeffs()
     inert, _ = inertia_of_coefficients(c_coeffs)

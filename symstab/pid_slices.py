@@ -42,6 +42,7 @@ from .exact.realroots import (
 )
 from .models import as_fraction
 from .numbers import coerce_number
+from .numeric.argument import axis_parts as argument_axis_parts
 from .results import Inertia
 
 __all__ = ["PidLine", "PidPolygon", "PidSlice", "PidPlant", "KINDS", "boundary_lines",
@@ -116,13 +117,11 @@ def exact_gain(v: object, name: str) -> Fraction:
 
 
 def axis_parts(p: sp.Poly, w: sp.Symbol) -> tuple[sp.Poly, sp.Poly]:
-    """Real and imaginary parts of p(iω) as polynomials in ω."""
-    re, im = [], []
-    for (k,), a in p.terms():
-        term = a * w**k
-        [re, im, re, im][k % 4].append(term if k % 4 < 2 else -term)
-    return sp.Poly(sum(re, sp.Integer(0)), w, domain=sp.QQ), \
-        sp.Poly(sum(im, sp.Integer(0)), w, domain=sp.QQ)
+    """Real and imaginary parts of p(iω) as polynomials in ω (exact sympy Polys; the
+    engines' :func:`~symstab.numeric.argument.axis_parts` does the work)."""
+    u, v = argument_axis_parts([as_fraction(c) for c in p.all_coeffs()])
+    return tuple(sp.Poly([sp.Rational(c.numerator, c.denominator) for c in reversed(x)], w,
+                         domain=sp.QQ) for x in (u, v))
 
 
 class PidPlant:
