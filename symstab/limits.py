@@ -20,6 +20,7 @@ __all__ = [
     "MAX_EPSILON_DEGREE", "MAX_MARGIN_DEGREE", "MAX_NUMBER_DIGITS", "MAX_NUMBER_BITS",
     "MIN_DPS", "MAX_DPS", "MAX_PERIODIC_DIMENSION", "MAX_ROOTS_DEGREE",
     "MAX_DIGITS", "MAX_ROOTS", "MAX_GRID_POINTS", "MAX_GRID_SIDE", "MAX_INTERVALS",
+    "MAX_PID_LINES",
     "max_workers", "check_dps", "check_digits", "check_count", "check_positive_real",
     "check_real", "check_workers", "check_magnitude", "MAX_MAGNITUDE_BITS",
 ]
@@ -63,6 +64,9 @@ MAX_GRID_POINTS = 1_000_000
 """Points of a chart grid in all."""
 MAX_INTERVALS = 1_000
 """Stability intervals (critical delays) listed by :func:`symstab.delay_intervals`."""
+MAX_PID_LINES = 1_000
+"""Boundary lines of one PID slice of a plant with a delay (about ΩL/π: the window
+decides Ω)."""
 
 
 def max_workers() -> int:

@@ -25,6 +25,7 @@ import sympy as sp
 from .axis import certified_right, quasi_count
 from .errors import InputError, PrecisionError
 from .exact.realroots import bisect_sign, real_roots
+from .limits import MAX_PID_LINES
 from .models import as_fraction
 from .numeric.intervals import backend
 from .pid_slices import PidLine, PidPlant, axis_parts, round_bits
@@ -150,6 +151,11 @@ class DelayedPidPlant(PidPlant):
         """Isolating intervals of the roots of F on [0, Ω] (certified: each holds exactly
         one root — a sign change and a derivative enclosure free of 0)."""
         top = self.omega_max(kp)
+        expected = top * self.L / 3 + self.D.degree() + 2  # the roots come about π/L apart
+        if expected > MAX_PID_LINES:
+            raise InputError(f"the window needs the boundary lines up to ω = {float(top):.4g}, "
+                             f"about {float(expected):.3g} of them (limit MAX_PID_LINES = "
+                             f"{MAX_PID_LINES}): narrow the window (bounds=)", value=kp)
         out = []
         stack = [(Fraction(0), top)]
         pieces = 0

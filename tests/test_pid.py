@@ -330,6 +330,9 @@ def test_delayed_pi_pd(kind, bounds):
 def test_delayed_plant_limits():
     with pytest.raises(symstab.InputError, match="window"):
         symstab.pid_region("exp(-s)/(s^2 + 3 s + 2)", kp=1)
+    with pytest.raises(symstab.InputError, match="MAX_PID_LINES"):
+        symstab.pid_region("exp(-s)/(s^2 + 3 s + 2)", kp=1,
+                           bounds={"ki": (0, 1), "kd": (0, 10**50)})
     with pytest.raises(symstab.InputError, match="neutral"):
         symstab.pid_region("exp(-s)/(s + 2)", kp=1, bounds={"ki": (0, 1), "kd": (0, 1)})
     r = symstab.pid_region("exp(-s)/(s^2 + 3 s + 2)", kp=1, bounds={"ki": (0, 1),

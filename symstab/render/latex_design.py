@@ -50,7 +50,8 @@ def pid_region(r) -> str:
     free = "(k_i, k_d)" if r.kind == "PID" else "k_i" if r.kind == "PI" else "k_d"
     lines = [r"\begin{tabular}{rlr}", r"\toprule",
              rf"$k_p$ & stable {'polygon, vertices' if r.kind == 'PID' else 'interval'} "
-             rf"${free}$ & exact check at \\", r"\midrule"]
+             rf"${free}$ & {'certified' if r.plant.delay else 'exact'} check at \\",
+             r"\midrule"]
     for sl in r.slices:
         pieces = [(", ".join(f"$({float(a):.6g}, {float(b):.6g})$" for a, b in p.vertices),
                    f"$({_l(sp.Rational(p.sample[0]))}, {_l(sp.Rational(p.sample[1]))})$")

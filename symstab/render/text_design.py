@@ -109,7 +109,8 @@ def pid_region(r) -> str:
             rows.append([str(k + 1), f"({float(lo):.10g}, {float(hi):.10g}){edge}", _s(t),
                          str(inert.left)])
         header = ["", "stable polygon: vertices (ki, kd)" if r.kind == "PID" else
-                  f"stable interval of {free[0]}", "exact check at", "left roots"]
+                  f"stable interval of {free[0]}",
+                  "certified check at" if r.plant.delay else "exact check at", "left roots"]
         out.append(table(header, rows) if rows else "  no stabilising gains")
         if sl.unresolved:
             out.append(f"  ({sl.unresolved} cells thinner than 2^-40 of the window not "
