@@ -115,7 +115,8 @@ def pid_region(r, ax=None, *, slice: int | None = None, three_d: bool | None = N
                 label="stable" if k == 0 else None)
         ax.plot(v[:, 0], v[:, 1], "o", color="C2", ms=3)
         ax.plot([float(p.sample[0])], [float(p.sample[1])], "k+", ms=7,
-                label="checked (exact count)" if k == 0 else None)
+                label=("checked (certified count)" if r.plant.delay else
+                       "checked (exact count)") if k == 0 else None)
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
     ax.set_xlabel("$k_i$")
