@@ -70,7 +70,8 @@ def _characteristic(p: object, var, at: Values, sense: object, what: str
             poly, M = _matrix_characteristic(sp.Matrix(model.A), at, v)
             return poly, _sense(sense, own, what), M
         if isinstance(model, TransferMatrix):  # its poles: the McMillan denominator
-            poles = pole_polynomial(sp.Matrix(model.entries), model.var)
+            poles = pole_polynomial(sp.Matrix(model.entries), model.var) * \
+                model.hidden_factor  # the entries' shared factors, as typed
             return (as_polynomial(poles.all_coeffs(), var if var is not None else model.var),
                     _sense(sense, own, what), None)
         assert isinstance(model, TransferFunction)

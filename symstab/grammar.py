@@ -49,7 +49,7 @@ from .limits import (
 )
 
 __all__ = ["Parsed", "parse_expr", "symbol", "normalize_name", "is_name",
-           "fraction_as_typed"]
+           "fraction_as_typed", "split_delay_factor"]
 
 FUNCTIONS = {"exp": sp.exp, "sin": sp.sin, "cos": sp.cos, "sqrt": sp.sqrt}
 ALIASES = {"λ": "lambda", "τ": "tau", "ω": "omega", "ε": "epsilon", "μ": "mu"}
@@ -511,3 +511,30 @@ def parse_expr(text: str) -> Parsed:
     parser = _Parser(text)
     value = parser.parse()
     return Parsed(value.expr, parser.had_decimals, value.num, value.den)
+
+
+def split_delay_factor(term: sp.Expr, x: sp.Symbol, value: object = None
+                       ) -> tuple[sp.Expr, sp.Expr]:
+    """term = coefficient-polynomial · e^{−τx}: (the polynomial part, τ); an exponential
+    that is not a delay factor is an InputError.
+
+    >>> s = sp.Symbol("s")
+    >>> split_delay_factor(3 * (s + 1) * sp.exp(-2 * s), s)
+    (3*s + 3, 2)
+    """
+    tau = sp.Integer(0)
+    rest = []
+    for f in sp.Mul.make_args(sp.powsimp(term, combine="exp")):
+        base, e = f.as_base_exp()
+        if isinstance(f, sp.exp) or base is sp.E:
+            arg = sp.expand(f.args[0] if isinstance(f, sp.exp) else e)
+            c = arg.coeff(x)
+            if x in c.free_symbols or x in sp.expand(arg - c * x).free_symbols:
+                raise InputError(f"{f} is not a delay factor exp(-tau {x})", value=value)
+            if sp.expand(arg - c * x) != 0:
+                raise InputError(f"{f} has a constant factor exp({sp.expand(arg - c * x)}): "
+                                 "coefficients must be rational", value=value)
+            tau -= c
+        else:
+            rest.append(f)
+    return sp.Mul(*rest), tau

@@ -38,7 +38,6 @@ from .numeric.argument import (
     axis_parts,
     imaginary_axis,
 )
-from .numeric.intervals import HAVE_FLINT
 from .numeric.response import polynomial_ratio, root_modulus_bounds
 from .parse import as_transfer_function, coerce_number
 from .readers import is_mimo
@@ -218,24 +217,16 @@ def _closed_loop(M, KN, x, K, gain, W):
 
 
 def _hidden_modes(tf: TransferFunction) -> tuple[sp.Expr | None, Inertia | None]:
-    """The factor N and M share (monic, exact) and its inertia; (None, None) if coprime.
+    """The factor N and M share (monic, exact: the model's ``hidden_factor``) and its
+    inertia; (None, None) if coprime.
 
     The loop is analysed as given: the closed-loop polynomial M + K·N keeps the shared
     factor, so the verdict is of internal stability, hidden modes included."""
-    x = tf.var
-    if HAVE_FLINT:  # the common case, coprime, without building sympy polynomials
-        import flint
-
-        def fq(c):
-            return flint.fmpq_poly([flint.fmpq(*as_fraction(v).as_integer_ratio())
-                                    for v in reversed(c)])
-        if fq(tf.num).gcd(fq(tf.den)).degree() < 1:
-            return None, None
-    g = sp.Poly(list(tf.num), x, domain=sp.QQ).gcd(sp.Poly(list(tf.den), x, domain=sp.QQ))
+    g = tf.hidden_factor
     if g.degree() < 1:
         return None, None
-    inertia, _ = inertia_of_coefficients(tuple(g.monic().all_coeffs()))
-    return g.monic().as_expr(), inertia
+    inertia, _ = inertia_of_coefficients(tuple(g.all_coeffs()))
+    return g.as_expr(), inertia
 
 
 def _delay_zero_verdict() -> Verdict:

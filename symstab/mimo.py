@@ -90,7 +90,7 @@ def _delayed_loop(loop, K: sp.Matrix, x: sp.Symbol):
                 minor = L.extract(list(rows), list(cols)).det(method="berkowitz")
                 for r in _groups(minor, x).values():
                     acc = acc.lcm(sp.Poly(sp.fraction(r)[1], x, domain=sp.QQ))
-    acc = acc.monic()
+    acc = acc.monic() * loop.hidden_factor  # the entries' shared factors, as typed
     d = (sp.eye(p) + L * K).det(method="berkowitz")
     total = sp.Integer(0)
     for k, r in _groups(d * acc.as_expr(), x).items():
@@ -112,7 +112,8 @@ def _polys(loop, K: sp.Matrix, x: sp.Symbol) -> tuple[sp.Poly, sp.Poly]:
                 sp.Poly([c * detF for c in cl], x, domain=sp.QQ))
     L = sp.Matrix(loop.entries)
     poles = pole_polynomial(L, x)
-    return poles, closed_loop_polynomial(L, K, x, poles)
+    H = loop.hidden_factor  # the entries' shared factors, as typed: in both polynomials
+    return poles * H, closed_loop_polynomial(L, K, x, poles) * H
 
 
 def _loci(loop, K: sp.Matrix, x: sp.Symbol, count: int = 600) -> dict:
@@ -204,7 +205,7 @@ def mimo_nyquist(L: object, var: str | sp.Symbol | None = None, *, feedback: obj
     if inertia_cl.imaginary:
         return MimoNyquist(loop, K, ol_p, cl_p, P, open_axis, None, inertia_cl.right,
                            axis_frequencies(cl_p), verdict_from_inertia(inertia_cl, simple),
-                           None, samples)
+                           None, samples, *_hidden(loop))
     cert = exact_count(cl_coeffs, use_flint, inertia_cl) if method == "auto" else \
         polynomial_count(cl_coeffs, use_flint)
     n = len(cl_coeffs) - 1
@@ -215,7 +216,8 @@ def mimo_nyquist(L: object, var: str | sp.Symbol | None = None, *, feedback: obj
         raise PrecisionError(f"the certified winding says Z = {Z}, the exact inertia "
                              f"{inertia_cl.right}", value=Z)
     verdict = Verdict.ASYMPTOTICALLY_STABLE if Z == 0 else Verdict.UNSTABLE
-    return MimoNyquist(loop, K, ol_p, cl_p, P, open_axis, P - Z, Z, (), verdict, cert, samples)
+    return MimoNyquist(loop, K, ol_p, cl_p, P, open_axis, P - Z, Z, (), verdict, cert, samples,
+                       *_hidden(loop))
 
 
 def _delayed_nyquist(loop, K: sp.Matrix, x: sp.Symbol) -> MimoNyquist:
@@ -233,39 +235,66 @@ def _delayed_nyquist(loop, K: sp.Matrix, x: sp.Symbol) -> MimoNyquist:
     Z = certified_right(cert, len(P0) - 1, q)
     verdict = Verdict.ASYMPTOTICALLY_STABLE if Z == 0 else Verdict.UNSTABLE
     sampler = partial(_loci, loop, K, x)
-    return MimoNyquist(loop, K, ol_p, q, P, open_axis, P - Z, Z, (), verdict, cert, sampler)
+    return MimoNyquist(loop, K, ol_p, q, P, open_axis, P - Z, Z, (), verdict, cert, sampler,
+                       *_hidden(loop))
+
+
+def _hidden(loop) -> tuple[sp.Expr | None, object]:
+    """(the loop's hidden factor, its inertia), or (None, None): the modes a transfer
+    matrix's entries hide as typed (a state-space loop keeps every mode in φ_ol)."""
+    H = getattr(loop, "hidden_factor", None)
+    if H is None or H.degree() < 1:
+        return None, None
+    inertia, _ = inertia_of_coefficients(tuple(H.all_coeffs()))
+    return H.as_expr(), inertia
 
 
 def loop_at_a_time(L: object, channel: int, var: str | sp.Symbol | None = None
                    ) -> TransferFunction:
     """The loop seen at channel i with every other loop closed (unit negative
     feedback): l_i = L_ii − L_{i,r} (I + L_{r,r})^{−1} L_{r,i}, exactly, as a
-    single-input single-output transfer function (for :func:`symstab.margins`)."""
+    single-input single-output transfer function (for :func:`symstab.margins`).
+
+    It is written over d_i = φ_ol·det(I + L_{r,r}) — the other loops closed — with the
+    numerator n_i = φ_ol·det(I + L) − d_i (Schur's complement: 1 + l_i = det(I + L) /
+    det(I + L_{r,r})), so that d_i + k·n_i is the whole closed loop with gain k at
+    channel i: its hidden modes (those of the entries, the other loops' closed-loop
+    poles) stay in it, and the margins' verdict is of internal stability."""
     x = sp.Symbol(str(var)) if var is not None else None
     loop = as_transfer_matrix(L, x)
-    if isinstance(loop, StateSpace):
-        x = x or sp.Symbol("s")
-        M = loop.transfer_matrix(x)
-    else:
-        x = loop.var
-        M = sp.Matrix(loop.entries)
-    p, m = M.shape
+    p, m = loop.shape[:2] if not isinstance(loop, StateSpace) else \
+        (loop.shape[2], loop.shape[1])
     if p != m:
         raise InputError(f"loop-at-a-time margins need a square loop, got {p}×{m}", value=L)
     if not isinstance(channel, int) or isinstance(channel, bool) or not 0 <= channel < p:
         raise InputError(f"channel must be an integer 0 … {p - 1}, got {shown(channel)}",
                          value=channel)
-    rest = [k for k in range(p) if k != channel]
-    li = M[channel, channel]
-    if rest:
-        Lrr = M.extract(rest, rest)
-        li -= (M.extract([channel], rest) * (sp.eye(len(rest)) + Lrr).inv() *
-               M.extract(rest, [channel]))[0]
     if getattr(loop, "delays", None) is not None:
         raise InputError("loop-at-a-time margins of a loop with channel delays are not "
                          "followed; nyquist(...) gives its certified verdict", value=L)
-    num, den = sp.fraction(sp.cancel(sp.together(li)))
-    lead = sp.Poly(den, x).LC()
-    return TransferFunction(tuple(c / lead for c in sp.Poly(num, x).all_coeffs()),
-                            tuple(c / lead for c in sp.Poly(den, x).all_coeffs()), x,
-                            dt=loop.dt)
+    rest = [k for k in range(p) if k != channel]
+    full = sp.eye(p)
+    others = sp.diag(*[0 if k == channel else 1 for k in range(p)])
+    if isinstance(loop, StateSpace):
+        x = x or sp.Symbol("s")
+        if loop.params:
+            raise InputError("the state-space loop has parameters; give values first",
+                             value=loop)
+        A, B, C, D = (sp.Matrix(M) for M in (loop.A, loop.B, loop.C, loop.D))
+
+        def closed(K):  # det(λE − A_cl)·det(I + K D) = det(λE − A)·det(I + P K)
+            Acl, detF = closed_loop_matrix(A, B, C, D, K)
+            cl, _ = charpoly_coefficients(Acl)
+            return sp.Poly([c * detF for c in cl], x, domain=sp.QQ)
+        phi, d = closed(full), closed(others)
+    else:
+        x = loop.var
+        M = sp.Matrix(loop.entries)
+        poles = pole_polynomial(M, x)
+        H = loop.hidden_factor
+        phi = closed_loop_polynomial(M, full, x, poles) * H
+        d = closed_loop_polynomial(M, others, x, poles) * H if rest else poles * H
+    n = phi - d
+    lead = d.LC()
+    return TransferFunction(tuple(c / lead for c in n.all_coeffs()),
+                            tuple(c / lead for c in d.all_coeffs()), x, dt=loop.dt)

@@ -15,10 +15,12 @@ from sympy.polys.constructor import construct_domain
 from sympy.polys.domains import Domain
 
 from .errors import InputError, shown
+from .grammar import fraction_as_typed
 from .numbers import coerce_number, exact_matrix
 
 __all__ = ["display_number", "Polynomial", "TransferFunction", "TransferMatrix",
-           "QuasiPolynomial", "StateSpace", "exact_entry", "as_fraction", "sample_time"]
+           "QuasiPolynomial", "StateSpace", "exact_entry", "as_fraction", "sample_time",
+           "shared_factor"]
 
 _HOW = ("models hold exact sympy data; read strings, floats and other input with "
         "symstab.as_polynomial / as_transfer_function / as_quasi_polynomial (strings go "
@@ -284,10 +286,56 @@ class StateSpace:
         return sp.simplify(self.C * (var * sp.eye(n) - self.A).inv() * self.B + self.D)
 
 
+def shared_factor(num: tuple, den: tuple, x: sp.Symbol) -> sp.Poly:
+    """The monic gcd of a numerator and a denominator given as exact coefficients
+    (highest degree first): the factor they share as typed — hidden modes of the loop.
+
+    >>> shared_factor((1, -1), (1, 0, -1), sp.Symbol("s"))
+    Poly(s - 1, s, domain='QQ')
+    """
+    try:
+        import flint  # optional: the common coprime case without sympy polynomials
+    except ImportError:
+        flint = None
+    if flint is not None and all(c.is_Rational for c in (*num, *den)):
+        def fq(c):
+            return flint.fmpq_poly([flint.fmpq(int(sp.Rational(v).p), int(sp.Rational(v).q))
+                                    for v in reversed(c)])
+        if fq(num).gcd(fq(den)).degree() < 1:
+            return sp.Poly(1, x, domain=sp.QQ)
+    g = sp.Poly(list(num), x, domain=sp.QQ).gcd(sp.Poly(list(den), x, domain=sp.QQ))
+    return g.monic() if g.degree() > 0 else sp.Poly(1, x, domain=sp.QQ)
+
+
+def _grid(values: object, shape: tuple[int, int], what: str) -> sp.ImmutableMatrix:
+    """A matrix of exact entries of the given shape, each read by :func:`exact_entry`
+    before sympy sees it (a string is refused, never sympified)."""
+    if isinstance(values, sp.MatrixBase):
+        rows = values.tolist()
+    elif isinstance(values, list | tuple) and all(isinstance(r, list | tuple) for r in values):
+        rows = [list(r) for r in values]
+    else:
+        raise InputError(f"{what} must be a matrix (a sympy Matrix or nested lists) of the "
+                         f"entries' shape {shape[0]}×{shape[1]}", value=values)
+    if len(rows) != shape[0] or any(len(r) != shape[1] for r in rows):
+        raise InputError(f"{what} must have the entries' shape {shape[0]}×{shape[1]}",
+                         value=values)
+    return sp.ImmutableMatrix(shape[0], shape[1],
+                              [exact_entry(v, what) for r in rows for v in r])
+
+
 @dataclass(frozen=True)
 class TransferMatrix:
     """A square or rectangular matrix of proper rational functions of ``var`` with exact
     rational coefficients: a multi-input multi-output open loop L(λ).
+
+    Every entry is kept **as typed**: its numerator and denominator are not cancelled, so
+    a factor an entry's numerator and denominator share is a hidden mode of the loop
+    (:attr:`hidden_factor`), counted among the open-loop poles and in the closed loop, as
+    for a single-input single-output loop.  Sympy merges equal factors of an expression
+    when it is built (``(s - 1)/((s - 1)(s + 1))`` typed in Python is already
+    ``1/(s + 1)``); the strings, python-control and sympy readers pass the typed
+    denominators (``denominators=``) so that nothing is lost.
 
     Examples
     --------
@@ -295,6 +343,9 @@ class TransferMatrix:
     >>> L = TransferMatrix(sp.Matrix([[1 / (s + 1), 2 / (s + 3)], [0, 1 / (s + 2)]]), s)
     >>> L.shape
     (2, 2)
+    >>> H = TransferMatrix(sp.Matrix([[1 / (s + 1)]]), s, denominators=[[(s - 1) * (s + 1)]])
+    >>> H.numerators[0], H.hidden_factor.as_expr()
+    (s - 1, s - 1)
     """
 
     entries: sp.ImmutableMatrix
@@ -303,42 +354,86 @@ class TransferMatrix:
     dt: sp.Rational | None = None
     #: τ_ij ≥ 0: channel (i, j) is entries[i, j]·e^{−λτ_ij} (None: no delays)
     delays: sp.ImmutableMatrix | None = None
+    #: the denominators as typed (polynomials in var); None: read off the entries
+    denominators: sp.ImmutableMatrix | None = None
 
     def __post_init__(self) -> None:
-        if self.delays is not None:
-            D = sp.ImmutableMatrix(self.delays)
-            if D.shape != self.entries.shape or any(
-                    not (exact_entry(t, "delay").is_Rational and t >= 0) for t in D):
-                raise InputError("delays must be a matrix of the entries' shape with exact "
-                                 "delays >= 0", value=self.delays)
-            object.__setattr__(self, "delays", None if all(t == 0 for t in D) else D)
         if not isinstance(self.entries, sp.MatrixBase) or 0 in self.entries.shape:
             raise InputError(f"entries must be a non-empty sympy Matrix: {_HOW}",
                              value=self.entries)
+        shape = self.entries.shape
+        if self.delays is not None:
+            D = _grid(self.delays, shape, "delay")
+            if any(not (t.is_Rational and t >= 0) for t in D):
+                raise InputError("delays must be a matrix of the entries' shape with exact "
+                                 "rational delays >= 0", value=self.delays)
+            object.__setattr__(self, "delays", None if all(t == 0 for t in D) else D)
         _symbol(self.var)
         x = self.var
-        out = []
-        for e in self.entries:
+        given = None if self.denominators is None else _grid(self.denominators, shape,
+                                                             "denominator")
+        out, nums, dens = [], [], []
+        for k, e in enumerate(self.entries):
             e = exact_entry(e, "entry")
-            num, den = sp.fraction(sp.cancel(sp.together(e)))
+            num, den = fraction_as_typed(e)
+            if given is not None:  # the typed denominator d: the numerator is e·d
+                d = given[k]
+                if not d.is_polynomial(x) or d == 0:
+                    raise InputError(f"the denominator {d} is not a non-zero polynomial in "
+                                     f"{x}", value=d)
+                q, r = sp.div(sp.expand(num * d), sp.expand(den), x)
+                if r != 0:
+                    raise InputError(f"the denominator {d} does not clear the entry {e}",
+                                     value=d)
+                num, den = q, d
+            num, den = sp.expand(num), sp.expand(den)
             if (num.free_symbols | den.free_symbols) - {x}:
                 raise InputError(f"the entry {e} has symbols other than {x}: give values "
                                  "first", value=e)
             if not (num.is_polynomial(x) and den.is_polynomial(x)):
                 raise InputError(f"the entry {e} is not a rational function of {x}", value=e)
-            if sp.degree(num, x) > sp.degree(den, x):
-                raise InputError(f"the entry {e} is improper (numerator degree above the "
-                                 "denominator's)", value=e)
             if any(not c.is_Rational for c in sp.Poly(num, x).all_coeffs() +
                    sp.Poly(den, x).all_coeffs()):
                 raise InputError(f"the entry {e} must have rational coefficients", value=e)
+            if num != 0 and sp.degree(num, x) > sp.degree(den, x):
+                raise InputError(f"the entry {e} is improper (numerator degree above the "
+                                 "denominator's)", value=e)
             out.append(e)
-        object.__setattr__(self, "entries", sp.ImmutableMatrix(*self.entries.shape, out))
+            nums.append(num)
+            dens.append(den)
+        object.__setattr__(self, "entries", sp.ImmutableMatrix(*shape, out))
+        object.__setattr__(self, "denominators", sp.ImmutableMatrix(*shape, dens))
+        object.__setattr__(self, "_numerators", sp.ImmutableMatrix(*shape, nums))
         object.__setattr__(self, "dt", sample_time(self.dt))
 
     @property
     def shape(self) -> tuple[int, int]:
         return self.entries.shape
+
+    @property
+    def numerators(self) -> sp.ImmutableMatrix:
+        """The numerators as typed (entry × typed denominator)."""
+        return self._numerators
+
+    @cached_property
+    def hidden_factors(self) -> sp.ImmutableMatrix:
+        """Per entry, the monic factor its typed numerator and denominator share (1 when
+        coprime)."""
+        x = self.var
+        return sp.ImmutableMatrix(*self.shape, [
+            shared_factor(tuple(sp.Poly(n, x).all_coeffs()) if n != 0 else (0,),
+                          tuple(sp.Poly(d, x).all_coeffs()), x).as_expr()
+            if n != 0 else sp.Integer(1)
+            for n, d in zip(self.numerators, self.denominators, strict=True)])
+
+    @cached_property
+    def hidden_factor(self) -> sp.Poly:
+        """The product of the entries' shared factors: the loop's hidden modes, each entry
+        realized as typed (monic; 1 when every entry is coprime)."""
+        out = sp.Poly(1, self.var, domain=sp.QQ)
+        for h in self.hidden_factors:
+            out = out * sp.Poly(h, self.var, domain=sp.QQ)
+        return out
 
 
 @dataclass(frozen=True)
@@ -381,6 +476,12 @@ class TransferFunction:
             raise InputError(f"the delay must be a rational number >= 0, got {delay}",
                              value=self.delay)
         object.__setattr__(self, "delay", delay)
+
+    @cached_property
+    def hidden_factor(self) -> sp.Poly:
+        """The monic factor the typed numerator and denominator share (1 when coprime):
+        the loop's hidden modes, kept in the closed loop (no cancelling)."""
+        return shared_factor(self.num, self.den, self.var)
 
     def as_expr(self) -> sp.Expr:
         """W as a sympy expression."""

@@ -20,7 +20,7 @@ from .errors import (
     VariableError,
     shown,
 )
-from .grammar import Parsed, fraction_as_typed, is_name, parse_expr, symbol
+from .grammar import Parsed, fraction_as_typed, is_name, parse_expr, split_delay_factor, symbol
 from .limits import MAX_DEGREE
 from .models import Polynomial, QuasiPolynomial, StateSpace, TransferFunction
 from .numbers import (
@@ -238,7 +238,7 @@ def _numeric_coefficients(items, what: str, value) -> tuple[list[sp.Rational], b
 
 def _split_delay(expr: sp.Expr, x: sp.Symbol, value) -> tuple[sp.Expr, sp.Rational]:
     """expr = rest · e^{−τx} with a numeric τ (see :func:`_exp_split`)."""
-    rest, tau = _exp_split(expr, x, value)
+    rest, tau = split_delay_factor(expr, x, value)
     if not tau.is_Rational:
         raise InputError(f"the delay {tau} of {value} is not a number", value=value)
     return rest, tau
@@ -362,26 +362,6 @@ def as_transfer_function(W: object, var: str | sp.Symbol | None = None, *,
     return TransferFunction(tuple(num), tuple(den), x, tau, floats or f1 or f2)
 
 
-def _exp_split(term: sp.Expr, x: sp.Symbol, value) -> tuple[sp.Expr, sp.Expr]:
-    """term = coefficient-polynomial · e^{−τx}: (the polynomial part, τ)."""
-    tau = sp.Integer(0)
-    rest = []
-    for f in sp.Mul.make_args(sp.powsimp(term, combine="exp")):
-        base, e = f.as_base_exp()
-        if isinstance(f, sp.exp) or base is sp.E:
-            arg = sp.expand(f.args[0] if isinstance(f, sp.exp) else e)
-            c = arg.coeff(x)
-            if x in c.free_symbols or x in sp.expand(arg - c * x).free_symbols:
-                raise InputError(f"{f} is not a delay factor exp(-tau {x})", value=value)
-            if sp.expand(arg - c * x) != 0:
-                raise InputError(f"{f} has a constant factor exp({sp.expand(arg - c * x)}): "
-                                 "coefficients must be rational", value=value)
-            tau -= c
-        else:
-            rest.append(f)
-    return sp.Mul(*rest), tau
-
-
 def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
                         at: Mapping[object, object] | None = None) -> QuasiPolynomial:
     """Coerce an expression or string to a :class:`~symstab.models.QuasiPolynomial`.
@@ -428,7 +408,7 @@ def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
     x = _choose_var(probe if probe.free_symbols else f, var)
     groups: dict = {}
     for term in sp.Add.make_args(sp.expand(f)):
-        poly, tau = _exp_split(term, x, f)
+        poly, tau = split_delay_factor(term, x, f)
         if not poly.is_polynomial(x):
             raise NotPolynomialError(f"{poly} is not a polynomial in {x}", value=f)
         groups[tau] = groups.get(tau, sp.Integer(0)) + poly

@@ -12,7 +12,7 @@ import numpy as np
 import sympy as sp
 
 from .errors import InputError
-from .grammar import parse_expr
+from .grammar import fraction_as_typed, parse_expr, split_delay_factor
 from .models import StateSpace, TransferFunction, TransferMatrix
 from .numbers import coerce_number, exact_matrix, from_sympy
 
@@ -136,14 +136,9 @@ def _control(obj, name: str, var):
     if hasattr(obj, "num") and hasattr(obj, "den"):
         x = _variable(var, _dt(dt))
         if obj.ninputs != 1 or obj.noutputs != 1:
-            entries, floats = [], False
-            for i in range(obj.noutputs):
-                for j in range(obj.ninputs):
-                    tf = _tf(obj.num[i][j], obj.den[i][j], x, dt)
-                    floats |= tf.floats_converted
-                    entries.append(sp.Poly(tf.num, x).as_expr() / sp.Poly(tf.den, x).as_expr())
-            return TransferMatrix(sp.Matrix(obj.noutputs, obj.ninputs, entries), x, floats,
-                                  _dt(dt))
+            tfs = [[_tf(obj.num[i][j], obj.den[i][j], x, dt) for j in range(obj.ninputs)]
+                   for i in range(obj.noutputs)]
+            return _matrix_of(tfs, x, _dt(dt))
         return _tf(obj.num[0][0], obj.den[0][0], x, dt)
     raise InputError(f"a python-control {name} is not a linear system model this reads",
                      value=obj)
@@ -164,11 +159,32 @@ def _scipy(obj, name: str, var):
                      value=obj)
 
 
+def _expr(x: object) -> sp.Expr:
+    """A sympy.physics.control numerator or denominator: already a sympy object (a
+    number given to its constructor is read exactly, never a string sympified)."""
+    if isinstance(x, sp.Basic):
+        return x
+    value, _ = coerce_number(x)
+    return value
+
+
+def _matrix_of(tfs: list[list[TransferFunction]], x: sp.Symbol, dt) -> TransferMatrix:
+    """A transfer matrix of single-input single-output models, each entry as typed
+    (its denominator kept: a shared factor is a hidden mode)."""
+    nums = [[sp.Poly(tf.num, x).as_expr() for tf in row] for row in tfs]
+    dens = [[sp.Poly(tf.den, x).as_expr() for tf in row] for row in tfs]
+    n, m = len(tfs), len(tfs[0])
+    return TransferMatrix(sp.Matrix(n, m, [a / b for r, q in zip(nums, dens, strict=True)
+                                           for a, b in zip(r, q, strict=True)]), x,
+                          any(tf.floats_converted for row in tfs for tf in row), dt,
+                          denominators=sp.Matrix(dens))
+
+
 def _sympy(obj, name: str):
     if name == "TransferFunction":
         var = obj.var
-        num, f1 = from_sympy(sp.sympify(obj.num))
-        den, f2 = from_sympy(sp.sympify(obj.den))
+        num, f1 = from_sympy(_expr(obj.num))
+        den, f2 = from_sympy(_expr(obj.den))
         if not (num.is_polynomial(var) and den.is_polynomial(var)):
             raise InputError(f"{obj} is not a rational function of {var}", value=obj)
         n = sp.Poly(num, var).all_coeffs()
@@ -177,9 +193,8 @@ def _sympy(obj, name: str):
     if name == "StateSpace":
         return _ss(obj.A, obj.B, obj.C, obj.D, None)
     if name == "TransferFunctionMatrix":
-        rows = [[from_sympy(sp.sympify(tf.num))[0] / from_sympy(sp.sympify(tf.den))[0]
-                 for tf in row] for row in obj.args[0]]
-        return TransferMatrix(sp.Matrix(rows), obj.var)
+        rows = [[_sympy(tf, "TransferFunction") for tf in row] for row in obj.args[0]]
+        return _matrix_of(rows, obj.var, None)
     raise InputError(f"a sympy.physics.control {name} is not a linear system model this "
                      "reads (TransferFunction, TransferFunctionMatrix, StateSpace)", value=obj)
 
@@ -229,10 +244,11 @@ def as_transfer_matrix(obj: object, var: sp.Symbol | None = None):
     if is_model(obj):
         model = read_model(obj, var)
         if isinstance(model, TransferFunction):
-            x = model.var
-            return TransferMatrix(sp.Matrix([[sp.Poly(model.num, x).as_expr() /
-                                              sp.Poly(model.den, x).as_expr()]]), x,
-                                  model.floats_converted, model.dt)
+            loop = _matrix_of([[model]], model.var, model.dt)
+            if model.delay:
+                return TransferMatrix(loop.entries, loop.var, loop.floats_converted,
+                                      loop.dt, [[model.delay]], loop.denominators)
+            return loop
         return model
     if isinstance(obj, str):
         rows = [[cell.strip() for cell in _split_top(r, ",")] for r in _split_top(obj, ";")]
@@ -246,21 +262,24 @@ def as_transfer_matrix(obj: object, var: sp.Symbol | None = None):
     if not rows or any(len(r) != len(rows[0]) for r in rows):
         raise InputError("the rows of a transfer matrix must have the same length",
                          value=obj)
-    entries, floats = [], False
+    entries, floats = [], False  # (numerator, denominator) of each entry, as typed
     for r in rows:
         for cell in r:
             if isinstance(cell, str):
                 if not cell:
                     raise InputError("an empty entry in the transfer matrix", value=obj)
                 parsed = parse_expr(cell)
-                entries.append(parsed.expr)
+                entries.append((parsed.num, parsed.den) if parsed.num is not None else
+                               fraction_as_typed(parsed.expr))
                 floats |= parsed.had_decimals
             else:
                 e, f = coerce_number(cell) if not isinstance(cell, sp.Basic) else \
                     from_sympy(cell)
-                entries.append(e)
+                entries.append(fraction_as_typed(e))
                 floats |= f
-    symbols = set().union(*(e.free_symbols for e in entries)) if entries else set()
+    symbols = set().union(*(a.free_symbols | b.free_symbols for a, b in entries)) \
+        if entries else set()
+    symbols = {v for v in symbols if isinstance(v, sp.Symbol)}
     if var is not None:
         x = var
     elif len(symbols) == 1:
@@ -270,26 +289,24 @@ def as_transfer_matrix(obj: object, var: sp.Symbol | None = None):
     else:
         raise InputError(f"the transfer matrix has the symbols {sorted(map(str, symbols))}: "
                          "name the variable with var=", value=obj)
-    parts = [_delayed(e, x) for e in entries]
+    parts = [_delayed(a, b, x) for a, b in entries]
     n, m = len(rows), len(rows[0])
-    return TransferMatrix(sp.Matrix(n, m, [r for r, _ in parts]), x, floats,
-                          delays=sp.Matrix(n, m, [t for _, t in parts]))
+    return TransferMatrix(sp.Matrix(n, m, [a / b for a, b, _ in parts]), x, floats,
+                          delays=sp.Matrix(n, m, [t for _, _, t in parts]),
+                          denominators=sp.Matrix(n, m, [b for _, b, _ in parts]))
 
 
-def _delayed(e: sp.Expr, x: sp.Symbol) -> tuple[sp.Expr, sp.Expr]:
-    """An entry r(x)·e^{−τx} as (r, τ): one exact delay τ ≥ 0 per channel."""
-    exps = [a for a in e.atoms(sp.exp) if a.has(x)]
-    if not exps:
-        return e, sp.Integer(0)
-    tau = sp.Integer(0)
-    for a in exps:
-        arg = sp.expand(a.args[0])
-        c = arg.coeff(x)
-        if sp.expand(arg - c * x) != 0 or not c.is_Rational or c > 0:
-            raise InputError(f"a channel delay is a factor exp(-tau {x}) with tau >= 0, got "
-                             f"{a}", value=e)
-        tau += -c
-    r = sp.cancel(sp.powsimp(e * sp.exp(tau * x)))
-    if r.has(sp.exp):
-        raise InputError(f"one delay factor per channel: {e}", value=e)
-    return r, tau
+def _delayed(num: sp.Expr, den: sp.Expr, x: sp.Symbol) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """An entry n(x)·e^{−τx}/d(x) as typed: (n, d, τ), one exact delay τ ≥ 0 per
+    channel (nothing cancelled)."""
+    value = num / den
+    n, tau_n = split_delay_factor(num, x, value)
+    d, tau_d = split_delay_factor(den, x, value)
+    tau = tau_n - tau_d
+    if not tau.is_Rational or tau < 0:
+        raise InputError(f"a channel delay is a factor exp(-tau {x}) with a number tau >= 0, "
+                         f"got {value}", value=value)
+    for part in (n, d):
+        if part.has(sp.exp):
+            raise InputError(f"one delay factor per channel: {value}", value=value)
+    return n, d, tau

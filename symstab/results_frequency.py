@@ -427,6 +427,12 @@ class MimoNyquist(Rendered):
         Of the winding of φ_cl (exact, or the certified engine with method="certified").
     samples : dict
         ω, the characteristic loci (eigenvalues of L(iω)K) and det(I + L(iω)K).
+    hidden_modes : sympy.Expr or None
+        The product of the factors the entries' numerators and denominators share as
+        typed (not cancelled): hidden modes, counted in φ_ol and φ_cl — the verdict is of
+        internal stability, as for a single-input single-output loop.
+    hidden_inertia : Inertia or None
+        Roots of :attr:`hidden_modes` left, on and right of the imaginary axis.
     """
 
     loop: Any
@@ -441,6 +447,8 @@ class MimoNyquist(Rendered):
     verdict: Verdict
     certificate: ArgumentCertificate | None = None
     sampler: Any = field(default=None, repr=False, compare=False, metadata={"json": False})
+    hidden_modes: sp.Expr | None = None
+    hidden_inertia: Inertia | None = None
 
     @cached_property
     def samples(self) -> dict:

@@ -181,3 +181,70 @@ def test_discrete_mimo_margins_per_channel_and_refusals():
         symstab.nyquist(G)
     with pytest.raises(InputError, match="channel delays"):
         symstab.margins("exp(-s)/(s+1), 0; 0, 1/(s+2)", channel=0)
+
+
+# --- entries as typed: a factor an entry's numerator and denominator share is a hidden
+# mode (issue 21.1), whichever form the loop came in
+
+def _hidden_forms():
+    import control
+    from sympy.physics.control import TransferFunction as SymTF
+    from sympy.physics.control import TransferFunctionMatrix
+
+    s = sp.Symbol("s")
+    yield "string", "(s-1)/((s-1)(s+1)), 0; 0, 1/(s+2)"
+    yield "nested strings", [["(s-1)/((s-1)(s+1))", "0"], ["0", "1/(s+2)"]]
+    yield "1x1 nested", [["(s-1)/((s-1)(s+1))"]]
+    yield "control tf", control.tf([[[1, -1], [0]], [[0], [1]]],
+                                   [[[1, 0, -1], [1]], [[1], [1, 2]]])
+    yield "sympy TFM", TransferFunctionMatrix(
+        [[SymTF(s - 1, (s - 1) * (s + 1), s), SymTF(0, 1, s)],
+         [SymTF(0, 1, s), SymTF(1, s + 2, s)]])
+    yield "model", symstab.TransferMatrix(sp.Matrix([[1 / (s + 1), 0], [0, 1 / (s + 2)]]), s,
+                                          denominators=[[(s - 1) * (s + 1), 1], [1, s + 2]])
+    yield "delayed entry", "(s-1) exp(-s)/((s-1)(s+1)), 0; 0, 1/(s+2)"
+
+
+@pytest.mark.parametrize("name,loop", list(_hidden_forms()))
+def test_hidden_modes_of_entries_are_kept(name, loop):
+    r = symstab.nyquist(loop)
+    assert r.verdict.name == "UNSTABLE", name
+    assert r.closed_loop_right == 1 and r.open_loop_right == 1, name
+    s = sp.Symbol("s")
+    assert sp.expand(r.hidden_modes - (s - 1)) == 0, name
+    assert r.hidden_inertia.right == 1
+    assert "hidden modes" in str(r)
+
+
+def test_hidden_modes_margins_channel_and_stability():
+    loop = "(s-1)/((s-1)(s+1)), 0; 0, 1/(s+2)"
+    assert symstab.margins(loop, channel=0).stable is False
+    assert symstab.margins(loop, channel=1).stable is False
+    assert symstab.stability(symstab.readers.as_transfer_matrix(loop)).name == "UNSTABLE"
+    # without the shared factor the same loop is stable, at either channel
+    assert symstab.margins("1/(s+1), 0; 0, 1/(s+2)", channel=0).stable is True
+
+
+def test_hidden_mode_of_a_discrete_transfer_matrix():
+    import control
+
+    G = control.tf([[[1, -2], [0]], [[0], [1]]], [[[1, -3, 2], [1]], [[1], [1, 0.5]]], 0.1)
+    assert symstab.stability(G).name == "UNSTABLE"  # z = 2 hidden in (z-2)/((z-1)(z-2))
+    G2 = control.tf([[[1, -0.2], [0]], [[0], [1]]], [[[1, -0.7, 0.1], [1]], [[1], [1, 0.5]]],
+                    0.1)
+    assert symstab.stability(G2).name == "ASYMPTOTICALLY_STABLE"
+
+
+def test_loop_at_a_time_closes_the_whole_loop():
+    """d_i + k n_i is φ_ol·det(I + L diag(1, …, k, …, 1)) for every k."""
+    s, k = sp.symbols("s k")
+    text = "1/(s+1), 0.5/(s+2); 0.2/(s+1), 2/(s+3)"
+    loop = symstab.readers.as_transfer_matrix(text)
+    M = sp.Matrix(loop.entries)
+    for channel in (0, 1):
+        li = symstab.mimo.loop_at_a_time(text, channel)
+        d = sp.Poly(li.den, s).as_expr()
+        n = sp.Poly(li.num, s).as_expr()
+        K = sp.diag(*[k if j == channel else 1 for j in range(2)])
+        ratio = sp.cancel((d + k * n) / ((sp.eye(2) + M * K).det()))
+        assert not ratio.has(k)  # the same closed loop for every gain k

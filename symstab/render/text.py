@@ -228,16 +228,20 @@ def _nyquist(r) -> str:
     if r.closed_loop_right is not None:
         out.append(f"closed-loop roots {region}: Z = {r.closed_loop_right}")
     if r.hidden_modes is not None:
-        h = r.hidden_inertia
-        out.append(f"numerator and denominator share the factor {_s(r.hidden_modes)} (not "
-                   f"cancelled): hidden modes, {h.left} left / {h.imaginary} on the axis / "
-                   f"{h.right} right; the verdict is of internal stability")
+        out.append(_hidden_line(r, "numerator and denominator share"))
     if r.omega_cut is not None:
         out.append(f"exact tail past omega = {_s(r.omega_cut)} (|K N| < |M| there)")
     if r.certificate is not None:
         out.append(_certificate(r.certificate))
     out.append(f"verdict (closed loop): {r.verdict}")
     return "\n".join(out)
+
+
+def _hidden_line(r, who: str) -> str:
+    h = r.hidden_inertia
+    return (f"{who} the factor {_s(r.hidden_modes)} (not cancelled): hidden modes, "
+            f"{h.left} left / {h.imaginary} on the axis / {h.right} right; the verdict is "
+            "of internal stability")
 
 
 def _mimo_nyquist(r) -> str:
@@ -257,6 +261,8 @@ def _mimo_nyquist(r) -> str:
         out.append(f"det(I + L(iω)K) encircles 0 N = {r.encirclements} times "
                    f"counter-clockwise: Z = P − N = {r.closed_loop_right} closed-loop "
                    "roots in the right half-plane")
+    if r.hidden_modes is not None:
+        out.append(_hidden_line(r, "the entries' numerators and denominators share"))
     out.append(f"verdict: {r.verdict}")
     return "\n".join(out)
 
