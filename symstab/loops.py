@@ -42,7 +42,7 @@ from .numeric.response import polynomial_ratio, root_modulus_bounds
 from .parse import as_transfer_function, coerce_number
 from .readers import is_mimo
 from .results import Inertia, Verdict, verdict_from_inertia
-from .results_frequency import Margins, MimoNyquist, Nyquist
+from .results_frequency import Margins, MimoNyquist, Nyquist, wrap_degrees
 
 __all__ = ["nyquist", "margins", "low_frequency_quarters"]
 
@@ -308,7 +308,9 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
             delay: object = 0, digits: int = 15, use_flint: bool | None = None,
             channel: int | None = None, dt: object = None,
             floats: str = "binary") -> Margins:
-    """Gain, phase and delay margins of K·W(λ)·e^{−λτ}, every crossover, unwrapped phase.
+    """Gain, phase and delay margins of K·W(λ)·e^{−λτ}, every crossover, in the
+    conventions of MATLAB ``margin``/``allmargin`` and python-control
+    ``stability_margins`` (and the unwrapped phase beside them).
 
     Parameters
     ----------
@@ -344,9 +346,12 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
     --------
     >>> m = margins("4 exp(-5 s)/(s + 1)^3")
     >>> [round(w, 6) for w in m.gain_crossovers], [round(p, 2) for p in m.phase_margins]
-    ([1.232819], [-326.03])
-    >>> m.stable, m.delay_margin
-    (False, None)
+    ([1.232819], [33.97])
+    >>> [round(p, 2) for p in m.unwrapped_phase_margins], m.stable, m.delay_margin
+    ([-326.03], False, None)
+    >>> m = margins("2/(s - 1)")     # as MATLAB margin and python-control report it
+    >>> round(m.phase_margin, 6), m.gain_margin, m.gain_margin_frequency, m.stable
+    (60.0, 0.5, 0.0, True)
     >>> m = margins("1/(s + 1)^3", gain=4)
     >>> round(m.gain_margin, 12), m.exact_phase_crossovers
     (2.0, (sqrt(3),))
@@ -414,6 +419,12 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
         else:
             exact_pc, phase_w = [], _delay_phase_crossovers(loop, mabs, nabs, tau, ctx)
             gain_margins = [float(1 / abs(loop(w))) for w in phase_w]
+        if M[-1] != 0 and KN[-1] != 0 and (KN[-1] > 0) != (M[-1] > 0):
+            # the DC gain K N(0)/M(0) is finite and negative: a phase crossover at ω = 0
+            # (MATLAB and python-control count it; 2/(s − 1) has Gm = 0.5 there)
+            exact_pc.insert(0, sp.Integer(0))
+            phase_w.insert(0, ctx.mpf(0))
+            gain_margins.insert(0, float(abs(Fraction(M[-1]) / Fraction(KN[-1]))))
         if tau == 0:  # the closed loop's exact inertia is the verdict (as in nyquist)
             _, _, inertia, simple = _closed_loop(M, KN, tf.var, K, gain, W)
             verdict = verdict_from_inertia(inertia, simple)
@@ -425,9 +436,11 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
             candidates = [float(((ctx.mpf(pm) * ctx.pi / 180) % (2 * ctx.pi)) / w)
                           for pm, w in zip(margins_deg, gains_w, strict=True)]
             delay_margin = min(candidates) if candidates else float("inf")
-        return Margins(tf, K, tuple(float(w) for w in gains_w), tuple(margins_deg),
+        return Margins(tf, K, tuple(float(w) for w in gains_w),
+                       tuple(wrap_degrees(pm) for pm in margins_deg),
                        tuple(float(w) for w in phase_w), tuple(gain_margins), delay_margin, stable,
-                       tuple(crossings), tuple(exact_pc), digits)
+                       tuple(crossings), tuple(exact_pc), digits,
+                       unwrapped_phase_margins=tuple(margins_deg))
 
 
 def _delay_phase_crossovers(loop, mabs, nabs, tau: Fraction, ctx) -> list:

@@ -288,19 +288,19 @@ class Margins(_LoopModels, Rendered):
         Every ω > 0 with ``|K W(iω)| = 1`` (roots of ``|M(iω)|² − K²|N(iω)|²``, isolated
         exactly, refined to ``digits``).
     phase_margins : tuple of float
-        At each gain crossover: 180° + the **unwrapped** phase φ(ω_c) of K W(iω) in
-        degrees, MATLAB's convention: φ is the continuous Bode phase that starts at the
-        exact low-frequency asymptote (−90° per pole at the origin, +90° per zero at
-        the origin, +180° when the low-frequency gain is negative), the delay's −ωτ
-        included, −180° per axis pole passed on the right — not reduced modulo 360°.
-        :attr:`wrapped_phase_margins` has them in (−180°, 180°].
+        At each gain crossover: 180° + φ(ω_c), the phase φ of K W(iω) taken modulo 360°
+        into (−360°, 0°] — a value in (−180°, 180°], the convention of MATLAB ``margin``
+        / ``allmargin`` and python-control ``stability_margins`` (``2/(s − 1)``: 60°).
     phase_crossovers : tuple of float
-        Every ω > 0 where K W(iω) is real and negative.
+        Every ω ≥ 0 where K W(iω) is real and negative — ω = 0 included when the loop's
+        DC gain is finite and negative (``2/(s − 1)``: phase −180° at DC).
     gain_margins : tuple of float
-        ``1/|K W(iω)|`` at each phase crossover (a factor; 20·log10 for dB).
+        ``1/|K W(iω)|`` at each phase crossover (a factor; 20·log10 for dB).  A margin
+        below 1 means that *reducing* the gain by that factor destabilises.
     delay_margin : float or None
         The smallest extra delay that destabilises the closed loop (min over gain
-        crossovers of (phase margin mod 360°)/ω); None when it is not stable.
+        crossovers of (phase margin mod 360°)/ω; ``inf`` without a gain crossover); None
+        when it is not stable.
     stable : bool
         Whether the closed loop is asymptotically stable (by :func:`nyquist`).
     exact_gain_crossovers, exact_phase_crossovers : tuple of sympy.Expr
@@ -308,6 +308,13 @@ class Margins(_LoopModels, Rendered):
         phase crossovers); properties over ``gain_crossover_roots`` /
         ``phase_crossover_roots`` (isolated roots), built when first read.
     digits : int
+    unwrapped_phase_margins : tuple of float
+        At each gain crossover: 180° + the **unwrapped** phase φ(ω_c) in degrees — the
+        continuous Bode phase that starts at the exact low-frequency asymptote (−90° per
+        pole at the origin, +90° per zero at the origin, +180° when the low-frequency
+        gain is negative), the delay's −ωτ included, −180° per axis pole passed on the
+        right — not reduced modulo 360° (``2/(s − 1)``: 420°; ``4e^{−5s}/(s + 1)³``:
+        −326.03° where the peers say 33.97°).
     """
 
     open_loop: Any
@@ -325,7 +332,9 @@ class Margins(_LoopModels, Rendered):
     digits: int = 15
     #: the sample time of a discrete loop (None: continuous); frequencies in rad/s
     dt: sp.Expr | None = None
+    unwrapped_phase_margins: tuple[float, ...] = ()
     _json_views = ("wrapped_phase_margins", "phase_margin", "gain_margin",
+                   "phase_margin_frequency", "gain_margin_frequency",
                    "exact_gain_crossovers", "exact_phase_crossovers", "delay_margin_samples")
 
     @property
@@ -346,15 +355,52 @@ class Margins(_LoopModels, Rendered):
         """The phase crossovers as exact algebraic numbers (no delay; built on first use)."""
         return tuple(getattr(r, "value", r) for r in self.phase_crossover_roots)
 
+    def _pm_index(self) -> int | None:
+        if not self.phase_margins:
+            return None
+        return min(range(len(self.phase_margins)), key=lambda k: abs(self.phase_margins[k]))
+
+    def _gm_index(self) -> int | None:
+        finite = [k for k, g in enumerate(self.gain_margins) if 0 < g < math.inf]
+        if not finite:
+            return None
+        return min(finite, key=lambda k: abs(math.log(self.gain_margins[k])))
+
     @property
-    def phase_margin(self) -> float | None:
-        """The smallest phase margin (degrees, unwrapped), None without a crossover."""
-        return min(self.phase_margins) if self.phase_margins else None
+    def phase_margin(self) -> float:
+        """The phase margin as MATLAB and python-control report it: of the
+        :attr:`phase_margins`, the one smallest in absolute value (degrees); ``inf``
+        without a gain crossover."""
+        k = self._pm_index()
+        return math.inf if k is None else self.phase_margins[k]
+
+    @property
+    def phase_margin_frequency(self) -> float:
+        """The gain crossover of :attr:`phase_margin` (MATLAB's ``Wcp``, python-control's
+        ``wgc``); ``nan`` without one."""
+        k = self._pm_index()
+        return math.nan if k is None else self.gain_crossovers[k]
+
+    @property
+    def gain_margin(self) -> float:
+        """The gain margin as MATLAB and python-control report it: of the
+        :attr:`gain_margins`, the one closest to 1 on a log scale (a factor); ``inf``
+        without a phase crossover."""
+        k = self._gm_index()
+        return math.inf if k is None else self.gain_margins[k]
+
+    @property
+    def gain_margin_frequency(self) -> float:
+        """The phase crossover of :attr:`gain_margin` (MATLAB's ``Wcg``, python-control's
+        ``wpc``); ``nan`` without one."""
+        k = self._gm_index()
+        return math.nan if k is None else self.phase_crossovers[k]
 
     @property
     def wrapped_phase_margins(self) -> tuple[float, ...]:
-        """The phase margins reduced to (−180°, 180°] (python-control's view)."""
-        return tuple(wrap_degrees(pm) for pm in self.phase_margins)
+        """The phase margins in (−180°, 180°] (the same as :attr:`phase_margins`; kept
+        for code written against version 0.2)."""
+        return self.phase_margins
 
     def plot(self, ax=None, **kwargs):
         """A Bode diagram (gain in dB, unwrapped phase) with the crossovers marked;
@@ -362,11 +408,6 @@ class Margins(_LoopModels, Rendered):
         from .render import plots
 
         return plots.bode(self, ax=ax, **kwargs)
-
-    @property
-    def gain_margin(self) -> float | None:
-        """The smallest gain margin (factor), None without a phase crossover."""
-        return min(self.gain_margins) if self.gain_margins else None
 
     def __repr__(self) -> str:
         return (f"Margins({self.open_loop}, gain_margin={self.gain_margin}, "

@@ -28,13 +28,14 @@ def test_margins_agree_with_python_control(num, den, h):
         assert wpc == pytest.approx(m.phase_crossovers[m.gain_margins.index(m.gain_margin)],
                                     rel=1e-7)
     else:
-        assert m.gain_margin is None
+        assert m.gain_margin == math.inf
     if math.isfinite(pm):
         assert (m.phase_margin - pm) % 360 == pytest.approx(0, abs=1e-6) or \
             (m.phase_margin - pm) % 360 == pytest.approx(360, abs=1e-6)
         assert wgc == pytest.approx(m.gain_crossovers[m.phase_margins.index(m.phase_margin)],
                                     rel=1e-7)
-    assert all(0 < w < math.pi / h for w in (*m.gain_crossovers, *m.phase_crossovers))
+    assert all(0 < w < math.pi / h for w in m.gain_crossovers)
+    assert all(0 <= w < math.pi / h for w in m.phase_crossovers)
     if m.stable:
         assert m.delay_margin_samples == pytest.approx(m.delay_margin / h)
     for w, exact in zip(m.gain_crossovers, m.exact_gain_crossovers, strict=True):

@@ -18,8 +18,10 @@ def test_unwrapped_phase_margin_of_a_delayed_loop():
     w = math.sqrt(4 ** (2 / 3) - 1)
     assert m.gain_crossovers == pytest.approx((w,), rel=1e-14)
     expected = 180 - math.degrees(3 * math.atan(w) + 5 * w)
-    assert m.phase_margins == pytest.approx((expected,), rel=1e-12)
-    assert m.phase_margin < -300  # python-control wraps it to +34 degrees
+    assert m.unwrapped_phase_margins == pytest.approx((expected,), rel=1e-12)
+    assert m.unwrapped_phase_margins[0] < -300
+    # the reported margin follows MATLAB and python-control: +33.97 degrees
+    assert m.phase_margin == pytest.approx(expected + 360, rel=1e-12)
     assert not m.stable and m.delay_margin is None
 
 
@@ -47,7 +49,8 @@ def test_axis_poles_do_not_break_margins():
     m = margins("(s + 0.5)/((s^2 + 1)(s + 2))")
     assert len(m.gain_crossovers) == 2 and m.stable
     # the phase drops by 180 degrees across the pole at w = 1 (contour to the right)
-    assert m.phase_margins[0] - m.phase_margins[1] == pytest.approx(179.66, abs=0.01)
+    u = m.unwrapped_phase_margins
+    assert u[0] - u[1] == pytest.approx(179.66, abs=0.01)
 
 
 @st.composite

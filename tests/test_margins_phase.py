@@ -68,9 +68,9 @@ CASES = [
 def test_phase_margin_convention(loop, expected, stable):
     tf = symstab.parse.as_transfer_function(loop)
     m, want = oracle_phase_margins(tf.num, tf.den)
-    assert m.phase_margins == pytest.approx(want, abs=1e-7)
+    assert m.unwrapped_phase_margins == pytest.approx(want, abs=1e-7)
     if expected is not None:
-        assert m.phase_margins == pytest.approx(expected, abs=1e-4)
+        assert m.unwrapped_phase_margins == pytest.approx(expected, abs=1e-4)
     if stable is not None:
         assert m.stable is stable
     assert m.wrapped_phase_margins == pytest.approx([wrap_degrees(p) for p in want], abs=1e-7)
@@ -86,7 +86,7 @@ def test_unstable_double_integrator_loop_has_negative_margin_and_no_delay_margin
 @pytest.mark.parametrize("gain", [-3, -1, 2])
 def test_both_signs_of_gain(gain):
     m, want = oracle_phase_margins([1], [1, 2, 1], gain=gain)
-    assert m.phase_margins == pytest.approx(want, abs=1e-7)
+    assert m.unwrapped_phase_margins == pytest.approx(want, abs=1e-7)
     # closed-loop stability of K/(s+1)^2: s^2 + 2s + 1 + K, stable iff K > -1
     assert m.stable is (gain > -1)
 
@@ -128,4 +128,4 @@ def test_unwrapped_phase_equals_the_factor_oracle(loop):
     if sp.gcd(sp.Poly(num, s), sp.Poly(den, s)).degree() > 0:
         return  # a cancelled pair: margins of the loop as given, oracle ambiguous
     m, want = oracle_phase_margins(num, den)
-    assert m.phase_margins == pytest.approx(want, abs=1e-6)
+    assert m.unwrapped_phase_margins == pytest.approx(want, abs=1e-6)

@@ -192,8 +192,10 @@ def _margins(m) -> str:
 
     lines = [r"\begin{tabular}{lrr}", r"\toprule",
              r"crossover & $\omega$ & margin \\", r"\midrule"]
-    for w, pm in zip(m.gain_crossovers, m.phase_margins, strict=True):
-        lines.append(rf"gain & {w:.10g} & ${pm:.4f}^\circ$ \\")
+    unwrapped = m.unwrapped_phase_margins or m.phase_margins
+    for w, pm, pu in zip(m.gain_crossovers, m.phase_margins, unwrapped, strict=True):
+        extra = rf" (unwrapped ${pu:.4f}^\circ$)" if abs(pu - pm) > 1e-9 else ""
+        lines.append(rf"gain & {w:.10g} & ${pm:.4f}^\circ${extra} \\")
     for w, g in zip(m.phase_crossovers, m.gain_margins, strict=True):
         lines.append(rf"phase & {w:.10g} & {g:.8g} ({20 * math.log10(g):.3f} dB) \\")
     dm = f"{m.delay_margin:.10g}" if m.delay_margin is not None else "--"

@@ -219,7 +219,7 @@ def bode(m, ax=None, **kwargs) -> BodeAxes:
     num = [float(c) for c in tf.num]
     den = [float(c) for c in tf.den]
     h = getattr(m, "dt", None)
-    marks = list(m.gain_crossovers) + list(m.phase_crossovers) + [1.0]
+    marks = [x for x in (*m.gain_crossovers, *m.phase_crossovers) if x > 0] + [1.0]
     top = np.pi / float(h) if h is not None else max(marks) * 10
     w = np.logspace(np.log10(min(marks) / 30), np.log10(top), 2000, endpoint=h is None)
     point = np.exp(1j * w * float(h)) if h is not None else 1j * w
@@ -233,15 +233,16 @@ def bode(m, ax=None, **kwargs) -> BodeAxes:
     ax.set_ylabel(r"$20 \log_{10} |K W|$ (dB)", color=color)
     ax2 = ax.twinx()
     phase = np.degrees(np.unwrap(np.angle(z))) - np.degrees(w * float(tf.delay))
-    if m.phase_margins:  # anchor the drawn phase on the certified unwrapped value
+    if m.unwrapped_phase_margins:  # anchor the drawn phase on the certified unwrapped value
         k = int(np.argmin(np.abs(w - m.gain_crossovers[0])))
-        phase += 360 * round((m.phase_margins[0] - 180 - phase[k]) / 360)
+        phase += 360 * round((m.unwrapped_phase_margins[0] - 180 - phase[k]) / 360)
     ax2.semilogx(w, phase, color="C1", label="phase")
     for x in m.phase_crossovers:
-        ax2.axvline(x, color="C1", lw=0.6, ls="--")
+        if x > 0:
+            ax2.axvline(x, color="C1", lw=0.6, ls="--")
     ax2.set_ylabel(r"$\arg K W$ (deg, unwrapped)", color="C1")
-    pm = f"{m.phase_margin:.1f}" if m.phase_margin is not None else "none"
-    gm = f"{m.gain_margin:.3g}" if m.gain_margin is not None else "none"
+    pm = f"{m.phase_margin:.1f}" if np.isfinite(m.phase_margin) else "inf"
+    gm = f"{m.gain_margin:.3g}" if np.isfinite(m.gain_margin) else "inf"
     ax.set_title(f"phase margin {pm}°, gain margin {gm}", fontsize=10)
     return BodeAxes(ax, ax2)
 

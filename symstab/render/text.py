@@ -272,10 +272,11 @@ def _margins(m) -> str:
     out = [f"margins of the loop {_loop(m)}" + (
         f", discrete with sample time h = {float(dt):.12g} (frequencies in rad/s, up to π/h)"
         if dt is not None else "")]
+    unwrapped = m.unwrapped_phase_margins or m.phase_margins
     rows = [["gain crossover", f"{w:.{m.digits}g}",
-             f"phase margin {pm:.6f} deg (unwrapped; {pw:.6f} wrapped)"]
-            for w, pm, pw in zip(m.gain_crossovers, m.phase_margins, m.wrapped_phase_margins,
-                                 strict=True)]
+             f"phase margin {pm:.6f} deg" + (f" (unwrapped phase: {pu:.6f})"
+                                             if abs(pu - pm) > 1e-9 else "")]
+            for w, pm, pu in zip(m.gain_crossovers, m.phase_margins, unwrapped, strict=True)]
     rows += [["phase crossover", f"{w:.{m.digits}g}",
               f"gain margin {g:.10g} ({20 * math.log10(g):.4f} dB)"]
              for w, g in zip(m.phase_crossovers, m.gain_margins, strict=True)]
@@ -283,6 +284,14 @@ def _margins(m) -> str:
         out.append(table(["", "omega", ""], rows))
     else:
         out.append("no gain or phase crossover")
+    gm, pm = m.gain_margin, m.phase_margin
+    out.append("gain margin " + (f"{gm:.10g} ({20 * math.log10(gm):.4f} dB) at omega = "
+                                 f"{m.gain_margin_frequency:.10g}" if math.isfinite(gm)
+                                 else "inf (no phase crossover)")
+               + "; phase margin " + (f"{pm:.6f} deg at omega = "
+                                      f"{m.phase_margin_frequency:.10g}" if math.isfinite(pm)
+                                      else "inf (no gain crossover)")
+               + " (as MATLAB margin and python-control stability_margins report them)")
     if not m.stable:
         out.append("closed loop not asymptotically stable: no delay margin")
     elif dt is not None:
