@@ -14,7 +14,7 @@ from typing import Any, Literal
 
 import sympy as sp
 
-from .errors import SymstabError
+from .errors import DegenerateError, InputError, SymstabError, shown
 from .models import Polynomial
 
 __all__ = [
@@ -319,13 +319,27 @@ class Conditions(Rendered):
 
 
 @dataclass(frozen=True)
-class RegionCell:
-    """One cell of a two-parameter decomposition.
+class CurveSection:
+    """A boundary of a cell in k2 over its strip: the ``index``-th real root (from 0,
+    ascending) in k2 of the curve ``factor`` = 0 — ``explicit`` k2 = e(k1) when the
+    curve is linear or quadratic in k2, else None."""
 
-    ``k1`` is an open interval (or a point) of the first parameter, ``between`` the
-    indices of the boundary roots in k2 below and above the cell on that strip (None
-    for ±∞), ``sample`` a rational point inside, ``right`` the certified number of
-    right-half-plane roots there.
+    factor: sp.Expr
+    index: int
+    explicit: sp.Expr | None = None
+
+
+@dataclass(frozen=True)
+class RegionCell:
+    """One cell of a two-parameter (cylindrical) decomposition: the points with k1 in
+    the open strip ``k1`` and k2 between the curve sections ``lower`` and ``upper``
+    over that k1 (None: the box's edge).
+
+    ``k2`` holds the k2-bounds **at the sample's k1 only** (the sections' values there):
+    the cell is not a rectangle; ``lower``/``upper`` are its bounds.  ``sample`` is a
+    rational point inside, ``right`` the certified number of right-half-plane roots
+    there (the same at every point of the cell), ``strip``/``position`` its place in the
+    decomposition.
     """
 
     k1: tuple[sp.Expr, sp.Expr]
@@ -333,6 +347,10 @@ class RegionCell:
     sample: tuple[sp.Rational, sp.Rational]
     right: int
     stable: bool
+    lower: CurveSection | None = None
+    upper: CurveSection | None = None
+    strip: int = 0
+    position: int = 0
 
 
 @dataclass(frozen=True, repr=False)
@@ -360,6 +378,76 @@ class Region2D(Rendered):
     boundaries: tuple[tuple[str, sp.Expr], ...]
     cells: tuple[RegionCell, ...] = field(default_factory=tuple)
     conditions: Conditions | None = None
+    #: the critical values of k1 (isolated real roots) and the curves' irreducible
+    #: factors, and the engine's exact point location (x, y) -> (strip, position) or
+    #: None, and exact inertia at a point: what :meth:`cell_at` and :meth:`right_at` use
+    critical: tuple = field(default=(), repr=False, compare=False, metadata={"json": False})
+    factors: tuple = field(default=(), repr=False, compare=False, metadata={"json": False})
+    locator: Any = field(default=None, repr=False, compare=False, metadata={"json": False})
+    inertia_at: Any = field(default=None, repr=False, compare=False, metadata={"json": False})
+
+    def _point(self, k1: object, k2: object) -> tuple[sp.Rational, sp.Rational]:
+        from .numbers import coerce_number
+
+        x, y = (coerce_number(v)[0] for v in (k1, k2))
+        if not (x.is_Rational and y.is_Rational):
+            raise InputError(f"the point must have rational (or float) coordinates, got "
+                             f"({shown(k1)}, {shown(k2)})", value=(k1, k2))
+        return x, y
+
+    def cell_at(self, k1: object, k2: object) -> RegionCell | None:
+        """The cell holding the point (k1, k2), located exactly (k1 among the critical
+        values, k2 among the curve sections over k1); None on a boundary or outside the
+        box.
+
+        >>> import symstab
+        >>> r = symstab.region("s^3 + a s^2 + b s + 1", "s", ("a", "b"),
+        ...                    bounds=((0, 4), (0, 4)))
+        >>> r.cell_at(0.5, 1).stable, r.cell_at(2, 1).stable
+        (False, True)
+        """
+        x, y = self._point(k1, k2)
+        where = self.locator(x, y) if self.locator is not None else None
+        if where is None:
+            return None
+        return next((c for c in self.cells if (c.strip, c.position) == where), None)
+
+    def right_at(self, k1: object, k2: object) -> int:
+        """The number of right-half-plane roots at (k1, k2): the cell's certified count,
+        or the exact inertia at the point when it lies on a boundary or outside the box."""
+        cell = self.cell_at(k1, k2)
+        if cell is not None:
+            return cell.right
+        inertia = self.inertia_at(*self._point(k1, k2))
+        if inertia is None:
+            raise DegenerateError(f"the degree drops at ({k1}, {k2})", value=(k1, k2))
+        return inertia.right
+
+    def stable_at(self, k1: object, k2: object) -> bool:
+        """Whether the polynomial is asymptotically stable at (k1, k2) (exact).
+
+        >>> import symstab
+        >>> r = symstab.region("s^3 + a s^2 + b s + 1", "s", ("a", "b"),
+        ...                    bounds=((0, 4), (0, 4)))
+        >>> r.stable_at(0.5, 1), r.stable_at(1, 1), r.stable_at(2, 1)
+        (False, False, True)
+        """
+        cell = self.cell_at(k1, k2)
+        if cell is not None:
+            return cell.stable
+        inertia = self.inertia_at(*self._point(k1, k2))
+        return inertia is not None and inertia.left == self.polynomial.degree
+
+    @property
+    def stable_boundaries(self) -> tuple[sp.Expr, ...]:
+        """The curves (irreducible factors) that bound a stable cell."""
+        out = []
+        for c in self.cells:
+            if c.stable:
+                for b in (c.lower, c.upper):
+                    if b is not None and b.factor not in out:
+                        out.append(b.factor)
+        return tuple(out)
 
     def grid(self, n: int = 200):
         """Stable mask on an n × n grid over the bounds (numpy, vectorised).

@@ -18,7 +18,8 @@ import sympy as sp
 from ..errors import shown
 from .balls import HAVE_FLINT
 
-__all__ = ["RealRoot", "real_roots", "gaps", "refine_interval", "refined_midpoints", "sign_at",
+__all__ = ["RealRoot", "real_roots", "roots_inside", "gaps", "refine_interval",
+           "refined_midpoints", "sign_at",
            "simplest_between", "ratio_at_root", "canonical_algebraic", "bisect_sign"]
 
 
@@ -456,6 +457,52 @@ def real_roots(poly: sp.Poly) -> list[RealRoot]:
         return [int(c) for c in m.clear_denoms()[1].all_coeffs()]
 
     return _separate(roots, coeffs_of)
+
+
+def roots_inside(poly: sp.Poly, lo: Fraction, hi: Fraction) -> list[RealRoot]:
+    """The distinct real roots of an integer polynomial strictly inside (lo, hi).
+
+    A root whose isolating interval reaches over ``lo`` or ``hi`` is decided exactly:
+    the interval is halved (exact signs of the square-free part) until it lies on one
+    side, and a root equal to the end is not inside.
+
+    >>> x = sp.Symbol("x")
+    >>> [r.value for r in roots_inside(sp.Poly(x * (x - 1) * (3 * x - 1), x), Fraction(0),
+    ...                                Fraction(1))]
+    [1/3]
+    """
+    roots = real_roots(poly)
+    if not roots:
+        return []
+    sqf = [int(c) for c in poly.sqf_part().all_coeffs()]
+    out = []
+    for r in roots:
+        a, b = r.lo, r.hi
+        if a != b and sign_at(sqf, a) == 0:  # an interval closed at its root
+            a = b = a
+        elif a != b and sign_at(sqf, b) == 0:
+            a = b = b
+        for edge in (lo, hi):
+            if a < edge < b:
+                if sign_at(sqf, edge) == 0:  # the root is the edge itself
+                    a = b = edge
+                    break
+                s_a = sign_at(sqf, a)
+                a, b = (a, edge) if s_a * sign_at(sqf, edge) < 0 else (edge, b)
+        if a != b and lo <= a and b <= hi:  # strictly inside: ends off lo and hi
+            s_a = sign_at(sqf, a)
+            while a == lo or b == hi:
+                mid = (a + b) / 2
+                s_m = sign_at(sqf, mid)
+                if s_m == 0:
+                    a = b = mid
+                elif s_m == s_a:
+                    a = mid
+                else:
+                    b = mid
+        if (a == b and lo < a < hi) or (a != b and lo < a and b < hi):
+            out.append(RealRoot(r._value, a, b, r.tight) if (a, b) != (r.lo, r.hi) else r)
+    return out
 
 
 def _q(f: Fraction) -> sp.Rational:

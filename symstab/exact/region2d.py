@@ -15,6 +15,7 @@ drawing only.
 from __future__ import annotations
 
 from fractions import Fraction
+from functools import partial
 from itertools import combinations
 
 import sympy as sp
@@ -22,12 +23,12 @@ import sympy as sp
 from ..errors import InputError, shown
 from ..models import Polynomial
 from ..parse import coerce_number
-from ..results import Region2D, RegionCell
+from ..results import CurveSection, Region2D, RegionCell
 from .cauchy import inertia_of_coefficients
-from .realroots import gaps, real_roots
+from .realroots import gaps, real_roots, roots_inside, sign_at
 from .regions import boundary_polynomials, lienard_chipart
 
-__all__ = ["region_2d"]
+__all__ = ["region_2d", "cell_position"]
 
 
 def _rational(x) -> sp.Rational:
@@ -50,19 +51,102 @@ def _irreducible_factors(exprs, gens) -> list[sp.Poly]:
     return out
 
 
+def _integer_poly(expr, x: sp.Symbol) -> sp.Poly | None:
+    q = sp.Poly(expr, x)
+    if q.degree() <= 0:
+        return None
+    return q.clear_denoms(convert=True)[1]
+
+
 def _roots_in(poly_exprs, x: sp.Symbol, lo: sp.Rational, hi: sp.Rational) -> list:
-    """Distinct real roots in (lo, hi) of the product of univariate polynomials."""
+    """Distinct real roots strictly inside (lo, hi) of the product of univariate
+    polynomials (a root whose isolating interval reaches over an end decided exactly)."""
     product = sp.Poly(1, x)
     for e in poly_exprs:
         q = sp.Poly(e, x)
         if q.degree() > 0:
             product = product.lcm(q)
+    q = _integer_poly(product.as_expr(), x)
+    if q is None:
+        return []
+    return roots_inside(q, _fraction(lo), _fraction(hi))
+
+
+def _fraction(x: sp.Rational) -> Fraction:
+    return Fraction(int(x.p), int(x.q))
+
+
+def _sections(factors, k2: sp.Symbol, at: dict, lo: sp.Rational, hi: sp.Rational) -> list:
+    """The curve sections over one k1 value inside (lo, hi), ascending: (root, factor
+    index, index of the root among that factor's real roots in k2).  At a k1 that is not
+    critical the factors have simple, distinct roots, so each root of their product
+    belongs to exactly one factor."""
+    polys = [_integer_poly(f.as_expr().xreplace(at), k2) for f in factors]
+    product = sp.Poly(1, k2)
+    for q in polys:
+        if q is not None:
+            product = product * q
     if product.degree() <= 0:
         return []
-    _, product = product.clear_denoms(convert=True)
-    roots = real_roots(product)
-    return [r for r in roots if lo < _rational(r.lo) and _rational(r.hi) < hi or
-            (r.lo == r.hi and lo < _rational(r.lo) < hi)]
+    everything = real_roots(product)
+    counts = [0] * len(factors)
+    out = []
+    inside = roots_inside(product, _fraction(lo), _fraction(hi))
+    for r in everything:
+        owner = None
+        for i, q in enumerate(polys):
+            if q is None:
+                continue
+            c = [int(v) for v in q.all_coeffs()]
+            if r.lo == r.hi:
+                hit = sign_at(c, r.lo) == 0
+            else:
+                hit = sign_at(c, r.lo) * sign_at(c, r.hi) < 0
+            if hit:
+                owner = i
+                break
+        if owner is None:  # pragma: no cover - a simple root of the product changes a sign
+            raise AssertionError("a curve section without its curve")
+        index = counts[owner]
+        counts[owner] += 1
+        # roots_inside refines within the same isolating interval: match by inclusion
+        match = next((q for q in inside if r.lo <= q.lo and q.hi <= r.hi), None)
+        if match is not None:
+            out.append((match, owner, index))
+    return out
+
+
+def _section(factor: sp.Poly, index: int, k1: sp.Symbol, k2: sp.Symbol,
+             sample: sp.Rational) -> CurveSection:
+    """The index-th real root in k2 of factor over a strip: explicit when the factor is
+    linear or quadratic in k2 (the branch chosen at the sample; the sign of the leading
+    coefficient is constant on a strip)."""
+    g = sp.Poly(factor.as_expr(), k2)
+    explicit = None
+    if g.degree() == 1:
+        c1, c0 = g.all_coeffs()
+        explicit = sp.factor(-c0 / c1)
+    elif g.degree() == 2:
+        A, B, C = g.all_coeffs()
+        sign = 1 if A.subs(k1, sample) > 0 else -1
+        root = (-B + (1 if index == 1 else -1) * sign * _sqrt_on_strip(B**2 - 4 * A * C, k1,
+                                                                       sample))
+        explicit = sp.cancel(root / (2 * A))
+    return CurveSection(factor.as_expr(), index, explicit)
+
+
+def _sqrt_on_strip(D: sp.Expr, k1: sp.Symbol, sample: sp.Rational) -> sp.Expr:
+    """sqrt(D) on a strip where D > 0: squared factors taken out with the sign they
+    have there (sqrt(f²) = |f|, and f keeps its sign on the strip)."""
+    c, factors = sp.factor_list(sp.expand(D))
+    outside, inside = sp.Integer(1), sp.Integer(c)
+    for f, e in factors:
+        if e // 2:
+            value = f.subs(k1, sample)
+            outside *= (f if value > 0 else -f) ** (e // 2)
+        if e % 2:
+            inside *= f
+    return outside * sp.sqrt(inside)
 
 
 def _inertia_at(p: Polynomial, at: dict):
@@ -88,6 +172,7 @@ def region_2d(p: Polynomial, params: tuple[sp.Symbol, sp.Symbol], bounds=None) -
     box = ((_rational(a), _rational(b)), (_rational(c), _rational(d)))
     if not (box[0][0] < box[0][1] and box[1][0] < box[1][1]):
         raise InputError("each bound must be (lo, hi) with lo < hi", value=bounds)
+    (lo1, hi1), (lo2, hi2) = box
     curves = boundary_polynomials(p)
     factors = _irreducible_factors(curves.values(), (k1, k2))
     projection = []
@@ -96,20 +181,62 @@ def region_2d(p: Polynomial, params: tuple[sp.Symbol, sp.Symbol], bounds=None) -
         projection.append(g.LC())
         if g.degree() > 1:
             projection.append(sp.discriminant(f.as_expr(), k2))
+        if g.degree() > 0:  # where the curve leaves the box through its bottom or top
+            projection += [f.as_expr().subs(k2, lo2), f.as_expr().subs(k2, hi2)]
     for f, g in combinations(factors, 2):
         projection.append(sp.resultant(f.as_expr(), g.as_expr(), k2))
     projection = [e for e in projection if sp.sympify(e).free_symbols]
-    (lo1, hi1), (lo2, hi2) = box
-    strips = gaps(_roots_in(projection, k1, lo1, hi1), lo1, hi1)
+    critical = _roots_in(projection, k1, lo1, hi1)
     cells = []
-    for left, right, s1 in strips:
-        on_line = [f.as_expr().subs(k1, s1) for f in factors]
-        for low, high, s2 in gaps(_roots_in(on_line, k2, lo2, hi2), lo2, hi2):
+    for strip, (left, right, s1) in enumerate(gaps(critical, lo1, hi1)):
+        sections = _sections(factors, k2, {k1: s1}, lo2, hi2)
+        bounds_of = [None] + [_section(factors[i], j, k1, k2, s1) for _, i, j in sections] + \
+            [None]
+        for pos, (low, high, s2) in enumerate(gaps([r for r, _, _ in sections], lo2, hi2)):
             inertia = _inertia_at(p, {k1: s1, k2: s2})
-            if inertia is None:  # the degree drops on this whole cell
+            if inertia is None:  # pragma: no cover - the leading coefficient is a curve
                 continue
             cells.append(RegionCell((left, right), (low, high), (s1, s2), inertia.right,
-                                    inertia.left == p.degree))
+                                    inertia.left == p.degree, bounds_of[pos],
+                                    bounds_of[pos + 1], strip, pos))
     conds = lienard_chipart(p)
     named = tuple((name, expr) for name, expr in curves.items() if sp.sympify(expr).free_symbols)
-    return Region2D(p, (k1, k2), box, named, tuple(cells), conds)
+    region = Region2D(p, (k1, k2), box, named, tuple(cells), conds, tuple(critical),
+                      tuple(factors))
+    object.__setattr__(region, "locator", partial(cell_position, region))
+    object.__setattr__(region, "inertia_at", lambda x, y: _inertia_at(p, {k1: x, k2: y}))
+    return region
+
+
+def cell_position(region: Region2D, x: sp.Rational, y: sp.Rational) -> tuple[int, int] | None:
+    """(strip, position) of the open cell of ``region`` that holds the rational point
+    (x, y) — exactly: x among the critical values, y among the curve sections over x —
+    or None when the point is on a critical line, a curve, or outside the box."""
+    (lo1, hi1), (lo2, hi2) = region.bounds
+    if not (lo1 < x < hi1 and lo2 < y < hi2):
+        return None
+    k1, k2 = region.params
+    strip = 0
+    fx = _fraction(x)
+    for r in region.critical:
+        lo_r, hi_r = r.lo, r.hi
+        if lo_r <= fx <= hi_r:
+            if r.value == x:
+                return None
+            strip += bool(sp.Rational(x) > r.value)
+            continue
+        strip += hi_r < fx
+    factors = region.factors
+    if any(f.as_expr().xreplace({k1: x, k2: y}) == 0 for f in factors):
+        return None
+    sections = _sections(factors, k2, {k1: x}, lo2, hi2)
+    position = 0
+    fy = _fraction(y)
+    for r, _, _ in sections:
+        if r.lo == r.hi:
+            position += r.lo < fy
+        elif r.hi < fy:
+            position += 1
+        elif r.lo <= fy:
+            position += bool(sp.Rational(y) > r.value)
+    return strip, position

@@ -96,11 +96,15 @@ def _mimo_nyquist(r) -> str:
 
 def _region2d(r) -> str:
     k1, k2 = r.params
+    (_, _), (c, d) = r.bounds
     lines = [r"\begin{tabular}{lllr}", r"\toprule",
              f"${_l(k1)}$ & ${_l(k2)}$ & sample & right \\\\", r"\midrule"]
-    for c in r.cells:
-        lines.append(f"$({_l(c.k1[0])}, {_l(c.k1[1])})$ & $({_l(c.k2[0])}, {_l(c.k2[1])})$ & "
-                     f"$({_l(c.sample[0])}, {_l(c.sample[1])})$ & {c.right} \\\\")
+    for cell in r.cells:
+        lo = text.section_text(cell.lower, k2, c, latex=True)
+        hi = text.section_text(cell.upper, k2, d, latex=True)
+        lines.append(f"${_l(cell.k1[0])} < {_l(k1)} < {_l(cell.k1[1])}$ & "
+                     f"${lo} < {_l(k2)} < {hi}$ & "
+                     f"$({_l(cell.sample[0])}, {_l(cell.sample[1])})$ & {cell.right} \\\\")
     lines += [r"\bottomrule", r"\end{tabular}"]
     return "\n".join(lines)
 

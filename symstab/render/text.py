@@ -9,6 +9,7 @@ import sympy as sp
 
 from ..models import display_number
 from . import RENDERERS, complex_text, text_design
+from .latex_math import math as _tex
 from .tables import polynomial_text, table
 
 __all__ = ["render", "renderer_for", "table", "polynomial_text", "algebraic_value",
@@ -152,15 +153,43 @@ def _conditions(c) -> str:
     return "\n".join(lines)
 
 
+def section_text(sec, k2, edge, latex: bool = False) -> str:
+    """A cell's bound in k2 over its strip: the box edge, the explicit curve k2 = e(k1),
+    or "the j-th root in k2 of f"."""
+    show = _tex if latex else _s
+    if sec is None:
+        return show(edge)
+    if sec.explicit is not None:
+        return show(sec.explicit)
+    nth = ["1st", "2nd", "3rd"][sec.index] if sec.index < 3 else f"{sec.index + 1}th"
+    if latex:
+        return rf"\text{{{nth} root in ${_tex(k2)}$ of }} {_tex(sec.factor)} = 0"
+    return f"[{nth} root in {k2} of {_s(sec.factor)} = 0]"
+
+
 def _region2d(r) -> str:
     k1, k2 = r.params
-    lines = [f"stability region of {r.polynomial} in ({k1}, {k2}) over {r.bounds}",
+    (a, b), (c, d) = r.bounds
+    lines = [f"stability region of {r.polynomial} in ({k1}, {k2}) over the box "
+             f"{_s(a)} < {k1} < {_s(b)}, {_s(c)} < {k2} < {_s(d)}",
              "boundary curves:"]
     lines += [f"  {name}: {_s(f)} = 0" for name, f in r.boundaries]
-    rows = [[f"{_s(c.k1[0])}..{_s(c.k1[1])}", f"{_s(c.k2[0])}..{_s(c.k2[1])}",
-             f"({_s(c.sample[0])}, {_s(c.sample[1])})", str(c.right),
-             "stable" if c.stable else ""] for c in r.cells]
+    rows = [[f"{_s(cell.k1[0])} < {k1} < {_s(cell.k1[1])}",
+             f"{section_text(cell.lower, k2, c)} < {k2} < {section_text(cell.upper, k2, d)}",
+             f"({_s(cell.sample[0])}, {_s(cell.sample[1])})", str(cell.right),
+             "stable" if cell.stable else ""] for cell in r.cells]
+    lines.append(f"cells (cylindrical: {k1} in an open strip, {k2} between the curves over "
+                 f"that {k1}; every point of a cell has its sample's count):")
     lines.append(table([str(k1), str(k2), "sample", "right", ""], rows))
+    bounding = r.stable_boundaries
+    if not any(cell.stable for cell in r.cells):
+        lines.append("no stable point in the box")
+    elif bounding:
+        lines.append("the stable set in the box is bounded by "
+                     + ", ".join(f"{_s(f)} = 0" for f in bounding) + " and the box")
+    else:
+        lines.append("the whole box is stable")
+    lines.append(f"ask a point with stable_at({k1}, {k2}) / right_at({k1}, {k2})")
     return "\n".join(lines)
 
 
