@@ -26,11 +26,25 @@ from .grammar import parse_expr
 from .limits import MAX_NUMBER_BITS, MAX_NUMBER_DIGITS
 
 __all__ = ["coerce_number", "reading_floats", "from_sympy", "irrational_constant",
-           "refuse_irrational", "refuse_system_model", "rational_rows", "exact_matrix"]
+           "refuse_irrational", "refuse_system_model", "rational_rows", "exact_matrix",
+           "float_fraction"]
 
 
 _FLOATS: contextvars.ContextVar[str] = contextvars.ContextVar("symstab_floats",
                                                               default="binary")
+
+
+def float_fraction(x: float) -> Fraction:
+    """A finite Python float as the exact rational it stands for under the current
+    :func:`reading_floats` mode — the one place the mode is applied to a float.
+
+    >>> float_fraction(0.5), float_fraction(0.1) == Fraction(1, 10)
+    (Fraction(1, 2), False)
+    >>> with reading_floats("decimal"):
+    ...     float_fraction(0.1)
+    Fraction(1, 10)
+    """
+    return Fraction(repr(x)) if _FLOATS.get() == "decimal" else Fraction(x)
 
 
 @contextmanager
@@ -220,7 +234,7 @@ def rational_rows(A: object) -> list[list[int | Fraction]] | None:
             elif t is float:
                 if not math.isfinite(x):
                     return None
-                q = Fraction(x)
+                q = float_fraction(x)
                 row.append(q.numerator if q.denominator == 1 else q)
             elif t is Fraction:
                 if max(x.numerator.bit_length(), x.denominator.bit_length()) > MAX_NUMBER_BITS:
