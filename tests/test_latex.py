@@ -86,3 +86,30 @@ def test_names_latex_cannot_typeset_are_refused_not_written_raw():
         t.to_latex()
     assert t._repr_latex_() is None  # the notebook falls back to the text view
     assert "ж" in str(t)
+
+
+@pytest.mark.parametrize("name", [r"\write18{touch x}", r"\input{x}", "}{", "%x", "a$b",
+                                  "a b", "x#1", "k^2", "~"])
+def test_symbol_names_with_markup_are_refused_not_typeset(name):
+    s = sp.Symbol("s")
+    k = sp.Symbol(name)
+    table = symstab.routh(s**3 + s**2 + s + k, "s")
+    with pytest.raises(symstab.SymstabError, match="not typeset"):
+        table.to_latex()
+    with pytest.raises(symstab.SymstabError):
+        symstab.latex_document(table)
+
+
+@pytest.mark.parametrize("name, tex", [("k_1", "k_{1}"), ("alpha", r"\alpha"),
+                                       ("tau_2", r"\tau_{2}"), ("K", "K"), ("x'", "x'")])
+def test_ordinary_names_are_typeset(name, tex):
+    from symstab.render.latex_math import math
+
+    assert math(sp.Symbol(name)) == tex
+
+
+def test_latex_document_checks_its_options():
+    t = symstab.routh("s^2 + s + 1")
+    for bad in ({"title": 3}, {"captions": "one"}, {"captions": [1]}, {"captions": ["a", "b"]}):
+        with pytest.raises(symstab.SymstabError):
+            symstab.latex_document(t, **bad)

@@ -434,6 +434,17 @@ def latex_document(*results: object, title: str | None = None,
     >>> r"\label{tab:1}" in tex and tex.rstrip().endswith(r"\end{document}")
     True
     """
+    if title is not None and not isinstance(title, str):
+        raise InputError(f"title must be a string (LaTeX), got {type(title).__name__}",
+                         value=title)
+    if captions is not None and (isinstance(captions, str) or not isinstance(
+            captions, list | tuple) or not all(isinstance(c, str) for c in captions)):
+        raise InputError("captions must be a list of strings (LaTeX), one per result",
+                         value=captions)
+    count = sum(1 for item in results if not isinstance(item, str))
+    if captions is not None and len(captions) != count:
+        raise InputError(f"captions: {len(captions)} given for {count} results",
+                         value=captions)
     parts: list[tuple] = []
     k = 0
     for item in results:

@@ -16,16 +16,28 @@ _GREEK_NAMES = {"lamda": "lambda", "final sigma": "varsigma", "theta symbol": "v
                 "lunate epsilon symbol": "epsilon", "kappa symbol": "varkappa"}
 
 
+_ASCII_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*'*")
+
+
 def latex_name(name: str) -> str:
     r"""The LaTeX of a symbol name, non-ASCII letters included: Greek letters become their
     commands (``α₁`` was read as ``α1``: ``lpha_{1}``), Latin letters with diacritics
     ``	ext{…}``; a character LaTeX cannot typeset (CJK, Cyrillic, symbols) is refused
     rather than written raw into a document that will not compile.
 
+    Names are typeset from a whitelist — letters, digits, underscores (subscripts),
+    Greek — and anything else (a backslash, braces, ``%``, ``$``, ``#``, ``&``, ``^``,
+    ``~``, spaces) is refused: a sympy ``Symbol("\\input{x}")`` never reaches a document
+    as markup.
+
     >>> latex_name("α1"), latex_name("ß"), latex_name("K")
     ('\\alpha_{1}', '\\text{ß}', 'K')
     """
     if name.isascii():
+        if not _ASCII_NAME.fullmatch(name):
+            raise InputError(f"the symbol name {shown(name)} is not typeset: names are letters, "
+                             "digits and underscores (Greek letters included); rename the "
+                             "symbol", value=name)
         return sp.latex(sp.Symbol(name))
     ascii_name, texts = [], []
     for ch in name:
@@ -49,12 +61,16 @@ def latex_name(name: str) -> str:
     return sp.latex(sp.Symbol("".join(ascii_name)))
 
 
+_PLAIN_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*")  # sympy's own LaTeX is right for these
+
+
 def math(x) -> str:
     """sympy's LaTeX of x with every symbol name typeset by :func:`latex_name`."""
     if not isinstance(x, sp.Basic):
         return sp.latex(x)
     names = {s: latex_name(s.name) for s in x.free_symbols
-             if isinstance(s, sp.Symbol) and not s.name.isascii()}
+             if isinstance(s, sp.Symbol) and not (s.name.isascii() and
+                                                  _PLAIN_NAME.fullmatch(s.name))}
     for s in x.free_symbols:  # one epsilon glyph in tables and notes: ε
         if isinstance(s, sp.Symbol) and s.name == "epsilon":
             names[s] = r"\varepsilon"
