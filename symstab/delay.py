@@ -83,8 +83,8 @@ class Crossing:
         return text.critical_delay(self)
 
 
-@dataclass(frozen=True, eq=False)
-class DelayMargin:
+@dataclass(frozen=True, eq=False, repr=False)
+class DelayMargin(Rendered):
     """The delay margin: the supremum of τ* with asymptotic stability on [0, τ*).
 
     ``value`` a certified float (``inf`` when no root ever crosses, 0 when unstable at
@@ -93,6 +93,7 @@ class DelayMargin:
 
     value: float
     crossing: Crossing | None = None
+    _json_views = ("exact",)
 
     @property
     def exact(self) -> sp.Expr:

@@ -75,8 +75,15 @@ class Inertia:
     def degree(self) -> int:
         return self.left + self.imaginary + self.right
 
-    def to_dict(self) -> dict[str, int]:
+    def as_json(self) -> dict[str, int]:
+        """The counts alone, as they appear inside other results' JSON."""
         return {"left": self.left, "imaginary": self.imaginary, "right": self.right}
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON document (``type``, ``symstab`` and the counts), as every result."""
+        from .render import jsonable
+
+        return jsonable.render(self)
 
     def __str__(self) -> str:
         return f"left {self.left}, imaginary {self.imaginary}, right {self.right}"
@@ -108,8 +115,15 @@ class CircleInertia:
     def degree(self) -> int:
         return self.inside + self.on + self.outside
 
-    def to_dict(self) -> dict[str, int]:
+    def as_json(self) -> dict[str, int]:
+        """The counts alone, as they appear inside other results' JSON."""
         return {"inside": self.inside, "on": self.on, "outside": self.outside}
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON document (``type``, ``symstab`` and the counts), as every result."""
+        from .render import jsonable
+
+        return jsonable.render(self)
 
     def __str__(self) -> str:
         return (f"inside the unit circle {self.inside}, on it {self.on}, "

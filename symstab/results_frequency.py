@@ -497,6 +497,55 @@ class MimoNyquist(Rendered):
         the figure; the verdict never needs them)."""
         return self.sampler() if self.sampler is not None else {}
 
+    def to_control(self):
+        """The open loop L as python-control's model: a MIMO ``TransferFunction`` with
+        the entries' numerators and denominators as typed (floats), or a ``StateSpace``;
+        channel delays, which python-control cannot hold exactly, are refused."""
+        import control  # optional dependency
+
+        loop = self.loop
+        if hasattr(loop, "A"):
+            mats = [[[float(v) for v in row] for row in getattr(loop, k).tolist()]
+                    for k in "ABCD"]
+            return control.ss(*mats, float(loop.dt)) if loop.dt is not None else \
+                control.ss(*mats)
+        if loop.delays is not None:
+            from .errors import InputError
+
+            raise InputError("python-control has no exact delay: the channels' delays "
+                             "stay in symstab", value=loop)
+        x = loop.var
+
+        def coeffs(e):
+            return [float(c) for c in sp.Poly(e, x).all_coeffs()] if e != 0 else [0.0]
+        p, m = loop.shape
+        num = [[coeffs(loop.numerators[i, j]) for j in range(m)] for i in range(p)]
+        den = [[coeffs(loop.denominators[i, j]) for j in range(m)] for i in range(p)]
+        return control.tf(num, den, float(loop.dt)) if loop.dt is not None else \
+            control.tf(num, den)
+
+    def to_sympy(self):
+        """The open loop L as sympy.physics.control's ``TransferFunctionMatrix`` (exact,
+        entries as typed; a channel delay kept in its numerator) or ``StateSpace``."""
+        from sympy.physics.control import StateSpace as SympySS
+        from sympy.physics.control import TransferFunction as SympyTF
+        from sympy.physics.control import TransferFunctionMatrix
+
+        loop = self.loop
+        if hasattr(loop, "A"):
+            return SympySS(loop.A, loop.B, loop.C, loop.D)
+        x = loop.var
+        p, m = loop.shape
+        rows = []
+        for i in range(p):
+            row = []
+            for j in range(m):
+                tau = loop.delays[i, j] if loop.delays is not None else 0
+                num = loop.numerators[i, j] * (sp.exp(-tau * x) if tau else 1)
+                row.append(SympyTF(num, loop.denominators[i, j], x))
+            rows.append(row)
+        return TransferFunctionMatrix(rows)
+
     def plot(self, ax=None, **kwargs):
         """The characteristic loci (eigenvalues of L(iω)K, ω ≥ 0 and its mirror) with
         the point −1."""

@@ -174,3 +174,15 @@ def test_crossing_where_the_ratio_is_exactly_real():
     assert [c.tau for c in at_two] == [sp.pi / 2, 3 * sp.pi / 2, 5 * sp.pi / 2]
     assert all(c.direction == 1 for c in at_two)
     assert r.stable[0] == (0.0, round(float(sp.pi / 2), 12))
+
+
+def test_delay_margin_is_a_rendered_result():
+    import json
+
+    d = symstab.delay_margin("s^2 + 0.5 s + 1 + 0.6 exp(-s tau)", "tau", "s")
+    data = json.loads(json.dumps(d.to_dict(), allow_nan=False))
+    assert data["type"] == "DelayMargin" and abs(data["value"] - 1.0627809552) < 1e-9
+    assert r"\tau^*" in d.to_latex() and "<table" in d._repr_html_()
+    none = symstab.delay_margin("s + 2 + exp(-s tau)", "tau", "s")
+    assert none.to_dict()["value"] == {"value": None, "exact": "oo"}
+    assert r"\infty" in none.to_latex()

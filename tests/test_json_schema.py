@@ -114,6 +114,13 @@ PYTHON_RESULTS = [
     lambda: symstab.mikhailov("s^3 + s^2 + s + 0.5").certificate,
     lambda: symstab.interlacing("s^3 + 2s^2 + 3s + 1"),
     lambda: symstab.stability_margin("s^2 + s + 0.5"),
+    lambda: symstab.inertia("s^3 + 1"),
+    lambda: symstab.inertia("z^2 - 0.25", sense="discrete"),
+    lambda: symstab.delay_margin("s^2 + 0.5 s + 1 + 0.6 exp(-s tau)", "tau", "s"),
+    lambda: symstab.delay_margin("s + 2 + exp(-s tau)", "tau", "s"),
+    lambda: symstab.nyquist("(s-1)/((s-1)(s+1)), 0; 0, 1/(s+2)"),
+    lambda: symstab.margins("2/(s - 1)"),
+    lambda: symstab.region("s^3 + a s^2 + b s + 1", "s", ("a", "b"), bounds=((0, 4), (0, 4))),
 ]
 
 

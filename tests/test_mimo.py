@@ -248,3 +248,15 @@ def test_loop_at_a_time_closes_the_whole_loop():
         K = sp.diag(*[k if j == channel else 1 for j in range(2)])
         ratio = sp.cancel((d + k * n) / ((sp.eye(2) + M * K).det()))
         assert not ratio.has(k)  # the same closed loop for every gain k
+
+
+def test_mimo_result_back_to_control_and_sympy_keeps_the_hidden_mode():
+    r = symstab.nyquist("(s-1)/((s-1)(s+1)), 0; 0, 1/(s+2)")
+    G = r.to_control()
+    assert sorted(np.round(np.real(G.poles()), 9)) == [-2, -1, 1]
+    assert symstab.nyquist(G).verdict.name == "UNSTABLE"
+    T = r.to_sympy()
+    assert symstab.nyquist(T).closed_loop_right == 1
+    ss = symstab.nyquist(([[0, 1], [-2, -3]], [[1, 0], [0, 1]], [[1, 0], [0, 1]],
+                          [[0, 0], [0, 0]]))
+    assert ss.to_control().nstates == 2

@@ -145,6 +145,8 @@ def value(x: Any) -> Any:
     if isinstance(x, list | tuple):
         return [value(v) for v in x]
     if dataclasses.is_dataclass(x):
+        if hasattr(x, "as_json"):  # a compact value (an inertia's counts)
+            return x.as_json()
         out = x.to_dict() if hasattr(x, "to_dict") else _fields(x)
         out.pop("symstab", None)  # the version is said once, at the top
         for name in getattr(x, "_json_views", ()):

@@ -207,6 +207,26 @@ def _margins(m) -> str:
     return "\n".join(lines)
 
 
+def _delay_margin(r) -> str:
+    import math as _m
+
+    if r.crossing is None:
+        value = r"\infty" if r.value == _m.inf else "0"
+        why = "no root ever crosses" if r.value == _m.inf else \
+            "not asymptotically stable at $\\tau = 0$"
+        return "\n".join([r"\begin{tabular}{lr}", r"\toprule",
+                          rf"delay margin & ${value}$ \\", rf"reason & {why} \\",
+                          r"\bottomrule", r"\end{tabular}"])
+    c = r.crossing
+    fr = c.frequency
+    return "\n".join([r"\begin{tabular}{lr}", r"\toprule",
+                      rf"delay margin $\tau^*$ & {c.value:.12g} \\",
+                      rf"crossing frequency $\omega$ & {fr.value:.12g} \\",
+                      rf"angle $\theta$ & {sum(fr.theta_bounds) / 2:.12g} \\",
+                      rf"turns $m$ & {c.m} \\",
+                      r"\bottomrule", r"\end{tabular}"])
+
+
 def _delay_intervals(r) -> str:
     lines = [r"\begin{tabular}{rrl}", r"\toprule",
              rf"${_l(r.tau)}$ from & to & right-half-plane roots \\", r"\midrule"]

@@ -115,6 +115,8 @@ def _tex_text(text: str) -> str:
     """Prose as MathJax ``\\text{…}`` (no macros inside: MathJax shows them raw)."""
     text = re.sub(r"\\[A-Za-z]+\s*", " ", _plain(text))  # other macros: MathJax shows them raw
     text = text.replace("\\", "").replace("{", r"\{").replace("}", r"\}")
+    for ch in "%&#$":  # a TeX comment, a column, a parameter, math: escaped, as text
+        text = text.replace(ch, "\\" + ch)
     return r"\text{" + text + "}" if text.strip() else ""
 
 

@@ -58,6 +58,13 @@ def critical_delay(c) -> str:
             f"ω = {algebraic_value(fr.value, fr.F, fr.interval)}")
 
 
+def _delay_margin(r) -> str:
+    if r.crossing is None:
+        return "delay margin: " + ("oo (no root ever crosses)" if r.value == math.inf else
+                                   "0 (not asymptotically stable at tau = 0)")
+    return f"delay margin: {critical_delay(r.crossing)}"
+
+
 def _entry(c, floats: bool) -> str:
     """A table entry; with float input, a long exact rational is shown rounded (≈)."""
     if floats and isinstance(c, sp.Rational) and not c.is_Integer:
