@@ -36,6 +36,8 @@ def every_result():
         symstab.margins("4 exp(-5 s)/(s + 1)^3"),
         symstab.margins("0.2/(z - 1)", dt=0.1),
         symstab.delay_intervals("s^2 + 0.5 s + 1 + 0.6 exp(-s tau)", "tau", "s", tau_max=14),
+        symstab.delay_margin("s^2 + 0.5 s + 1 + 0.6 exp(-s tau)", "tau", "s"),
+        symstab.delay_margin("s + 2 + exp(-s tau)", "tau", "s"),
         symstab.delay_region("s^2 + s + 2 + exp(-s tau1) + exp(-s tau2)", var="s",
                              bounds=((0, 6), (0, 6)), resolution=60),
         symstab.roots("s + exp(-s)", count=2, dps=15),
