@@ -26,6 +26,7 @@ from .exact.routh import routh_table
 from .exact.transfer import pole_polynomial
 from .models import Polynomial, StateSpace, TransferFunction, TransferMatrix
 from .numbers import reading_floats
+from .options import checked
 from .parse import as_matrix, as_polynomial, as_symbol, rational_rows, substitute
 from .readers import is_model, read_model
 from .results import (
@@ -101,6 +102,7 @@ def _continuous_only(p: object, var, at: Values, what: str) -> Polynomial:
     return poly
 
 
+@checked
 def charpoly(A: object, var: str | sp.Symbol = "lambda", *, floats: str = "binary") -> sp.Poly:
     """The characteristic polynomial det(A − λE) of a square matrix (P1).
 
@@ -158,6 +160,7 @@ def charpoly(A: object, var: str | sp.Symbol = "lambda", *, floats: str = "binar
         return sp.Poly.from_list(coeffs, v, domain=dm.domain)
 
 
+@checked
 def routh(p: object, var: str | sp.Symbol | None = None, *, at: Values = None,
           floats: str = "binary") -> RouthTable:
     """The Routh table of a polynomial (P2) and what it says.
@@ -201,6 +204,7 @@ def routh(p: object, var: str | sp.Symbol | None = None, *, at: Values = None,
         return routh_table(_continuous_only(p, var, at, "routh"))
 
 
+@checked
 def hurwitz(p: object, var: str | sp.Symbol | None = None, *, at: Values = None,
             floats: str = "binary") -> HurwitzMatrix:
     """The Hurwitz matrix and its leading principal minors Δ1..Δn (P3).
@@ -228,6 +232,7 @@ def hurwitz(p: object, var: str | sp.Symbol | None = None, *, at: Values = None,
         return hurwitz_table(_continuous_only(p, var, at, "hurwitz"))
 
 
+@checked
 def jury(p: object, var: str | sp.Symbol | None = None, *, at: Values = None,
          floats: str = "binary") -> JuryTable:
     """The discrete-time stability table of a polynomial in z (Bistritz's tabulation, the
@@ -267,6 +272,7 @@ def jury(p: object, var: str | sp.Symbol | None = None, *, at: Values = None,
         return table
 
 
+@checked
 def inertia(p: object, var: str | sp.Symbol | None = None, *, at: Values = None,
             method: Literal["auto", "cauchy"] = "auto", sense: Sense = None,
             floats: str = "binary") -> Inertia | CircleInertia:
@@ -324,6 +330,7 @@ def _numeric(p: Polynomial, what: str) -> Polynomial:
     return p
 
 
+@checked
 def stability(system: object, var: str | sp.Symbol | None = None, *, at: Values = None,
               sense: Sense = None, floats: str = "binary") -> Verdict | Conditions:
     """The verdict for a polynomial, a square matrix or a system model; conditions if it
@@ -388,6 +395,7 @@ def is_matrix(x: object) -> bool:
     return False
 
 
+@checked
 def conditions(p: object, var: str | sp.Symbol | None = None,
                params: Sequence[str | sp.Symbol] | None = None, *, at: Values = None,
                sense: Sense = None, floats: str = "binary") -> Conditions:
@@ -425,6 +433,11 @@ def conditions(p: object, var: str | sp.Symbol | None = None,
     with reading_floats(floats):
         poly, sense, _ = _characteristic(p, var, at, sense, "conditions")
         if params is not None:
+            if isinstance(params, str | sp.Symbol):
+                params = (params,)
+            if not isinstance(params, Sequence) or isinstance(params, bytes):
+                raise InputError(f"params must be a sequence of names, got {shown(params)}",
+                                 value=params)
             wanted = {as_symbol(s).name for s in params}
             extra = {s.name for s in poly.params} - wanted
             if extra:
@@ -442,6 +455,7 @@ def conditions(p: object, var: str | sp.Symbol | None = None,
         return lienard_chipart(poly)
 
 
+@checked
 def region(p: object, var: str | sp.Symbol | None = None,
            param: str | sp.Symbol | Sequence[str | sp.Symbol] | None = None, *,
            at: Values = None, bounds: Sequence[Sequence[object]] | None = None,
@@ -486,8 +500,11 @@ def region(p: object, var: str | sp.Symbol | None = None,
             names = poly.params
         elif isinstance(param, str | sp.Symbol):
             names = (as_symbol(param),)
-        else:
+        elif isinstance(param, Sequence) and not isinstance(param, bytes):
             names = tuple(as_symbol(s) for s in param)
+        else:
+            raise InputError(f"param must be a name or a pair of names, got {shown(param)}",
+                             value=param)
         symbols = {s.name: s for s in poly.params}
         resolved = tuple(symbols.get(s.name, s) for s in names)
         if len(resolved) == 1:

@@ -20,9 +20,10 @@ import sympy as sp
 
 from . import algebraic, frequency
 from .axis import has_exp
-from .errors import InputError, PrecisionError, VariableError, shown
+from .errors import InputError, PrecisionError, SymstabError, VariableError, shown
 from .limits import MAX_GRID_POINTS, MAX_GRID_SIDE, check_count
 from .numeric.monodromy import monodromy_batch
+from .options import checked
 from .parse import as_symbol, parse_expr
 from .periodic import (
     Monodromy,
@@ -86,6 +87,19 @@ def _cell(result: Any) -> tuple[float, int]:
                          "a number, or a result with verdict / spectral_radius") from None
 
 
+def _evaluate(f: Callable, x: float, y: float) -> Any:
+    """The user's criterion at (x, y); its own failure is said as an InputError naming
+    the point (the original exception chained, for debugging)."""
+    try:
+        return f(x, y)
+    except SymstabError:
+        raise
+    except Exception as exc:  # noqa: BLE001 - the caller's function, not symstab
+        where = f"({x:.6g}, {y:.6g})" if isinstance(x, float) else "on the grid"
+        raise InputError(f"the criterion f{where} raised {type(exc).__name__}: "
+                         f"{' '.join(str(exc).split())[:200]}", value=(x, y)) from exc
+
+
 def _row(task: tuple[Callable, float, np.ndarray]) -> tuple[list[float], list[int]]:
     try:  # small dense solves: BLAS threads only contend with the other workers
         from threadpoolctl import threadpool_limits
@@ -107,7 +121,7 @@ def _cells(task: tuple[Callable, float, np.ndarray]) -> tuple[list[float], list[
                     raise results[k]
                 v, c = _cell(results[k])
             else:
-                v, c = _cell(f(float(x), float(y)))
+                v, c = _cell(_evaluate(f, float(x), float(y)))
         except PrecisionError:  # undecided (e.g. within the error of the boundary)
             v, c = float("nan"), -1
         values.append(v)
@@ -194,6 +208,7 @@ class Chart(Rendered):
                 f"{int(self.stable.sum())} stable, {self.undecided} undecided)")
 
 
+@checked
 def chart(f: Callable, p1: object, p2: object, *, executor: Executor | None = None,
           progress: bool = True, vectorized: bool = False, label: str = "value") -> Chart:
     """A stability chart: f(x, y) over the grid of two parameters.
@@ -242,9 +257,13 @@ def chart(f: Callable, p1: object, p2: object, *, executor: Executor | None = No
     check_count(len(xs) * len(ys), "the number of grid points", MAX_GRID_POINTS)
     if not callable(f):
         raise InputError("f must be a callable f(x, y)", value=f)
+    if executor is not None and not callable(getattr(executor, "map", None)):
+        raise InputError(f"executor must be a concurrent.futures.Executor (with .map), such "
+                         f"as ProcessPoolExecutor or a dask client's get_executor(), got "
+                         f"{shown(executor)}", value=executor)
     if vectorized:
         X, Y = np.meshgrid(xs, ys, indexing="ij")
-        out = f(X, Y)
+        out = _evaluate(f, X, Y)
         if isinstance(out, np.ndarray) and out.dtype == object:
             cells = [_cell(v) for v in out.ravel()]
             values = np.array([c[0] for c in cells]).reshape(X.shape)

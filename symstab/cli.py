@@ -457,7 +457,9 @@ def build_parser() -> argparse.ArgumentParser:
     add_design_commands(sub)
     paper = sub.add_parser("paper", help="reproduce the paper's examples (text, LaTeX, "
                            "figures)", description="Reproduce every example of the paper: "
-                           "text on stdout, a LaTeX document and figures in --out.")
+                           "text on stdout, a LaTeX document and figures in --out.",
+                           epilog="examples:\n  symstab paper --out paper-output",
+                           formatter_class=argparse.RawDescriptionHelpFormatter)
     paper.add_argument("--out", default="paper-output", help="output folder")
     return parser
 

@@ -32,6 +32,7 @@ from .exact.cauchy import inertia_of_coefficients
 from .exact.realroots import simplest_between
 from .limits import MAX_INTERVALS, check_digits, check_positive_real
 from .models import as_fraction
+from .options import checked
 from .parse import as_quasi_polynomial, as_symbol
 from .results import Rendered
 
@@ -225,6 +226,7 @@ def _several_delays(q, tau: sp.Symbol) -> str:
             "certified count and roots(f, at=...) the rightmost roots")
 
 
+@checked
 def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
                     var: str | sp.Symbol | None = None, *, at: Mapping | None = None,
                     tau_max: float | None = None, digits: int = 12,
@@ -317,18 +319,19 @@ def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
     for c in crossings:
         right += 2 * c.direction
         counts.append(right)
-    intervals = []
+    intervals, raw = [], []
     for k, n in enumerate(counts):
         lo, hi = ends[k], ends[k + 1]
         if hi > lo:
             intervals.append((round(lo, digits), round(hi, digits), n))
+            raw.append((lo, hi))
     if check:
         n = len(P[0]) - 1
         P0 = P[0]
         delayed = [[as_fraction(c) for c in cs]
                    for _, cs in q.terms[1:]]
-        for lo, hi, count in intervals:
-            mid = simplest_between(Fraction(lo), Fraction(hi))
+        for (lo, hi, count), (raw_lo, raw_hi) in zip(intervals, raw, strict=True):
+            mid = simplest_between(Fraction(raw_lo), Fraction(raw_hi))
             cert, _ = quasi_count(P0, [(p, r * mid) for p, r in
                                        zip(delayed, ratios, strict=True)], None)
             got = certified_right(cert, n, q)
@@ -339,6 +342,7 @@ def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
                           tuple(intervals), float(tau_max), check, tuple(data))
 
 
+@checked
 def delay_margin(f: object, tau: str | sp.Symbol = "tau", var: str | sp.Symbol | None = None,
                  *, at: Mapping | None = None) -> DelayMargin:
     """The first critical delay: the supremum of τ* with asymptotic stability on [0, τ*);

@@ -36,6 +36,7 @@ from .errors import DegenerateError, InputError, PrecisionError
 from .exact.realroots import refine_interval, sign_at, simplest_between
 from .limits import check_count
 from .models import as_fraction
+from .options import checked
 from .parse import as_quasi_polynomial, as_symbol
 from .results import Rendered
 
@@ -165,6 +166,7 @@ def _bounds(bounds) -> tuple[tuple[float, float], tuple[float, float]]:
     return out
 
 
+@checked
 def delay_region(f: object, taus: Sequence[str | sp.Symbol] = ("tau1", "tau2"),
                  bounds: object = ((0, 10), (0, 10)), var: str | sp.Symbol | None = None,
                  *, at: Mapping | None = None, resolution: int = 300,
@@ -208,7 +210,7 @@ def delay_region(f: object, taus: Sequence[str | sp.Symbol] = ("tau1", "tau2"),
     if resolution < 20:
         raise InputError("resolution must be at least 20", value=resolution)
     min_pixels = check_count(min_pixels, "min_pixels", resolution * resolution)
-    if isinstance(taus, str) or len(taus) != 2:
+    if isinstance(taus, str | bytes) or not isinstance(taus, Sequence) or len(taus) != 2:
         raise InputError("taus is a pair of delay symbols, e.g. ('tau1', 'tau2')", value=taus)
     t1, t2 = (as_symbol(t) for t in taus)
     if t1 == t2:

@@ -16,6 +16,7 @@ from .exact.cauchy import inertia_of_coefficients
 from .frequency import mikhailov, roots_right_of
 from .limits import MAX_ROOTS, MAX_ROOTS_DEGREE, check_count, check_dps, check_real
 from .numeric.spectral import spectral_roots
+from .options import checked
 from .parse import as_quasi_polynomial
 from .results import Rendered
 
@@ -69,6 +70,7 @@ class Roots(Rendered):
         return f"Roots({self.quasi}, {len(self.roots)} roots, verified={self.verified})"
 
 
+@checked
 def roots(f: object, var: str | sp.Symbol | None = None, *, count: int = 6,
           region: float | None = None, dps: int = 30, at: Mapping | None = None,
           N: int = 48) -> Roots:
@@ -113,6 +115,7 @@ def roots(f: object, var: str | sp.Symbol | None = None, *, count: int = 6,
 
     count = check_count(count, "count", MAX_ROOTS)
     dps = check_dps(dps)
+    N = check_count(N, "N", 512, low=8)
     if region is not None:
         region = check_real(region, "region")
     q = as_quasi_polynomial(f, var, at=at)
@@ -122,6 +125,12 @@ def roots(f: object, var: str | sp.Symbol | None = None, *, count: int = 6,
         raise InputError(f"roots of an equation of degree {q.degree} are beyond the documented "
                          f"limit {MAX_ROOTS_DEGREE}", value=q.degree)
     terms = [(float(t), [float(c) for c in cs]) for t, cs in q.terms]
+    longest = max(t for t, _ in terms)
+    if region is not None and region < 0 and longest * -region > 690:
+        raise InputError(f"region = {region:g}: on that line |e^(-lambda tau)| = "
+                         f"e^{longest * -region:.3g}, beyond the documented 1e300 (the roots "
+                         "of a delay equation run to Re lambda = -oo; ask for count= of them)",
+                         value=region)
     guesses = spectral_roots(terms, N=N)[: 4 * count + 12]
     ctx = mpmath.mp.clone()
     ctx.dps = dps + 10
@@ -177,6 +186,7 @@ def roots(f: object, var: str | sp.Symbol | None = None, *, count: int = 6,
     return Roots(q, tuple(ctx.mpc(z) for z in found), dps, certified, bool(verified), sigma)
 
 
+@checked
 def spectral_abscissa(f: object, var: str | sp.Symbol | None = None, *,
                       at: Mapping | None = None, dps: int = 20) -> Any:
     """The largest real part of a characteristic root (from :func:`roots`).

@@ -26,13 +26,28 @@ def shown(x: Any, limit: int = 200) -> str:
 
     >>> shown(10**5000), shown("ab")
     ('<an integer of 16610 bits>', "'ab'")
+    >>> deep = [1]
+    >>> for _ in range(100000): deep = [deep]
+    >>> shown(deep)
+    '<a list nested too deep to print>'
+
     """
+    if getattr(x, "is_Integer", False) is True and hasattr(x, "p"):  # a sympy Integer
+        x = int(x.p)
     if isinstance(x, int) and not isinstance(x, bool) and x.bit_length() > 10_000:
         return f"<an integer of {x.bit_length()} bits>"
+    if isinstance(x, int) and not isinstance(x, bool) and x.bit_length() > 160:
+        digits = str(abs(x))
+        return f"{'-' if x < 0 else ''}{digits[:6]}…({len(digits)} digits)"
     try:
         text = repr(x)
     except (ValueError, OverflowError):  # a sympy Integer of that size, and the like
         return f"<a {type(x).__name__} too large to print>"
+    except RecursionError:  # a list nested thousands deep
+        return f"<a {type(x).__name__} nested too deep to print>"
+    except Exception:  # noqa: BLE001 - an object whose repr fails: described, never raised
+        return f"<a {type(x).__name__}>"
+    text = " ".join(text.split())  # one line, whatever the object's repr
     return text if len(text) <= limit else text[: limit - 1] + "…"
 
 

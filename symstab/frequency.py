@@ -40,6 +40,7 @@ from .numeric.argument import (
     finitized_polynomial,
     shift_poly,
 )
+from .options import checked
 from .parse import as_quasi_polynomial
 from .results import Verdict, verdict_from_inertia
 from .results_frequency import ArgumentCertificate, Interlacing, Mikhailov
@@ -102,6 +103,7 @@ def _ode_certificate(p: Polynomial, dps: int | None) -> ArgumentCertificate:
     return cert
 
 
+@checked
 def mikhailov(f: object, var: str | sp.Symbol | None = None, *, finitized: bool = True,
               method: Literal["auto", "certified", "ode", "exact", "epsilon"] = "auto",
               at: Values = None, dps: int | None = None, omega_max: float | None = None,
@@ -320,6 +322,7 @@ def _mikhailov_quasi(q: QuasiPolynomial, method: str, finitized: bool, omega_max
                      finitized, {"omega": w, "f": path.floats(w), "t": t, "g": g})
 
 
+@checked
 def interlacing(p: object, var: str | sp.Symbol | None = None, *,
                 at: Values = None) -> Interlacing:
     """The interlacing form of Mikhailov's criterion (P5, Hermite–Biehler).
@@ -389,6 +392,12 @@ def roots_right_of(q: QuasiPolynomial, sigma, use_flint: bool | None = None) -> 
     sigma = Fraction(sigma)
     P0, delayed = quasi_fractions(q)
     n = q.degree
+    if sigma >= 0:  # Cauchy's bound: for Re λ ≥ 0, |e^{−λτ}| ≤ 1, so a root has
+        # |λ| ≤ 1 + Σ|coefficients below the top| / |a_n|; right of it there is none
+        lead = abs(P0[0])
+        rest = [abs(c) for c in P0[1:]] + [abs(c) for cs, _ in delayed for c in cs]
+        if lead and sigma > 1 + sum(rest) / lead:
+            return 0
     if not delayed:
 
         inertia, _ = inertia_of_coefficients([sp.Rational(c.numerator, c.denominator)

@@ -47,6 +47,7 @@ from .limits import (
     MAX_NUMBER_BITS,
     MAX_NUMBER_DIGITS,
 )
+from .options import checked
 
 __all__ = ["Parsed", "parse_expr", "symbol", "normalize_name", "is_name",
            "fraction_as_typed", "split_delay_factor"]
@@ -471,6 +472,7 @@ class _Parser:
         return _Value(sp.Symbol(name), sp.Integer(1), 1, 0)
 
 
+@checked
 def parse_expr(text: str) -> Parsed:
     """Parse a string with the strict grammar of this module.
 

@@ -24,9 +24,11 @@ import sympy as sp
 from .algebraic import region
 from .errors import InputError, SymstabError, shown
 from .exact.cauchy import complex_inertia, inertia_of_coefficients
+from .limits import MAX_DEGREE, MAX_ROBUST_PARAMETERS
 from .models import Polynomial, as_fraction
 from .numbers import coerce_number
 from .numeric.argument import axis_parts
+from .options import checked
 from .parse import as_polynomial, as_symbol
 from .results import Inertia, Rendered
 
@@ -428,6 +430,10 @@ def _edges(p: object, bounds: Mapping, var) -> RobustEdges:
     poly = as_polynomial(p, var)
     params = poly.params
     names = _bound_names(poly, bounds)
+    if len(params) > MAX_ROBUST_PARAMETERS:
+        raise InputError(f"{len(params)} uncertain parameters: the edge theorem checks "
+                         f"p·2^(p−1) edges, at most {MAX_ROBUST_PARAMETERS} parameters (the "
+                         "documented limit)", value=len(params))
     for c in poly.coeffs:
         if sp.Poly(c, *params).total_degree() > 1:
             raise InputError(f"the coefficient {c} is not affine in the parameters: the edge "
@@ -491,6 +497,7 @@ def _a_point(S: sp.Set) -> sp.Rational:
         sp.Rational(sp.Float(mid, 30)).limit_denominator(10**12)
 
 
+@checked
 def robust(p: object, bounds: Mapping | None = None, var: str | sp.Symbol | None = None
            ) -> Robust | RobustEdges:
     """Is the interval polynomial stable for every coefficient in its box? Kharitonov's
@@ -532,6 +539,12 @@ def robust(p: object, bounds: Mapping | None = None, var: str | sp.Symbol | None
     ...        "s").robust
     True
     """
+    if bounds is not None and not isinstance(bounds, Mapping):
+        raise InputError(f"bounds must be a mapping of names to intervals ({{'q': (0, 1)}}), "
+                         f"got {shown(bounds)}", value=bounds)
+    if isinstance(p, Sequence) and not isinstance(p, str) and len(p) > MAX_DEGREE + 1:
+        raise InputError(f"degree {len(p) - 1} is beyond the documented limit {MAX_DEGREE}",
+                         value=len(p))
     if bounds is not None:
         try:
             intervals, x = _from_polynomial(p, bounds, var)

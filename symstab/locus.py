@@ -23,6 +23,8 @@ import sympy as sp
 from .algebraic import region
 from .errors import InputError
 from .exact.realroots import ratio_at_root, real_roots
+from .limits import check_positive_real
+from .options import checked
 from .parse import as_symbol, as_transfer_function
 from .results import Rendered
 
@@ -94,6 +96,7 @@ def _branches(num, den, k_max: float, count: int = 400) -> dict:
     return {"K": ks, "roots": out}
 
 
+@checked
 def root_locus(W: object, var: str | sp.Symbol | None = None, *, gain: str = "K",
                k_max: float | None = None) -> RootLocus:
     """The root locus of K·W(s) in unit negative feedback, its events exact.
@@ -122,6 +125,8 @@ def root_locus(W: object, var: str | sp.Symbol | None = None, *, gain: str = "K"
     >>> [(s, k) for s, k in r.breakaways if k > 0]  # the breakaway of the K > 0 locus
     [(-1 + sqrt(3)/3, 2*sqrt(3)/9)]
     """
+    if k_max is not None:
+        k_max = check_positive_real(k_max, "k_max", 1e300)
     tf = as_transfer_function(W, var)
     if tf.delay:
         raise InputError("root_locus takes rational loops (no delay)", value=W)

@@ -29,16 +29,17 @@ from .axis import (
 from .discrete_loops import bilinear_loop, discrete_result
 from .errors import DegenerateError, InputError, PrecisionError, shown
 from .exact.cauchy import inertia_of_coefficients
-from .limits import check_digits, check_magnitude
+from .limits import MAX_PHASE_GRID, check_digits, check_magnitude
 from .mimo import loop_at_a_time, mimo_nyquist
 from .models import TransferFunction, as_fraction, sample_time
-from .numbers import reading_floats
+from .numbers import exact_real, reading_floats
 from .numeric.argument import (
     argument_increment,
     axis_parts,
     imaginary_axis,
 )
 from .numeric.response import polynomial_ratio, root_modulus_bounds
+from .options import checked
 from .parse import as_transfer_function, coerce_number
 from .readers import is_mimo
 from .results import Inertia, Verdict, verdict_from_inertia
@@ -61,11 +62,13 @@ def _loop(W, var, gain, delay, dt=None):
         if tf.delay:
             raise InputError("a delay on a discrete loop: multiply the loop by z^-d "
                              "(d samples) instead", value=delay)
+        if tf.var.name == "s" and tf.dt is None:
+            raise InputError(f"a loop in s was given a sample time (dt={shown(dt)}): a "
+                             "discrete loop is written in z; for a continuous loop leave dt "
+                             "out", value=dt)
         tf = TransferFunction(tf.num, tf.den, tf.var, sp.Integer(0), tf.floats_converted, h)
-    K, _ = coerce_number(gain)
-    if not K.is_Rational:
-        raise InputError(f"gain must be a number, got {shown(gain)}", value=gain)
-    Kf = as_fraction(K)
+    Kf = exact_real(gain, "gain")
+    K = sp.Rational(Kf.numerator, Kf.denominator)
     M = check_magnitude([as_fraction(c) for c in tf.den], "denominator coefficient")
     KN = check_magnitude([Kf * as_fraction(c) for c in tf.num], "coefficient of K N")
     return tf, K, M, KN, check_magnitude([as_fraction(tf.delay)], "delay")[0]
@@ -94,6 +97,7 @@ def _nyquist_samples(tf: TransferFunction, K, count: int = 1500) -> dict:
     return {"omega": w, "W": W(w), "t": t, "Wt": W(wt)}
 
 
+@checked
 def nyquist(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
             delay: object = 0, method: str = "auto", use_flint: bool | None = None,
             feedback: object = None, dt: object = None,
@@ -304,6 +308,7 @@ def low_frequency_quarters(num: list[Fraction], den: list[Fraction]) -> int:
     return zn - zm + (2 if (cn > 0) != (cm > 0) else 0)
 
 
+@checked
 def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
             delay: object = 0, digits: int = 15, use_flint: bool | None = None,
             channel: int | None = None, dt: object = None,
@@ -451,6 +456,11 @@ def _delay_phase_crossovers(loop, mabs, nabs, tau: Fraction, ctx) -> list:
     top = max((r.hi for r in nonnegative_roots(small)), default=Fraction(1))
     top = float(max(top, Fraction(1))) * 1.01
     step = min(np.pi / (16 * float(tau)), top / 4000)
+    if top / step > MAX_PHASE_GRID:
+        raise InputError(f"the delayed loop turns {top * float(tau) / (2 * np.pi):.3g} times "
+                         f"before |K W| < 1e-3: its phase crossovers would need "
+                         f"{top / step:.3g} samples, beyond the documented {MAX_PHASE_GRID} "
+                         "(a smaller gain or delay; nyquist gives the verdict)", value=tau)
     grid = np.arange(step, top + step, step)
     vals = [ctx.im(loop(ctx.mpf(w))) for w in grid]
     out = []

@@ -27,13 +27,14 @@ import sympy as sp
 from .algebraic import is_matrix
 from .axis import has_exp
 from .delay_roots import roots
-from .errors import InputError, PrecisionError, VariableError
+from .errors import InputError, PrecisionError, VariableError, shown
 from .exact.cauchy import inertia_of_coefficients
 from .exact.charpoly import charpoly_coefficients
 from .frequency import roots_right_of
 from .limits import MAX_MARGIN_DEGREE, check_magnitude, check_positive_real
 from .models import Polynomial, QuasiPolynomial, as_fraction
 from .numeric.argument import disc_count, polyval_exact
+from .options import checked
 from .parse import as_matrix, as_polynomial, as_quasi_polynomial
 from .periodic import Floquet, Monodromy, charpoly_fractions, perturbation
 from .results import Rendered, Verdict, verdict_from_inertia
@@ -302,6 +303,7 @@ def _continuous(q: QuasiPolynomial, tol: Fraction, use_flint, estimate=None) -> 
     return lo, hi, verdict, right.calls
 
 
+@checked
 def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
                      sense: Literal["discrete", "continuous"] | None = None,
                      tol: float = 1e-12, at: Mapping | None = None,
@@ -343,6 +345,9 @@ def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
     """
 
     tolf = Fraction(check_positive_real(tol, "tol", 0.5))
+    if tolf < Fraction(1, 10**50):
+        raise InputError(f"tol must be at least 1e-50 (the documented limit: each halving is "
+                         f"a certified count), got {shown(tol)}", value=tol)
     if isinstance(system, Floquet | Monodromy):
 
         M = system.monodromy if isinstance(system, Floquet) else system

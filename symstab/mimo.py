@@ -33,6 +33,7 @@ from .errors import InputError, PrecisionError, shown
 from .exact.cauchy import inertia_of_coefficients
 from .exact.charpoly import charpoly_coefficients
 from .exact.transfer import closed_loop_matrix, closed_loop_polynomial, pole_polynomial
+from .limits import MAX_MIMO_SIZE
 from .models import StateSpace, TransferFunction, as_fraction
 from .numbers import exact_matrix
 from .parse import as_quasi_polynomial
@@ -83,6 +84,9 @@ def _delayed_loop(loop, K: sp.Matrix, x: sp.Symbol):
     L = sp.Matrix(loop.entries).multiply_elementwise(
         sp.Matrix(loop.delays).applyfunc(lambda t: _Z ** int(t / h)))
     p, m = L.shape
+    if max(p, m) > MAX_MIMO_SIZE:
+        raise InputError(f"a {p}×{m} loop with channel delays: every minor is formed, at most "
+                         f"{MAX_MIMO_SIZE}×{MAX_MIMO_SIZE} (the documented limit)", value=(p, m))
     acc = sp.Poly(1, x, domain=sp.QQ)
     for k in range(1, min(p, m) + 1):
         for rows in combinations(range(p), k):

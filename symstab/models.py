@@ -88,6 +88,20 @@ def _entries(values: object, what: str) -> tuple[sp.Expr, ...]:
     return tuple(exact_entry(x, what) for x in values)
 
 
+def _flag(x: object, what: str) -> bool:
+    """A model's boolean field: True or False, nothing else."""
+    if not isinstance(x, bool):
+        raise InputError(f"{what} must be True or False, got {shown(x)}", value=x)
+    return x
+
+
+def _symbols(values: object, what: str = "parameter") -> tuple[sp.Symbol, ...]:
+    if isinstance(values, str) or not isinstance(values, tuple | list):
+        raise InputError(f"{what}s must be a tuple of sympy Symbols, got {shown(values)}",
+                         value=values)
+    return tuple(_symbol(p, what) for p in values)
+
+
 def _symbol(x: object, what: str = "variable") -> sp.Symbol:
     if not isinstance(x, sp.Symbol):
         raise InputError(f"the {what} must be a sympy Symbol, got {shown(x)}: {_HOW}", value=x)
@@ -123,8 +137,8 @@ class Polynomial:
             raise InputError("a polynomial needs at least one coefficient", value=self.coeffs)
         object.__setattr__(self, "coeffs", coeffs)
         _symbol(self.var)
-        object.__setattr__(self, "params", tuple(_symbol(p, "parameter")
-                                                 for p in self.params))
+        object.__setattr__(self, "params", _symbols(self.params))
+        _flag(self.floats_converted, "floats_converted")
 
     @property
     def degree(self) -> int:
@@ -198,14 +212,21 @@ def sample_time(dt: object) -> sp.Rational | None:
     if isinstance(dt, bool) or isinstance(dt, str):
         raise InputError(f"the sample time dt must be None (continuous) or a positive "
                          f"number, got {shown(dt)}", value=dt)
-    value, _ = coerce_number(dt)
+    try:
+        value, _ = coerce_number(dt)
+    except InputError as exc:
+        raise InputError(f"the sample time dt: {exc}", value=dt) from exc
     if not value.is_Rational:
         raise InputError(f"the sample time dt must be a rational number, got {shown(dt)}",
                          value=dt)
     if value == 0:
         return None
     if not value > 0:
-        raise InputError(f"the sample time dt must be positive, got {dt}", value=dt)
+        raise InputError(f"the sample time dt must be positive, got {shown(dt)}", value=dt)
+    e = int(value.p).bit_length() - int(value.q).bit_length()
+    if abs(e) > 1000:
+        raise InputError(f"the sample time dt = {shown(dt)} is beyond 2^±1000 (about "
+                         "1e±301), the documented range", value=dt)
     return value
 
 
@@ -242,7 +263,7 @@ class StateSpace:
 
     def __post_init__(self) -> None:
         mats = {}
-        floats = self.floats_converted
+        floats = _flag(self.floats_converted, "floats_converted")
         for name in ("A", "B", "C", "D"):
             M = getattr(self, name)
             if isinstance(M, str):
@@ -293,6 +314,8 @@ def shared_factor(num: tuple, den: tuple, x: sp.Symbol) -> sp.Poly:
     >>> shared_factor((1, -1), (1, 0, -1), sp.Symbol("s"))
     Poly(s - 1, s, domain='QQ')
     """
+    num = tuple(exact_entry(c) for c in num)
+    den = tuple(exact_entry(c) for c in den)
     try:
         import flint  # optional: the common coprime case without sympy polynomials
     except ImportError:
@@ -362,6 +385,7 @@ class TransferMatrix:
             raise InputError(f"entries must be a non-empty sympy Matrix: {_HOW}",
                              value=self.entries)
         shape = self.entries.shape
+        _flag(self.floats_converted, "floats_converted")
         if self.delays is not None:
             D = _grid(self.delays, shape, "delay")
             if any(not (t.is_Rational and t >= 0) for t in D):
@@ -464,6 +488,7 @@ class TransferFunction:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "dt", sample_time(self.dt))
+        _flag(self.floats_converted, "floats_converted")
         for name in ("num", "den"):
             values = _entries(getattr(self, name), f"{name} coefficient")
             if not values or any(not c.is_Rational for c in values):
@@ -546,6 +571,7 @@ class QuasiPolynomial:
             terms.append((exact_entry(item[0], "delay"), _entries(item[1], "coefficient")))
         object.__setattr__(self, "terms", tuple(terms))
         _symbol(self.var)
+        _flag(self.floats_converted, "floats_converted")
 
     @property
     def degree(self) -> int:

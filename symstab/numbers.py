@@ -23,15 +23,40 @@ import sympy as sp
 
 from .errors import InputError, MatrixShapeError, shown
 from .grammar import parse_expr
-from .limits import MAX_NUMBER_BITS, MAX_NUMBER_DIGITS
+from .limits import MAX_MAGNITUDE_EXPONENT, MAX_NUMBER_BITS, MAX_NUMBER_DIGITS
 
 __all__ = ["coerce_number", "reading_floats", "from_sympy", "irrational_constant",
            "refuse_irrational", "refuse_system_model", "rational_rows", "exact_matrix",
-           "float_fraction"]
+           "float_fraction", "exact_real"]
 
 
 _FLOATS: contextvars.ContextVar[str] = contextvars.ContextVar("symstab_floats",
                                                               default="binary")
+
+
+def exact_real(x: object, name: str) -> Fraction:
+    """A user's real number (a gain, a bound) as an exact Fraction within 2^±1000
+    (0 allowed); anything else is an InputError naming ``name``.
+
+    >>> exact_real(0.5, "kp"), exact_real("1/3", "kp")
+    (Fraction(1, 2), Fraction(1, 3))
+    """
+    if isinstance(x, bool) or isinstance(x, bytes | bytearray) or \
+            isinstance(x, str) and not x.strip():
+        raise InputError(f"{name} must be a real number, got {shown(x)}", value=x)
+    try:
+        value, _ = coerce_number(x)
+    except InputError as exc:
+        raise InputError(f"{name}: {exc}", value=x) from exc
+    if not value.is_Rational:
+        raise InputError(f"{name} must be an exact real number, got {shown(x)}", value=x)
+    q = Fraction(int(value.p), int(value.q))
+    if q != 0:
+        e = abs(q.numerator).bit_length() - q.denominator.bit_length()
+        if abs(e) > MAX_MAGNITUDE_EXPONENT:
+            raise InputError(f"{name} {shown(x)} is beyond 2^±{MAX_MAGNITUDE_EXPONENT} "
+                             "(about 1e±301), the documented range", value=x)
+    return q
 
 
 def float_fraction(x: float) -> Fraction:

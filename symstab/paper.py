@@ -18,6 +18,7 @@ from pathlib import Path
 import sympy as sp
 
 from . import algebraic, delay, delay_plane, frequency, loops
+from .errors import InputError, shown
 from .render.latex import paper_document
 
 __all__ = ["run", "EXAMPLES", "FIG1", "FIG3", "FIG4", "FIG5", "finitization_timing",
@@ -104,12 +105,27 @@ class _Doc:
             self.parts.append(("figure", name, caption))
 
 
+def output_folder(out: object) -> Path:
+    """The paper's output folder, created; a name that is not a usable folder (empty,
+    an existing file, not creatable) is an InputError before any work."""
+    if not isinstance(out, str | Path) or not str(out).strip():
+        raise InputError(f"--out must be a folder name, got {shown(out)}", value=out)
+    folder = Path(out)
+    try:
+        if folder.exists() and not folder.is_dir():
+            raise InputError(f"--out {shown(str(out))} is a file, not a folder", value=out)
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InputError(f"cannot create the folder {shown(str(out))}: {exc.strerror}",
+                         value=out) from exc
+    return folder
+
+
 def run(out: str | Path = "paper-output", *, echo=print) -> dict[str, str]:
     """Print every example of the paper, write its LaTeX fragments, the figures (PNG and
     PDF) and ``paper.tex``, a document with a section per criterion; returns
     {name: latex}."""
-    folder = Path(out)
-    folder.mkdir(parents=True, exist_ok=True)
+    folder = output_folder(out)
     doc = _Doc(folder, echo)
 
     echo(_section("P1. Characteristic polynomial det(A - λE)"))

@@ -32,6 +32,7 @@ from .numbers import (
     refuse_irrational,
     refuse_system_model,
 )
+from .options import checked
 from .readers import is_model, read_model
 
 __all__ = ["parse_expr", "as_polynomial", "as_expr", "as_symbol", "as_matrix", "rational_rows",
@@ -67,14 +68,22 @@ def as_matrix(A: object) -> tuple[sp.Matrix, bool]:
 
 def substitute(expr: sp.Expr, at: Mapping[object, object] | None) -> tuple[sp.Expr, bool]:
     """Replace parameters by values (names or symbols as keys)."""
-    if not at:
+    if at is None or isinstance(at, Mapping) and not at:
         return expr, False
+    if not isinstance(at, Mapping):
+        raise InputError(f"at= must be a mapping of names to values ({{'K': 2}}), got "
+                         f"{shown(at)}", value=at)
     floats = False
     mapping = {}
     for key, value in at.items():
         number, was_float = coerce_number(value)
         floats |= was_float
-        mapping[as_symbol(key) if isinstance(key, str) else key] = number
+        if isinstance(key, str):
+            key = as_symbol(key)
+        elif not isinstance(key, sp.Symbol):
+            raise InputError(f"at=: a key is a name or a sympy Symbol, got {shown(key)}",
+                             value=key)
+        mapping[key] = number
     return expr.xreplace(mapping), floats
 
 
@@ -131,6 +140,7 @@ def _lead_trim(coeffs: list[sp.Expr], from_list: bool) -> list[sp.Expr]:
     return coeffs
 
 
+@checked
 def as_polynomial(p: object, var: str | sp.Symbol | None = None, *,
                   at: Mapping[object, object] | None = None) -> Polynomial:
     """Coerce any accepted input to a :class:`~symstab.models.Polynomial`.
@@ -176,10 +186,22 @@ def as_polynomial(p: object, var: str | sp.Symbol | None = None, *,
         what = ("a 0-d array is a number, not a polynomial" if p.ndim == 0 else
                 f"a coefficient array must be one-dimensional, got shape {p.shape}")
         raise InputError(what, value=p)
+    if isinstance(p, bytes | bytearray | memoryview):
+        raise InputError(f"cannot read a polynomial from {type(p).__name__} (give a string "
+                         "or a list of coefficients)", value=p)
+    if isinstance(p, set | frozenset | Mapping):
+        raise InputError(f"a {type(p).__name__} has no order: coefficients are a list, "
+                         "highest degree first", value=p)
     if isinstance(p, Iterable):
+        if hasattr(p, "__len__") and len(p) > MAX_DEGREE + 1:  # before reading each one
+            raise InputError(f"degree {len(p) - 1} is beyond the documented limit "
+                             f"{MAX_DEGREE}", value=len(p))
         items = list(p)
         if not items:
             raise InputError("empty coefficient list", value=p)
+        if len(items) > MAX_DEGREE + 1:
+            raise InputError(f"degree {len(items) - 1} is beyond the documented limit "
+                             f"{MAX_DEGREE}", value=len(items))
         values = [coerce_number(c) for c in items]
         floats = any(f for _, f in values)
         v = as_symbol(var) if var is not None else sp.Symbol("lambda")
@@ -263,6 +285,7 @@ def siso_transfer_function(S: StateSpace, var: sp.Symbol) -> TransferFunction:
                             S.floats_converted)
 
 
+@checked
 def as_transfer_function(W: object, var: str | sp.Symbol | None = None, *,
                          delay: object = 0) -> TransferFunction:
     """Coerce an open loop to a :class:`~symstab.models.TransferFunction`.
@@ -362,6 +385,7 @@ def as_transfer_function(W: object, var: str | sp.Symbol | None = None, *,
     return TransferFunction(tuple(num), tuple(den), x, tau, floats or f1 or f2)
 
 
+@checked
 def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
                         at: Mapping[object, object] | None = None) -> QuasiPolynomial:
     """Coerce an expression or string to a :class:`~symstab.models.QuasiPolynomial`.
@@ -451,6 +475,7 @@ def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
     return QuasiPolynomial(tuple(terms), x, floats)
 
 
+@checked
 def quasi_from_matrices(A0: object, delayed: Sequence[tuple[object, object]], *,
                         var: str | sp.Symbol = "lambda") -> QuasiPolynomial:
     """det(λE − A0 − Σ_j A_j e^{−λτ_j}) of x'(t) = A0 x(t) + Σ_j A_j x(t − τ_j), exact.
@@ -473,6 +498,7 @@ def quasi_from_matrices(A0: object, delayed: Sequence[tuple[object, object]], *,
     M0, floats = as_matrix(A0)
     x = as_symbol(var)
     n = M0.rows
+    delayed = _pairs(delayed, "delayed", "(matrix, delay)")
     zs = sp.symbols(f"_z0:{len(delayed)}")
     total = x * sp.eye(n) - M0
     taus = []
@@ -491,6 +517,24 @@ def quasi_from_matrices(A0: object, delayed: Sequence[tuple[object, object]], *,
     return QuasiPolynomial(q.terms, q.var, floats)
 
 
+def _pairs(items: object, what: str, pair: str) -> list[tuple[object, object]]:
+    """A sequence of pairs, checked before anything is read from it."""
+    if isinstance(items, str | bytes | Mapping) or not isinstance(items, Sequence):
+        raise InputError(f"{what} must be a sequence of pairs {pair}, got {shown(items)}",
+                         value=items)
+    if len(items) > MAX_DEGREE:
+        raise InputError(f"{what}: {len(items)} terms, beyond the documented limit "
+                         f"{MAX_DEGREE}", value=len(items))
+    out = []
+    for item in items:
+        if isinstance(item, str | bytes) or not isinstance(item, Sequence) or len(item) != 2:
+            raise InputError(f"{what}: each term is a pair {pair}, got {shown(item)}",
+                             value=item)
+        out.append((item[0], item[1]))
+    return out
+
+
+@checked
 def quasi_from_form2(a: Sequence, b: Mapping[int, Sequence[tuple[object, object]]], *,
                      var: str | sp.Symbol = "lambda") -> QuasiPolynomial:
     """The paper's form (2): f(λ) = λ^n + Σ_{k<n} λ^k (a_k + Σ_j b_{k,j} e^{−λτ_{k,j}}).
@@ -515,9 +559,16 @@ def quasi_from_form2(a: Sequence, b: Mapping[int, Sequence[tuple[object, object]
     'lambda**2 + lambda/2 + 1 + 3*exp(-2*lambda)/5'
     """
     x = as_symbol(var)
+    if isinstance(a, str | bytes | Mapping) or not isinstance(a, Sequence):
+        raise InputError(f"a must be a sequence a_0, a_1, …, got {shown(a)}", value=a)
+    if not isinstance(b, Mapping):
+        raise InputError(f"b must be a mapping k -> [(b_kj, tau_kj), …], got {shown(b)}",
+                         value=b)
     n = len(a)
     if n < 1:
         raise DegenerateError("form (2) needs at least a_0", value=a)
+    if n > MAX_DEGREE:
+        raise InputError(f"degree {n} is beyond the documented limit {MAX_DEGREE}", value=n)
     expr = x**n
     floats = False
     for k, ak in enumerate(a):
@@ -525,6 +576,10 @@ def quasi_from_form2(a: Sequence, b: Mapping[int, Sequence[tuple[object, object]
         floats |= fl
         expr += c * x**k
     for k, items in b.items():
+        if not isinstance(k, int) or isinstance(k, bool):
+            raise InputError(f"b's keys are the orders k of the derivatives (integers), got "
+                             f"{shown(k)}", value=k)
+        items = _pairs(items, f"b[{k}]", "(b_kj, tau_kj)")
         if not 0 <= int(k) < n:
             raise InputError(f"b_k needs 0 <= k < n = {n}, got k = {k} (a delayed top "
                              "derivative makes the equation neutral)", value=b)

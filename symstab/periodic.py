@@ -23,10 +23,11 @@ import numpy as np
 import sympy as sp
 
 from .errors import InputError, MatrixShapeError, PrecisionError, VariableError, shown
-from .limits import MAX_PERIODIC_DIMENSION, check_dps
+from .limits import MAX_PERIOD, MAX_PERIODIC_DIMENSION, MIN_PERIOD, check_dps
 from .numeric.argument import disc_count
 from .numeric.intervals import HAVE_FLINT
 from .numeric.monodromy import monodromy_matrix, mp_monodromy
+from .options import checked
 from .parse import (
     as_matrix,
     as_symbol,
@@ -131,10 +132,17 @@ def companion_matrix(coeffs: Sequence[sp.Expr]) -> sp.Matrix:
 def read_period(T: object) -> tuple[float, sp.Expr]:
     if T is None:
         raise InputError("the period T is required")
+    if isinstance(T, bool):
+        raise InputError(f"the period must be a positive number, got {shown(T)}", value=T)
     value, _ = coerce_number(T)
     if value.free_symbols or not value.is_real or not value.is_positive:
-        raise InputError(f"the period must be a positive number, got {value}", value=T)
-    return float(value), value
+        raise InputError(f"the period must be a positive number, got {shown(value)}",
+                         value=T)
+    f = float(value)
+    if not MIN_PERIOD <= f <= MAX_PERIOD:
+        raise InputError(f"the period T = {shown(value)} is outside [{MIN_PERIOD:g}, "
+                         f"{MAX_PERIOD:g}], the documented range (rescale time)", value=T)
+    return f, value
 
 
 def exact_trace_integral(M: sp.Matrix, t: sp.Symbol, T: sp.Expr) -> sp.Expr | None:
@@ -215,6 +223,7 @@ def _check_dimension(n: int) -> None:
                          value=n)
 
 
+@checked
 def periodic_system(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
                     var: str | sp.Symbol | None = None,
                     at: dict | None = None) -> PeriodicSystem:
@@ -323,6 +332,7 @@ class Monodromy(Rendered):
         return f"Monodromy(n={self.system.n}, method={shown(self.method)}, error={self.error:.2g})"
 
 
+@checked
 def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
               method: str = "collocation", dps: int | None = None, steps: int = 1000,
               rtol: float = 1e-12, var: str | sp.Symbol | None = None,
@@ -638,6 +648,7 @@ def floquet_from_monodromy(M: Monodromy, *, winding: bool = True,
                    float(1 + dist.max()), verdict, reason, count, cert)
 
 
+@checked
 def floquet(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
             method: str = "collocation", dps: int | None = None, steps: int = 1000,
             rtol: float = 1e-12, var: str | sp.Symbol | None = None,

@@ -17,6 +17,7 @@ disagree.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
@@ -25,8 +26,11 @@ import numpy as np
 import sympy as sp
 
 from .errors import InputError, SymstabError, VariableError, shown
+from .limits import MAX_GRID_SIDE, MAX_PERIODIC_DIMENSION, MAX_SEMIDISCRETE_SIZE
 from .models import QuasiPolynomial
+from .numbers import exact_real
 from .numeric.semidiscretization import semidiscrete_monodromy
+from .options import checked
 from .parse import as_quasi_polynomial, as_symbol, coerce_number
 from .periodic import Floquet, check_period, companion_matrix, floquet, multiplier_verdict
 from .results import Rendered, Verdict
@@ -121,10 +125,18 @@ class PeriodicReduction(Rendered):
 def _number(x: object, name: str) -> sp.Expr:
     value, _ = coerce_number(x)
     if value.free_symbols or not value.is_real:
-        raise InputError(f"{name} must be a real number, got {value}", value=x)
+        raise InputError(f"{name} must be a real number, got {shown(value)}", value=x)
+    if value.is_Rational:  # within the documented range of the engines
+        q = exact_real(value, name)
+        return sp.Rational(q.numerator, q.denominator)
+    f = float(value)
+    if not math.isfinite(f) or f != 0 and not 1e-300 < abs(f) < 1e300:
+        raise InputError(f"{name} = {shown(value)} is beyond about 1e±300, the documented "
+                         "range", value=x)
     return value
 
 
+@checked
 def periodic_delay(f: object, tau0: object, a: object = 0, omega: object = 1,
                    theta: object = 0, *, order: int = 2, var: str | sp.Symbol | None = None,
                    delay: str | sp.Symbol = "tau", t: str | sp.Symbol = "t",
@@ -166,8 +178,10 @@ def periodic_delay(f: object, tau0: object, a: object = 0, omega: object = 1,
     >>> round(r.error_estimate, 6)                   # max τ(t)²/2 = 0.18
     0.18
     """
-    if not isinstance(order, int) or isinstance(order, bool) or order < 1:
-        raise InputError(f"order must be an integer ≥ 1, got {shown(order)}", value=order)
+    if not isinstance(order, int) or isinstance(order, bool) or not \
+            1 <= order <= MAX_PERIODIC_DIMENSION:
+        raise InputError(f"order must be an integer between 1 and {MAX_PERIODIC_DIMENSION} "
+                         f"(the documented limit), got {shown(order)}", value=order)
     tsym = as_symbol(t)
     q, P0c, P1c = _split(f, var, delay, at)
     s = q.var
@@ -250,6 +264,10 @@ def _delay_law(tau0, a, omega, theta, tsym) -> tuple[sp.Expr, sp.Expr]:
 def _direct(P0: list, P1: list, tau: sp.Expr, t: sp.Symbol, period: sp.Expr,
             steps: int) -> DelayFloquet:
 
+    if not isinstance(steps, int) or isinstance(steps, bool) or steps < 4 or steps % 2 or \
+            steps > 2 * MAX_GRID_SIDE:
+        raise InputError(f"steps must be an even integer between 4 and {2 * MAX_GRID_SIDE} "
+                         f"(the documented limit), got {shown(steps)}", value=steps)
     n = len(P0) - 1
     if len(P1) - 1 >= n:
         raise InputError("semi-discretisation covers retarded equations (deg P1 < deg P0); "
@@ -258,6 +276,16 @@ def _direct(P0: list, P1: list, tau: sp.Expr, t: sp.Symbol, period: sp.Expr,
     if free:
         raise VariableError(f"parameters {', '.join(sorted(map(str, free)))} need values "
                             "(at=)")
+    # the history spans max τ / (T/steps) steps: the monodromy matrix is about n·m square
+    longest = float(sum(abs(c) for c in sp.Add.make_args(sp.expand(tau))
+                        if not c.has(t)) + sum(abs(c.as_coeff_Mul()[0]) for c in
+                                               sp.Add.make_args(sp.expand(tau)) if c.has(t)))
+    size = n * (math.ceil(longest * steps / float(period)) + 1)
+    if size > MAX_SEMIDISCRETE_SIZE:
+        raise InputError(f"the delay spans {size // max(n, 1)} steps of the period: the "
+                         f"semi-discretisation matrix would be {size}×{size}, beyond the "
+                         f"documented {MAX_SEMIDISCRETE_SIZE} (fewer steps, or a delay closer "
+                         "to the period)", value=size)
     lead = P0[0]
     A = companion_matrix(P0)
     B = sp.zeros(n, n)
@@ -270,8 +298,6 @@ def _direct(P0: list, P1: list, tau: sp.Expr, t: sp.Symbol, period: sp.Expr,
 
     for fn in (fA, fB):  # the coefficients must share the delay's period 2π/ω
         check_period(fn, T)
-    if steps < 4 or steps % 2:
-        raise InputError(f"steps must be an even integer ≥ 4, got {steps}", value=steps)
     try:
         found = []
         for k in (steps // 2, steps):
@@ -287,6 +313,7 @@ def _direct(P0: list, P1: list, tau: sp.Expr, t: sp.Symbol, period: sp.Expr,
     return DelayFloquet(tuple(complex(z) for z in found[1][:6]), r1, err, verdict, steps)
 
 
+@checked
 def delay_floquet(f: object, tau0: object, a: object = 0, omega: object = 1,
                   theta: object = 0, *, steps: int = 200, var: str | sp.Symbol | None = None,
                   delay: str | sp.Symbol = "tau", t: str | sp.Symbol = "t",

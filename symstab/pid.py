@@ -18,6 +18,8 @@ import sympy as sp
 
 from .errors import InputError, shown
 from .exact.realroots import canonical_algebraic
+from .limits import MAX_PID_SLICES, check_count
+from .options import checked
 from .parse import as_transfer_function
 from .pid_delay import DelayedPidPlant
 from .pid_range import kp_range
@@ -137,6 +139,9 @@ def _window(bounds, kind: str) -> tuple | None:
         if missing:
             raise InputError(f"bounds: give {', '.join(missing)} too", value=bounds)
         pairs = [bounds[n] for n in names]
+    elif isinstance(bounds, str | bytes) or not isinstance(bounds, Sequence):
+        raise InputError(f"bounds: a mapping {{'ki': (lo, hi), …}} or (lo, hi) pairs, got "
+                         f"{shown(bounds)}", value=bounds)
     else:
         pairs = [bounds] if len(names) == 1 and len(bounds) == 2 and \
             not isinstance(bounds[0], tuple | list) else list(bounds)
@@ -155,6 +160,7 @@ def _window(bounds, kind: str) -> tuple | None:
     return tuple(out)
 
 
+@checked
 def pid_region(plant: object, kp: object = None, bounds: object = None, *,
                kind: str = "PID", var: str | sp.Symbol | None = None,
                slices: int = 9) -> PidRegion:
@@ -221,11 +227,14 @@ def pid_region(plant: object, kp: object = None, bounds: object = None, *,
     else:
         data = PidPlant(tf, kind)
     if kp is None:
-        values = _spread(data, slices)
+        values = _spread(data, check_count(slices, "slices", MAX_PID_SLICES))
     else:
-        seq = kp if isinstance(kp, Sequence) and not isinstance(kp, str) else [kp]
+        seq = kp if isinstance(kp, Sequence) and not isinstance(kp, str | bytes) else [kp]
         if not seq:
             raise InputError("kp: give at least one value", value=kp)
+        if len(seq) > MAX_PID_SLICES:
+            raise InputError(f"kp: {len(seq)} values; at most {MAX_PID_SLICES} slices per "
+                             "call (the documented limit)", value=len(seq))
         values = [exact_gain(v, "kp") for v in seq]
     found = [boundary_lines(data, v) for v in values]
     wide = window or auto_window([f[0] for f in found], kind)

@@ -30,7 +30,7 @@ from typing import Any
 
 import sympy as sp
 
-from .errors import InputError, PrecisionError, shown
+from .errors import InputError, PrecisionError
 from .exact.arrangement import Cell, cells, interior_point
 from .exact.cauchy import inertia_of_coefficients
 from .exact.realroots import (
@@ -41,7 +41,7 @@ from .exact.realroots import (
     simplest_between,
 )
 from .models import as_fraction
-from .numbers import coerce_number
+from .numbers import exact_real
 from .numeric.argument import axis_parts as argument_axis_parts
 from .results import Inertia
 
@@ -110,10 +110,8 @@ class PidSlice:
 
 
 def exact_gain(v: object, name: str) -> Fraction:
-    x = coerce_number(v)[0]
-    if not x.is_Rational:
-        raise InputError(f"{name} must be an exact real number, got {shown(v)}", value=v)
-    return as_fraction(x)
+    """A gain as an exact Fraction within the documented range (``numbers.exact_real``)."""
+    return exact_real(v, name)
 
 
 def axis_parts(p: sp.Poly, w: sp.Symbol) -> tuple[sp.Poly, sp.Poly]:

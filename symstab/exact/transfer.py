@@ -17,7 +17,8 @@ from itertools import combinations
 import sympy as sp
 from sympy.polys.matrices import DomainMatrix
 
-from ..errors import DegenerateError
+from ..errors import DegenerateError, InputError
+from ..limits import MAX_MIMO_DIAGONAL, MAX_MIMO_SIZE
 
 __all__ = ["pole_polynomial", "closed_loop_polynomial", "closed_loop_matrix"]
 
@@ -30,9 +31,28 @@ def _field_matrix(L: sp.Matrix, x: sp.Symbol) -> tuple[DomainMatrix, object]:
 
 
 def pole_polynomial(L: sp.Matrix, x: sp.Symbol) -> sp.Poly:
-    """The least common denominator of every minor of L (monic, exact)."""
+    """The least common denominator of every minor of L (monic, exact).
+
+    A diagonal L needs no minor: its pole polynomial is the product of its entries'
+    denominators.  Otherwise every minor is formed (C(p + m, m) − 1 of them), so the
+    size is bounded by :data:`~symstab.limits.MAX_MIMO_SIZE`, refused before any work."""
+    p, m = L.shape
+    if all(L[i, j] == 0 for i in range(p) for j in range(m) if i != j):
+        if max(p, m) > MAX_MIMO_DIAGONAL:
+            raise InputError(f"a {p}×{m} diagonal loop: at most {MAX_MIMO_DIAGONAL} channels "
+                             "(the documented limit)", value=(p, m))
+        M, K = _field_matrix(L, x)
+        acc = K.field.ring.one
+        for i in range(min(p, m)):
+            acc = acc * M[i, i].element.denom
+        return sp.Poly(acc.monic().as_expr(), x, domain=sp.QQ)
+    if max(p, m) > MAX_MIMO_SIZE:
+        raise InputError(f"a {p}×{m} loop: its McMillan denominator is formed from every "
+                         f"minor, at most {MAX_MIMO_SIZE}×{MAX_MIMO_SIZE} (the documented "
+                         "limit; diagonal loops up to "
+                         f"{MAX_MIMO_DIAGONAL}); a state-space model has no such limit",
+                         value=(p, m))
     M, K = _field_matrix(L, x)
-    p, m = M.shape
     acc = K.field.ring.one
     for k in range(1, min(p, m) + 1):
         for rows in combinations(range(p), k):

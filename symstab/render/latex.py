@@ -12,6 +12,7 @@ import unicodedata
 import sympy as sp
 
 from ..errors import InputError
+from ..options import checked
 from . import RENDERERS, complex_text, latex_design, text
 from .latex_math import latex_name, math
 
@@ -430,6 +431,7 @@ def paper_document(parts: list[tuple], title: str) -> str:
     return "\n".join(out)
 
 
+@checked
 def latex_document(*results: object, title: str | None = None,
                    captions: list[str] | None = None) -> str:
     r"""A complete LaTeX document of results — each a floating table with a caption and
