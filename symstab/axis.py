@@ -18,7 +18,7 @@ import sympy as sp
 from .errors import InputError, PrecisionError
 from .exact.cauchy import inertia_of_coefficients
 from .exact.realroots import RealRoot, real_roots, refine_interval, refined_midpoints
-from .limits import check_magnitude
+from .limits import MAX_DELAY_TURNS, check_magnitude
 from .models import Polynomial, QuasiPolynomial, as_fraction
 from .numeric.argument import (
     Chain,
@@ -284,6 +284,13 @@ def quasi_count(P0: list[Fraction], delayed: list[tuple[list[Fraction], Fraction
     shifted = [shift_poly(p, sigma) if sigma else p for p, _ in delayed]
     scales = [exp_upper(-2 * sigma * t) for _, t in delayed] if sigma else None
     omega = cut_frequency(P0s, shifted, scales)
+    turns_of_delay = float(omega) * float(max((t for _, t in delayed), default=0)) / (2 * math.pi)
+    if turns_of_delay > MAX_DELAY_TURNS:
+        raise InputError(f"the certified count follows e^(-i omega tau) up to omega = "
+                         f"{float(omega):.3g}, where the delayed terms stop dominating: "
+                         f"{turns_of_delay:.3g} turns, beyond the documented "
+                         f"{MAX_DELAY_TURNS} (a gain or delay that large; rescale)",
+                         value=float(omega))
     head = argument_increment(QuasiAxisPath([(P0, 0), *delayed], sigma), 0, omega,
                               use_flint=use_flint)
     tail = argument_increment(Chain([(reversed_axis(P0s), 0, 1 / omega, True)]),

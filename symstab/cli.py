@@ -139,6 +139,9 @@ def _run(args) -> None:
             return
         if params and len(params) > 2:
             raise InputError(f"--param takes one or two names, got {shown(args.param)}")
+        if args.plot and params:  # one parameter named: refused before any work
+            raise InputError("--plot: a one-parameter region is an interval, with no figure; "
+                             "give two parameters (--param a,b)")
         result = algebraic.region(args.input, args.var, params[0] if params else None, at=at,
                                   sense=_sense(args))
         if args.plot:

@@ -46,6 +46,9 @@ MAX_SEMIDISCRETE_SIZE = 2_000
 """Samples of the phase of a delayed loop searched for its phase crossovers (the loop's
 turns up to where |K W| < 1e-3, 32 samples per turn)."""
 MAX_PHASE_GRID = 100_000
+"""Turns of e^{−iωτ} the certified count of a delay equation follows (up to the
+frequency past which the delay-free part dominates)."""
+MAX_DELAY_TURNS = 20_000
 """The period of a periodic system: the integration's work grows with T (rescale time
 for a longer one)."""
 MIN_PERIOD, MAX_PERIOD = 1e-9, 1e4

@@ -55,14 +55,17 @@ BAD = [
 
 
 @pytest.mark.parametrize(("argv", "message"), BAD)
-def test_bad_input_is_one_line_and_status_two(capsys, tmp_path, monkeypatch, argv, message):
+def test_bad_input_is_one_line_and_status_two(capsys, tmp_path, monkeypatch, argv, message,
+                                              no_engine):
+    # limits that bound what a cheap first step computes (see test_contract.OWN_LIMIT)
+    no_engine.allow(*{"critical delays": ("inertia_of_coefficients", "crossing_frequencies",
+                                          "real_roots", "nonnegative_roots"),
+                      "inertia": ("routh_table",)}.get(message, ()))
     monkeypatch.chdir(tmp_path)
-    start = time.perf_counter()
     code = main(argv)
     err = capsys.readouterr().err
     assert code == 2, err
     assert message in err and err.count("\n") == 1 and "Traceback" not in err
-    assert time.perf_counter() - start < 5
     assert not os.listdir(tmp_path)  # no half-written figure
 
 

@@ -12,6 +12,7 @@ import pytest
 import sympy as sp
 
 import symstab
+from test_fuzz import time_limit
 from symstab.models import Polynomial, QuasiPolynomial, TransferFunction
 from symstab.parse import as_transfer_function, coerce_number, parse_expr
 
@@ -206,11 +207,9 @@ def test_no_payload_runs(tmp_path):
     "9" * 5000 + " s + 1",
     "x" * 100_001,
 ])
-def test_oversized_input_is_refused_at_once(text):
-    start = time.perf_counter()
+def test_oversized_input_is_refused_at_once(text, no_engine):
     with pytest.raises(symstab.SymstabError):
         symstab.stability(text)
-    assert time.perf_counter() - start < 2.0
 
 
 def test_many_unary_signs_do_not_recurse():
@@ -269,22 +268,29 @@ LIMIT_CALLS = [
 
 @pytest.mark.parametrize("text", ["(s + 2)^5", "(s + 2)^40", "s^31 + 1", "s^300 + 1",
                                   "(s^2 + 0.25)^3 (s + 0.3)"])
-def test_margins_of_multiple_and_circle_roots_are_quick_and_right(text):
-    start = time.perf_counter()
-    m = symstab.stability_margin(text)
-    assert time.perf_counter() - start < 10
+def test_margins_of_multiple_and_circle_roots_are_right(text):
+    with time_limit(120):  # a hang fails; speed is in benchmarks/
+        m = symstab.stability_margin(text)
     lo, hi = m.bracket
     want = {"(s + 2)^5": 2, "(s + 2)^40": 2, "s^31 + 1": 1, "s^300 + 1": 1,
             "(s^2 + 0.25)^3 (s + 0.3)": fractions.Fraction(1, 2)}[text]
     assert lo <= want <= hi and hi - lo <= 1e-11 * max(1, want)
 
 
-@pytest.mark.parametrize("call", LIMIT_CALLS)
-def test_work_beyond_the_documented_limits_is_refused_at_once(call):
-    start = time.perf_counter()
+#: limits checked as the first statement of their engine, or after a cheap first step
+#: whose result they bound (the number of critical delays from the crossing frequencies;
+#: whether a Routh table needs the ε-method)
+OWN_LIMIT = {14: ("inertia_of_coefficients", "crossing_frequencies", "real_roots",
+                  "nonnegative_roots"),
+             21: ("routh_table",), 22: ("routh_table",), 23: ("hurwitz_table",),
+             24: ("lienard_chipart",)}
+
+
+@pytest.mark.parametrize("index", range(len(LIMIT_CALLS)))
+def test_work_beyond_the_documented_limits_is_refused_at_once(index, no_engine):
+    no_engine.allow(*OWN_LIMIT.get(index, ()))
     with pytest.raises(symstab.InputError):
-        call()
-    assert time.perf_counter() - start < 2.0
+        LIMIT_CALLS[index]()
 
 
 def test_the_exact_verdict_needs_no_table_beyond_the_table_limits():
@@ -340,9 +346,9 @@ def test_tiny_roots_are_isolated_without_hanging():
     # |M|^2 - |K N|^2 has a cluster of roots near 0 (a triple pole and K ~ 1e-139): the
     # isolating interval once grew from a 2^-60 floor, took in -r as well and never
     # showed a sign change (found by the fuzz suite)
-    start = time.perf_counter()
-    m = symstab.margins(([9.264096231363615e-139], [0, 464, 418, -378, -44799, 0, 0.0, 0]))
-    assert time.perf_counter() - start < 5
+    with time_limit(120):  # a hang fails; speed is in benchmarks/
+        m = symstab.margins(([9.264096231363615e-139], [0, 464, 418, -378, -44799, 0, 0.0,
+                                                          0]))
     assert len(m.gain_crossovers) == 1 and 0 < m.gain_crossovers[0] < 1e-40
 
 
