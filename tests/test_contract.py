@@ -4,15 +4,14 @@ no hang — regression tests for each defect found, and a test per class of defe
 import decimal
 import fractions
 import os
-import time
 
 import mpmath
 import numpy as np
 import pytest
 import sympy as sp
+from test_fuzz import time_limit
 
 import symstab
-from test_fuzz import time_limit
 from symstab.models import Polynomial, QuasiPolynomial, TransferFunction
 from symstab.parse import as_transfer_function, coerce_number, parse_expr
 
