@@ -50,7 +50,7 @@ from .limits import (
 from .options import checked
 
 __all__ = ["Parsed", "parse_expr", "symbol", "normalize_name", "is_name",
-           "fraction_as_typed", "split_delay_factor"]
+           "fraction_as_typed", "split_delay_factor", "typed_value", "is_typed_zero"]
 
 FUNCTIONS = {"exp": sp.exp, "sin": sp.sin, "cos": sp.cos, "sqrt": sp.sqrt}
 ALIASES = {"λ": "lambda", "τ": "tau", "ω": "omega", "ε": "epsilon", "μ": "mu"}
@@ -219,7 +219,7 @@ def _quotient(a: sp.Expr, b: sp.Expr) -> sp.Expr:
             return q
     except (sp.PolynomialError, sp.GeneratorsNeeded):
         pass
-    return sp.cancel(a / b)
+    return a / b
 
 
 def _lcm(a: sp.Expr, b: sp.Expr) -> sp.Expr:
@@ -266,6 +266,32 @@ def fraction_as_typed(expr: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
     if expr.is_Rational and not expr.is_Integer:
         return sp.Integer(expr.p), sp.Integer(expr.q)
     return expr, sp.Integer(1)
+
+
+def typed_value(expr: sp.Expr) -> sp.Expr:
+    """A coefficient in a canonical form without cancelling: its typed numerator over its
+    typed denominator, each expanded (``(a² − 1)/(a − 1)`` stays a fraction; a sum of
+    fractions goes over their least common denominator).
+
+    >>> a = sp.Symbol("a")
+    >>> typed_value(a / 2 + 1), typed_value((a**2 - 1) / (a - 1))
+    (a/2 + 1, (a**2 - 1)/(a - 1))
+    """
+    if expr.is_Number:
+        return expr
+    n, d = fraction_as_typed(expr)
+    n, d = sp.expand(n), sp.expand(d)
+    return n if d == 1 else n / d
+
+
+def is_typed_zero(expr: sp.Expr) -> bool:
+    """Whether a coefficient is identically zero: its typed numerator expands to 0.
+
+    >>> a = sp.Symbol("a")
+    >>> is_typed_zero((a + 1)**2 - a**2 - 2*a - 1), is_typed_zero(a / (a - 1))
+    (True, False)
+    """
+    return expr == 0 or sp.expand(fraction_as_typed(expr)[0]) == 0
 
 
 class _Parser:
@@ -526,8 +552,10 @@ def split_delay_factor(term: sp.Expr, x: sp.Symbol, value: object = None
     """
     tau = sp.Integer(0)
     rest = []
-    for f in sp.Mul.make_args(sp.powsimp(term, combine="exp")):
+    for f in sp.Mul.make_args(term):
         base, e = f.as_base_exp()
+        if f.is_Pow and isinstance(f.base, sp.exp) and f.exp.is_Integer:  # exp(-s)^k
+            f, base, e = sp.exp(f.exp * f.base.args[0]), sp.E, f.exp * f.base.args[0]
         if isinstance(f, sp.exp) or base is sp.E:
             arg = sp.expand(f.args[0] if isinstance(f, sp.exp) else e)
             c = arg.coeff(x)

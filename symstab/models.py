@@ -302,9 +302,14 @@ class StateSpace:
         return tuple(sorted(syms, key=lambda x: x.name))
 
     def transfer_matrix(self, var: sp.Symbol) -> sp.Matrix:
-        """C (var·E − A)^{−1} B + D, exactly (for small systems)."""
+        """C (var·E − A)^{−1} B + D, exactly (for small systems), each entry over the
+        characteristic polynomial det(var·E − A) — every mode kept, nothing cancelled."""
         n = self.A.rows
-        return sp.simplify(self.C * (var * sp.eye(n) - self.A).inv() * self.B + self.D)
+        M = var * sp.eye(n) - sp.Matrix(self.A)
+        det = sp.expand(M.det(method="berkowitz"))
+        adj = M.adjugate(method="berkowitz")
+        top = (sp.Matrix(self.C) * adj * sp.Matrix(self.B)).applyfunc(sp.expand)
+        return (top + sp.Matrix(self.D) * det).applyfunc(sp.expand) / det
 
 
 def shared_factor(num: tuple, den: tuple, x: sp.Symbol) -> sp.Poly:

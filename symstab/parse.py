@@ -20,7 +20,16 @@ from .errors import (
     VariableError,
     shown,
 )
-from .grammar import Parsed, fraction_as_typed, is_name, parse_expr, split_delay_factor, symbol
+from .grammar import (
+    Parsed,
+    fraction_as_typed,
+    is_name,
+    is_typed_zero,
+    parse_expr,
+    split_delay_factor,
+    symbol,
+    typed_value,
+)
 from .limits import MAX_DEGREE
 from .models import Polynomial, QuasiPolynomial, StateSpace, TransferFunction
 from .numbers import (
@@ -125,7 +134,7 @@ def _check_coefficients(coeffs: Sequence[sp.Expr], var: sp.Symbol) -> tuple[sp.S
 
 
 def _lead_trim(coeffs: list[sp.Expr], from_list: bool) -> list[sp.Expr]:
-    coeffs = [sp.cancel(c) if not c.is_Number else c for c in coeffs]
+    coeffs = [typed_value(c) for c in coeffs]
     if all(c == 0 for c in coeffs):
         raise DegenerateError("the zero polynomial has no stability", value=coeffs)
     if coeffs[0] == 0:
@@ -231,7 +240,7 @@ def _from_coefficients(coeffs: list, var: sp.Symbol, at, floats: bool,
         pairs = [substitute(c, at) for c in coeffs]
         coeffs = [c for c, _ in pairs]
         floats |= any(f for _, f in pairs)
-        if lead_before is not None and lead_before != 0 and sp.cancel(coeffs[0]) == 0:
+        if lead_before is not None and lead_before != 0 and is_typed_zero(coeffs[0]):
             raise DegenerateError(f"leading coefficient {lead_before} vanishes at {dict(at)}",
                                   value=lead_before)
     if len(coeffs) - 1 > MAX_DEGREE:

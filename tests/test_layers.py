@@ -142,3 +142,30 @@ def test_no_module_is_named_like_a_public_function():
                                                          if p.is_dir()}
     clash = modules & {name for name in symstab.__all__ if callable(getattr(symstab, name))}
     assert not clash, clash
+
+
+INPUT_LAYER = ("errors.py", "grammar.py", "numbers.py", "parse.py", "readers.py", "limits.py",
+               "models.py", "options.py")
+#: what would change a user's entry (cancel a factor, merge a fraction) or evaluate it
+NOT_AS_TYPED = {"cancel", "together", "simplify", "sympify", "fraction", "nsimplify",
+                "factor", "radsimp", "powsimp", "eval", "exec", "parse_expr_sympy"}
+
+
+def test_the_input_layer_keeps_what_was_typed():
+    """One as-typed rule: no call in the input layer or the models cancels, merges,
+    simplifies or evaluates a user's entry (sympy.parse_expr included: the grammar has its
+    own parse_expr)."""
+    for name in INPUT_LAYER:
+        tree = ast.parse((PACKAGE / name).read_text())
+        for node in ast.walk(tree):
+            if not isinstance(node, ast.Call):
+                continue
+            f = node.func
+            called = f.attr if isinstance(f, ast.Attribute) else f.id if isinstance(
+                f, ast.Name) else None
+            owner = f.value.id if isinstance(f, ast.Attribute) and isinstance(
+                f.value, ast.Name) else None
+            assert called not in NOT_AS_TYPED or owner not in ("sp", "sympy", None), \
+                f"{name}:{node.lineno} calls {owner}.{called}"
+            if owner in ("sp", "sympy"):
+                assert called != "parse_expr", f"{name}:{node.lineno} calls sympy's parse_expr"

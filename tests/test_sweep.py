@@ -136,13 +136,17 @@ def _call_with(name: str, param: str, value):
     return func(*bound.args, **bound.kwargs)
 
 
+#: a bound that only catches work that does not end (a loaded CI machine runs the
+#: slowest legitimate call here, an integration over a stiff period, in about 20 s)
+BOUND = 120
+
+
 def _only_symstab_errors(call, *args):
-    with time_limit():
+    with time_limit(BOUND):
         try:
             call(*args)
         except symstab.SymstabError as exc:
             assert str(exc).strip(), "an error without a message"
-            assert "\n" not in str(exc).strip()[:0]
 
 
 @pytest.fixture(autouse=True)
@@ -254,7 +258,7 @@ def _option_slots():
 
 def _run_cli(argv: list[str]) -> tuple[int, str]:
     out, err = io.StringIO(), io.StringIO()
-    with time_limit(), redirect_stdout(out), redirect_stderr(err):
+    with time_limit(BOUND), redirect_stdout(out), redirect_stderr(err):
         try:
             code = main(argv)
         except SystemExit as exc:  # argparse's usage errors: status 2, one line

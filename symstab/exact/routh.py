@@ -16,6 +16,7 @@ polynomial of the row above.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import sympy as sp
@@ -148,6 +149,20 @@ def routh_table(p: Polynomial) -> RouthTable:
                          f"{MAX_TABLE_DEGREE}; symstab.inertia and symstab.stability decide "
                          "it exactly without the table", value=p)
     ring, coeffs = p.domain, p.domain_coeffs
+    if p.is_numeric and ring.is_QQ:  # c·p with integer coefficients: rows over ZZ (fast,
+        # no gcd per entry); every textbook row of c·p is c times that of p
+        scale = math.lcm(*(int(c.denominator) for c in coeffs))
+        ints = [sp.ZZ(int(c.numerator) * (scale // int(c.denominator))) for c in coeffs]
+        fast, to, back = fast_ring(sp.ZZ)
+        rows, regular = ff_rows([to(c) for c in ints], fast)
+        if regular:
+            rows = [[back(c) for c in row] for row in rows]
+            table = tuple(tuple(c / scale for c in row) for row in _textbook_rows(sp.ZZ, rows))
+            signs = [1 if row[0] > 0 else -1 for row in table]
+            right = sum(1 for a, b in zip(signs, signs[1:], strict=False) if a != b)
+            inertia = Inertia(p.degree - right, 0, right)
+            return RouthTable(p, table, inertia=inertia,
+                              verdict=verdict_from_inertia(inertia, True))
     fast, to, back = fast_ring(ring)
     rows, regular = ff_rows([to(c) for c in coeffs], fast)
     rows = [[back(c) for c in row] for row in rows]
