@@ -93,6 +93,13 @@ _LAZY = {
     "RouthEvent": "results",
     "RouthTable": "results",
     "Verdict": "results",
+    "poles": "views",
+    "zeros": "views",
+    "dcgain": "views",
+    "isstable": "views",
+    "stability_margins": "views",
+    "allmargin": "views",
+    "disk_margins": "views",
 }
 
 
@@ -173,6 +180,15 @@ if TYPE_CHECKING:  # the same names, for type checkers and IDEs
         Mikhailov,
         Nyquist,
     )
+    from .views import (
+        allmargin,
+        dcgain,
+        disk_margins,
+        isstable,
+        poles,
+        stability_margins,
+        zeros,
+    )
 
 __all__ = [
     "__version__",
@@ -188,6 +204,13 @@ __all__ = [
     "interlacing",
     "nyquist",
     "margins",
+    "stability_margins",
+    "allmargin",
+    "disk_margins",
+    "poles",
+    "zeros",
+    "dcgain",
+    "isstable",
     "delay_intervals",
     "delay_margin",
     "DelayIntervals",

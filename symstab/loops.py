@@ -8,6 +8,7 @@ low-frequency asymptote.
 
 from __future__ import annotations
 
+import math
 from fractions import Fraction
 
 import numpy as np
@@ -436,6 +437,7 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
         else:
             verdict = nyquist(tf, gain=K, use_flint=use_flint).verdict
         stable = verdict is Verdict.ASYMPTOTICALLY_STABLE
+        modulus = _modulus_margin(M, KN, mabs, ctx) if tau == 0 else (None, None, ())
         delay_margin = None
         if stable:
             candidates = [float(((ctx.mpf(pm) * ctx.pi / 180) % (2 * ctx.pi)) / w)
@@ -445,7 +447,68 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
                        tuple(wrap_degrees(pm) for pm in margins_deg),
                        tuple(float(w) for w in phase_w), tuple(gain_margins), delay_margin, stable,
                        tuple(crossings), tuple(exact_pc), digits,
-                       unwrapped_phase_margins=tuple(margins_deg))
+                       unwrapped_phase_margins=tuple(margins_deg),
+                       modulus_margin=modulus[0], modulus_margin_frequency=modulus[1],
+                       sensitivity_minima=modulus[2])
+
+
+def _modulus_margin(M: list[Fraction], KN: list[Fraction], mabs: sp.Poly, ctx):
+    """(sm, ω, interior minima) of |1 + K W(iω)| = |M + K N|/|M| over ω ∈ [0, ∞]: see
+    :func:`min_abs_ratio`.  The interior local minima are what python-control's
+    ``stability_margins`` reports the smallest of."""
+    return min_abs_ratio(padded_sum(M, KN), M, ctx)
+
+
+def min_abs_ratio(P: list[Fraction], Q: list[Fraction], ctx) -> tuple[float, float, tuple]:
+    """(min, ω, interior minima) of |P(iω)/Q(iω)| over ω ∈ [0, ∞] for real polynomials P,
+    Q (coefficients highest degree first), exactly located: |P/Q|² = A/B with A = |P|²,
+    B = |Q|² polynomials in ω; the critical points are the real roots of A′B − AB′
+    (isolated exactly, refined to the context's precision), compared with the ends ω = 0
+    and ω → ∞ (a limit: the frequency is then ``inf``).  0 where P has an axis root;
+    the interior local minima (A′B − AB′ from − to +) as (ω, value).
+
+    >>> import mpmath
+    >>> from fractions import Fraction as F
+    >>> v, w, _ = min_abs_ratio([F(1), F(3), F(3), F(5)], [F(1), F(3), F(3), F(1)],
+    ...                         mpmath.mp.clone())
+    >>> round(v, 12), round(w, 12)            # |1 + 4/(s + 1)^3| at its minimum, √2
+    (0.333333333333, 1.414213562373)
+    """
+    pu, pv = (qpoly(c) for c in axis_parts(P))
+    A = pu**2 + pv**2
+    if A.is_zero:
+        return 0.0, 0.0, ()
+    qu, qv = (qpoly(c) for c in axis_parts(Q))
+    B = qu**2 + qv**2
+    zeros = nonnegative_roots(A)
+    D = A.diff(OMEGA) * B - A * B.diff(OMEGA)
+    a2 = [ctx.mpf(c.p) / c.q for c in A.all_coeffs()]
+    b2 = [ctx.mpf(c.p) / c.q for c in B.all_coeffs()]
+    candidates = []
+    if B.eval(0) != 0:
+        candidates.append((float(ctx.sqrt(ctx.mpf(A.eval(0).p) / A.eval(0).q /
+                                          (ctx.mpf(B.eval(0).p) / B.eval(0).q))), 0.0))
+    if A.degree() == B.degree():
+        candidates.append((float(ctx.sqrt(ctx.mpf(A.LC().p) / A.LC().q /
+                                          (ctx.mpf(B.LC().p) / B.LC().q))), math.inf))
+    minima = []
+    if not D.is_zero and D.degree() > 0:
+        roots = [r for r in nonnegative_roots(D) if r.hi > 0 and not r.is_zero]
+        d2 = [ctx.mpf(c.p) / c.q for c in D.diff(OMEGA).all_coeffs()]
+        for w in refined_roots(D, roots, ctx):
+            b = ctx.polyval(b2, w)
+            if b == 0:
+                continue
+            v = ctx.sqrt(ctx.polyval(a2, w) / b)
+            candidates.append((float(v), float(w)))
+            if ctx.polyval(d2, w) > 0:
+                minima.append((float(w), float(v)))
+    if zeros:  # P = 0 on the axis
+        return 0.0, float(refined_roots(A, zeros[:1], ctx)[0]), tuple(minima)
+    if not candidates:
+        return math.inf, math.nan, tuple(minima)
+    value, w = min(candidates, key=lambda c: (c[0], c[1]))
+    return value, w, tuple(minima)
 
 
 def _delay_phase_crossovers(loop, mabs, nabs, tau: Fraction, ctx) -> list:

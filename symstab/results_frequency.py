@@ -315,6 +315,17 @@ class Margins(_LoopModels, Rendered):
         gain is negative), the delay's −ωτ included, −180° per axis pole passed on the
         right — not reduced modulo 360° (``2/(s − 1)``: 420°; ``4e^{−5s}/(s + 1)³``:
         −326.03° where the peers say 33.97°).
+    modulus_margin : float or None
+        sm = min |1 + K W(iω)| over ω ∈ [0, ∞] — the distance of the Nyquist curve to
+        −1 —, exactly located (a real root of the derivative of the rational function
+        |1 + L|² of ω, or an end); 0 when a closed-loop root is on the axis; None for a
+        delayed loop (not computed there yet).  ``sensitivity_peak`` Ms = 1/sm.
+    modulus_margin_frequency : float or None
+        Where it is attained (``inf``: approached as ω → ∞).
+    sensitivity_minima : tuple of (ω, |1 + L|)
+        The interior local minima (0 < ω < ∞); python-control's ``stability_margins``
+        reports the smallest of these only (``inf`` when there is none), so it differs
+        when the minimum is at ω = 0 or ω → ∞.
     """
 
     open_loop: Any
@@ -333,7 +344,10 @@ class Margins(_LoopModels, Rendered):
     #: the sample time of a discrete loop (None: continuous); frequencies in rad/s
     dt: sp.Expr | None = None
     unwrapped_phase_margins: tuple[float, ...] = ()
-    _json_views = ("wrapped_phase_margins", "phase_margin", "gain_margin",
+    modulus_margin: float | None = None
+    modulus_margin_frequency: float | None = None
+    sensitivity_minima: tuple[tuple[float, float], ...] = ()
+    _json_views = ("wrapped_phase_margins", "phase_margin", "gain_margin", "sensitivity_peak",
                    "phase_margin_frequency", "gain_margin_frequency",
                    "exact_gain_crossovers", "exact_phase_crossovers", "delay_margin_samples")
 
@@ -395,6 +409,13 @@ class Margins(_LoopModels, Rendered):
         ``wpc``); ``nan`` without one."""
         k = self._gm_index()
         return math.nan if k is None else self.phase_crossovers[k]
+
+    @property
+    def sensitivity_peak(self) -> float | None:
+        """Ms = max |S(iω)| = 1/sm (``inf`` when a closed-loop root is on the axis)."""
+        if self.modulus_margin is None:
+            return None
+        return math.inf if self.modulus_margin == 0 else 1 / self.modulus_margin
 
     @property
     def wrapped_phase_margins(self) -> tuple[float, ...]:

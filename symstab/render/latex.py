@@ -204,7 +204,12 @@ def _margins(m) -> str:
     for w, g in zip(m.phase_crossovers, m.gain_margins, strict=True):
         lines.append(rf"phase & {w:.10g} & {g:.8g} ({20 * math.log10(g):.3f} dB) \\")
     dm = f"{m.delay_margin:.10g}" if m.delay_margin is not None else "--"
-    lines += [r"\midrule", rf"delay margin & & {dm} \\", r"\bottomrule", r"\end{tabular}"]
+    lines += [r"\midrule", rf"delay margin & & {dm} \\"]
+    if m.modulus_margin is not None:
+        w = m.modulus_margin_frequency
+        at = r"$\infty$" if w == math.inf else f"{w:.10g}"
+        lines.append(rf"modulus margin $\min|1 + L|$ & {at} & {m.modulus_margin:.8g} \\")
+    lines += [r"\bottomrule", r"\end{tabular}"]
     return "\n".join(lines)
 
 

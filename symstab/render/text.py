@@ -328,6 +328,11 @@ def _margins(m) -> str:
                                       f"{m.phase_margin_frequency:.10g}" if math.isfinite(pm)
                                       else "inf (no gain crossover)")
                + " (as MATLAB margin and python-control stability_margins report them)")
+    if m.modulus_margin is not None:
+        w = m.modulus_margin_frequency
+        at = "as omega -> oo" if w == math.inf else f"at omega = {w:.10g}"
+        out.append(f"modulus margin min|1 + L| = {m.modulus_margin:.10g} {at} (sensitivity "
+                   f"peak Ms = {m.sensitivity_peak:.10g})")
     if not m.stable:
         out.append("closed loop not asymptotically stable: no delay margin")
     elif dt is not None:
