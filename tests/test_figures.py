@@ -57,3 +57,25 @@ def test_nyquist_near_axis_poles_keeps_minus_one_visible():
 def test_roots_map():
     a = symstab.roots("s + exp(-s)", count=4).plot(ax=ax())
     assert "verified" in " ".join(t.get_text() for t in a.get_legend().get_texts())
+
+
+def test_bode_has_two_panels_the_reference_and_the_margin_bars():
+    a = symstab.margins("4/(s+1)^3").plot()
+    assert a.gain.figure is a.phase.figure
+    assert a.gain.get_position().y0 > a.phase.get_position().y0  # magnitude above phase
+    refs = [line.get_ydata() for line in a.phase.get_lines() if len(line.get_ydata()) == 2]
+    assert any(np.allclose(y, -180) for y in refs)  # the −180° line
+    labels = [t.get_text() for t in a.gain.get_legend().get_texts()] + \
+        [t.get_text() for t in a.phase.get_legend().get_texts()]
+    assert any("gain margin 6.02 dB" in t for t in labels)
+    assert any("phase margin 27.1" in t for t in labels)
+    bar = next(line for line in a.phase.get_lines() if line.get_color() == "C2"
+               and len(line.get_xdata()) == 2)
+    lo, hi = sorted(bar.get_ydata())
+    assert hi - lo == pytest.approx(27.14, abs=0.2) and lo == pytest.approx(-180, abs=1e-6)
+    assert a.gain.title.get_fontsize() >= 8 and "Pm = 27.1" in a.gain.get_title()
+    ticks = np.diff(a.phase.get_yticks())
+    assert np.allclose(ticks, ticks[0]) and ticks[0] in (45, 90)
+    d = symstab.margins("0.2/(z - 1)", dt=0.1).plot()
+    assert any(np.allclose(line.get_xdata(), np.pi / 0.1) for line in d.gain.get_lines()
+               if len(line.get_xdata()) == 2)  # the Nyquist frequency marked

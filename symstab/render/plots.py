@@ -209,42 +209,106 @@ class BodeAxes(NamedTuple):
     phase: Any
 
 
-def bode(m, ax=None, **kwargs) -> BodeAxes:
-    """Gain (dB) and unwrapped phase (degrees) of K·W(iω)e^{−iωτ} — or of K·W(e^{iωh}) for
-    a discrete loop, up to π/h — crossovers marked; returns both axes."""
-    import numpy as np
+def _bode_axes(ax):
+    """(gain axes, phase axes): a new figure with two stacked panels, the given pair, or a
+    given single axes split in two (the phase panel appended below it)."""
+    if ax is None:
+        import matplotlib.pyplot as plt
 
-    ax = _axes(ax)
+        fig = plt.figure(figsize=(6, 5.5), layout="constrained")
+        top = fig.add_subplot(2, 1, 1)
+        return top, fig.add_subplot(2, 1, 2, sharex=top)
+    if isinstance(ax, tuple | list) and len(ax) == 2:
+        return ax[0], ax[1]
+    from mpl_toolkits.axes_grid1 import make_axes_locatable
+
+    return ax, make_axes_locatable(ax).append_axes("bottom", size="100%", pad=0.45,
+                                                   sharex=ax)
+
+
+def bode(m, ax=None, **kwargs) -> BodeAxes:
+    """A Bode diagram of K·W(iω)e^{−iωτ} — or of K·W(e^{iωh}) for a discrete loop, up to
+    the Nyquist frequency π/h (marked) — in two stacked panels, MATLAB ``margin``'s and
+    python-control ``bode_plot(display_margins=True)``'s way: the magnitude in dB with
+    the 0 dB line, the phase in degrees (unwrapped, anchored on the certified value; ticks
+    every 45° or 90°) with the −180° + k·360° lines it meets, the gain margin as a bar from
+    the magnitude to 0 dB at its phase crossover and the phase margin as a bar from the
+    −180° line to the phase at its gain crossover, the margins in the title.  ``ax``: a
+    pair of axes, or one (split in two); ``kwargs`` go to both curves."""
+    import numpy as np
+    from matplotlib.ticker import MultipleLocator
+
+    gax, pax = _bode_axes(ax)
     tf = m.open_loop
     num = [float(c) for c in tf.num]
     den = [float(c) for c in tf.den]
     h = getattr(m, "dt", None)
-    marks = [x for x in (*m.gain_crossovers, *m.phase_crossovers) if x > 0] + [1.0]
-    top = np.pi / float(h) if h is not None else max(marks) * 10
-    w = np.logspace(np.log10(min(marks) / 30), np.log10(top), 2000, endpoint=h is None)
+    marks = [x for x in (*m.gain_crossovers, *m.phase_crossovers) if 0 < x < np.inf] + [1.0]
+    if h is not None:
+        top = np.pi / float(h)
+    elif tf.delay:  # the phase falls without end: show the crossovers that matter
+        near = [x for x in (*m.gain_crossovers, m.gain_margin_frequency) if 0 < x < np.inf]
+        top = 3 * max(near + [1.0])
+    else:
+        top = max(marks) * 30
+    w = np.logspace(np.log10(min(marks) / 30), np.log10(top), 3000, endpoint=h is None)
     point = np.exp(1j * w * float(h)) if h is not None else 1j * w
-    z = float(m.gain) * polynomial_ratio(num, den, point)
+    with np.errstate(all="ignore"):
+        z = float(m.gain) * polynomial_ratio(num, den, point)
+        mag = 20 * np.log10(np.abs(z))
     color = kwargs.pop("color", "C0")
-    ax.semilogx(w, 20 * np.log10(np.abs(z)), **{"color": color, "label": "gain", **kwargs})
-    ax.axhline(0, color=color, lw=0.6, ls=":")
-    for x in m.gain_crossovers:
-        ax.axvline(x, color=color, lw=0.6, ls="--")
-    ax.set_xlabel(r"$\omega$ (rad/s)")
-    ax.set_ylabel(r"$20 \log_{10} |K W|$ (dB)", color=color)
-    ax2 = ax.twinx()
+    gax.semilogx(w, mag, **{"color": color, **kwargs})
+    gax.axhline(0, color="0.5", lw=0.8, ls=":")
+    gax.set_ylabel("magnitude (dB)")
+    gax.grid(True, which="both", lw=0.3, alpha=0.5)
     phase = np.degrees(np.unwrap(np.angle(z))) - np.degrees(w * float(tf.delay))
     if m.unwrapped_phase_margins:  # anchor the drawn phase on the certified unwrapped value
         k = int(np.argmin(np.abs(w - m.gain_crossovers[0])))
         phase += 360 * round((m.unwrapped_phase_margins[0] - 180 - phase[k]) / 360)
-    ax2.semilogx(w, phase, color="C1", label="phase")
-    for x in m.phase_crossovers:
-        if x > 0:
-            ax2.axvline(x, color="C1", lw=0.6, ls="--")
-    ax2.set_ylabel(r"$\arg K W$ (deg, unwrapped)", color="C1")
-    pm = f"{m.phase_margin:.1f}" if np.isfinite(m.phase_margin) else "inf"
-    gm = f"{m.gain_margin:.3g}" if np.isfinite(m.gain_margin) else "inf"
-    ax.set_title(f"phase margin {pm}°, gain margin {gm}", fontsize=10)
-    return BodeAxes(ax, ax2)
+    pax.semilogx(w, phase, **{"color": color, **kwargs})
+    finite = phase[np.isfinite(phase)]
+    lo, hi = (float(finite.min()), float(finite.max())) if finite.size else (-180.0, 0.0)
+    refs = [-180 + 360 * k for k in range(int(np.floor((lo + 180) / 360)),
+                                            int(np.ceil((hi + 180) / 360)) + 1)
+            if lo - 30 <= -180 + 360 * k <= hi + 30]
+    for ref in refs if len(refs) <= 12 else []:  # beyond, the bars say where they are
+        pax.axhline(ref, color="0.5", lw=0.8, ls=":")
+    span = hi - lo
+    pax.yaxis.set_major_locator(MultipleLocator(45 if span <= 360 else 90 if span <= 900
+                                                else 180 * max(1, round(span / 1800))))
+    pax.set_ylabel("phase (deg)")
+    pax.set_xlabel(r"$\omega$ (rad/s)")
+    pax.grid(True, which="both", lw=0.3, alpha=0.5)
+    # the margins, as bars at their crossovers
+    wg, gm = m.gain_margin_frequency, m.gain_margin
+    if np.isfinite(gm) and 0 < wg < np.inf:
+        level = -20 * np.log10(gm)
+        gax.plot([wg, wg], [level, 0], color="C3", lw=2, solid_capstyle="butt",
+                 label=f"gain margin {20 * np.log10(gm):.3g} dB")
+        gax.plot([wg], [level], "o", color="C3", ms=4)
+    wp, pm = m.phase_margin_frequency, m.phase_margin
+    if np.isfinite(pm) and 0 < wp < np.inf:
+        k = min(range(len(m.gain_crossovers)), key=lambda j: abs(m.gain_crossovers[j] - wp))
+        unwrapped = m.unwrapped_phase_margins or m.phase_margins
+        at = unwrapped[k] - 180  # the certified phase there, not a sample of the curve
+        ref = at - pm
+        pax.plot([wp, wp], [ref, at], color="C2", lw=2, solid_capstyle="butt",
+                 label=f"phase margin {pm:.3g}°")
+        pax.plot([wp], [at], "o", color="C2", ms=4)
+        gax.axvline(wp, color="C2", lw=0.6, ls="--")
+    if h is not None:
+        for a in (gax, pax):
+            a.axvline(np.pi / float(h), color="0.3", lw=0.8, ls="-.")
+        gax.annotate(r"$\pi/h$", (np.pi / float(h), 1), xycoords=("data", "axes fraction"),
+                     ha="right", va="top", fontsize=9)
+    gtxt = "inf" if not np.isfinite(gm) else (
+        f"{20 * np.log10(gm):.3g} dB" + (" at DC" if wg == 0 else f" at {wg:.3g} rad/s"))
+    ptxt = "inf" if not np.isfinite(pm) else f"{pm:.3g}° at {wp:.3g} rad/s"
+    gax.set_title(f"Gm = {gtxt},  Pm = {ptxt}", fontsize=10)
+    for a in (gax, pax):
+        if a.get_legend_handles_labels()[0]:
+            a.legend(fontsize=8, loc="best")
+    return BodeAxes(gax, pax)
 
 
 def delay_counts(r, ax=None, **kwargs):
