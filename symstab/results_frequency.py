@@ -249,13 +249,17 @@ class Nyquist(_LoopModels, Rendered):
     def indentation(self) -> str:
         return "right" if self.open_loop_axis else "none"
 
-    def plot(self, ax=None, *, finitized: bool = False, scale: str = "auto", **kwargs):
-        """The Nyquist diagram with −1 marked and arrows for direction; ``scale="log"``
-        compresses the radius (r ↦ log(1 + r)) so that −1 stays visible next to a pole on
-        the axis (``"auto"``: when the plot is large); ``kwargs`` go to the curve."""
+    def plot(self, ax=None, *, finitized: bool = False, compress: bool | None = None,
+             radius: float | None = None, xlim=None, ylim=None, **kwargs):
+        """The Nyquist diagram, linear inside a radius that holds −1 and the interesting
+        part, compressed (dashed) beyond, the contour closed by its arcs at infinity at
+        poles on the axis, −1 at −1 (see :func:`symstab.render.plots.nyquist`);
+        ``compress=False``, ``radius``, ``xlim``/``ylim`` override; ``kwargs`` go to the
+        curve."""
         from .render import plots
 
-        return plots.nyquist(self, ax=ax, finitized=finitized, scale=scale, **kwargs)
+        return plots.nyquist(self, ax=ax, finitized=finitized, compress=compress,
+                             radius=radius, xlim=xlim, ylim=ylim, **kwargs)
 
     def __repr__(self) -> str:
         return (f"Nyquist({self.open_loop}, gain={self.gain}, k={self.open_loop_right}, "

@@ -46,12 +46,45 @@ def test_bode_returns_both_axes_and_discrete_loops_end_at_pi_over_h():
     assert max(d.gain.get_lines()[0].get_xdata()) < np.pi / 0.1
 
 
-def test_nyquist_near_axis_poles_keeps_minus_one_visible():
+def _minus_one(a):
+    return next(line for line in a.get_lines() if line.get_marker() == "x")
+
+
+def test_nyquist_near_axis_poles_is_linear_inside_and_closed_at_infinity():
     r = symstab.nyquist("(s + 0.5)/((s^2 + 1)(s + 2))")
     a = r.plot(ax=ax())
-    assert "log" in a.get_title()
+    m = _minus_one(a)
+    assert (m.get_xdata()[0], m.get_ydata()[0]) == (-1.0, 0)  # −1 drawn at −1
     x0, x1 = a.get_xlim()
-    assert x0 < -np.log(2) < x1 and (x1 - x0) < 20
+    assert x0 < -1 < x1 and (x1 - x0) < 100
+    text = " ".join(t.get_text() for t in a.texts)
+    R = float(text.split("|W| = ")[1].split()[0])
+    assert all(abs(t) <= R + 1e-9 for t in a.get_xticks())  # no tick on compressed ground
+    dashed = [line for line in a.get_lines() if line.get_linestyle() == "--"]
+    radii = [np.nanmax(np.abs(line.get_xdata() + 1j * line.get_ydata())) for line in dashed]
+    assert any(rr == pytest.approx(2 * R * 0.985, rel=1e-6) for rr in radii)  # the arcs
+    # the arc of a simple pole sweeps 180°: its ends are opposite
+    arc = next(line for line, rr in zip(dashed, radii, strict=True)
+               if rr == pytest.approx(2 * R * 0.985, rel=1e-6))
+    ends = arc.get_xdata()[[0, -1]] + 1j * arc.get_ydata()[[0, -1]]
+    assert abs(ends[0] + ends[1]) < 1e-6 * R
+    assert any(p.arrowprops for p in a.texts if hasattr(p, "arrowprops") and p.arrowprops)
+
+
+def test_nyquist_double_integrator_arc_is_a_full_turn_and_overrides_work():
+    r = symstab.nyquist("(s + 0.1)/(s^2 (s + 1))")
+    a = r.plot(ax=ax())
+    dashed = [line for line in a.get_lines() if line.get_linestyle() == "--"]
+    arcs = [line for line in dashed
+            if np.ptp(np.abs(line.get_xdata() + 1j * line.get_ydata())) < 1e-9]
+    z = arcs[0].get_xdata() + 1j * arcs[0].get_ydata()
+    turn = np.sum(np.angle(z[1:] / z[:-1]))
+    # clockwise, 2 × 180° (from the drawn end at the lowest ω sampled to its mirror)
+    assert turn == pytest.approx(-2 * np.pi, abs=0.05)
+    plain = r.plot(ax=ax(), compress=False, xlim=(-3, 1), ylim=(-2, 2))
+    assert plain.get_xlim() == (-3, 1)
+    assert not any("compressed" in t.get_text() for t in plain.texts)
+    assert (_minus_one(plain).get_xdata()[0]) == -1.0
 
 
 def test_roots_map():

@@ -131,45 +131,143 @@ def mikhailov(m, ax=None, *, finitized: bool = True, **kwargs):
     return ax
 
 
-def nyquist(r, ax=None, *, finitized: bool = False, scale: str = "auto", **kwargs):
-    """The Nyquist diagram K·W(iω)e^{−iωτ}: ω ≥ 0 solid, ω ≤ 0 (the mirror) dashed,
-    −1 marked; sampled in ω log-spaced, or in t with ω = t/(1 − t) (the paper's view).
-
-    ``scale="log"`` draws the radius compressed, r ↦ log(1 + r) (the angle kept), so that
-    a plot that runs off to infinity at a pole on the axis keeps −1 (at −log 2) and its
-    neighbourhood visible; ``"auto"`` does so when the plot is large next to 1.
-    ``kwargs`` (``color``, ``label``, ``linestyle``) go to the curve: two loops can share
-    one diagram."""
+def _loop_response(r, count: int = 2500):
+    """(ω, K W(iω)e^{−iωτ}) for ω > 0, log-spaced and dense on both sides of every
+    open-loop pole on the axis (where the curve runs off to infinity), and the axis poles
+    with their multiplicities."""
     import numpy as np
 
-    ax = _axes(ax)
-    z = r.samples["Wt"] if finitized else r.samples["W"]
-    finite = np.abs(z[np.isfinite(z)])
-    if scale == "auto":
-        scale = "log" if finite.size and (r.open_loop_axis or finite.max() > 50) else "linear"
+    tf = r.open_loop
+    num = np.array([float(c) for c in tf.num])
+    den = np.array([float(c) for c in tf.den])
+    poles = np.roots(den) if len(den) > 1 else np.array([])
+    mags = np.abs(poles[np.abs(poles) > 1e-12]) if poles.size else np.array([])
+    lo = 1e-3 * min(float(mags.min()) if mags.size else 1.0, 1.0)
+    hi = 1e3 * max(float(mags.max()) if mags.size else 1.0, 1.0)
+    ws = [np.logspace(np.log10(lo), np.log10(hi), count)]
+    axis = []
+    for w0 in sorted({float(w) for w in r.open_loop_axis}):
+        k = int(np.sum(np.abs(poles - 1j * w0) < 1e-6 * max(1.0, w0)))
+        axis.append((w0, max(k, 1)))
+        if w0 > 0:
+            d = w0 * np.logspace(-6, -0.5, 300)
+            ws += [w0 - d, w0 + d]
+    w = np.unique(np.concatenate(ws))
+    w = w[w > 0]
+    with np.errstate(all="ignore"):
+        z = float(r.gain) * np.polyval(num, 1j * w) / np.polyval(den, 1j * w) \
+            * np.exp(-1j * w * float(tf.delay))
+    return w, z, axis
 
-    def radial(w):
-        if scale != "log":
-            return w
-        with np.errstate(invalid="ignore", divide="ignore"):
-            return np.where(w == 0, 0, w / np.abs(w) * np.log1p(np.abs(w)))
-    zz = radial(z)
+
+def nyquist(r, ax=None, *, finitized: bool = False, compress: bool | None = None,
+            radius: float | None = None, xlim=None, ylim=None, scale: str | None = None,
+            **kwargs):
+    """The Nyquist diagram of K·W(iω)e^{−iωτ}, ω ≥ 0 (solid, with arrows) and its mirror
+    ω ≤ 0 (thin), −1 marked at −1.
+
+    The plane is drawn **linearly** inside a radius R that holds −1 and the interesting
+    part of the curve (python-control's ``max_curve_magnitude`` idea); beyond it the
+    curve is compressed, |W| ↦ R(2 − R/|W|) (continuous and smooth at R, 2R at infinity),
+    and drawn dashed; the circle |W| = R is drawn and the ticks stop at it, so that no
+    tick label reads a compressed distance.  Every open-loop pole on the imaginary axis
+    closes the contour with its arc at infinity (drawn at the compressed infinity 2R,
+    clockwise through k·180° for a pole of multiplicity k, the direction marked).
+    ``compress`` (default: when the curve leaves 20·max(1, |−1|) or a pole lies on the
+    axis), ``radius`` R, ``xlim``/``ylim`` override the choices; ``finitized`` draws the
+    paper's finite view ω = t/(1 − t) uncompressed; ``kwargs`` (``color``, ``label``,
+    ``linestyle``) go to the curve, so that two loops can share one diagram."""
+    import numpy as np
+    from matplotlib.ticker import MaxNLocator
+
+    ax = _axes(ax)
+    if scale is not None:  # the 0.2 option: "log" compressed, "linear" not, "auto" choose
+        compress = {"log": True, "linear": False}.get(scale, compress)
     color = kwargs.pop("color", "C0")
-    hodograph(ax, zz, label=kwargs.pop("label", r"$\omega \geq 0$"), color=color, **kwargs)
+    label = kwargs.pop("label", r"$\omega \geq 0$")
+    if finitized:
+        z = r.samples["Wt"]
+        axis, R, compress = [], None, False
+    else:
+        _, z, axis = _loop_response(r)
+        finite = np.abs(z[np.isfinite(z)])
+        big = finite.size and (axis or finite.max() > 20)
+        compress = bool(big) if compress is None else compress
+        R = None
+        if compress:
+            R = radius if radius is not None else float(
+                max(2.0, min(20.0, 1.25 * np.quantile(finite, 0.6)))) if finite.size else 2.0
+
+    def squeeze(v):
+        if not compress:
+            return v
+        with np.errstate(all="ignore"):
+            rr = np.abs(v)
+            out = np.where(rr > R, v / rr * R * (2 - R / rr), v)
+        return np.where(np.isfinite(v), out, np.nan)
+
+    zz = squeeze(z)
+    outside = np.abs(z) > R if compress else np.zeros(z.shape, dtype=bool)
+    inner = np.where(outside, np.nan, zz)
+    hodograph(ax, inner, label=label, color=color, **kwargs)
     mirror = np.conj(zz[::-1])
-    ax.plot(mirror.real, mirror.imag, "--", color=color, lw=0.8, alpha=0.7,
+    mirror_in = np.where(outside[::-1], np.nan, mirror)
+    ax.plot(mirror_in.real, mirror_in.imag, color=color, lw=0.8, alpha=0.6,
             label=r"$\omega \leq 0$")
-    m1 = radial(np.array([-1.0 + 0j]))[0]
-    ax.plot([m1.real], [0], "rx", ms=9, mew=2, label="$-1$")
+    if compress:
+        out_pos = np.where(outside, zz, np.nan)
+        out_neg = np.where(outside[::-1], mirror, np.nan)
+        ax.plot(out_pos.real, out_pos.imag, "--", color=color, lw=1.0,
+                label=rf"$|W| > {R:.3g}$, compressed")
+        ax.plot(out_neg.real, out_neg.imag, "--", color=color, lw=0.7, alpha=0.6)
+        th = np.linspace(0, 2 * np.pi, 400)
+        ax.plot(R * np.cos(th), R * np.sin(th), ":", color="0.6", lw=0.7)
+        # the arcs at infinity: each axis pole passed on the right, clockwise k·180°
+        for w0, k in axis:
+            if w0 == 0:  # from ω → 0− (the mirror's end) to ω → 0+ (the curve's start)
+                a1 = np.angle(np.conj(z[np.isfinite(z)][0]))
+                a2 = np.angle(z[np.isfinite(z)][0])
+            else:
+                wgrid, zg, _ = _loop_response(r)
+                below = np.isfinite(zg) & (wgrid < w0)
+                above = np.isfinite(zg) & (wgrid > w0)
+                a1 = np.angle(zg[below][-1])
+                a2 = np.angle(zg[above][0])
+            sweep = np.degrees(a1 - a2)
+            sweep = 180 * k + ((sweep - 180 * k + 180) % 360 - 180)
+            arc = np.radians(np.degrees(a1) - np.linspace(0, sweep, 200))
+            rad = 2 * R * 0.985
+            ax.plot(rad * np.cos(arc), rad * np.sin(arc), "--", color=color, lw=0.9)
+            mid = len(arc) // 2
+            ax.annotate("", xy=(rad * np.cos(arc[mid + 1]), rad * np.sin(arc[mid + 1])),
+                        xytext=(rad * np.cos(arc[mid]), rad * np.sin(arc[mid])),
+                        arrowprops={"arrowstyle": "->", "color": color, "lw": 1.2})
+            if w0 > 0:  # and its mirror at −ω0
+                ax.plot(rad * np.cos(-arc[::-1]), rad * np.sin(-arc[::-1]), "--",
+                        color=color, lw=0.6, alpha=0.6)
+        lim = 2.1 * R
+        ax.set_xlim(-lim, lim)
+        ax.set_ylim(-lim, lim)
+        ax.set_aspect("equal")
+        for axis_ in (ax.xaxis, ax.yaxis):  # ticks only where distances are true
+            axis_.set_major_locator(MaxNLocator(nbins=5, symmetric=True))
+        ax.set_xticks([t for t in ax.get_xticks() if abs(t) <= R + 1e-9])
+        ax.set_yticks([t for t in ax.get_yticks() if abs(t) <= R + 1e-9])
+        ax.text(0.99, 0.01, f"linear inside |W| = {R:.3g}\ncompressed beyond (dashed)",
+                transform=ax.transAxes, ha="right", va="bottom", fontsize=8, color="0.35")
+    ax.plot([-1.0], [0], "rx", ms=9, mew=2, label="$-1$")
     ax.axhline(0, color="0.6", lw=0.6)
     ax.axvline(0, color="0.6", lw=0.6)
-    where = r"$\log(1 + |W|)$ radial scale" + "\n" if scale == "log" else ""
+    if xlim is not None:
+        ax.set_xlim(*xlim)
+    if ylim is not None:
+        ax.set_ylim(*ylim)
     if r.encirclements is not None:
-        ax.set_title(f"{where}k = {r.open_loop_right}, N = {r.encirclements} (ccw round $-1$)"
-                     f"\nZ = {r.closed_loop_right}: {r.verdict}", fontsize=9)
+        ax.set_title(f"k = {r.open_loop_right}, N = {r.encirclements} (ccw round $-1$)"
+                     f"\nZ = {r.closed_loop_right}: {r.verdict}", fontsize=10)
     else:
-        ax.set_title(f"{where}through $-1$: closed-loop roots on the axis\n{r.verdict}",
-                     fontsize=9)
+        ax.set_title(f"through $-1$: closed-loop roots on the axis\n{r.verdict}",
+                     fontsize=10)
     ax.set_xlabel(r"$\mathrm{Re}$")
     ax.set_ylabel(r"$\mathrm{Im}$")
     _outside_legend(ax)
