@@ -19,6 +19,7 @@ from .cli_common import Parser as _Parser
 from .cli_common import add_common as _common
 from .cli_common import check_plot as _check_plot
 from .cli_common import emit as _emit
+from .cli_common import join_negative_values, value_options
 from .cli_common import parse_range as _range
 from .cli_common import print_json as _print_json
 from .cli_common import save_plot as _save_plot
@@ -496,7 +497,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     (``symstab ... --json | head``) ends quietly.  Anything else is a bug in symstab:
     one line asking for a report, status 3 — never a traceback.
     """
-    args = build_parser().parse_args(argv)
+    parser = build_parser()
+    argv = list(sys.argv[1:] if argv is None else argv)
+    args = parser.parse_args(join_negative_values(argv, value_options(parser)))
+    if getattr(args, "input", None) == "-":  # the input from stdin (a pipe, a file)
+        args.input = sys.stdin.read().strip()
     try:
         with warnings.catch_warnings(), np.errstate(all="ignore"), exact_digits():
             warnings.simplefilter("ignore", RuntimeWarning)

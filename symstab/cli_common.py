@@ -4,20 +4,83 @@ common arguments, output (text, JSON, LaTeX) and figures."""
 from __future__ import annotations
 
 import argparse
+import difflib
 import json
 import os
+import re
 
 from .errors import InputError, shown
 from .parse import parse_expr
 from .render import jsonable, latex
 
 __all__ = ["Parser", "check_plot", "print_json", "emit", "parse_range", "save_plot",
-           "add_common", "exact_number"]
+           "add_common", "exact_number", "join_negative_values", "value_options"]
 
 
 class Parser(argparse.ArgumentParser):
+    """argparse with one-line errors (status 2) that suggest the closest command or
+    option for a typo (``nyqist`` → ``nyquist``, ``--gian`` → ``--gain``)."""
+
     def error(self, message: str):  # one line, status 2
-        self.exit(2, f"symstab: error: {message}\n")
+        self.exit(2, f"symstab: error: {message}{self._suggestion(message)}\n")
+
+    def _options(self) -> list[str]:
+        out = []
+        for action in self._actions:
+            out += [o for o in action.option_strings if o.startswith("--")]
+            if isinstance(action, argparse._SubParsersAction):
+                for sub in action.choices.values():
+                    out += [o for a in sub._actions for o in a.option_strings
+                            if o.startswith("--")]
+        return sorted(set(out))
+
+    def _suggestion(self, message: str) -> str:
+        m = re.search(r"invalid choice: '([^']*)'", message)
+        if m:
+            choices = [c for a in self._actions for c in (getattr(a, "choices", None) or ())]
+            near = difflib.get_close_matches(m.group(1), [str(c) for c in choices], n=1)
+            return f"; did you mean {near[0]!r}?" if near else ""
+        m = re.search(r"unrecognized arguments: (.*)", message)
+        if m:
+            for token in m.group(1).split():
+                if token.startswith("--"):
+                    near = difflib.get_close_matches(token.split("=")[0], self._options(), n=1)
+                    if near:
+                        return f"; did you mean {near[0]}?"
+        return ""
+
+
+def value_options(parser: argparse.ArgumentParser) -> set[str]:
+    """The long options of the parser and its subcommands that take a value."""
+    out: set[str] = set()
+    for action in parser._actions:
+        if action.option_strings and action.nargs != 0:
+            out |= {o for o in action.option_strings if o.startswith("--")}
+        if isinstance(action, argparse._SubParsersAction):
+            for sub in action.choices.values():
+                out |= value_options(sub)
+    return out
+
+
+def join_negative_values(argv: list[str], takes_value: set[str]) -> list[str]:
+    """``--kp -2:1:3`` as ``--kp=-2:1:3``: after an option that takes a value, a value
+    that starts with a minus sign (a negative number or range) is that value, not
+    another option.
+
+    >>> join_negative_values(["pid", "1/(s+1)", "--kp", "-2:1:3", "--json"], {"--kp"})
+    ['pid', '1/(s+1)', '--kp=-2:1:3', '--json']
+    """
+    out: list[str] = []
+    k = 0
+    while k < len(argv):
+        a = argv[k]
+        if a in takes_value and k + 1 < len(argv) and re.match(r"-[0-9.]", argv[k + 1]):
+            out.append(f"{a}={argv[k + 1]}")
+            k += 2
+            continue
+        out.append(a)
+        k += 1
+    return out
 
 
 def check_plot(args, result=None) -> None:
@@ -90,7 +153,7 @@ def save_plot(result, path: str, **kwargs) -> None:
 
 def add_common(cmd, input_help: str, var_help: str) -> None:
     """The arguments every analysis command takes: INPUT, --var, --at, --json | --latex."""
-    cmd.add_argument("input", help=input_help)
+    cmd.add_argument("input", help=input_help + " (- reads it from standard input)")
     cmd.add_argument("--var", help=var_help)
     cmd.add_argument("--at", action="append", metavar="NAME=VALUE",
                      help="substitute a parameter value (repeatable)")

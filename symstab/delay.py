@@ -146,6 +146,8 @@ class DelayIntervals(Rendered):
         Consecutive τ-intervals (float ends; the exact ends are the crossings) with the
         number of right-half-plane roots; ``right == 0``: asymptotically stable.
     tau_max : float
+        How far the switches were followed (``tau_max_chosen``: chosen here, as 10 × the
+        largest first switch of the crossing frequencies).
     checked : bool
         Whether each interval's count was confirmed by the certified Mikhailov count.
     crossing_frequencies : tuple of CrossingFrequency
@@ -162,6 +164,8 @@ class DelayIntervals(Rendered):
     checked: bool = True
     crossing_frequencies: tuple = field(default=(), repr=False, compare=False,
                                         metadata={"json": False})
+    #: True when ``tau_max`` was not given and chosen here (10 × the last first switch)
+    tau_max_chosen: bool = False
 
     _json_views = ("exact_ends",)
 
@@ -297,6 +301,7 @@ def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
     data = crossing_frequencies(P[0], P[1], L) if len(P) == 2 else \
         commensurate_crossings(P, L)
     firsts = [float(L) * sum(fr.theta_bounds) / sum(fr.omega_bounds) for fr in data]
+    chosen = tau_max is None
     if tau_max is None:
         periods = [float(L) * 4 * math.pi / sum(fr.omega_bounds) for fr in data]
         tau_max = 10 * max([a + p for a, p in zip(firsts, periods, strict=True)] or [1.0])
@@ -339,7 +344,7 @@ def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
                 raise PrecisionError(f"interval ({lo}, {hi}): switches say {count} right roots, "
                                      f"the certified count says {got}", value=(lo, hi))
     return DelayIntervals(q, t, tuple(fr.omega for fr in data), tuple(crossings),
-                          tuple(intervals), float(tau_max), check, tuple(data))
+                          tuple(intervals), float(tau_max), check, tuple(data), chosen)
 
 
 @checked

@@ -34,7 +34,17 @@ def no_engine(monkeypatch):
     ``no_engine.allow(name, ...)`` lets an engine run whose limit is its own first
     statement or depends on data it computes first (the crossing frequencies before the
     number of critical delays)."""
+    import importlib
+    import pkgutil
     import sys
+
+    import symstab
+
+    # every module imported first: a module imported later, under the guard, would keep
+    # the refusing stand-ins it imported from the guarded ones (they are not restored)
+    for info in pkgutil.walk_packages(symstab.__path__, "symstab."):
+        if not info.name.endswith("__main__"):  # that one runs the command line
+            importlib.import_module(info.name)
 
     def refuse(name):
         def engine(*args, **kwargs):

@@ -103,3 +103,30 @@ def test_ctrl_c_exits_quietly_with_130():
 def test_numpy_warnings_do_not_leak(capsys):
     assert main(["floquet", "s^2 + 0.2 s + 2 - 0.4 cos(2t)", "--period", "pi"]) == 0
     assert "Warning" not in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("argv, hint", [
+    (["nyqist", "1/(s+1)"], "did you mean 'nyquist'?"),
+    (["nyquist", "1/(s+1)", "--gian", "2"], "did you mean --gain?"),
+    (["margins", "1/(s+1)", "--digts", "5"], "did you mean --digits?"),
+])
+def test_typos_get_the_closest_name(capsys, argv, hint):
+    with pytest.raises(SystemExit) as exc:
+        main(argv)
+    err = capsys.readouterr().err
+    assert exc.value.code == 2 and hint in err and err.count("\n") == 1
+
+
+def test_negative_values_and_ranges_are_values(capsys):
+    assert main(["pid", "1/(s + 1)^2", "--kp", "-0.5:1:3"]) == 0
+    assert "kp = -1/2" in capsys.readouterr().out
+    assert main(["margins", "1/(s + 1)^3", "--gain", "-2"]) == 0
+    assert "not asymptotically stable" in capsys.readouterr().out
+
+
+def test_the_input_from_stdin(capsys, monkeypatch):
+    import io
+
+    monkeypatch.setattr(sys, "stdin", io.StringIO("s^2 + 3 s + 2\n"))
+    assert main(["stability", "-"]) == 0
+    assert "asymptotically stable" in capsys.readouterr().out

@@ -367,6 +367,10 @@ def _delay_intervals(r) -> str:
     rows = [[f"{lo:.12g}", f"{hi:.12g}", str(n), "stable" if n == 0 else ""]
             for lo, hi, n in r.intervals]
     out.append(table([f"{r.tau} from", "to", "right", ""], rows))
+    out.append(f"switches followed up to {r.tau} = {r.tau_max:.6g}" + (
+        " (chosen: 10 × the largest first switch and its period; tau_max= or --tau-max "
+        "sets it)"
+        if r.tau_max_chosen else ""))
     if r.crossings:
         out.append(f"first critical delay: {r.crossings[0]}")
     if r.checked:
