@@ -28,7 +28,7 @@ from .models import Polynomial, StateSpace, TransferFunction, TransferMatrix
 from .numbers import reading_floats
 from .options import checked
 from .parse import as_matrix, as_polynomial, as_symbol, rational_rows, substitute
-from .readers import is_model, read_model
+from .readers import is_model, parametric_denominator, read_model
 from .results import (
     CircleInertia,
     Conditions,
@@ -63,6 +63,11 @@ def _characteristic(p: object, var, at: Values, sense: object, what: str
     """(characteristic polynomial, sense, state matrix or None) of any system input: a
     polynomial, a square matrix, a state-space or transfer-function model (symstab's or
     python-control's, scipy's, sympy's, an (A, B, C, D) tuple)."""
+    symbolic = parametric_denominator(p)
+    if symbolic is not None:  # a sympy transfer function with parameters: its poles
+        den, x = symbolic
+        return (as_polynomial(den, var if var is not None else x, at=at),
+                _sense(sense, None, what), None)
     if is_model(p):
         model = read_model(p)
         own = "discrete" if model.dt is not None else "continuous"

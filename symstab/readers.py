@@ -16,7 +16,8 @@ from .grammar import fraction_as_typed, parse_expr, split_delay_factor
 from .models import StateSpace, TransferFunction, TransferMatrix
 from .numbers import coerce_number, exact_matrix, from_sympy
 
-__all__ = ["read_model", "is_model", "is_mimo", "as_transfer_matrix"]
+__all__ = ["read_model", "is_model", "is_mimo", "as_transfer_matrix",
+           "parametric_denominator"]
 
 _SYSTEM_MODULES = ("control", "scipy.signal", "sympy.physics.control", "harold")
 
@@ -197,6 +198,22 @@ def _sympy(obj, name: str):
         return _matrix_of(rows, obj.var, None)
     raise InputError(f"a sympy.physics.control {name} is not a linear system model this "
                      "reads (TransferFunction, TransferFunctionMatrix, StateSpace)", value=obj)
+
+
+def parametric_denominator(obj: object) -> tuple[sp.Expr, sp.Symbol] | None:
+    """(denominator, variable) of a sympy.physics.control ``TransferFunction`` whose
+    coefficients hold parameters (python-control has no symbols), for the criteria that
+    read a system's characteristic polynomial (``routh``, ``conditions``, ``region`` …);
+    None for anything else (read by :func:`read_model`)."""
+    module = type(obj).__module__ or ""
+    if not module.startswith("sympy.physics.control") or type(obj).__name__ != \
+            "TransferFunction":
+        return None
+    den, _ = from_sympy(_expr(obj.den))
+    num, _ = from_sympy(_expr(obj.num))
+    if not ((den.free_symbols | num.free_symbols) - {obj.var}):
+        return None
+    return den, obj.var
 
 
 def _split_top(text: str, sep: str) -> list[str]:

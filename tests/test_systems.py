@@ -194,3 +194,15 @@ def test_results_back_out():
     assert F.to_numpy().shape == (2,) and F.monodromy.to_numpy().shape == (2, 2)
     with pytest.raises(InputError, match="exact delay"):
         symstab.nyquist("exp(-s)/(s+1)").to_control()
+
+
+def test_sympy_transfer_functions_with_a_parameter_give_conditions():
+    from sympy.physics.control import TransferFunction as SymTF
+
+    s, K = sp.symbols("s K")
+    G = SymTF(1, s**3 + 3 * s**2 + 2 * s + K, s)
+    assert symstab.routh(G).conditions.factors == (K, 6 - K)
+    assert symstab.region(G, param="K") == sp.Interval.open(0, 6)
+    assert symstab.conditions(G).factors == (K, 6 - K)
+    # the same as the string
+    assert symstab.region("s^3 + 3 s^2 + 2 s + K", "s", "K") == symstab.region(G, param="K")
