@@ -78,7 +78,7 @@ _LAZY = {
     "PeriodicReduction": "periodic_delays",
     "delay_floquet": "periodic_delays",
     "periodic_delay": "periodic_delays",
-    "ArgumentCertificate": "results_frequency",
+    "ArgumentCertificate": "results",
     "Conditions": "results",
     "HurwitzMatrix": "results",
     "Inertia": "results",

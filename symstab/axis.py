@@ -32,7 +32,7 @@ from .numeric.argument import (
 )
 from .numeric.intervals import HAVE_FLINT, backend
 from .parse import as_polynomial
-from .results_frequency import ArgumentCertificate
+from .results import ArgumentCertificate
 
 __all__ = [
     "OMEGA", "Values", "numeric_polynomial", "fraction_coefficients", "quasi_fractions",

@@ -36,8 +36,7 @@ from .parse import (
     refuse_system_model,
     substitute,
 )
-from .results import Rendered, Verdict
-from .results_frequency import ArgumentCertificate
+from .results import ArgumentCertificate, Rendered, Verdict
 
 __all__ = ["Monodromy", "Floquet", "PeriodicSystem", "periodic_system", "monodromy",
            "floquet", "companion_matrix", "multiplier_verdict"]

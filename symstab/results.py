@@ -18,6 +18,7 @@ from .errors import DegenerateError, InputError, SymstabError, shown
 from .models import Polynomial
 
 __all__ = [
+    "ArgumentCertificate",
     "Rendered",
     "verdict_from_inertia",
     "Verdict",
@@ -491,3 +492,60 @@ class Region2D(Rendered):
 
     def __repr__(self) -> str:
         return f"Region2D({self.polynomial}, params={self.params}, cells={len(self.cells)})"
+
+
+@dataclass(frozen=True, repr=False)
+class ArgumentCertificate(Rendered):
+    """How a certified argument increment Φ was obtained.
+
+    Attributes
+    ----------
+    quarters : int
+        The exact part of Φ in units of π/2 (the chart switches of the pieces).
+    turns : (float, float)
+        An enclosure of 2Φ/π: ``quarters`` plus the atan terms at the two ends of the
+        path (both exactly 0 for a polynomial on the finitized axis).
+    exact : bool
+        Whether the end terms vanish exactly, so that Φ = quarters·π/2 exactly.
+    bits : int
+        The working precision that certified every piece.
+    backend : str
+        ``"flint"`` (python-flint balls) or ``"mpmath"`` (mpmath intervals).
+    pieces : tuple of (lo, hi, chart, sign)
+        The parameter intervals (exact dyadic rationals); on each the real part
+        (``chart="u"``) or the imaginary part (``"v"``) has the certified ``sign``.
+    evaluations : int
+        Enclosures computed (including those of discarded lower-precision passes).
+    method : str
+        ``"certified"`` for this engine; ``"ode"`` for the paper's ODE (3), where
+        ``turns`` is the integrated value ± its estimated error; ``"cauchy"`` for the
+        exact count of a polynomial from its exact inertia (no pieces, ``backend``
+        ``"exact"``).
+    """
+
+    quarters: int
+    turns: tuple[float, float]
+    exact: bool
+    bits: int
+    backend: str
+    pieces: tuple = field(default=(), compare=False)
+    evaluations: int = 0
+    method: str = "certified"
+
+    @property
+    def nearest(self) -> int:
+        """The integer nearest to the middle of ``turns``."""
+        return round((self.turns[0] + self.turns[1]) / 2)
+
+    @property
+    def margin(self) -> float:
+        """Distance (in turns, units of π/2) from the enclosure to the nearest *wrong*
+        integer: 1.0 for an exact count, > 0.5 needed by the paper's ODE rule."""
+        if self.exact:
+            return 1.0
+        k = self.nearest
+        return min(self.turns[0] - (k - 1), (k + 1) - self.turns[1])
+
+    def __repr__(self) -> str:
+        return (f"ArgumentCertificate(quarters={self.quarters}, exact={self.exact}, "
+                f"pieces={len(self.pieces)}, bits={self.bits}, backend={shown(self.backend)})")

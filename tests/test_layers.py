@@ -169,3 +169,11 @@ def test_the_input_layer_keeps_what_was_typed():
                 f"{name}:{node.lineno} calls {owner}.{called}"
             if owner in ("sp", "sympy"):
                 assert called != "parse_expr", f"{name}:{node.lineno} calls sympy's parse_expr"
+
+
+def test_the_engines_import_no_frequency_result():
+    """The certificate is an engine's output, defined with the shared results below the
+    engines: exact/ and numeric/ never import the criteria's result modules."""
+    for folder in ("exact", "numeric"):
+        for path in (PACKAGE / folder).glob("*.py"):
+            assert not any("results_frequency" in n for n in imports_of(path)), path

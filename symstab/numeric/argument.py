@@ -30,7 +30,7 @@ from math import comb
 import numpy as np
 
 from ..errors import PrecisionError
-from ..results_frequency import ArgumentCertificate
+from ..results import ArgumentCertificate
 from .intervals import Backend, backend
 
 __all__ = ["PolynomialPath", "QuasiAxisPath", "CirclePath", "disc_count", "polyval_exact",
