@@ -245,8 +245,45 @@ def known_cases():
         warnings.simplefilter("ignore")
         pm = control.margin(control.tf([4], [1, 3, 3, 1]) * control.tf(*control.pade(5, 10)))[1]
     m = symstab.margins("4 exp(-5 s)/(s + 1)^3")
-    print(f"4e^(-5s)/(s+1)^3: python-control phase margin {pm:.2f} deg (Pade, wrapped); "
-          f"symstab {m.phase_margin:.2f} deg (exact delay, unwrapped), stable: {m.stable}")
+    print(f"4e^(-5s)/(s+1)^3: python-control phase margin {pm:.2f} deg (Pade); "
+          f"symstab {m.phase_margin:.2f} deg (exact delay; unwrapped "
+          f"{m.unwrapped_phase_margins[0]:.2f}), stable: {m.stable}")
+
+
+def bench_peer_margins(count: int = 20, seed: int = 3) -> None:
+    """symstab's margins in the peers' conventions (modulus margin included) against
+    python-control's stability_margins, and the exact disk margin against
+    python-control's disk_margins on a 10^4-point grid — the same loops, one run."""
+    import control
+
+    from bench_periodic import best  # the one timer of the benchmarks
+
+    rng = random.Random(seed)
+    print("\n## Margins in the peers' conventions: stability_margins and disk_margins")
+    for n in (3, 6, 12):
+        rows = []
+        for _ in range(count):
+            poles = [-rng.uniform(0.2, 5) for _ in range(n)]
+            den = list(np.real(np.poly(poles)))
+            num = [rng.uniform(0.5, 3) * float(np.prod(np.abs(poles))) * 0.5]
+            sys_ = control.tf(num, den)
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                t_pc = best(lambda sys_=sys_: control.stability_margins(sys_), 3)
+                w = np.logspace(-3, 3, 10_000)
+                t_dpc = best(lambda sys_=sys_: control.disk_margins(sys_, w), 1)
+                want = control.stability_margins(sys_)
+            t_ss = best(lambda num=num, den=den: symstab.stability_margins((num, den)), 3)
+            t_d = best(lambda num=num, den=den: symstab.disk_margins((num, den)), 1)
+            got = symstab.stability_margins((num, den))
+            agree = all(abs(a - b) <= 1e-6 * max(1, abs(b)) for a, b in
+                        zip(got[:2], want[:2], strict=True) if math.isfinite(b))
+            rows.append((t_ss / t_pc, t_d / t_dpc, agree))
+        r1 = sorted(r[0] for r in rows)[len(rows) // 2]
+        r2 = sorted(r[1] for r in rows)[len(rows) // 2]
+        print(f"n = {n:2d}: stability_margins symstab/python-control median {r1:.1f}x, "
+              f"disk margin exact/10^4-point grid {r2:.2g}x, gm and pm agree on "
+              f"{sum(r[2] for r in rows)}/{len(rows)}")
 
 
 def main():
@@ -260,6 +297,7 @@ def main():
         bench_nyquist([10, 20, 30, 40], 50, seed=8, zeta=(-4, -3))
     bench_evaluations()
     bench_margins(15 if args.quick else 40)
+    bench_peer_margins(5 if args.quick else 20)
     known_cases()
 
 

@@ -98,9 +98,18 @@ def discrete_result(result, tf: TransferFunction, K):
         candidates = [math.radians(pm % 360) / w for pm, w in zip(result.phase_margins, gains,
                                                                  strict=True) if w > 0]
         delay = min(candidates) if candidates else math.inf
+    data = result.modulus_data
+
+    def modulus():  # the same values; the frequencies back on the unit circle
+        if data is None:
+            return None, None, ()
+        v, w, minima = data()
+        top = math.pi / float(h)
+        back = top if w == math.inf else to_frequency(w, h)
+        return v, back, tuple((to_frequency(x, h), y) for x, y in minima)
     return dataclasses.replace(
         result, open_loop=tf, gain_crossovers=gains, phase_crossovers=phases,
-        delay_margin=delay,
+        delay_margin=delay, modulus_data=modulus,
         gain_crossover_roots=tuple(_Mapped(r, h) for r in result.gain_crossover_roots),
         phase_crossover_roots=tuple(_Mapped(r, h) for r in result.phase_crossover_roots),
         dt=h)

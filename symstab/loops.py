@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from fractions import Fraction
+from functools import partial
 
 import numpy as np
 import sympy as sp
@@ -437,7 +438,7 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
         else:
             verdict = nyquist(tf, gain=K, use_flint=use_flint).verdict
         stable = verdict is Verdict.ASYMPTOTICALLY_STABLE
-        modulus = _modulus_margin(M, KN, mabs, ctx) if tau == 0 else (None, None, ())
+        modulus = partial(_modulus_margin, M, KN, mabs, ctx) if tau == 0 else None
         delay_margin = None
         if stable:
             candidates = [float(((ctx.mpf(pm) * ctx.pi / 180) % (2 * ctx.pi)) / w)
@@ -447,9 +448,7 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
                        tuple(wrap_degrees(pm) for pm in margins_deg),
                        tuple(float(w) for w in phase_w), tuple(gain_margins), delay_margin, stable,
                        tuple(crossings), tuple(exact_pc), digits,
-                       unwrapped_phase_margins=tuple(margins_deg),
-                       modulus_margin=modulus[0], modulus_margin_frequency=modulus[1],
-                       sensitivity_minima=modulus[2])
+                       unwrapped_phase_margins=tuple(margins_deg), modulus_data=modulus)
 
 
 def _modulus_margin(M: list[Fraction], KN: list[Fraction], mabs: sp.Poly, ctx):

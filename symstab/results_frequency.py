@@ -290,10 +290,12 @@ class Margins(_LoopModels, Rendered):
     #: the sample time of a discrete loop (None: continuous); frequencies in rad/s
     dt: sp.Expr | None = None
     unwrapped_phase_margins: tuple[float, ...] = ()
-    modulus_margin: float | None = None
-    modulus_margin_frequency: float | None = None
-    sensitivity_minima: tuple[tuple[float, float], ...] = ()
-    _json_views = ("wrapped_phase_margins", "phase_margin", "gain_margin", "sensitivity_peak",
+    #: () -> (sm, its frequency, interior minima): computed when first read
+    modulus_data: Any = field(default=None, repr=False, compare=False,
+                              metadata={"json": False})
+    _json_views = ("wrapped_phase_margins", "phase_margin", "gain_margin",
+                   "modulus_margin", "modulus_margin_frequency", "sensitivity_minima",
+                   "sensitivity_peak",
                    "phase_margin_frequency", "gain_margin_frequency",
                    "exact_gain_crossovers", "exact_phase_crossovers", "delay_margin_samples")
 
@@ -355,6 +357,25 @@ class Margins(_LoopModels, Rendered):
         ``wpc``); ``nan`` without one."""
         k = self._gm_index()
         return math.nan if k is None else self.phase_crossovers[k]
+
+    @cached_property
+    def _modulus(self) -> tuple:
+        return self.modulus_data() if self.modulus_data is not None else (None, None, ())
+
+    @property
+    def modulus_margin(self) -> float | None:
+        """sm = min |1 + K W(iω)| over ω ∈ [0, ∞] (built when first read)."""
+        return self._modulus[0]
+
+    @property
+    def modulus_margin_frequency(self) -> float | None:
+        """Where the modulus margin is attained (``inf``: approached as ω → ∞)."""
+        return self._modulus[1]
+
+    @property
+    def sensitivity_minima(self) -> tuple[tuple[float, float], ...]:
+        """The interior local minima (ω, |1 + L|), 0 < ω < ∞."""
+        return self._modulus[2]
 
     @property
     def sensitivity_peak(self) -> float | None:

@@ -118,3 +118,17 @@ def test_poles_zeros_dcgain_isstable():
     assert sorted(mimo) == [-2, -1, 1]
     with pytest.raises(symstab.InputError):
         symstab.zeros("1/(s+1), 0; 0, 1/(s+2)")
+
+
+def test_the_modulus_margin_of_a_discrete_loop_is_on_the_unit_circle():
+    m = symstab.margins("0.2/(z - 1)", dt=0.1)
+    w = np.linspace(1e-4, np.pi / 0.1, 200001)
+    values = np.abs(1 + 0.2 / (np.exp(1j * w * 0.1) - 1))
+    assert m.modulus_margin == pytest.approx(values.min(), rel=1e-9)
+    assert m.modulus_margin_frequency == pytest.approx(np.pi / 0.1)  # at the Nyquist frequency
+    m = symstab.margins("0.5/((z - 0.5)(z - 0.9))", dt=0.2)
+    w = np.linspace(1e-5, np.pi / 0.2, 400001)
+    z = np.exp(1j * w * 0.2)
+    values = np.abs(1 + 0.5 / ((z - 0.5) * (z - 0.9)))
+    assert m.modulus_margin == pytest.approx(values.min(), rel=1e-7)
+    assert m.modulus_margin_frequency == pytest.approx(w[np.argmin(values)], rel=1e-3)
