@@ -452,14 +452,14 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
 
 
 def _modulus_margin(M: list[Fraction], KN: list[Fraction], mabs: sp.Poly, ctx):
-    """(sm, ω, interior minima) of |1 + K W(iω)| = |M + K N|/|M| over ω ∈ [0, ∞]: see
+    """(sm, ω, interior minima) of ``|1 + K W(iω)| = |M + K N| / |M|`` over ω ∈ [0, ∞]: see
     :func:`min_abs_ratio`.  The interior local minima are what python-control's
     ``stability_margins`` reports the smallest of."""
     return min_abs_ratio(padded_sum(M, KN), M, ctx)
 
 
 def min_abs_ratio(P: list[Fraction], Q: list[Fraction], ctx) -> tuple[float, float, tuple]:
-    """(min, ω, interior minima) of |P(iω)/Q(iω)| over ω ∈ [0, ∞] for real polynomials P,
+    """(min, ω, interior minima) of ``|P(iω)/Q(iω)|`` over ω ∈ [0, ∞] for real polynomials P,
     Q (coefficients highest degree first), exactly located: |P/Q|² = A/B with A = |P|²,
     B = |Q|² polynomials in ω; the critical points are the real roots of A′B − AB′
     (isolated exactly, refined to the context's precision), compared with the ends ω = 0

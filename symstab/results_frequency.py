@@ -262,13 +262,13 @@ class Margins(_LoopModels, Rendered):
         right — not reduced modulo 360° (``2/(s − 1)``: 420°; ``4e^{−5s}/(s + 1)³``:
         −326.03° where the peers say 33.97°).
     modulus_margin : float or None
-        sm = min |1 + K W(iω)| over ω ∈ [0, ∞] — the distance of the Nyquist curve to
+        sm = ``min |1 + K W(iω)|`` over ω ∈ [0, ∞] — the distance of the Nyquist curve to
         −1 —, exactly located (a real root of the derivative of the rational function
-        |1 + L|² of ω, or an end); 0 when a closed-loop root is on the axis; None for a
+        ``|1 + L|²`` of ω, or an end); 0 when a closed-loop root is on the axis; None for a
         delayed loop (not computed there yet).  ``sensitivity_peak`` Ms = 1/sm.
     modulus_margin_frequency : float or None
         Where it is attained (``inf``: approached as ω → ∞).
-    sensitivity_minima : tuple of (ω, |1 + L|)
+    sensitivity_minima : tuple of (ω, value)
         The interior local minima (0 < ω < ∞); python-control's ``stability_margins``
         reports the smallest of these only (``inf`` when there is none), so it differs
         when the minimum is at ω = 0 or ω → ∞.
@@ -364,7 +364,7 @@ class Margins(_LoopModels, Rendered):
 
     @property
     def modulus_margin(self) -> float | None:
-        """sm = min |1 + K W(iω)| over ω ∈ [0, ∞] (built when first read)."""
+        """sm = ``min |1 + K W(iω)|`` over ω ∈ [0, ∞] (built when first read)."""
         return self._modulus[0]
 
     @property
@@ -374,12 +374,12 @@ class Margins(_LoopModels, Rendered):
 
     @property
     def sensitivity_minima(self) -> tuple[tuple[float, float], ...]:
-        """The interior local minima (ω, |1 + L|), 0 < ω < ∞."""
+        """The interior local minima (ω, ``|1 + L|``), 0 < ω < ∞."""
         return self._modulus[2]
 
     @property
     def sensitivity_peak(self) -> float | None:
-        """Ms = max |S(iω)| = 1/sm (``inf`` when a closed-loop root is on the axis)."""
+        """Ms = ``max |S(iω)|`` = 1/sm (``inf`` when a closed-loop root is on the axis)."""
         if self.modulus_margin is None:
             return None
         return math.inf if self.modulus_margin == 0 else 1 / self.modulus_margin

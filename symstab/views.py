@@ -205,7 +205,7 @@ def stability_margins(L: object, var: str | sp.Symbol | None = None, *,
                       gain: object = 1, dt: object = None) -> tuple[float, ...]:
     """python-control's ``stability_margins`` tuple ``(gm, pm, sm, wpc, wgc, wms)``: the
     gain margin and its phase crossover, the phase margin (degrees) and its gain
-    crossover, the modulus margin min |1 + L| and its frequency — read off
+    crossover, the modulus margin ``min |1 + L|`` and its frequency — read off
     :func:`symstab.margins` (exact crossovers, the peers' conventions).
 
     The modulus margin is the minimum over ω ∈ [0, ∞] (python-control takes interior
@@ -284,12 +284,12 @@ def disk_margins(L: object, var: str | sp.Symbol | None = None, *, skew: object 
     """The disk margin of a SISO loop (Blight–Dailey–Gangsaas; Seiler–Packard–Gahinet;
     MATLAB ``diskmargin``, python-control ``disk_margins``), exactly located.
 
-    With skew σ, α(ω) = 2|1 + L|/|(1 + σ) + (σ − 1)L| and α = min over ω ∈ [0, ∞] — the
+    With skew σ, ``α(ω) = 2|1 + L| / |(1 + σ) + (σ − 1)L|`` and α = min over ω ∈ [0, ∞] — the
     minimum of a rational function of ω, at a real root of its derivative (isolated
     exactly) or an end.  The loop tolerates every simultaneous gain and phase change in
     the disk: gains in [γmin, γmax] = [(1 − α(1 − σ)/2)/(1 + α(1 + σ)/2),
     (1 + α(1 − σ)/2)/(1 − α(1 + σ)/2)], phases up to ±acos((1 + γmin γmax)/(γmin + γmax)).
-    σ = 0 is the symmetric disk (α = 1/‖S − I/2‖∞ = min 2|1 + L|/|1 − L|), σ = 1 the
+    σ = 0 is the symmetric disk (α = 1/‖S − I/2‖∞ = ``min 2|1 + L| / |1 − L|``), σ = 1 the
     modulus margin (1/‖S‖∞).  Only meaningful for a stable closed loop (``stable``).
 
     Parameters

@@ -168,8 +168,8 @@ def nyquist(r, ax=None, *, finitized: bool = False, compress: bool | None = None
 
     The plane is drawn **linearly** inside a radius R that holds −1 and the interesting
     part of the curve (python-control's ``max_curve_magnitude`` idea); beyond it the
-    curve is compressed, |W| ↦ R(2 − R/|W|) (continuous and smooth at R, 2R at infinity),
-    and drawn dashed; the circle |W| = R is drawn and the ticks stop at it, so that no
+    curve is compressed, ``|W| ↦ R(2 − R/|W|)`` (continuous and smooth at R, 2R at infinity),
+    and drawn dashed; the circle ``|W| = R`` is drawn and the ticks stop at it, so that no
     tick label reads a compressed distance.  Every open-loop pole on the imaginary axis
     closes the contour with its arc at infinity (drawn at the compressed infinity 2R,
     clockwise through k·180° for a pole of multiplicity k, the direction marked).
