@@ -255,7 +255,6 @@ def bench_peer_margins(count: int = 20, seed: int = 3) -> None:
     python-control's stability_margins, and the exact disk margin against
     python-control's disk_margins on a 10^4-point grid — the same loops, one run."""
     import control
-
     from bench_periodic import best  # the one timer of the benchmarks
 
     rng = random.Random(seed)
