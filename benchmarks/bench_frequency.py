@@ -270,7 +270,7 @@ def bench_peer_margins(count: int = 20, seed: int = 3) -> None:
                 warnings.simplefilter("ignore")
                 t_pc = best(lambda sys_=sys_: control.stability_margins(sys_), 3)
                 w = np.logspace(-3, 3, 10_000)
-                t_dpc = best(lambda sys_=sys_: control.disk_margins(sys_, w), 1)
+                t_dpc = best(lambda sys_=sys_, w=w: control.disk_margins(sys_, w), 1)
                 want = control.stability_margins(sys_)
             t_ss = best(lambda num=num, den=den: symstab.stability_margins((num, den)), 3)
             t_d = best(lambda num=num, den=den: symstab.disk_margins((num, den)), 1)
