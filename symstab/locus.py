@@ -24,6 +24,7 @@ from .algebraic import region
 from .errors import InputError
 from .exact.realroots import ratio_at_root, real_roots
 from .limits import check_positive_real
+from .numeric.matching import match_roots
 from .options import checked
 from .parse import as_symbol, as_transfer_function
 from .results import Rendered
@@ -76,21 +77,16 @@ def _branches(num, den, k_max: float, count: int = 400) -> dict:
     ks = np.concatenate([[0.0], np.logspace(-3, np.log10(max(k_max, 1e-2)), count)])
     n = len(D) - 1
     out = np.full((len(ks), n), np.nan, dtype=complex)
-    prev = None
+    prev = before = None
     for j, k in enumerate(ks):
         poly = D.copy()
         poly[n - len(N) + 1:] += k * N
         r = np.roots(poly)
         if len(r) != n:
             continue
-        if prev is not None:  # continue each branch from its last point
-            order = []
-            left = list(range(n))
-            for p in prev:
-                i = min(left, key=lambda q: abs(r[q] - p))
-                order.append(i)
-                left.remove(i)
-            r = r[order]
+        if prev is not None:  # continue each branch from its last points
+            r = match_roots(prev, r, before)
+        before = prev
         out[j] = r
         prev = r
     return {"K": ks, "roots": out}

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import math
 from functools import partial
-from itertools import combinations, permutations
+from itertools import combinations
 
 import numpy as np
 import sympy as sp
@@ -36,6 +36,7 @@ from .exact.transfer import closed_loop_matrix, closed_loop_polynomial, pole_pol
 from .limits import MAX_MIMO_SIZE
 from .models import StateSpace, TransferFunction, as_fraction
 from .numbers import exact_matrix
+from .numeric.matching import match_roots
 from .parse import as_quasi_polynomial
 from .readers import as_transfer_matrix
 from .results import Verdict, verdict_from_inertia
@@ -150,22 +151,21 @@ def _loci(loop, K: sp.Matrix, x: sp.Symbol, count: int = 600) -> dict:
     p = Kf.shape[1]
     eig = np.full((count, p), np.nan, dtype=complex)
     det = np.full(count, np.nan, dtype=complex)
-    prev = None
+    prev = before = None
     for k, wk in enumerate(w):
         with np.errstate(all="ignore"):
             try:
                 G = L_at(wk) @ Kf
             except np.linalg.LinAlgError:  # a pole on the axis: an off-scale point
-                prev = None
+                prev = before = None
                 continue
         if not np.isfinite(G).all():
-            prev = None
+            prev = before = None
             continue
         ev = np.linalg.eigvals(G)
-        if prev is not None and p <= 6:  # continue each branch from the last point
-            best = min(permutations(range(p)),
-                       key=lambda perm: sum(abs(ev[i] - prev[j]) for j, i in enumerate(perm)))
-            ev = ev[list(best)]
+        if prev is not None:  # continue each branch from the last points
+            ev = match_roots(prev, ev, before)
+        before = prev
         eig[k] = ev
         det[k] = np.linalg.det(np.eye(p) + G)
         prev = ev
