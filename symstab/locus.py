@@ -182,5 +182,7 @@ def root_locus(W: object, var: str | sp.Symbol | None = None, *, gain: str = "K"
     stable = region((D + sp.Poly(K, x) * N).as_expr(), x, K)
     finite = [abs(float(k)) for k, _ in events] + [abs(float(k)) for _, k in breaks]
     top = k_max if k_max is not None else 3 * max(finite + [1.0])
-    samples = _branches(tf.num, tf.den, top)
+    # drawn well past the last event, so that the branches that end at zeros reach them
+    # (the view is fitted to the poles, zeros and events, not to the far branches)
+    samples = _branches(tf.num, tf.den, top if k_max is not None else top * 1e4, 700)
     return RootLocus(tf, K, tuple(events), tuple(breaks), centroid, angles, stable, samples)

@@ -1,6 +1,7 @@
 """Root locus events, exact: axis-crossing gains are the end points of region() in K,
 breakaway points are exact roots of N'D − ND'."""
 
+import numpy as np
 import pytest
 import sympy as sp
 from hypothesis import given, settings
@@ -60,3 +61,18 @@ def test_output_and_refusals(tmp_path):
     ax.figure.savefig(tmp_path / "rl.png")
     with pytest.raises(symstab.InputError, match="no delay"):
         symstab.root_locus("exp(-s)/(s + 1)")
+
+
+def test_real_axis_branches_reach_their_zeros_and_breakaways_are_in_the_legend():
+    matplotlib = pytest.importorskip("matplotlib")
+    from matplotlib.figure import Figure
+
+    r = symstab.root_locus("(s + 3)/(s (s - 1) (s + 6))")
+    last = r.samples["roots"][-1]
+    assert np.nanmin(np.abs(last + 3)) < 1e-3  # the −6 → −3 branch ends at the zero
+    ax = r.plot(ax=Figure().add_subplot())
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert any("breakaway" in t for t in labels)
+    y0, y1 = ax.get_ylim()
+    assert y0 == pytest.approx(-y1)  # the view holds both crossings ±3
+    assert matplotlib is not None

@@ -31,9 +31,19 @@ def root_locus(r, ax=None, **kwargs):
     for _, w in r.crossings:
         ax.plot([0, 0], [float(w), -float(w)], "rs", ms=5)
     ax.plot([], [], "rs", ms=5, label="axis crossings (exact)")
-    for s0, k in r.breakaways:
-        if float(k) >= 0:  # the K ≥ 0 locus drawn
-            ax.plot([float(s0)], [0], "g^", ms=6)
+    shown = [s0 for s0, k in r.breakaways if float(k) >= 0]  # the K ≥ 0 locus drawn
+    for s0 in shown:
+        ax.plot([float(s0)], [0], "g^", ms=6)
+    if shown:
+        ax.plot([], [], "g^", ms=6, label="breakaway points (exact)")
+    # the view: the poles, zeros and events with a margin; far branches leave it
+    pts = [complex(p) for p in poles] + [complex(z) for z in zeros] + \
+        [complex(0, sg * float(w)) for _, w in r.crossings for sg in (1, -1)] + \
+        [complex(float(s0)) for s0 in shown]
+    xs, ys = [p.real for p in pts] + [0.0], [p.imag for p in pts] + [0.0]
+    span = max(max(xs) - min(xs), max(ys) - min(ys), 1.0)
+    ax.set_xlim(min(xs) - 0.35 * span, max(xs) + 0.35 * span)
+    ax.set_ylim(min(ys) - 0.35 * span, max(ys) + 0.35 * span)
     ax.axvline(0, color="0.6", lw=0.6)
     ax.axhline(0, color="0.6", lw=0.6)
     ax.set_xlabel(r"$\mathrm{Re}\,s$")
