@@ -55,7 +55,7 @@ def _loop(W, var, gain, delay, dt=None):
     with ``dt`` the loop is discrete (in z) with that sample time."""
     tf = as_transfer_function(W, var, delay=delay)
     if dt is not None:
-        h = sample_time(coerce_number(dt)[0])
+        h = sample_time(dt)
         if h is None:
             raise InputError("dt must be a positive sample time", value=dt)
         if tf.dt is not None and tf.dt != h:
