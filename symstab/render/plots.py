@@ -218,7 +218,7 @@ def nyquist(r, ax=None, *, finitized: bool = False, compress: bool | None = None
         out_pos = np.where(outside, zz, np.nan)
         out_neg = np.where(outside[::-1], mirror, np.nan)
         ax.plot(out_pos.real, out_pos.imag, "--", color=color, lw=1.0,
-                label=rf"$|W| > {R:.3g}$, compressed")
+                label=rf"$|W| > {R:.3g}$" + "\n(compressed)")
         ax.plot(out_neg.real, out_neg.imag, "--", color=color, lw=0.7, alpha=0.6)
         th = np.linspace(0, 2 * np.pi, 400)
         ax.plot(R * np.cos(th), R * np.sin(th), ":", color="0.6", lw=0.7)
