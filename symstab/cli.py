@@ -29,7 +29,7 @@ from .exact.balls import HAVE_FLINT
 from .grammar import is_name, normalize_name
 from .limits import MAX_GRID_POINTS, check_count, check_workers
 from .parse import parse_expr
-from .render import exact_digits, jsonable, latex
+from .render import certificate_details, exact_digits, jsonable, latex
 from .version import __version__
 
 __all__ = ["main"]
@@ -510,7 +510,8 @@ def main(argv: Sequence[str] | None = None) -> int:
 
                 run(args.out)
             else:
-                _run(args)
+                with certificate_details(bool(getattr(args, "verbose", False))):
+                    _run(args)
             sys.stdout.flush()
     except SymstabError as exc:
         print(f"symstab: error: {type(exc).__name__}: {_cli_message(exc)}", file=sys.stderr)

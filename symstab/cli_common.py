@@ -158,6 +158,8 @@ def add_common(cmd, input_help: str, var_help: str) -> None:
     cmd.add_argument("--at", action="append", metavar="NAME=VALUE",
                      help="substitute a parameter value (repeatable)")
     out = cmd.add_mutually_exclusive_group()
+    cmd.add_argument("--verbose", action="store_true",
+                     help="show the certificates' internals (pieces, enclosures, bits)")
     out.add_argument("--json", action="store_true", help="JSON output (to_dict)")
     out.add_argument("--latex", action="store_true", help="LaTeX output")
 

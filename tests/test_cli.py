@@ -211,3 +211,14 @@ def test_every_latex_output_is_latex(capsys):
         assert main([*argv, "--latex"]) == 0
         out = capsys.readouterr().out
         assert "\\" in out or "$" in out, argv
+
+
+def test_certificate_internals_only_with_verbose(capsys):
+    assert main(["nyquist", "2 exp(-10 s)/(s + 1)"]) == 0
+    out = capsys.readouterr().out
+    assert "enclosures" not in out and "count: certified ball arithmetic" in out
+    assert main(["nyquist", "2 exp(-10 s)/(s + 1)", "--verbose"]) == 0
+    assert "enclosures" in capsys.readouterr().out
+    import symstab  # the Python text view keeps every detail
+
+    assert "enclosures" in str(symstab.nyquist("2 exp(-10 s)/(s + 1)"))

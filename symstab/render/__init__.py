@@ -6,11 +6,29 @@ Renderers read result objects and never recompute; matplotlib is imported inside
 
 from __future__ import annotations
 
+import contextvars
 import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
 
-__all__ = ["RENDERERS", "complex_text", "exact_digits"]
+__all__ = ["RENDERERS", "complex_text", "exact_digits", "certificate_details",
+           "CERTIFICATE_DETAILS"]
+
+
+#: whether the text views show a certificate's internals (pieces, enclosures, bits);
+#: the command line shows them with --verbose only
+CERTIFICATE_DETAILS: contextvars.ContextVar[bool] = contextvars.ContextVar(
+    "symstab_certificate_details", default=True)
+
+
+@contextmanager
+def certificate_details(show: bool) -> Iterator[None]:
+    """Within the block, the text views show (or leave out) the certificates' internals."""
+    token = CERTIFICATE_DETAILS.set(show)
+    try:
+        yield
+    finally:
+        CERTIFICATE_DETAILS.reset(token)
 
 
 @contextmanager

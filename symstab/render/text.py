@@ -8,7 +8,7 @@ import numpy as np
 import sympy as sp
 
 from ..models import display_number
-from . import RENDERERS, complex_text, text_design
+from . import CERTIFICATE_DETAILS, RENDERERS, complex_text, text_design
 from .latex_math import math as _tex
 from .tables import polynomial_text, table
 
@@ -201,6 +201,15 @@ def _region2d(r) -> str:
 
 
 def _certificate(c) -> str:
+    if not CERTIFICATE_DETAILS.get():  # the command line without --verbose
+        what = ("the paper's ODE (3)" if c.method == "ode" else
+                "exact (Cauchy index)" if c.method == "cauchy" or c.exact else
+                "certified ball arithmetic")
+        return f"count: {what} (--verbose shows the certificate)"
+    return _certificate_details(c)
+
+
+def _certificate_details(c) -> str:
     if c.method == "ode":
         return (f"ODE (3) at {c.bits} bits: m = {c.turns[0]:.6g} .. {c.turns[1]:.6g} "
                 f"(margin {c.margin:.3g} to the nearest wrong integer)")
