@@ -116,7 +116,8 @@ class PidRegion(Rendered):
         return self.kind == "PID" and len(self.slices) > 1
 
     def plot(self, ax=None, **kwargs):
-        """The stable polygons (intervals) of each slice; several slices stack in 3-D."""
+        """The stable polygons (intervals) of each slice; several slices stack in 3-D, or
+        ``layout="grid"`` draws each slice in its own 2-D panel (returns the figure)."""
         from .render import plots_design
 
         return plots_design.pid_region(self, ax=ax, **kwargs)

@@ -355,3 +355,15 @@ def test_probed_kp_range_when_elimination_is_out_of_reach(monkeypatch):
     assert p.exact_hi and p.hi == e.hi == 2
     assert not p.exact_lo and p.lo_bracket[0] <= F(-18, 5) <= p.lo_bracket[1]
     assert "[" in str(p)
+
+
+def test_pid_slices_in_a_grid_of_panels():
+    pytest.importorskip("matplotlib")
+    r = symstab.pid_region("(s - 1)/(s^3 + 4 s^2 + 5 s + 2)", kp=[-1, 0, 0.5])
+    fig = r.plot(layout="grid")
+    panels = [a for a in fig.axes if a.get_title()]
+    assert len(panels) == 3 and all("k_p" in a.get_title() for a in panels)
+    assert all(a.get_legend() is None for a in fig.axes)  # one legend, the figure's
+    labels = [t.get_text() for t in fig.legends[0].get_texts()]
+    assert "stable" in labels and not any(t.startswith(r"$\omega =") for t in labels)
+    assert all(len(a.collections) + len(a.patches) > 0 for a in panels)  # polygons drawn

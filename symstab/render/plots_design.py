@@ -54,11 +54,18 @@ def root_locus(r, ax=None, **kwargs):
     return ax
 
 
-def pid_region(r, ax=None, *, slice: int | None = None, three_d: bool | None = None):
+def pid_region(r, ax=None, *, slice: int | None = None, three_d: bool | None = None,
+               layout: str | None = None):
     """One kp slice: the stable polygons shaded, the boundary lines with their crossing
     frequencies, the exact check points; several slices (or ``three_d=True``) stack in
-    3-D over kp.  PI and PD slices are intervals on the gain axis, kp upwards."""
+    3-D over kp, or ``layout="grid"`` draws every slice in its own 2-D panel (paste-ready;
+    returns the figure).  PI and PD slices are intervals on the gain axis, kp upwards."""
     import numpy as np
+
+    if layout not in (None, "stack", "grid"):
+        raise ValueError(f"layout is 'stack' or 'grid', got {layout!r}")
+    if layout == "grid" and r.kind == "PID":
+        return _pid_grid(r)
 
     stack = three_d if three_d is not None else (slice is None and len(r.slices) > 1)
     free = ("k_i", "k_d") if r.kind == "PID" else ("k_i",) if r.kind == "PI" else ("k_d",)
@@ -135,6 +142,34 @@ def pid_region(r, ax=None, *, slice: int | None = None, three_d: bool | None = N
                  f"plant ${latex.math(r.plant.as_expr())}$", fontsize=9)
     outside_legend(ax)
     return ax
+
+
+def _pid_grid(r):
+    """Every PID slice in its own panel, one shared window, the kp in each title."""
+    import math
+
+    import matplotlib.pyplot as plt
+
+    n = len(r.slices)
+    cols = min(n, 3)
+    rows = math.ceil(n / cols)
+    fig = plt.figure(figsize=(3.3 * cols, 3.0 * rows + 0.4), layout="constrained")
+    seen: dict = {}
+    for k in range(n):
+        ax = fig.add_subplot(rows, cols, k + 1)
+        pid_region(r, ax=ax, slice=k, three_d=False)
+        ax.set_title(f"$k_p = {latex.math(r.slices[k].kp)}$", fontsize=9)
+        for handle, label in zip(*ax.get_legend_handles_labels(), strict=True):
+            if not label.startswith(r"$\omega"):  # the frequencies differ by panel
+                seen.setdefault(label, handle)
+        if ax.get_legend() is not None:  # one legend for the figure, below the panels
+            ax.get_legend().remove()
+    (proxy,) = fig.axes[0].plot([], [], ":", color="0.4", lw=0.9)
+    seen[r"boundary line at a crossing frequency $\omega_j$"] = proxy
+    fig.legend(list(seen.values()), list(seen.keys()), loc="outside lower center",
+               ncols=min(len(seen), 4), fontsize=8, frameon=False)
+    fig.suptitle(f"stabilising PID gains of ${latex.math(r.plant.as_expr())}$", fontsize=10)
+    return fig
 
 
 def value_sets(r, ax=None, *, omegas=None, count: int = 9):
