@@ -19,6 +19,7 @@ import sympy as sp
 from .errors import InputError, shown
 from .exact.realroots import canonical_algebraic
 from .limits import MAX_PID_SLICES, check_count
+from .numbers import exact_real
 from .options import checked
 from .parse import as_transfer_function
 from .pid_delay import DelayedPidPlant
@@ -29,7 +30,6 @@ from .pid_slices import (
     PidSlice,
     auto_window,
     boundary_lines,
-    exact_gain,
     exact_line,
     padded_range,
     slice_at,
@@ -75,7 +75,7 @@ class PidRegion(Rendered):
 
     def stable_at(self, kp, ki=0, kd=0) -> bool:
         """Exact: is the closed loop asymptotically stable at these gains?"""
-        return stable_at(self._data, *(exact_gain(v, n) for v, n in
+        return stable_at(self._data, *(exact_real(v, n) for v, n in
                                      ((kp, "kp"), (ki, "ki"), (kd, "kd"))))
 
     def exact_vertices(self, slice: int = 0, polygon: int = 0) -> list[tuple[sp.Expr, sp.Expr]]:
@@ -153,7 +153,7 @@ def _window(bounds, kind: str) -> tuple | None:
         if not isinstance(pair, tuple | list) or len(pair) != 2:
             raise InputError(f"bounds for {n}: a pair (lo, hi), got {shown(pair)}",
                              value=bounds)
-        lo, hi = (exact_gain(v, n) for v in pair)
+        lo, hi = (exact_real(v, n) for v in pair)
         if not lo < hi:
             raise InputError(f"bounds for {n}: lo < hi is needed, got {shown(pair)}",
                              value=bounds)
@@ -236,7 +236,7 @@ def pid_region(plant: object, kp: object = None, bounds: object = None, *,
         if len(seq) > MAX_PID_SLICES:
             raise InputError(f"kp: {len(seq)} values; at most {MAX_PID_SLICES} slices per "
                              "call (the documented limit)", value=len(seq))
-        values = [exact_gain(v, "kp") for v in seq]
+        values = [exact_real(v, "kp") for v in seq]
     found = [boundary_lines(data, v) for v in values]
     wide = window or auto_window([f[0] for f in found], kind)
     out = tuple(slice_at(data, v, lines, always, wide)

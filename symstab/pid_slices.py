@@ -41,12 +41,11 @@ from .exact.realroots import (
     simplest_between,
 )
 from .models import as_fraction
-from .numbers import exact_real
 from .numeric.argument import axis_parts as argument_axis_parts
 from .results import Inertia
 
 __all__ = ["PidLine", "PidPolygon", "PidSlice", "PidPlant", "KINDS", "boundary_lines",
-           "slice_at", "stable_at", "auto_window", "padded_range", "exact_gain", "axis_parts",
+           "slice_at", "stable_at", "auto_window", "padded_range", "axis_parts",
            "exact_line", "round_bits"]
 
 _BITS = 96  # frequencies refined to 2^-96: the lines' positions, not the verdicts
@@ -107,11 +106,6 @@ class PidSlice:
     @property
     def empty(self) -> bool:
         return not (self.polygons or self.intervals)
-
-
-def exact_gain(v: object, name: str) -> Fraction:
-    """A gain as an exact Fraction within the documented range (``numbers.exact_real``)."""
-    return exact_real(v, name)
 
 
 def axis_parts(p: sp.Poly, w: sp.Symbol) -> tuple[sp.Poly, sp.Poly]:
