@@ -45,6 +45,8 @@ _LAZY = {
     "interlacing": "frequency",
     "mikhailov": "frequency",
     "margins": "loops",
+    "bode": "loops",
+    "Bode": "results_frequency",
     "nyquist": "loops",
     "Margin": "margin",
     "stability_margin": "margin",
@@ -136,7 +138,7 @@ if TYPE_CHECKING:  # the same names, for type checkers and IDEs
     from .frequency import interlacing, mikhailov
     from .interval import Robust, RobustEdges, robust
     from .locus import RootLocus, root_locus
-    from .loops import margins, nyquist
+    from .loops import bode, margins, nyquist
     from .margin import Margin, stability_margin
     from .models import (
         Polynomial,
@@ -175,6 +177,7 @@ if TYPE_CHECKING:  # the same names, for type checkers and IDEs
     )
     from .results_frequency import (
         ArgumentCertificate,
+        Bode,
         Interlacing,
         Margins,
         Mikhailov,
@@ -204,6 +207,8 @@ __all__ = [
     "interlacing",
     "nyquist",
     "margins",
+    "bode",
+    "Bode",
     "stability_margins",
     "allmargin",
     "disk_margins",

@@ -34,7 +34,7 @@ from .limits import MAX_INTERVALS, check_digits, check_positive_real
 from .models import as_fraction
 from .options import checked
 from .parse import as_quasi_polynomial, as_symbol
-from .results import Rendered
+from .results import Rendered, records
 
 __all__ = ["delay_intervals", "delay_margin", "DelayIntervals", "Crossing", "DelayMargin",
            "CrossingFrequency"]
@@ -173,6 +173,20 @@ class DelayIntervals(Rendered):
     def exact_ends(self) -> tuple[sp.Expr, ...]:
         """The exact critical delays (built on first use)."""
         return tuple(c.tau for c in self.crossings)
+
+    def to_numpy(self):
+        """The critical delays as a numpy structured array (certified floats, ascending):
+        ``tau``, ``omega`` (the crossing frequency), ``direction`` (+1 into the right
+        half-plane, −1 out of it) and ``m`` (the branch); the counts are in
+        :attr:`intervals`.
+
+        >>> r = delay_intervals("s^2 + s + 1 + 2 exp(-s tau)", "tau", tau_max=3)
+        >>> [(round(t, 6), round(w, 6), d) for t, w, d, _ in r.to_numpy().tolist()]
+        [(0.567638, 1.51749, 1)]
+        """
+        return records([("tau", "f8"), ("omega", "f8"), ("direction", "i8"), ("m", "i8")],
+                       [(c.value, float(c.frequency.value), c.direction, c.m)
+                        for c in self.crossings])
 
     @property
     def stable(self) -> tuple[tuple[float, float], ...]:

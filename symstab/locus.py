@@ -27,7 +27,7 @@ from .limits import check_positive_real
 from .numeric.matching import match_roots
 from .options import checked
 from .parse import as_symbol, as_transfer_function
-from .results import Rendered
+from .results import Rendered, records
 
 __all__ = ["root_locus", "RootLocus"]
 
@@ -59,6 +59,21 @@ class RootLocus(Rendered):
     angles: tuple[sp.Expr, ...]
     stable: Any
     samples: dict = field(default_factory=dict, compare=False, metadata={"json": False})
+
+    def to_numpy(self):
+        """The exact events as a numpy structured array (floats): ``kind``
+        (``"crossing"``: roots ±iω on the axis; ``"breakaway"``: branches meet or leave the
+        real axis), ``gain`` K and ``point`` (iω, or the real point s).
+
+        >>> r = root_locus("1/(s (s + 1) (s + 2))")
+        >>> [(str(k), round(g, 6), round(p.real, 6), round(p.imag, 6))
+        ...  for k, g, p in r.to_numpy().tolist()]        # doctest: +NORMALIZE_WHITESPACE
+        [('crossing', 6.0, 0.0, 1.414214), ('crossing', 0.0, 0.0, 0.0),
+         ('breakaway', -0.3849, -1.57735, 0.0), ('breakaway', 0.3849, -0.42265, 0.0)]
+        """
+        rows = [("crossing", float(k), complex(0, float(w))) for k, w in self.crossings]
+        rows += [("breakaway", float(k), complex(float(s), 0)) for s, k in self.breakaways]
+        return records([("kind", "U9"), ("gain", "f8"), ("point", "c16")], rows)
 
     def plot(self, ax=None, **kwargs):
         """The branches (numerically, by continuation in K) with poles, zeros and the

@@ -31,7 +31,7 @@ from .axis import (
 from .discrete_loops import bilinear_loop, discrete_result
 from .errors import DegenerateError, InputError, PrecisionError, shown
 from .exact.cauchy import inertia_of_coefficients
-from .limits import MAX_PHASE_GRID, check_digits, check_magnitude
+from .limits import MAX_GRID_POINTS, MAX_PHASE_GRID, check_count, check_digits, check_magnitude
 from .mimo import loop_at_a_time, mimo_nyquist
 from .models import TransferFunction, as_fraction, sample_time
 from .numbers import exact_real, reading_floats
@@ -40,14 +40,14 @@ from .numeric.argument import (
     axis_parts,
     imaginary_axis,
 )
-from .numeric.response import polynomial_ratio, root_modulus_bounds
+from .numeric.response import bode_arrays, polynomial_ratio, root_modulus_bounds
 from .options import checked
 from .parse import as_transfer_function, coerce_number
 from .readers import is_mimo
 from .results import Inertia, Verdict, verdict_from_inertia
-from .results_frequency import Margins, MimoNyquist, Nyquist, wrap_degrees
+from .results_frequency import Bode, Margins, MimoNyquist, Nyquist, wrap_degrees
 
-__all__ = ["nyquist", "margins", "low_frequency_quarters"]
+__all__ = ["nyquist", "margins", "bode", "low_frequency_quarters"]
 
 
 def _loop(W, var, gain, delay, dt=None):
@@ -449,6 +449,71 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
                        tuple(float(w) for w in phase_w), tuple(gain_margins), delay_margin, stable,
                        tuple(crossings), tuple(exact_pc), digits,
                        unwrapped_phase_margins=tuple(margins_deg), modulus_data=modulus)
+
+
+@checked
+def bode(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
+         delay: object = 0, dt: object = None, omega: object = None, points: int = 1000,
+         channel: int | None = None, floats: str = "binary") -> Bode:
+    """The frequency response of K·W(iω)e^{−iωτ} (MATLAB ``bode``, python-control
+    ``frequency_response``) with the loop's :func:`margins`.
+
+    Parameters
+    ----------
+    W, var, gain, delay, dt, channel, floats
+        As for :func:`margins`.
+    omega : sequence of float, optional
+        The frequencies (rad/s, positive); by default ``points`` log-spaced frequencies
+        from 1/30 of the lowest crossover to 30 × the highest (a discrete loop: up to
+        the Nyquist frequency π/h).
+    points : int
+        How many default frequencies (at most 1,000,000).
+
+    Returns
+    -------
+    Bode
+        ``omega``, ``response`` (complex), ``magnitude``, ``magnitude_db``, ``phase``
+        (unwrapped, degrees, anchored on the certified phase at the gain crossover),
+        ``wrapped_phase``, ``margins``, ``to_numpy()`` and ``plot()`` (two panels with the
+        margins marked).
+
+    Examples
+    --------
+    >>> b = bode("1/(s (s + 1) (s + 2))", omega=[0.1, 1, 10])
+    >>> [round(float(x), 4) for x in b.magnitude], [round(float(p), 2) for p in b.phase]
+    ([4.969, 0.3162, 0.001], [-98.57, -161.57, -252.98])
+    >>> round(b.margins.gain_margin, 6), round(b.margins.phase_margin, 4)
+    (6.0, 53.4108)
+    """
+    m = margins(W, var, gain=gain, delay=delay, dt=dt, channel=channel, floats=floats)
+    points = check_count(points, "points", MAX_GRID_POINTS, low=2)
+    if omega is not None:
+        omega = _frequencies(omega)
+    w, z, phase = bode_arrays(m, omega, points)
+    return Bode(m, w, z, phase)
+
+
+def _frequencies(omega: object) -> np.ndarray:
+    """A user's frequencies as a 1-D float array: positive, finite, at most
+    ``MAX_GRID_POINTS`` of them (no strings, no nested lists)."""
+    if isinstance(omega, str | bytes | bytearray | dict) or isinstance(omega, bool):
+        raise InputError(f"omega must be a sequence of positive frequencies, got "
+                         f"{shown(omega)}", value=omega)
+    try:
+        values = np.asarray(omega, dtype=float)
+    except (TypeError, ValueError, OverflowError) as exc:
+        raise InputError(f"omega must be a sequence of positive frequencies, got "
+                         f"{shown(omega)}", value=omega) from exc
+    values = np.atleast_1d(values)
+    if values.ndim != 1 or not values.size:
+        raise InputError("omega must be a non-empty one-dimensional sequence of "
+                         "frequencies", value=omega)
+    if values.size > MAX_GRID_POINTS:
+        raise InputError(f"omega has {values.size} frequencies, beyond the documented "
+                         f"{MAX_GRID_POINTS}", value=omega)
+    if not (np.isfinite(values).all() and (values > 0).all()):
+        raise InputError("omega must be positive finite frequencies (rad/s)", value=omega)
+    return values
 
 
 def _modulus_margin(M: list[Fraction], KN: list[Fraction], mabs: sp.Poly, ctx):

@@ -35,7 +35,7 @@ from .pid_slices import (
     slice_at,
     stable_at,
 )
-from .results import Rendered
+from .results import Rendered, records
 
 __all__ = ["pid_region", "PidRegion"]
 
@@ -109,6 +109,27 @@ class PidRegion(Rendered):
             out.append((canonical_algebraic((b1 * c2 - b2 * c1) / det),
                         canonical_algebraic((a2 * c1 - a1 * c2) / det)))
         return out
+
+    def to_numpy(self):
+        """The stable pieces as a numpy structured array (floats; the exact values are in
+        :attr:`slices` and :meth:`exact_vertices`).  PID: one record per polygon vertex —
+        ``kp``, ``polygon`` (its index in the slice), ``ki``, ``kd``, the vertices
+        counter-clockwise; PI and PD: one record per stable interval — ``kp``, ``lo``,
+        ``hi`` of the free gain.
+
+        >>> r = pid_region("(s - 1)/(s^3 + 4 s^2 + 5 s + 2)", kp=-1)
+        >>> a = r.to_numpy()
+        >>> a.dtype.names, len(a), round(float(a["kd"].min()), 6)
+        (('kp', 'polygon', 'ki', 'kd'), 3, -4.0)
+        """
+        if self.kind == "PID":
+            return records([("kp", "f8"), ("polygon", "i8"), ("ki", "f8"), ("kd", "f8")],
+                           [(float(sl.kp), j, float(x), float(y))
+                            for sl in self.slices for j, p in enumerate(sl.polygons)
+                            for x, y in p.vertices])
+        return records([("kp", "f8"), ("lo", "f8"), ("hi", "f8")],
+                       [(float(sl.kp), float(lo), float(hi))
+                        for sl in self.slices for lo, hi, *_ in sl.intervals])
 
     @property
     def plot_3d(self) -> bool:

@@ -31,7 +31,21 @@ __all__ = [
     "Conditions",
     "Region2D",
     "RegionCell",
+    "records",
 ]
+
+
+def records(fields: list[tuple[str, str]], rows: list[tuple]):
+    """A numpy structured array (one record per row) — the ``to_numpy()`` view of results
+    whose rows mix kinds of numbers (a gain and a complex point, an integer count).
+
+    >>> a = records([("k", "f8"), ("right", "i8")], [(1.5, 0), (2.0, 2)])
+    >>> a["k"].tolist(), a["right"].tolist()
+    ([1.5, 2.0], [0, 2])
+    """
+    import numpy as np
+
+    return np.array([tuple(r) for r in rows], dtype=np.dtype(fields))
 
 
 class Verdict(enum.Enum):
@@ -463,6 +477,24 @@ class Region2D(Rendered):
                     if b is not None and b.factor not in out:
                         out.append(b.factor)
         return tuple(out)
+
+    def to_numpy(self):
+        """The cells as a numpy structured array: ``k1_lo``, ``k1_hi`` (the strip), ``k2_lo``,
+        ``k2_hi`` (the cell's k2-bounds at the sample's k1), ``sample`` (2 floats),
+        ``right`` and ``stable`` — rounded to double precision (the exact values are in
+        :attr:`cells`).
+
+        >>> import symstab
+        >>> r = symstab.region("s^2 + a s + b", "s", ("a", "b"), bounds=((-1, 1), (-1, 1)))
+        >>> a = r.to_numpy()
+        >>> a[a["stable"]][["k1_lo", "k1_hi", "k2_lo", "k2_hi"]].tolist()
+        [(0.0, 1.0, 0.0, 1.0)]
+        """
+        return records([("k1_lo", "f8"), ("k1_hi", "f8"), ("k2_lo", "f8"), ("k2_hi", "f8"),
+                        ("sample", "f8", (2,)), ("right", "i8"), ("stable", "?")],
+                       [(*(float(x) for x in (*c.k1, *c.k2)),
+                         tuple(float(x) for x in c.sample), c.right, c.stable)
+                        for c in self.cells])
 
     def grid(self, n: int = 200):
         """Stable mask on an n × n grid over the bounds (numpy, vectorised).

@@ -15,7 +15,7 @@ from .models import Polynomial
 from .results import ArgumentCertificate, Inertia, Rendered, Verdict
 
 __all__ = ["ArgumentCertificate", "Mikhailov", "Interlacing", "Nyquist", "MimoNyquist",
-           "Margins", "wrap_degrees"]
+           "Margins", "Bode", "wrap_degrees"]
 
 
 @dataclass(frozen=True, repr=False)
@@ -400,6 +400,74 @@ class Margins(_LoopModels, Rendered):
     def __repr__(self) -> str:
         return (f"Margins({self.open_loop}, gain_margin={self.gain_margin}, "
                 f"phase_margin={self.phase_margin}, delay_margin={self.delay_margin})")
+
+
+@dataclass(frozen=True, repr=False)
+class Bode(Rendered):
+    """A loop's frequency response with its margins (:func:`symstab.bode`).
+
+    Attributes
+    ----------
+    margins : Margins
+        The exact or certified crossovers and margins (the numbers the figure marks).
+    omega : numpy.ndarray
+        The frequencies (rad/s).
+    response : numpy.ndarray
+        K·W(iω)e^{−iωτ} there (complex; K·W(e^{iωh}) for a discrete loop).
+    phase : numpy.ndarray
+        The continuous (unwrapped) phase in degrees, anchored on the certified value at
+        the first gain crossover; ``wrapped_phase`` is it in (−180°, 180°].
+    """
+
+    margins: Margins
+    omega: Any = field(repr=False)
+    response: Any = field(repr=False)
+    phase: Any = field(repr=False)
+    _json_views = ("magnitude",)
+
+    @property
+    def magnitude(self):
+        """|K W(iω)| (a factor, as python-control's ``frequency_response``)."""
+        import numpy as np
+
+        return np.abs(self.response)
+
+    @property
+    def magnitude_db(self):
+        """20·log10 |K W(iω)| (dB, as MATLAB's ``bode`` draws it)."""
+        import numpy as np
+
+        with np.errstate(divide="ignore"):
+            return 20 * np.log10(self.magnitude)
+
+    @property
+    def wrapped_phase(self):
+        """The phase in degrees reduced into (−180°, 180°]."""
+        import numpy as np
+
+        return -(np.mod(-self.phase + 180, 360) - 180)
+
+    def to_numpy(self):
+        """A structured array of ``omega``, ``magnitude`` (a factor) and ``phase`` (the
+        unwrapped phase, degrees)."""
+        import numpy as np
+
+        out = np.empty(len(self.omega), dtype=[("omega", "f8"), ("magnitude", "f8"),
+                                                ("phase", "f8")])
+        out["omega"], out["magnitude"], out["phase"] = self.omega, self.magnitude, self.phase
+        return out
+
+    def plot(self, ax=None, **kwargs):
+        """The Bode diagram of this data with the margins marked (two panels; returns
+        ``(gain, phase)`` axes)."""
+        from .render import plots
+
+        return plots.bode(self, ax=ax, **kwargs)
+
+    def __repr__(self) -> str:
+        return (f"Bode({self.margins.open_loop}, {len(self.omega)} frequencies, "
+                f"gain_margin={self.margins.gain_margin}, "
+                f"phase_margin={self.margins.phase_margin})")
 
 
 def _loop_model(tf, gain, closed: bool):

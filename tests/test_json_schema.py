@@ -120,6 +120,7 @@ PYTHON_RESULTS = [
     lambda: symstab.delay_margin("s + 2 + exp(-s tau)", "tau", "s"),
     lambda: symstab.nyquist("(s-1)/((s-1)(s+1)), 0; 0, 1/(s+2)"),
     lambda: symstab.margins("2/(s - 1)"),
+    lambda: symstab.bode("2/(s - 1)", points=20),
     lambda: symstab.region("s^3 + a s^2 + b s + 1", "s", ("a", "b"), bounds=((0, 4), (0, 4))),
 ]
 

@@ -14,7 +14,7 @@ from fractions import Fraction
 
 import numpy as np
 
-__all__ = ["polynomial_ratio", "polynomial_values", "root_modulus_bounds"]
+__all__ = ["polynomial_ratio", "polynomial_values", "root_modulus_bounds", "bode_arrays"]
 
 
 def polynomial_ratio(num: Sequence[float], den: Sequence[float], z: np.ndarray) -> np.ndarray:
@@ -75,3 +75,46 @@ def root_modulus_bounds(coeffs: Sequence) -> tuple[float, float]:
 
     hi, inv = fujiwara(c), fujiwara(c[::-1])
     return math.exp(max(min(-inv, 700), -700)), math.exp(max(min(hi, 700), -700))
+
+
+def bode_arrays(m, omega: Sequence[float] | None = None,
+                points: int = 3000) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(ω, K·W(iω)e^{−iωτ}, unwrapped phase in degrees) for a loop's margins ``m`` (read
+    duck-typed: the open loop's coefficients, gain, delay, sample time, crossovers).
+
+    The default band runs from 1/30 of the lowest crossover to 30 × the highest (a
+    delayed loop: 3 × the gain crossovers, where its phase falls without end; a discrete
+    loop: up to the Nyquist frequency π/h), ``points`` log-spaced frequencies.  The phase
+    is the continuous one, anchored on the certified unwrapped value at the first gain
+    crossover (not on the branch ``np.unwrap`` happens to start on).  Drawing and
+    tabulating data: the margins themselves are exact or certified in ``m``.
+    """
+    tf = m.open_loop
+    num = [float(c) for c in tf.num]
+    den = [float(c) for c in tf.den]
+    h = None if getattr(m, "dt", None) is None else float(m.dt)
+    if omega is None:
+        marks = [x for x in (*m.gain_crossovers, *m.phase_crossovers) if 0 < x < np.inf]
+        marks.append(1.0)
+        if h is not None:
+            top = np.pi / h
+        elif tf.delay:  # the phase falls without end: show the crossovers that matter
+            near = [x for x in (*m.gain_crossovers, m.gain_margin_frequency)
+                    if 0 < x < np.inf]
+            top = 3 * max(near + [1.0])
+        else:
+            top = max(marks) * 30
+        w = np.logspace(np.log10(min(marks) / 30), np.log10(top), points,
+                        endpoint=h is None)
+    else:
+        w = np.asarray(omega, dtype=float)
+    point = np.exp(1j * w * h) if h is not None else 1j * w
+    tau = float(tf.delay)
+    with np.errstate(all="ignore"):
+        free = float(m.gain) * polynomial_ratio(num, den, point)
+        phase = np.degrees(np.unwrap(np.angle(free))) - np.degrees(w * tau)
+        z = free * np.exp(-1j * w * tau) if tau else free
+    if m.unwrapped_phase_margins and w.size:  # anchor on the certified unwrapped value
+        k = int(np.argmin(np.abs(w - m.gain_crossovers[0])))
+        phase = phase + 360 * round((m.unwrapped_phase_margins[0] - 180 - phase[k]) / 360)
+    return w, z, phase

@@ -62,7 +62,7 @@ RENDERERS = {
     "DelayCheck": "_delay_check", "DelayFloquet": "_delay_floquet", "Chart": "_chart",
     "DelayRegion": "_delay_region", "JuryTable": "_jury", "MimoNyquist": "_mimo_nyquist",
     "Robust": "_robust", "RootLocus": "_root_locus", "RobustEdges": "_robust_edges",
-    "PidRegion": "_pid_region", "DelayMargin": "_delay_margin",
+    "PidRegion": "_pid_region", "DelayMargin": "_delay_margin", "Bode": "_bode",
 }
 
 

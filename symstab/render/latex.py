@@ -192,6 +192,12 @@ def _nyquist(r) -> str:
     return _two_column(rows)
 
 
+def _bode(b) -> str:
+    w = b.omega
+    return (_margins(b.margins) + "\n\n" + f"frequency response at {len(w)} frequencies, "
+            rf"$\omega$ from {w[0]:.4g} to {w[-1]:.4g} rad/s")
+
+
 def _margins(m) -> str:
     import math
 

@@ -6,7 +6,7 @@ from typing import Any, NamedTuple
 
 import sympy as sp
 
-from ..numeric.response import polynomial_ratio
+from ..numeric.response import bode_arrays
 from . import latex
 from .figures import mark_origin as _origin
 from .figures import new_axes as _axes
@@ -337,32 +337,19 @@ def bode(m, ax=None, **kwargs) -> BodeAxes:
     from matplotlib.ticker import MultipleLocator
 
     gax, pax = _bode_axes(ax)
-    tf = m.open_loop
-    num = [float(c) for c in tf.num]
-    den = [float(c) for c in tf.den]
-    h = getattr(m, "dt", None)
-    marks = [x for x in (*m.gain_crossovers, *m.phase_crossovers) if 0 < x < np.inf] + [1.0]
-    if h is not None:
-        top = np.pi / float(h)
-    elif tf.delay:  # the phase falls without end: show the crossovers that matter
-        near = [x for x in (*m.gain_crossovers, m.gain_margin_frequency) if 0 < x < np.inf]
-        top = 3 * max(near + [1.0])
+    if hasattr(m, "response"):  # a Bode result: its own data
+        b, m = m, m.margins
+        w, z, phase = b.omega, b.response, b.phase
     else:
-        top = max(marks) * 30
-    w = np.logspace(np.log10(min(marks) / 30), np.log10(top), 3000, endpoint=h is None)
-    point = np.exp(1j * w * float(h)) if h is not None else 1j * w
+        w, z, phase = bode_arrays(m)
+    h = getattr(m, "dt", None)
     with np.errstate(all="ignore"):
-        z = float(m.gain) * polynomial_ratio(num, den, point)
         mag = 20 * np.log10(np.abs(z))
     color = kwargs.pop("color", "C0")
     gax.semilogx(w, mag, **{"color": color, **kwargs})
     gax.axhline(0, color="0.5", lw=0.8, ls=":")
     gax.set_ylabel("magnitude (dB)")
     gax.grid(True, which="both", lw=0.3, alpha=0.5)
-    phase = np.degrees(np.unwrap(np.angle(z))) - np.degrees(w * float(tf.delay))
-    if m.unwrapped_phase_margins:  # anchor the drawn phase on the certified unwrapped value
-        k = int(np.argmin(np.abs(w - m.gain_crossovers[0])))
-        phase += 360 * round((m.unwrapped_phase_margins[0] - 180 - phase[k]) / 360)
     pax.semilogx(w, phase, **{"color": color, **kwargs})
     finite = phase[np.isfinite(phase)]
     lo, hi = (float(finite.min()), float(finite.max())) if finite.size else (-180.0, 0.0)

@@ -352,6 +352,13 @@ def _margins(m) -> str:
     return "\n".join(out)
 
 
+def _bode(b) -> str:
+    w = b.omega
+    return (f"frequency response at {len(w)} frequencies, omega from {w[0]:.4g} to "
+            f"{w[-1]:.4g} rad/s (the data: .omega, .magnitude, .phase, .to_numpy())\n"
+            + _margins(b.margins))
+
+
 def _frequencies(r) -> str:
     """The crossing frequencies as numbers and the polynomial they are the roots of
     (not the raw CRootOf expressions)."""
