@@ -380,7 +380,7 @@ def _periodic(doc: _Doc) -> None:
 
     echo(_section("Stability chart: the Mathieu equation y'' + (a - 2q cos 2t) y = 0"))
     mathieu = chart(criterion("s^2 + a - 2 q cos(2t)", "a", "q", period="pi"),
-                    ("a", -2, 12, 57), ("q", 0, 6, 25), progress=False,
+                    ("a", -2, 12, 85), ("q", 0, 6, 37), progress=False,
                     label="spectral radius")
     echo(repr(mathieu))
     doc.figure("mathieu_chart", mathieu, "A stability chart of the Mathieu equation "
@@ -394,11 +394,10 @@ def _figure(result, path: Path, echo, **kwargs) -> bool:
     if not plots.available():
         echo("(matplotlib not installed: figures skipped; pip install symstab[plot])")
         return False
-    for suffix in (".png", ".pdf"):
-        target = path.with_suffix(suffix)
-        if isinstance(result, list):
-            plots.save_row(result, target, **kwargs)
-        else:
-            plots.save(result, target, **kwargs)
+    targets = [path.with_suffix(suffix) for suffix in (".png", ".pdf")]
+    if isinstance(result, list):
+        plots.save_row(result, targets, **kwargs)
+    else:
+        plots.save(result, targets, **kwargs)
     echo(f"figure: {path.with_suffix('.png')} (and .pdf)")
     return True

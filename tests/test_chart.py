@@ -129,3 +129,52 @@ def test_batched_rows_match_pointwise_criteria():
     pointwise = chart(lambda a, q: f(a, q), ("a", -1, 5, 4), ("q", 0, 4, 9), progress=False)
     assert np.array_equal(via_rows.verdicts, pointwise.verdicts)
     assert np.allclose(via_rows.values, pointwise.values, rtol=1e-9, equal_nan=True)
+
+
+def _legend_labels(ax):
+    return [t.get_text() for t in ax.get_legend().get_texts()]
+
+
+def test_chart_figure_draws_the_classes_that_occur_and_the_transition_curves():
+    pytest.importorskip("matplotlib")
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from symstab.charts import criterion
+
+    # damped Mathieu: asymptotically stable and unstable only; the curves are ρ = 1
+    f = criterion("s^2 + 0.2 s + a - 2 q cos(2t)", "a", "q", period="pi")
+    c = chart(f, ("a", -1, 6, 29), ("q", 0, 4, 17), progress=False)
+    ax = c.plot()
+    labels = _legend_labels(ax)
+    assert "marginally stable" not in labels
+    assert {"asymptotically stable", "unstable"} <= set(labels)
+    assert any("rho = 1" in t for t in labels)
+    from matplotlib.contour import ContourSet
+
+    sets = [cs for cs in ax.collections if isinstance(cs, ContourSet)]
+    assert any(cs.filled for cs in sets)  # the regions
+    curve = [cs for cs in sets if not cs.filled]
+    assert len(curve) == 1 and list(curve[0].levels) == [0.0]  # log ρ = 0
+    # the drawn transition curve lies where ρ = 1 is crossed: between a stable and an
+    # unstable grid point of the cell it passes through
+    pts = np.vstack([seg for seg in curve[0].allsegs[0] if len(seg)])
+    for a, q in pts:
+        i = min(np.searchsorted(c.x, a, side="right") - 1, len(c.x) - 2)
+        j = min(np.searchsorted(c.y, q, side="right") - 1, len(c.y) - 2)
+        corners = {int(c.verdicts[i + di, j + dj]) for di in (0, 1) for dj in (0, 1)}
+        assert {0, 2} <= corners, (a, q, corners)
+    plt.close("all")
+    # one class only: no curve, the legend says only that class
+    v = chart(lambda x, y: Verdict.UNSTABLE, ("x", 0, 1, 3), ("y", 0, 1, 3), progress=False)
+    ax = v.plot()
+    assert _legend_labels(ax) == ["unstable"]
+    plt.close("all")
+    # undecided points are marked and counted, never given a class's colour
+    u = chart(verdict_or_error, ("x", 0, 1, 4), ("y", 0, 1, 4), progress=False)
+    ax = u.plot()
+    assert "undecided (4 points)" in _legend_labels(ax)
+    assert "marginally stable" not in _legend_labels(ax)
+    plt.close("all")

@@ -2,6 +2,7 @@
 
 import shutil
 import subprocess
+from pathlib import Path
 
 import pytest
 import sympy as sp
@@ -48,10 +49,29 @@ def test_all_results_compile(tmp_path, in_ci):
     _compile(tmp_path, document(*fragments), in_ci)
 
 
-def test_paper_document_compiles(tmp_path, in_ci):
+def test_paper_document_compiles(tmp_path, in_ci, monkeypatch):
     """paper.tex is a real document: sections, floating tables and figures with captions
-    and labels, every reference resolved (two passes, no undefined reference)."""
+    and labels, every reference resolved (two passes, no undefined reference); every
+    figure's smallest text is at least 8 pt once printed at the text width."""
+    printed = {}
+    try:
+        from symstab.render import figures, plots
+    except ImportError:
+        plots = None
+    if plots is not None and plots.available():
+        write = plots._write
+
+        def record(fig, path):
+            name = Path(path[0] if isinstance(path, list) else path).stem
+            printed[name] = figures.smallest_printed_font(fig)
+            write(fig, path)
+
+        monkeypatch.setattr(plots, "_write", record)
     run(tmp_path, echo=lambda *a: None)
+    if plots is not None and plots.available():
+        assert len(printed) >= 8, printed
+        small = {k: round(v, 2) for k, v in printed.items() if v < figures.SMALLEST_FONT}
+        assert not small, small
     body = (tmp_path / "paper.tex").read_text()
     assert body.count(r"\section{") >= 6 and r"\begin{table}" in body and r"\caption{" in body
     if (tmp_path / "fig1_mikhailov.pdf").exists():

@@ -8,6 +8,7 @@ import sympy as sp
 
 from ..numeric.response import bode_arrays
 from . import latex
+from .figures import PRINT_WIDTH, print_ready
 from .figures import mark_origin as _origin
 from .figures import new_axes as _axes
 from .figures import outside_legend as _outside_legend
@@ -35,32 +36,47 @@ def formats() -> set[str]:
     return set(FigureCanvasBase.get_supported_filetypes())
 
 
-def save(result, path, **kwargs) -> None:
-    """Draw ``result.plot`` on a standalone figure (no pyplot, no GUI) and save it."""
+def save(result, path, *, width: float = PRINT_WIDTH, **kwargs) -> None:
+    """Draw ``result.plot`` on a standalone figure (no pyplot, no GUI) and save it (to a
+    path, or to each of a list of paths), every text at least 8 pt once the image is
+    printed ``width`` inches wide (default: the paper job's text width, 17 cm)."""
+    _write(print_figure(result, width=width, **kwargs), path)
+
+
+def print_figure(result, *, width: float = PRINT_WIDTH, **kwargs):
+    """The standalone figure :func:`save` writes: ``result.plot`` (a list of results side
+    by side; ``pair=True``: the flat and the 3-D hodograph), made print-ready."""
     from matplotlib.figure import Figure
 
-    if kwargs.pop("pair", False):  # Fig. 4: the flat hodograph and its 3-D version
-        fig = Figure(figsize=(12, 5), layout="constrained")
+    if isinstance(result, list):
+        fig = Figure(figsize=(5 * len(result), 4.5), layout="constrained")
+        for k, r in enumerate(result):
+            r.plot(ax=fig.add_subplot(1, len(result), k + 1), **kwargs)
+    elif kwargs.pop("pair", False):  # Fig. 4: the flat hodograph and its 3-D version
+        fig = Figure(figsize=(10, 4.5), layout="constrained")
         result.plot(ax=fig.add_subplot(1, 2, 1))
         result.plot(ax=fig.add_subplot(1, 2, 2, projection="3d"), three_d=True)
-        fig.savefig(path, dpi=120, bbox_inches="tight")
-        return
-    fig = Figure(figsize=(6, 5), layout="constrained")
-    # a result whose default figure is 3-D says so (several PID slices stack over kp)
-    three_d = kwargs.get("three_d", getattr(result, "plot_3d", False))
-    ax = fig.add_subplot(projection="3d") if three_d else fig.add_subplot()
-    result.plot(ax=ax, **kwargs)
-    ax.figure.savefig(path, dpi=120, bbox_inches="tight")
+    else:
+        fig = Figure(figsize=(6, 5), layout="constrained")
+        # a result whose default figure is 3-D says so (several PID slices stack over kp)
+        three_d = kwargs.get("three_d", getattr(result, "plot_3d", False))
+        ax = fig.add_subplot(projection="3d") if three_d else fig.add_subplot()
+        result.plot(ax=ax, **kwargs)
+        fig = ax.figure
+    print_ready(fig, width)
+    return fig
 
 
-def save_row(results, path, **kwargs) -> None:
-    """Several results side by side (e.g. the paper's Fig. 1 pair) in one image."""
-    from matplotlib.figure import Figure
+def save_row(results, path, *, width: float = PRINT_WIDTH, **kwargs) -> None:
+    """Several results side by side (e.g. the paper's Fig. 1 pair) in one image, every
+    text at least 8 pt at the print width."""
+    _write(print_figure(list(results), width=width, **kwargs), path)
 
-    fig = Figure(figsize=(6 * len(results), 5), layout="constrained")
-    for k, result in enumerate(results):
-        result.plot(ax=fig.add_subplot(1, len(results), k + 1), **kwargs)
-    fig.savefig(path, dpi=120, bbox_inches="tight")
+
+def _write(fig, path) -> None:
+    """Save to one path, or to each of several (one drawing, e.g. ``.png`` and ``.pdf``)."""
+    for target in path if isinstance(path, list | tuple) else [path]:
+        fig.savefig(target, dpi=150, bbox_inches="tight")
 
 
 def region2d(r, ax=None, n: int = 200):
@@ -532,25 +548,19 @@ def floquet(f, ax=None, *, three_d: bool = False):
 
 
 def chart(c, ax=None, *, threshold: float | None = None):
-    """A stability chart: stable / marginal / unstable colours from the verdicts; when
-    there are none, the values shaded (log scale for spectral radii) with the contour
-    ``threshold`` (default 1 for radii)."""
+    """A stability chart.  With verdicts, as the literature draws Ince–Strutt diagrams: the
+    regions of each class that occurs filled, the transition curves between stable and
+    unstable drawn over them (the contour ρ = 1 of the spectral radius when the chart
+    holds radii, else the boundary between the classes), undecided points marked; the
+    legend lists only what is drawn.  Without verdicts, the values shaded (log scale for
+    spectral radii) with the contour ``threshold`` (default 1 for radii)."""
     import numpy as np
-    from matplotlib.colors import ListedColormap
 
     ax = _axes(ax)
-    extent = (c.x[0], c.x[-1], c.y[0], c.y[-1])
     if (c.verdicts >= 0).any():
-        codes = np.where(c.verdicts < 0, 3, c.verdicts).astype(float)
-        cmap = ListedColormap(["#4daf4a", "#a6d96a", "#f4f4f4", "#bbbbbb"])
-        ax.imshow(codes.T, origin="lower", extent=extent, aspect="auto", cmap=cmap,
-                  vmin=-0.5, vmax=3.5, interpolation="nearest")
-        for colour, name in (("#4daf4a", "asymptotically stable"),
-                             ("#a6d96a", "marginally stable"), ("#f4f4f4", "unstable"),
-                             ("#bbbbbb", "undecided")):
-            ax.plot([], [], "s", color=colour, label=name)
-        _outside_legend(ax)
+        _class_chart(ax, c)
     else:
+        extent = (c.x[0], c.x[-1], c.y[0], c.y[-1])
         v = np.array(c.values, dtype=float)
         positive = np.nanmin(v) > 0 if np.isfinite(v).any() else False
         shown = np.log10(v) if positive else v
@@ -562,9 +572,67 @@ def chart(c, ax=None, *, threshold: float | None = None):
             ax.contour(X, Y, v, levels=[level], colors="w", linewidths=0.8)
     ax.set_xlabel(f"${latex.math(sp.Symbol(c.names[0]))}$")
     ax.set_ylabel(f"${latex.math(sp.Symbol(c.names[1]))}$")
-    shown = "verdicts" if (c.verdicts >= 0).any() else c.label
+    shown = "stability chart" if (c.verdicts >= 0).any() else c.label
     ax.set_title(f"{shown} over {len(c.x)}×{len(c.y)} points", fontsize=10)
     return ax
+
+
+_CLASS_COLOURS = {0: ("#4daf4a", "asymptotically stable"), 1: ("#a6d96a", "marginally stable"),
+                  2: ("#f4f4f4", "unstable")}
+
+
+def _class_chart(ax, c) -> None:
+    """The verdict classes that occur, filled, with the transition curves over them."""
+    import numpy as np
+    from matplotlib.colors import ListedColormap
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    codes = np.asarray(c.verdicts)
+    values = np.array(c.values, dtype=float)
+    present = [k for k in (0, 1, 2) if (codes == k).any()]
+    handles = [Patch(facecolor=_CLASS_COLOURS[k][0], edgecolor="0.6", lw=0.5,
+                     label=_CLASS_COLOURS[k][1]) for k in present]
+    X, Y = np.meshgrid(c.x, c.y, indexing="ij")
+    known = codes >= 0
+    # a continuous field whose level set is the transition: log ρ (ρ = 1) when the chart
+    # holds spectral radii that fall below 1 on the stable side (damped systems), else
+    # the unstable class's indicator (undamped systems: ρ = 1 all over the stable side,
+    # so the curve is drawn midway between the last stable and first unstable points)
+    radii = bool(known.any() and (values[known] > 0).all()
+                 and not np.array_equal(values[known], codes[known].astype(float)))
+    if radii and 0 in present:
+        field = np.where(known, np.log(np.where(known, values, 1.0)), np.nan)
+        level, what = 0.0, r"transition curves $\rho = 1$"
+    else:
+        field = np.where(known, (codes == 2).astype(float), np.nan)
+        level, what = 0.5, "transition curves" if radii else "boundary stable / unstable"
+    smooth = len(c.x) > 1 and len(c.y) > 1 and 2 in present and len(present) > 1
+    if smooth:
+        lo = min(float(np.nanmin(field)), level) - 1
+        hi = max(float(np.nanmax(field)), level) + 1
+        bounded = 0 if 0 in present else 1
+        ax.contourf(X, Y, field, levels=[lo, level, hi],
+                    colors=[_CLASS_COLOURS[bounded][0], _CLASS_COLOURS[2][0]])
+        if 0 in present and 1 in present:  # both stable classes: the marginal cells over it
+            marginal = np.ma.masked_where(codes != 1, codes)
+            ax.pcolormesh(X, Y, marginal, cmap=ListedColormap([_CLASS_COLOURS[1][0]]),
+                          shading="nearest")
+        ax.contour(X, Y, field, levels=[level], colors="k", linewidths=1.1)
+        handles.append(Line2D([], [], color="k", lw=1.1, label=what))
+    else:  # one class, or one row: the cells themselves
+        cmap = ListedColormap([_CLASS_COLOURS[k][0] for k in (0, 1, 2)])
+        ax.pcolormesh(X, Y, np.ma.masked_where(~known, codes), cmap=cmap, vmin=-0.5,
+                      vmax=2.5, shading="nearest")
+    if (~known).any():
+        ax.plot(X[~known], Y[~known], "x", color="0.35", ms=4, mew=0.8)
+        handles.append(Line2D([], [], marker="x", ls="", color="0.35",
+                              label=f"undecided ({int((~known).sum())} point"
+                                    f"{'s' if (~known).sum() > 1 else ''})"))
+    ax.set_xlim(c.x[0], c.x[-1])
+    ax.set_ylim(c.y[0], c.y[-1])
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.02, 1.0),
+              borderaxespad=0.0, fontsize=8, frameon=False)
 
 
 def margin(m, ax=None):
