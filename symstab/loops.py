@@ -40,6 +40,7 @@ from .numeric.argument import (
     axis_parts,
     imaginary_axis,
 )
+from .numeric.extremum import delayed_ratio_minimum
 from .numeric.response import bode_arrays, polynomial_ratio, root_modulus_bounds
 from .options import checked
 from .parse import as_transfer_function, coerce_number
@@ -438,7 +439,9 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
         else:
             verdict = nyquist(tf, gain=K, use_flint=use_flint).verdict
         stable = verdict is Verdict.ASYMPTOTICALLY_STABLE
-        modulus = partial(_modulus_margin, M, KN, mabs, ctx) if tau == 0 else None
+        modulus = partial(_modulus_margin, M, KN, mabs, ctx) if tau == 0 else \
+            partial(delayed_min_abs_ratio, (M, KN), (M, [Fraction(0)]), M, KN, tau,
+                    lambda d: 1 - d, use_flint)
         delay_margin = None
         if stable:
             candidates = [float(((ctx.mpf(pm) * ctx.pi / 180) % (2 * ctx.pi)) / w)
@@ -573,6 +576,50 @@ def min_abs_ratio(P: list[Fraction], Q: list[Fraction], ctx) -> tuple[float, flo
         return math.inf, math.nan, tuple(minima)
     value, w = min(candidates, key=lambda c: (c[0], c[1]))
     return value, w, tuple(minima)
+
+
+def delayed_min_abs_ratio(num: tuple, den: tuple, M: list[Fraction], KN: list[Fraction],
+                          tau: Fraction, tail, use_flint: bool | None = None) -> tuple:
+    """(min, ω, interior minima) over ω ∈ [0, ∞] of ``|A + B e^{−iωτ}| / |C + D e^{−iωτ}|``
+    (``num = (A, B)``, ``den = (C, D)``) for a delayed loop K N e^{−sτ}/M, certified: the
+    band [0, Ω] with |K N/M| ≤ δ beyond Ω (Ω bounds the real roots of |M|² − |K N|²/δ²,
+    exactly) is enclosed by branch and bound on balls
+    (:func:`~symstab.numeric.extremum.delayed_ratio_minimum`, relative 1e-10), and the
+    tail by ``tail(δ)``, a lower bound of the ratio where |K N/M| ≤ δ.  δ = 10⁻³, then
+    10⁻⁶ when the band's minimum does not beat the tail's bound; when neither does, the
+    infimum is within δ of its value at ∞ and that limit is returned (frequency
+    ``inf``).  None for a loop that is not strictly proper (a neutral closed loop).
+
+    >>> from fractions import Fraction as F
+    >>> v, w, _ = delayed_min_abs_ratio(([F(1), F(1)], [F(1)]), ([F(1), F(1)], [F(0)]),
+    ...                                 [F(1), F(1)], [F(1)], F(1), lambda d: 1 - d)
+    >>> round(v, 9), round(w, 6)                  # |1 + e^{-iω}/(iω + 1)|
+    (0.544443658, 1.883029)
+    """
+    while len(KN) > 1 and KN[0] == 0:
+        KN = KN[1:]
+    if len(KN) >= len(M):
+        return None, None, ()
+    mu, mv = (qpoly(c) for c in axis_parts(M))
+    nu, nv = (qpoly(c) for c in axis_parts(KN))
+    mabs, nabs = mu**2 + mv**2, nu**2 + nv**2
+    limit = float(tail(0))
+    best = None
+    for delta in (Fraction(1, 1000), Fraction(1, 10**6)):
+        small = mabs - nabs * sp.Rational(1, delta**2)
+        top = max((r.hi for r in nonnegative_roots(small)), default=Fraction(1))
+        top = max(Fraction(top), Fraction(1)) * Fraction(101, 100)
+        if best is not None and top * tau / (math.pi / 2) > MAX_PHASE_GRID:
+            break
+        enc = delayed_ratio_minimum(num, den, tau, top, use_flint=use_flint)
+        best = (math.sqrt(enc.upper), enc.omega)
+        if best[0] < float(tail(delta)):  # certified: the band holds the minimum
+            v, w = best
+            return v, w, ((w, v),) if w > 0 else ()
+    v, w = best
+    if v < limit:
+        return v, w, ((w, v),) if w > 0 else ()
+    return limit, math.inf, ()
 
 
 def _delay_phase_crossovers(loop, mabs, nabs, tau: Fraction, ctx) -> list:

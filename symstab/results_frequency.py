@@ -264,8 +264,10 @@ class Margins(_LoopModels, Rendered):
     modulus_margin : float or None
         sm = ``min |1 + K W(iω)|`` over ω ∈ [0, ∞] — the distance of the Nyquist curve to
         −1 —, exactly located (a real root of the derivative of the rational function
-        ``|1 + L|²`` of ω, or an end); 0 when a closed-loop root is on the axis; None for a
-        delayed loop (not computed there yet).  ``sensitivity_peak`` Ms = 1/sm.
+        ``|1 + L|²`` of ω, or an end); 0 when a closed-loop root is on the axis.  A
+        delayed loop's is certified by branch and bound on balls (enclosed to a relative
+        1e-10, :func:`symstab.loops.delayed_min_abs_ratio`).  ``sensitivity_peak``
+        Ms = 1/sm.
     modulus_margin_frequency : float or None
         Where it is attained (``inf``: approached as ω → ∞).
     sensitivity_minima : tuple of (ω, value)

@@ -14,9 +14,10 @@ import numpy as np
 import sympy as sp
 
 from .algebraic import stability
+from .discrete_loops import bilinear_loop, to_frequency
 from .errors import InputError
 from .exact.transfer import pole_polynomial
-from .loops import margins, min_abs_ratio
+from .loops import delayed_min_abs_ratio, margins, min_abs_ratio, nyquist
 from .models import StateSpace, TransferMatrix
 from .numbers import exact_real
 from .options import checked
@@ -210,8 +211,8 @@ def stability_margins(L: object, var: str | sp.Symbol | None = None, *,
 
     The modulus margin is the minimum over ω ∈ [0, ∞] (python-control takes interior
     local minima only, and reports ``inf`` when the minimum is at ω = 0 or ω → ∞; here
-    ``wms`` is then 0 or ``inf``).  A delayed loop has no modulus margin here yet
-    (``nan``).
+    ``wms`` is then 0 or ``inf``).  A delayed loop's is certified by ball arithmetic
+    (relative 1e-10; ``nan`` when the loop is not strictly proper).
 
     Parameters
     ----------
@@ -291,10 +292,13 @@ def disk_margins(L: object, var: str | sp.Symbol | None = None, *, skew: object 
     (1 + α(1 − σ)/2)/(1 − α(1 + σ)/2)], phases up to ±acos((1 + γmin γmax)/(γmin + γmax)).
     σ = 0 is the symmetric disk (α = 1/‖S − I/2‖∞ = ``min 2|1 + L| / |1 − L|``), σ = 1 the
     modulus margin (1/‖S‖∞).  Only meaningful for a stable closed loop (``stable``).
+    A discrete loop is read on the unit circle through the bilinear map (the same
+    values, frequencies back in rad/s up to π/h); a delayed loop's minimum is certified
+    by ball arithmetic (:func:`symstab.loops.delayed_min_abs_ratio`, relative 1e-10).
 
     Parameters
     ----------
-    L : open loop (rational) in any form :func:`symstab.margins` takes
+    L : open loop (rational, delayed or discrete) in any form :func:`symstab.margins` takes
     var : str or Symbol, optional
     skew : number
         σ (0: symmetric; 1: the disk of S, gain increases only; −1: of T).
@@ -312,23 +316,39 @@ def disk_margins(L: object, var: str | sp.Symbol | None = None, *, skew: object 
     >>> d = disk_margins("4/(s + 1)^3")
     >>> round(d["alpha"], 6), round(d["gain_margin_db"], 4), round(d["phase_margin"], 4)
     (0.377658, 3.3201, 21.3864)
+    >>> d = disk_margins("exp(-s)/(s + 1)")            # a delay: certified on balls
+    >>> round(d["alpha"], 6), round(d["frequency"], 4), d["stable"]
+    (0.742787, 1.8533, True)
     """
     sigma = exact_real(skew, "skew")
     tf = as_transfer_function(L, var)
-    if tf.delay or tf.dt is not None:
-        raise InputError("disk_margins takes continuous rational loops here (a delayed or "
-                         "discrete loop: not yet)", value=L)
     K = exact_real(gain, "gain")
-    M = [Fraction(c.p, c.q) for c in map(sp.Rational, tf.den)]
-    N = [K * Fraction(c.p, c.q) for c in map(sp.Rational, tf.num)]
+    loop = bilinear_loop(tf) if tf.dt is not None else tf  # |1 + L| is the same there
+    M = [Fraction(c.p, c.q) for c in map(sp.Rational, loop.den)]
+    N = [K * Fraction(c.p, c.q) for c in map(sp.Rational, loop.num)]
     N = [Fraction(0)] * (len(M) - len(N)) + N
-    P = [2 * (m + n) for m, n in zip(M, N, strict=True)]
-    Q = [(1 + sigma) * m + (sigma - 1) * n for m, n in zip(M, N, strict=True)]
-    while len(Q) > 1 and Q[0] == 0:
-        Q.pop(0)
-    ctx = mpmath.mp.clone()
-    ctx.dps = 30
-    alpha, w, _ = min_abs_ratio(P, Q, ctx) if any(Q) else (math.inf, math.nan, ())
+    if loop.delay:  # α(ω) = 2|M + K N e| / |(1 + σ)M + (σ − 1)K N e|, certified on balls
+        if len(N) > len(M) or (N and N[0] != 0 and len(N) == len(M)):
+            raise InputError("disk_margins of a delayed loop that is not strictly proper "
+                             "(a neutral closed loop) is not computed", value=L)
+        a, b = abs(1 + sigma), abs(1 - sigma)
+
+        def tail(d):  # where |K N/M| ≤ δ: α ≥ 2(1 − δ)/(|1 + σ| + |1 − σ|δ)
+            return math.inf if a + b * d == 0 else 2 * (1 - d) / (a + b * d)
+        alpha, w, _ = delayed_min_abs_ratio(
+            ([2 * m for m in M], [2 * n for n in N]),
+            ([(1 + sigma) * m for m in M], [(sigma - 1) * n for n in N]),
+            M, N, Fraction(loop.delay), tail)
+    else:
+        P = [2 * (m + n) for m, n in zip(M, N, strict=True)]
+        Q = [(1 + sigma) * m + (sigma - 1) * n for m, n in zip(M, N, strict=True)]
+        while len(Q) > 1 and Q[0] == 0:
+            Q.pop(0)
+        ctx = mpmath.mp.clone()
+        ctx.dps = 30
+        alpha, w, _ = min_abs_ratio(P, Q, ctx) if any(Q) else (math.inf, math.nan, ())
+    if tf.dt is not None and math.isfinite(w):
+        w = to_frequency(w, tf.dt) if w != math.inf else math.pi / float(tf.dt)
     s_ = float(sigma)
     lo = (1 - alpha * (1 - s_) / 2) / (1 + alpha * (1 + s_) / 2) if math.isfinite(alpha) else 0.0
     den = 1 - alpha * (1 + s_) / 2
@@ -344,4 +364,5 @@ def disk_margins(L: object, var: str | sp.Symbol | None = None, *, skew: object 
     pm = math.inf if abs(c) >= 1 else math.degrees(math.acos(c))
     return {"alpha": alpha, "frequency": w, "gain_range": (lo, hi),
             "gain_margin_db": 20 * math.log10(gm) if math.isfinite(gm) else math.inf,
-            "phase_margin": pm, "stable": margins(tf, gain=gain).stable}
+            "phase_margin": pm,
+            "stable": nyquist(tf, gain=gain).verdict is Verdict.ASYMPTOTICALLY_STABLE}
