@@ -465,6 +465,7 @@ def build_parser() -> argparse.ArgumentParser:
                            epilog="examples:\n  symstab paper --out paper-output",
                            formatter_class=argparse.RawDescriptionHelpFormatter)
     paper.add_argument("--out", default="paper-output", help="output folder")
+    paper.add_argument("--author", default=None, help="the document's author (plain text)")
     return parser
 
 
@@ -508,7 +509,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             if args.command == "paper":
                 from .paper import run
 
-                run(args.out)
+                run(args.out, author=args.author)
             else:
                 with certificate_details(bool(getattr(args, "verbose", False))):
                     _run(args)

@@ -19,6 +19,7 @@ import sympy as sp
 
 from . import algebraic, delay, delay_plane, frequency, loops
 from .errors import InputError, shown
+from .render.blocks import RULE, Fragment, Math, Num, Table, to_latex
 from .render.latex import paper_document
 
 __all__ = ["run", "EXAMPLES", "FIG1", "FIG3", "FIG4", "FIG5", "finitization_timing",
@@ -121,10 +122,15 @@ def output_folder(out: object) -> Path:
     return folder
 
 
-def run(out: str | Path = "paper-output", *, echo=print) -> dict[str, str]:
+def run(out: str | Path = "paper-output", *, echo=print,
+        author: str | None = None) -> dict[str, str]:
     """Print every example of the paper, write its LaTeX fragments, the figures (PNG and
-    PDF) and ``paper.tex``, a document with a section per criterion; returns
-    {name: latex}."""
+    PDF) and ``paper.tex``, a document with a section per criterion (``author`` under
+    its title); returns {name: latex}."""
+    if author is not None and (not isinstance(author, str) or not author.strip()
+                               or len(author) > 200):
+        raise InputError(f"author must be a name of 1 to 200 characters, got {shown(author)}",
+                         value=author)
     folder = output_folder(out)
     doc = _Doc(folder, echo)
 
@@ -268,7 +274,8 @@ def run(out: str | Path = "paper-output", *, echo=print) -> dict[str, str]:
     for name, body in latex.items():
         (folder / f"{name}.tex").write_text(body + "\n", encoding="utf-8")
     (folder / "paper.tex").write_text(
-        paper_document(doc.parts, title="symstab: the examples of the paper"), encoding="utf-8")
+        paper_document(doc.parts, title="symstab: the examples of the paper", author=author),
+        encoding="utf-8")
     echo(f"\nLaTeX written to {folder}/ ({len(latex)} fragments and paper.tex)")
     return latex
 
@@ -342,7 +349,8 @@ def _periodic(doc: _Doc) -> None:
                 r"A 7th-order periodic system with exact multipliers (Table~\ref{tab:floquet_fig4},"
                 r" Figure~\ref{fig:fig4_hodograph}); its stability margin and, shifted, an "
                 r"instability measure (Tables~\ref{tab:margin_fig4}, "
-                r"\ref{tab:margin_fig4_shifted}); the Taylor reduction of a periodic delay; "
+                r"\ref{tab:margin_fig4_shifted}); the Taylor reductions of a periodic delay "
+                r"(Table~\ref{tab:taylor}); "
                 r"a Mathieu chart (Figure~\ref{fig:mathieu_chart}).")
     A, t, B = fig4_system()
     F = floquet(A, t, 2 * sp.pi)
@@ -369,14 +377,26 @@ def _periodic(doc: _Doc) -> None:
     echo(_section("P11. Periodic delay y' = -y(t - tau(t)): Taylor reduction vs the delay "
                   "equation"))
     f, tau0s, amp = TAYLOR
+    rows = []
     for tau0 in tau0s:
         for order in (1, 2, 3):
             r = periodic_delay(f, tau0, amp, 1, order=order, var="s")
             c = r.check()
             echo(f"tau = {tau0} + {amp} cos t, order {order}: {sp.sstr(r.equation)} = 0; "
                  f"estimate {r.error_estimate:.3g}\n  {c.message}")
-            doc.table(f"taylor_{tau0}_{order}", c, rf"Taylor reduction of order {order}, "
-                      rf"$\tau(t) = {tau0} + {amp}\cos t$, against the delay equation.")
+            rows.append([Num(sp.Rational(tau0)) if order == 1 else "", Num(order),
+                         str(c.reduction), str(c.direct),
+                         (Num(c.spectral_radius, 4), " ", Math(r"\pm", "±"), " ",
+                          Num(c.error, fmt=".0e")), "yes" if c.agree else "no"])
+        if tau0 != tau0s[-1]:
+            rows.append(RULE)
+    table = Fragment([Table("rcllrl", rows, header=[
+        Math(r"\tau_0", "τ0"), "order", "Taylor reduction", "semi-discretisation",
+        "spectral radius", "agree"])])
+    doc.table("taylor", to_latex(table), rf"Taylor reductions of $y' = -y(t - \tau(t))$, "
+              rf"$\tau(t) = \tau_0 + {amp}\cos t$, against the delay equation "
+              r"(semi-discretisation of the monodromy operator; the reduced equations are "
+              r"in the job's text output).")
 
     echo(_section("Stability chart: the Mathieu equation y'' + (a - 2q cos 2t) y = 0"))
     mathieu = chart(criterion("s^2 + a - 2 q cos(2t)", "a", "q", period="pi"),

@@ -28,11 +28,12 @@ SAMPLES = {
                (s**3 + T * s**2 + s + K, "s", "K"), {}),
     "nyquist": ((([0.1], [1, 0.1, 1]),), (([T], [1, T, 1]),), {"gain": 20}),
     "margins": ((([0.1], [1, 0.1, 1]),), (([T], [1, T, 1]),), {"gain": 20}),
+    "bode": ((([0.1], [1, 0.1, 1]),), (([T], [1, T, 1]),), {"gain": 20, "points": 20}),
 }
 
 
 #: results that show the coefficients (an inertia or a verdict is the same either way)
-EXPOSED = {"charpoly", "routh", "hurwitz", "jury", "conditions", "region", "margins"}
+EXPOSED = {"charpoly", "routh", "hurwitz", "jury", "conditions", "region", "margins", "bode"}
 
 
 def _takes_floats():

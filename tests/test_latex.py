@@ -97,7 +97,7 @@ def test_numbers_are_typeset():
     tex = symstab.margins("4/(s + 1)^3").to_latex()
     assert "$0.3842501695$" in tex and "& 1.2" not in tex
     tex = symstab.floquet("s^2 + 0.2 s + 2 - 0.4 cos(2t)", "t", "pi").to_latex()
-    assert r"\times10^{-" in tex and "e-1" not in tex
+    assert r"\times 10^{-" in tex and "e-1" not in tex
 
 
 def test_names_latex_cannot_typeset_are_refused_not_written_raw():

@@ -2,8 +2,10 @@
 (mathjax-full under node: .ci/run installs it and sets SYMSTAB_MATHJAX) without an
 error, and every ``_repr_html_`` is well-formed HTML with its table."""
 
+import html
 import json
 import os
+import re
 import shutil
 import subprocess
 from html.parser import HTMLParser
@@ -35,6 +37,8 @@ def every_result():
         symstab.nyquist("1/(s+1), 2/(s+3); 0, 1/(s+2)"),
         symstab.margins("4 exp(-5 s)/(s + 1)^3"),
         symstab.margins("0.2/(z - 1)", dt=0.1),
+        symstab.bode("4 exp(-5 s)/(s + 1)^3", points=50),
+        symstab.routh([1.0, 0.1, 0.3, 0.2]),                   # floats, shown as typed
         symstab.delay_intervals("s^2 + 0.5 s + 1 + 0.6 exp(-s tau)", "tau", "s", tau_max=14),
         symstab.delay_margin("s^2 + 0.5 s + 1 + 0.6 exp(-s tau)", "tau", "s"),
         symstab.delay_margin("s + 2 + exp(-s tau)", "tau", "s"),
@@ -81,10 +85,15 @@ def _mathjax() -> Path | None:
     return None
 
 
-def test_repr_latex_renders_in_mathjax(results):
-    modules = _mathjax()
-    if modules is None or shutil.which("node") is None:
-        pytest.skip("mathjax-full under node not installed (.ci/run installs it)")
+def _typeset(pieces: list[str], script: str, modules: Path) -> list:
+    out = subprocess.run(["node", str(HERE / "js" / script)], input=json.dumps(pieces),
+                         capture_output=True, text=True, timeout=600,
+                         env={**os.environ, "NODE_PATH": str(modules)})
+    assert out.returncode == 0, out.stderr[-2000:]
+    return json.loads(out.stdout)
+
+
+def _pieces(results):
     pieces, owners = [], []
     for r in results:
         tex = r._repr_latex_()
@@ -93,13 +102,80 @@ def test_repr_latex_renders_in_mathjax(results):
             if chunk.strip():
                 pieces.append(chunk)
                 owners.append(type(r).__name__)
-    out = subprocess.run(["node", str(HERE / "js" / "mathjax_check.js")], input=json.dumps(pieces),
-                         capture_output=True, text=True, timeout=300,
-                         env={**os.environ, "NODE_PATH": str(modules)})
-    assert out.returncode == 0, out.stderr[-2000:]
-    errors = [(o, p[:200], e) for o, p, e in zip(owners, pieces, json.loads(out.stdout),
+    return pieces, owners
+
+
+@pytest.mark.parametrize("version, package, script", [
+    (3, "mathjax-full", "mathjax_check.js"), (2, "mathjax-node", "mathjax2_check.js")])
+def test_repr_latex_renders_in_mathjax(results, version, package, script):
+    """MathJax 3 (JupyterLab) and MathJax 2.7 (nbconvert's default HTML, the classic
+    notebook) typeset every display without an error."""
+    modules = _mathjax()
+    if modules is None or shutil.which("node") is None or not (modules / package).is_dir():
+        pytest.skip(f"{package} under node not installed (.ci/run installs it)")
+    pieces, owners = _pieces(results)
+    errors = [(o, p[:200], e) for o, p, e in zip(owners, pieces,
+                                                 _typeset(pieces, script, modules),
                                                  strict=True) if e]
     assert not errors, errors[:5]
+
+
+def _top_level_ampersands(row: str) -> int:
+    """The column separators of an array row (not ``\\&``, not inside braces)."""
+    depth, count = 0, 0
+    for i, ch in enumerate(row):
+        if ch == "{" and row[i - 1:i] != "\\":
+            depth += 1
+        elif ch == "}" and row[i - 1:i] != "\\":
+            depth -= 1
+        elif ch == "&" and depth == 0 and row[i - 1:i] != "\\":
+            count += 1
+    return count
+
+
+def test_notebook_tables_align_one_array_per_table(results):
+    """One ``array`` per table, and every row of it with as many cells as its columns:
+    what MathJax 2.7 (which does not pad short rows) needs to align."""
+    from symstab.render import latex
+    from symstab.render.blocks import Table
+
+    for r in results:
+        tables = [b for b in latex.fragment(r).blocks if isinstance(b, Table)]
+        tex = r._repr_latex_()
+        arrays = re.findall(r"\\begin\{array\}\{([lcr]+)\}(.*?)\\end\{array\}", tex, re.S)
+        assert len(arrays) == len(tables), type(r)
+        for cols, body in arrays:
+            rows = [x.strip() for x in body.split("\\\\")]
+            rows = [x.replace("\\hline", "").strip() for x in rows]
+            for row in (x for x in rows if x):
+                assert _top_level_ampersands(row) == len(cols) - 1, (type(r), row[:120])
+
+
+def test_html_is_readable_without_mathjax(results):
+    """Every math part in the HTML carries its plain form (the element's title); with the
+    math taken as that plain form, no TeX command is left in the page's text."""
+    for r in results:
+        page = r._repr_html_()
+        spans = re.findall(r'<span class="symstab-math" title="([^"]*)">\\\((.*?)\\\)</span>',
+                           page, re.S)
+        plain = re.sub(r'<span class="symstab-math" title="([^"]*)">.*?</span>',
+                       lambda mt: mt.group(1), page, flags=re.S)
+        plain = re.sub(r"<details>.*?</details>", "", plain, flags=re.S)
+        body = html.unescape(re.sub(r"<[^>]+>", "", plain))
+        assert not re.search(r"\\[A-Za-z]+", body), (type(r), body[:300])
+        assert all(title.strip() for title, _ in spans), type(r)
+        assert "**" not in body, (type(r), body[:200])  # headings in math, not sympy text
+
+
+def test_floats_and_percent_as_typed_in_notebooks():
+    t = symstab.routh([1.0, 0.1, 0.3, 0.2])
+    assert "3602879701896397" not in t._repr_latex_() and "0.1" in t._repr_latex_()
+    assert "3602879701896397" not in t._repr_html_()
+    r = symstab.delay_region("s^2 + s + 2 + exp(-s tau1) + exp(-s tau2)", var="s",
+                             bounds=((0, 6), (0, 6)), resolution=30)
+    tex = r._repr_latex_()
+    assert r"\text{\%}" in tex and "%" not in tex.replace(r"\%", "")
+    assert " %" in r._repr_html_()
 
 
 class _Checker(HTMLParser):

@@ -6,18 +6,30 @@ Every fragment compiles in a document that loads ``amsmath`` and ``booktabs``
 
 from __future__ import annotations
 
-import re
-import unicodedata
-
 import sympy as sp
 
 from ..errors import InputError
 from ..options import checked
-from . import RENDERERS, complex_text, latex_design, text
+from . import RENDERERS, latex_design, text
+from .blocks import (
+    FLOATS_AS_TYPED,
+    RULE,
+    Display,
+    Fragment,
+    Math,
+    Num,
+    Para,
+    Span,
+    Table,
+    complex_math,
+    m,
+    text_to_latex,
+    to_latex,
+)
 from .latex_math import latex_name, math
 
-__all__ = ["render", "renderer_for", "render_inline", "document", "math", "latex_name",
-           "typeset_numbers", "paper_document", "latex_document", "text_to_latex"]
+__all__ = ["render", "renderer_for", "fragment", "document", "math", "m", "latex_name",
+           "paper_document", "latex_document", "text_to_latex"]
 
 
 
@@ -26,382 +38,360 @@ def _l(x) -> str:
     return math(x)
 
 
-def _var(t) -> str:
-    return math(t.polynomial.var)
+def _txt(x) -> str:
+    """sympy's text of x, powers as ``^`` (the plain form of a math part)."""
+    return sp.sstr(x).replace("**", "^")
 
 
-def _routh(t) -> str:
+def _var(t) -> Math:
+    return m(t.polynomial.var)
+
+
+def _pair(label, value) -> list:
+    """A label & value row."""
+    return [label, value]
+
+
+def _two_column(rows: list) -> Table:
+    return Table("ll", rows)
+
+
+def _routh(t) -> Fragment:
     width = max(len(r) for r in t.rows)
     eps_rows = {e.power for e in t.special if e.kind == "zero_pivot"}
     zero_rows = {e.power for e in t.special if e.kind == "zero_row"}
-    lines = [r"\begin{tabular}{l" + "c" * width + "}", r"\toprule"]
+    rows = []
     for k, row in zip(t.powers, t.rows, strict=True):
-        cells = [f"${_l(c)}$" for c in row] + [""] * (width - len(row))
         mark = r"{}^{\ast}" if k in eps_rows else r"{}^{\prime}" if k in zero_rows else ""
-        lines.append(f"${_var(t)}^{{{k}}}{mark}$ & " + " & ".join(cells) + r" \\")
-    lines.append(r"\bottomrule")
-    lines.append(r"\end{tabular}")
-    notes = []
+        head = Math(f"{_var(t).tex}^{{{k}}}{mark}", f"{_var(t).plain}^{k}")
+        rows.append([head, *(m(c) for c in row), *[""] * (width - len(row))])
+    out = [Table("l" + "c" * width, rows)]
     if eps_rows:
-        notes.append(r"$^{\ast}$ zero pivot replaced by $\varepsilon \to 0^{+}$")
+        out.append(Para(Math(r"^{\ast}", "*"), r" zero pivot replaced by ",
+                        Math(r"\varepsilon \to 0^{+}", "ε → 0+")))
     if zero_rows:
-        notes.append(r"$^{\prime}$ row of zeros replaced by the derivative of the "
-                     r"auxiliary polynomial")
+        out.append(Para(Math(r"^{\prime}", "'"), " row of zeros replaced by the derivative "
+                        "of the auxiliary polynomial"))
     if t.verdict is not None:
-        notes.append(f"verdict: {t.verdict}")
+        out.append(Para(f"verdict: {t.verdict}"))
     if t.conditions is not None:
-        notes.append("stable iff " + ", ".join(f"${_l(f)} > 0$" for f in t.conditions.factors))
-    return "\n".join(lines) + "".join("\n\n" + n for n in notes)
+        parts: list = ["stable iff "]
+        for k, f in enumerate(t.conditions.factors):
+            parts += ([", "] if k else []) + [Math(f"{_l(f)} > 0", f"{_txt(f)} > 0")]
+        out.append(Para(*parts))
+    return Fragment(out)
 
 
-def _hurwitz(h) -> str:
+def _hurwitz(h) -> Fragment:
     mat = _l(h.matrix).replace(r"\left[\begin{matrix}", r"\begin{bmatrix}").replace(
         r"\end{matrix}\right]", r"\end{bmatrix}")
     minors = r",\quad ".join(rf"\Delta_{{{k}}} = {_l(d)}" for k, d in
                              enumerate(h.minors, start=1))
-    out = rf"$H = {mat}$" + "\n\n" + rf"${minors}$"
+    out = [Display((f"H = {mat}",), (f"H = {_txt(h.matrix.tolist())}",)),
+           Display((minors,), (", ".join(f"Δ{k} = {_txt(d)}" for k, d in
+                                         enumerate(h.minors, start=1)),))]
     if h.verdict is not None:
-        out += f"\n\nverdict: {h.verdict}"
-    return out
+        out.append(Para(f"verdict: {h.verdict}"))
+    return Fragment(out)
 
 
-def _conditions(c) -> str:
-    body = r" \\ ".join(f"{_l(f)} > 0" for f in c.factors)
-    return r"\begin{gather*}" + "\n" + body + "\n" + r"\end{gather*}"
+def _conditions(c) -> Fragment:
+    return Fragment([Display(tuple(f"{_l(f)} > 0" for f in c.factors),
+                             tuple(f"{_txt(f)} > 0" for f in c.factors))])
 
 
-def _jury(t) -> str:
+def _jury(t) -> Fragment:
     n = t.polynomial.degree
     width = max(len(r) for r in t.rows)
-    lines = [r"\begin{tabular}{l" + "r" * width + "r}", r"\toprule",
-             " & ".join(["row", *[""] * width, r"$T_k(1)$"]) + r" \\", r"\midrule"]
-    for k, (row, v) in enumerate(zip(t.rows, t.values_at_one, strict=True)):
-        cells = [f"${_l(c)}$" for c in row] + [""] * (width - len(row))
-        lines.append(" & ".join([f"$T_{{{n - k}}}$", *cells, f"${_l(v)}$"]) + r" \\")
-    lines += [r"\bottomrule", r"\end{tabular}"]
-    return "\n".join(lines)
+    rows = [[Math(f"T_{{{n - k}}}", f"T{n - k}"), *(m(c) for c in row),
+             *[""] * (width - len(row)), m(v)]
+            for k, (row, v) in enumerate(zip(t.rows, t.values_at_one, strict=True))]
+    return Fragment([Table("l" + "r" * width + "r", rows,
+                           header=["row", *[""] * width, Math("T_k(1)", "T_k(1)")])])
 
 
-def _mimo_nyquist(r) -> str:
-    N = "--" if r.encirclements is None else str(r.encirclements)
-    Z = "--" if r.closed_loop_right is None else str(r.closed_loop_right)
-    lines = [r"\begin{tabular}{ll}", r"\toprule",
-             rf"open-loop poles $\varphi_{{ol}}$ & ${_l(r.open_loop_poles.as_expr())}$ \\",
-             rf"closed loop $\varphi_{{cl}}$ & ${_l(r.closed_loop.as_expr())}$ \\",
-             rf"$P$ (open loop, right) & {r.open_loop_right} \\",
-             rf"$N$ (encirclements of 0 by $\det(I + LK)$) & {N} \\",
-             rf"$Z = P - N$ & {Z} \\",
-             rf"verdict & {r.verdict} \\", r"\bottomrule", r"\end{tabular}"]
-    return "\n".join(lines)
+def _mimo_nyquist(r) -> Fragment:
+    N = "—" if r.encirclements is None else Num(r.encirclements)
+    Z = "—" if r.closed_loop_right is None else Num(r.closed_loop_right)
+    return Fragment([_two_column([
+        [("open-loop poles ", Math(r"\varphi_{ol}", "φ_ol")), m(r.open_loop_poles.as_expr())],
+        [("closed loop ", Math(r"\varphi_{cl}", "φ_cl")), m(r.closed_loop.as_expr())],
+        [(Math("P", "P"), " (open loop, right)"), Num(r.open_loop_right)],
+        [(Math("N", "N"), " (encirclements of 0 by ", Math(r"\det(I + LK)", "det(I + LK)"),
+          ")"), N],
+        [Math("Z = P - N", "Z = P − N"), Z],
+        ["verdict", str(r.verdict)]])])
 
 
-def _region2d(r) -> str:
+def _region2d(r) -> Fragment:
     k1, k2 = r.params
     (_, _), (c, d) = r.bounds
-    lines = [r"\begin{tabular}{lllr}", r"\toprule",
-             f"${_l(k1)}$ & ${_l(k2)}$ & sample & right \\\\", r"\midrule"]
+    rows = []
     for cell in r.cells:
         lo = text.section_text(cell.lower, k2, c, latex=True)
         hi = text.section_text(cell.upper, k2, d, latex=True)
-        lines.append(f"${_l(cell.k1[0])} < {_l(k1)} < {_l(cell.k1[1])}$ & "
-                     f"${lo} < {_l(k2)} < {hi}$ & "
-                     f"$({_l(cell.sample[0])}, {_l(cell.sample[1])})$ & {cell.right} \\\\")
-    lines += [r"\bottomrule", r"\end{tabular}"]
-    return "\n".join(lines)
+        lo_t = text.section_text(cell.lower, k2, c)
+        hi_t = text.section_text(cell.upper, k2, d)
+        rows.append([Math(f"{_l(cell.k1[0])} < {_l(k1)} < {_l(cell.k1[1])}",
+                          f"{_txt(cell.k1[0])} < {k1} < {_txt(cell.k1[1])}"),
+                     Math(f"{lo} < {_l(k2)} < {hi}", f"{lo_t} < {k2} < {hi_t}"),
+                     Math(f"({_l(cell.sample[0])}, {_l(cell.sample[1])})",
+                          f"({cell.sample[0]}, {cell.sample[1]})"),
+                     Num(cell.right)])
+    return Fragment([Table("lllr", rows, header=[m(k1), m(k2), "sample", "right"])])
 
 
-def _verification_row(c) -> list[str]:
-    """One row saying how the count was obtained (the engine's internals — pieces,
-    enclosures, margins — stay in the certificate's own table, text and JSON)."""
+def _verification(c) -> Para:
+    """How the count was obtained, as a note under the table (the engine's internals —
+    pieces, enclosures, margins — stay in the certificate's own table, text and JSON)."""
     if c.method == "ode":
-        return [rf"verification & the paper's ODE (3), {c.bits}-bit arithmetic \\"]
+        return Para("Verification: the paper's ODE (3) in ", Num(c.bits), "-bit arithmetic.")
     if c.method == "cauchy":
-        return [r"verification & exact (Cauchy index), no sampling \\"]
-    what = "exact" if c.exact else "certified ball arithmetic"
-    return [rf"verification & {what} \\"]
+        return Para("Verification: exact (Cauchy index), no sampling.")
+    return Para("Verification: " + ("exact." if c.exact else "certified ball arithmetic."))
 
 
-def _certificate_rows(c) -> list[str]:
+def _certificate(c) -> Fragment:
     if c.method == "ode":
-        return [rf"method & ODE (3), {c.bits} bits \\",
-                rf"$m$ & ${c.turns[0]:.6g} \ldots {c.turns[1]:.6g}$ \\",
-                rf"margin & {c.margin:.3g} \\"]
-    if c.method == "cauchy":
-        return [r"method & exact inertia (Cauchy index), no sampling \\",
-                rf"$m$ & {c.quarters} \\"]
-    return [rf"method & certified ({c.backend} balls, {c.bits} bits) \\",
-            rf"quarter turns & {c.quarters}{' (exact)' if c.exact else ''} \\",
-            rf"pieces & {len(c.pieces)} \\",
-            rf"enclosures & {c.evaluations} \\",
-            rf"margin & {c.margin:.3g} \\"]
-
-
-def _two_column(rows: list[str]) -> str:
-    """A booktabs ``ll`` table of label & value rows (each ending in \\)."""
-    return "\n".join([r"\begin{tabular}{ll}", r"\toprule", *rows, r"\bottomrule",
-                      r"\end{tabular}"])
-
-
-def _certificate(c) -> str:
-    return _two_column(_certificate_rows(c))
-
-
-def _mikhailov(m) -> str:
-    rows = [rf"polynomial & ${_l(m.polynomial.as_expr())}$ \\", rf"degree $n$ & {m.n} \\"]
-    if m.on_axis:
-        rows.append(r"zeros on the axis & $\omega = "
-                    + ", ".join(_l(w) for w in m.on_axis) + r"$ \\")
+        rows = [["method", ("ODE (3), ", Num(c.bits), " bits")],
+                [Math("m", "m"), (Num(c.turns[0], 6), Math(r"\ldots", "…"), Num(c.turns[1], 6))],
+                ["margin", Num(c.margin, 3)]]
+    elif c.method == "cauchy":
+        rows = [["method", "exact inertia (Cauchy index), no sampling"],
+                [Math("m", "m"), Num(c.quarters)]]
     else:
-        rows += [rf"$\Delta \arg f(i\omega)$ & ${_l(m.angle)}$ \\",
-                 rf"$m$ & {m.turns} \\", rf"right-half-plane roots & {m.right} \\"]
-    if m.certificate is not None:
-        rows += _verification_row(m.certificate)
-    rows.append(rf"verdict & {m.verdict} \\")
-    return _two_column(rows)
+        rows = [["method", f"certified ({c.backend} balls, {c.bits} bits)"],
+                ["quarter turns", (Num(c.quarters), " (exact)" if c.exact else "")],
+                ["pieces", Num(len(c.pieces))], ["enclosures", Num(c.evaluations)],
+                ["margin", Num(c.margin, 3)]]
+    return Fragment([_two_column(rows)])
 
 
-def _interlacing(r) -> str:
-    lines = [r"\begin{tabular}{lll}", r"\toprule", r"part & root $\omega$ & value \\",
-             r"\midrule"]
-    for lab, w in r.sequence:
-        lines.append(rf"${lab}$ & ${_l(w)}$ & {float(w):.6g} \\")
-    lines += [r"\bottomrule", r"\end{tabular}"]
-    head = rf"$u(\omega) = {_l(r.u)}$, \quad $v(\omega) = {_l(r.v)}$"
-    tail = f"roots alternate: {'yes' if r.alternate else 'no'}; verdict: {r.verdict}"
-    return head + "\n\n" + "\n".join(lines) + "\n\n" + tail
+def _mikhailov(r) -> Fragment:
+    rows = [["polynomial", m(r.polynomial.as_expr())], [("degree ", Math("n", "n")), Num(r.n)]]
+    if r.on_axis:
+        rows.append(["zeros on the axis", Math(r"\omega = " + ", ".join(
+            _l(w) for w in r.on_axis), "ω = " + ", ".join(_txt(w) for w in r.on_axis))])
+    else:
+        rows += [[Math(r"\Delta \arg f(i\omega)", "Δ arg f(iω)"), m(r.angle)],
+                 [Math("m", "m"), Num(r.turns)], ["right-half-plane roots", Num(r.right)]]
+    rows.append(["verdict", str(r.verdict)])
+    notes = [_verification(r.certificate)] if r.certificate is not None else []
+    return Fragment([_two_column(rows), *notes])
 
 
-def _nyquist(r) -> str:
-    rows = [rf"open loop & ${_l(r.gain * r.open_loop.as_expr())}$ \\",
-            rf"open-loop right-half-plane poles $k$ & {r.open_loop_right} \\"]
+def _interlacing(r) -> Fragment:
+    rows = [[Math(lab, lab), m(w), Num(float(w), 6)] for lab, w in r.sequence]
+    return Fragment([
+        Para(Math(rf"u(\omega) = {_l(r.u)}", f"u(ω) = {_txt(r.u)}"), ",  ",
+             Math(rf"v(\omega) = {_l(r.v)}", f"v(ω) = {_txt(r.v)}")),
+        Table("lll", rows, header=["part", ("root ", Math(r"\omega", "ω")), "value"]),
+        Para(f"roots alternate: {'yes' if r.alternate else 'no'}; verdict: {r.verdict}")])
+
+
+def _nyquist(r) -> Fragment:
+    rows = [["open loop", m(r.gain * r.open_loop.as_expr())],
+            [("open-loop right-half-plane poles ", Math("k", "k")), Num(r.open_loop_right)]]
     if r.open_loop_axis:
-        rows.append(r"axis poles (indented to the right) & $\omega = "
-                    + ", ".join(_l(w) for w in r.open_loop_axis) + r"$ \\")
+        rows.append(["axis poles (indented to the right)", Math(
+            r"\omega = " + ", ".join(_l(w) for w in r.open_loop_axis),
+            "ω = " + ", ".join(_txt(w) for w in r.open_loop_axis))])
     if r.closed_loop_axis:
-        rows.append(r"closed-loop axis roots & $\omega = "
-                    + ", ".join(_l(w) for w in r.closed_loop_axis) + r"$ \\")
+        rows.append(["closed-loop axis roots", Math(
+            r"\omega = " + ", ".join(_l(w) for w in r.closed_loop_axis),
+            "ω = " + ", ".join(_txt(w) for w in r.closed_loop_axis))])
     else:
-        rows.append(rf"encirclements of $-1$ (ccw) & {r.encirclements} \\")
+        rows.append([("encirclements of ", Math("-1", "−1"), " (ccw)"), Num(r.encirclements)])
     if r.closed_loop_right is not None:
-        rows.append(rf"closed-loop right-half-plane roots $Z$ & {r.closed_loop_right} \\")
+        rows.append([("closed-loop right-half-plane roots ", Math("Z", "Z")),
+                     Num(r.closed_loop_right)])
+    rows.append(["verdict", str(r.verdict)])
+    notes = []
     if r.omega_cut is not None:
-        rows.append(rf"exact tail past $\Omega$ & ${_l(r.omega_cut)}$ \\")
+        notes.append(Para("The count past ", Math(rf"\Omega = {_l(r.omega_cut)}",
+                                                  f"Ω = {_txt(r.omega_cut)}"),
+                          " is exact (the tail); below it, sampled with a certificate."))
     if r.certificate is not None:
-        rows += _verification_row(r.certificate)
-    rows.append(rf"verdict & {r.verdict} \\")
-    return _two_column(rows)
+        notes.append(_verification(r.certificate))
+    return Fragment([_two_column(rows), *notes])
 
 
-def _bode(b) -> str:
+def _bode(b) -> Fragment:
     w = b.omega
-    return (_margins(b.margins) + "\n\n" + f"frequency response at {len(w)} frequencies, "
-            rf"$\omega$ from {w[0]:.4g} to {w[-1]:.4g} rad/s")
+    return _margins(b.margins) + Fragment([Para(
+        "frequency response at ", Num(len(w)), " frequencies, ", Math(r"\omega", "ω"),
+        " from ", Num(w[0], 4), " to ", Num(w[-1], 4), " rad/s")])
 
 
-def _margins(m) -> str:
-    import math
+def _margins(r) -> Fragment:
+    import math as _m
 
-    lines = [r"\begin{tabular}{lrr}", r"\toprule",
-             r"crossover & $\omega$ & margin \\", r"\midrule"]
-    unwrapped = m.unwrapped_phase_margins or m.phase_margins
-    for w, pm, pu in zip(m.gain_crossovers, m.phase_margins, unwrapped, strict=True):
-        extra = rf" (unwrapped ${pu:.4f}^\circ$)" if abs(pu - pm) > 1e-9 else ""
-        lines.append(rf"gain & {w:.10g} & ${pm:.4f}^\circ${extra} \\")
-    for w, g in zip(m.phase_crossovers, m.gain_margins, strict=True):
-        lines.append(rf"phase & {w:.10g} & {g:.8g} ({20 * math.log10(g):.3f} dB) \\")
-    dm = f"{m.delay_margin:.10g}" if m.delay_margin is not None else "--"
-    lines += [r"\midrule", rf"delay margin & & {dm} \\"]
-    if m.modulus_margin is not None:
-        w = m.modulus_margin_frequency
-        at = r"$\infty$" if w == math.inf else f"{w:.10g}"
-        lines.append(rf"modulus margin $\min|1 + L|$ & {at} & {m.modulus_margin:.8g} \\")
-    lines += [r"\bottomrule", r"\end{tabular}"]
-    return "\n".join(lines)
+    rows = []
+    unwrapped = r.unwrapped_phase_margins or r.phase_margins
+    for w, pm, pu in zip(r.gain_crossovers, r.phase_margins, unwrapped, strict=True):
+        extra = (" (unwrapped ", Num(pu, fmt=".4f", unit="°"), ")") if abs(pu - pm) > 1e-9 \
+            else ()
+        rows.append(["gain", Num(w), (Num(pm, fmt=".4f", unit="°"), *extra)])
+    for w, g in zip(r.phase_crossovers, r.gain_margins, strict=True):
+        rows.append(["phase", Num(w), (Num(g, 8), " (", Num(20 * _m.log10(g), fmt=".3f"),
+                                       " dB)")])
+    rows += [RULE, ["delay margin", "", Num(r.delay_margin) if r.delay_margin is not None
+                    else "—"]]
+    if r.modulus_margin is not None:
+        w = r.modulus_margin_frequency
+        rows.append([("modulus margin ", Math(r"\min|1 + L|", "min|1 + L|")),
+                     Num(w), Num(r.modulus_margin, 8)])
+    return Fragment([Table("lrr", rows, header=["crossover", Math(r"\omega", "ω"),
+                                                  "margin"])])
 
 
-def _delay_margin(r) -> str:
+def _delay_margin(r) -> Fragment:
     import math as _m
 
     if r.crossing is None:
-        value = r"\infty" if r.value == _m.inf else "0"
-        why = "no root ever crosses" if r.value == _m.inf else \
-            "not asymptotically stable at $\\tau = 0$"
-        return "\n".join([r"\begin{tabular}{lr}", r"\toprule",
-                          rf"delay margin & ${value}$ \\", rf"reason & {why} \\",
-                          r"\bottomrule", r"\end{tabular}"])
+        why = ("no root ever crosses",) if r.value == _m.inf else \
+            ("not asymptotically stable at ", Math(r"\tau = 0", "τ = 0"))
+        return Fragment([Table("lr", [["delay margin", Num(r.value if r.value == _m.inf
+                                                            else 0)],
+                                      ["reason", why]])])
     c = r.crossing
     fr = c.frequency
-    return "\n".join([r"\begin{tabular}{lr}", r"\toprule",
-                      rf"delay margin $\tau^*$ & {c.value:.12g} \\",
-                      rf"crossing frequency $\omega$ & {fr.value:.12g} \\",
-                      rf"angle $\theta$ & {sum(fr.theta_bounds) / 2:.12g} \\",
-                      rf"turns $m$ & {c.m} \\",
-                      r"\bottomrule", r"\end{tabular}"])
+    return Fragment([Table("lr", [
+        [("delay margin ", Math(r"\tau^*", "τ*")), Num(c.value, 12)],
+        [("crossing frequency ", Math(r"\omega", "ω")), Num(fr.value, 12)],
+        [("angle ", Math(r"\theta", "θ")), Num(sum(fr.theta_bounds) / 2, 12)],
+        [("turns ", Math("m", "m")), Num(c.m)]])])
 
 
-def _delay_intervals(r) -> str:
-    lines = [r"\begin{tabular}{rrl}", r"\toprule",
-             rf"${_l(r.tau)}$ from & to & right-half-plane roots \\", r"\midrule"]
-    for lo, hi, n in r.intervals:
-        lines.append(rf"{lo:.10g} & {hi:.10g} & {n}{' (stable)' if n == 0 else ''} \\")
-    lines += [r"\bottomrule", r"\end{tabular}"]
-    return "\n".join(lines)
+def _delay_intervals(r) -> Fragment:
+    rows = [[Num(lo), Num(hi), (Num(n), " (stable)" if n == 0 else "")]
+            for lo, hi, n in r.intervals]
+    return Fragment([Table("rrl", rows, header=[(m(r.tau), " from"), "to",
+                                                  "right-half-plane roots"])])
 
 
-def _delay_region(r) -> str:
+def _delay_region(r) -> Fragment:
     t1, t2 = r.taus
-    lines = [r"\begin{tabular}{rrrr}", r"\toprule",
-             rf"${_l(t1)}$ & ${_l(t2)}$ & right-half-plane roots & area \\", r"\midrule"]
-    for cell in sorted(r.cells, key=lambda x: (x.right, -x.area))[:40]:
-        lines.append(rf"{float(cell.sample[0]):.6g} & {float(cell.sample[1]):.6g} & "
-                     rf"{cell.right}{' (stable)' if cell.right == 0 else ''} & "
-                     rf"{100 * cell.area:.1f}\,\% \\")
-    lines += [r"\bottomrule", r"\end{tabular}"]
-    return "\n".join(lines)
+    rows = [[Num(float(cell.sample[0]), 6), Num(float(cell.sample[1]), 6),
+             (Num(cell.right), " (stable)" if cell.right == 0 else ""),
+             Num(100 * cell.area, fmt=".1f", unit=" %")]
+            for cell in sorted(r.cells, key=lambda x: (x.right, -x.area))[:40]]
+    return Fragment([Table("rrrr", rows, header=[m(t1), m(t2), "right-half-plane roots",
+                                                   "area"])])
 
 
-def _roots(r) -> str:
-    import mpmath
-
-    lines = [r"\begin{tabular}{rr}", r"\toprule", r"$\operatorname{Re}\lambda$ & "
-             r"$\operatorname{Im}\lambda$ \\", r"\midrule"]
-    for z in r.roots:
-        lines.append(f"{mpmath.nstr(z.real, 15)} & {mpmath.nstr(z.imag, 15)} \\\\")
-    lines += [r"\bottomrule", r"\end{tabular}"]
-    return "\n".join(lines)
+def _roots(r) -> Fragment:
+    rows = [[Num(float(z.real), 15), Num(float(z.imag), 15)] for z in r.roots]
+    return Fragment([Table("rr", rows, header=[Math(r"\operatorname{Re}\lambda", "Re λ"),
+                                               Math(r"\operatorname{Im}\lambda", "Im λ")])])
 
 
-def _monodromy(m) -> str:
-    B = m.matrix
+def _monodromy(r) -> Fragment:
+    B = r.matrix
     body = r" \\ ".join(" & ".join(f"{x:.10g}" for x in row) for row in B)
-    return rf"$B = \begin{{pmatrix}} {body} \end{{pmatrix}}$ (error $\approx {m.error:.1e}$)"
+    return Fragment([Display((rf"B = \begin{{pmatrix}} {body} \end{{pmatrix}}",),
+                             ("B = " + str([[float(f"{x:.10g}") for x in row] for row in B]),)),
+                     Para("error ", Math(r"\approx", "≈"), " ", Num(r.error, fmt=".1e"))])
 
 
-def _floquet(f) -> str:
-    lines = [r"\begin{tabular}{lrr}", r"\toprule",
-             r"multiplier $\rho$ & $|\rho|$ & error estimate \\", r"\midrule"]
-    for r, d in zip(f.multipliers, f.errors, strict=True):
-        lines.append(rf"${complex_text(r)}$ & {abs(r):.10g} & {d:.1e} \\")
-    lines.append(r"\midrule")
+def _floquet(f) -> Fragment:
+    rows = [[complex_math(r), Num(abs(r)), Num(d, fmt=".1e")]
+            for r, d in zip(f.multipliers, f.errors, strict=True)]
+    rows.append(RULE)
     if f.winding is not None:
-        lines.append(rf"roots inside $|\rho| = 1$ (winding) & {f.winding} & \\")
-    lines += [rf"verdict & \multicolumn{{2}}{{r}}{{{f.verdict}}} \\", r"\bottomrule",
-              r"\end{tabular}"]
-    return "\n".join(lines)
+        rows.append([("roots inside ", Math(r"|\rho| = 1", "|ρ| = 1"), " (winding)"),
+                     Num(f.winding), ""])
+    rows.append(["verdict", Span(str(f.verdict), 2, "r")])
+    return Fragment([Table("lrr", rows, header=[("multiplier ", Math(r"\rho", "ρ")),
+                                                  Math(r"|\rho|", "|ρ|"), "error estimate"])])
 
 
-def _margin(m) -> str:
-    lo, hi = (float(x) for x in m.bracket)
-    if m.sense == "discrete":
-        rows = [rf"$\max|\rho|$ & {m.radius:.12g} \\",
-                rf"certified bracket & $[{lo:.15g},\ {hi:.15g}]$ \\"]
-        rows.append(rf"instability measure $R_0 - 1$ & {m.instability_measure:.12g} \\"
-                    if m.instability_measure is not None else
-                    rf"stability margin $r_0$ & {m.radius:.12g} \\")
+def _margin(r) -> Fragment:
+    lo, hi = (float(x) for x in r.bracket)
+    bracket = Math(rf"[{lo:.15g},\ {hi:.15g}]", f"[{lo:.15g}, {hi:.15g}]")
+    if r.sense == "discrete":
+        rows = [[Math(r"\max|\rho|", "max|ρ|"), Num(r.radius, 12)],
+                ["certified bracket", bracket]]
+        rows.append([("instability measure ", Math("R_0 - 1", "R0 − 1")),
+                     Num(r.instability_measure, 12)] if r.instability_measure is not None
+                    else [("stability margin ", Math("r_0", "r0")), Num(r.radius, 12)])
     else:
-        rows = [rf"$\max\operatorname{{Re}}\lambda$ & {m.abscissa:.12g} \\",
-                rf"certified bracket & $[{lo:.15g},\ {hi:.15g}]$ \\"]
-        if m.degree is not None:
-            rows.append(rf"stability degree & {m.degree:.12g} \\")
-    rows.append(rf"verdict & {m.verdict} \\")
-    return _two_column(rows)
+        rows = [[Math(r"\max\operatorname{Re}\lambda", "max Re λ"), Num(r.abscissa, 12)],
+                ["certified bracket", bracket]]
+        if r.degree is not None:
+            rows.append(["stability degree", Num(r.degree, 12)])
+    rows.append(["verdict", str(r.verdict)])
+    return Fragment([_two_column(rows)])
 
 
-def _reduction(r) -> str:
-    return _two_column([
-        rf"delay & $\tau(t) = {_l(r.tau)}$ \\",
-        rf"order & {r.order} \\",
-        rf"reduced equation & ${_l(r.equation)} = 0$ \\",
-        rf"first dropped term & ${_l(r.dropped)}$ \\",
-        rf"error estimate (not a bound) & {r.error_estimate:.3g} \\"])
+def _reduction(r) -> Fragment:
+    return Fragment([_two_column([
+        ["delay", Math(rf"\tau(t) = {_l(r.tau)}", f"τ(t) = {_txt(r.tau)}")],
+        ["order", Num(r.order)],
+        ["reduced equation", Math(f"{_l(r.equation)} = 0", f"{_txt(r.equation)} = 0")],
+        ["first dropped term", m(r.dropped)],
+        ["error estimate (not a bound)", Num(r.error_estimate, 3)]])])
 
 
-def _delay_check(c) -> str:
-    return _two_column([rf"Taylor reduction & {c.reduction} \\",
-                        rf"semi-discretisation & {c.direct} \\",
-                        rf"spectral radius & {c.spectral_radius:.6g} $\pm$ {c.error:.1e} \\",
-                        rf"agree & {'yes' if c.agree else 'no'} \\"])
+def _delay_check(c) -> Fragment:
+    return Fragment([_two_column([
+        ["Taylor reduction", str(c.reduction)], ["semi-discretisation", str(c.direct)],
+        ["spectral radius", (Num(c.spectral_radius, 6), " ", Math(r"\pm", "±"), " ",
+                             Num(c.error, fmt=".1e"))],
+        ["agree", "yes" if c.agree else "no"]])])
 
 
-def _delay_floquet(d) -> str:
-    return _two_column([rf"spectral radius & {d.spectral_radius:.10g} $\pm$ {d.error:.1e} \\",
-                        rf"steps per period & {d.steps} \\",
-                        rf"verdict & {d.verdict or 'undecided'} \\"])
+def _delay_floquet(d) -> Fragment:
+    return Fragment([_two_column([
+        ["spectral radius", (Num(d.spectral_radius), " ", Math(r"\pm", "±"), " ",
+                             Num(d.error, fmt=".1e"))],
+        ["steps per period", Num(d.steps)],
+        ["verdict", str(d.verdict or "undecided")]])])
 
 
-def _chart(c) -> str:
+def _chart(c) -> Fragment:
     n1, n2 = c.names
-    rows = [rf"${n1}$ & $[{c.x[0]:.6g}, {c.x[-1]:.6g}]$, {len(c.x)} points \\",
-            rf"${n2}$ & $[{c.y[0]:.6g}, {c.y[-1]:.6g}]$, {len(c.y)} points \\"]
+    rows = [[m(sp.Symbol(n1)), (Math(f"[{c.x[0]:.6g}, {c.x[-1]:.6g}]",
+                                     f"[{c.x[0]:.6g}, {c.x[-1]:.6g}]"), ", ",
+                                Num(len(c.x)), " points")],
+            [m(sp.Symbol(n2)), (Math(f"[{c.y[0]:.6g}, {c.y[-1]:.6g}]",
+                                     f"[{c.y[0]:.6g}, {c.y[-1]:.6g}]"), ", ",
+                                Num(len(c.y)), " points")]]
     for k, name in ((0, "asymptotically stable"), (1, "marginally stable"), (2, "unstable")):
-        rows.append(rf"{name} & {int((c.verdicts == k).sum())} \\")
-    rows.append(rf"undecided & {c.undecided} \\")
-    return _two_column(rows)
+        rows.append([name, Num(int((c.verdicts == k).sum()))])
+    rows.append(["undecided", Num(c.undecided)])
+    return Fragment([_two_column(rows)])
 
 
-_NUMBER = re.compile(r"(?<![\w.\\{^_])(-?\d+(?:\.\d+)?)(?:e([+-]?\d+))?(?![\w.])")
+def _typed_floats(obj) -> bool:
+    """Whether the system a result is about was typed with floats."""
+    for name in ("polynomial", "open_loop", "quasi", "loop", "plant", "family", "system"):
+        if getattr(getattr(obj, name, None), "floats_converted", False):
+            return True
+    return False
 
 
-def _typeset(text: str) -> str:
-    """Numbers in prose as math: ``-6`` → ``$-6$``, ``1.0e-11`` → ``$1.0\times10^{-11}$``."""
-    def one(m):
-        mant, exp = m.group(1), m.group(2)
-        body = mant if exp is None else rf"{mant}\times10^{{{int(exp)}}}"
-        return f"${body}$"
-    return _NUMBER.sub(one, text)
-
-
-def typeset_numbers(fragment: str) -> str:
-    r"""Every number outside math (in table cells and prose) typeset as math; the table
-    structure (column specs, ``\multicolumn`` arguments) untouched.
-
-    >>> print(typeset_numbers("gain & -6 & 1.0e-11"))
-    gain & $-6$ & $1.0\times10^{-11}$
-    """
-    out = []
-    display = False  # inside a display-math environment (gather*, align*, …)
-    for line in fragment.split("\n"):
-        if re.match(r"\s*\\begin\{(gather|align|equation|multline)", line):
-            display = True
-        if display:
-            out.append(line)
-            display = not re.match(r"\s*\\end\{(gather|align|equation|multline)", line)
-            continue
-        if line.lstrip().startswith("\\") and not line.lstrip().startswith("\\multicolumn"):
-            out.append(line)  # \begin{tabular}{lrr}, \toprule, …
-            continue
-        parts = []
-        for k, piece in enumerate(re.split(r"(?<!\\)\$", line)):
-            if k % 2:  # inside $…$
-                parts.append(piece)
-                continue
-            m = re.match(r"(\s*\\multicolumn\{\d+\}\{[^}]*\}\{)(.*)", piece)
-            parts.append(m.group(1) + _typeset(m.group(2)) if m else _typeset(piece))
-        out.append("$".join(parts))
-    return "\n".join(out).replace("$$", "")
+def fragment(obj) -> Fragment:
+    """The table model of a result (:mod:`.blocks`): what every LaTeX-like view renders
+    (floats typed in the input shown as typed)."""
+    token = FLOATS_AS_TYPED.set(_typed_floats(obj))
+    try:
+        return renderer_for(type(obj).__name__)(obj)
+    finally:
+        FLOATS_AS_TYPED.reset(token)
 
 
 def render(obj) -> str:
     """The LaTeX fragment of a result object (or a sympy Set)."""
     if isinstance(obj, sp.Basic):
         return f"${_l(obj)}$"
-    return typeset_numbers(renderer_for(type(obj).__name__)(obj))
+    return to_latex(fragment(obj))
 
 
 def renderer_for(kind: str):
-    """The LaTeX renderer of a result kind (here, or in :mod:`.latex_design`)."""
+    """The table-model builder of a result kind (here, or in :mod:`.latex_design`)."""
     name = RENDERERS[kind]
     return globals().get(name) or getattr(latex_design, name.lstrip("_"))
-
-
-def render_inline(obj) -> str:
-    """For notebooks: the LaTeX of the result in math mode where it is math."""
-    kind = type(obj).__name__
-    if kind == "Conditions":
-        return "$" + r",\ ".join(f"{_l(f)} > 0" for f in obj.factors) + "$"
-    if kind == "HurwitzMatrix":
-        return "$" + _l(obj.matrix) + "$"
-    return render(obj)
 
 
 _PREAMBLE = ("\\documentclass{article}\n\\usepackage[utf8]{inputenc}\n"
@@ -421,11 +411,14 @@ def _table_env(tex: str, caption: str, label: str) -> str:
             f"\\label{{{label}}}\n\\end{{table}}")
 
 
-def paper_document(parts: list[tuple], title: str) -> str:
+def paper_document(parts: list[tuple], title: str, author: str | None = None) -> str:
     """A complete document from (\"section\", title, text), (\"table\", name, tex, caption),
     (\"figure\", name, caption) and (\"text\", tex) parts: sections, floating tables and
-    figures (``name.pdf``) with captions and labels ``tab:name`` / ``fig:name``."""
-    out = [_PREAMBLE, f"\\title{{{title}}}\n\\date{{}}\n\\begin{{document}}\n\\maketitle\n"]
+    figures (``name.pdf``) with captions and labels ``tab:name`` / ``fig:name``; the
+    ``author`` (plain text, escaped) under the title."""
+    who = f"\\author{{{text_to_latex(author)}}}\n" if author else "\\author{}\n"
+    out = [_PREAMBLE, f"\\title{{{title}}}\n{who}\\date{{}}\n\\begin{{document}}\n"
+           "\\maketitle\n"]
     for part in parts:
         kind = part[0]
         if kind == "section":
@@ -492,41 +485,6 @@ def latex_document(*results: object, title: str | None = None,
         parts.append(("table", str(k), item.to_latex(), cap))
     head = title or "symstab results"
     return paper_document(parts, head)
-
-
-_TEXT_SYMBOLS = {"−": "-", "–": "--", "≈": r"$\approx$", "≥": r"$\geq$", "≤": r"$\leq$",
-                 "≠": r"$\neq$", "∪": r"$\cup$", "·": r"$\cdot$", "×": r"$\times$",
-                 "→": r"$\to$", "…": r"\ldots{}", "²": r"$^2$", "³": r"$^3$", "√": r"$\surd$",
-                 "∞": r"$\infty$", "°": r"$^\circ$", "±": r"$\pm$", "∈": r"$\in$"}
-
-
-def text_to_latex(text: str) -> str:
-    """Plain (Unicode) text as LaTeX prose: specials escaped, Greek letters and math signs
-    as commands, what pdflatex cannot typeset dropped.
-
-    >>> print(text_to_latex("ω ≈ 0.5 (50% of π/h)"))
-    $\\omega$ $\\approx$ 0.5 (50\\% of $\\pi$/h)
-    """
-    out = []
-    for ch in text.replace("**", "^"):
-        if ch in "\\":
-            out.append(r"\textbackslash{}")
-        elif ch in "&%$#_{}":
-            out.append("\\" + ch)
-        elif ch in "^~":
-            out.append(r"\^{}" if ch == "^" else r"\~{}")
-        elif ch in _TEXT_SYMBOLS:
-            out.append(_TEXT_SYMBOLS[ch])
-        elif ch.isascii() or unicodedata.category(ch).startswith("L") and ord(ch) < 0x250 \
-                and "GREEK" not in unicodedata.name(ch, ""):
-            out.append(ch)
-        elif "GREEK" in unicodedata.name(ch, ""):
-            try:
-                out.append(f"${latex_name(ch)}$")
-            except InputError:
-                continue
-        # anything else (box drawing, CJK, …) is left out
-    return "".join(out)
 
 
 def _default_caption(result) -> str:

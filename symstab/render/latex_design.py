@@ -1,9 +1,11 @@
-"""LaTeX views of the design results: robust families, root loci, PID regions."""
+"""LaTeX views of the design results: robust families, root loci, PID regions (as the
+table model of :mod:`.blocks`)."""
 
 from __future__ import annotations
 
 import sympy as sp
 
+from .blocks import Fragment, Math, Num, Para, Table, m
 from .latex_math import math
 
 __all__ = ["robust", "robust_edges", "root_locus", "pid_region", "caption_PidRegion"]
@@ -12,59 +14,64 @@ __all__ = ["robust", "robust_edges", "root_locus", "pid_region", "caption_PidReg
 def _l(x) -> str:
     return math(x)
 
-def robust(r) -> str:
-    lines = [r"\begin{tabular}{llr}", r"\toprule",
-             r"vertex & polynomial & right-half-plane roots \\", r"\midrule"]
+
+def _member(r) -> Para:
+    if r.robust:
+        return Para("robustly stable")
+    return Para("not robustly stable: ", m(r.member.as_expr()),
+                " is not asymptotically stable")
+
+
+def robust(r) -> Fragment:
+    rows = []
     for name, p, i in zip(r.names, r.kharitonov, r.inertias, strict=True):
         sub = name[1:].replace("+", "^{+}").replace("-", "^{-}")
-        lines.append(rf"$K_{{{sub[0]}}}{sub[1:]}$ & ${_l(p.as_expr())}$ & {i.right} \\")
-    lines += [r"\bottomrule", r"\end{tabular}"]
-    tail = ("robustly stable" if r.robust else
-            f"not robustly stable: ${_l(r.member.as_expr())}$ is not asymptotically stable")
-    return "\n".join(lines) + "\n\n" + tail
+        rows.append([Math(f"K_{{{sub[0]}}}{sub[1:]}", name), m(p.as_expr()), Num(i.right)])
+    return Fragment([Table("llr", rows, header=["vertex", "polynomial",
+                                                 "right-half-plane roots"]), _member(r)])
 
 
-def root_locus(r) -> str:
-    K = _l(r.gain)
-    lines = [r"\begin{tabular}{ll}", r"\toprule", rf"${K}$ at the crossing & $\omega$ \\",
-             r"\midrule"]
-    for k, w in r.crossings:
-        lines.append(rf"${_l(k)}$ & ${_l(w)}$ \\")
-    lines += [r"\bottomrule", r"\end{tabular}"]
-    return "\n".join(lines) + f"\n\nstable for ${K} \\in {_l(r.stable)}$"
+def root_locus(r) -> Fragment:
+    rows = [[m(k), m(w)] for k, w in r.crossings]
+    return Fragment([Table("ll", rows, header=[(m(r.gain), " at the crossing"),
+                                               Math(r"\omega", "ω")]),
+                     Para("stable for ", Math(f"{_l(r.gain)} \\in {_l(r.stable)}",
+                                              f"{r.gain} ∈ {sp.sstr(r.stable)}"))])
 
 
-def robust_edges(r) -> str:
-    lines = [r"\begin{tabular}{lll}", r"\toprule", r"edge & fixed & stable for \\",
-             r"\midrule"]
+def robust_edges(r) -> Fragment:
+    rows = []
     for q, fixed, stable in r.edges:
-        at = ", ".join(f"${_l(k)} = {_l(v)}$" for k, v in fixed.items())
-        lines.append(rf"${_l(q)}$ free & {at} & ${_l(stable)}$ \\")
-    lines += [r"\bottomrule", r"\end{tabular}"]
-    tail = "robustly stable" if r.robust else \
-        f"not robustly stable: ${_l(r.member.as_expr())}$ is not asymptotically stable"
-    return "\n".join(lines) + "\n\n" + tail
+        at: list = []
+        for k, (name, v) in enumerate(fixed.items()):
+            at += ([", "] if k else []) + [Math(f"{_l(name)} = {_l(v)}", f"{name} = {v}")]
+        rows.append([(m(q), " free"), tuple(at), m(stable)])
+    return Fragment([Table("lll", rows, header=["edge", "fixed", "stable for"]), _member(r)])
 
 
-def pid_region(r) -> str:
-    free = "(k_i, k_d)" if r.kind == "PID" else "k_i" if r.kind == "PI" else "k_d"
-    lines = [r"\begin{tabular}{rlr}", r"\toprule",
-             rf"$k_p$ & stable {'polygon, vertices' if r.kind == 'PID' else 'interval'} "
-             rf"${free}$ & {'certified' if r.plant.delay else 'exact'} check at \\",
-             r"\midrule"]
+def pid_region(r) -> Fragment:
+    free = ("(k_i, k_d)", "(ki, kd)") if r.kind == "PID" else ("k_i", "ki") if \
+        r.kind == "PI" else ("k_d", "kd")
+    rows = []
     for sl in r.slices:
-        pieces = [(", ".join(f"$({float(a):.6g}, {float(b):.6g})$" for a, b in p.vertices),
-                   f"$({_l(sp.Rational(p.sample[0]))}, {_l(sp.Rational(p.sample[1]))})$")
-                  for p in sl.polygons]
-        pieces += [(f"$({float(lo):.10g}, {float(hi):.10g})$", f"${_l(sp.Rational(t))}$")
+        pieces = []
+        for p in sl.polygons:
+            verts: list = []
+            for k, (a, b) in enumerate(p.vertices):
+                verts += ([", "] if k else []) + ["(", Num(float(a), 6), ", ",
+                                                  Num(float(b), 6), ")"]
+            pieces.append((tuple(verts), m(sp.Tuple(*(sp.Rational(x) for x in p.sample)))))
+        pieces += [(("(", Num(float(lo)), ", ", Num(float(hi)), ")"), m(sp.Rational(t)))
                    for lo, hi, t, _ in sl.intervals]
         if not pieces:
             pieces = [("none", "")]
         for k, (what, at) in enumerate(pieces):
-            lines.append(f"{'$' + _l(sl.kp) + '$' if k == 0 else ''} & {what} & {at} \\\\")
-    lines += [r"\bottomrule", r"\end{tabular}"]
-    return "\n".join(lines)
-
+            rows.append([m(sl.kp) if k == 0 else "", what, at])
+    head = ("stable " + ("polygon, vertices " if r.kind == "PID" else "interval "),
+            Math(*free))
+    return Fragment([Table("rlr", rows, header=[Math("k_p", "kp"), head,
+                                                 ("certified" if r.plant.delay else "exact")
+                                                 + " check at"])])
 
 
 def caption_PidRegion(r) -> str:  # noqa: N802 - named after the result class

@@ -64,14 +64,19 @@ def latex_name(name: str) -> str:
 _PLAIN_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*")  # sympy's own LaTeX is right for these
 
 
-def math(x) -> str:
-    """sympy's LaTeX of x with every symbol name typeset by :func:`latex_name`."""
+def math(x, order: str | None = None, fold: bool = False) -> str:
+    """sympy's LaTeX of x with every symbol name typeset by :func:`latex_name`
+    (``order="none"``: the terms as built, e.g. highest degree first; ``fold``: short
+    fractions as ``a / b``, readable in a table row, where ``\frac`` is set tiny)."""
     if not isinstance(x, sp.Basic):
         return sp.latex(x)
+    opts: dict = {} if order is None else {"order": order}
+    if fold:
+        opts["fold_short_frac"] = True
     names = {s: latex_name(s.name) for s in x.free_symbols
              if isinstance(s, sp.Symbol) and not (s.name.isascii() and
                                                   _PLAIN_NAME.fullmatch(s.name))}
     for s in x.free_symbols:  # one epsilon glyph in tables and notes: ε
         if isinstance(s, sp.Symbol) and s.name == "epsilon":
             names[s] = r"\varepsilon"
-    return sp.latex(x, symbol_names=names) if names else sp.latex(x)
+    return sp.latex(x, symbol_names=names, **opts) if names else sp.latex(x, **opts)
