@@ -285,6 +285,44 @@ def bench_peer_margins(count: int = 20, seed: int = 3) -> None:
               f"{sum(r[2] for r in rows)}/{len(rows)}")
 
 
+def bench_delayed_modulus(count: int = 10, seed: int = 5) -> None:
+    """The certified modulus margin of a delayed loop (branch and bound on balls) against
+    what a user would otherwise do: sample |1 + L(iω)| with numpy on a dense grid (10^5
+    and 10^6 points over the band) — time, and how far each sampled minimum lies above
+    the certified one."""
+    from bench_periodic import best
+
+    rng = random.Random(seed)
+    print("\n## Modulus margin of delayed loops: certified vs numpy sampling")
+    rows = []
+    for _ in range(count):
+        den = list(np.real(np.poly([-rng.uniform(0.3, 3) for _ in range(3)])))
+        num = [rng.uniform(0.2, 1.0) * den[-1]]
+        tau = rng.uniform(0.2, 2.0)
+        t_ss = best(lambda num=num, den=den, tau=tau:
+                    symstab.margins((num, den), delay=tau).modulus_margin, 1)
+        sm = symstab.margins((num, den), delay=tau).modulus_margin
+        errs, times = [], []
+        for points in (10**5, 10**6):
+            w = np.linspace(0, 200, points)
+
+            def sample(w=w, num=num, den=den, tau=tau):
+                z = 1j * w
+                return np.min(np.abs(1 + np.polyval(num, z) / np.polyval(den, z)
+                                     * np.exp(-1j * w * tau)))
+            times.append(best(sample, 3))
+            errs.append((sample() - sm) / sm)
+        rows.append((t_ss, *times, *errs))
+    med = [sorted(r[k] for r in rows)[len(rows) // 2] for k in range(5)]
+    worst = [max(r[k] for r in rows) for k in (3, 4)]
+    print(f"certified: median {1e3 * med[0]:.0f} ms; numpy 10^5 points {1e3 * med[1]:.1f} ms "
+          f"(ratio {med[0] / med[1]:.0f}x), 10^6 points {1e3 * med[2]:.0f} ms "
+          f"(ratio {med[0] / med[2]:.1f}x)")
+    print(f"sampled minimum above the certified one: worst {worst[0]:.1e} (10^5), "
+          f"{worst[1]:.1e} (10^6) relative; never below it: "
+          f"{all(r[3] >= -1e-12 and r[4] >= -1e-12 for r in rows)}")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true")
@@ -297,6 +335,7 @@ def main():
     bench_evaluations()
     bench_margins(15 if args.quick else 40)
     bench_peer_margins(5 if args.quick else 20)
+    bench_delayed_modulus(4 if args.quick else 10)
     known_cases()
 
 
