@@ -15,7 +15,7 @@ import sympy as sp
 
 from .algebraic import stability
 from .discrete_loops import bilinear_loop, to_frequency
-from .errors import InputError
+from .errors import InputError, NotPolynomialError
 from .exact.transfer import pole_polynomial
 from .loops import delayed_min_abs_ratio, margins, min_abs_ratio, nyquist
 from .models import StateSpace, TransferMatrix
@@ -194,10 +194,14 @@ def isstable(sys: object, var: str | sp.Symbol | None = None) -> bool:
     --------
     >>> isstable("s^2 + s + 1"), isstable("(s - 1)/((s - 1)(s + 2))")
     (True, False)
+    >>> isstable("s^2 + s/2 + 1"), isstable("s^2 - s/2 + 1")   # a "/" in a polynomial
+    (True, False)
     """
-    if not is_mimo(sys) and not is_model(sys) and isinstance(sys, str) and "/" in sys:
-        sys = as_transfer_function(sys, var)
-        var = None
+    if isinstance(sys, str) and not is_mimo(sys):
+        try:  # a polynomial (or a matrix) as typed
+            return stability(sys, var) is Verdict.ASYMPTOTICALLY_STABLE
+        except NotPolynomialError:  # a rational function: its poles, as typed
+            sys, var = as_transfer_function(sys, var), None
     return stability(sys, var) is Verdict.ASYMPTOTICALLY_STABLE
 
 

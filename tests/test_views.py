@@ -132,3 +132,11 @@ def test_the_modulus_margin_of_a_discrete_loop_is_on_the_unit_circle():
     values = np.abs(1 + 0.5 / ((z - 0.5) * (z - 0.9)))
     assert m.modulus_margin == pytest.approx(values.min(), rel=1e-7)
     assert m.modulus_margin_frequency == pytest.approx(w[np.argmin(values)], rel=1e-3)
+
+
+def test_isstable_reads_a_polynomial_with_a_fraction_as_a_polynomial():
+    # a "/" does not make a polynomial a transfer function (it used to be read as one)
+    assert symstab.isstable("s^2 - s/2 + 1") is False
+    assert symstab.isstable("s^2 + s/2 + 1") is True
+    assert symstab.isstable("1/(s^2 - s/2 + 1)") is False
+    assert symstab.isstable("(s + 1/2)/(s^2 + s + 1)") is True
