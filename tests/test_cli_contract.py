@@ -94,10 +94,21 @@ def test_ctrl_c_exits_quietly_with_130():
                           "s^2 + a - 2 q cos(2t)", "--period", "pi", "--p1", "a:-2:20:400",
                           "--p2", "q:0:10:400"], stdout=subprocess.PIPE,
                          stderr=subprocess.PIPE, text=True)
-    time.sleep(6)
+    # interrupt once the chart is under way (its progress line on stderr), not after a
+    # fixed sleep that a loaded machine may spend importing
+    import select
+
+    first = ""
+    deadline = time.monotonic() + 120
+    while "chart" not in first and time.monotonic() < deadline:
+        ready, _, _ = select.select([p.stderr], [], [], 1.0)
+        if ready:
+            first += os.read(p.stderr.fileno(), 256).decode(errors="replace")
+    time.sleep(0.5)
     p.send_signal(signal.SIGINT)
     out, err = p.communicate(timeout=60)
-    assert p.returncode == 130 and "Traceback" not in err and "interrupted" in err
+    assert "chart" in first, first
+    assert p.returncode == 130 and "Traceback" not in err and "interrupted" in err, err[-500:]
 
 
 def test_numpy_warnings_do_not_leak(capsys):
