@@ -88,7 +88,7 @@ def main():
         f = expression(terms)
         r = symstab.mikhailov(f, "s")
         q = symstab.as_quasi_polynomial(f, "s")
-        from symstab.frequency import _quasi_ode
+        from symstab.frequency.hodograph import _quasi_ode
 
         P0 = [Fraction(str(c)) for c in q.terms[0][1]]
         delayed = [([Fraction(str(c)) for c in cs], Fraction(str(t))) for t, cs in q.terms[1:]]

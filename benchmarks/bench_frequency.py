@@ -25,8 +25,8 @@ from fractions import Fraction
 import numpy as np
 
 import symstab
-from symstab.axis import polynomial_count
-from symstab.loops import _delay_count
+from symstab.frequency.axis import polynomial_count
+from symstab.frequency.loops import _delay_count
 
 
 def random_loop(n: int, rng: random.Random, zeta=(-4, -1)):

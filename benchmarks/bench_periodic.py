@@ -24,8 +24,8 @@ import numpy as np
 import sympy as sp
 
 import symstab
-from symstab.charts import criterion
 from symstab.numeric.monodromy import monodromy_matrix
+from symstab.periodic.charts import criterion
 
 
 def mathieu(a: float, q: float):

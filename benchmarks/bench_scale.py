@@ -152,7 +152,7 @@ def bench_floquet(quick: bool) -> None:
     print(f"floquet, 2x2 damped Mathieu, verdict without winding: {ms(t)} (goal < 2 ms); "
           f"from the string, parsing and compiling included, {ms(tp)}")
     size = 60 if quick else 200
-    from symstab.charts import criterion
+    from symstab.periodic.charts import criterion
 
     f = criterion("s^2 + a - 2 q cos(2t)", "a", "q", period="pi")
     t0 = time.perf_counter()

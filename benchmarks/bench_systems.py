@@ -32,7 +32,7 @@ def mimo(quick: bool) -> None:
     print(f"open-loop poles degree {r.open_loop_poles.degree}, closed loop degree "
           f"{r.closed_loop.degree}: P = {r.open_loop_right}, Z = {r.closed_loop_right}")
     t_str = best(lambda: symstab.nyquist(MIMO), 3 if quick else 7)
-    L = symstab.readers.as_transfer_matrix(MIMO)
+    L = symstab.input.readers.as_transfer_matrix(MIMO)
     t_mat = best(lambda: symstab.nyquist(L), 3 if quick else 7)
     print(f"symstab.nyquist: {1e3 * t_str:.1f} ms from the string, {1e3 * t_mat:.1f} ms from a "
           "TransferMatrix (goal 50 ms)")

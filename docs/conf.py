@@ -19,7 +19,7 @@ def _cli_reference() -> None:
     """docs/_generated/cli.txt: every command's --help, from the parser itself."""
     import pathlib
 
-    from symstab.cli import help_texts
+    from symstab.cli.commands import help_texts
 
     text = []
     for name, body in help_texts():

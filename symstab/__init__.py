@@ -5,6 +5,10 @@
 'ASYMPTOTICALLY_STABLE'
 """
 
+import importlib
+import importlib.abc
+import importlib.util
+import sys
 from typing import TYPE_CHECKING
 
 from .errors import (
@@ -23,74 +27,74 @@ from .version import __version__
 # The public names load their modules on first use (PEP 562): ``import symstab`` costs
 # little more than ``import sympy``, and a command-line call loads only what it runs.
 _LAZY = {
-    "charpoly": "algebraic",
-    "conditions": "algebraic",
-    "hurwitz": "algebraic",
-    "jury": "algebraic",
-    "inertia": "algebraic",
-    "region": "algebraic",
-    "routh": "algebraic",
-    "stability": "algebraic",
-    "Chart": "charts",
-    "chart": "charts",
-    "DelayIntervals": "delay",
-    "Roots": "delay_roots",
-    "delay_intervals": "delay",
-    "delay_margin": "delay",
-    "DelayMargin": "delay",
-    "delay_region": "delay_plane",
-    "DelayRegion": "delay_plane",
-    "roots": "delay_roots",
-    "spectral_abscissa": "delay_roots",
-    "interlacing": "frequency",
-    "mikhailov": "frequency",
-    "margins": "loops",
-    "bode": "loops",
-    "Bode": "results_frequency",
-    "nyquist": "loops",
-    "Margin": "margin",
-    "stability_margin": "margin",
-    "Polynomial": "models",
-    "QuasiPolynomial": "models",
-    "TransferFunction": "models",
-    "StateSpace": "models",
-    "robust": "interval",
-    "root_locus": "locus",
-    "RootLocus": "locus",
-    "Robust": "interval",
-    "RobustEdges": "interval",
-    "pid_region": "pid",
-    "PidRegion": "pid",
-    "TransferMatrix": "models",
-    "as_polynomial": "parse",
-    "as_quasi_polynomial": "parse",
-    "quasi_from_form2": "parse",
-    "quasi_from_matrices": "parse",
-    "as_transfer_function": "parse",
-    "parse_expr": "parse",
+    "charpoly": "algebraic.criteria",
+    "conditions": "algebraic.criteria",
+    "hurwitz": "algebraic.criteria",
+    "jury": "algebraic.criteria",
+    "inertia": "algebraic.criteria",
+    "region": "algebraic.criteria",
+    "routh": "algebraic.criteria",
+    "stability": "algebraic.criteria",
+    "Chart": "periodic.charts",
+    "chart": "periodic.charts",
+    "DelayIntervals": "delay.intervals",
+    "Roots": "delay.roots",
+    "delay_intervals": "delay.intervals",
+    "delay_margin": "delay.intervals",
+    "DelayMargin": "delay.intervals",
+    "delay_region": "delay.plane",
+    "DelayRegion": "delay.plane",
+    "roots": "delay.roots",
+    "spectral_abscissa": "delay.roots",
+    "interlacing": "frequency.hodograph",
+    "mikhailov": "frequency.hodograph",
+    "margins": "frequency.loops",
+    "bode": "frequency.loops",
+    "Bode": "frequency.results",
+    "nyquist": "frequency.loops",
+    "Margin": "periodic.margin",
+    "stability_margin": "periodic.margin",
+    "Polynomial": "input.models",
+    "QuasiPolynomial": "input.models",
+    "TransferFunction": "input.models",
+    "StateSpace": "input.models",
+    "robust": "design.robust",
+    "root_locus": "design.locus",
+    "RootLocus": "design.locus",
+    "Robust": "design.robust",
+    "RobustEdges": "design.robust",
+    "pid_region": "design.pid",
+    "PidRegion": "design.pid",
+    "TransferMatrix": "input.models",
+    "as_polynomial": "input.parse",
+    "as_quasi_polynomial": "input.parse",
+    "quasi_from_form2": "input.parse",
+    "quasi_from_matrices": "input.parse",
+    "as_transfer_function": "input.parse",
+    "parse_expr": "input.parse",
     "latex_document": "render.latex",
-    "Floquet": "periodic",
-    "Monodromy": "periodic",
-    "PeriodicSystem": "periodic",
-    "floquet": "periodic",
-    "monodromy": "periodic",
-    "periodic_system": "periodic",
-    "DelayCheck": "periodic_delays",
-    "DelayFloquet": "periodic_delays",
-    "PeriodicReduction": "periodic_delays",
-    "delay_floquet": "periodic_delays",
-    "periodic_delay": "periodic_delays",
+    "Floquet": "periodic.multipliers",
+    "Monodromy": "periodic.multipliers",
+    "PeriodicSystem": "periodic.multipliers",
+    "floquet": "periodic.multipliers",
+    "monodromy": "periodic.multipliers",
+    "periodic_system": "periodic.multipliers",
+    "DelayCheck": "periodic.delays",
+    "DelayFloquet": "periodic.delays",
+    "PeriodicReduction": "periodic.delays",
+    "delay_floquet": "periodic.delays",
+    "periodic_delay": "periodic.delays",
     "ArgumentCertificate": "results",
     "Conditions": "results",
     "HurwitzMatrix": "results",
     "Inertia": "results",
     "JuryTable": "results",
     "CircleInertia": "results",
-    "Interlacing": "results_frequency",
-    "Margins": "results_frequency",
-    "Mikhailov": "results_frequency",
-    "Nyquist": "results_frequency",
-    "MimoNyquist": "results_frequency",
+    "Interlacing": "frequency.results",
+    "Margins": "frequency.results",
+    "Mikhailov": "frequency.results",
+    "Nyquist": "frequency.results",
+    "MimoNyquist": "frequency.results",
     "Region2D": "results",
     "RouthEvent": "results",
     "RouthTable": "results",
@@ -105,11 +109,63 @@ _LAZY = {
 }
 
 
+# Version 0.2's flat module paths (``symstab.loops``, ``symstab.parse``, …) are the
+# domain folders' modules now; importing an old path gives the same module object.
+_MOVED = {
+    "axis": "frequency.axis",
+    "charts": "periodic.charts",
+    "cli_common": "cli.common",
+    "cli_design": "cli.design",
+    "crossings": "delay.crossings",
+    "delay_plane": "delay.plane",
+    "delay_roots": "delay.roots",
+    "discrete_loops": "frequency.discrete",
+    "grammar": "input.grammar",
+    "interval": "design.robust",
+    "limits": "input.limits",
+    "locus": "design.locus",
+    "loops": "frequency.loops",
+    "margin": "periodic.margin",
+    "mimo": "frequency.mimo",
+    "models": "input.models",
+    "numbers": "input.numbers",
+    "parse": "input.parse",
+    "periodic_delays": "periodic.delays",
+    "pid": "design.pid",
+    "pid_delay": "design.pid_delay",
+    "pid_range": "design.pid_range",
+    "pid_slices": "design.pid_slices",
+    "readers": "input.readers",
+    "results_frequency": "frequency.results",
+}
+
+
+class _MovedModules(importlib.abc.MetaPathFinder, importlib.abc.Loader):
+    """Finds ``symstab.<old name>`` as the module it moved to (one module, two names)."""
+
+    def find_spec(self, fullname, path=None, target=None):
+        head, _, old = fullname.partition(".")
+        if head != __name__ or old not in _MOVED:
+            return None
+        return importlib.util.spec_from_loader(fullname, self)
+
+    def create_module(self, spec):
+        return importlib.import_module(f"{__name__}.{_MOVED[spec.name.partition('.')[2]]}")
+
+    def exec_module(self, module) -> None:  # already executed under its new name
+        pass
+
+
+if not any(isinstance(f, _MovedModules) for f in sys.meta_path):
+    sys.meta_path.insert(0, _MovedModules())  # before the path finders
+
+
 def __getattr__(name: str):
     module = _LAZY.get(name)
     if module is None:
+        if name in _MOVED:  # symstab.loops after ``import symstab``: the moved module
+            return importlib.import_module(f"{__name__}.{_MOVED[name]}")
         raise AttributeError(f"module 'symstab' has no attribute {shown(name)}")
-    import importlib
 
     value = getattr(importlib.import_module(f".{module}", __name__), name)
     globals()[name] = value
@@ -121,7 +177,7 @@ def __dir__() -> list[str]:
 
 
 if TYPE_CHECKING:  # the same names, for type checkers and IDEs
-    from .algebraic import (
+    from .algebraic.criteria import (
         charpoly,
         conditions,
         hurwitz,
@@ -131,23 +187,30 @@ if TYPE_CHECKING:  # the same names, for type checkers and IDEs
         routh,
         stability,
     )
-    from .charts import Chart, chart
-    from .delay import DelayIntervals, DelayMargin, delay_intervals, delay_margin
-    from .delay_plane import DelayRegion, delay_region
-    from .delay_roots import Roots, roots, spectral_abscissa
-    from .frequency import interlacing, mikhailov
-    from .interval import Robust, RobustEdges, robust
-    from .locus import RootLocus, root_locus
-    from .loops import bode, margins, nyquist
-    from .margin import Margin, stability_margin
-    from .models import (
+    from .delay.intervals import DelayIntervals, DelayMargin, delay_intervals, delay_margin
+    from .delay.plane import DelayRegion, delay_region
+    from .delay.roots import Roots, roots, spectral_abscissa
+    from .design.locus import RootLocus, root_locus
+    from .design.pid import PidRegion, pid_region
+    from .design.robust import Robust, RobustEdges, robust
+    from .frequency.hodograph import interlacing, mikhailov
+    from .frequency.loops import bode, margins, nyquist
+    from .frequency.results import (
+        ArgumentCertificate,
+        Bode,
+        Interlacing,
+        Margins,
+        Mikhailov,
+        Nyquist,
+    )
+    from .input.models import (
         Polynomial,
         QuasiPolynomial,
         StateSpace,
         TransferFunction,
         TransferMatrix,
     )
-    from .parse import (
+    from .input.parse import (
         as_polynomial,
         as_quasi_polynomial,
         as_transfer_function,
@@ -155,15 +218,23 @@ if TYPE_CHECKING:  # the same names, for type checkers and IDEs
         quasi_from_form2,
         quasi_from_matrices,
     )
-    from .periodic import Floquet, Monodromy, PeriodicSystem, floquet, monodromy, periodic_system
-    from .periodic_delays import (
+    from .periodic.charts import Chart, chart
+    from .periodic.delays import (
         DelayCheck,
         DelayFloquet,
         PeriodicReduction,
         delay_floquet,
         periodic_delay,
     )
-    from .pid import PidRegion, pid_region
+    from .periodic.margin import Margin, stability_margin
+    from .periodic.multipliers import (
+        Floquet,
+        Monodromy,
+        PeriodicSystem,
+        floquet,
+        monodromy,
+        periodic_system,
+    )
     from .results import (
         CircleInertia,
         Conditions,
@@ -174,14 +245,6 @@ if TYPE_CHECKING:  # the same names, for type checkers and IDEs
         RouthEvent,
         RouthTable,
         Verdict,
-    )
-    from .results_frequency import (
-        ArgumentCertificate,
-        Bode,
-        Interlacing,
-        Margins,
-        Mikhailov,
-        Nyquist,
     )
     from .views import (
         allmargin,

@@ -17,8 +17,12 @@ from pathlib import Path
 
 import sympy as sp
 
-from . import algebraic, delay, delay_plane, frequency, loops
+from .algebraic import criteria as algebraic
+from .delay import intervals as delay
+from .delay import plane as delay_plane
 from .errors import InputError, shown
+from .frequency import hodograph as frequency
+from .frequency import loops
 from .render.blocks import RULE, Fragment, Math, Num, Table, to_latex
 from .render.latex import paper_document
 
@@ -292,7 +296,7 @@ def finitization_timing(W: str, tolerance: float = 0.01) -> list[str]:
 
     import numpy as np
 
-    from .parse import as_transfer_function
+    from .input.parse import as_transfer_function
 
     tf = as_transfer_function(W)
     num = np.array([float(c) for c in tf.num])
@@ -338,10 +342,10 @@ def finitization_timing(W: str, tolerance: float = 0.01) -> list[str]:
 def _periodic(doc: _Doc) -> None:
     import numpy as np
 
-    from .charts import chart, criterion
-    from .margin import stability_margin
-    from .periodic import floquet
-    from .periodic_delays import periodic_delay
+    from .periodic.charts import chart, criterion
+    from .periodic.delays import periodic_delay
+    from .periodic.margin import stability_margin
+    from .periodic.multipliers import floquet
 
     echo = doc.echo
     echo(_section("P10. A 7th-order periodic system: Floquet multipliers, Fig. 4"))

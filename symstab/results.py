@@ -15,7 +15,7 @@ from typing import Any, Literal
 import sympy as sp
 
 from .errors import DegenerateError, InputError, SymstabError, shown
-from .models import Polynomial
+from .input.models import Polynomial
 
 __all__ = [
     "ArgumentCertificate",
@@ -416,7 +416,7 @@ class Region2D(Rendered):
     inertia_at: Any = field(default=None, repr=False, compare=False, metadata={"json": False})
 
     def _point(self, k1: object, k2: object) -> tuple[sp.Rational, sp.Rational]:
-        from .numbers import coerce_number
+        from .input.numbers import coerce_number
 
         x, y = (coerce_number(v)[0] for v in (k1, k2))
         if not (x.is_Rational and y.is_Rational):

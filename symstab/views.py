@@ -13,16 +13,16 @@ import mpmath
 import numpy as np
 import sympy as sp
 
-from .algebraic import stability
-from .discrete_loops import bilinear_loop, to_frequency
+from .algebraic.criteria import stability
 from .errors import InputError, NotPolynomialError
 from .exact.transfer import pole_polynomial
-from .loops import delayed_min_abs_ratio, margins, min_abs_ratio, nyquist
-from .models import StateSpace, TransferMatrix
-from .numbers import exact_real
+from .frequency.discrete import bilinear_loop, to_frequency
+from .frequency.loops import delayed_min_abs_ratio, margins, min_abs_ratio, nyquist
+from .input.models import StateSpace, TransferMatrix
+from .input.numbers import exact_real
+from .input.parse import as_transfer_function
+from .input.readers import as_transfer_matrix, is_mimo, is_model, read_model
 from .options import checked
-from .parse import as_transfer_function
-from .readers import as_transfer_matrix, is_mimo, is_model, read_model
 from .results import Verdict
 
 __all__ = ["poles", "zeros", "dcgain", "isstable", "stability_margins", "allmargin",
@@ -298,7 +298,7 @@ def disk_margins(L: object, var: str | sp.Symbol | None = None, *, skew: object 
     modulus margin (1/‖S‖∞).  Only meaningful for a stable closed loop (``stable``).
     A discrete loop is read on the unit circle through the bilinear map (the same
     values, frequencies back in rad/s up to π/h); a delayed loop's minimum is certified
-    by ball arithmetic (:func:`symstab.loops.delayed_min_abs_ratio`, relative 1e-10).
+    by ball arithmetic (:func:`symstab.frequency.loops.delayed_min_abs_ratio`, relative 1e-10).
 
     Parameters
     ----------

@@ -106,7 +106,7 @@ def test_plain_progress_line_without_tqdm(capsys, monkeypatch):
 
 
 def test_batched_rows_match_pointwise_criteria():
-    from symstab.charts import criterion
+    from symstab.periodic.charts import criterion
 
     f = criterion("s^2 + 0.1 s + a - 2 q cos(2t)", "a", "q", period="pi")
     qs = np.linspace(0, 8, 41)
@@ -142,7 +142,7 @@ def test_chart_figure_draws_the_classes_that_occur_and_the_transition_curves():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from symstab.charts import criterion
+    from symstab.periodic.charts import criterion
 
     # damped Mathieu: asymptotically stable and unstable only; the curves are ρ = 1
     f = criterion("s^2 + 0.2 s + a - 2 q cos(2t)", "a", "q", period="pi")

@@ -177,8 +177,8 @@ def test_every_help_example_runs(tmp_path, monkeypatch, capsys):
     """The examples in ``symstab COMMAND --help`` are true: each one exits 0."""
     import shlex
 
-    from symstab.cli import _HELP, main
-    from symstab.cli_design import DESIGN_HELP
+    from symstab.cli.commands import _HELP, main
+    from symstab.cli.design import DESIGN_HELP
 
     monkeypatch.chdir(tmp_path)
     ran = 0

@@ -16,7 +16,7 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 import symstab
-from symstab.crossings import commensurate_crossings, crossing_frequencies
+from symstab.delay.crossings import commensurate_crossings, crossing_frequencies
 from symstab.errors import InputError, PrecisionError
 from symstab.exact.elimination import UnitCircleSystem, W, square_free_integer
 from symstab.exact.realroots import real_roots

@@ -12,8 +12,8 @@ import sympy as sp
 from test_fuzz import time_limit
 
 import symstab
-from symstab.models import Polynomial, QuasiPolynomial, TransferFunction
-from symstab.parse import as_transfer_function, coerce_number, parse_expr
+from symstab.input.models import Polynomial, QuasiPolynomial, TransferFunction
+from symstab.input.parse import as_transfer_function, coerce_number, parse_expr
 
 s = sp.Symbol("s")
 
@@ -171,7 +171,7 @@ def _calls(payload):
     yield lambda: symstab.stability_margin(payload)
     yield lambda: symstab.delay_floquet(payload, "1", var="s")
     yield lambda: symstab.chart(lambda a, b: True, (payload, 0, 1, 2), ("b", 0, 1, 2))
-    yield lambda: symstab.charts.criterion(payload, "a", "b")
+    yield lambda: symstab.periodic.charts.criterion(payload, "a", "b")
     yield lambda: symstab.as_quasi_polynomial(payload)
     yield lambda: symstab.parse_expr(payload)
     yield lambda: symstab.as_polynomial([payload])

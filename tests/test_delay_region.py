@@ -15,8 +15,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import symstab
-from symstab.charts import criterion
 from symstab.errors import InputError
+from symstab.periodic.charts import criterion
 
 F3 = "s^3 + 2 s^2 + 3 s + 1 + (0.5 s + 0.8) exp(-s tau1) + 0.7 exp(-s tau2)"
 F2 = "s^2 + s + 2 + exp(-s tau1) + exp(-s tau2)"

@@ -128,7 +128,7 @@ def test_axis_roots_through_the_square(coeffs, zeros):
     """Roots ω ≥ 0 of ω^e·g(ω²) found through g (half the degree) equal sympy's real
     roots of the polynomial itself: the same count, disjoint isolating intervals, the
     same values."""
-    from symstab.axis import OMEGA, nonnegative_roots
+    from symstab.frequency.axis import OMEGA, nonnegative_roots
 
     w = OMEGA
     g = sum(c * w ** (2 * k) for k, c in enumerate(coeffs))

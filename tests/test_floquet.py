@@ -9,7 +9,7 @@ from mathieu_oracle import hill, stable
 
 from symstab import Verdict
 from symstab.errors import InputError, MatrixShapeError, PrecisionError, VariableError
-from symstab.periodic import floquet, monodromy, periodic_system
+from symstab.periodic.multipliers import floquet, monodromy, periodic_system
 
 t = sp.Symbol("t")
 
@@ -166,8 +166,8 @@ def test_bad_inputs():
 
 
 def test_paper_fig4_seventh_order_system():
-    from symstab.margin import stability_margin
     from symstab.paper import fig4_system
+    from symstab.periodic.margin import stability_margin
 
     A, t, B = fig4_system()
     F = floquet(A, t, 2 * sp.pi)
@@ -196,7 +196,7 @@ def test_borderline_is_decided_at_higher_precision(eps, expected):
     # (a float near 1 holds |ρ| − 1 to 2e-16 only; the bracket below is exact)
     assert F.spectral_radius - 1 == pytest.approx(float(2 * sp.pi * eps), rel=0, abs=3e-16)
     assert F.winding == (0 if expected is Verdict.UNSTABLE else 2)  # on the 30-digit B
-    from symstab.margin import stability_margin
+    from symstab.periodic.margin import stability_margin
 
     m = stability_margin(F, tol=1e-22)  # the dichotomy on the 30-digit matrix
     assert m.verdict is expected

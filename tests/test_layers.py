@@ -1,5 +1,7 @@
-"""Imports run one way (DESIGN.md): exact/ never imports numeric/, results.py no engine,
-nothing but render/ imports matplotlib, and importing symstab loads no matplotlib."""
+"""Imports run one way, through the layers docs/architecture.rst draws (``LAYERS``): base,
+input, results, engines, domains (with declared dependencies), views, render, the command
+line; exact/ never imports numeric/, the results no engine, nothing but render/ imports
+matplotlib, and importing symstab loads no matplotlib."""
 
 import ast
 import subprocess
@@ -28,8 +30,9 @@ def test_exact_never_imports_numeric():
 
 
 def test_results_import_no_engine():
-    names = imports_of(PACKAGE / "results.py")
-    assert not any(n.startswith(("..exact", ".exact", ".numeric", "..numeric")) for n in names)
+    for path in (PACKAGE / "results.py", PACKAGE / "frequency" / "results.py"):
+        names = imports_of(path)
+        assert not any(n.lstrip(".").startswith(("exact", "numeric")) for n in names), path
 
 
 def test_only_render_imports_matplotlib():
@@ -70,27 +73,135 @@ def test_modules_stay_readable_in_size():
         assert len(path.read_text().splitlines()) <= 700, path
 
 
+#: The layers, lowest first (docs/architecture.rst draws the same): a module imports at
+#: module level only from its own layer or a lower one.
+LAYERS = [
+    ("base", ("errors", "version", "options")),
+    ("input", ("input",)),          # grammar, numbers, limits, models, readers, parse
+    ("results", ("results",)),      # what the engines build: tables, inertia, certificates
+    ("engines", ("exact", "numeric")),
+    ("domains", ("algebraic", "frequency", "delay", "periodic", "design")),
+    ("views", ("views",)),          # the peers' vocabulary over the domains
+    ("render", ("render",)),
+    ("top", ("cli", "paper", "__main__", "")),
+]
+#: the domains a domain may import (the delay criteria are frequency criteria; the
+#: periodic and design domains use the algebraic and frequency entry points)
+DOMAIN_DEPENDS = {
+    "algebraic": set(),
+    "frequency": set(),
+    "delay": {"frequency"},
+    "periodic": {"algebraic", "frequency", "delay"},
+    "design": {"algebraic", "frequency"},
+}
+#: within the engines, exact/ never imports numeric/ (exact first, numbers after)
+ENGINE_DEPENDS = {"exact": set(), "numeric": {"exact"}}
+
+
+def _module(path: Path) -> str:
+    parts = list(path.relative_to(PACKAGE).with_suffix("").parts)
+    if parts[-1] == "__init__":
+        parts.pop()
+    return ".".join(parts)
+
+
+def _module_imports(path: Path, module_level: bool = True):
+    """(line, symstab-relative target) of each relative import (at module level, or
+    inside functions when ``module_level`` is False)."""
+    tree = ast.parse(path.read_text())
+    here = _module(path).split(".") if _module(path) else []
+    if path.name != "__init__.py":
+        here = here[:-1]
+    nodes = tree.body if module_level else [
+        n for fn in ast.walk(tree) if isinstance(fn, ast.FunctionDef | ast.AsyncFunctionDef)
+        for n in ast.walk(fn)]
+    for node in nodes:
+        if isinstance(node, ast.ImportFrom) and node.level > 0:
+            base = here[: len(here) - (node.level - 1)]
+            if node.module is None:
+                for a in node.names:
+                    yield node.lineno, ".".join([*base, a.name])
+            else:
+                yield node.lineno, ".".join([*base, node.module])
+
+
+def _layer(module: str) -> tuple[int, str]:
+    head = module.split(".")[0]
+    for k, (_, heads) in enumerate(LAYERS):
+        if head in heads:
+            return k, head
+    raise AssertionError(f"{module} is in no declared layer: add it to LAYERS")
+
+
+def test_every_module_is_in_a_declared_layer():
+    for path in PACKAGE.rglob("*.py"):
+        _layer(_module(path))
+
+
+def test_imports_follow_the_layers():
+    """No module-level import runs upward, and none across domains (or engines) other
+    than the declared ones."""
+    for path in PACKAGE.rglob("*.py"):
+        me = _module(path)
+        (mine, my_head) = _layer(me)
+        for line, target in _module_imports(path):
+            (theirs, their_head) = _layer(target)
+            where = f"{me}:{line} imports {target}"
+            assert theirs <= mine, f"{where} (upward: {LAYERS[theirs][0]} above " \
+                                   f"{LAYERS[mine][0]})"
+            if LAYERS[mine][0] == "domains" and theirs == mine and my_head != their_head:
+                assert their_head in DOMAIN_DEPENDS[my_head], f"{where} (across domains)"
+            if LAYERS[mine][0] == "engines" and theirs == mine and my_head != their_head:
+                assert their_head in ENGINE_DEPENDS[my_head], f"{where} (across engines)"
+
+
+def test_the_layering_test_catches_an_upward_import(tmp_path):
+    """The check above is not vacuous: an engine importing a criterion is refused."""
+    assert _layer("exact.routh")[0] < _layer("frequency.loops")[0]
+    assert "algebraic" not in DOMAIN_DEPENDS["frequency"]
+    assert _layer("results")[0] < _layer("exact.cauchy")[0]
+
+
 def test_engines_and_criteria_import_the_package_at_the_top():
-    """No function-local import of a package module to dodge a circle: in the engines
-    and criteria a local import may only bring in the drawing layer (``render``, when a
-    figure is asked for) or an optional dependency."""
-    modules = [*(PACKAGE / "exact").glob("*.py"), *(PACKAGE / "numeric").glob("*.py"),
-               *(PACKAGE / name for name in (
-                   "axis.py", "frequency.py", "loops.py", "delay.py", "margin.py", "crossings.py",
-                   "delay_roots.py", "delay_plane.py",
-                   "periodic.py", "periodic_delays.py", "charts.py", "algebraic.py",
-                   "numbers.py", "parse.py", "grammar.py", "limits.py"))]
-    for path in modules:
-        tree = ast.parse(path.read_text())
-        for fn in ast.walk(tree):
-            if not isinstance(fn, ast.FunctionDef | ast.AsyncFunctionDef):
-                continue
-            for node in ast.walk(fn):
-                if isinstance(node, ast.ImportFrom) and node.level > 0:
-                    target = node.module or ""
-                    assert target.startswith("render") or target == "" and all(
-                        a.name == "render" for a in node.names), \
-                        f"{path.name}:{node.lineno} imports .{target} inside {fn.name}"
+    """No function-local import to dodge a circle: inside a function a module may import
+    a strictly lower layer (loaded when first needed, for import time) or the drawing
+    layer (``render``, when a figure is asked for) — never its own layer or one above."""
+    top = _layer("cli")[0]
+    for path in PACKAGE.rglob("*.py"):
+        me = _module(path)
+        mine = _layer(me)[0]
+        if mine == top:
+            continue  # the command line and the paper job load what they run
+        for line, target in _module_imports(path, module_level=False):
+            theirs = _layer(target)[0]
+            assert target.split(".")[0] == "render" or theirs < mine, \
+                f"{me}:{line} imports {target} inside a function"
+
+
+def test_old_module_paths_are_the_moved_modules():
+    """Version 0.2's flat module paths keep working: each is the moved module itself, and
+    the domain packages that took an old module's name export its public names."""
+    import importlib
+
+    import symstab
+
+    for old, new in symstab._MOVED.items():
+        assert importlib.import_module(f"symstab.{old}") is \
+            importlib.import_module(f"symstab.{new}"), old
+        assert getattr(symstab, old) is importlib.import_module(f"symstab.{new}")
+    for package, module in (("algebraic", "criteria"), ("frequency", "hodograph"),
+                            ("delay", "intervals"), ("periodic", "multipliers")):
+        pkg = importlib.import_module(f"symstab.{package}")
+        mod = importlib.import_module(f"symstab.{package}.{module}")
+        for name in mod.__all__:
+            assert getattr(pkg, name) is getattr(mod, name), (package, name)
+    from symstab.loops import nyquist
+    from symstab.parse import as_transfer_function
+
+    from symstab.delay import delay_intervals
+
+    assert nyquist is symstab.nyquist and delay_intervals is symstab.delay_intervals
+    assert as_transfer_function is symstab.as_transfer_function
 
 
 def test_no_import_circles():
@@ -134,18 +245,27 @@ def test_no_import_circles():
 
 
 def test_no_module_is_named_like_a_public_function():
-    """Importing a submodule sets it as an attribute of the package: a module named like a
-    public function (symstab.robust, symstab.delay_region) would replace that function."""
+    """Importing a submodule sets it as an attribute of its package: a module named like a
+    public function (symstab.robust, symstab.delay_region, symstab.frequency.mikhailov)
+    would replace that function, or be replaced by the function a package re-exports."""
+    import importlib
+
     import symstab
 
-    modules = {p.stem for p in PACKAGE.glob("*.py")} | {p.name for p in PACKAGE.iterdir()
-                                                         if p.is_dir()}
-    clash = modules & {name for name in symstab.__all__ if callable(getattr(symstab, name))}
-    assert not clash, clash
+    for folder in (PACKAGE, *(p for p in PACKAGE.iterdir() if (p / "__init__.py").exists())):
+        package = symstab if folder == PACKAGE else importlib.import_module(
+            f"symstab.{folder.name}")
+        exported = getattr(package, "__all__", ())
+        public = {name for name in exported if callable(getattr(package, name, None))
+                  and not isinstance(getattr(package, name), type(symstab))}
+        modules = {p.stem for p in folder.glob("*.py")} | {
+            p.name for p in folder.iterdir() if (p / "__init__.py").exists()}
+        clash = modules & public
+        assert not clash, (folder.name, clash)
 
 
-INPUT_LAYER = ("errors.py", "grammar.py", "numbers.py", "parse.py", "readers.py", "limits.py",
-               "models.py", "options.py")
+INPUT_LAYER = ("errors.py", "options.py", *(f"input/{p.name}" for p in
+                                           sorted((PACKAGE / "input").glob("*.py"))))
 #: what would change a user's entry (cancel a factor, merge a fraction) or evaluate it
 NOT_AS_TYPED = {"cancel", "together", "simplify", "sympify", "fraction", "nsimplify",
                 "factor", "radsimp", "powsimp", "eval", "exec", "parse_expr_sympy"}
@@ -176,4 +296,4 @@ def test_the_engines_import_no_frequency_result():
     engines: exact/ and numeric/ never import the criteria's result modules."""
     for folder in ("exact", "numeric"):
         for path in (PACKAGE / folder).glob("*.py"):
-            assert not any("results_frequency" in n for n in imports_of(path)), path
+            assert not any("frequency" in n for n in imports_of(path)), path

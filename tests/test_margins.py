@@ -9,7 +9,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import symstab
-from symstab.loops import margins
+from symstab.frequency.loops import margins
 
 
 def test_unwrapped_phase_margin_of_a_delayed_loop():

@@ -12,7 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import symstab
-from symstab.results_frequency import wrap_degrees
+from symstab.frequency.results import wrap_degrees
 
 s = sp.Symbol("s")
 
@@ -66,7 +66,7 @@ CASES = [
 
 @pytest.mark.parametrize(("loop", "expected", "stable"), CASES)
 def test_phase_margin_convention(loop, expected, stable):
-    tf = symstab.parse.as_transfer_function(loop)
+    tf = symstab.input.parse.as_transfer_function(loop)
     m, want = oracle_phase_margins(tf.num, tf.den)
     assert m.unwrapped_phase_margins == pytest.approx(want, abs=1e-7)
     if expected is not None:
@@ -94,7 +94,7 @@ def test_both_signs_of_gain(gain):
 def test_the_wrapped_view_matches_python_control():
     control = pytest.importorskip("control")
     for loop in ["(s + 0.1)/(s^2 (s + 1))", "(s + 0.5)/(s^2 (s + 2))", "1/(s^2 (s + 1))"]:
-        tf = symstab.parse.as_transfer_function(loop)
+        tf = symstab.input.parse.as_transfer_function(loop)
         m = symstab.margins(tf)
         pm = control.margin(control.tf([float(c) for c in tf.num],
                                        [float(c) for c in tf.den]))[1]

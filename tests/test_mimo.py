@@ -220,7 +220,7 @@ def test_hidden_modes_margins_channel_and_stability():
     loop = "(s-1)/((s-1)(s+1)), 0; 0, 1/(s+2)"
     assert symstab.margins(loop, channel=0).stable is False
     assert symstab.margins(loop, channel=1).stable is False
-    assert symstab.stability(symstab.readers.as_transfer_matrix(loop)).name == "UNSTABLE"
+    assert symstab.stability(symstab.input.readers.as_transfer_matrix(loop)).name == "UNSTABLE"
     # without the shared factor the same loop is stable, at either channel
     assert symstab.margins("1/(s+1), 0; 0, 1/(s+2)", channel=0).stable is True
 
@@ -239,10 +239,10 @@ def test_loop_at_a_time_closes_the_whole_loop():
     """d_i + k n_i is φ_ol·det(I + L diag(1, …, k, …, 1)) for every k."""
     s, k = sp.symbols("s k")
     text = "1/(s+1), 0.5/(s+2); 0.2/(s+1), 2/(s+3)"
-    loop = symstab.readers.as_transfer_matrix(text)
+    loop = symstab.input.readers.as_transfer_matrix(text)
     M = sp.Matrix(loop.entries)
     for channel in (0, 1):
-        li = symstab.mimo.loop_at_a_time(text, channel)
+        li = symstab.frequency.mimo.loop_at_a_time(text, channel)
         d = sp.Poly(li.den, s).as_expr()
         n = sp.Poly(li.num, s).as_expr()
         K = sp.diag(*[k if j == channel else 1 for j in range(2)])

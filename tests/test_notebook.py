@@ -55,7 +55,7 @@ def every_result():
         symstab.floquet("s^2 + 0.2 s + 2 - 0.4 cos(2t)", "t", "pi"),
         symstab.stability_margin("s^2 + 3s + 2", sense="continuous"),
         symstab.periodic_delay("s + exp(-s tau)", "1.2", order=2, var="s"),
-        symstab.chart(symstab.charts.criterion("s^2 + a s + b", "a", "b"), ("a", -1, 1, 3),
+        symstab.chart(symstab.periodic.charts.criterion("s^2 + a s + b", "a", "b"), ("a", -1, 1, 3),
                       ("b", -1, 1, 3), progress=False),
     ]
     red = out[-2]

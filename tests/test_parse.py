@@ -7,7 +7,7 @@ import pytest
 import sympy as sp
 
 import symstab
-from symstab.parse import as_matrix, as_polynomial, coerce_number, parse_expr
+from symstab.input.parse import as_matrix, as_polynomial, coerce_number, parse_expr
 
 s, K, lam, tau = sp.symbols("s K lambda tau")
 

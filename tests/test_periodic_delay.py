@@ -8,7 +8,7 @@ import sympy as sp
 
 from symstab import Verdict, mikhailov, stability
 from symstab.errors import InputError, VariableError
-from symstab.periodic_delays import delay_floquet, periodic_delay
+from symstab.periodic.delays import delay_floquet, periodic_delay
 
 s = sp.Symbol("s")
 RATES = [(Fraction(1), Fraction(1, 2)), (Fraction(2), Fraction(3, 10)), (Fraction(1, 2), 3),

@@ -345,7 +345,7 @@ def test_delayed_plant_limits():
 def test_probed_kp_range_when_elimination_is_out_of_reach(monkeypatch):
     """Past the elimination's degree the range is probed: the structural ends stay exact,
     an event end is a bracket flagged as such — and it holds the exact end."""
-    import symstab.pid_range as pr
+    import symstab.design.pid_range as pr
 
     plant = "(s - 1)/(s^3 + 4 s^2 + 5 s + 2)"
     exact = symstab.pid_region(plant, kp=0, kind="PI").kp_range

@@ -9,7 +9,7 @@ import sympy as sp
 
 import symstab
 from symstab.errors import InputError, PrecisionError
-from symstab.parse import as_quasi_polynomial, quasi_from_matrices
+from symstab.input.parse import as_quasi_polynomial, quasi_from_matrices
 
 S = sp.Symbol("s")
 

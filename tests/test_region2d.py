@@ -15,7 +15,7 @@ a, b, s = sp.symbols("a b s")
 
 
 def exact_right(poly: str, x, y) -> int | None:
-    p = symstab.parse.as_polynomial(poly, "s")
+    p = symstab.input.parse.as_polynomial(poly, "s")
     coeffs = [sp.Rational(c.subs({a: x, b: y})) for c in p.coeffs]
     if coeffs[0] == 0:
         return None

@@ -10,8 +10,8 @@ from hypothesis import strategies as st
 
 from symstab import Verdict
 from symstab.errors import InputError, VariableError
-from symstab.margin import discrete_verdict, stability_margin
-from symstab.periodic import floquet
+from symstab.periodic.margin import discrete_verdict, stability_margin
+from symstab.periodic.multipliers import floquet
 
 
 def _max_modulus(coeffs):

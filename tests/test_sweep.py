@@ -5,7 +5,7 @@
   ``test_docstrings`` makes the example compulsory) with each parameter in turn replaced
   by hostile values;
 * every model class in ``symstab.__all__`` (the frozen dataclasses of
-  ``symstab.models``), each field in turn replaced by hostile values;
+  ``symstab.input.models``), each field in turn replaced by hostile values;
 * every CLI subcommand and option from the argument parser, from the examples of the
   command's own ``--help``, each option's value replaced by hostile text.
 

@@ -220,6 +220,6 @@ def complex_inertia(coeffs: Sequence) -> Inertia:
 
 
 def verdict_of(p) -> Verdict:
-    """The exact verdict for a numeric :class:`~symstab.models.Polynomial`."""
+    """The exact verdict for a numeric :class:`~symstab.input.models.Polynomial`."""
     inertia, simple = inertia_of_coefficients(p.coeffs)
     return verdict_from_inertia(inertia, simple)

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..models import Polynomial
+from ..input.models import Polynomial
 from ..results import CircleInertia, Inertia, Verdict, verdict_from_inertia
 from .cauchy import inertia_of_coefficients
 from .charpoly import boundary_semisimple

@@ -15,7 +15,7 @@ import sympy as sp
 from sympy.core.basic import _args_sortkey
 from sympy.polys.domains import Domain
 
-from ..models import Polynomial
+from ..input.models import Polynomial
 from .balls import HAVE_FLINT
 
 __all__ = ["IntegralCoefficients", "integral_coefficients", "limit_sign", "ring_factors",
@@ -36,7 +36,7 @@ def integral_coefficients(p: Polynomial) -> IntegralCoefficients:
 
     Examples
     --------
-    >>> from symstab.parse import as_polynomial
+    >>> from symstab.input.parse import as_polynomial
     >>> integral_coefficients(as_polynomial("s^2/2 + K s/3 + 1", var="s")).coeffs
     (3, 2*K, 6)
     """

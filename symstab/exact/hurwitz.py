@@ -8,8 +8,8 @@ from __future__ import annotations
 import sympy as sp
 
 from ..errors import InputError
-from ..limits import MAX_TABLE_DEGREE
-from ..models import Polynomial
+from ..input.limits import MAX_TABLE_DEGREE
+from ..input.models import Polynomial
 from ..results import HurwitzMatrix, Verdict
 from .cauchy import verdict_of
 from .minors import hurwitz_matrix, ring_minors

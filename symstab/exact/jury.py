@@ -16,7 +16,7 @@ counts then come from the exact bilinear map (:mod:`symstab.exact.circle`).
 
 from __future__ import annotations
 
-from ..models import Polynomial
+from ..input.models import Polynomial
 from ..results import JuryTable
 from .circle import circle_inertia, circle_verdict
 

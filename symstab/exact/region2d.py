@@ -21,8 +21,8 @@ from itertools import combinations
 import sympy as sp
 
 from ..errors import InputError, shown
-from ..models import Polynomial
-from ..parse import coerce_number
+from ..input.models import Polynomial
+from ..input.parse import coerce_number
 from ..results import CurveSection, Region2D, RegionCell
 from .cauchy import inertia_of_coefficients
 from .realroots import gaps, real_roots, roots_inside, sign_at

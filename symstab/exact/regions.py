@@ -19,8 +19,8 @@ from __future__ import annotations
 import sympy as sp
 
 from ..errors import InputError
-from ..limits import MAX_TABLE_DEGREE
-from ..models import Polynomial
+from ..input.limits import MAX_TABLE_DEGREE
+from ..input.models import Polynomial
 from ..results import Conditions, Verdict
 from .cauchy import inertia_of_coefficients, verdict_of
 from .domain import integral_coefficients, simplified

@@ -23,8 +23,8 @@ import sympy as sp
 from sympy.polys.domains import Domain
 
 from ..errors import InputError
-from ..limits import MAX_EPSILON_DEGREE, MAX_TABLE_DEGREE
-from ..models import Polynomial
+from ..input.limits import MAX_EPSILON_DEGREE, MAX_TABLE_DEGREE
+from ..input.models import Polynomial
 from ..results import Inertia, RouthEvent, RouthTable, verdict_from_inertia
 from .cauchy import symmetric_split
 from .domain import FACTOR_TERMS, expr_of, fast_ring, limit_sign, ring_factors

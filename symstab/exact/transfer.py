@@ -18,7 +18,7 @@ import sympy as sp
 from sympy.polys.matrices import DomainMatrix
 
 from ..errors import DegenerateError, InputError
-from ..limits import MAX_MIMO_DIAGONAL, MAX_MIMO_SIZE
+from ..input.limits import MAX_MIMO_DIAGONAL, MAX_MIMO_SIZE
 
 __all__ = ["pole_polynomial", "closed_loop_polynomial", "closed_loop_matrix"]
 
@@ -35,7 +35,7 @@ def pole_polynomial(L: sp.Matrix, x: sp.Symbol) -> sp.Poly:
 
     A diagonal L needs no minor: its pole polynomial is the product of its entries'
     denominators.  Otherwise every minor is formed (C(p + m, m) − 1 of them), so the
-    size is bounded by :data:`~symstab.limits.MAX_MIMO_SIZE`, refused before any work."""
+    size is bounded by :data:`~symstab.input.limits.MAX_MIMO_SIZE`, refused before any work."""
     p, m = L.shape
     if all(L[i, j] == 0 for i in range(p) for j in range(m) if i != j):
         if max(p, m) > MAX_MIMO_DIAGONAL:

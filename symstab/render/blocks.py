@@ -37,7 +37,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from ..errors import InputError
-from ..models import display_number
+from ..input.models import display_number
 from .latex_math import latex_name
 from .latex_math import math as latex_math
 

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import sympy as sp
 
-from ..models import display_number
+from ..input.models import display_number
 from . import CERTIFICATE_DETAILS, RENDERERS, complex_text, text_design
 from .latex_math import math as _tex
 from .tables import polynomial_text, table
