@@ -220,3 +220,32 @@ def test_value_sets_and_zero_exclusion(tmp_path):
 def test_bad_boxes(args, match):
     with pytest.raises(symstab.InputError, match=match):
         symstab.robust(*args)
+
+
+def test_one_derivation_gives_the_textbook_kharitonov_patterns():
+    """The four real vertex polynomials come from the complex derivation (no imaginary
+    parts); they are the textbook patterns lluu, uull, luul, ullu (lowest degree first)."""
+    import random
+
+    import sympy as sp
+
+    from symstab.design.robust import complex_kharitonov_polynomials, kharitonov_polynomials
+
+    patterns = {"K1": "lluu", "K2": "uull", "K3": "luul", "K4": "ullu"}
+    rng = random.Random(4)
+    for _ in range(40):
+        n = rng.randint(0, 9)
+        bounds = []
+        for _ in range(n + 1):
+            lo = sp.Rational(rng.randint(-6, 6), rng.randint(1, 3))
+            bounds.append((lo, lo + rng.randint(0, 4)))
+        got = kharitonov_polynomials(bounds)
+        low_first = list(reversed(bounds))
+        for name, pattern in patterns.items():
+            want = [lo if pattern[k % 4] == "l" else hi for k, (lo, hi) in
+                    enumerate(low_first)]
+            assert got[name] == list(reversed(want)), (bounds, name)
+        # and the ω ≤ 0 corners of a real family are the same four polynomials
+        both = complex_kharitonov_polynomials([(b, (0, 0)) for b in bounds])
+        assert {tuple(v) for k, v in both.items() if k.endswith("-")} == \
+            {tuple(v) for v in got.values()}

@@ -35,9 +35,6 @@ from ..results import Inertia, Rendered
 __all__ = ["robust", "Robust", "RobustEdges", "ZeroExclusion", "kharitonov_polynomials",
            "complex_kharitonov_polynomials"]
 
-_PATTERNS = {"K1": "lluu", "K2": "uull", "K3": "luul", "K4": "ullu"}
-
-
 @dataclass(frozen=True, repr=False)
 class Robust(Rendered):
     """Kharitonov's test of an interval polynomial.
@@ -85,20 +82,25 @@ class Robust(Rendered):
 def kharitonov_polynomials(bounds: Sequence[tuple[sp.Rational, sp.Rational]]
                            ) -> dict[str, list[sp.Rational]]:
     """The four vertex polynomials (coefficients highest degree first) of the intervals
-    ``bounds`` (highest degree first).
+    ``bounds`` (highest degree first): the corners of the value-set rectangle for ω ≥ 0,
+    derived as for complex coefficients (:func:`complex_kharitonov_polynomials` with no
+    imaginary parts) — the textbook patterns lluu, uull, luul, ullu (lowest degree first)
+    are what that derivation gives.
 
     >>> kharitonov_polynomials([(1, 1), (2, 3), (4, 5)])["K1"]
     [1, 2, 4]
     """
-    low_first = list(reversed(bounds))
-    out = {}
-    for name, pattern in _PATTERNS.items():
-        coeffs = [lo if pattern[k % 4] == "l" else hi for k, (lo, hi) in enumerate(low_first)]
-        out[name] = list(reversed(coeffs))
-    return out
+    zero = (sp.Integer(0), sp.Integer(0))
+    corners = complex_kharitonov_polynomials([(b, zero) for b in bounds], signs=(1,))
+    return {name[:-1]: [sp.re(c) for c in coeffs] for name, coeffs in corners.items()}
 
 
-def complex_kharitonov_polynomials(bounds: Sequence) -> dict[str, list[sp.Expr]]:
+#: i^k for k mod 4, as (real, imaginary)
+_UNIT_POWERS = ((1, 0), (0, 1), (-1, 0), (0, -1))
+
+
+def complex_kharitonov_polynomials(bounds: Sequence, signs: Sequence[int] = (1, -1)
+                                   ) -> dict[str, list[sp.Expr]]:
     """The eight vertex polynomials of a complex interval polynomial, each coefficient
     α_k + iβ_k with α_k, β_k in their intervals; ``bounds`` per coefficient (highest
     degree first) ((α lo, α hi), (β lo, β hi)).
@@ -106,7 +108,8 @@ def complex_kharitonov_polynomials(bounds: Sequence) -> dict[str, list[sp.Expr]]
     For ω ≥ 0 (and again for ω ≤ 0) the value set p(iω) is a rectangle: its real part
     takes α_k (k even) or β_k (k odd) with the sign of Re(i^k ω^k)/Im, its imaginary part
     the other; each corner is one polynomial (Kharitonov, 1978).  K1 is the (min, min)
-    corner, K2 (max, max), K3 (min, max), K4 (max, min).
+    corner, K2 (max, max), K3 (min, max), K4 (max, min); ``signs``: the half-axes
+    (+1: ω ≥ 0, −1: ω ≤ 0; a real family needs the first only).
 
     >>> K = complex_kharitonov_polynomials([((1, 1), (0, 0)), ((1, 2), (0, 1))])
     >>> K["K1+"], K["K2-"]
@@ -115,19 +118,21 @@ def complex_kharitonov_polynomials(bounds: Sequence) -> dict[str, list[sp.Expr]]
     low_first = list(reversed(bounds))
     corners = {"K1": (0, 0), "K2": (1, 1), "K3": (0, 1), "K4": (1, 0)}
     out = {}
-    for sign, tag in ((1, "+"), (-1, "-")):
+    for sign in signs:
+        tag = "+" if sign > 0 else "-"
         for name, (re_max, im_max) in corners.items():
             coeffs = []
             for k, ((a_lo, a_hi), (b_lo, b_hi)) in enumerate(low_first):
-                m = sp.I**k * sign**k
-                c, d = sp.re(m), sp.im(m)
+                c, d = _UNIT_POWERS[k % 4]  # (sign·i)^k = c + i·d
+                d *= sign if k % 2 else 1
                 if c != 0:  # α_k in the real part (times c), β_k in the imaginary (times c)
                     a = (a_hi if (c > 0) == bool(re_max) else a_lo)
                     b = (b_hi if (c > 0) == bool(im_max) else b_lo)
                 else:  # β_k in the real part (times −d), α_k in the imaginary (times d)
                     b = (b_hi if (-d > 0) == bool(re_max) else b_lo)
                     a = (a_hi if (d > 0) == bool(im_max) else a_lo)
-                coeffs.append(sp.Rational(a) + sp.I * sp.Rational(b))
+                coeffs.append(sp.Rational(a) + sp.I * sp.Rational(b) if b else
+                              sp.Rational(a))
             out[name + tag] = list(reversed(coeffs))
     return out
 

@@ -27,7 +27,7 @@ from .limits import MAX_MAGNITUDE_EXPONENT, MAX_NUMBER_BITS, MAX_NUMBER_DIGITS
 
 __all__ = ["coerce_number", "reading_floats", "from_sympy", "irrational_constant",
            "refuse_irrational", "refuse_system_model", "rational_rows", "exact_matrix",
-           "float_fraction", "exact_real"]
+           "float_fraction", "exact_real", "exact_coefficients"]
 
 
 _FLOATS: contextvars.ContextVar[str] = contextvars.ContextVar("symstab_floats",
@@ -308,3 +308,26 @@ def exact_matrix(A: object, *, square: bool = False, what: str = "matrix"
             floats |= was_float
             entries.append(value)
     return sp.Matrix(n, m, entries), floats
+
+
+def exact_coefficients(items, what: str, value) -> tuple[list[sp.Rational], bool]:
+    """A polynomial's coefficients (highest degree first) as exact rationals, leading
+    zeros dropped, and whether any was a float — one call for the whole list; an
+    irrational or non-numeric coefficient is refused, naming ``what``.
+
+    >>> exact_coefficients([0, 0.5, "1/3"], "numerator", None)
+    ([1/2, 1/3], True)
+    """
+    out, floats = [], False
+    for c in items:
+        q, was_float = coerce_number(c)
+        floats |= was_float
+        if not q.is_Rational:
+            refuse_irrational(q, value, f"{what} coefficient")
+            raise InputError(f"{what} coefficient {q} is not a number", value=value)
+        out.append(q)
+    while len(out) > 1 and out[0] == 0:
+        out.pop(0)
+    if not out:
+        raise InputError(f"empty {what}", value=value)
+    return out, floats

@@ -35,6 +35,7 @@ from .limits import MAX_DEGREE
 from .models import Polynomial, QuasiPolynomial, StateSpace, TransferFunction
 from .numbers import (
     coerce_number,
+    exact_coefficients,
     exact_matrix,
     from_sympy,
     irrational_constant,
@@ -251,22 +252,6 @@ def _from_coefficients(coeffs: list, var: sp.Symbol, at, floats: bool,
     return Polynomial(tuple(coeffs), var, params, floats)
 
 
-def _numeric_coefficients(items, what: str, value) -> tuple[list[sp.Rational], bool]:
-    out, floats = [], False
-    for c in items:
-        q, was_float = coerce_number(c)
-        floats |= was_float
-        if not q.is_Rational:
-            refuse_irrational(q, value, f"{what} coefficient")
-            raise InputError(f"{what} coefficient {q} is not a number", value=value)
-        out.append(q)
-    while len(out) > 1 and out[0] == 0:
-        out.pop(0)
-    if not out:
-        raise InputError(f"empty {what}", value=value)
-    return out, floats
-
-
 def _split_delay(expr: sp.Expr, x: sp.Symbol, value) -> tuple[sp.Expr, sp.Rational]:
     """expr = rest · e^{−τx} with a numeric τ (see :func:`_exp_split`)."""
     rest, tau = split_delay_factor(expr, x, value)
@@ -376,8 +361,8 @@ def as_transfer_function(W: object, var: str | sp.Symbol | None = None, *,
         refuse_system_model(W)
         raise InputError("an open loop is an expression, a (num, den) pair of coefficient "
                          "lists, or a python-control / sympy TransferFunction", value=W)
-    num, f1 = _numeric_coefficients(num, "numerator", W)
-    den, f2 = _numeric_coefficients(den, "denominator", W)
+    num, f1 = exact_coefficients(num, "numerator", W)
+    den, f2 = exact_coefficients(den, "denominator", W)
     if all(c == 0 for c in den):
         raise DegenerateError("the denominator is zero", value=W)
     if all(c == 0 for c in num):
