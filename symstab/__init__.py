@@ -6,9 +6,8 @@
 """
 
 import importlib
-import importlib.abc
-import importlib.util
 import sys
+from importlib.machinery import ModuleSpec
 from typing import TYPE_CHECKING
 
 from .errors import (
@@ -140,14 +139,15 @@ _MOVED = {
 }
 
 
-class _MovedModules(importlib.abc.MetaPathFinder, importlib.abc.Loader):
-    """Finds ``symstab.<old name>`` as the module it moved to (one module, two names)."""
+class _MovedModules:
+    """A meta-path finder and loader: ``symstab.<old name>`` is the module it moved to
+    (one module, two names)."""
 
     def find_spec(self, fullname, path=None, target=None):
         head, _, old = fullname.partition(".")
         if head != __name__ or old not in _MOVED:
             return None
-        return importlib.util.spec_from_loader(fullname, self)
+        return ModuleSpec(fullname, self)
 
     def create_module(self, spec):
         return importlib.import_module(f"{__name__}.{_MOVED[spec.name.partition('.')[2]]}")

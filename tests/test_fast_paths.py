@@ -284,7 +284,7 @@ def test_perturbation_batch_equals_one_by_one(monkeypatch):
     on the path taken when the eigenvectors of some matrix are singular."""
     import numpy as np
 
-    from symstab import periodic
+    from symstab.periodic import multipliers as periodic
 
     rng = np.random.default_rng(3)
     B = rng.normal(size=(6, 3, 3))
