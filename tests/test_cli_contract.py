@@ -93,7 +93,10 @@ def test_ctrl_c_exits_quietly_with_130():
     p = subprocess.Popen([sys.executable, "-m", "symstab.cli", "chart",
                           "s^2 + a - 2 q cos(2t)", "--period", "pi", "--p1", "a:-2:20:400",
                           "--p2", "q:0:10:400"], stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE, text=True)
+                         stderr=subprocess.PIPE, text=True,
+                         # a test run in the background inherits SIGINT ignored (POSIX
+                         # shells do that to background jobs): the child gets the default
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     # interrupt once the chart is under way (its progress line on stderr), not after a
     # fixed sleep that a loaded machine may spend importing
     import select
