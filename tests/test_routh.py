@@ -110,7 +110,7 @@ def test_latex_rendering_exact():
         "$s^{2}$ & $1$ & $3$ \\\\\n"
         "$s^{1}$ & $2$ &  \\\\\n"
         "$s^{0}$ & $3$ &  \\\\\n"
-        "\\bottomrule\n\\end{tabular}\n\nverdict: asymptotically stable")
+        "\\bottomrule\n\\end{tabular}\n\n\\smallskip verdict: asymptotically stable")
 
 
 def test_to_dict_is_json():

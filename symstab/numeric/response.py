@@ -116,5 +116,6 @@ def bode_arrays(m, omega: Sequence[float] | None = None,
         z = free * np.exp(-1j * w * tau) if tau else free
     if m.unwrapped_phase_margins and w.size:  # anchor on the certified unwrapped value
         k = int(np.argmin(np.abs(w - m.gain_crossovers[0])))
-        phase = phase + 360 * round((m.unwrapped_phase_margins[0] - 180 - phase[k]) / 360)
+        if np.isfinite(phase[k]):  # (a frequency where the float response is defined)
+            phase = phase + 360 * round((m.unwrapped_phase_margins[0] - 180 - phase[k]) / 360)
     return w, z, phase
