@@ -18,8 +18,10 @@ import sympy as sp
 from ..errors import DegenerateError, InputError, PrecisionError, shown
 from ..exact.cauchy import inertia_of_coefficients
 from ..input.limits import (
+    MAX_FREQUENCY,
     MAX_GRID_POINTS,
     MAX_PHASE_GRID,
+    MIN_FREQUENCY,
     check_count,
     check_digits,
     check_magnitude,
@@ -522,6 +524,10 @@ def _frequencies(omega: object) -> np.ndarray:
                          f"{MAX_GRID_POINTS}", value=omega)
     if not (np.isfinite(values).all() and (values > 0).all()):
         raise InputError("omega must be positive finite frequencies (rad/s)", value=omega)
+    if values.min() < MIN_FREQUENCY or values.max() > MAX_FREQUENCY:
+        raise InputError(f"omega must be within [{MIN_FREQUENCY:g}, {MAX_FREQUENCY:g}] rad/s "
+                         "(the documented range: beyond, the response leaves double "
+                         "precision)", value=omega)
     return values
 
 

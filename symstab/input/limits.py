@@ -20,7 +20,7 @@ __all__ = [
     "MAX_EPSILON_DEGREE", "MAX_MARGIN_DEGREE", "MAX_NUMBER_DIGITS", "MAX_NUMBER_BITS",
     "MIN_DPS", "MAX_DPS", "MAX_PERIODIC_DIMENSION", "MAX_ROOTS_DEGREE",
     "MAX_DIGITS", "MAX_ROOTS", "MAX_GRID_POINTS", "MAX_GRID_SIDE", "MAX_INTERVALS",
-    "MAX_PID_LINES",
+    "MAX_PID_LINES", "MIN_FREQUENCY", "MAX_FREQUENCY",
     "max_workers", "check_dps", "check_digits", "check_count", "check_positive_real",
     "check_real", "check_workers", "check_magnitude", "MAX_MAGNITUDE_BITS",
 ]
@@ -40,19 +40,22 @@ MAX_EPSILON_DEGREE = 60
 """Degree of a polynomial whose Routh table needs the ε-method (entries are rational
 functions of ε whose size grows with every special row)."""
 MAX_PERIODIC_DIMENSION = 32
+"""Dimension n of a periodic system x' = A(t)x (an equation of order n)."""
+MAX_SEMIDISCRETE_SIZE = 2_000
 """Rows of the semi-discretisation monodromy matrix of a periodic delay equation (the
 state times the steps the delay spans)."""
-MAX_SEMIDISCRETE_SIZE = 2_000
+MAX_PHASE_GRID = 100_000
 """Samples of the phase of a delayed loop searched for its phase crossovers (the loop's
 turns up to where |K W| < 1e-3, 32 samples per turn)."""
-MAX_PHASE_GRID = 100_000
+MAX_DELAY_TURNS = 20_000
 """Turns of e^{−iωτ} the certified count of a delay equation follows (up to the
 frequency past which the delay-free part dominates)."""
-MAX_DELAY_TURNS = 20_000
+MIN_PERIOD, MAX_PERIOD = 1e-9, 1e4
 """The period of a periodic system: the integration's work grows with T (rescale time
 for a longer one)."""
-MIN_PERIOD, MAX_PERIOD = 1e-9, 1e4
-"""Dimension n of a periodic system x' = A(t)x (an equation of order n)."""
+MIN_FREQUENCY, MAX_FREQUENCY = 1e-100, 1e100
+"""Frequencies (rad/s) a frequency response is evaluated at (``bode(omega=…)``): beyond,
+a loop's value leaves double precision."""
 MAX_ROOTS_DEGREE = 500
 """Degree of the polynomial part of an equation whose rightmost roots are listed
 (:func:`symstab.roots`)."""
@@ -77,20 +80,21 @@ MAX_GRID_POINTS = 1_000_000
 MAX_INTERVALS = 1_000
 """Stability intervals (critical delays) listed by :func:`symstab.delay_intervals`."""
 MAX_PID_LINES = 1_000
-"""kp values of one PID call (``kp=`` a sequence, or ``slices=``)."""
+"""Boundary lines of one PID slice of a plant with a delay (about ΩL/π: the window
+decides Ω)."""
 MAX_PID_SLICES = 200
+"""kp values of one PID call (``kp=`` a sequence, or ``slices=``)."""
+MAX_MIMO_SIZE = 6
 """Rows and columns of a multi-input multi-output transfer matrix whose McMillan
 denominator is formed from its minors (a diagonal matrix needs none: up to
 :data:`MAX_MIMO_DIAGONAL`)."""
-MAX_MIMO_SIZE = 6
 MAX_MIMO_DIAGONAL = 64
-"""Uncertain parameters of an affine family (the edge theorem checks p·2^(p−1) edges)."""
+"""Rows and columns of a diagonal multi-input multi-output transfer matrix."""
 MAX_ROBUST_PARAMETERS = 6
+"""Uncertain parameters of an affine family (the edge theorem checks p·2^(p−1) edges)."""
+MAX_MAGNITUDE_EXPONENT = 1_000
 """A gain, a period or a sample time beyond 2^±1000 (about 1e±301) is refused: the engines
 draw and refine in double precision too."""
-MAX_MAGNITUDE_EXPONENT = 1_000
-"""Boundary lines of one PID slice of a plant with a delay (about ΩL/π: the window
-decides Ω)."""
 
 
 def max_workers() -> int:

@@ -69,7 +69,7 @@ def test_to_numpy_and_figure():
 
 
 @pytest.mark.parametrize("omega", ["1, 2", [], [[1, 2]], [1, -2], [1, np.inf], [0.0],
-                                   {"a": 1}, np.ones(1_000_001)])
+                                   {"a": 1}, np.ones(1_000_001), [1e308], [1e-200]])
 def test_bad_frequencies(omega):
     with pytest.raises(InputError, match="omega"):
         symstab.bode("1/(s + 1)", omega=omega)
