@@ -594,12 +594,12 @@ def delayed_min_abs_ratio(num: tuple, den: tuple, M: list[Fraction], KN: list[Fr
                           tau: Fraction, tail, use_flint: bool | None = None) -> tuple:
     """(min, ω, interior minima) over ω ∈ [0, ∞] of ``|A + B e^{−iωτ}| / |C + D e^{−iωτ}|``
     (``num = (A, B)``, ``den = (C, D)``) for a delayed loop K N e^{−sτ}/M, certified: the
-    band [0, Ω] with |K N/M| ≤ δ beyond Ω (Ω bounds the real roots of |M|² − |K N|²/δ²,
-    exactly) is enclosed by branch and bound on balls
+    band [0, Ω] with ``|K N/M| ≤ δ`` beyond Ω (Ω bounds the real roots of
+    ``|M|² − |K N|²/δ²``, exactly) is enclosed by branch and bound on balls
     (:func:`~symstab.numeric.extremum.delayed_ratio_minimum`, relative 1e-10), and the
-    tail by ``tail(δ)``, a lower bound of the ratio where |K N/M| ≤ δ.  δ = 10⁻³, then
-    10⁻⁶ when the band's minimum does not beat the tail's bound; when neither does, the
-    infimum is within δ of its value at ∞ and that limit is returned (frequency
+    tail by ``tail(δ)``, a lower bound of the ratio where ``|K N/M| ≤ δ``.  δ = 10⁻³,
+    then 10⁻⁶ when the band's minimum does not beat the tail's bound; when neither does,
+    the infimum is within δ of its value at ∞ and that limit is returned (frequency
     ``inf``).  None for a loop that is not strictly proper (a neutral closed loop).
 
     >>> from fractions import Fraction as F

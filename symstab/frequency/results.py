@@ -429,14 +429,14 @@ class Bode(Rendered):
 
     @property
     def magnitude(self):
-        """|K W(iω)| (a factor, as python-control's ``frequency_response``)."""
+        """``|K W(iω)|`` (a factor, as python-control's ``frequency_response``)."""
         import numpy as np
 
         return np.abs(self.response)
 
     @property
     def magnitude_db(self):
-        """20·log10 |K W(iω)| (dB, as MATLAB's ``bode`` draws it)."""
+        """``20·log10 |K W(iω)|`` (dB, as MATLAB's ``bode`` draws it)."""
         import numpy as np
 
         with np.errstate(divide="ignore"):
