@@ -4,13 +4,15 @@ Discrete sense (Floquet multipliers, monodromy matrices, a matrix's or a polynom
 read as multipliers): the radius R = max ``|ρ|`` of the smallest disc about 0 holding every
 root.  A stable system has R = r0 < 1, its *stability margin*; an unstable one has the
 *instability measure* R0 − 1 > 0.  Both are found as the paper does, by **dichotomy** over
-the radius r, each step a certified count of the roots inside ``|ρ|`` < r (the argument
-principle for f(r e^{iα}), :func:`~symstab.numeric.argument.disc_count`), so the result is
-an exact rational bracket of R.
+the radius r, each step an exact count of the roots inside ``|ρ|`` < r (the unit-disc
+inertia of p(r·w), :func:`scaled_disc_count`: integers, milliseconds at degree 40), so the
+result is an exact rational bracket of R.
 
 Continuous sense (polynomials and quasi-polynomials): the spectral abscissa max Re λ by
-bisection on the line Re λ = σ (certified counts right of the line); for a stable system
-its negative is the stability degree.
+bisection on the line Re λ = σ — exact counts right of the line for a polynomial (the
+inertia of p(λ + σ), :func:`shifted_right_count`), certified ones (the argument
+principle) for a quasi-polynomial; for a stable system its negative is the stability
+degree.
 """
 
 from __future__ import annotations
@@ -34,7 +36,7 @@ from ..frequency.hodograph import roots_right_of
 from ..input.limits import MAX_MARGIN_DEGREE, check_magnitude, check_positive_real
 from ..input.models import Polynomial, QuasiPolynomial, as_fraction
 from ..input.parse import as_matrix, as_polynomial, as_quasi_polynomial
-from ..numeric.argument import disc_count, polyval_exact
+from ..numeric.argument import polyval_exact
 from ..options import checked
 from ..results import Rendered, Verdict, verdict_from_inertia
 from .multipliers import Floquet, Monodromy, charpoly_fractions, perturbation
@@ -249,6 +251,36 @@ def square_free(coeffs: list[Fraction]) -> list[Fraction]:
     return [as_fraction(c) for c in p.sqf_part().monic().all_coeffs()]
 
 
+def scaled_disc_count(coeffs: list[Fraction], r: Fraction) -> int | None:
+    """Exact count of the roots with ``|ρ|`` < r (coefficients highest degree first): the
+    unit-disc inertia (:func:`disc_inertia`) of p(r·w), whose roots are those of p divided
+    by r; None when a root lies on ``|ρ|`` = r.
+
+    >>> scaled_disc_count([Fraction(1), Fraction(-3), Fraction(2)], Fraction(3, 2))
+    1
+    """
+    n = len(coeffs) - 1
+    inside, on, _, _ = disc_inertia([c * r ** (n - k) for k, c in enumerate(coeffs)])
+    return None if on else inside
+
+
+def shifted_right_count(coeffs: list[Fraction], sigma: Fraction) -> int | None:
+    """Exact count of the roots with Re λ > σ (coefficients highest degree first): the
+    inertia of the Taylor-shifted p(λ + σ); None when a root lies on Re λ = σ.
+
+    >>> shifted_right_count([Fraction(1), Fraction(3), Fraction(2)], Fraction(-3, 2))
+    1
+    """
+    shifted = list(coeffs)  # Horner's synthetic division, n passes: exact rationals
+    n = len(shifted) - 1
+    for i in range(n):
+        for j in range(1, n - i + 1):
+            shifted[j] += sigma * shifted[j - 1]
+    inertia, _ = inertia_of_coefficients([sp.Rational(c.numerator, c.denominator)
+                                          for c in shifted])
+    return None if inertia.imaginary else inertia.right
+
+
 def _discrete(coeffs: list[Fraction], tol: Fraction, use_flint, estimate=None) -> tuple[
         Fraction, Fraction, Verdict, int]:
     """Bracket of max ``|root|`` by dichotomy on certified disc counts; and the verdict."""
@@ -265,7 +297,9 @@ def _discrete(coeffs: list[Fraction], tol: Fraction, use_flint, estimate=None) -
     # the certified counts to resolve near the bracket ((s + 2)^5 never settled)
     coeffs = square_free(coeffs)
     n = len(coeffs) - 1
-    inside = _Counts(lambda r: disc_count(coeffs, r, use_flint=use_flint)[0])
+    # exact counts on circles: the unit-disc inertia of p(r·w) (a Schur-type count in
+    # integers, milliseconds at degree 40), not the argument principle on |ρ| = r
+    inside = _Counts(lambda r: scaled_disc_count(coeffs, r))
     hi = 1 + max(abs(c / coeffs[0]) for c in coeffs[1:])  # Cauchy's bound: every |root| < hi
     lo, hi = _dichotomy(inside, Fraction(0), hi, tol, lambda k: k == n, "|ρ|", estimate)
     return lo, hi, verdict, inside.calls
@@ -274,7 +308,11 @@ def _discrete(coeffs: list[Fraction], tol: Fraction, use_flint, estimate=None) -
 def _continuous(q: QuasiPolynomial, tol: Fraction, use_flint, estimate=None) -> tuple[
         Fraction, Fraction, Verdict, int]:
 
-    right = _Counts(lambda s: roots_right_of(q, s, use_flint=use_flint))
+    if not q.delays:  # a polynomial: exact counts right of a line (the shifted inertia)
+        poly = [as_fraction(c) for c in q.terms[0][1]]
+        right = _Counts(lambda s: shifted_right_count(poly, s))
+    else:
+        right = _Counts(lambda s: roots_right_of(q, s, use_flint=use_flint))
     at_zero = right(Fraction(0))
     hi = Fraction(1)
     while (k := right(hi)) != 0:

@@ -126,3 +126,44 @@ def test_disc_count_against_numpy_roots(use_flint):
         assert disc_count(coeffs, r, use_flint=use_flint)[0] == int(np.sum(mods < float(r)))
         checked += 1
     assert checked > 40
+
+
+from fractions import Fraction as _F  # noqa: E402
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as _st  # noqa: E402
+
+
+@settings(max_examples=40, deadline=None)
+@given(_st.lists(_st.integers(-4, 4), min_size=1, max_size=6),
+       _st.integers(1, 5), _st.integers(1, 8))
+def test_exact_counts_equal_the_certified_ones_they_replace(roots, num, den):
+    """The dichotomy's exact counts (disc inertia of p(r·w), inertia of p(λ + σ)) equal
+    the certified argument-principle counts, repeated roots included; a root on the
+    circle or line is None for both."""
+    import sympy as sp
+
+    from symstab.errors import PrecisionError
+    from symstab.frequency.hodograph import roots_right_of
+    from symstab.input.parse import as_quasi_polynomial
+    from symstab.numeric.argument import disc_count
+    from symstab.periodic.margin import scaled_disc_count, shifted_right_count
+
+    x = sp.Symbol("x")
+    p = sp.Poly(sp.prod([x - sp.Rational(r, 2) for r in roots]) * (x**2 + 1), x)
+    coeffs = [_F(int(c.p), int(c.q)) for c in p.all_coeffs()]
+    r = _F(num, den)
+
+    def certified(f):
+        try:
+            return f()
+        except PrecisionError:
+            return None
+    want = certified(lambda: disc_count(coeffs, r)[0])
+    got = scaled_disc_count(coeffs, r)
+    assert got == want or want is None and got is not None and any(
+        abs(abs(z) - float(r)) < 1e-9 for z in map(complex, sp.Poly(p).nroots())), (r, got, want)
+    sigma = _F(num - 3, den)
+    q = as_quasi_polynomial(p.as_expr(), "x")
+    want = certified(lambda: roots_right_of(q, sigma))
+    assert shifted_right_count(coeffs, sigma) == want
