@@ -359,8 +359,31 @@ def bench_paper() -> None:
     print(f"symstab paper: {ms(t)} (goal < 15 s)")
 
 
-SECTIONS = {"delay": bench_delay, "floquet": bench_floquet, "regions": bench_regions,
-            "charpoly": bench_charpoly, "frequency": bench_frequency, "tables": bench_tables,
+def bench_margin(quick: bool) -> None:
+    """stability_margin of a numeric n×n matrix (the exact dichotomy: charpoly, then exact
+    disc counts) against numpy's eigvals of the same matrix — the anchor a user has, with
+    no certificate — and the growth exponent from paired sizes."""
+    print("\n## stability_margin of a numeric n×n matrix (spectral radius 0.9) vs numpy eigvals")
+    rng = np.random.default_rng(1)
+    symstab.stability_margin([[0.5, 0], [0, 0.2]])  # warm
+    sizes = (10, 20, 40) if quick else (10, 20, 40, 100)
+    prev = None
+    for n in sizes:
+        A = rng.normal(size=(n, n))
+        A = np.round(A / np.max(np.abs(np.linalg.eigvals(A))) * 0.9, 4)
+        rows = A.tolist()
+        t_ss = best(lambda rows=rows: symstab.stability_margin(rows), 1 if n >= 100 else 3)
+        t_np = best(lambda A=A: np.max(np.abs(np.linalg.eigvals(A))), 5)
+        m = symstab.stability_margin(rows)
+        growth = "" if prev is None else \
+            f", growth exponent {np.log(t_ss / prev[1]) / np.log(n / prev[0]):.1f}"
+        print(f"n = {n:3d}: {ms(t_ss)} (numpy eigvals {ms(t_np)}, ratio {t_ss / t_np:.0f}x); "
+              f"bracket width {float(m.bracket[1] - m.bracket[0]):.1e}{growth}")
+        prev = (n, t_ss)
+
+
+SECTIONS = {"delay": bench_delay, "margin": bench_margin, "floquet": bench_floquet,
+            "regions": bench_regions, "charpoly": bench_charpoly, "frequency": bench_frequency, "tables": bench_tables,
             "startup": bench_startup, "paper": bench_paper}
 
 
