@@ -383,8 +383,9 @@ def bench_margin(quick: bool) -> None:
 
 
 SECTIONS = {"delay": bench_delay, "margin": bench_margin, "floquet": bench_floquet,
-            "regions": bench_regions, "charpoly": bench_charpoly, "frequency": bench_frequency, "tables": bench_tables,
-            "startup": bench_startup, "paper": bench_paper}
+            "regions": bench_regions, "charpoly": bench_charpoly,
+            "frequency": bench_frequency, "tables": bench_tables, "startup": bench_startup,
+            "paper": bench_paper}
 
 
 def main() -> None:
