@@ -36,7 +36,7 @@ from ..frequency.hodograph import roots_right_of
 from ..input.limits import MAX_MARGIN_DEGREE, check_magnitude, check_positive_real
 from ..input.models import Polynomial, QuasiPolynomial, as_fraction
 from ..input.parse import as_matrix, as_polynomial, as_quasi_polynomial
-from ..numeric.argument import polyval_exact
+from ..numeric.argument import polyval_exact, shift_poly
 from ..options import checked
 from ..results import Rendered, Verdict, verdict_from_inertia
 from .multipliers import Floquet, Monodromy, charpoly_fractions, perturbation
@@ -271,13 +271,8 @@ def shifted_right_count(coeffs: list[Fraction], sigma: Fraction) -> int | None:
     >>> shifted_right_count([Fraction(1), Fraction(3), Fraction(2)], Fraction(-3, 2))
     1
     """
-    shifted = list(coeffs)  # Horner's synthetic division, n passes: exact rationals
-    n = len(shifted) - 1
-    for i in range(n):
-        for j in range(1, n - i + 1):
-            shifted[j] += sigma * shifted[j - 1]
     inertia, _ = inertia_of_coefficients([sp.Rational(c.numerator, c.denominator)
-                                          for c in shifted])
+                                          for c in shift_poly(coeffs, sigma)])
     return None if inertia.imaginary else inertia.right
 
 
