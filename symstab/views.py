@@ -15,6 +15,7 @@ import sympy as sp
 
 from .algebraic.criteria import stability
 from .errors import InputError, NotPolynomialError
+from .exact.charpoly import charpoly_coefficients
 from .exact.transfer import pole_polynomial
 from .frequency.discrete import bilinear_loop, to_frequency
 from .frequency.loops import delayed_min_abs_ratio, margins, min_abs_ratio, nyquist
@@ -77,9 +78,7 @@ def poles(sys: object, var: str | sp.Symbol | None = None, *,
     """
     model = _model(sys, var)
     if isinstance(model, StateSpace):
-        lam = sp.Symbol("lambda")
-        p = sp.Poly((lam * sp.eye(model.A.rows) - sp.Matrix(model.A)).det(method="berkowitz"),
-                    lam)
+        p = sp.Poly(charpoly_coefficients(sp.Matrix(model.A))[0], sp.Symbol("lambda"))
     elif isinstance(model, TransferMatrix):
         p = pole_polynomial(sp.Matrix(model.entries), model.var) * model.hidden_factor
     else:
