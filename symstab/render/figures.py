@@ -23,10 +23,12 @@ def mark_origin(ax) -> None:
     ax.plot([0], [0], "k+", ms=10, mew=1.5)
 
 
-def outside_legend(ax) -> None:
-    """The legend beside the axes, never on the data."""
-    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0, fontsize=8,
-              frameon=False)
+def outside_legend(ax, handles=None) -> None:
+    """The legend beside the axes, never on the data (of ``handles`` when given, else of
+    the labelled artists)."""
+    extra = {} if handles is None else {"handles": handles}
+    ax.legend(**extra, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0,
+              fontsize=8, frameon=False)
 
 
 #: the width a saved figure is printed at: the text width of the paper job's document

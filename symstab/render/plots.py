@@ -631,8 +631,7 @@ def _class_chart(ax, c) -> None:
                                     f"{'s' if (~known).sum() > 1 else ''})"))
     ax.set_xlim(c.x[0], c.x[-1])
     ax.set_ylim(c.y[0], c.y[-1])
-    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.02, 1.0),
-              borderaxespad=0.0, fontsize=8, frameon=False)
+    _outside_legend(ax, handles)
 
 
 def margin(m, ax=None):
