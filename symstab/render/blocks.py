@@ -43,7 +43,8 @@ from .latex_math import math as latex_math
 
 __all__ = ["Math", "Num", "Span", "Table", "Para", "Display", "Fragment", "RULE", "to_latex",
            "to_mathjax", "to_html", "to_plain", "number_tex", "number_plain", "text_to_latex",
-           "m", "model_math", "as_typed", "complex_math", "FLOATS_AS_TYPED"]
+           "m", "model_math", "as_typed", "complex_math", "FLOATS_AS_TYPED", "SYSTEM_FIELDS",
+           "plain"]
 
 
 @dataclass(frozen=True)
@@ -78,11 +79,22 @@ def as_typed(x):
     return x.xreplace(swap) if swap else x
 
 
+#: the fields a result keeps the system it is about in (its heading shows it; its float
+#: input decides :data:`FLOATS_AS_TYPED`)
+SYSTEM_FIELDS = ("polynomial", "source", "open_loop", "quasi", "loop", "plant", "family",
+                 "system")
+
+
+def plain(x) -> str:
+    """sympy's text of x with powers as ``^``: the plain form of a math part."""
+    return sp.sstr(x).replace("**", "^")
+
+
 def m(x) -> Math:
     """A sympy object as a math part: its LaTeX, and sympy's text as the plain form
     (floats as typed when the input had floats)."""
     x = as_typed(x)
-    return Math(latex_math(x, fold=True), sp.sstr(x).replace("**", "^"))
+    return Math(latex_math(x, fold=True), plain(x))
 
 
 def model_math(v) -> Math:

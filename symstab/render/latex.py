@@ -14,6 +14,7 @@ from . import RENDERERS, latex_design, text
 from .blocks import (
     FLOATS_AS_TYPED,
     RULE,
+    SYSTEM_FIELDS,
     Display,
     Fragment,
     Math,
@@ -23,6 +24,7 @@ from .blocks import (
     Table,
     complex_math,
     m,
+    plain,
     text_to_latex,
     to_latex,
 )
@@ -36,11 +38,6 @@ __all__ = ["render", "renderer_for", "fragment", "document", "math", "m", "latex
 
 def _l(x) -> str:
     return math(x)
-
-
-def _txt(x) -> str:
-    """sympy's text of x, powers as ``^`` (the plain form of a math part)."""
-    return sp.sstr(x).replace("**", "^")
 
 
 def _var(t) -> Math:
@@ -77,7 +74,7 @@ def _routh(t) -> Fragment:
     if t.conditions is not None:
         parts: list = ["stable iff "]
         for k, f in enumerate(t.conditions.factors):
-            parts += ([", "] if k else []) + [Math(f"{_l(f)} > 0", f"{_txt(f)} > 0")]
+            parts += ([", "] if k else []) + [Math(f"{_l(f)} > 0", f"{plain(f)} > 0")]
         out.append(Para(*parts))
     return Fragment(out)
 
@@ -87,8 +84,8 @@ def _hurwitz(h) -> Fragment:
         r"\end{matrix}\right]", r"\end{bmatrix}")
     minors = r",\quad ".join(rf"\Delta_{{{k}}} = {_l(d)}" for k, d in
                              enumerate(h.minors, start=1))
-    out = [Display((f"H = {mat}",), (f"H = {_txt(h.matrix.tolist())}",)),
-           Display((minors,), (", ".join(f"Δ{k} = {_txt(d)}" for k, d in
+    out = [Display((f"H = {mat}",), (f"H = {plain(h.matrix.tolist())}",)),
+           Display((minors,), (", ".join(f"Δ{k} = {plain(d)}" for k, d in
                                          enumerate(h.minors, start=1)),))]
     if h.verdict is not None:
         out.append(Para(f"verdict: {h.verdict}"))
@@ -97,7 +94,7 @@ def _hurwitz(h) -> Fragment:
 
 def _conditions(c) -> Fragment:
     return Fragment([Display(tuple(f"{_l(f)} > 0" for f in c.factors),
-                             tuple(f"{_txt(f)} > 0" for f in c.factors))])
+                             tuple(f"{plain(f)} > 0" for f in c.factors))])
 
 
 def _jury(t) -> Fragment:
@@ -133,7 +130,7 @@ def _region2d(r) -> Fragment:
         lo_t = text.section_text(cell.lower, k2, c)
         hi_t = text.section_text(cell.upper, k2, d)
         rows.append([Math(f"{_l(cell.k1[0])} < {_l(k1)} < {_l(cell.k1[1])}",
-                          f"{_txt(cell.k1[0])} < {k1} < {_txt(cell.k1[1])}"),
+                          f"{plain(cell.k1[0])} < {k1} < {plain(cell.k1[1])}"),
                      Math(f"{lo} < {_l(k2)} < {hi}", f"{lo_t} < {k2} < {hi_t}"),
                      Math(f"({_l(cell.sample[0])}, {_l(cell.sample[1])})",
                           f"({cell.sample[0]}, {cell.sample[1]})"),
@@ -171,7 +168,7 @@ def _mikhailov(r) -> Fragment:
     rows = [["polynomial", m(r.polynomial.as_expr())], [("degree ", Math("n", "n")), Num(r.n)]]
     if r.on_axis:
         rows.append(["zeros on the axis", Math(r"\omega = " + ", ".join(
-            _l(w) for w in r.on_axis), "ω = " + ", ".join(_txt(w) for w in r.on_axis))])
+            _l(w) for w in r.on_axis), "ω = " + ", ".join(plain(w) for w in r.on_axis))])
     else:
         rows += [[Math(r"\Delta \arg f(i\omega)", "Δ arg f(iω)"), m(r.angle)],
                  [Math("m", "m"), Num(r.turns)], ["right-half-plane roots", Num(r.right)]]
@@ -183,8 +180,8 @@ def _mikhailov(r) -> Fragment:
 def _interlacing(r) -> Fragment:
     rows = [[Math(lab, lab), m(w), Num(float(w), 6)] for lab, w in r.sequence]
     return Fragment([
-        Para(Math(rf"u(\omega) = {_l(r.u)}", f"u(ω) = {_txt(r.u)}"), ",  ",
-             Math(rf"v(\omega) = {_l(r.v)}", f"v(ω) = {_txt(r.v)}")),
+        Para(Math(rf"u(\omega) = {_l(r.u)}", f"u(ω) = {plain(r.u)}"), ",  ",
+             Math(rf"v(\omega) = {_l(r.v)}", f"v(ω) = {plain(r.v)}")),
         Table("lll", rows, header=["part", ("root ", Math(r"\omega", "ω")), "value"]),
         Para(f"roots alternate: {'yes' if r.alternate else 'no'}; verdict: {r.verdict}")])
 
@@ -195,11 +192,11 @@ def _nyquist(r) -> Fragment:
     if r.open_loop_axis:
         rows.append(["axis poles (indented to the right)", Math(
             r"\omega = " + ", ".join(_l(w) for w in r.open_loop_axis),
-            "ω = " + ", ".join(_txt(w) for w in r.open_loop_axis))])
+            "ω = " + ", ".join(plain(w) for w in r.open_loop_axis))])
     if r.closed_loop_axis:
         rows.append(["closed-loop axis roots", Math(
             r"\omega = " + ", ".join(_l(w) for w in r.closed_loop_axis),
-            "ω = " + ", ".join(_txt(w) for w in r.closed_loop_axis))])
+            "ω = " + ", ".join(plain(w) for w in r.closed_loop_axis))])
     else:
         rows.append([("encirclements of ", Math("-1", "−1"), " (ccw)"), Num(r.encirclements)])
     if r.closed_loop_right is not None:
@@ -209,7 +206,7 @@ def _nyquist(r) -> Fragment:
     notes = []
     if r.omega_cut is not None:
         notes.append(Para("The count past ", Math(rf"\Omega = {_l(r.omega_cut)}",
-                                                  f"Ω = {_txt(r.omega_cut)}"),
+                                                  f"Ω = {plain(r.omega_cut)}"),
                           " is exact (the tail); below it, sampled with a certificate."))
     if r.certificate is not None:
         notes.append(_verification(r.certificate))
@@ -326,9 +323,9 @@ def _margin(r) -> Fragment:
 
 def _reduction(r) -> Fragment:
     return Fragment([_two_column([
-        ["delay", Math(rf"\tau(t) = {_l(r.tau)}", f"τ(t) = {_txt(r.tau)}")],
+        ["delay", Math(rf"\tau(t) = {_l(r.tau)}", f"τ(t) = {plain(r.tau)}")],
         ["order", Num(r.order)],
-        ["reduced equation", Math(f"{_l(r.equation)} = 0", f"{_txt(r.equation)} = 0")],
+        ["reduced equation", Math(f"{_l(r.equation)} = 0", f"{plain(r.equation)} = 0")],
         ["first dropped term", m(r.dropped)],
         ["error estimate (not a bound)", Num(r.error_estimate, 3)]])])
 
@@ -365,10 +362,8 @@ def _chart(c) -> Fragment:
 
 def _typed_floats(obj) -> bool:
     """Whether the system a result is about was typed with floats."""
-    for name in ("polynomial", "open_loop", "quasi", "loop", "plant", "family", "system"):
-        if getattr(getattr(obj, name, None), "floats_converted", False):
-            return True
-    return False
+    return any(getattr(getattr(obj, name, None), "floats_converted", False)
+               for name in SYSTEM_FIELDS)
 
 
 def fragment(obj) -> Fragment:

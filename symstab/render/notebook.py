@@ -12,18 +12,16 @@ from __future__ import annotations
 import sympy as sp
 
 from . import latex, text
-from .blocks import Fragment, Para, m, model_math, to_html, to_mathjax
+from .blocks import SYSTEM_FIELDS, Fragment, Para, m, model_math, to_html, to_mathjax
 
 __all__ = ["notebook_latex", "notebook_html", "heading"]
 
-#: the attributes a result's heading may show (the system it is about)
-_SHOWN = ("polynomial", "source", "open_loop", "quasi", "loop", "plant", "family", "system")
 
 
 def _shown(obj):
     """(text, math) pairs of the system a result is about, as its heading may show it."""
     gain = getattr(obj, "gain", None)
-    for name in _SHOWN:
+    for name in SYSTEM_FIELDS:
         v = getattr(obj, name, None)
         if v is None or not hasattr(v, "as_expr"):
             continue
