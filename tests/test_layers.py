@@ -138,28 +138,41 @@ def test_every_module_is_in_a_declared_layer():
         _layer(_module(path))
 
 
+def _violations(me: str, imports) -> list[str]:
+    """The module-level imports ``(line, target)`` of module ``me`` that run upward, or
+    across domains (or engines) other than the declared ones."""
+    out = []
+    mine, my_head = _layer(me)
+    for line, target in imports:
+        theirs, their_head = _layer(target)
+        where = f"{me}:{line} imports {target}"
+        if theirs > mine:
+            out.append(f"{where} (upward: {LAYERS[theirs][0]} above {LAYERS[mine][0]})")
+        elif theirs == mine and my_head != their_head:
+            declared = {"domains": DOMAIN_DEPENDS, "engines": ENGINE_DEPENDS}.get(
+                LAYERS[mine][0])
+            if declared is not None and their_head not in declared[my_head]:
+                out.append(f"{where} (across {LAYERS[mine][0]})")
+    return out
+
+
 def test_imports_follow_the_layers():
     """No module-level import runs upward, and none across domains (or engines) other
     than the declared ones."""
-    for path in PACKAGE.rglob("*.py"):
-        me = _module(path)
-        (mine, my_head) = _layer(me)
-        for line, target in _module_imports(path):
-            (theirs, their_head) = _layer(target)
-            where = f"{me}:{line} imports {target}"
-            assert theirs <= mine, f"{where} (upward: {LAYERS[theirs][0]} above " \
-                                   f"{LAYERS[mine][0]})"
-            if LAYERS[mine][0] == "domains" and theirs == mine and my_head != their_head:
-                assert their_head in DOMAIN_DEPENDS[my_head], f"{where} (across domains)"
-            if LAYERS[mine][0] == "engines" and theirs == mine and my_head != their_head:
-                assert their_head in ENGINE_DEPENDS[my_head], f"{where} (across engines)"
+    found = [v for path in PACKAGE.rglob("*.py")
+             for v in _violations(_module(path), _module_imports(path))]
+    assert not found, found
 
 
-def test_the_layering_test_catches_an_upward_import(tmp_path):
-    """The check above is not vacuous: an engine importing a criterion is refused."""
-    assert _layer("exact.routh")[0] < _layer("frequency.loops")[0]
-    assert "algebraic" not in DOMAIN_DEPENDS["frequency"]
-    assert _layer("results")[0] < _layer("exact.cauchy")[0]
+def test_the_layering_test_catches_an_upward_import():
+    """The check above is not vacuous: an engine importing a criterion, a domain importing
+    an undeclared one, exact/ importing numeric/ are each refused; a declared one passes."""
+    assert _violations("exact.routh", [(1, "frequency.loops")])
+    assert _violations("frequency.loops", [(1, "algebraic.criteria")])
+    assert _violations("exact.routh", [(1, "numeric.argument")])
+    assert _violations("results", [(1, "render.text")])
+    assert not _violations("delay.intervals", [(1, "frequency.axis"), (2, "input.parse")])
+    assert not _violations("numeric.argument", [(1, "exact.realroots"), (2, "results")])
 
 
 def test_engines_and_criteria_import_the_package_at_the_top():
