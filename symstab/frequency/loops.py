@@ -616,6 +616,14 @@ def delayed_min_abs_ratio(num: tuple, den: tuple, M: list[Fraction], KN: list[Fr
     nu, nv = (qpoly(c) for c in axis_parts(KN))
     mabs, nabs = mu**2 + mv**2, nu**2 + nv**2
     limit = float(tail(0))
+    # a loop that stays tiny on the whole axis: the largest |K N/M| (exactly located, as
+    # for a rational loop) bounds how far the ratio is from its value at ∞
+    import mpmath
+
+    peak = min_abs_ratio(M, KN, mpmath.mp.clone())[0]  # min |M/(K N)| = 1/max |K N/M|
+    if 0 < peak < math.inf and \
+            abs(limit - float(tail(Fraction(1) / Fraction(peak)))) <= 1e-10 * limit:
+        return limit, math.inf, ()
     best = None
     for delta in (Fraction(1, 1000), Fraction(1, 10**6)):
         small = mabs - nabs * sp.Rational(1, delta**2)

@@ -18,13 +18,15 @@ best value: the minimum is then enclosed, ``lower ≤ min F ≤ upper``, and the
 from __future__ import annotations
 
 import heapq
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 
 import numpy as np
 
-from ..errors import PrecisionError
+from ..errors import InputError, PrecisionError
+from ..input.limits import MAX_PHASE_GRID
 from .argument import axis_parts
 from .intervals import backend
 
@@ -71,9 +73,13 @@ def delayed_ratio_minimum(num: tuple[Sequence[Fraction], Sequence[Fraction]],
     pairs = tuple(tuple([float(c) for c in p] for p in pair) for pair in (num, den))
     t = float(tau)
     step = Fraction(top) / 64
-    if tau > 0:
-        step = min(step, Fraction(np.pi / 2 / t).limit_denominator(10**6))
-    count = int(np.ceil(Fraction(top) / step))
+    if tau > 0:  # a quarter of the delay's period at most (exact: no rounding to zero)
+        step = min(step, Fraction(np.pi / 2) / Fraction(tau))
+    count = math.ceil(Fraction(top) / step)
+    if count > MAX_PHASE_GRID:
+        raise InputError(f"the band [0, {float(top):.3g}] holds {count:.3g} quarter turns of "
+                         f"the delay, beyond the documented {MAX_PHASE_GRID} (a smaller "
+                         "delay or gain)", value=tau)
     edges = [min(step * k, Fraction(top)) for k in range(count + 1)]
     with backend(bits, use_flint) as be:
         parts = [axis_parts(list(p)) for pair in (num, den) for p in pair]

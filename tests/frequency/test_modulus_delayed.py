@@ -116,3 +116,13 @@ def test_neutral_delayed_loop_is_said():
     for f in (symstab.margins, symstab.disk_margins):
         with pytest.raises(symstab.InputError, match="neutral"):
             f("(s + 2) exp(-s)/(s + 1)")
+
+
+def test_huge_delay_and_negligible_gain_are_said_or_exact():
+    # a delay whose band would need more intervals than documented: said, not divided by 0
+    for f in (symstab.disk_margins, lambda x: symstab.margins(x).modulus_margin):
+        with pytest.raises(symstab.InputError, match="documented"):
+            f("exp(-1e300 s)/(s + 1)")
+    # a loop negligible on the whole axis: |1 + L| within 1e-10 of 1, no band to search
+    assert symstab.margins("exp(-s)/(s + 1)", gain=1e-300).modulus_margin == 1.0
+    assert symstab.margins("exp(-s)/(s + 1)", gain=1e-12).modulus_margin == 1.0
