@@ -22,6 +22,7 @@ import sympy as sp
 from bench_periodic import best  # the scripts' one timer (best of `repeat`)
 
 import symstab
+from symstab.numeric.spectral import spectral_roots
 
 
 def ms(t: float) -> str:
@@ -36,8 +37,6 @@ README = "s^2 + 0.5 s + 1 + 0.6 exp(-s tau)"
 def collocation_sweep(points: int = 400) -> list[int]:
     """The anchor: right-half-plane counts on a τ grid by Chebyshev collocation of the
     delay equation (numpy, uncertified) — what one does without switches."""
-    from symstab.numeric.spectral import spectral_roots
-
     out = []
     for tau in np.linspace(0.01, 14, points):
         ev = spectral_roots([(0.0, [1.0, 0.5, 1.0]), (float(tau), [0.6])], N=40)
@@ -58,7 +57,8 @@ def switch_family(n: int, seed: int):
 
 
 def bench_delay(quick: bool) -> None:
-    print("\n## Delay switches: delay_intervals (every interval confirmed by a certified count)")
+    print("\n## Delay switches: delay_intervals (counts from the signed switches, confirmed by "
+          "certified counts)")
     symstab.delay_intervals(README, "tau", "s", tau_max=14)  # warm-up
     t_sw = best(lambda: symstab.delay_intervals(README, "tau", "s", tau_max=14), 5)
     t_col = best(lambda: collocation_sweep(100 if quick else 400), 1)
@@ -67,17 +67,34 @@ def bench_delay(quick: bool) -> None:
     r = symstab.delay_intervals(README, "tau", "s", tau_max=14)
     print(f"README example: {ms(t_sw)} ({len(r.intervals)} intervals) | 400-point "
           f"collocation sweep {ms(t_col)} | ratio {t_col / t_sw:.0f}x (goal >= 20x)")
-    for n in (8, 20):
-        worst, crossings = 0.0, 0
-        for seed in range(3 if quick else 10):
+    print("Past degree 25 (issue 24): counts from the signed switches, the last interval "
+          "confirmed by the certified count (check='spot', the default) and every interval "
+          "(check='all'); the anchor is one Chebyshev collocation spectrum (N = 20, numpy) "
+          "of the same system at one delay")
+    prev = None
+    for n in (8, 20, 30, 40) if quick else (8, 20, 30, 40, 60):
+        worst = worst_all = anchor = 0.0
+        crossings = 0
+        for seed in range(2 if quick else 5):
             f = switch_family(n, seed)
             t0 = time.perf_counter()
             r = symstab.delay_intervals(f, "tau", "s", tau_max=10)
             worst = max(worst, time.perf_counter() - t0)
+            t0 = time.perf_counter()
+            symstab.delay_intervals(f, "tau", "s", tau_max=10, check="all")
+            worst_all = max(worst_all, time.perf_counter() - t0)
             crossings = max(crossings, len(r.crossings))
-        goal = "1 s" if n == 8 else "10 s"
-        print(f"degree {n}: worst {ms(worst)} over {3 if quick else 10} systems "
-              f"(up to {crossings} crossings) (goal < {goal})")
+            terms = [(0.0, [float(c) for c in r.quasi.terms[0][1]]),
+                     (5.0, [float(c) for c in r.quasi.terms[1][1]])]
+            anchor = max(anchor, best(lambda terms=terms: spectral_roots(terms, N=20), 3))
+        goal = {8: "1 s", 20: "10 s", 40: "1 s", 60: "5 s"}.get(n)
+        growth = "" if prev is None else \
+            f", growth exponent {np.log(worst / prev[1]) / np.log(n / prev[0]):.1f}"
+        print(f"degree {n}: worst {ms(worst)} over {2 if quick else 5} systems (up to "
+              f"{crossings} crossings; check='all' {ms(worst_all)}); one collocation "
+              f"spectrum {ms(anchor)}, ratio {worst / anchor:.1f}x{growth}"
+              + (f" (goal < {goal})" if goal else ""))
+        prev = (n, worst)
 
 
 # ------------------------------------------------------------------ Floquet

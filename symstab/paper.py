@@ -229,7 +229,7 @@ def run(out: str | Path = "paper-output", *, echo=print,
         doc.table(f"delay_mikhailov_{i}", r, rf"Fig.~3{'ab'[i]}: $\tau = {tau}$.")
         fig3.append(r)
     doc.figure("fig3_delay", fig3, r"Fig.~3: hodographs at $\tau = 0.3$ and $\tau = 5.3$.")
-    switches = delay.delay_intervals(FIG3, "tau", "lambda", tau_max=8)
+    switches = delay.delay_intervals(FIG3, "tau", "lambda", tau_max=8, check="all")
     echo(str(switches))
     doc.table("delay_intervals", switches, r"Stability intervals in $\tau$ of Fig.~3's "
               "equation, each count confirmed by the certified count.")

@@ -149,7 +149,11 @@ class DelayIntervals(Rendered):
         How far the switches were followed (``tau_max_chosen``: chosen here, as 10 × the
         largest first switch of the crossing frequencies).
     checked : bool
-        Whether each interval's count was confirmed by the certified Mikhailov count.
+        Whether any count was confirmed by the certified Mikhailov count.
+    confirmed : tuple of int
+        The indices in ``intervals`` of the counts confirmed by the certified Mikhailov
+        count at a delay inside the interval (``check=``); the others follow from the
+        signed switches (exact crossing directions).
     crossing_frequencies : tuple of CrossingFrequency
         The same frequencies with their certified angles and the polynomial F they are
         roots of.
@@ -166,6 +170,7 @@ class DelayIntervals(Rendered):
                                         metadata={"json": False})
     #: True when ``tau_max`` was not given and chosen here (10 × the last first switch)
     tau_max_chosen: bool = False
+    confirmed: tuple[int, ...] = ()
 
     _json_views = ("exact_ends",)
 
@@ -248,7 +253,7 @@ def _several_delays(q, tau: sp.Symbol) -> str:
 def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
                     var: str | sp.Symbol | None = None, *, at: Mapping | None = None,
                     tau_max: float | None = None, digits: int = 12,
-                    check: bool = True) -> DelayIntervals:
+                    check: bool | str = "spot") -> DelayIntervals:
     """The τ-intervals of asymptotic stability of a retarded equation with one delay or
     commensurate delays, f(λ) = Σ_k P_k(λ) e^{−kλτ}, with the number of right-half-plane
     roots on every interval.
@@ -269,8 +274,11 @@ def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
         How far to follow the switches (default: ten times past the last first-crossing).
     digits : int
         Digits of the float interval ends.
-    check : bool
-        Confirm each interval's count with the certified Mikhailov count (default).
+    check : {"spot", "all", "none"} or bool
+        The counts follow from the signed switches (the crossing directions are exact
+        signs, Cooke–van den Driessche); ``"spot"`` (default) also confirms the last
+        interval's count — the one every switch acts on — by the certified Mikhailov
+        count, ``"all"`` (or True) every interval's, ``"none"`` (or False) none.
 
     Returns
     -------
@@ -299,6 +307,7 @@ def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
     [(0.0, 0.914243)]
     """
     digits = check_digits(digits)
+    mode = _check_mode(check)
     if tau_max is not None:
         tau_max = check_positive_real(tau_max, "tau_max")
     t = as_symbol(tau)
@@ -338,27 +347,51 @@ def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
     for c in crossings:
         right += 2 * c.direction
         counts.append(right)
+    bounds = [(0.0, 0.0)] + [c.bounds for c in crossings] + [(float(tau_max),) * 2]
     intervals, raw = [], []
     for k, n in enumerate(counts):
         lo, hi = ends[k], ends[k + 1]
-        if hi > lo:
+        # an interval between two switches whose certified bounds overlap has no certain
+        # ends (their order is within rounding); the count past both is their sum
+        if hi > lo and bounds[k][1] < bounds[k + 1][0]:
             intervals.append((round(lo, digits), round(hi, digits), n))
             raw.append((lo, hi))
-    if check:
-        n = len(P[0]) - 1
-        P0 = P[0]
-        delayed = [[as_fraction(c) for c in cs]
-                   for _, cs in q.terms[1:]]
-        for (lo, hi, count), (raw_lo, raw_hi) in zip(intervals, raw, strict=True):
-            mid = simplest_between(Fraction(raw_lo), Fraction(raw_hi))
-            cert, _ = quasi_count(P0, [(p, r * mid) for p, r in
-                                       zip(delayed, ratios, strict=True)], None)
-            got = certified_right(cert, n, q)
-            if got != count:
-                raise PrecisionError(f"interval ({lo}, {hi}): switches say {count} right roots, "
-                                     f"the certified count says {got}", value=(lo, hi))
+    confirmed = _confirm(q, P[0], ratios, intervals, raw, mode)
     return DelayIntervals(q, t, tuple(fr.omega for fr in data), tuple(crossings),
-                          tuple(intervals), float(tau_max), check, tuple(data), chosen)
+                          tuple(intervals), float(tau_max), bool(confirmed), tuple(data),
+                          chosen, confirmed)
+
+
+def _check_mode(check: object) -> str:
+    """check= as one of 'spot', 'all', 'none' (True is 'all', False 'none')."""
+    if isinstance(check, bool):
+        return "all" if check else "none"
+    if check not in ("all", "spot", "none"):
+        raise InputError(f"check must be 'spot', 'all' or 'none' (or True/False), not "
+                         f"{check!r}", value=check)
+    return str(check)
+
+
+def _confirm(q, P0: list[Fraction], ratios: list[Fraction], intervals: list, raw: list,
+             mode: str) -> tuple[int, ...]:
+    """Confirm counts read from the signed switches by the certified Mikhailov count at
+    a simple rational delay inside the interval: the last interval ("spot": the one every
+    switch has acted on), every interval ("all" or True), or none ("none" or False).
+    Returns the indices confirmed; a disagreement is a PrecisionError, never a guess."""
+    which = {"all": range(len(intervals)), "spot": range(len(intervals) - 1, len(intervals)),
+             "none": range(0)}[mode]
+    n = len(P0) - 1
+    delayed = [[as_fraction(c) for c in cs] for _, cs in q.terms[1:]]
+    for k in which:
+        (lo, hi, count), (raw_lo, raw_hi) = intervals[k], raw[k]
+        mid = simplest_between(Fraction(raw_lo), Fraction(raw_hi))
+        cert, _ = quasi_count(P0, [(p, r * mid) for p, r in
+                                   zip(delayed, ratios, strict=True)], None)
+        got = certified_right(cert, n, q)
+        if got != count:
+            raise PrecisionError(f"interval ({lo}, {hi}): switches say {count} right roots, "
+                                 f"the certified count says {got}", value=(lo, hi))
+    return tuple(which)
 
 
 @checked

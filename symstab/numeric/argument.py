@@ -138,16 +138,26 @@ class QuasiAxisPath:
                 for t in self.terms]
         return self._cache[key]
 
-    def _eval(self, B: Backend, x, derivative: bool):
+    def _eval(self, B: Backend, x, derivative: bool, centre=None):
+        """u + iv at x (a ball), or u' + iv' on x = the hull of centre ± r when
+        ``derivative``: the polynomial parts there by their Taylor form at the centre
+        (interval Horner over the hull overestimates a high-degree polynomial by its
+        whole condition number; the Taylor form only by rounding)."""
         u = v = B.num(Fraction(0))
         for (pu, pv, du, dv), tau, exact_tau, scale in self._polys(B):
-            a, b = B.peval(pu, x), B.peval(pv, x)
+            if centre is None:
+                a, b = B.peval(pu, x), B.peval(pv, x)
+            else:
+                a, b = B.taylor_range(pu, *centre), B.taylor_range(pv, *centre)
             if scale is not None:
                 a, b = a * scale, b * scale
             if exact_tau:
                 c, s = B.cos(x * tau), B.sin(x * tau)
             if derivative:
-                da, db = B.peval(du, x), B.peval(dv, x)
+                if centre is None:
+                    da, db = B.peval(du, x), B.peval(dv, x)
+                else:
+                    da, db = B.taylor_range(du, *centre), B.taylor_range(dv, *centre)
                 if scale is not None:
                     da, db = da * scale, db * scale
                 if exact_tau:
@@ -167,7 +177,7 @@ class QuasiAxisPath:
     def enclose(self, B: Backend, lo: Fraction, hi: Fraction):
         c, r = (lo + hi) / 2, (hi - lo) / 2
         u0, v0 = self._eval(B, B.num(c), False)
-        du, dv = self._eval(B, B.hull(lo, hi), True)
+        du, dv = self._eval(B, B.hull(lo, hi), True, (c, r))
         dev = B.hull(-r, r)
         return u0 + du * dev, v0 + dv * dev
 

@@ -389,8 +389,12 @@ def _delay_intervals(r) -> str:
         if r.tau_max_chosen else ""))
     if r.crossings:
         out.append(f"first critical delay: {r.crossings[0]}")
-    if r.checked:
+    if r.confirmed and len(r.confirmed) == len(r.intervals):
         out.append("every count confirmed by the certified Mikhailov count")
+    elif r.confirmed:
+        lo, hi, _ = r.intervals[r.confirmed[-1]]
+        out.append(f"counts from the signed switches (exact directions); the count on "
+                   f"({lo:.6g}, {hi:.6g}) confirmed by the certified Mikhailov count")
     return "\n".join(out)
 
 

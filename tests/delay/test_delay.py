@@ -186,3 +186,70 @@ def test_delay_margin_is_a_rendered_result():
     none = symstab.delay_margin("s + 2 + exp(-s tau)", "tau", "s")
     assert none.to_dict()["value"] == {"value": None, "exact": "oo"}
     assert r"\infty" in none.to_latex()
+
+
+def _switch_family(n: int, seed: int):
+    """Degree n with lightly damped modes, a delayed term of degree n − 2 crossing it at
+    several frequencies (the family of benchmarks/bench_scale.py)."""
+    import random
+
+    rng = random.Random(seed)
+    s, tau = sp.symbols("s tau")
+    P = sp.expand(sp.prod([s**2 + sp.Rational(rng.randint(1, 10), 50) * s
+                           + sp.Rational(rng.randint(1, 100), 10) for _ in range(n // 2)]))
+    Q = 3 * sum(sp.Rational(rng.randint(-10, 10), 10) * s**k for k in range(n - 1))
+    return P + Q * sp.exp(-s * tau)
+
+
+def test_counts_from_the_switches_are_confirmed_once_by_default_and_all_on_request():
+    f = "s^2 + 0.5 s + 1 + 0.6 exp(-s tau)"
+    spot = symstab.delay_intervals(f, "tau", "s", tau_max=14)
+    every = symstab.delay_intervals(f, "tau", "s", tau_max=14, check="all")
+    none = symstab.delay_intervals(f, "tau", "s", tau_max=14, check=False)
+    assert spot.intervals == every.intervals == none.intervals
+    assert spot.confirmed == (len(spot.intervals) - 1,) and spot.checked
+    assert every.confirmed == tuple(range(len(every.intervals)))
+    assert none.confirmed == () and not none.checked
+    assert symstab.delay_intervals(f, "tau", "s", tau_max=14, check=True).confirmed == \
+        every.confirmed
+    assert "confirmed by the certified Mikhailov count" in str(spot)
+    assert "signed switches" in str(spot) and "every count" in str(every)
+    with pytest.raises(InputError, match="check must be"):
+        symstab.delay_intervals(f, "tau", "s", tau_max=14, check="some")
+
+
+def test_degree_thirty_switches_every_interval_certified():
+    # the high-degree case the Taylor-form enclosures made tractable: each of the counts
+    # read from the switches agrees with the certified count at a delay inside it
+    r = symstab.delay_intervals(_switch_family(30, 0), "tau", "s", tau_max=10, check="all")
+    assert len(r.intervals) >= 10 and r.confirmed == tuple(range(len(r.intervals)))
+    counts = [n for _, _, n in r.intervals]
+    steps = {b - a for a, b in zip(counts, counts[1:])}
+    assert steps == {2, -2}  # roots cross both ways
+
+
+@st.composite
+def one_delay(draw):
+    n = draw(st.integers(1, 5))
+    coeff = st.integers(-4, 6)
+    P = [1] + [draw(coeff) for _ in range(n)]
+    Q = [draw(coeff) for _ in range(draw(st.integers(1, n)))]
+    s, tau = sp.symbols("s tau")
+    return sp.Poly(P, s).as_expr() + sp.Poly(Q, s).as_expr() * sp.exp(-s * tau)
+
+
+@settings(max_examples=25, deadline=None)
+@given(one_delay())
+def test_switch_counts_match_the_certified_count_inside_every_interval(f):
+    from fractions import Fraction
+
+    try:
+        r = symstab.delay_intervals(f, "tau", "s", tau_max=6, check=False)
+    except (InputError, symstab.PrecisionError):  # f(0) = 0, axis roots at τ = 0, …
+        return
+    for lo, hi, n in r.intervals:
+        if hi - lo > 1e-6:
+            mid = Fraction((lo + hi) / 2).limit_denominator(10**6)
+            assert symstab.mikhailov(f, "s", at={"tau": sp.Rational(mid.numerator,
+                                                                    mid.denominator)}
+                                     ).right == n
