@@ -224,7 +224,7 @@ def test_degree_thirty_switches_every_interval_certified():
     r = symstab.delay_intervals(_switch_family(30, 0), "tau", "s", tau_max=10, check="all")
     assert len(r.intervals) >= 10 and r.confirmed == tuple(range(len(r.intervals)))
     counts = [n for _, _, n in r.intervals]
-    steps = {b - a for a, b in zip(counts, counts[1:])}
+    steps = {b - a for a, b in zip(counts, counts[1:], strict=False)}
     assert steps == {2, -2}  # roots cross both ways
 
 
