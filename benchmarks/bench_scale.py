@@ -399,7 +399,27 @@ def bench_margin(quick: bool) -> None:
         prev = (n, t_ss)
 
 
-SECTIONS = {"delay": bench_delay, "margin": bench_margin, "floquet": bench_floquet,
+def bench_pid(quick: bool) -> None:
+    """pid_region(...).kp_range by plant degree — exact critical values from a resultant
+    and interval matching, events by subresultants over flint — against one exact slice
+    of the same plant (the anchor: the range costs this many slices)."""
+    print("\n## PID kp range by plant degree: (s^2 - 2 s + 5)/prod(s + i) vs one exact slice")
+    s = sp.Symbol("s")
+    prev = None
+    for n in (4, 6, 8) if quick else (4, 6, 8, 10):
+        plant = f"(s^2 - 2 s + 5)/({sp.expand(sp.prod([s + k for k in range(1, n + 1)]))})"
+        t_slice = best(lambda plant=plant: symstab.pid_region(plant, kp=1), 3)
+        t_range = best(lambda plant=plant: symstab.pid_region(plant, kp=1).kp_range, 1)
+        (k,) = symstab.pid_region(plant, kp=1).kp_range
+        growth = "" if prev is None else \
+            f", growth exponent {np.log(t_range / prev[1]) / np.log(n / prev[0]):.1f}"
+        goal = {8: " (goal < 2 s)", 10: " (goal < 10 s)"}.get(n, "")
+        print(f"degree {n}: kp range {k} {ms(t_range)}; one slice {ms(t_slice)}, ratio "
+              f"{t_range / t_slice:.1f}x{growth}{goal}")
+        prev = (n, t_range)
+
+
+SECTIONS = {"delay": bench_delay, "pid": bench_pid, "margin": bench_margin, "floquet": bench_floquet,
             "regions": bench_regions, "charpoly": bench_charpoly,
             "frequency": bench_frequency, "tables": bench_tables, "startup": bench_startup,
             "paper": bench_paper}

@@ -17,13 +17,21 @@ from typing import Any
 
 import sympy as sp
 
-from ..exact.realroots import RealRoot, real_roots, refine_interval, simplest_between
-from ..exact.subresultants import psc
+from ..exact.realroots import (
+    RealRoot,
+    defining_coefficients,
+    distinct_sorted,
+    ratio_roots,
+    real_roots,
+    refine_interval,
+    simplest_between,
+)
+from ..exact.subresultants import psc, resultant
 from ..input.models import as_fraction
 from ..input.numbers import coerce_number
 from .pid_slices import PidPlant, auto_window, boundary_lines, slice_at
 
-__all__ = ["KpInterval", "kp_critical", "kp_events", "kp_range"]
+__all__ = ["KpInterval", "critical_roots", "kp_critical", "kp_events", "kp_range"]
 
 _P, _I, _D = sp.symbols("k_p k_i k_d")
 #: elimination only up to this closed-loop degree (beyond it: brackets by bisection)
@@ -58,36 +66,59 @@ class KpInterval:
 
 def kp_critical(data: PidPlant) -> list[sp.Expr]:
     """The kp where the frequencies of a slice change in number (exact, ascending)."""
+    return [r.value for r in critical_roots(data)]
+
+
+def critical_roots(data: PidPlant) -> list[RealRoot]:
+    """:func:`kp_critical` as exact real roots with isolating intervals, ascending.
+
+    The critical values of kp(ω) = −P(ω)/Z(ω) (P, Z made coprime): at the real roots
+    ω > 0 of W = P′Z − PZ′ where Z ≠ 0 — W with every factor it shares with Z divided
+    out, exactly — each value a root of Res_ω(W, P + kZ) picked out by interval
+    evaluation (:func:`~symstab.exact.realroots.ratio_roots`); then ω = 0, ω → ∞ and the
+    degree drop of δ."""
     f = data.fixed
     P, Z = data.Z0[f], data.Z1[f]
-    out = []
+    out: list[RealRoot] = []
     if not Z.is_zero:
         g = sp.gcd(P, Z)
         P, Z = sp.quo(P, g), sp.quo(Z, g)
         W = P.diff(data.w) * Z - P * Z.diff(data.w)
+        while W.degree() > 0:  # the roots of W where Z vanishes are not critical values
+            c = sp.gcd(W, Z)
+            if c.degree() <= 0:
+                break
+            W = sp.quo(W, c)
         if W.degree() > 0:
-            for r in real_roots(W.clear_denoms()[1].set_domain(sp.ZZ)):
-                if r.hi < 0 or r.is_zero:
-                    continue
-                z = Z.as_expr().subs(data.w, r.value)
-                if sp.simplify(z) == 0:
-                    continue
-                out.append(sp.nsimplify(-P.as_expr().subs(data.w, r.value) / z)
-                           if r.value.is_Rational else -P.as_expr().subs(data.w, r.value) / z)
+            Wz = W.clear_denoms()[1].set_domain(sp.ZZ).sqf_part()
+            coeffs = [int(c) for c in Wz.all_coeffs()]
+            while coeffs[-1] == 0:  # ω = 0 is no frequency of a slice's change here
+                coeffs.pop()
+            Wz = sp.Poly(coeffs, data.w)
+            roots = []
+            for r in real_roots(Wz) if Wz.degree() > 0 else []:
+                bits = 8
+                while r.lo < 0 < r.hi:  # decide the sign: 0 is not a root
+                    r = r.narrowed(*refine_interval(coeffs, r.lo, r.hi, bits))
+                    bits *= 2
+                if r.lo > 0 or r.hi > 0:
+                    roots.append(r)
+            out += ratio_roots(coeffs, roots, [-c for c in P.all_coeffs()], Z.all_coeffs())
         if Z.eval(0) != 0:
-            out.append(-P.eval(0) / Z.eval(0))
+            out.append(_rational_root(-P.eval(0) / Z.eval(0)))
         if P.degree() <= Z.degree():
-            out.append(-P.coeff_monomial(data.w**Z.degree()) / Z.LC())
+            out.append(_rational_root(-P.coeff_monomial(data.w**Z.degree()) / Z.LC()))
     top = max(data.A0.degree(), data.A1.degree(), data.B.degree(), data.C.degree())
     coeff = [p.coeff_monomial(data.s**top) if not p.is_zero else 0
              for p in (data.A0, data.A1, data.B, data.C)]
     if coeff[2] == 0 and coeff[3] == 0 and coeff[1] != 0:
-        out.append(-coeff[0] / coeff[1])
-    unique: list[sp.Expr] = []
-    for v in sorted(out, key=lambda v: float(sp.N(v, 30))):
-        if not unique or abs(float(sp.N(v - unique[-1], 30))) > 1e-25:
-            unique.append(v)
-    return unique
+        out.append(_rational_root(sp.Rational(-coeff[0] / coeff[1])))
+    return distinct_sorted(out)
+
+
+def _rational_root(v) -> RealRoot:
+    q = as_fraction(sp.Rational(v))
+    return RealRoot(sp.Rational(v), q, q)
 
 
 def _nonempty(data: PidPlant, kp: Fraction) -> bool:
@@ -190,7 +221,7 @@ def kp_events(data: PidPlant) -> list[sp.Poly]:
         for g in rest:  # eliminate the free gains one by one
             nxt = []
             for e1, e2 in zip(eqs, eqs[1:], strict=False):
-                r = sp.resultant(e1, e2, g) if e1.has(g) and e2.has(g) else \
+                r = resultant(e1, e2, g) if e1.has(g) and e2.has(g) else \
                     (e1 if not e1.has(g) else e2)
                 r = sp.expand(r)
                 if r == 0:  # a common factor: a curve of events, not finitely many
@@ -230,18 +261,15 @@ def kp_range(data: PidPlant) -> tuple[KpInterval, ...]:
     """The kp with a non-empty stabilising set: open intervals between exact breakpoints
     (structural critical values and the events of :func:`kp_events`), each decided by one
     exact slice; by probes and bisection when elimination is out of reach."""
-    crit = kp_critical(data)
+    crit = critical_roots(data)
     events = _candidates(data)
     if events is None:
         return _kp_range_probed(data, crit)
     points: list[tuple[Fraction, Fraction, Any]] = []  # isolating (lo, hi), exact value
     for c in crit:
-        if c.is_Rational:
-            q = as_fraction(c)
-            points.append((q, q, c))
-        else:
-            v = Fraction(sp.Rational(sp.N(c, 50)))
-            points.append((v - Fraction(1, 10**40), v + Fraction(1, 10**40), c))
+        lo, hi = refine_interval(defining_coefficients(c.value), c.lo, c.hi, 120) \
+            if c.lo != c.hi else (c.lo, c.hi)
+        points.append((lo, hi, c))
     points += [(r.lo, r.hi, r) for r in events]
     points.sort(key=lambda t: (t[0] + t[1]) / 2)
     merged_pts: list = []
@@ -249,7 +277,7 @@ def kp_range(data: PidPlant) -> tuple[KpInterval, ...]:
         if merged_pts and lo <= merged_pts[-1][1]:
             a, b, w = merged_pts[-1]
             if _same(v, w):
-                merged_pts[-1] = (max(a, lo), min(b, hi), w if isinstance(w, sp.Basic) else v)
+                merged_pts[-1] = (max(a, lo), min(b, hi), w)
                 continue
             return _kp_range_probed(data, crit)  # overlapping, undecided: the safe path
         merged_pts.append((lo, hi, v))
@@ -269,17 +297,16 @@ def kp_range(data: PidPlant) -> tuple[KpInterval, ...]:
     return tuple(KpInterval(lo, hi) for _, _, lo, hi in pieces)
 
 
-def _same(v, w) -> bool:
-    x = v.value if isinstance(v, RealRoot) else v
-    y = w.value if isinstance(w, RealRoot) else w
-    return bool(sp.simplify(x - y) == 0)
+def _same(v: RealRoot, w: RealRoot) -> bool:
+    """Exact: both are canonical (a rational, a radical or the CRootOf of an irreducible
+    integer polynomial), so equal numbers are equal objects."""
+    return bool(v.value == w.value)
 
 
 def _exact(point, inf):
     if point is None:
         return inf
-    v = point[2]
-    return v.value if isinstance(v, RealRoot) else v
+    return point[2].value
 
 
 def _across(data: PidPlant, point) -> bool:
@@ -309,11 +336,13 @@ def _measure(data: PidPlant, kp: Fraction) -> Fraction:
         sum((b - a for a, b, _, _ in sl.intervals), Fraction(0))
 
 
-def _kp_range_probed(data: PidPlant, crit: list) -> tuple[KpInterval, ...]:
+def _kp_range_probed(data: PidPlant, roots: list[RealRoot]) -> tuple[KpInterval, ...]:
     """The kp range without the event polynomials: each structural interval probed, a
     change between probes bisected to a bracket (flagged), the structural ends exact."""
-    approx = [Fraction(sp.Rational(sp.N(c, 40))) if not c.is_Rational else as_fraction(c)
-              for c in crit]
+    approx = [r.lo if r.lo == r.hi else
+              sum(refine_interval(defining_coefficients(r.value), r.lo, r.hi, 130)) / 2
+              for r in roots]
+    crit = [r.value for r in roots]
     ends: list = [None, *approx, None]
     exact_ends: list = [-sp.oo, *crit, sp.oo]
     pieces = []  # (lo, hi, exact_lo, exact_hi, bracket_lo, bracket_hi)

@@ -19,7 +19,8 @@ from ..errors import shown
 from .balls import HAVE_FLINT
 
 __all__ = ["RealRoot", "real_roots", "roots_inside", "gaps", "refine_interval",
-           "refined_midpoints", "sign_at",
+           "refined_midpoints", "sign_at", "defining_coefficients", "ratio_roots",
+           "distinct_sorted",
            "simplest_between", "ratio_at_root", "canonical_algebraic", "bisect_sign"]
 
 
@@ -45,6 +46,10 @@ class RealRoot:
         if callable(self._value) and not isinstance(self._value, sp.Basic):
             self._value = self._value()
         return self._value
+
+    def narrowed(self, lo: Fraction, hi: Fraction) -> RealRoot:
+        """The same root with a narrower isolating interval (its value still lazy)."""
+        return RealRoot(self._value, lo, hi)
 
     @property
     def is_zero(self) -> bool:
@@ -446,17 +451,115 @@ def real_roots(poly: sp.Poly) -> list[RealRoot]:
     except ArithmeticError:  # a ball that does not isolate: sympy's exact isolation
         roots = _sympy_roots(poly.sqf_part())
 
-    def coeffs_of(value: sp.Expr) -> list[int]:
-        if isinstance(value, sp.CRootOf):
-            return [int(c) for c in value.poly.all_coeffs()]
-        if value.is_Rational:
-            return [int(value.q), -int(value.p)]
-        # radicals (sympy's isolation writes quadratic roots as sqrt): the minimal
-        # polynomial divides poly, so the isolating interval still isolates value
-        m = sp.Poly(sp.minimal_polynomial(value, sp.Dummy("x")))
-        return [int(c) for c in m.clear_denoms()[1].all_coeffs()]
+    return _separate(roots, defining_coefficients)
 
-    return _separate(roots, coeffs_of)
+
+def defining_coefficients(value: sp.Expr) -> list[int]:
+    """An integer polynomial (highest degree first) with the real algebraic ``value`` as
+    a simple root: the CRootOf's own, q·x − p for a rational, the minimal polynomial of a
+    radical (sympy writes quadratic roots as sqrt)."""
+    if isinstance(value, sp.CRootOf):
+        return [int(c) for c in value.poly.all_coeffs()]
+    if value.is_Rational:
+        return [int(value.q), -int(value.p)]
+    m = sp.Poly(sp.minimal_polynomial(value, sp.Dummy("x")))
+    return [int(c) for c in m.clear_denoms()[1].all_coeffs()]
+
+
+def _interval_horner(coeffs: list, lo: Fraction, hi: Fraction) -> tuple[Fraction, Fraction]:
+    """Exact rational bounds of p on [lo, hi] (coefficients highest first)."""
+    a = b = Fraction(coeffs[0])
+    for c in coeffs[1:]:
+        prods = (a * lo, a * hi, b * lo, b * hi)
+        a, b = min(prods) + c, max(prods) + c
+    return a, b
+
+
+def _tighten(r: RealRoot, bits: int) -> RealRoot:
+    if r.lo == r.hi:
+        return r
+    return r.narrowed(*refine_interval(defining_coefficients(r.value), r.lo, r.hi, bits))
+
+
+def ratio_roots(f: list[int], roots: list[RealRoot], num: list, den: list,
+                max_bits: int = 4096) -> list[RealRoot]:
+    """num(r)/den(r) at real roots r of the square-free integer polynomial f (highest
+    degree first; ``roots`` from :func:`real_roots`), each as an exact real root: a root
+    of R(k) = Res_x(f, num − k·den) (python-flint's multivariate resultant when installed),
+    picked out by exact interval evaluation on r's refined interval — no ``simplify``, no
+    ``CRootOf`` arithmetic.  den must not vanish at the roots (ValueError otherwise).
+
+    >>> x = sp.Symbol("x")
+    >>> f = [1, 0, -2]                                # x² − 2
+    >>> [r.value for r in ratio_roots(f, real_roots(sp.Poly(f, x)), [1, 1], [1])]
+    [1 - sqrt(2), 1 + sqrt(2)]
+    """
+    if not roots:
+        return []
+    scale = math.lcm(*(Fraction(c).denominator for c in [*num, *den]))
+    num = [int(Fraction(c) * scale) for c in num]
+    den = [int(Fraction(c) * scale) for c in den]
+    k = sp.Dummy("k")
+    if HAVE_FLINT:
+        import flint
+
+        ctx = flint.fmpz_mpoly_ctx.get(("x", "k"), "lex")
+        X, K = ctx.gens()
+
+        def mp(cs):
+            acc = ctx.from_dict({})
+            for c in cs:
+                acc = acc * X + c
+            return acc
+        R = mp(f).resultant(mp(num) - K * mp(den), "x")
+        terms = {e[1]: int(c) for e, c in R.to_dict().items()}
+        R = sp.Poly.from_list([terms.get(d, 0) for d in range(max(terms, default=0), -1, -1)],
+                              k, domain=sp.ZZ)
+    else:
+        x = sp.Dummy("x")
+        R = sp.Poly(sp.resultant(sp.Poly(f, x).as_expr(),
+                                 sp.Poly(num, x).as_expr() - k * sp.Poly(den, x).as_expr(),
+                                 x), k, domain=sp.ZZ)
+    if R.is_zero:
+        raise ValueError("den vanishes at a root of f")
+    candidates = real_roots(R)
+    out = []
+    for r in roots:
+        bits = 32
+        while True:
+            r = _tighten(r, bits)
+            dlo, dhi = _interval_horner(den, r.lo, r.hi)
+            if dlo > 0 or dhi < 0:
+                alo, ahi = _interval_horner(num, r.lo, r.hi)
+                q = (alo / dlo, alo / dhi, ahi / dlo, ahi / dhi)
+                lo, hi = min(q), max(q)
+                hits = [c for c in candidates if c.lo <= hi and lo <= c.hi]
+                if len(hits) == 1:
+                    out.append(hits[0])
+                    break
+            if bits >= max_bits:
+                raise ValueError("den vanishes at a root of f, or the roots are too close")
+            bits *= 2
+    return out
+
+
+def distinct_sorted(roots: list[RealRoot], max_bits: int = 4096) -> list[RealRoot]:
+    """Real roots from several polynomials in ascending order, each value once: equal
+    values are equal as sympy objects (canonical CRootOf of an irreducible polynomial,
+    rational or radical); distinct ones are refined until their intervals are apart."""
+    out: list[RealRoot] = []
+    for r in roots:
+        if not any(r.value == s.value for s in out):
+            out.append(r)
+    bits = 32
+    while True:
+        out.sort(key=lambda r: (r.lo + r.hi) / 2)
+        if all(a.hi < b.lo for a, b in zip(out, out[1:], strict=False)):
+            return out
+        if bits > max_bits:  # pragma: no cover - distinct algebraic numbers separate
+            raise ArithmeticError("could not separate distinct real roots")
+        out = [_tighten(r, bits) for r in out]
+        bits *= 2
 
 
 def roots_inside(poly: sp.Poly, lo: Fraction, hi: Fraction) -> list[RealRoot]:

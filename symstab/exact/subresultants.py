@@ -9,8 +9,11 @@ resultant.
 from __future__ import annotations
 
 import sympy as sp
+from sympy.polys.matrices import DomainMatrix
 
-__all__ = ["psc"]
+from .balls import HAVE_FLINT
+
+__all__ = ["psc", "resultant"]
 
 
 def psc(f: list, g: list, j: int) -> sp.Expr:
@@ -33,5 +36,43 @@ def psc(f: list, g: list, j: int) -> sp.Expr:
     for i in range(m - j):  # x^(m-j-1-i) g
         rows.append([0] * i + list(g) + [0] * (size - i - n - 1))
     # keep the leading `size` columns (the powers x^(m+n-j-1) … x^j)
-    M = sp.Matrix([r[:size] for r in rows])
-    return sp.expand(M.det(method="berkowitz")) if size else sp.Integer(1)
+    if not size:
+        return sp.Integer(1)
+    # the determinant over the polynomial ring of the entries (fraction-free Bareiss on
+    # sparse polynomials), not Berkowitz on expressions expanded at every step
+    M = DomainMatrix.from_Matrix(sp.Matrix([r[:size] for r in rows]))
+    if M.domain.is_EX:  # pragma: no cover - entries outside a polynomial ring
+        return sp.expand(M.to_Matrix().det(method="berkowitz"))
+    return sp.expand(M.domain.to_sympy(M.det()))
+
+
+def resultant(f: sp.Expr, g: sp.Expr, x: sp.Symbol) -> sp.Expr:
+    """Res_x(f, g) of two polynomials with rational coefficients in x and any other
+    symbols, expanded — by python-flint's multivariate resultant (``fmpq_mpoly``) when
+    installed, sympy's subresultant PRS otherwise.
+
+    >>> x, k = sp.symbols("x k")
+    >>> resultant(x**2 - 2, x + k, x)
+    k**2 - 2
+    """
+    gens = [x, *sorted((f.free_symbols | g.free_symbols) - {x}, key=lambda v: v.name)]
+    if not HAVE_FLINT:
+        return sp.expand(sp.resultant(f, g, x))
+    import flint
+
+    names = tuple(f"v{i}" for i in range(len(gens)))
+    ctx = flint.fmpq_mpoly_ctx.get(names, "lex")
+
+    def mp(e):
+        terms = sp.Poly(e, *gens, domain=sp.QQ).terms()
+        return ctx.from_dict({m: flint.fmpq(int(c.numerator), int(c.denominator))
+                              for m, c in terms})
+    r = mp(f).resultant(mp(g), names[0])
+    out = sp.Integer(0)
+    for monom, c in r.to_dict().items():
+        term = sp.Rational(int(c.p), int(c.q))
+        for v, e in zip(gens, monom, strict=True):
+            if e:
+                term *= v**e
+        out += term
+    return out

@@ -367,3 +367,60 @@ def test_pid_slices_in_a_grid_of_panels():
     labels = [t.get_text() for t in fig.legends[0].get_texts()]
     assert "stable" in labels and not any(t.startswith(r"$\omega =") for t in labels)
     assert all(len(a.collections) + len(a.patches) > 0 for a in panels)  # polygons drawn
+
+
+@settings(max_examples=25, deadline=None)
+@given(plants(), st.sampled_from(["PID", "PI", "PD"]))
+def test_critical_kp_values_against_the_numeric_critical_points(plant, kind):
+    """The exact critical values (resultant + interval matching, no simplify) against an
+    independent computation: -P/Z at mpmath's roots of W = P'Z - PZ' (ω > 0, Z ≠ 0),
+    the values at ω = 0 and ω → ∞ added."""
+    import mpmath
+
+    from symstab.design.pid_range import critical_roots
+
+    num, den = plant
+    if sp.gcd(sp.Poly(num, s), sp.Poly(den, s)).degree() > 0:
+        return
+    data = symstab.pid_region((num, den), kp=0, var="s", kind=kind)._data
+    got = [float(r.value) for r in critical_roots(data)]
+    assert got == sorted(got) and len(set(got)) == len(got)
+    P, Z = data.Z0[data.fixed], data.Z1[data.fixed]
+    if Z.is_zero:
+        return
+    g = sp.gcd(P, Z)
+    P, Z = sp.quo(P, g), sp.quo(Z, g)
+    W = P.diff(data.w) * Z - P * Z.diff(data.w)
+    want = []
+    if W.degree() > 0:
+        with mpmath.workdps(60):
+            for w in mpmath.polyroots([mpmath.mpf(sp.Rational(c)) for c in W.all_coeffs()],
+                                      maxsteps=400, extraprec=400):
+                if abs(mpmath.im(w)) < 1e-40 and mpmath.re(w) > 1e-40:
+                    z = mpmath.polyval([mpmath.mpf(sp.Rational(c)) for c in Z.all_coeffs()],
+                                       mpmath.re(w))
+                    if abs(z) > 1e-30:
+                        p = mpmath.polyval([mpmath.mpf(sp.Rational(c))
+                                            for c in P.all_coeffs()], mpmath.re(w))
+                        want.append(float(-p / z))
+    for v in want:  # every numeric critical value is among the exact ones
+        assert min(abs(v - x) for x in got) <= 1e-9 * max(1.0, abs(v)), (v, got)
+
+
+def test_degree_eight_kp_range_agrees_with_the_probed_brackets(monkeypatch):
+    """The elimination path at closed-loop degree 9 (plant degree 8) against the probes
+    and bisection it replaces: the same intervals, each exact end inside the bracket."""
+    import symstab.design.pid_range as pr
+
+    den = sp.expand(sp.prod([s + k for k in range(1, 9)]))
+    plant = f"(s^2 - 2 s + 5)/({den})"
+    exact = symstab.pid_region(plant, kp=1).kp_range
+    monkeypatch.setattr(pr, "EVENTS_UP_TO", 0)
+    probed = symstab.pid_region(plant, kp=1).kp_range
+    assert len(exact) == len(probed) == 1
+    (e,), (p,) = exact, probed
+    assert e.lo == -8064 and p.lo == e.lo
+    if p.exact_hi:  # a structural critical value: exact on both paths, the same number
+        assert p.hi == e.hi
+    else:
+        assert p.hi_bracket[0] <= float(e.hi) <= p.hi_bracket[1]
