@@ -198,6 +198,9 @@ class _FlintPolyRing:
     def exquo(self, a, b):
         return a / b
 
+    def gcd(self, a, b):
+        return a.gcd(b)
+
     def convert(self, x):
         return self.ctx.from_dict({m: int(c) for m, c in x.items()})
 

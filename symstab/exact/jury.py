@@ -16,9 +16,12 @@ counts then come from the exact bilinear map (:mod:`symstab.exact.circle`).
 
 from __future__ import annotations
 
+import sympy as sp
+
 from ..input.models import Polynomial
 from ..results import JuryTable
 from .circle import circle_inertia, circle_verdict
+from .domain import fast_ring, integral_coefficients, poly_expr
 
 __all__ = ["jury_table"]
 
@@ -52,9 +55,85 @@ def _rows(coeffs: list, K) -> tuple[list[list], int | None, str | None]:
     return rows, None, None
 
 
+def _rows_fraction_free(coeffs: list, F) -> tuple[list[tuple[list, object]], int | None,
+                                                       str | None]:
+    """The rows as (R_k, s_k) with T_k = R_k/s_k over a polynomial ring F (python-flint's
+    when installed): T_{k−1} = [R_{k+1}(0)(1 + z)R_k − R_k(0)R_{k+1}] / (z·s_{k+1}R_k(0)),
+    each row reduced by the gcd of its content and its denominator — one gcd per
+    coefficient and row instead of one per field operation."""
+    p = list(coeffs)
+    n = len(p) - 1
+    ps = list(reversed(p))
+    Tn = [a + b for a, b in zip(p, ps, strict=True)]
+    d = [a - b for a, b in zip(p, ps, strict=True)]
+    q, acc = [], F.zero
+    for x in d[:-1]:
+        acc = acc + x
+        q.append(acc)
+    rows = [(Tn, F.one), (q or [F.zero], F.one)]
+    if n == 0:
+        return rows[:1], None, None
+    for k in range(n - 1, 0, -1):
+        (Rk, sk), (Rk1, sk1) = rows[-1], rows[-2]
+        if all(F.is_zero(x) for x in Rk):
+            return rows, k, "zero_row"
+        if F.is_zero(Rk[-1]):
+            return rows, k, "zero_constant"
+        a, b = Rk1[-1], Rk[-1]
+        shifted = [*Rk, F.zero]
+        onepz = [x + y for x, y in zip(shifted, [F.zero, *Rk], strict=True)]  # (1 + z) R_k
+        num = [a * x - b * y for x, y in zip(onepz, Rk1, strict=True)][1:-1]
+        den = sk1 * b
+        g = den
+        for x in num:
+            if F.is_zero(g) or g == F.one:
+                break
+            g = F.gcd(g, x)
+        if not (g == F.one or F.is_zero(g)):
+            num, den = [F.exquo(x, g) for x in num], F.exquo(den, g)
+        rows.append((num, den))
+    return rows, None, None
+
+
+def _symbolic_table(p: Polynomial) -> JuryTable | None:
+    """The table of a polynomial in parameters, fraction-free (None when its coefficients
+    are rational functions of the parameters: then the field path)."""
+    ic = integral_coefficients(p)
+    scale = sp.cancel(sp.sympify(ic.ring.to_sympy(ic.coeffs[0])) / p.coeffs[0])
+    if not scale.is_Rational:
+        return None
+    F, to, back = fast_ring(ic.ring)
+    rows, stop, kind = _rows_fraction_free([to(c) for c in ic.coeffs], F)
+    gens, ground = ic.ring.symbols, ic.ring.domain
+
+    def expr(x) -> sp.Expr:
+        return poly_expr(gens, back(x).items(), ground)
+
+    def ratio(num, den) -> sp.Expr:  # num/(den·scale) in lowest terms
+        if F.is_zero(num):
+            return sp.S.Zero
+        g = F.gcd(num, den)
+        if g != F.one:
+            num, den = F.exquo(num, g), F.exquo(den, g)
+        return expr(num) / (expr(den) * scale)
+
+    as_expr = tuple(tuple(ratio(x, s) for x in r) for r, s in rows)
+    at_one = []
+    for r, s in rows:
+        total = F.zero
+        for x in r:
+            total = total + x
+        at_one.append(ratio(total, s))
+    return JuryTable(p, as_expr, tuple(at_one), None, None, stop, kind)
+
+
 def jury_table(p: Polynomial) -> JuryTable:
     """The Bistritz table of p with its exact verdict (numeric) or the rows in the
     parameters (symbolic)."""
+    if p.params:
+        table = _symbolic_table(p)
+        if table is not None:
+            return table
     ring = p.domain
     K = ring.get_field() if ring.is_Ring else ring
     coeffs = [K.convert_from(c, ring) for c in p.domain_coeffs]

@@ -89,3 +89,41 @@ def test_table_counts_agree_with_the_paper_p10_argument_principle(coeffs):
     except PrecisionError:  # a root within rounding of the circle: the engine declines
         return
     assert inside == t.inertia.inside
+
+
+@st.composite
+def parametric(draw):
+    n = draw(st.integers(1, 7))
+    a, b = sp.symbols("a b")
+    z = sp.Symbol("z")
+    coeffs = [draw(st.integers(1, 4))] + [draw(st.integers(-6, 6)) for _ in range(n)]
+    p = sum(c * z ** (n - k) for k, c in enumerate(coeffs))
+    for g in (a, b)[: draw(st.integers(1, 2))]:
+        k = draw(st.integers(0, n - 1))
+        p += draw(st.sampled_from([1, -1, sp.Rational(1, 2), 3])) * g * z**k
+    if draw(st.booleans()):
+        p += a * b * z ** draw(st.integers(0, n - 1))
+    return p / draw(st.sampled_from([1, 2, 3]))
+
+
+@settings(max_examples=40, deadline=None)
+@given(parametric())
+def test_fraction_free_rows_equal_the_field_rows(p):
+    """The fraction-free rows over the polynomial ring (flint's when installed) are the
+    rows computed in the fraction field, entry by entry, and so are the values at 1."""
+    from symstab.exact.jury import _rows
+    from symstab.input.parse import as_polynomial
+
+    poly = as_polynomial(p, var="z")
+    table = symstab.jury(p, "z")
+    ring = poly.domain
+    K = ring.get_field() if ring.is_Ring else ring
+    rows, stop, kind = _rows([K.convert_from(c, ring) for c in poly.domain_coeffs], K)
+    assert (table.singular_row, table.singular_kind) == (stop, kind)
+    assert len(table.rows) == len(rows)
+    for got, want in zip(table.rows, rows, strict=True):
+        assert len(got) == len(want)
+        for x, y in zip(got, want, strict=True):
+            assert sp.cancel(x - K.to_sympy(y)) == 0
+    for x, r in zip(table.values_at_one, rows, strict=True):
+        assert sp.cancel(x - K.to_sympy(sum(r, K.zero))) == 0
