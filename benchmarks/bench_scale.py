@@ -419,7 +419,8 @@ def bench_pid(quick: bool) -> None:
         prev = (n, t_range)
 
 
-SECTIONS = {"delay": bench_delay, "pid": bench_pid, "margin": bench_margin, "floquet": bench_floquet,
+SECTIONS = {"delay": bench_delay, "pid": bench_pid, "margin": bench_margin,
+            "floquet": bench_floquet,
             "regions": bench_regions, "charpoly": bench_charpoly,
             "frequency": bench_frequency, "tables": bench_tables, "startup": bench_startup,
             "paper": bench_paper}

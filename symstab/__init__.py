@@ -57,6 +57,7 @@ _LAZY = {
     "QuasiPolynomial": "input.models",
     "TransferFunction": "input.models",
     "StateSpace": "input.models",
+    "evalf": "exact.evaluate",
     "robust": "design.robust",
     "root_locus": "design.locus",
     "RootLocus": "design.locus",
@@ -193,6 +194,7 @@ if TYPE_CHECKING:  # the same names, for type checkers and IDEs
     from .design.locus import RootLocus, root_locus
     from .design.pid import PidRegion, pid_region
     from .design.robust import Robust, RobustEdges, robust
+    from .exact.evaluate import evalf
     from .frequency.hodograph import interlacing, mikhailov
     from .frequency.loops import bode, margins, nyquist
     from .frequency.results import (
@@ -266,6 +268,7 @@ __all__ = [
     "stability",
     "conditions",
     "region",
+    "evalf",
     "mikhailov",
     "interlacing",
     "nyquist",

@@ -366,9 +366,9 @@ def _check_mode(check: object) -> str:
     """check= as one of 'spot', 'all', 'none' (True is 'all', False 'none')."""
     if isinstance(check, bool):
         return "all" if check else "none"
-    if check not in ("all", "spot", "none"):
+    if not isinstance(check, str) or check not in ("all", "spot", "none"):
         raise InputError(f"check must be 'spot', 'all' or 'none' (or True/False), not "
-                         f"{check!r}", value=check)
+                         f"{shown(check, 40)}", value=check)
     return str(check)
 
 

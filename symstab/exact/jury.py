@@ -74,7 +74,7 @@ def _rows_fraction_free(coeffs: list, F) -> tuple[list[tuple[list, object]], int
     if n == 0:
         return rows[:1], None, None
     for k in range(n - 1, 0, -1):
-        (Rk, sk), (Rk1, sk1) = rows[-1], rows[-2]
+        (Rk, _), (Rk1, sk1) = rows[-1], rows[-2]
         if all(F.is_zero(x) for x in Rk):
             return rows, k, "zero_row"
         if F.is_zero(Rk[-1]):
