@@ -219,6 +219,18 @@ def bench_regions(quick: bool) -> None:
         parts = len(reg.args) if isinstance(reg, sp.Union) else 1
         print(f"n = {n:3d}: symstab {ms(t)}{goal} | flint-only recursion + isolation "
               f"{ms(ta)} | ratio {t / ta:.2f}x | {parts} interval(s)")
+    print("Reading an exact end to many digits (issue 24): symstab.evalf (certified interval "
+          "Newton) vs sympy.N (secant; minutes past n = 20, so only n = 20 is timed)")
+    for n in (20, 40) if quick else (20, 40, 60):
+        reg = symstab.region(sp.prod([s + i for i in range(1, n + 1)]) + K, "s", "K")
+        t_ev = best(lambda reg=reg: symstab.evalf(reg.sup, 100), 3)
+        line = f"n = {n}: evalf(sup, 100) {ms(t_ev)} (goal < 50 ms)"
+        if n == 20:
+            t0 = time.perf_counter()
+            sp.N(reg.sup, 30)
+            t_n = time.perf_counter() - t0
+            line += f" | sympy.N(sup, 30) {ms(t_n)}, ratio {t_n / t_ev:.0f}x"
+        print(line)
 
 
 # ------------------------------------------------------------------ charpoly

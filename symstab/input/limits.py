@@ -19,7 +19,8 @@ __all__ = [
     "MAX_LENGTH", "MAX_NESTING", "MAX_EXPONENT", "MAX_DEGREE", "MAX_TABLE_DEGREE",
     "MAX_EPSILON_DEGREE", "MAX_MARGIN_DEGREE", "MAX_NUMBER_DIGITS", "MAX_NUMBER_BITS",
     "MIN_DPS", "MAX_DPS", "MAX_PERIODIC_DIMENSION", "MAX_ROOTS_DEGREE",
-    "MAX_DIGITS", "MAX_ROOTS", "MAX_GRID_POINTS", "MAX_GRID_SIDE", "MAX_INTERVALS",
+    "MAX_DIGITS", "MAX_ROOTS", "MAX_MIMO_RATIONAL", "MAX_GRID_POINTS", "MAX_GRID_SIDE",
+    "MAX_INTERVALS",
     "MAX_PID_LINES", "MIN_FREQUENCY", "MAX_FREQUENCY",
     "max_workers", "check_dps", "check_digits", "check_count", "check_positive_real",
     "check_real", "check_workers", "check_magnitude", "MAX_MAGNITUDE_BITS",
@@ -85,9 +86,12 @@ decides Ω)."""
 MAX_PID_SLICES = 200
 """kp values of one PID call (``kp=`` a sequence, or ``slices=``)."""
 MAX_MIMO_SIZE = 6
-"""Rows and columns of a multi-input multi-output transfer matrix whose McMillan
-denominator is formed from its minors (a diagonal matrix needs none: up to
-:data:`MAX_MIMO_DIAGONAL`)."""
+"""Rows and columns of a multi-input multi-output transfer matrix whose every minor is
+formed (channels with delays: the minors' terms are grouped by delay)."""
+MAX_MIMO_RATIONAL = 16
+"""Rows and columns of a rational (delay-free) transfer matrix: its McMillan denominator
+from a right coprime factorization, no minor formed (10 × 10 with entries of degree 3 in
+about 3 s; a diagonal matrix up to :data:`MAX_MIMO_DIAGONAL`)."""
 MAX_MIMO_DIAGONAL = 64
 """Rows and columns of a diagonal multi-input multi-output transfer matrix."""
 MAX_ROBUST_PARAMETERS = 6

@@ -260,3 +260,50 @@ def test_mimo_result_back_to_control_and_sympy_keeps_the_hidden_mode():
     ss = symstab.nyquist(([[0, 1], [-2, -3]], [[1, 0], [0, 1]], [[1, 0], [0, 1]],
                           [[0, 0], [0, 0]]))
     assert ss.to_control().nstates == 2
+
+
+# -- the McMillan denominator without minors ----------------------------------------------
+@st.composite
+def _transfer_matrices(draw):
+    """Small matrices over few shared poles (so that minors cancel and repeat), zeros and
+    repeated factors included."""
+    s = sp.Symbol("s")
+    p, m = draw(st.integers(1, 3)), draw(st.integers(1, 3))
+    poles = [s + 1, s + 2, s - 1, s**2 + s + 1]
+    rows = []
+    for _ in range(p):
+        row = []
+        for _ in range(m):
+            if draw(st.integers(0, 4)) == 0:
+                row.append(sp.Integer(0))
+                continue
+            den = sp.Integer(1)
+            for _ in range(draw(st.integers(0, 2))):
+                den *= draw(st.sampled_from(poles))
+            num = draw(st.integers(-3, 3)) + draw(st.integers(-1, 1)) * s
+            row.append(num / den)
+        rows.append(row)
+    return sp.Matrix(rows)
+
+
+@settings(max_examples=60, deadline=None)
+@given(_transfer_matrices())
+def test_coprime_factorization_pole_polynomial_equals_the_minors_lcm(L):
+    from symstab.exact.transfer import (
+        closed_loop_polynomial,
+        minors_pole_polynomial,
+        pole_polynomial,
+    )
+
+    s = sp.Symbol("s")
+    phi = pole_polynomial(L, s)
+    assert phi == minors_pole_polynomial(L, s)
+    K = sp.eye(L.shape[1])[:, : L.shape[0]] if L.shape[1] >= L.shape[0] else \
+        sp.eye(L.shape[0])[: L.shape[1], :]
+    try:
+        cl = closed_loop_polynomial(L, K, s, phi)
+    except symstab.DegenerateError:
+        assert sp.simplify((sp.eye(L.shape[0]) + L * K).det()) == 0
+        return
+    direct = sp.cancel((sp.eye(L.shape[0]) + L * K).det() * phi.as_expr())
+    assert sp.expand(cl.as_expr() - direct) == 0
