@@ -431,7 +431,50 @@ def bench_pid(quick: bool) -> None:
         prev = (n, t_range)
 
 
-SECTIONS = {"delay": bench_delay, "pid": bench_pid, "margin": bench_margin,
+def mimo_loop(m: int, seed: int = 0) -> tuple[str, sp.Matrix]:
+    """An m×m loop, every entry c/((s + a)(s² + b s + e)) (degree 3): the string and the
+    sympy matrix."""
+    rng = random.Random(seed)
+    s = sp.Symbol("s")
+    rows, mat = [], []
+    for _ in range(m):
+        row, mrow = [], []
+        for _ in range(m):
+            den = sp.expand((s + rng.randint(1, 4)) * (s**2 + rng.randint(1, 3) * s
+                                                       + rng.randint(1, 5)))
+            c = rng.randint(-3, 3) or 1
+            row.append(f"({c})/({den})")
+            mrow.append(c / den)
+        rows.append(", ".join(row))
+        mat.append(mrow)
+    return "; ".join(rows), sp.Matrix(mat)
+
+
+def bench_mimo(quick: bool) -> None:
+    """MIMO nyquist (exact generalized Nyquist verdict: McMillan denominator from a coprime
+    factorization, no minors) against numpy's det(I + L(iω)) on 1000 frequencies (a
+    picture, no count)."""
+    print("\n## MIMO nyquist, entries of degree 3, vs numpy det(I + L(iw)) on 1000 points")
+    prev = None
+    s = sp.Symbol("s")
+    for m in (4, 6, 8) if quick else (4, 6, 8, 10):
+        text, M = mimo_loop(m)
+        t = best(lambda text=text: symstab.nyquist(text), 1 if m >= 8 else 3)
+        f = sp.lambdify(s, M, "numpy")
+        w = np.logspace(-2, 2, 1000)
+        t_np = best(lambda f=f, m=m, w=w: [np.linalg.det(np.eye(m) + np.array(f(1j * x),
+                                                                          dtype=complex))
+                                      for x in w], 3)
+        growth = "" if prev is None else \
+            f", growth exponent {np.log(t / prev[1]) / np.log(m / prev[0]):.1f}"
+        goal = {6: " (goal < 0.3 s)", 10: " (goal < 3 s)"}.get(m, "")
+        print(f"{m}x{m}: {ms(t)}{goal}; numpy det on 1000 points {ms(t_np)}, ratio "
+              f"{t / t_np:.1f}x{growth}")
+        prev = (m, t)
+
+
+SECTIONS = {"delay": bench_delay, "pid": bench_pid, "mimo": bench_mimo,
+            "margin": bench_margin,
             "floquet": bench_floquet,
             "regions": bench_regions, "charpoly": bench_charpoly,
             "frequency": bench_frequency, "tables": bench_tables, "startup": bench_startup,
