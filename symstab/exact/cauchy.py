@@ -178,6 +178,32 @@ def _integer_coefficients(coeffs: Sequence) -> list[int]:
     return [int(f * lcm) for f in fracs]
 
 
+#: degrees from which a polynomial is split into square-free factors first (flint)
+SQUARE_FREE_FROM = 12
+
+
+def _square_free_inertia(ints: list[int], method: str,
+                         use_flint: bool | None) -> tuple[Inertia, bool] | None:
+    """The inertia from the square-free factors p = c·∏ f_k^k (flint's
+    ``factor_squarefree``), each counted once and multiplied: a repeated root costs the
+    tables nothing, and a root on the axis of multiplicity > 1 is not simple.  None when
+    p is square-free already."""
+    import flint
+
+    _, factors = flint.fmpz_poly(ints[::-1]).factor_squarefree()
+    if all(e == 1 for _, e in factors):
+        return None
+    left = imaginary = right = 0
+    simple = True
+    for f, e in factors:
+        inert, ok = inertia_of_coefficients([int(c) for c in f.coeffs()][::-1],
+                                            method=method, use_flint=use_flint)
+        left, imaginary, right = (left + e * inert.left, imaginary + e * inert.imaginary,
+                                  right + e * inert.right)
+        simple = simple and ok and (e == 1 or inert.imaginary == 0)
+    return Inertia(left, imaginary, right), simple
+
+
 def inertia_of_coefficients(coeffs: Sequence, *, method: str = "auto",
                             use_flint: bool | None = None) -> tuple[Inertia, bool]:
     """Exact inertia of a polynomial with rational coefficients, highest degree first.
@@ -187,6 +213,10 @@ def inertia_of_coefficients(coeffs: Sequence, *, method: str = "auto",
     """
     ints = _integer_coefficients(coeffs)
     n = len(ints) - 1
+    if HAVE_FLINT and n >= SQUARE_FREE_FROM:
+        split = _square_free_inertia(ints, method, use_flint)
+        if split is not None:
+            return split
     if method == "auto" and ints[-1] != 0 and not (HAVE_FLINT and has_symmetric_roots(ints)):
         # symmetric roots make a zero pivot no ball certifies: split them off first
         found = routh_right_count(ints, use_flint=use_flint)

@@ -220,6 +220,37 @@ def as_polynomial(p: object, var: str | sp.Symbol | None = None, *,
     raise InputError(f"cannot read a polynomial from {type(p).__name__}: {shown(p)}", value=p)
 
 
+def structural_poly(expr: sp.Expr, v: sp.Symbol) -> sp.Poly:
+    """``sp.Poly(expr, v)`` built along the expression's sums, products and integer
+    powers (polynomial arithmetic, repeated squaring) instead of expanding it first:
+    "(s^2 + s + 1)^250 (s + 3)^500" takes milliseconds, not the 50 s of ``expand``.
+    Expressions with floats go through ``sp.Poly`` itself (the same rounding as before).
+
+    >>> s = sp.Symbol("s")
+    >>> e = (s + 1)**3 * (s - 2) + 4
+    >>> structural_poly(e, s) == sp.Poly(sp.expand(e), s)
+    True
+    """
+    if expr.has(sp.Float):
+        return sp.Poly(expr, v)
+
+    def build(e: sp.Expr) -> sp.Poly:
+        if e.is_Add:
+            acc = build(e.args[0])
+            for a in e.args[1:]:
+                acc = acc + build(a)
+            return acc
+        if e.is_Mul:
+            acc = build(e.args[0])
+            for a in e.args[1:]:
+                acc = acc * build(a)
+            return acc
+        if e.is_Pow and e.exp.is_Integer and e.exp > 1 and e.base.has(v):
+            return build(e.base) ** int(e.exp)
+        return sp.Poly(e, v)
+    return build(expr)
+
+
 def _from_expression(expr: sp.Expr, var, at, floats: bool) -> Polynomial:
     if expr == 0:
         raise DegenerateError("the zero polynomial has no stability", value=expr)
@@ -228,7 +259,7 @@ def _from_expression(expr: sp.Expr, var, at, floats: bool) -> Polynomial:
     if not expr.is_polynomial(v):
         raise NotPolynomialError(f"{expr} is not a polynomial in {v}", value=expr)
     try:
-        coeffs = sp.Poly(expr, v).all_coeffs()
+        coeffs = structural_poly(expr, v).all_coeffs()
     except sp.PolynomialError as exc:  # pragma: no cover - guarded by is_polynomial
         raise NotPolynomialError(f"{expr} is not a polynomial in {v}", value=expr) from exc
     return _from_coefficients(coeffs, v, at, floats, from_list=False)

@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 import symstab
 from symstab.exact.balls import routh_right_count
 from symstab.exact.cauchy import inertia_of_coefficients
-from tests.oracle import flint_inertia, known_polynomial
+from tests.oracle import X, flint_inertia, known_polynomial
 
 
 def all_methods(coeffs):
@@ -101,3 +101,24 @@ def test_inertia_refuses_parameters_and_bad_method():
         symstab.inertia("s^2 + K", var="s")
     with pytest.raises(symstab.InputError):
         symstab.inertia("s + 1", method="roots")
+
+
+@settings(max_examples=40, deadline=None)
+@given(known_polynomial(max_degree=60))
+def test_square_free_split_gives_the_known_counts(case):
+    """Past SQUARE_FREE_FROM the inertia is summed over flint's square-free factors: the
+    counts and the simplicity of the axis roots are the known ones, and the same as the
+    exact Cauchy-index path without the split."""
+    coeffs, want, simple = case
+    got, ok = inertia_of_coefficients(coeffs)
+    assert tuple(got) == want
+    if want[1]:
+        assert ok == simple
+
+
+def test_high_multiplicities_are_counted_at_once():
+    got, simple = inertia_of_coefficients(sp.Poly((X**2 + 1) ** 3 * (X + 1) ** 400,
+                                                  X).all_coeffs())
+    assert tuple(got) == (400, 6, 0) and not simple
+    assert symstab.stability("(s^2 + s + 1)^250 (s + 3)^500") is \
+        symstab.Verdict.ASYMPTOTICALLY_STABLE

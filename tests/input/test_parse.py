@@ -165,3 +165,34 @@ def test_floats_read_as_binary_or_as_decimal():
         == sp.Rational(1, 1000)
     with pytest.raises(symstab.InputError, match="binary.*decimal"):
         symstab.stability([1, 0.5], floats="dec")
+
+
+def test_structural_polynomials_equal_the_expanded_ones():
+    """sums, products and powers built as polynomials: the same coefficients as
+    expanding first (parameters, rationals and floats included)."""
+    from hypothesis import given, settings
+    from hypothesis import strategies as st
+
+    from symstab.input.parse import structural_poly
+
+    s, a = sp.symbols("s a")
+    atoms = st.sampled_from([s, s + 1, 2 * s - 3, a * s + 1, sp.Rational(1, 3) * s**2 - a,
+                             s**2 + s + 1, sp.Integer(5), a])
+
+    @st.composite
+    def exprs(draw, depth=0):
+        if depth > 2 or draw(st.booleans()):
+            return draw(atoms)
+        op = draw(st.sampled_from(["add", "mul", "pow"]))
+        x = draw(exprs(depth + 1))
+        if op == "pow":
+            return x ** draw(st.integers(2, 5))
+        y = draw(exprs(depth + 1))
+        return x + y if op == "add" else x * y
+
+    @settings(max_examples=60, deadline=None)
+    @given(exprs())
+    def check(e):
+        assert structural_poly(e, s).all_coeffs() == sp.Poly(sp.expand(e), s).all_coeffs()
+
+    check()
