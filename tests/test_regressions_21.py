@@ -18,10 +18,16 @@ def test_a_large_diagonal_loop_needs_no_minor():
     assert r.verdict.name == "ASYMPTOTICALLY_STABLE" and r.open_loop_poles.degree == 20
 
 
-def test_a_large_full_loop_is_refused_before_its_minors(no_engine):
-    text = "; ".join(", ".join(f"1/(s + {i + j + 1})" for j in range(10)) for i in range(10))
-    with pytest.raises(InputError, match="at most 6×6"):
+def test_a_large_full_loop_is_refused_before_any_work(no_engine):
+    # the McMillan denominator no longer forms minors (a coprime factorization), so the
+    # limit is MAX_MIMO_RATIONAL = 16 rows and columns; delayed channels keep 6×6
+    text = "; ".join(", ".join(f"1/(s + {i + j + 1})" for j in range(17)) for i in range(17))
+    with pytest.raises(InputError, match="at most 16 rows and columns"):
         symstab.nyquist(text)
+    delayed = "; ".join(", ".join(f"exp(-s)/(s + {i + j + 1})" for j in range(7))
+                        for i in range(7))
+    with pytest.raises(InputError, match="at most 6"):
+        symstab.nyquist(delayed)
 
 
 def test_robust_limits():
