@@ -22,6 +22,7 @@ import sympy as sp
 from bench_periodic import best  # the scripts' one timer (best of `repeat`)
 
 import symstab
+from symstab.design.locus import _branches  # the numeric part alone, for the ratio
 from symstab.numeric.spectral import spectral_roots
 
 
@@ -473,7 +474,41 @@ def bench_mimo(quick: bool) -> None:
         prev = (m, t)
 
 
+def locus_loop(n: int, seed: int = 0) -> str:
+    """A degree-n loop with n − 3 zeros: poles and zeros rational, some complex."""
+    rng = random.Random(seed)
+    s = sp.Symbol("s")
+    den = sp.expand(sp.prod([s**2 + sp.Rational(rng.randint(1, 20), 10) * s
+                             + rng.randint(1, 9) for _ in range(n // 2)])
+                    * (s + 1 if n % 2 else 1))
+    num = sp.expand(sp.prod([s + sp.Rational(rng.randint(1, 30), 10) for _ in range(n - 3)]))
+    return f"({num})/({den})"
+
+
+def bench_locus(quick: bool) -> None:
+    """root_locus (exact events + numeric branches) against python-control's
+    root_locus_map (numeric branches only) on the same loop."""
+    try:
+        import control
+    except ImportError:
+        print("\n## Root locus: python-control not installed, no comparison")
+        return
+    print("\n## Root locus by degree vs python-control root_locus_map (branches only)")
+    for n in (12, 16) if quick else (12, 16, 20):
+        text = locus_loop(n)
+        r = symstab.root_locus(text)
+        t = best(lambda text=text: symstab.root_locus(text), 3)
+        tf = control.tf([float(c) for c in r.loop.num], [float(c) for c in r.loop.den])
+        t_c = best(lambda tf=tf: control.root_locus_map(tf), 3)
+        t_b = best(lambda r=r: _branches(r.loop.num, r.loop.den, 1e4, 700), 3)
+        print(f"degree {n}: symstab {ms(t)} ({len(r.crossings)} crossings, "
+              f"{len(r.breakaways)} breakaways, exact) of which the branches {ms(t_b)} | "
+              f"python-control {ms(t_c)} | branches ratio {t_b / t_c:.1f}x (goal <= 2x), "
+              f"whole ratio {t / t_c:.1f}x")
+
+
 SECTIONS = {"delay": bench_delay, "pid": bench_pid, "mimo": bench_mimo,
+            "locus": bench_locus,
             "margin": bench_margin,
             "floquet": bench_floquet,
             "regions": bench_regions, "charpoly": bench_charpoly,

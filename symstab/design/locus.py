@@ -17,12 +17,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+import mpmath
 import numpy as np
 import sympy as sp
 
 from ..algebraic.criteria import region
 from ..errors import InputError
-from ..exact.realroots import ratio_at_root, real_roots
+from ..exact.realroots import defining_coefficients, ratio_at_root, real_roots, refine_interval
 from ..input.limits import check_positive_real
 from ..input.parse import as_symbol, as_transfer_function
 from ..numeric.matching import match_roots
@@ -86,19 +87,52 @@ class RootLocus(Rendered):
         return f"RootLocus({self.loop}, stable for {self.gain} in {self.stable})"
 
 
+def _ratio_float(P, Q, P2, Q2, x: sp.Symbol, root) -> float:
+    """P(r)/Q(r) (or P2/Q2 where Q vanishes) as a float at the exact root r, evaluated at
+    60 digits at a point of its refined isolating interval — for ordering and the drawing
+    range only (sympy's evalf of the exact expression in CRootOf took most of the time)."""
+    lo, hi = refine_interval(defining_coefficients(root.value), root.lo, root.hi, 100) \
+        if root.lo != root.hi else (root.lo, root.hi)
+    with mpmath.workdps(60):
+        mid = (lo + hi) / 2
+        t = mpmath.mpf(mid.numerator) / mid.denominator
+        for num, den in ((P, Q), (P2, Q2)):
+            if num is None:
+                continue
+            q = mpmath.polyval([mpmath.mpf(sp.Rational(c).p) / sp.Rational(c).q
+                                for c in sp.Poly(den, x).all_coeffs()], t)
+            if abs(q) > mpmath.mpf(10) ** -40:
+                p = mpmath.polyval([mpmath.mpf(sp.Rational(c).p) / sp.Rational(c).q
+                                    for c in sp.Poly(num, x).all_coeffs()], t)
+                return float(p / q)
+    return float(sp.N(sp.Poly(P, x).as_expr().subs(x, root.value)
+                      / sp.Poly(Q, x).as_expr().subs(x, root.value), 30))
+
+
 def _branches(num, den, k_max: float, count: int = 400) -> dict:
+    """The closed-loop roots of D + K·N on a gain grid, each branch continued from its
+    last points: every grid point's roots at once, as the eigenvalues of a stack of
+    companion matrices (what ``numpy.roots`` does one polynomial at a time)."""
     N = np.array([float(c) for c in num])
     D = np.array([float(c) for c in den])
     ks = np.concatenate([[0.0], np.logspace(-3, np.log10(max(k_max, 1e-2)), count)])
     n = len(D) - 1
     out = np.full((len(ks), n), np.nan, dtype=complex)
+    polys = np.tile(D, (len(ks), 1))
+    polys[:, n - len(N) + 1:] += ks[:, None] * N
+    lead = polys[:, 0]
+    ok = lead != 0  # a degree drop loses a root: no point there, as before
+    if n >= 1 and ok.any():
+        comp = np.zeros((int(ok.sum()), n, n))
+        comp[:, 0, :] = -polys[ok, 1:] / lead[ok, None]
+        if n > 1:
+            comp[:, np.arange(1, n), np.arange(n - 1)] = 1.0
+        out[ok] = np.linalg.eigvals(comp)
     prev = before = None
-    for j, k in enumerate(ks):
-        poly = D.copy()
-        poly[n - len(N) + 1:] += k * N
-        r = np.roots(poly)
-        if len(r) != n:
+    for j in range(len(ks)):
+        if not ok[j]:
             continue
+        r = out[j]
         if prev is not None:  # continue each branch from its last points
             r = match_roots(prev, r, before)
         before = prev
@@ -173,10 +207,11 @@ def root_locus(W: object, var: str | sp.Symbol | None = None, *, gain: str = "K"
                 k = ratio_at_root(-Dv, Nv, om, w)
                 if k is None:
                     continue
-            events.append((k, om))
+            events.append((k, om, _ratio_float(-Du, Nu, -Dv, Nv, w, r)))
     elif N.eval(0) != 0:  # constant crossing polynomial: only ω = 0 can cross
-        events.append((-D.eval(0) / N.eval(0), sp.Integer(0)))
-    events.sort(key=lambda e: -float(e[0]))
+        k0 = -D.eval(0) / N.eval(0)
+        events.append((k0, sp.Integer(0), float(k0)))
+    events.sort(key=lambda e: -e[2])
     dK = sp.Poly(N.diff(x) * D - N * D.diff(x), x)
     breaks = []
     if dK.degree() > 0:
@@ -184,7 +219,8 @@ def root_locus(W: object, var: str | sp.Symbol | None = None, *, gain: str = "K"
             s0 = r.value
             k = ratio_at_root(-D.as_expr(), N.as_expr(), s0, x)
             if k is not None:
-                breaks.append((s0, k))
+                breaks.append((s0, k, _ratio_float(-D.as_expr(), N.as_expr(), None, None,
+                                                   x, r)))
     n, m = D.degree(), N.degree()
     if n > m:
         dn, nm = D.all_coeffs(), N.all_coeffs()
@@ -195,7 +231,9 @@ def root_locus(W: object, var: str | sp.Symbol | None = None, *, gain: str = "K"
     else:
         centroid, angles = None, ()
     stable = region((D + sp.Poly(K, x) * N).as_expr(), x, K)
-    finite = [abs(float(k)) for k, _ in events] + [abs(float(k)) for _, k in breaks]
+    finite = [abs(f) for _, _, f in events] + [abs(f) for _, _, f in breaks]
+    events = [(k, om) for k, om, _ in events]
+    breaks = [(s0, k) for s0, k, _ in breaks]
     top = k_max if k_max is not None else 3 * max(finite + [1.0])
     # drawn well past the last event, so that the branches that end at zeros reach them
     # (the view is fitted to the poles, zeros and events, not to the far branches)

@@ -664,7 +664,7 @@ def ratio_at_root(P, Q, root: sp.Expr, x: sp.Symbol) -> sp.Expr | None:
                                                       domain=sp.QQ)
     if sp.gcd(Q, f).degree() > 0:  # f irreducible: Q(root) = 0
         return None
-    value = (P * sp.invert(Q, f)).rem(f).as_expr().subs(x, root)
+    value = (P * sp.invert(Q, f)).rem(f).as_expr(root)  # the root for x, no subs
     return value if isinstance(root, sp.CRootOf) else sp.expand(value)
 
 

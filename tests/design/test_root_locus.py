@@ -76,3 +76,20 @@ def test_real_axis_branches_reach_their_zeros_and_breakaways_are_in_the_legend()
     y0, y1 = ax.get_ylim()
     assert y0 == pytest.approx(-y1)  # the view holds both crossings ±3
     assert matplotlib is not None
+
+
+def test_batched_branches_are_numpy_roots_at_every_gain():
+    """The branches come from one stacked companion eigenvalue call: at every grid gain
+    the same root set as numpy.roots of D + K N (to rounding), a degree drop skipped."""
+    import numpy as np
+
+    from symstab.design.locus import _branches
+
+    num, den = [1, 3, 2], [1, 4, 7, 8, 2]
+    out = _branches(num, den, 100.0, 60)
+    for k, roots in zip(out["K"], out["roots"], strict=True):
+        want = np.sort_complex(np.roots(np.polyadd(den, k * np.array(num, float))))
+        assert np.allclose(np.sort_complex(roots), want, atol=1e-8 * max(1.0, k))
+    drop = _branches([-1, 0], [1, 1], 1.0, 50)  # (1 − K) s + 1: the degree drops at K = 1
+    assert drop["K"][-1] == 1.0 and np.isnan(drop["roots"][-1]).all()
+    assert np.isfinite(drop["roots"][:-1]).all()
