@@ -366,15 +366,27 @@ def _flint_roots(poly: sp.Poly) -> list[RealRoot]:
         balls = [r for r, _ in f.complex_roots() if r.imag == 0]
         tight = sorted(_interval_from_ball(b.real, f) for b in balls)
         intervals = _coarsened(tight, coeffs)
-        if len(coeffs) == 3:  # radicals, as sympy writes them
-            expr = sp.Add(*[c * x ** (2 - k) for k, c in enumerate(coeffs)])
-            quadratic = sorted((r for r in sp.roots(expr, x) if r.is_real), key=sp.N)
-            out.extend(RealRoot(v, lo, hi) for v, (lo, hi) in zip(quadratic, intervals,
-                                                                  strict=True))
+        if len(coeffs) == 3:  # radicals, as sympy writes them (built on first use)
+            out.extend(RealRoot(_LazyQuadratic(coeffs, x, i), lo, hi)
+                       for i, (lo, hi) in enumerate(intervals))
             continue
         for i, (lo, hi) in enumerate(intervals):
             out.append(RealRoot(_LazyRoot(coeffs, x, i, intervals), lo, hi, tight[i]))
     return out
+
+
+class _LazyQuadratic:
+    """The i-th real root (ascending) of an irreducible quadratic, as sympy's radical."""
+
+    __slots__ = ("coeffs", "x", "index")
+
+    def __init__(self, coeffs, x, index) -> None:
+        self.coeffs, self.x, self.index = coeffs, x, index
+
+    def __call__(self) -> sp.Expr:
+        x = self.x
+        expr = sp.Add(*[c * x ** (2 - k) for k, c in enumerate(self.coeffs)])
+        return sorted((r for r in sp.roots(expr, x) if r.is_real), key=sp.N)[self.index]
 
 
 class _LazyRoot:
