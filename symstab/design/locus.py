@@ -23,7 +23,8 @@ import sympy as sp
 
 from ..algebraic.criteria import region
 from ..errors import InputError
-from ..exact.realroots import defining_coefficients, ratio_at_root, real_roots, refine_interval
+from ..exact.algebraic import ratio_at_root
+from ..exact.realroots import defining_coefficients, real_roots, refine_interval
 from ..input.limits import check_positive_real
 from ..input.parse import as_symbol, as_transfer_function
 from ..numeric.matching import match_roots

@@ -17,7 +17,7 @@ from typing import Any
 import sympy as sp
 
 from ..errors import InputError, shown
-from ..exact.realroots import canonical_algebraic
+from ..exact.algebraic import canonical_algebraic
 from ..input.limits import MAX_PID_SLICES, check_count
 from ..input.numbers import exact_real
 from ..input.parse import as_transfer_function

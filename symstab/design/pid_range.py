@@ -17,11 +17,10 @@ from typing import Any
 
 import sympy as sp
 
+from ..exact.algebraic import distinct_sorted, ratio_roots
 from ..exact.realroots import (
     RealRoot,
     defining_coefficients,
-    distinct_sorted,
-    ratio_roots,
     real_roots,
     refine_interval,
     simplest_between,

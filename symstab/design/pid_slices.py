@@ -31,15 +31,10 @@ from typing import Any
 import sympy as sp
 
 from ..errors import InputError, PrecisionError
+from ..exact.algebraic import ratio_at_root
 from ..exact.arrangement import Cell, cells, interior_point
 from ..exact.cauchy import inertia_of_coefficients
-from ..exact.realroots import (
-    RealRoot,
-    ratio_at_root,
-    real_roots,
-    refine_interval,
-    simplest_between,
-)
+from ..exact.realroots import RealRoot, real_roots, refine_interval, simplest_between
 from ..input.models import as_fraction
 from ..numeric.argument import axis_parts as argument_axis_parts
 from ..results import Inertia
