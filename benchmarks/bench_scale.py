@@ -26,6 +26,13 @@ from symstab.design.locus import _branches  # the numeric part alone, for the ra
 from symstab.numeric.spectral import spectral_roots
 
 
+def growth_exponent(prev: tuple[float, float] | None, now: tuple[float, float]) -> str:
+    """", growth exponent k" from two (size, time) pairs (t ∝ size^k), "" for the first."""
+    if prev is None:
+        return ""
+    return f", growth exponent {np.log(now[1] / prev[1]) / np.log(now[0] / prev[0]):.1f}"
+
+
 def ms(t: float) -> str:
     return f"{t * 1e3:.1f} ms" if t < 1 else f"{t:.2f} s"
 
@@ -89,8 +96,7 @@ def bench_delay(quick: bool) -> None:
                      (5.0, [float(c) for c in r.quasi.terms[1][1]])]
             anchor = max(anchor, best(lambda terms=terms: spectral_roots(terms, N=20), 3))
         goal = {8: "1 s", 20: "10 s", 40: "1 s", 60: "5 s"}.get(n)
-        growth = "" if prev is None else \
-            f", growth exponent {np.log(worst / prev[1]) / np.log(n / prev[0]):.1f}"
+        growth = growth_exponent(prev, (n, worst))
         print(f"degree {n}: worst {ms(worst)} over {2 if quick else 5} systems (up to "
               f"{crossings} crossings; check='all' {ms(worst_all)}); one collocation "
               f"spectrum {ms(anchor)}, ratio {worst / anchor:.1f}x{growth}"
@@ -405,8 +411,7 @@ def bench_margin(quick: bool) -> None:
         t_ss = best(lambda rows=rows: symstab.stability_margin(rows), 1 if n >= 100 else 3)
         t_np = best(lambda A=A: np.max(np.abs(np.linalg.eigvals(A))), 5)
         m = symstab.stability_margin(rows)
-        growth = "" if prev is None else \
-            f", growth exponent {np.log(t_ss / prev[1]) / np.log(n / prev[0]):.1f}"
+        growth = growth_exponent(prev, (n, t_ss))
         print(f"n = {n:3d}: {ms(t_ss)} (numpy eigvals {ms(t_np)}, ratio {t_ss / t_np:.0f}x); "
               f"bracket width {float(m.bracket[1] - m.bracket[0]):.1e}{growth}")
         prev = (n, t_ss)
@@ -424,8 +429,7 @@ def bench_pid(quick: bool) -> None:
         t_slice = best(lambda plant=plant: symstab.pid_region(plant, kp=1), 3)
         t_range = best(lambda plant=plant: symstab.pid_region(plant, kp=1).kp_range, 1)
         (k,) = symstab.pid_region(plant, kp=1).kp_range
-        growth = "" if prev is None else \
-            f", growth exponent {np.log(t_range / prev[1]) / np.log(n / prev[0]):.1f}"
+        growth = growth_exponent(prev, (n, t_range))
         goal = {8: " (goal < 2 s)", 10: " (goal < 10 s)"}.get(n, "")
         print(f"degree {n}: kp range {k} {ms(t_range)}; one slice {ms(t_slice)}, ratio "
               f"{t_range / t_slice:.1f}x{growth}{goal}")
@@ -466,8 +470,7 @@ def bench_mimo(quick: bool) -> None:
         t_np = best(lambda f=f, m=m, w=w: [np.linalg.det(np.eye(m) + np.array(f(1j * x),
                                                                           dtype=complex))
                                       for x in w], 3)
-        growth = "" if prev is None else \
-            f", growth exponent {np.log(t / prev[1]) / np.log(m / prev[0]):.1f}"
+        growth = growth_exponent(prev, (m, t))
         goal = {6: " (goal < 0.3 s)", 10: " (goal < 3 s)"}.get(m, "")
         print(f"{m}x{m}: {ms(t)}{goal}; numpy det on 1000 points {ms(t_np)}, ratio "
               f"{t / t_np:.1f}x{growth}")
