@@ -24,7 +24,7 @@ import sympy as sp
 from ..algebraic.criteria import region
 from ..errors import InputError
 from ..exact.algebraic import ratio_at_root
-from ..exact.realroots import defining_coefficients, real_roots, refine_interval
+from ..exact.realroots import real_roots
 from ..input.limits import check_positive_real
 from ..input.parse import as_symbol, as_transfer_function
 from ..numeric.matching import match_roots
@@ -92,10 +92,9 @@ def _ratio_float(P, Q, P2, Q2, x: sp.Symbol, root) -> float:
     """P(r)/Q(r) (or P2/Q2 where Q vanishes) as a float at the exact root r, evaluated at
     60 digits at a point of its refined isolating interval — for ordering and the drawing
     range only (sympy's evalf of the exact expression in CRootOf took most of the time)."""
-    lo, hi = refine_interval(defining_coefficients(root.value), root.lo, root.hi, 100) \
-        if root.lo != root.hi else (root.lo, root.hi)
+    tight = root.refined(100)
     with mpmath.workdps(60):
-        mid = (lo + hi) / 2
+        mid = (tight.lo + tight.hi) / 2
         t = mpmath.mpf(mid.numerator) / mid.denominator
         for num, den in ((P, Q), (P2, Q2)):
             if num is None:

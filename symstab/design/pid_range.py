@@ -20,7 +20,6 @@ import sympy as sp
 from ..exact.algebraic import distinct_sorted, ratio_roots
 from ..exact.realroots import (
     RealRoot,
-    defining_coefficients,
     real_roots,
     refine_interval,
     simplest_between,
@@ -266,9 +265,8 @@ def kp_range(data: PidPlant) -> tuple[KpInterval, ...]:
         return _kp_range_probed(data, crit)
     points: list[tuple[Fraction, Fraction, Any]] = []  # isolating (lo, hi), exact value
     for c in crit:
-        lo, hi = refine_interval(defining_coefficients(c.value), c.lo, c.hi, 120) \
-            if c.lo != c.hi else (c.lo, c.hi)
-        points.append((lo, hi, c))
+        tight = c.refined(120)
+        points.append((tight.lo, tight.hi, c))
     points += [(r.lo, r.hi, r) for r in events]
     points.sort(key=lambda t: (t[0] + t[1]) / 2)
     merged_pts: list = []
@@ -338,9 +336,7 @@ def _measure(data: PidPlant, kp: Fraction) -> Fraction:
 def _kp_range_probed(data: PidPlant, roots: list[RealRoot]) -> tuple[KpInterval, ...]:
     """The kp range without the event polynomials: each structural interval probed, a
     change between probes bisected to a bracket (flagged), the structural ends exact."""
-    approx = [r.lo if r.lo == r.hi else
-              sum(refine_interval(defining_coefficients(r.value), r.lo, r.hi, 130)) / 2
-              for r in roots]
+    approx = [(t.lo + t.hi) / 2 for t in (r.refined(130) for r in roots)]
     crit = [r.value for r in roots]
     ends: list = [None, *approx, None]
     exact_ends: list = [-sp.oo, *crit, sp.oo]

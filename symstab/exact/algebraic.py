@@ -15,8 +15,8 @@ from fractions import Fraction
 
 import sympy as sp
 
-from .balls import HAVE_FLINT
-from .realroots import RealRoot, defining_coefficients, real_roots, refine_interval
+from .realroots import RealRoot, real_roots
+from .subresultants import resultant
 
 __all__ = ["ratio_at_root", "ratio_roots", "distinct_sorted", "canonical_algebraic"]
 
@@ -30,17 +30,11 @@ def _interval_horner(coeffs: list, lo: Fraction, hi: Fraction) -> tuple[Fraction
     return a, b
 
 
-def _tighten(r: RealRoot, bits: int) -> RealRoot:
-    if r.lo == r.hi:
-        return r
-    return r.narrowed(*refine_interval(defining_coefficients(r.value), r.lo, r.hi, bits))
-
-
 def ratio_roots(f: list[int], roots: list[RealRoot], num: list, den: list,
                 max_bits: int = 4096) -> list[RealRoot]:
     """num(r)/den(r) at real roots r of the square-free integer polynomial f (highest
     degree first; ``roots`` from :func:`real_roots`), each as an exact real root: a root
-    of R(k) = Res_x(f, num − k·den) (python-flint's multivariate resultant when installed),
+    of R(k) = Res_x(f, num − k·den) (:func:`~symstab.exact.subresultants.resultant`),
     picked out by exact interval evaluation on r's refined interval — no ``simplify``, no
     ``CRootOf`` arithmetic.  den must not vanish at the roots (ValueError otherwise).
 
@@ -54,27 +48,11 @@ def ratio_roots(f: list[int], roots: list[RealRoot], num: list, den: list,
     scale = math.lcm(*(Fraction(c).denominator for c in [*num, *den]))
     num = [int(Fraction(c) * scale) for c in num]
     den = [int(Fraction(c) * scale) for c in den]
-    k = sp.Dummy("k")
-    if HAVE_FLINT:
-        import flint
+    x, k = sp.Dummy("x"), sp.Dummy("k")
 
-        ctx = flint.fmpz_mpoly_ctx.get(("x", "k"), "lex")
-        X, K = ctx.gens()
-
-        def mp(cs):
-            acc = ctx.from_dict({})
-            for c in cs:
-                acc = acc * X + c
-            return acc
-        R = mp(f).resultant(mp(num) - K * mp(den), "x")
-        terms = {e[1]: int(c) for e, c in R.to_dict().items()}
-        R = sp.Poly.from_list([terms.get(d, 0) for d in range(max(terms, default=0), -1, -1)],
-                              k, domain=sp.ZZ)
-    else:
-        x = sp.Dummy("x")
-        R = sp.Poly(sp.resultant(sp.Poly(f, x).as_expr(),
-                                 sp.Poly(num, x).as_expr() - k * sp.Poly(den, x).as_expr(),
-                                 x), k, domain=sp.ZZ)
+    def expr(cs):
+        return sp.Poly(cs, x).as_expr()
+    R = sp.Poly(resultant(expr(f), expr(num) - k * expr(den), x), k, domain=sp.ZZ)
     if R.is_zero:
         raise ValueError("den vanishes at a root of f")
     candidates = real_roots(R)
@@ -82,7 +60,7 @@ def ratio_roots(f: list[int], roots: list[RealRoot], num: list, den: list,
     for r in roots:
         bits = 32
         while True:
-            r = _tighten(r, bits)
+            r = r.refined(bits)
             dlo, dhi = _interval_horner(den, r.lo, r.hi)
             if dlo > 0 or dhi < 0:
                 alo, ahi = _interval_horner(num, r.lo, r.hi)
@@ -113,7 +91,7 @@ def distinct_sorted(roots: list[RealRoot], max_bits: int = 4096) -> list[RealRoo
             return out
         if bits > max_bits:  # pragma: no cover - distinct algebraic numbers separate
             raise ArithmeticError("could not separate distinct real roots")
-        out = [_tighten(r, bits) for r in out]
+        out = [r.refined(bits) for r in out]
         bits *= 2
 
 

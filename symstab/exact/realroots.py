@@ -50,6 +50,14 @@ class RealRoot:
         """The same root with a narrower isolating interval (its value still lazy)."""
         return RealRoot(self._value, lo, hi)
 
+    def refined(self, bits: int) -> RealRoot:
+        """The same root isolated to 2^−bits·max(1, |lo|) by exact bisection on its
+        defining polynomial (:func:`refine_interval`); a rational is returned as it is."""
+        if self.lo == self.hi:
+            return self
+        return self.narrowed(*refine_interval(defining_coefficients(self.value),
+                                              self.lo, self.hi, bits))
+
     @property
     def is_zero(self) -> bool:
         """Whether the root is 0, from the interval when it decides."""
