@@ -26,19 +26,28 @@ from .domain import fast_ring, integral_coefficients, poly_expr
 __all__ = ["jury_table"]
 
 
+def _first_rows(coeffs: list, zero) -> tuple[list, list]:
+    """T_n = p + p* and T_{n−1} = (p − p*)/(z − 1) (synthetic division: (p − p*)(1) = 0)."""
+    ps = list(reversed(coeffs))
+    Tn = [a + b for a, b in zip(coeffs, ps, strict=True)]
+    q, acc = [], zero
+    for a, b in zip(coeffs[:-1], ps[:-1], strict=True):
+        acc = acc + (a - b)
+        q.append(acc)
+    return Tn, q or [zero]
+
+
+def _times_one_plus_z(T: list, zero) -> list:
+    """(1 + z)·T for coefficients highest degree first."""
+    return [a + b for a, b in zip([*T, zero], [zero, *T], strict=True)]
+
+
 def _rows(coeffs: list, K) -> tuple[list[list], int | None, str | None]:
     """T_n, …, T_0 (each highest degree first; symmetric, so either order) over the
     field K, and where/why the table became singular."""
-    p = list(coeffs)
-    n = len(p) - 1
-    ps = list(reversed(p))
-    Tn = [a + b for a, b in zip(p, ps, strict=True)]
-    d = [a - b for a, b in zip(p, ps, strict=True)]
-    q, acc = [], K.zero  # d / (z − 1) by synthetic division (d(1) = 0)
-    for x in d[:-1]:
-        acc = acc + x
-        q.append(acc)
-    rows = [Tn, q or [K.zero]]
+    n = len(coeffs) - 1
+    Tn, Tn1 = _first_rows(coeffs, K.zero)
+    rows = [Tn, Tn1]
     if n == 0:
         return [Tn], None, None
     for k in range(n - 1, 0, -1):
@@ -48,9 +57,7 @@ def _rows(coeffs: list, K) -> tuple[list[list], int | None, str | None]:
         if Tk[-1] == K.zero:
             return rows, k, "zero_constant"
         delta = K.quo(Tk1[-1], Tk[-1])
-        shifted = [*Tk, K.zero]
-        onepz = [a + b for a, b in zip(shifted, [K.zero, *Tk], strict=True)]  # (1 + z) T_k
-        num = [delta * a - b for a, b in zip(onepz, Tk1, strict=True)]
+        num = [delta * a - b for a, b in zip(_times_one_plus_z(Tk, K.zero), Tk1, strict=True)]
         rows.append(num[1:-1])  # both ends cancel (symmetry): divided by z, degree k − 1
     return rows, None, None
 
@@ -61,16 +68,9 @@ def _rows_fraction_free(coeffs: list, F) -> tuple[list[tuple[list, object]], int
     when installed): T_{k−1} = [R_{k+1}(0)(1 + z)R_k − R_k(0)R_{k+1}] / (z·s_{k+1}R_k(0)),
     each row reduced by the gcd of its content and its denominator — one gcd per
     coefficient and row instead of one per field operation."""
-    p = list(coeffs)
-    n = len(p) - 1
-    ps = list(reversed(p))
-    Tn = [a + b for a, b in zip(p, ps, strict=True)]
-    d = [a - b for a, b in zip(p, ps, strict=True)]
-    q, acc = [], F.zero
-    for x in d[:-1]:
-        acc = acc + x
-        q.append(acc)
-    rows = [(Tn, F.one), (q or [F.zero], F.one)]
+    n = len(coeffs) - 1
+    Tn, Tn1 = _first_rows(coeffs, F.zero)
+    rows = [(Tn, F.one), (Tn1, F.one)]
     if n == 0:
         return rows[:1], None, None
     for k in range(n - 1, 0, -1):
@@ -80,9 +80,8 @@ def _rows_fraction_free(coeffs: list, F) -> tuple[list[tuple[list, object]], int
         if F.is_zero(Rk[-1]):
             return rows, k, "zero_constant"
         a, b = Rk1[-1], Rk[-1]
-        shifted = [*Rk, F.zero]
-        onepz = [x + y for x, y in zip(shifted, [F.zero, *Rk], strict=True)]  # (1 + z) R_k
-        num = [a * x - b * y for x, y in zip(onepz, Rk1, strict=True)][1:-1]
+        num = [a * x - b * y
+               for x, y in zip(_times_one_plus_z(Rk, F.zero), Rk1, strict=True)][1:-1]
         den = sk1 * b
         g = den
         for x in num:
