@@ -66,7 +66,7 @@ def pole_polynomial(L: sp.Matrix, x: sp.Symbol) -> sp.Poly:
         live = [r for r in pool if not _is_zero(r[j])] + [unit]
         rest = [r for r in pool if _is_zero(r[j])]
         while len(live) > 1:
-            live.sort(key=lambda r: _degree(r[j]))
+            live.sort(key=lambda r: r[j].degree())
             piv = live[0]
             nxt = [piv]
             for r in live[1:]:
@@ -149,10 +149,6 @@ def _det(rows: list[list], ring):
 
 def _is_zero(a) -> bool:
     return a.is_zero() if callable(getattr(a, "is_zero", None)) else not a
-
-
-def _degree(a) -> int:
-    return a.degree()
 
 
 def minors_pole_polynomial(L: sp.Matrix, x: sp.Symbol) -> sp.Poly:
