@@ -324,6 +324,23 @@ def bench_frequency(quick: bool) -> None:
         print(f"n = {n:2d}: symstab {ms(float(np.median(ours)))} | python-control "
               f"{ms(float(np.median(theirs)))} | median ratio {np.median(ratios):.1f}x "
               f"(goal <= 5x at n = 40)")
+    print("cold (sympy caches cleared before every call), median over the same loops:")
+    from sympy.core.cache import clear_cache
+
+    def cold(num, den):
+        clear_cache()
+        t0 = time.perf_counter()
+        symstab.margins((list(num), list(den)), "s")
+        return time.perf_counter() - t0
+    rng = random.Random(5)
+    for n in (5, 40, 100):
+        ratios = []
+        for _ in range(3 if quick else 5):
+            num, den = margin_loop(n, rng)
+            sys_ = control.tf(num, den)
+            t = min(cold(num, den) for _ in range(3))
+            ratios.append(t / best(lambda sys_=sys_: control.stability_margins(sys_), 3))
+        print(f"n = {n:3d}: cold median ratio {np.median(ratios):.1f}x (goal <= 5x)")
 
 
 # ------------------------------------------------------------------ tables, inertia
@@ -415,6 +432,38 @@ def bench_margin(quick: bool) -> None:
         print(f"n = {n:3d}: {ms(t_ss)} (numpy eigvals {ms(t_np)}, ratio {t_ss / t_np:.0f}x); "
               f"bracket width {float(m.bracket[1] - m.bracket[0]):.1e}{growth}")
         prev = (n, t_ss)
+
+
+def jury_family(n: int, seed: int = 0) -> sp.Expr:
+    """z^n with n rational roots in (−1/2, 1/2), plus a·z^(n/2) + b: Jury in two
+    parameters."""
+    rng = random.Random(seed)
+    z, a, b = sp.symbols("z a b")
+    p = sp.expand(sp.prod([z - sp.Rational(rng.randint(-9, 9), 20) for _ in range(n)]))
+    return p + a * z ** (n // 2) + b
+
+
+def bench_jury(quick: bool) -> None:
+    """jury in two parameters (fraction-free rows over flint's polynomial ring, and the
+    conditions) against the same rows in sympy's fraction field (the path it replaced),
+    which is only run where it ends in reasonable time."""
+    from symstab.exact.jury import _rows  # the field computation, the anchor
+    from symstab.input.parse import as_polynomial
+
+    print("\n## jury in two parameters vs the rows in sympy's fraction field QQ(a, b)")
+    prev = None
+    for n in (10, 16) if quick else (10, 16, 24):
+        f = jury_family(n)
+        t = best(lambda f=f: symstab.jury(f, "z"), 1)
+        line = f"degree {n}: symstab.jury {ms(t)}"
+        if n <= 16:
+            poly = as_polynomial(f, var="z")
+            K = poly.domain.get_field() if poly.domain.is_Ring else poly.domain
+            coeffs = [K.convert_from(c, poly.domain) for c in poly.domain_coeffs]
+            t_f = best(lambda coeffs=coeffs, K=K: _rows(coeffs, K), 1)
+            line += f" | field rows alone {ms(t_f)}, ratio {t_f / t:.1f}x"
+        print(line + growth_exponent(prev, (n, t)) + (" (goal < 2 s)" if n == 24 else ""))
+        prev = (n, t)
 
 
 def bench_pid(quick: bool) -> None:
@@ -510,7 +559,7 @@ def bench_locus(quick: bool) -> None:
               f"whole ratio {t / t_c:.1f}x")
 
 
-SECTIONS = {"delay": bench_delay, "pid": bench_pid, "mimo": bench_mimo,
+SECTIONS = {"delay": bench_delay, "pid": bench_pid, "mimo": bench_mimo, "jury": bench_jury,
             "locus": bench_locus,
             "margin": bench_margin,
             "floquet": bench_floquet,
