@@ -20,16 +20,19 @@ import sympy as sp
 
 from ..errors import InputError, PrecisionError
 from ..input.limits import check_digits
-from .realroots import real_roots, refined_midpoints
+from .realroots import injected_interval, real_roots, refined_midpoints
 
 __all__ = ["evalf"]
 
 
 def _root_digits(root: sp.CRootOf, digits: int) -> sp.Float:
     coeffs = [int(c) for c in root.poly.all_coeffs()]
-    # CRootOf's real roots are indexed in ascending order, as real_roots returns them
-    mine = real_roots(sp.Poly(coeffs, sp.Dummy("x"), domain=sp.ZZ))[root.index]
-    lo, hi = mine.tight or (mine.lo, mine.hi)
+    known = injected_interval(root)
+    if known is not None:
+        lo, hi = known
+    else:  # CRootOf's real roots are indexed in ascending order, as real_roots has them
+        mine = real_roots(sp.Poly(coeffs, sp.Dummy("x"), domain=sp.ZZ))[root.index]
+        lo, hi = mine.tight or (mine.lo, mine.hi)
     bits = math.ceil(digits * math.log2(10)) + 16
     mid = refined_midpoints(coeffs, [(lo, hi)], bits)[0]
     if mid != 0 and abs(mid) < 1:  # relative accuracy for small roots

@@ -20,7 +20,8 @@ from .balls import HAVE_FLINT
 
 __all__ = ["RealRoot", "real_roots", "roots_inside", "gaps", "refine_interval",
            "refined_midpoints", "sign_at", "defining_coefficients", "simplest_between",
-           "bisect_sign"]
+           "bisect_sign", "LazyRoot", "injected_interval",
+           "LazyQuadratic"]
 
 
 class RealRoot:
@@ -340,7 +341,47 @@ def _inject(root: sp.Expr, intervals: list[tuple[Fraction, Fraction]]) -> None:
     if not isinstance(root, sp.CRootOf) or root.poly in rootoftools._reals_cache:
         return
     f = [int(c) for c in root.poly.rep.to_list()]
-    rootoftools._reals_cache[root.poly] = [_real_interval(lo, hi, f) for lo, hi in intervals]
+    rootoftools._reals_cache[root.poly] = _LazyIntervals(
+        lambda i: _real_interval(*intervals[i], f), intervals)
+
+
+def injected_interval(root: sp.Expr) -> tuple[Fraction, Fraction] | None:
+    """The isolating interval this module handed sympy for a real ``CRootOf`` it built,
+    None for any other root — so that refining it needs no second isolation."""
+    from sympy.polys import rootoftools
+
+    if not isinstance(root, sp.CRootOf):
+        return None
+    if root.poly not in rootoftools._reals_cache:
+        return None
+    cached = rootoftools._reals_cache[root.poly]
+    if isinstance(cached, _LazyIntervals) and root.index < len(cached):
+        return cached.bounds[root.index]
+    return None
+
+
+class _LazyIntervals(list):
+    """sympy's list of isolating intervals of a polynomial's real roots, each built on
+    first use: sympy reads one root's interval to evaluate it, and building one is a
+    Möbius transform of the whole polynomial (180 ms at degree 80 with 70,000-bit
+    coefficients — 14 s for all the roots of a region's boundary polynomial)."""
+
+    def __init__(self, make, bounds: list[tuple[Fraction, Fraction]]) -> None:
+        super().__init__([None] * len(bounds))
+        self._make = make
+        self.bounds = bounds
+
+    def __getitem__(self, i):
+        if isinstance(i, slice):
+            return [self[j] for j in range(*i.indices(len(self)))]
+        value = list.__getitem__(self, i)
+        if value is None:
+            value = self._make(i % len(self))
+            list.__setitem__(self, i, value)
+        return value
+
+    def __iter__(self):
+        return (self[i] for i in range(len(self)))
 
 
 def _crootof(coeffs: list[int], x: sp.Symbol, index: int) -> sp.Expr:
@@ -374,15 +415,15 @@ def _flint_roots(poly: sp.Poly) -> list[RealRoot]:
         tight = sorted(_interval_from_ball(b.real, f) for b in balls)
         intervals = _coarsened(tight, coeffs)
         if len(coeffs) == 3:  # radicals, as sympy writes them (built on first use)
-            out.extend(RealRoot(_LazyQuadratic(coeffs, x, i), lo, hi)
+            out.extend(RealRoot(LazyQuadratic(coeffs, x, i), lo, hi)
                        for i, (lo, hi) in enumerate(intervals))
             continue
         for i, (lo, hi) in enumerate(intervals):
-            out.append(RealRoot(_LazyRoot(coeffs, x, i, intervals), lo, hi, tight[i]))
+            out.append(RealRoot(LazyRoot(coeffs, x, i, intervals), lo, hi, tight[i]))
     return out
 
 
-class _LazyQuadratic:
+class LazyQuadratic:
     """The i-th real root (ascending) of an irreducible quadratic, as sympy's radical."""
 
     __slots__ = ("coeffs", "x", "index")
@@ -396,7 +437,7 @@ class _LazyQuadratic:
         return sorted((r for r in sp.roots(expr, x) if r.is_real), key=sp.N)[self.index]
 
 
-class _LazyRoot:
+class LazyRoot:
     """Builds the i-th real root of an irreducible integer polynomial as a CRootOf, its
     isolating intervals handed to sympy (no second isolation)."""
 
