@@ -216,14 +216,17 @@ def flint_anchor(n: int) -> float:
 def bench_regions(quick: bool) -> None:
     print("\n## One-parameter regions of prod(s + i) + K (endpoints exact algebraic numbers)")
     s, K = sp.symbols("s K")
-    for n in ((40, 80) if quick else (40, 80, 120)):
+    for n in ((40, 80) if quick else (40, 80, 120, 160)):
         p = sp.expand(sp.prod([s + i for i in range(1, n + 1)]) + K)
         t0 = time.perf_counter()
         reg = symstab.region(p, "s", "K")
         t = time.perf_counter() - t0
-        ta = flint_anchor(n)
-        goal = {40: "", 80: " (goal < 5 s)", 120: " (goal < 20 s)"}[n]
+        goal = {40: "", 80: " (goal < 5 s)", 120: " (goal < 20 s)", 160: " (goal < 10 s)"}[n]
         parts = len(reg.args) if isinstance(reg, sp.Union) else 1
+        if n > 120:  # the anchor's isolation of Δ alone takes half a minute here
+            print(f"n = {n:3d}: symstab {ms(t)}{goal} | {parts} interval(s)")
+            continue
+        ta = flint_anchor(n)
         print(f"n = {n:3d}: symstab {ms(t)}{goal} | flint-only recursion + isolation "
               f"{ms(ta)} | ratio {t / ta:.2f}x | {parts} interval(s)")
     print("Reading an exact end to many digits (issue 24): symstab.evalf (certified interval "
