@@ -8,7 +8,7 @@ This module imports no engine.
 from __future__ import annotations
 
 import enum
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -342,6 +342,53 @@ class Conditions(Rendered):
     def as_boolean(self) -> sp.Basic:
         """The conjunction of all inequalities as a sympy boolean."""
         return sp.And(*self.inequalities)
+
+    def holds(self, at: Mapping[object, object]) -> bool:
+        """Whether every condition holds at numeric parameter values — exactly (a factor
+        given as an unexpanded determinant is evaluated as a numeric determinant).
+
+        Parameters
+        ----------
+        at : mapping
+            A rational (or exact real) value for every parameter, keyed by symbol or name.
+
+        Examples
+        --------
+        >>> import symstab
+        >>> c = symstab.conditions("s^3 + a s^2 + b s + 1", var="s")
+        >>> c.holds({"a": 2, "b": 1}), c.holds({"a": 1, "b": 1})
+        (True, False)
+        """
+        if not isinstance(at, Mapping):
+            raise InputError(f"holds takes a mapping of parameter values, not {shown(at, 40)}",
+                             value=at)
+        names = {p.name: p for p in self.polynomial.params}
+        subs = {}
+        for key, value in at.items():
+            sym = names.get(key if isinstance(key, str) else getattr(key, "name", None))
+            if sym is None:
+                raise InputError(f"{shown(key, 40)} is not a parameter of the conditions "
+                                 f"({', '.join(names) or 'none'})", value=key)
+            try:
+                v = sp.Rational(repr(value)) if isinstance(value, float) else \
+                    sp.sympify(value, strict=True)  # a float as typed
+            except (sp.SympifyError, TypeError, ValueError):
+                v = None
+            if not isinstance(v, sp.Expr) or not v.is_number or v.is_real is not True:
+                raise InputError(f"the value of {sym} must be a real number (int, Fraction, "
+                                 f"float or sympy number), not {shown(value, 40)}",
+                                 value=value)
+            subs[sym] = v
+        missing = [p.name for p in self.polynomial.params if p not in subs]
+        if missing:
+            raise InputError(f"holds needs a value for {', '.join(missing)}", value=at)
+        for f in self.factors:
+            v = sp.sympify(f).xreplace(subs).doit()
+            if not v.is_positive:
+                if v.is_positive is None:  # pragma: no cover - exact numbers decide
+                    raise InputError(f"the sign of {shown(v, 40)} is not decided", value=v)
+                return False
+        return True
 
     def __repr__(self) -> str:
         return f"Conditions({', '.join(str(i) for i in self.inequalities)})"

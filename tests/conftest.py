@@ -52,9 +52,13 @@ def no_engine(monkeypatch):
         return engine
 
     originals = {}
+    seen = set()
     for modname, module in list(sys.modules.items()):
         if module is None or not (modname == "symstab" or modname.startswith("symstab.")):
             continue
+        if id(module) in seen:  # an old module path (symstab.crossings) is the moved
+            continue            # module itself: its "original" would be the stand-in
+        seen.add(id(module))
         for name in ENGINES:
             f = getattr(module, name, None)
             if callable(f):

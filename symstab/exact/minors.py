@@ -21,7 +21,7 @@ from .balls import HAVE_FLINT
 from .domain import fast_ring
 
 __all__ = ["split_parity", "ff_rows", "hurwitz_matrix", "ring_minors", "last_minor",
-           "lienard_minors"]
+           "lienard_minors", "estimated_terms"]
 
 
 def split_parity(coeffs) -> tuple[list, list]:
@@ -159,9 +159,13 @@ def last_minor(coeffs, ring):
 RESULTANT_FROM = 10
 
 
-def lienard_minors(coeffs, ring) -> dict[int, object]:
+def lienard_minors(coeffs, ring, max_terms: int | None = None) -> dict[int, object]:
     """Δ_k for k = n − 1, n − 3, … ≥ 1 (the minors of the Liénard–Chipart criterion) as
     elements of ``ring``.
+
+    ``max_terms``: on the resultant route, Δ_{n−1} is left out (the caller writes it as
+    a determinant) when its size, estimated as T(n−3)²/T(n−5) from the terms T of the
+    two minors below it, passes this.
 
     The table's last two rows are its largest (Δ_{n−1} of the generic polynomial has
     14,869 terms at n = 13); with python-flint and several parameters, the table stops at
@@ -193,8 +197,16 @@ def lienard_minors(coeffs, ring) -> dict[int, object]:
         minors = ring_minors(coeffs, ring)
         return {k: minors[k - 1] for k in wanted}
     out = {k: back(rows[k][0]) for k in wanted if k <= n - 3}
-    out[n - 1] = _orlando(even, odd, fast, back, n)
+    if max_terms is None or estimated_terms(rows[n - 5][0], rows[n - 3][0]) <= max_terms:
+        out[n - 1] = _orlando(even, odd, fast, back, n)
     return out
+
+
+def estimated_terms(lower, upper) -> int:
+    """T(upper)²/T(lower): the terms of the minor two steps above ``upper`` if the
+    growth from ``lower`` to ``upper`` goes on (a lower estimate: it accelerates)."""
+    a, b = max(1, len(lower)), len(upper)
+    return b * b // a
 
 
 def _orlando(even, odd, fast, back, n: int):

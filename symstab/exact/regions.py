@@ -32,13 +32,13 @@ from fractions import Fraction
 import sympy as sp
 
 from ..errors import InputError
-from ..input.limits import MAX_TABLE_DEGREE
+from ..input.limits import MAX_EXPANDED_TERMS, MAX_TABLE_DEGREE
 from ..input.models import Polynomial
 from ..results import Conditions, Verdict
 from .balls import HAVE_FLINT
 from .cauchy import inertia_of_coefficients, verdict_of
 from .domain import integral_coefficients, simplified
-from .minors import last_minor, lienard_minors
+from .minors import estimated_terms, hurwitz_matrix, last_minor, lienard_minors
 from .realroots import LazyQuadratic, LazyRoot, gaps, real_roots, sign_at, simplest_between
 from .subresultants import linear_resultant
 
@@ -61,12 +61,18 @@ def lienard_chipart(p: Polynomial, minors: list | None = None,
     n = p.degree
     reuse = minors is not None and ring == p.domain and tuple(ic.coeffs) == tuple(p.domain_coeffs)
     deltas = {k: minors[k - 1] for k in range(n - 1, 0, -2)} if reuse else \
-        lienard_minors(ic.coeffs, ring)
+        lienard_minors(ic.coeffs, ring, max_terms=MAX_EXPANDED_TERMS)
     items: list[tuple[str, object, int]] = []
     for k in range(0, n, 2):  # a_0, a_2, …, below a_n
         items.append((f"a{k}", ic.coeffs[n - k], 1))
     for k in range(n - 1, 0, -2):
-        items.append((f"minor {k}", deltas[k], k))
+        if k in deltas:
+            items.append((f"minor {k}", deltas[k], k))
+        else:  # too large to expand: det of the Hurwitz matrix of order k, as it is
+            H = hurwitz_matrix([ring.to_sympy(c) for c in ic.coeffs])
+            det = sp.Determinant(sp.ImmutableMatrix([row[:k] for row in H[:k]]))
+            items.append((f"minor {k} (unexpanded determinant: an estimated "
+                          f"{_estimate(deltas, n):.1e} terms)", det, k))
     an = ic.coeffs[0]
     an_expr = ring.to_sympy(an)
     if lead_positive and not (an_expr.is_positive or an_expr.is_negative):
@@ -78,6 +84,12 @@ def lienard_chipart(p: Polynomial, minors: list | None = None,
     factors: list[sp.Expr] = []
     kinds: list[str] = []
     for kind, f, d in items:
+        if isinstance(f, sp.Determinant):
+            g = f if ring.to_sympy(sign**d) == 1 else -f
+            g = sp.Mul(an_factor, g) if not known and d % 2 else g
+            factors.append(g)
+            kinds.append(kind)
+            continue
         g = simplified(f * sign**d, ring)
         if not known and d % 2:  # either sign of a_n: multiply odd-degree items by a_n
             g = an_factor * g
@@ -92,6 +104,11 @@ def lienard_chipart(p: Polynomial, minors: list | None = None,
             factors.append(g)
             kinds.append(kind)
     return Conditions(p, tuple(factors), tuple(kinds))
+
+
+def _estimate(deltas: dict, n: int) -> int:
+    """The estimated terms of the Δ_{n−1} that was not expanded."""
+    return estimated_terms(deltas[n - 5].terms(), deltas[n - 3].terms())
 
 
 def _assume_positive(g: sp.Expr, p: Polynomial) -> sp.Expr:

@@ -17,6 +17,7 @@ from ..errors import InputError, shown
 
 __all__ = [
     "MAX_LENGTH", "MAX_NESTING", "MAX_EXPONENT", "MAX_DEGREE", "MAX_TABLE_DEGREE",
+    "MAX_EXPANDED_TERMS",
     "MAX_EPSILON_DEGREE", "MAX_MARGIN_DEGREE", "MAX_NUMBER_DIGITS", "MAX_NUMBER_BITS",
     "MIN_DPS", "MAX_DPS", "MAX_PERIODIC_DIMENSION", "MAX_ROOTS_DEGREE",
     "MAX_DIGITS", "MAX_ROOTS", "MAX_MIMO_RATIONAL", "MAX_GRID_POINTS", "MAX_GRID_SIDE",
@@ -37,6 +38,10 @@ MAX_DEGREE = 2_000
 MAX_TABLE_DEGREE = 300
 """Degree of a polynomial whose full Routh table or Hurwitz matrix is built (the exact
 inertia and verdict, :func:`symstab.inertia`, go to MAX_DEGREE)."""
+MAX_EXPANDED_TERMS = 40_000
+"""Estimated terms of Δ_{n−1} (from the growth of Δ_{n−5}, Δ_{n−3}) past which
+:func:`symstab.conditions` gives it as the determinant of its Hurwitz matrix, unexpanded
+(the generic degree-14 polynomial: about 10^5 terms, half a minute to expand)."""
 MAX_EPSILON_DEGREE = 60
 """Degree of a polynomial whose Routh table needs the ε-method (entries are rational
 functions of ε whose size grows with every special row)."""

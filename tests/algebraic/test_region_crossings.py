@@ -103,3 +103,51 @@ def test_linear_resultant_is_the_sylvester_determinant(w, num, den):
     want = psc([int(c) for c in wp.all_coeffs()], [a + k * b for a, b in zip(num, den,
                                                                               strict=True)], 0)
     assert sp.expand(sum(int(c) * k**i for i, c in enumerate(got.coeffs())) - want) == 0
+
+
+# ------------------------------------------------------------ unexpanded Δ_{n−1}
+
+def _generic(n):
+    return " + ".join(f"a{k} s^{k}" for k in range(n + 1))
+
+
+def test_a_large_last_minor_is_an_unexpanded_determinant_that_decides_like_inertia(
+        monkeypatch):
+    import random
+
+    from symstab.exact import regions
+
+    monkeypatch.setattr(regions, "MAX_EXPANDED_TERMS", 100)  # as if degree 14
+    c = symstab.conditions(_generic(10), var="s")
+    dets = [f for f in c.factors if f.has(sp.Determinant)]
+    assert len(dets) == 1 and "unexpanded determinant" in c.kinds[c.factors.index(dets[0])]
+    monkeypatch.undo()
+    full = symstab.conditions(_generic(10), var="s")
+    a = sp.symbols("a0:11")
+    rng = random.Random(3)
+    agree = 0
+    for _ in range(40):
+        # (s + 2)^10 with its coefficients moved by up to ±15 %: both verdicts occur
+        values = {f"a{k}": sp.binomial(10, k) * 2 ** (10 - k) * sp.Rational(
+            rng.randint(85, 115), 100) for k in range(11)}
+        stable = symstab.inertia([values[f"a{k}"] for k in range(10, -1, -1)]).left == 10
+        assert c.holds(values) == full.holds(values) == stable
+        agree += stable
+    assert 0 < agree < 40  # both verdicts occur
+    # the determinant is Δ_9 itself
+    i = c.factors.index(dets[0])
+    point = {a[k]: k + 2 for k in range(11)}
+    assert dets[0].xreplace(point).doit() == full.factors[i].xreplace(point)
+
+
+@pytest.mark.slow
+def test_generic_degree_14_gives_the_last_minor_unexpanded_and_says_so():
+    c = symstab.conditions(_generic(14), var="s")
+    kinds = [k for k in c.kinds if "unexpanded" in k]
+    assert kinds == [k for k in c.kinds if k.startswith("minor 13")]
+    assert "estimated" in kinds[0] and "terms" in kinds[0]
+    text = str(c)
+    assert "Determinant" in text and "unexpanded determinant" in text
+    stable = {f"a{k}": sp.binomial(14, k) for k in range(15)}  # (s + 1)^14
+    assert c.holds(stable)
+    assert not c.holds({**stable, "a0": 10**6})
