@@ -375,6 +375,28 @@ def bench_tables() -> None:
         tt = best(lambda R=R: ring_minors(list(reversed(R.gens)), R), 1)
         print(f"n = {n}: conditions {ms(t)} | the full table's minors alone {ms(tt)} | "
               f"ratio {tt / t:.1f}x")
+    # n = 14: Δ_13 (an estimated 9e4 terms) is given as its unexpanded determinant; the
+    # anchor is the flint arithmetic of the table to Δ_11, without sympy expressions
+    from symstab.exact.domain import fast_ring
+    from symstab.exact.minors import ff_rows
+
+    n = 14
+    a = sp.symbols(f"a0:{n + 1}")
+    p = sum(a[k] * s**k for k in range(n + 1))
+    R = sp.ZZ[a]
+
+    def cond14(p=p):
+        sp.core.cache.clear_cache()
+        return symstab.conditions(p, "s")
+    t0 = time.perf_counter()
+    c = cond14()
+    t = time.perf_counter() - t0
+    fast, to, _ = fast_ring(R)
+    coeffs = [to(g) for g in reversed(R.gens)]
+    ta = best(lambda: ff_rows(coeffs, fast, stop=n - 3), 1)
+    kind = next(k for k in c.kinds if k.startswith("minor 13"))
+    print(f"n = 14: conditions {ms(t)} (goal < 10 s) | flint table to Δ_11 alone {ms(ta)} | "
+          f"ratio {t / ta:.1f}x | [{kind}]")
     print("\n## Exact inertia with imaginary-axis roots vs the stable family, same degree")
     for n in (100, 500):
         stable = sp.Poly(sp.prod([s + sp.Rational(k % 7 + 1, 3) for k in range(n)]), s)

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import sympy as sp
+from sympy.core import basic
 from sympy.core.basic import _args_sortkey
 from sympy.polys.domains import Domain
 
@@ -97,6 +98,61 @@ def _expr_cached(ring: Domain, items: frozenset) -> sp.Expr:
     return ring.to_sympy(ring.ring.from_dict(dict(items)))
 
 
+_UNKNOWN = len(basic.ordering_of_classes) + 1
+_CLASS_KEYS: dict[type, tuple] = {}
+
+
+def _class_key(cls: type) -> tuple:
+    """The place of a class in ``Basic.compare``'s order (``_cmp_name``)."""
+    key = _CLASS_KEYS.get(cls)
+    if key is None:
+        name = cls.__name__
+        try:
+            key = (basic.ordering_of_classes.index(name), "")
+        except ValueError:
+            key = (_UNKNOWN, name)
+        _CLASS_KEYS[cls] = key
+    return key
+
+
+def canonical_key(e: sp.Basic) -> tuple:
+    """A sort key that orders like ``Basic.compare`` (class, then the length of the
+    hashable content, then its items): computed once per term instead of once per
+    comparison — sorting the 15,000 terms of a Hurwitz minor took 3 s in ``compare``.
+    Raises TypeError on content ``compare`` treats specially (frozensets, non-Basic
+    against Basic); :func:`canonical_sort` then falls back to ``compare``."""
+    if not isinstance(e, (sp.Mul, sp.Add)):
+        return _atom_key(e)  # symbols, powers, numbers: few distinct ones, cached
+    return _key(e)
+
+
+@lru_cache(maxsize=4096)
+def _atom_key(e: sp.Basic) -> tuple:
+    return _key(e)
+
+
+def _key(e: sp.Basic) -> tuple:
+    content = e._hashable_content()
+    items = []
+    for item in content:
+        if isinstance(item, sp.Basic):
+            items.append(canonical_key(item))
+        elif isinstance(item, (frozenset, set)):
+            raise TypeError("frozenset content")
+        else:
+            items.append((item,))
+    return (_class_key(type(e)), len(content), tuple(items))
+
+
+def canonical_sort(args: list) -> None:
+    """Sort sympy objects in place into the order sympy's ``Add``/``Mul`` keep their
+    arguments in (``_args_sortkey``), by :func:`canonical_key`."""
+    try:
+        args.sort(key=canonical_key)
+    except TypeError:  # pragma: no cover - content outside the key's reach
+        args.sort(key=_args_sortkey)
+
+
 def poly_expr(gens, items, ground: Domain) -> sp.Expr:
     """The canonical sympy expression of Σ c·gens^m for ``(m, c)`` in ``items``.
 
@@ -115,7 +171,7 @@ def poly_expr(gens, items, ground: Domain) -> sp.Expr:
         if len(factors) == 1:
             mono = factors[0]
         else:
-            factors.sort(key=_args_sortkey)
+            canonical_sort(factors)
             mono = sp.Mul._from_args(factors)
         if c == 1:
             terms.append(mono)
@@ -123,7 +179,7 @@ def poly_expr(gens, items, ground: Domain) -> sp.Expr:
             terms.append(sp.Mul._from_args((c, *(mono.args if mono.is_Mul else (mono,)))))
     if not terms:
         return const if const is not None else sp.S.Zero
-    terms.sort(key=_args_sortkey)
+    canonical_sort(terms)
     if const is not None:
         terms.insert(0, const)
     return terms[0] if len(terms) == 1 else sp.Add._from_args(terms)
