@@ -153,3 +153,19 @@ def test_fast_expression_builder_is_sympys_canonical_form(terms, ground):
     x = ring.from_dict({m: ground.convert(sp.Rational(str(q))) for m, q in terms.items()})
     fast, ref = poly_expr(ring.symbols, x.items(), ground), x.as_expr()
     assert fast == ref and hash(fast) == hash(ref) and sp.srepr(fast) == sp.srepr(ref)
+
+
+@settings(max_examples=200)
+@given(st.lists(st.tuples(st.sampled_from([1, -1, 2, -3, sp.Rational(3, 7), sp.pi, 0.5]),
+                          st.lists(st.tuples(st.sampled_from(list(sp.symbols("a b c x_1"))
+                                                             + [sp.Dummy("d")]),
+                                             st.sampled_from([1, 2, 3, -1, sp.Rational(1, 2)])),
+                                   min_size=1, max_size=4)),
+                min_size=1, max_size=25))
+def test_the_cached_sort_key_orders_like_basic_compare(terms):
+    from sympy.core.basic import _args_sortkey
+
+    from symstab.exact.domain import canonical_key
+
+    exprs = list({sp.Mul(c, *(g**e for g, e in fs)) for c, fs in terms})
+    assert sorted(exprs, key=canonical_key) == sorted(exprs, key=_args_sortkey)
