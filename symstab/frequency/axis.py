@@ -10,7 +10,7 @@ Used by :mod:`symstab.frequency.hodograph` (Mikhailov, interlacing, counts right
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from fractions import Fraction
 
 import sympy as sp
@@ -35,6 +35,7 @@ from ..numeric.intervals import HAVE_FLINT, backend
 from ..results import ArgumentCertificate
 
 __all__ = [
+    "refined_fractions", "values_near",
     "OMEGA", "Values", "numeric_polynomial", "fraction_coefficients", "quasi_fractions",
     "axis_uv", "integer_poly", "nonnegative_roots", "axis_frequencies", "polynomial_count",
     "exact_count", "has_exp", "poly_of", "padded_sum", "abs2", "exp_upper", "cut_frequency",
@@ -331,11 +332,42 @@ def refined_roots(poly: sp.Poly, roots: list, ctx) -> list:
     """The roots isolated by ``roots`` (RealRoots of poly) to ctx's precision, as mpf:
     certified (flint's isolating balls, or exact bisection), never a non-converging
     iteration."""
+    return [ctx.mpf(m.numerator) / m.denominator
+            for m in refined_fractions(poly, roots, ctx.prec + 8)]
+
+
+def refined_fractions(poly: sp.Poly, roots: list, bits: int) -> list[Fraction]:
+    """The rationals of :func:`refined_roots`: within 2^−bits·max(1, |x|) of each root."""
     if not roots:
         return []
     coeffs = [int(c) for c in integer_poly(poly).sqf_part().all_coeffs()]
-    mids = refined_midpoints(coeffs, [r.tight or (r.lo, r.hi) for r in roots], ctx.prec + 8)
-    return [ctx.mpf(m.numerator) / m.denominator for m in mids]
+    return refined_midpoints(coeffs, [r.tight or (r.lo, r.hi) for r in roots], bits)
+
+
+def values_near(polys: Sequence[sp.Poly], x: Fraction, bits: int) -> list | None:
+    """Balls (python-flint ``arb``) holding each rational polynomial's values on
+    x ± 2^−bits·max(1, |x|) — where :func:`refined_fractions` puts a root, so that a
+    sign read from a ball that excludes 0 is the sign at the root; None without flint."""
+    if not HAVE_FLINT:
+        return None
+    import flint
+
+    old = flint.ctx.prec
+    flint.ctx.prec = bits + 16
+    try:
+        rad = Fraction(max(1, abs(x))) / 2**bits
+        ball = flint.arb(flint.fmpq(x.numerator, x.denominator)).union(
+            flint.arb(flint.fmpq((x + rad).numerator, (x + rad).denominator))).union(
+            flint.arb(flint.fmpq((x - rad).numerator, (x - rad).denominator)))
+        out = []
+        for p in polys:
+            cs = [Fraction(int(c.p), int(c.q)) for c in reversed(p.all_coeffs())]
+            f = flint.arb_poly([flint.arb(flint.fmpq(c.numerator, c.denominator))
+                                for c in cs])
+            out.append(f(ball))
+        return out
+    finally:
+        flint.ctx.prec = old
 
 
 def refined_root(poly: sp.Poly, r, ctx):

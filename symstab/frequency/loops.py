@@ -50,7 +50,9 @@ from .axis import (
     polynomial_count,
     qpoly,
     quasi_count,
+    refined_fractions,
     refined_roots,
+    values_near,
 )
 from .discrete import bilinear_loop, discrete_result
 from .mimo import loop_at_a_time, mimo_nyquist
@@ -427,11 +429,19 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
             m2 = [ctx.mpf(c.p) / c.q for c in mabs.all_coeffs()]
             n2 = [ctx.mpf(c.p) / c.q for c in nabs.all_coeffs()]
             exact_pc, phase_w, gain_margins = [], [], []
-            for r, w in zip(roots, refined_roots(im, roots, ctx), strict=True):
-                if ctx.polyval(re, w) < 0:
+            re_poly = nu * mu + nv * mv
+            for r, x in zip(roots, refined_fractions(im, roots, ctx.prec + 8), strict=True):
+                w = ctx.mpf(x.numerator) / x.denominator
+                balls = values_near((re_poly, mabs, nabs), x, ctx.prec + 8)
+                if balls is not None and 0 not in balls[0] and 0 not in balls[2]:
+                    negative, gm = balls[0] < 0, float((balls[1] / balls[2]).sqrt().mid())
+                else:  # without flint (or a ball too wide): mpmath at the same digits
+                    negative = ctx.polyval(re, w) < 0
+                    gm = float(ctx.sqrt(ctx.polyval(m2, w) / ctx.polyval(n2, w)))
+                if negative:
                     exact_pc.append(r)
                     phase_w.append(w)
-                    gain_margins.append(float(ctx.sqrt(ctx.polyval(m2, w) / ctx.polyval(n2, w))))
+                    gain_margins.append(gm)
         else:
             exact_pc, phase_w = [], _delay_phase_crossovers(loop, mabs, nabs, tau, ctx)
             gain_margins = [float(1 / abs(loop(w))) for w in phase_w]
