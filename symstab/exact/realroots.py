@@ -21,7 +21,7 @@ from .balls import HAVE_FLINT
 __all__ = ["RealRoot", "real_roots", "roots_inside", "gaps", "refine_interval",
            "refined_midpoints", "sign_at", "defining_coefficients", "simplest_between",
            "bisect_sign", "LazyRoot", "injected_interval",
-           "LazyQuadratic"]
+           "LazyQuadratic", "arb_to_fraction"]
 
 
 class RealRoot:
@@ -107,8 +107,8 @@ def _interval_from_ball(ball, f) -> tuple[Fraction, Fraction]:
     def sign(x: Fraction) -> int:  # exact, in flint (the ends carry flint's precision)
         return flint_sign(f, x)
 
-    mid = _arb_to_fraction(ball.mid())
-    rad = _arb_to_fraction(ball.rad())
+    mid = arb_to_fraction(ball.mid())
+    rad = arb_to_fraction(ball.rad())
     lo, hi = mid - rad, mid + rad
     if rad == 0 or sign(lo) * sign(hi) >= 0:
         raise ArithmeticError("flint ball does not isolate the root")  # caught: sympy path
@@ -169,7 +169,8 @@ def _coarsened(intervals: list[tuple[Fraction, Fraction]],
     return out
 
 
-def _arb_to_fraction(x) -> Fraction:
+def arb_to_fraction(x) -> Fraction:
+    """The exact rational value of an arb midpoint or radius (an arf)."""
     man, exp = x.man_exp()
     man, exp = int(man), int(exp)
     return Fraction(man * 2**exp) if exp >= 0 else Fraction(man, 2**-exp)
@@ -271,7 +272,7 @@ def refined_midpoints(coeffs: list[int], intervals: list[tuple[Fraction, Fractio
         finally:
             flint.ctx.prec = old
         for ball in balls:
-            mid, rad = _arb_to_fraction(ball.mid()), _arb_to_fraction(ball.rad())
+            mid, rad = arb_to_fraction(ball.mid()), arb_to_fraction(ball.rad())
             for i, (lo, hi) in enumerate(intervals):
                 if out[i] is None and lo <= mid - rad and mid + rad <= hi and \
                         2 * rad <= Fraction(1, 2**bits) * max(1, abs(lo)):
@@ -314,8 +315,8 @@ def _interval_newton(f, lo: Fraction, hi: Fraction, bits: int) -> Fraction | Non
         if not N.overlaps(X):
             return None  # cannot happen for an isolating interval; be safe
         X = N.intersection(X)
-        if 2 * _arb_to_fraction(X.rad()) <= target:
-            return _arb_to_fraction(X.mid())
+        if 2 * arb_to_fraction(X.rad()) <= target:
+            return arb_to_fraction(X.mid())
     return None
 
 

@@ -39,7 +39,15 @@ from .balls import HAVE_FLINT
 from .cauchy import inertia_of_coefficients, verdict_of
 from .domain import integral_coefficients, simplified
 from .minors import estimated_terms, hurwitz_matrix, last_minor, lienard_minors
-from .realroots import LazyQuadratic, LazyRoot, gaps, real_roots, sign_at, simplest_between
+from .realroots import (
+    LazyQuadratic,
+    LazyRoot,
+    arb_to_fraction,
+    gaps,
+    real_roots,
+    sign_at,
+    simplest_between,
+)
 from .subresultants import linear_resultant
 
 __all__ = ["lienard_chipart", "region_1d", "real_roots_of", "boundary_polynomials"]
@@ -348,7 +356,7 @@ def _crossing_values(w, num, den, max_prec: int = 1 << 16):
                 k = -num(y) / den(y)
                 if 0 in y and not y.is_zero():
                     break  # crossing or not, undecided at this precision
-                mid, rad = _to_fraction(k.mid()), _to_fraction(k.rad())
+                mid, rad = arb_to_fraction(k.mid()), arb_to_fraction(k.rad())
                 tight = 2 * rad * 2**60 <= (1 if 0 in k else abs(mid))
                 found.append((mid - rad, mid + rad, bool(y < 0), tight))
             else:
@@ -362,12 +370,6 @@ def _crossing_values(w, num, den, max_prec: int = 1 << 16):
         return None
     finally:
         flint.ctx.prec = old
-
-
-def _to_fraction(x) -> Fraction:
-    man, exp = x.man_exp()
-    man, exp = int(man), int(exp)
-    return Fraction(man * 2**exp) if exp >= 0 else Fraction(man, 2**-exp)
 
 
 def _widened(found):

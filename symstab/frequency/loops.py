@@ -17,6 +17,7 @@ import sympy as sp
 
 from ..errors import DegenerateError, InputError, PrecisionError, shown
 from ..exact.cauchy import inertia_of_coefficients
+from ..exact.realroots import arb_to_fraction
 from ..input.limits import (
     MAX_FREQUENCY,
     MAX_GRID_POINTS,
@@ -434,7 +435,9 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
                 w = ctx.mpf(x.numerator) / x.denominator
                 balls = values_near((re_poly, mabs, nabs), x, ctx.prec + 8)
                 if balls is not None and 0 not in balls[0] and 0 not in balls[2]:
-                    negative, gm = balls[0] < 0, float((balls[1] / balls[2]).sqrt().mid())
+                    negative = balls[0] < 0
+                    gm = math.sqrt(arb_to_fraction(balls[1].mid())
+                                   / arb_to_fraction(balls[2].mid()))
                 else:  # without flint (or a ball too wide): mpmath at the same digits
                     negative = ctx.polyval(re, w) < 0
                     gm = float(ctx.sqrt(ctx.polyval(m2, w) / ctx.polyval(n2, w)))
