@@ -353,9 +353,10 @@ def _crossing_values(w, num, den, max_prec: int = 1 << 16):
                 if not y.imag == 0:
                     continue
                 y = y.real
-                k = -num(y) / den(y)
-                if 0 in y and not y.is_zero():
-                    break  # crossing or not, undecided at this precision
+                d = den(y)
+                if 0 in d or (0 in y and not y.is_zero()):
+                    break  # a value, or crossing or not, undecided at this precision
+                k = -num(y) / d
                 mid, rad = arb_to_fraction(k.mid()), arb_to_fraction(k.rad())
                 tight = 2 * rad * 2**60 <= (1 if 0 in k else abs(mid))
                 found.append((mid - rad, mid + rad, bool(y < 0), tight))
