@@ -88,25 +88,23 @@ class RootLocus(Rendered):
         return f"RootLocus({self.loop}, stable for {self.gain} in {self.stable})"
 
 
-def _ratio_float(P, Q, P2, Q2, x: sp.Symbol, root) -> float:
-    """P(r)/Q(r) (or P2/Q2 where Q vanishes) as a float at the exact root r, evaluated at
-    60 digits at a point of its refined isolating interval — for ordering and the drawing
-    range only (sympy's evalf of the exact expression in CRootOf took most of the time)."""
+def _ratio_float(pairs, root) -> float:
+    """num(r)/den(r) for the first pair (of QQ Polys) whose den does not vanish at r, as a
+    float at the exact root r: evaluated at 60 digits at a rational within 2^−100 of it
+    (its isolating interval bisected) — for ordering and the drawing range
+    only (sympy's evalf of the exact expression in CRootOf took most of the time)."""
     tight = root.refined(100)
+    mid = (tight.lo + tight.hi) / 2
     with mpmath.workdps(60):
-        mid = (tight.lo + tight.hi) / 2
         t = mpmath.mpf(mid.numerator) / mid.denominator
-        for num, den in ((P, Q), (P2, Q2)):
-            if num is None:
-                continue
-            q = mpmath.polyval([mpmath.mpf(sp.Rational(c).p) / sp.Rational(c).q
-                                for c in sp.Poly(den, x).all_coeffs()], t)
+        for num, den in pairs:
+            q = mpmath.polyval([mpmath.mpf(c.p) / c.q for c in den.all_coeffs()], t)
             if abs(q) > mpmath.mpf(10) ** -40:
-                p = mpmath.polyval([mpmath.mpf(sp.Rational(c).p) / sp.Rational(c).q
-                                    for c in sp.Poly(num, x).all_coeffs()], t)
+                p = mpmath.polyval([mpmath.mpf(c.p) / c.q for c in num.all_coeffs()], t)
                 return float(p / q)
-    return float(sp.N(sp.Poly(P, x).as_expr().subs(x, root.value)
-                      / sp.Poly(Q, x).as_expr().subs(x, root.value), 30))
+    num, den = pairs[0]
+    return float(sp.N(num.as_expr().subs(num.gen, root.value)
+                      / den.as_expr().subs(den.gen, root.value), 30))
 
 
 def _branches(num, den, k_max: float, count: int = 400) -> dict:
@@ -198,16 +196,18 @@ def root_locus(W: object, var: str | sp.Symbol | None = None, *, gain: str = "K"
                          value=W)
     if crossing.degree() > 0:
         c = crossing.clear_denoms()[1].set_domain(sp.ZZ)
+        pairs = [(sp.Poly(-a, w, domain=sp.QQ), sp.Poly(b, w, domain=sp.QQ))
+                 for a, b in ((Du, Nu), (Dv, Nv))]
         for r in real_roots(c):
             if r.hi < 0:
                 continue
             om = r.value
-            k = ratio_at_root(-Du, Nu, om, w)
+            k = ratio_at_root(*pairs[0], om, w)
             if k is None:
-                k = ratio_at_root(-Dv, Nv, om, w)
+                k = ratio_at_root(*pairs[1], om, w)
                 if k is None:
                     continue
-            events.append((k, om, _ratio_float(-Du, Nu, -Dv, Nv, w, r)))
+            events.append((k, om, _ratio_float(pairs, r)))
     elif N.eval(0) != 0:  # constant crossing polynomial: only ω = 0 can cross
         k0 = -D.eval(0) / N.eval(0)
         events.append((k0, sp.Integer(0), float(k0)))
@@ -215,12 +215,12 @@ def root_locus(W: object, var: str | sp.Symbol | None = None, *, gain: str = "K"
     dK = sp.Poly(N.diff(x) * D - N * D.diff(x), x)
     breaks = []
     if dK.degree() > 0:
+        pair = (-D, N)
         for r in real_roots(dK.clear_denoms()[1].set_domain(sp.ZZ)):
             s0 = r.value
-            k = ratio_at_root(-D.as_expr(), N.as_expr(), s0, x)
+            k = ratio_at_root(*pair, s0, x)
             if k is not None:
-                breaks.append((s0, k, _ratio_float(-D.as_expr(), N.as_expr(), None, None,
-                                                   x, r)))
+                breaks.append((s0, k, _ratio_float([pair], r)))
     n, m = D.degree(), N.degree()
     if n > m:
         dn, nm = D.all_coeffs(), N.all_coeffs()

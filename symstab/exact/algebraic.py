@@ -98,18 +98,19 @@ def distinct_sorted(roots: list[RealRoot], max_bits: int = 4096) -> list[RealRoo
 def ratio_at_root(P, Q, root: sp.Expr, x: sp.Symbol) -> sp.Expr | None:
     """P(root)/Q(root) exactly, None where Q vanishes: the rational function reduced modulo
     the minimal polynomial f of the root (Q·Q⁻¹ ≡ 1 mod f), a polynomial in the root of
-    degree < deg f — no ``simplify``.
+    degree < deg f — no ``simplify``.  P and Q: expressions in x, or ``Poly`` over QQ
+    (taken as they are: callers that evaluate at many roots build them once).
 
     >>> x = sp.Symbol("x")
     >>> ratio_at_root(x**3 + 1, x + 1, sp.sqrt(2), x)
     3 - sqrt(2)
     """
-    P = sp.Poly(P, x, domain=sp.QQ)
-    Q = sp.Poly(Q, x, domain=sp.QQ)
+    P = P if isinstance(P, sp.Poly) and P.domain == sp.QQ else sp.Poly(P, x, domain=sp.QQ)
+    Q = Q if isinstance(Q, sp.Poly) and Q.domain == sp.QQ else sp.Poly(Q, x, domain=sp.QQ)
     if root.is_Rational:
         q = Q.eval(root)
         return None if q == 0 else P.eval(root) / q
-    f = sp.Poly(root.poly.as_expr(), root.poly.gen, domain=sp.QQ).replace(x) \
+    f = sp.Poly.from_list(root.poly.all_coeffs(), P.gen, domain=sp.QQ) \
         if isinstance(root, sp.CRootOf) else sp.Poly(sp.minimal_polynomial(root, x), x,
                                                       domain=sp.QQ)
     if sp.gcd(Q, f).degree() > 0:  # f irreducible: Q(root) = 0
