@@ -43,6 +43,7 @@ from .realroots import (
     LazyQuadratic,
     LazyRoot,
     arb_to_fraction,
+    flint_sign,
     gaps,
     real_roots,
     sign_at,
@@ -212,8 +213,6 @@ def region_1d(p: Polynomial, param: sp.Symbol, method: str = "auto") -> sp.Set:
     return sp.Union(*pieces) if pieces else sp.S.EmptySet
 
 
-
-
 def _affine_parts(p: Polynomial, param: sp.Symbol) -> tuple[list[int], list[int]] | None:
     """Integer P, Q (highest first) with p = c·(P + K·Q), c > 0; None unless affine."""
     P, Q = [], []
@@ -271,7 +270,7 @@ def _affine_region(P: list[int], Q: list[int]) -> sp.Set | None:
     owner = []
     for lo, hi, _, _ in values:  # each enclosure holds exactly one (simple) root of R
         hits = [0] if len(polys) == 1 else \
-            [i for i, f in enumerate(polys) if _fsign(f, lo) * _fsign(f, hi) < 0]
+            [i for i, f in enumerate(polys) if flint_sign(f, lo) * flint_sign(f, hi) < 0]
         if len(hits) != 1:
             return None
         owner.append(hits[0])
@@ -327,13 +326,6 @@ def _off(coeffs: list[int], lo: Fraction, hi: Fraction,
         mid = (lo + hi) / 2
         lo, hi = (mid, hi) if sign_at(coeffs, mid) == s_lo else (lo, mid)
     return lo, hi
-
-
-def _fsign(f, x: Fraction) -> int:
-    import flint
-
-    v = f(flint.fmpq(x.numerator, x.denominator))
-    return (v > 0) - (v < 0)
 
 
 def _crossing_values(w, num, den, max_prec: int = 1 << 16):

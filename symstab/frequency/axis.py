@@ -344,27 +344,28 @@ def refined_fractions(poly: sp.Poly, roots: list, bits: int) -> list[Fraction]:
     return refined_midpoints(coeffs, [r.tight or (r.lo, r.hi) for r in roots], bits)
 
 
-def values_near(polys: Sequence[sp.Poly], x: Fraction, bits: int) -> list | None:
-    """Balls (python-flint ``arb``) holding each rational polynomial's values on
-    x ± 2^−bits·max(1, |x|) — where :func:`refined_fractions` puts a root, so that a
-    sign read from a ball that excludes 0 is the sign at the root; None without flint."""
+def values_near(polys: Sequence[sp.Poly], xs: Sequence[Fraction], bits: int) -> list | None:
+    """For each rational x of ``xs``: balls (python-flint ``arb``) holding each rational
+    polynomial's values on x ± 2^−bits·max(1, |x|) — where :func:`refined_fractions`
+    puts a root, so that a sign read from a ball that excludes 0 is the sign at the
+    root; None without flint.  The polynomials are turned into arb polynomials once."""
     if not HAVE_FLINT:
         return None
     import flint
 
+    def fq(c: Fraction):
+        return flint.fmpq(c.numerator, c.denominator)
+
     old = flint.ctx.prec
     flint.ctx.prec = bits + 16
     try:
-        rad = Fraction(max(1, abs(x))) / 2**bits
-        ball = flint.arb(flint.fmpq(x.numerator, x.denominator)).union(
-            flint.arb(flint.fmpq((x + rad).numerator, (x + rad).denominator))).union(
-            flint.arb(flint.fmpq((x - rad).numerator, (x - rad).denominator)))
+        balls = [flint.arb_poly([flint.arb(flint.fmpq(int(c.p), int(c.q)))
+                                 for c in reversed(p.all_coeffs())]) for p in polys]
         out = []
-        for p in polys:
-            cs = [Fraction(int(c.p), int(c.q)) for c in reversed(p.all_coeffs())]
-            f = flint.arb_poly([flint.arb(flint.fmpq(c.numerator, c.denominator))
-                                for c in cs])
-            out.append(f(ball))
+        for x in xs:
+            rad = Fraction(max(1, abs(x))) / 2**bits
+            ball = flint.arb(fq(x)).union(flint.arb(fq(x + rad))).union(flint.arb(fq(x - rad)))
+            out.append([f(ball) for f in balls])
         return out
     finally:
         flint.ctx.prec = old

@@ -426,14 +426,15 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
                          if r.hi > 0 and not r.is_zero and not (bad and r.value in bad)]
             # there K W(iω) is real, of the sign of Re(K N · conj M), and 1/|K W| = |M|/|K N|:
             # real polynomials in ω (no complex evaluation of the loop)
-            re = [ctx.mpf(c.p) / c.q for c in (nu * mu + nv * mv).all_coeffs()]
+            re_poly = nu * mu + nv * mv
+            re = [ctx.mpf(c.p) / c.q for c in re_poly.all_coeffs()]
             m2 = [ctx.mpf(c.p) / c.q for c in mabs.all_coeffs()]
             n2 = [ctx.mpf(c.p) / c.q for c in nabs.all_coeffs()]
             exact_pc, phase_w, gain_margins = [], [], []
-            re_poly = nu * mu + nv * mv
-            for r, x in zip(roots, refined_fractions(im, roots, ctx.prec + 8), strict=True):
+            xs = refined_fractions(im, roots, ctx.prec + 8)
+            near = values_near((re_poly, mabs, nabs), xs, ctx.prec + 8) or [None] * len(xs)
+            for r, x, balls in zip(roots, xs, near, strict=True):
                 w = ctx.mpf(x.numerator) / x.denominator
-                balls = values_near((re_poly, mabs, nabs), x, ctx.prec + 8)
                 if balls is not None and 0 not in balls[0] and 0 not in balls[2]:
                     negative = balls[0] < 0
                     gm = math.sqrt(arb_to_fraction(balls[1].mid())
