@@ -85,12 +85,13 @@ LAYERS = [
     ("render", ("render",)),
     ("top", ("cli", "paper", "__main__", "")),
 ]
-#: the domains a domain may import (the delay criteria are frequency criteria; the
+#: the domains a domain may import (the delay criteria are frequency criteria, and a
+#: delay equation's region extends the polynomial one; the
 #: periodic and design domains use the algebraic and frequency entry points)
 DOMAIN_DEPENDS = {
     "algebraic": set(),
     "frequency": set(),
-    "delay": {"frequency"},
+    "delay": {"frequency", "algebraic"},
     "periodic": {"algebraic", "frequency", "delay"},
     "design": {"algebraic", "frequency"},
 }

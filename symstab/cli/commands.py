@@ -15,6 +15,7 @@ import numpy as np
 import sympy as sp
 
 from ..algebraic import criteria as algebraic
+from ..delay import parameters as delay_parameters
 from ..errors import InputError, SymstabError, shown
 from ..exact.balls import HAVE_FLINT
 from ..frequency import hodograph as frequency
@@ -145,12 +146,25 @@ def _run(args) -> None:
         if args.plot and params:  # one parameter named: refused before any work
             raise InputError("--plot: a one-parameter region is an interval, with no figure; "
                              "give two parameters (--param a,b)")
-        result = algebraic.region(args.input, args.var, params[0] if params else None, at=at,
-                                  sense=_sense(args))
+        window = None
+        if args.bounds:  # one parameter: the window of a delay equation
+            ends = [parse_expr(b).expr for b in args.bounds.split(",")]
+            if len(ends) != 2 or not all(e.is_number and e.is_extended_real for e in ends):
+                raise InputError("--bounds takes two numbers LO,HI for one parameter (the "
+                                 f"window of a delay equation), got {shown(args.bounds)}",
+                                 value=args.bounds)
+            window = (ends[0], ends[1])
+        result = delay_parameters.region(args.input, args.var, params[0] if params else None,
+                                         at=at, bounds=window, sense=_sense(args))
         if args.plot:
             raise InputError("--plot: a one-parameter region is an interval, with no figure; "
                              "give two parameters (--param a,b)")
-        if args.json:
+        if isinstance(result, delay_parameters.ParameterIntervals):
+            _emit(result, args)
+        elif window is not None:
+            raise InputError("--bounds with one parameter is the window of a delay equation; "
+                             "a polynomial's region is exact on the whole line", value=args.bounds)
+        elif args.json:
             _print_json(jsonable.document("Region", parameter=params[0] if params else None,
                                           region=result))
         else:
@@ -348,7 +362,8 @@ _HELP = {
                "parameter, a certified cell decomposition in two.", _POLY_INPUT,
                ['symstab region "s^3 + 3s^2 + 3s + 1 + K" --var s --param K',
                 'symstab region "s^3 + a s^2 + b s + 1" --var s --param a,b '
-                '--bounds=-1,4,-1,4 --plot region.png']),
+                '--bounds=-1,4,-1,4 --plot region.png',
+                'symstab region "s + 1 + b exp(-s)" --var s --param b --bounds=-5,5']),
     "mikhailov": ("Mikhailov's criterion: the certified argument increment of f(i omega) "
                   "(also for delay equations).", "a polynomial or a quasi-polynomial "
                   "(\"s + exp(-s)\")",
@@ -408,7 +423,8 @@ def build_parser() -> argparse.ArgumentParser:
                              "roots inside the unit circle (the polynomial in z)")
         if name == "region":
             cmd.add_argument("--param", help="parameter, or two separated by a comma")
-            cmd.add_argument("--bounds", help="k1lo,k1hi,k2lo,k2hi for two parameters")
+            cmd.add_argument("--bounds", help="k1lo,k1hi,k2lo,k2hi for two parameters; lo,hi "
+                             "the window for one parameter of a delay equation")
             cmd.add_argument("--plot", metavar="FILE", help="save a figure (two parameters)")
         if name == "mikhailov":
             cmd.add_argument("--method", default="auto",

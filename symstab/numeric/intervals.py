@@ -15,6 +15,8 @@ from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from fractions import Fraction
 
+from ..exact.realroots import arb_to_fraction
+
 try:  # optional: python-flint
     import flint
 
@@ -92,6 +94,10 @@ class Backend:
         """Floats lo ≤ x ≤ hi (outward by one ulp, for reports only)."""
         raise NotImplementedError
 
+    def exact_bounds(self, x) -> tuple[Fraction, Fraction]:  # pragma: no cover - interface
+        """Rationals lo ≤ x ≤ hi: the ball's own ends, exactly."""
+        raise NotImplementedError
+
     def resolution(self, x) -> tuple[float, float]:
         """(a float lower bound of |x|, the ball's radius) — to tell rounding from a
         genuinely small value when deciding whether to raise precision."""
@@ -164,6 +170,9 @@ class _Flint(Backend):
         lo, hi = float(x.lower()), float(x.upper())
         return math.nextafter(lo, -math.inf), math.nextafter(hi, math.inf)
 
+    def exact_bounds(self, x) -> tuple[Fraction, Fraction]:
+        return _arb_fraction(x.lower()), _arb_fraction(x.upper())
+
 
 class _Mpmath(Backend):
     name = "mpmath"
@@ -231,6 +240,24 @@ class _Mpmath(Backend):
         import math
 
         return (math.nextafter(float(x.a), -math.inf), math.nextafter(float(x.b), math.inf))
+
+    def exact_bounds(self, x) -> tuple[Fraction, Fraction]:
+        return _mpf_fraction(x._mpi_[0]), _mpf_fraction(x._mpi_[1])
+
+
+def _arb_fraction(x) -> Fraction:
+    """An end of a ball (an arb of radius 0) as a Fraction, exactly."""
+    return arb_to_fraction(x.mid())
+
+
+def _mpf_fraction(raw: tuple) -> Fraction:
+    """An end of an mpmath interval (its raw (sign, mantissa, exponent, bits) tuple) as a
+    Fraction, exactly."""
+    sign, m, e, _ = raw
+    m, e = (-int(m) if sign else int(m)), int(e)
+    if not m and e:  # ±inf or nan
+        raise ArithmeticError("an unbounded interval end")
+    return Fraction(m * 2 ** e) if e >= 0 else Fraction(m, 2 ** -e)
 
 
 @contextmanager

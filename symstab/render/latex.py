@@ -267,6 +267,13 @@ def _delay_intervals(r) -> Fragment:
                                                   "right-half-plane roots"])])
 
 
+def _parameter_intervals(r) -> Fragment:
+    rows = [[Num(lo), Num(hi), (Num(n), " (stable)" if n == 0 else "")]
+            for lo, hi, n in r.intervals]
+    return Fragment([Table("rrl", rows, header=[(m(r.param), " from"), "to",
+                                                  "right-half-plane roots"])])
+
+
 def _delay_region(r) -> Fragment:
     t1, t2 = r.taus
     rows = [[Num(float(cell.sample[0]), 6), Num(float(cell.sample[1]), 6),

@@ -398,6 +398,42 @@ def _delay_intervals(r) -> str:
     return "\n".join(out)
 
 
+def crossing_value(c) -> str:
+    """How a crossing value is known: exact at ω = 0, certified at ω > 0."""
+    if c.exact is not None:
+        return "λ = 0: f(0) = 0, exact"
+    if c.algebraic:
+        poly = sp.Poly(c.polynomial, sorted(c.polynomial.free_symbols, key=str)[0])
+        where = f"ω a root of {polynomial_text([int(x) for x in poly.all_coeffs()])}"
+    else:
+        where = "ω a root of Im A(iω)·conj B(iω)"
+    if c.bounds[0] == c.bounds[1]:
+        return f"±iω: {where}, value −Re A·conj B/|B|² (exactly this float)"
+    width = max(c.bounds[1] - c.bounds[0], abs(c.value) * 2.0 ** -52)
+    return f"±iω: {where}, value −Re A·conj B/|B|² (certified ±{width:.0e})"
+
+
+def _parameter_intervals(r) -> str:
+    a = r.param
+    lo, hi = r.bounds
+    out = [f"stability in the parameter {a} of {r.quasi}: f = A + {a}·B, "
+           f"A = {_s(r.split[0])}, B = {_s(r.split[1])}"]
+    rows = [[f"{x:.12g}", f"{y:.12g}", str(n), "stable" if n == 0 else ""]
+            for x, y, n in r.intervals]
+    out.append(table([f"{a} from", "to", "right", ""], rows))
+    out.append(f"window {a} in [{lo:g}, {hi:g}]" + (
+        " (the default; bounds= or --bounds sets it)" if r.bounds_chosen else "") +
+        ": every crossing value inside it found")
+    if r.ends:
+        rows = [[_s(c.exact) if c.exact is not None else f"{c.value:.12g}",
+                 f"{c.omega:.12g}", crossing_value(c)] for c in r.ends]
+        out.append("crossing values (a root on the imaginary axis):")
+        out.append(table([a.name, "ω", "how"], rows))
+    out.append("every count certified by the argument principle at a rational sample "
+               "point of its interval")
+    return "\n".join(out)
+
+
 def _delay_region(r) -> str:
     (a, b), (c, d) = r.bounds
     t1, t2 = r.taus

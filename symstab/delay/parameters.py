@@ -1,0 +1,535 @@
+"""Stability of a delay equation as a function of one parameter: f(λ; a) = A(λ) + a·B(λ)
+with fixed delays (A, B quasi-polynomials, the parameter a gain: it enters affinely).
+
+A root crosses the imaginary axis at a value a only through λ = 0 — where
+f(0; a) = A(0) + a·B(0) = 0, an exact rational value — or through a pair ±iω, ω > 0,
+where A(iω) + a·B(iω) = 0: a = −A(iω)/B(iω) must be real, i.e.
+
+    g(ω) = Im A(iω)·conj B(iω) = 0,   and then   a(ω) = −Re A(iω)·conj B(iω) / |B(iω)|².
+
+g is a real exponential polynomial (:mod:`symstab.numeric.trig`); its roots at algebraic
+ω are the real roots of the gcd G of its polynomial coefficients (exact), the others are
+transcendental and are bracketed by certified bisection.  Only the crossings with a in
+the window [lo, hi] matter: a piece of the axis where |A|² − M²|B|² > 0 certifiably
+(M = max |lo|, |hi|) holds none, and beyond a frequency W fixed by the degrees (deg B < deg
+A) no piece does.  Between consecutive crossing values the number of right-half-plane
+roots is constant; it is the certified count of the argument principle at a rational
+sample point of each interval.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import Any
+
+import sympy as sp
+
+from ..algebraic.criteria import region as polynomial_region
+from ..errors import InputError, PrecisionError, VariableError, shown
+from ..exact.realroots import real_roots, refine_interval, simplest_between
+from ..frequency.axis import certified_right, has_exp, quasi_count
+from ..input.limits import MAX_INTERVALS, check_magnitude
+from ..input.models import QuasiPolynomial, as_fraction
+from ..input.numbers import reading_floats
+from ..input.parse import as_quasi_polynomial, as_symbol
+from ..numeric.argument import axis_parts
+from ..numeric.intervals import backend
+from ..numeric.trig import RootBracket, TrigPolynomial, brackets, product, refine
+from ..options import checked
+from ..results import Rendered
+
+Values = Mapping[object, object] | None
+
+__all__ = ["region", "parameter_intervals", "ParameterIntervals", "CrossingValue",
+           "affine_split"]
+
+#: the window of a delay equation's parameter when none is given
+DEFAULT_WINDOW = (-10, 10)
+
+BITS, MAX_BITS = 96, 4096
+
+
+@dataclass(frozen=True)
+class CrossingValue:
+    """A parameter value at which a root reaches the imaginary axis.
+
+    ``omega`` the crossing frequency (0: a real root through λ = 0), ``value`` the
+    parameter value (a certified float: ``bounds`` enclose it), ``exact`` the sympy
+    value where it is exact (the ω = 0 crossings, rationals), else None; ``omega_bounds``
+    enclose the frequency, a root of Im A(iω)·conj B(iω) (``algebraic``: a root of the
+    polynomial ``polynomial`` in ω, else transcendental)."""
+
+    omega: float
+    value: float
+    bounds: tuple[float, float]
+    omega_bounds: tuple[float, float]
+    exact: sp.Expr | None = None
+    algebraic: bool = False
+    polynomial: sp.Expr | None = None
+    _refine: Any = field(default=None, repr=False, compare=False, metadata={"json": False})
+
+    def evalf(self, digits: int = 30) -> sp.Float:
+        """The value to ``digits`` certified digits (the frequency refined in balls)."""
+        if self.exact is not None:
+            return sp.Float(self.exact, digits)
+        lo, hi = self._refine(digits)
+        mid = (lo + hi) / 2
+        return sp.Float(sp.Rational(mid.numerator, mid.denominator), digits)
+
+    def __float__(self) -> float:
+        return self.value
+
+
+@dataclass(frozen=True, repr=False)
+class ParameterIntervals(Rendered):
+    """Right-half-plane root counts of a delay equation on intervals of one parameter.
+
+    Attributes
+    ----------
+    quasi : QuasiPolynomial
+        The equation, the parameter a symbol.
+    param : sympy.Symbol
+    bounds : (float, float)
+        The window searched: every crossing value in it is found.
+    ends : tuple of CrossingValue
+        The crossing values inside the window, ascending.
+    intervals : tuple of (lo, hi, right)
+        Consecutive intervals between the window's ends and the crossing values, with
+        the number of right-half-plane roots (certified at a rational sample point);
+        ``right == 0``: asymptotically stable.
+    samples : tuple of Fraction
+        The sample point of each interval.
+    """
+
+    quasi: Any
+    param: sp.Symbol
+    bounds: tuple[float, float]
+    ends: tuple[CrossingValue, ...]
+    intervals: tuple[tuple[float, float, int], ...]
+    samples: tuple[Fraction, ...] = field(default=(), repr=False)
+    #: True when the window was not given (the default (-10, 10))
+    bounds_chosen: bool = False
+    #: (A, B) of f = A + a·B, as expressions
+    split: tuple[sp.Expr, sp.Expr] = (sp.S.Zero, sp.S.Zero)
+
+    @property
+    def stable(self) -> tuple[tuple[float, float], ...]:
+        """The open parameter intervals of asymptotic stability (merged across no end)."""
+        return tuple((lo, hi) for lo, hi, n in self.intervals if n == 0)
+
+    def holds(self, value: object) -> bool:
+        """Whether the equation is asymptotically stable at a parameter value inside the
+        window (a value on a crossing is not)."""
+        x = as_fraction(value)
+        for c in self.ends:
+            if c.exact is not None and Fraction(c.exact.p, c.exact.q) == x:
+                return False
+        for k, (lo, hi, n) in enumerate(self.intervals):
+            a = Fraction(self.ends[k - 1].bounds[1]) if k else Fraction(lo)
+            b = Fraction(self.ends[k].bounds[0]) if k < len(self.ends) else Fraction(hi)
+            if a < x < b or (k == 0 and x == a) or (k == len(self.intervals) - 1 and x == b):
+                return n == 0
+        raise PrecisionError(f"{shown(value)} is within the certified bounds of a crossing "
+                             "value, or outside the window", value=value)
+
+    def __repr__(self) -> str:
+        return f"ParameterIntervals({self.quasi}, {self.param}, stable={self.stable})"
+
+
+@checked
+def region(p: object, var: str | sp.Symbol | None = None,
+           param: str | sp.Symbol | Sequence[str | sp.Symbol] | None = None, *,
+           at: Values = None, bounds: Sequence[object] | None = None,
+           sense: str | None = None, floats: str = "binary"
+           ) -> sp.Set | Any:
+    """The exact set of parameter values giving asymptotic stability — of a polynomial
+    (a ``sympy.Set``, or a :class:`Region2D` in two parameters), or of a delay equation
+    in one parameter (a :class:`ParameterIntervals`).
+
+    Parameters
+    ----------
+    p, var, at
+        As for :func:`routh`; or a retarded quasi-polynomial with fixed delays,
+        ``"s + a + b exp(-s)"`` (the parameter a gain: it enters affinely, and never the
+        highest power).
+    param : name, or a pair of names
+        One parameter: a ``sympy.Set`` (unions of open intervals with exact algebraic
+        endpoints) for a polynomial, a :class:`ParameterIntervals` for a delay equation.
+        Two parameters (polynomials): a :class:`Region2D`.
+    bounds
+        Two parameters: the box ((lo, hi), (lo, hi)) (default ((-10, 10), (-10, 10))).
+        A delay equation: the window (lo, hi) searched (default (-10, 10)); every
+        crossing value inside it is found.
+    sense : {"continuous", "discrete"}, optional
+        ``"discrete"``: the region of Schur stability (see :func:`conditions`).
+    floats : {"binary", "decimal"}
+        How float input is read: ``"binary"`` (default) the exact value the float holds,
+        ``"decimal"`` the decimal it prints as (0.1 → 1/10, as the string "0.1" is).
+
+    Returns
+    -------
+    sympy.Set, Region2D or ParameterIntervals
+
+    Examples
+    --------
+    >>> region("s^3 + 3s^2 + 3s + 1 + K", "s", "K")
+    Interval.open(-1, 8)
+    >>> region("s^2 + K s + K - 2", "s", "K")
+    Interval.open(2, oo)
+    >>> region("z^2 - z + K", "z", "K", sense="discrete")
+    Interval.open(0, 1)
+
+    Hayes' equation λ + a + b e^{−λ} at a = 1: stable for −1 < b < 2.2618…, the end a
+    root of b = √(a² + ω²) with ω = −a tan ω, certified (the end at ω = 0 is exact):
+
+    >>> r = region("s + 1 + b exp(-s)", "s", "b")
+    >>> r.stable
+    ((-1.0, 2.2618263341146516),)
+    >>> [(c.exact, c.evalf(25)) for c in r.ends if -1 <= c.value <= 3]
+    [(-1, -1.000000000000000000000000), (None, 2.261826334114651437542574)]
+    """
+    with reading_floats(floats):
+        if not (isinstance(p, QuasiPolynomial) or has_exp(p)):
+            return polynomial_region(p, var, param, at=at, bounds=bounds, sense=sense)
+        q = as_quasi_polynomial(p, var, at=at)
+        if all(c == 0 for _, cs in q.terms[1:] for c in cs):  # no delay after all
+            return polynomial_region(q.delay_free(), q.var, param, bounds=bounds, sense=sense)
+        if sense not in (None, "continuous"):
+            raise InputError("a delay equation is continuous-time: sense='discrete' does "
+                             "not apply", value=sense)
+        symbols = {s.name: s for _, cs in q.terms for c in cs for s in c.free_symbols}
+        if param is None:
+            if len(symbols) != 1:
+                raise VariableError("name the parameter of the region", value=p)
+            a = next(iter(symbols.values()))
+        elif isinstance(param, str | sp.Symbol):
+            a = as_symbol(param)
+            a = symbols.get(a.name, a)
+        else:
+            raise InputError("the region of a delay equation takes one parameter (the "
+                             "(K, tau) and coefficient planes are delay_region's and "
+                             "chart's)", value=param)
+        window = DEFAULT_WINDOW if bounds is None else bounds
+        if not isinstance(window, Sequence) or isinstance(window, str) or len(window) != 2:
+            raise InputError(f"bounds must be a pair (lo, hi), got {shown(bounds)}",
+                             value=bounds)
+        return parameter_intervals(q, a, tuple(window), chosen=bounds is None)
+
+
+def affine_split(q: QuasiPolynomial, a: sp.Symbol) -> tuple[list, list]:
+    """f = A + a·B: the terms (coefficients highest degree first, delay) of A and B, as
+    Fractions; InputError unless a enters affinely and the rest is numeric."""
+    A, B = [], []
+    for tau, cs in q.terms:
+        if sp.sympify(tau).free_symbols:
+            raise InputError(f"the delay {tau} has a symbol: give its value with at= (or "
+                             "use delay_intervals for the delay as the parameter)", value=q)
+        ca, cb = [], []
+        for c in cs:
+            c = sp.expand(c)
+            other = c.free_symbols - {a}
+            if other:
+                names = ", ".join(sorted(s.name for s in other))
+                raise InputError(f"the coefficients have parameters other than {a} "
+                                 f"({names}): give their values with at=", value=q)
+            poly = sp.Poly(c, a)
+            if poly.degree() > 1:
+                raise InputError(f"{a} enters the coefficient {c} nonlinearly: the region "
+                                 f"in one parameter of a delay equation needs a gain "
+                                 f"(f = A + {a}·B); substitute a new parameter for the "
+                                 "expression", value=q)
+            ca.append(as_fraction(poly.coeff_monomial(1)))
+            cb.append(as_fraction(poly.coeff_monomial(a)))
+        A.append((_stripped(ca), as_fraction(tau)))
+        B.append((_stripped(cb), as_fraction(tau)))
+    return ([(c, t) for c, t in A if any(c)], [(c, t) for c, t in B if any(c)])
+
+
+def _stripped(cs: list[Fraction]) -> list[Fraction]:
+    while len(cs) > 1 and cs[0] == 0:
+        cs = cs[1:]
+    return cs
+
+
+def _qq(p: Sequence[Fraction]) -> sp.Poly:
+    w = sp.Symbol("omega")
+    return sp.Poly.from_list([sp.QQ(c.numerator, c.denominator) for c in reversed(p)] or [0],
+                             w, domain=sp.QQ)
+
+
+def _gcd(polys: Sequence[Sequence[Fraction]]) -> sp.Poly:
+    out = _qq(())
+    for p in polys:
+        out = out.gcd(_qq(p))
+        if out.degree() == 0:
+            break
+    return out if not out.is_zero else _qq(())
+
+
+def _axis_gcd(terms) -> sp.Poly:
+    """gcd of the real and imaginary axis parts of every term: its positive roots are
+    the ω where every term vanishes at iω."""
+    return _gcd([p for c, _ in terms for p in axis_parts(c) if any(p)])
+
+
+def _bound_frequency(A, B, M: Fraction, n: int) -> Fraction:
+    """W with |A(iω)| > M·|B(iω)| for every ω ≥ W (deg B < n = deg A's delay-free part):
+    |lead|·ω^n − Σ_{k<n} (c_k + M·b_k) ω^k is positive at W and increasing past it."""
+    lead = abs(A[0][0][0]) if A[0][1] == 0 else None
+    assert lead
+    c = [Fraction(0)] * n
+    for cs, _ in A:
+        for k, x in enumerate(reversed(cs)):
+            if k < n:
+                c[k] += abs(x)
+    for cs, _ in B:
+        for k, x in enumerate(reversed(cs)):
+            c[k] += M * abs(x)
+    W = Fraction(1)
+    while lead * W ** n <= sum(ck * W ** k for k, ck in enumerate(c)):
+        W *= 2
+    return W
+
+
+def parameter_intervals(q: QuasiPolynomial, a: sp.Symbol, bounds: tuple[object, object],
+                        use_flint: bool | None = None, chosen: bool = False
+                        ) -> ParameterIntervals:
+    """The intervals of the module notes for the parameter ``a`` of ``q`` on the window
+    ``bounds`` (exact rationals).
+
+    >>> from symstab.input.parse import as_quasi_polynomial
+    >>> q = as_quasi_polynomial("s + 1 + b exp(-s)", "s")
+    >>> r = parameter_intervals(q, sp.Symbol("b"), (-5, 5))
+    >>> [(round(x, 6), round(y, 6)) for x, y in r.stable]
+    [(-1.0, 2.261826)]
+    """
+    lo, hi = (as_fraction(x) for x in bounds)
+    if not lo < hi:
+        raise InputError(f"the window must have lo < hi, got {shown(bounds)}", value=bounds)
+    A, B = affine_split(q, a)
+    if not B:
+        raise InputError(f"{a} does not occur in {q}", value=q)
+    if not A or A[0][1] != 0 or not q.is_retarded:
+        raise InputError("the equation must be retarded: a delay-free term of the highest "
+                         "degree, every delayed term of lower degree", value=q)
+    n = len(A[0][0]) - 1
+    if max(len(c) - 1 for c, _ in B) >= n:
+        raise InputError(f"{a} multiplies the highest power of the equation: its leading "
+                         "coefficient (or neutrality) would depend on it; the region in a "
+                         "parameter of a delay equation needs deg B < deg A for f = A + "
+                         f"{a}·B", value=q)
+    for cs, _ in A + B:
+        check_magnitude(cs, "coefficient")
+    M = max(abs(lo), abs(hi))
+    ends = _crossing_values(A, B, M, n, lo, hi, use_flint)
+    cuts = [lo] + [x for c in ends for x in (Fraction(c.bounds[0]), Fraction(c.bounds[1]))] \
+        + [hi]
+    if len(ends) + 1 > MAX_INTERVALS:
+        raise InputError(f"{len(ends)} crossing values in the window: the documented limit "
+                         f"is {MAX_INTERVALS} intervals (narrow the window)", value=bounds)
+    intervals, samples = [], []
+    P0 = list(A[0][0])
+    for k in range(len(ends) + 1):
+        x, y = cuts[2 * k], cuts[2 * k + 1]
+        s = simplest_between(x, y) if x < y else x
+        right = _count(A, B, s, P0, use_flint, q)
+        samples.append(s)
+        intervals.append((float(lo) if k == 0 else ends[k - 1].value,
+                          float(hi) if k == len(ends) else ends[k].value, right))
+    split = tuple(_expr(t, q.var) for t in (A, B))
+    return ParameterIntervals(q, a, (float(lo), float(hi)), tuple(ends), tuple(intervals),
+                              tuple(samples), chosen, split)
+
+
+def _expr(terms, x: sp.Symbol) -> sp.Expr:
+    out = sp.S.Zero
+    for cs, t in terms:
+        p = sp.Add(*[sp.Rational(c.numerator, c.denominator) * x ** (len(cs) - 1 - k)
+                     for k, c in enumerate(cs)])
+        out += p * sp.exp(-sp.Rational(t.numerator, t.denominator) * x) if t else p
+    return out
+
+
+def _count(A, B, s: Fraction, P0: list[Fraction], use_flint, q) -> int:
+    """The certified number of right-half-plane roots at a = s."""
+    terms: dict[Fraction, list[Fraction]] = {}
+    for cs, t in A:
+        terms[t] = _padd(terms.get(t, [Fraction(0)]), cs)
+    for cs, t in B:
+        terms[t] = _padd(terms.get(t, [Fraction(0)]), [s * x for x in cs])
+    P0 = _stripped(terms.pop(Fraction(0)))
+    delayed = [(_stripped(cs), t) for t, cs in sorted(terms.items()) if any(cs)]
+    if not delayed:  # every delayed term vanishes at this value
+        delayed = [([Fraction(0)], Fraction(1))]
+    cert, _ = quasi_count(P0, delayed, use_flint)
+    return certified_right(cert, len(P0) - 1, q)
+
+
+def _padd(p: list[Fraction], r: list[Fraction]) -> list[Fraction]:
+    n = max(len(p), len(r))
+    p, r = [Fraction(0)] * (n - len(p)) + list(p), [Fraction(0)] * (n - len(r)) + list(r)
+    return [x + y for x, y in zip(p, r, strict=True)]
+
+
+def _crossing_values(A, B, M: Fraction, n: int, lo: Fraction, hi: Fraction,
+                     use_flint) -> list[CrossingValue]:
+    out = []
+    a0, b0 = sum(c[-1] for c, _ in A), sum(c[-1] for c, _ in B)
+    if b0 == 0 and a0 == 0:
+        raise PrecisionError("f(0) = 0 for every value of the parameter: lambda = 0 is a "
+                             "root on the imaginary axis", value=0)
+    if b0 != 0:
+        v = -a0 / b0
+        if lo <= v <= hi:
+            out.append(CrossingValue(0.0, float(v), (float(v), float(v)), (0.0, 0.0),
+                                     sp.Rational(v.numerator, v.denominator)))
+    re, im = product(A, B)
+    if im.is_zero:
+        raise InputError("-A(iω)/B(iω) is real at every frequency (f = A + a·B with A/B "
+                         "real on the axis): the crossing values form a continuum",
+                         value=0)
+    bb, _ = product(B, B)
+    aa, _ = product(A, A)
+    common = _axis_gcd(A).gcd(_axis_gcd(B)) if A else _axis_gcd(B)
+    for r in real_roots(common) if common.degree() > 0 else []:
+        if r.hi > 0 and not r.is_zero:
+            raise PrecisionError(f"f(iω) = 0 at ω = {float(r.value):.12g} for every value of "
+                                 "the parameter: a root on the imaginary axis", value=r.value)
+    outside = TrigPolynomial.build(
+        [(d, tuple(x for x in R), S) for d, R, S in aa.terms] +
+        [(d, tuple(-M * M * x for x in R), tuple(-M * M * x for x in S)) for d, R, S in bb.terms])
+    d_out = outside.derivative()
+    W = _bound_frequency(A, B, M, n)
+    span = max(d for d, _, _ in im.terms)  # g's zeros: about span/π per unit of ω
+    if float(W * span) / math.pi > 4 * MAX_INTERVALS:
+        raise InputError(f"the window (|value| ≤ {float(M):g}) reaches crossing frequencies "
+                         f"up to ω ≈ {float(W):.3g}: about {int(float(W * span) / math.pi)} "
+                         f"crossings, beyond the documented {MAX_INTERVALS} intervals "
+                         "(narrow the window)", value=float(M))
+
+    def skip(Bk, x: Fraction, y: Fraction) -> bool:  # |A|² > M²|B|²: |a| > M there
+        return Bk.sign(outside.enclose(Bk, x, y, d_out)) > 0
+
+    G = _gcd(im.coefficient_polynomials())
+    quotient = im.quotient(list(reversed([Fraction(int(c.numerator), int(c.denominator))
+                                          for c in G.all_coeffs()]))) if G.degree() > 0 \
+        else im
+    B_zero = _axis_gcd(B)
+    roots: list[_Frequency] = [
+        _Frequency(br.lo, br.hi, lambda x, y, w, br=br: _bisected(quotient, br, x, y, w,
+                                                                   use_flint), None)
+        for br in brackets(quotient, Fraction(0), W, skip=skip, bits=BITS, max_bits=MAX_BITS,
+                           use_flint=use_flint)]
+    if G.degree() > 0:
+        coeffs = [int(c) for c in (G * sp.lcm([sp.Rational(x).q for x in G.all_coeffs()]))
+                  .all_coeffs()]
+        for r in real_roots(G):
+            if r.hi <= 0 or r.is_zero or r.lo > W:
+                continue
+            if B_zero.degree() > 0 and B_zero.eval(r.value) == 0:
+                continue  # B(iω) = 0 and A(iω) ≠ 0: no crossing at any finite value
+            roots.append(_Frequency(
+                r.lo, r.hi, lambda x, y, w, c=coeffs: refine_interval(
+                    c, x, y, max(8, -math.floor(math.log2(w)) + 2)),
+                sp.Poly(coeffs, sp.Symbol("omega")).as_expr()))
+    ball = _Ball(re, bb, outside, use_flint)
+    for root in roots:
+        value = ball.crossing(root, lo, hi)
+        if value is not None:
+            out.append(value)
+    out.sort(key=lambda c: c.bounds)
+    for u, v in zip(out, out[1:], strict=False):
+        if not u.bounds[1] < v.bounds[0]:
+            raise PrecisionError(f"two crossing values at {u.value:.12g} are not separated "
+                                 "(two pairs of roots crossing at one value?)", value=u.value)
+    return out
+
+
+def _bisected(g: TrigPolynomial, br: RootBracket, x: Fraction, y: Fraction, width: Fraction,
+              use_flint) -> tuple[Fraction, Fraction]:
+    r = refine(g, RootBracket(x, y, br.sign_lo), width, BITS, MAX_BITS, use_flint)
+    return r.lo, r.hi
+
+
+@dataclass
+class _Frequency:
+    """A crossing frequency isolated in (lo, hi), with the way to narrow it
+    ``narrow(lo, hi, width)`` and its defining polynomial (algebraic ω) or None."""
+
+    lo: Fraction
+    hi: Fraction
+    narrow: Any
+    polynomial: sp.Expr | None
+
+
+class _Ball:
+    """The crossing value a(ω) = −Re A·conj B/|B|² enclosed over a frequency interval."""
+
+    def __init__(self, re: TrigPolynomial, bb: TrigPolynomial, outside: TrigPolynomial,
+                 use_flint) -> None:
+        self.re, self.bb, self.outside = re, bb, outside
+        self.d = (re.derivative(), bb.derivative(), outside.derivative())
+        self.use_flint = use_flint
+
+    def enclose(self, x: Fraction, y: Fraction, bits: int):
+        """(far, lo, hi): far when |a| > M certifiably on (x, y), else float bounds of
+        the value (None when |B|² is not yet certified positive)."""
+        with backend(bits, self.use_flint) as B:
+            if B.sign(self.outside.enclose(B, x, y, self.d[2])) > 0:
+                return True, None, None
+            num = self.re.enclose(B, x, y, self.d[0])
+            den = self.bb.enclose(B, x, y, self.d[1])
+            if B.sign(den) <= 0:
+                return False, None, None
+            vlo, vhi = B.exact_bounds(-num / den)
+            return False, vlo, vhi
+
+    def narrowed(self, root: _Frequency, rel: Fraction) -> tuple:
+        """The frequency narrowed until the value's ball is below ``rel`` relative."""
+        x, y = root.lo, root.hi
+        width, bits = (y - x) / 4, BITS
+        for _ in range(200):
+            far, vlo, vhi = self.enclose(x, y, bits)
+            if far:
+                return x, y, None, None
+            if vlo is not None and vhi - vlo <= rel * max(1, abs(vlo), abs(vhi)):
+                return x, y, vlo, vhi
+            x, y = root.narrow(x, y, width)
+            width = (y - x) / 4
+            bits = min(MAX_BITS, bits + 16)
+        raise PrecisionError(f"the crossing value at ω ≈ {float(x):.12g} is not certified "
+                             f"(|B(iω)| near 0?)", value=float(x))
+
+    def crossing(self, root: _Frequency, lo: Fraction, hi: Fraction) -> CrossingValue | None:
+        rel = Fraction(1, 2 ** 56)
+        for _ in range(8):
+            x, y, vlo, vhi = self.narrowed(root, rel)
+            if vlo is None or vhi < lo or vlo > hi:
+                return None
+            if lo < vlo and vhi < hi:
+                break
+            rel /= 2 ** 40
+        else:
+            raise PrecisionError(f"a crossing value ≈ {float(vlo):.12g} is not separated "
+                                 "from the window's end", value=float(vlo))
+
+        def refined(digits: int, root=root) -> tuple[Fraction, Fraction]:
+            _, _, a, b = self.narrowed(root, Fraction(1, 10 ** (digits + 2)))
+            return a, b
+
+        return CrossingValue(float((x + y) / 2), float((vlo + vhi) / 2),
+                             (_down(vlo), _up(vhi)), (float(x), float(y)), None,
+                             root.polynomial is not None, root.polynomial, refined)
+
+
+def _down(x: Fraction) -> float:
+    f = float(x)
+    return f if Fraction(f) <= x else math.nextafter(f, -math.inf)
+
+
+def _up(x: Fraction) -> float:
+    f = float(x)
+    return f if Fraction(f) >= x else math.nextafter(f, math.inf)

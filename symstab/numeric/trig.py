@@ -1,0 +1,314 @@
+"""Real exponential polynomials on the frequency axis, and their certified real roots.
+
+    g(ω) = Σ_d R_d(ω) cos(dω) + S_d(ω) sin(dω),   d ≥ 0 rational, R_d, S_d ∈ ℚ[ω].
+
+They are what the real and imaginary parts of products of quasi-polynomials on the axis
+become: with A(iω) = Σ_j A_j(iω) e^{−iωτ_j} and B likewise, A(iω)·conj B(iω) is a sum of
+terms e^{−iω(τ_j − σ_k)} whose real and imaginary parts have this form (:func:`product`),
+and so is every derivative (:meth:`TrigPolynomial.derivative`).
+
+Exactness where it exists: at a rational ω ≠ 0 the numbers e^{±iωd} (distinct d) are
+linearly independent over the algebraic numbers (Lindemann–Weierstrass), so g(ω) = 0 at
+an algebraic ω ≠ 0 only where every R_d and S_d vanishes — at the real roots of their gcd
+G, which are isolated exactly.  The rest g̃ = g/G has no algebraic root but 0, so a ball
+at a rational point excludes zero once the precision suffices: its real roots are found
+by bisection with the mean-value enclosure g(c) + g′(I)·[−r, r] and the monotonicity test
+0 ∉ g′(I), each returned with an isolating interval over which g changes sign.  A root
+where g′ vanishes too (a tangential or multiple root) is never certified and is reported
+as a :class:`~symstab.errors.PrecisionError`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass, field
+from fractions import Fraction
+
+import numpy as np
+
+from ..errors import PrecisionError
+from .argument import axis_parts
+from .intervals import Backend, backend
+
+__all__ = ["TrigPolynomial", "product", "poly_add", "poly_mul", "poly_trim"]
+
+Poly = tuple[Fraction, ...]  # coefficients lowest degree first
+
+
+def poly_trim(p: Iterable[Fraction]) -> Poly:
+    out = list(p)
+    while out and out[-1] == 0:
+        out.pop()
+    return tuple(out)
+
+
+def poly_add(p: Sequence[Fraction], q: Sequence[Fraction], sign: int = 1) -> Poly:
+    n = max(len(p), len(q))
+    return poly_trim((p[k] if k < len(p) else 0) + sign * (q[k] if k < len(q) else 0)
+                     for k in range(n))
+
+
+def poly_mul(p: Sequence[Fraction], q: Sequence[Fraction]) -> Poly:
+    if not p or not q:
+        return ()
+    out = [Fraction(0)] * (len(p) + len(q) - 1)
+    for i, a in enumerate(p):
+        if a:
+            for j, b in enumerate(q):
+                out[i + j] += a * b
+    return poly_trim(out)
+
+
+def _deriv(p: Sequence[Fraction]) -> Poly:
+    return poly_trim(k * c for k, c in enumerate(p))[1:] if len(p) > 1 else ()
+
+
+def _scale(p: Sequence[Fraction], c: Fraction) -> Poly:
+    return poly_trim(c * x for x in p)
+
+
+@dataclass(frozen=True)
+class TrigPolynomial:
+    """g(ω) = Σ R_d(ω) cos(dω) + S_d(ω) sin(dω): ``terms`` (d, R, S), d ≥ 0 distinct and
+    ascending, R and S exact and lowest degree first (S = () for d = 0)."""
+
+    terms: tuple[tuple[Fraction, Poly, Poly], ...]
+    _balls: dict = field(default_factory=dict, compare=False, repr=False)
+
+    @classmethod
+    def build(cls, items: Iterable[tuple[Fraction, Sequence[Fraction], Sequence[Fraction]]]
+              ) -> TrigPolynomial:
+        """Normalised: a negative d folded onto −d (cos even, sin odd), equal d merged,
+        zero terms dropped."""
+        acc: dict[Fraction, tuple[Poly, Poly]] = {}
+        for d, R, S in items:
+            d = Fraction(d)
+            R, S = poly_trim(Fraction(x) for x in R), poly_trim(Fraction(x) for x in S)
+            if d < 0:
+                d, S = -d, _scale(S, Fraction(-1))
+            if d == 0:
+                S = ()
+            r0, s0 = acc.get(d, ((), ()))
+            acc[d] = (poly_add(r0, R), poly_add(s0, S))
+        return cls(tuple((d, R, S) for d, (R, S) in sorted(acc.items()) if R or S))
+
+    @property
+    def is_zero(self) -> bool:
+        return not self.terms
+
+    def coefficient_polynomials(self) -> list[Poly]:
+        return [p for _, R, S in self.terms for p in (R, S) if p]
+
+    def derivative(self) -> TrigPolynomial:
+        """(R cos dω + S sin dω)′ = (R′ + dS) cos dω + (S′ − dR) sin dω."""
+        return TrigPolynomial.build(
+            (d, poly_add(_deriv(R), _scale(S, d)), poly_add(_deriv(S), _scale(R, -d)))
+            for d, R, S in self.terms)
+
+    def quotient(self, G: Sequence[Fraction]) -> TrigPolynomial:
+        """g/G for a polynomial G dividing every R_d and S_d (exact division)."""
+        return TrigPolynomial(tuple((d, _exact_quotient(R, G), _exact_quotient(S, G))
+                                    for d, R, S in self.terms))
+
+    def at_zero(self) -> Fraction:
+        """g(0) exactly (cos 0 = 1, sin 0 = 0)."""
+        return sum((R[0] for _, R, _ in self.terms if R), Fraction(0))
+
+    def degree_count(self) -> int:
+        """The number of functions ω^k cos dω, ω^k sin dω spanned (bounds the order of a
+        zero, Pólya–Szegő)."""
+        return sum(len(R) + len(S) for _, R, S in self.terms)
+
+    # -- balls -----------------------------------------------------------------------
+    def _polys(self, B: Backend):
+        key = (B.name, B.bits)
+        cached = self._balls.get(key)
+        if cached is None:  # a cache of the ball polynomials, not state
+            cached = self._balls[key] = [
+                (B.num(d), d, B.poly(R or (Fraction(0),)), B.poly(S or (Fraction(0),)))
+                for d, R, S in self.terms]
+        return cached
+
+    def value(self, B: Backend, x) -> object:
+        """g at a ball x (Horner on the polynomial parts)."""
+        acc = B.num(Fraction(0))
+        for dball, d, R, S in self._polys(B):
+            if d == 0:
+                acc = acc + B.peval(R, x)
+            else:
+                t = x * dball
+                acc = acc + B.peval(R, x) * B.cos(t) + B.peval(S, x) * B.sin(t)
+        return acc
+
+    def range(self, B: Backend, lo: Fraction, hi: Fraction):
+        """A ball holding g(ω) for every ω ∈ [lo, hi]: the polynomial parts by their
+        Taylor form at the centre, the trigonometric parts on the hull."""
+        c, r = (lo + hi) / 2, (hi - lo) / 2
+        x = B.hull(lo, hi)
+        acc = B.num(Fraction(0))
+        for dball, d, R, S in self._polys(B):
+            if d == 0:
+                acc = acc + B.taylor_range(R, c, r)
+            else:
+                t = x * dball
+                acc = acc + B.taylor_range(R, c, r) * B.cos(t) + \
+                    B.taylor_range(S, c, r) * B.sin(t)
+        return acc
+
+    def enclose(self, B: Backend, lo: Fraction, hi: Fraction, derivative: TrigPolynomial):
+        """The mean-value enclosure g(c) + g′([lo, hi])·[−r, r] (``derivative`` = g′)."""
+        c, r = (lo + hi) / 2, (hi - lo) / 2
+        return self.value(B, B.num(c)) + derivative.range(B, lo, hi) * B.hull(-r, r)
+
+    def floats(self, w: np.ndarray) -> np.ndarray:
+        out = np.zeros_like(w, dtype=float)
+        for d, R, S in self.terms:
+            pr = np.polynomial.polynomial.polyval(w, [float(x) for x in R] or [0.0])
+            ps = np.polynomial.polynomial.polyval(w, [float(x) for x in S] or [0.0])
+            out += pr * np.cos(float(d) * w) + ps * np.sin(float(d) * w)
+        return out
+
+
+def _exact_quotient(p: Sequence[Fraction], g: Sequence[Fraction]) -> Poly:
+    """p/g for polynomials lowest degree first, g dividing p."""
+    if not p:
+        return ()
+    rem = list(p)
+    n, m = len(p) - 1, len(g) - 1
+    q = [Fraction(0)] * (n - m + 1)
+    for k in range(n - m, -1, -1):
+        c = rem[k + m] / g[m]
+        q[k] = c
+        for j, b in enumerate(g):
+            rem[k + j] -= c * b
+    assert not any(rem), "not a divisor"
+    return poly_trim(q)
+
+
+def product(A: Sequence[tuple[Sequence, Fraction]], B: Sequence[tuple[Sequence, Fraction]]
+            ) -> tuple[TrigPolynomial, TrigPolynomial]:
+    """Re and Im of A(iω)·conj B(iω) for A = Σ_j A_j(λ) e^{−λτ_j}, B = Σ_k B_k(λ)
+    e^{−λσ_k} (coefficients highest degree first, delays exact)."""
+    re, im = [], []
+    parts_b = [(axis_parts(c), Fraction(t)) for c, t in B]
+    for ca, ta in A:
+        au, av = axis_parts(ca)
+        for (bu, bv), tb in parts_b:
+            # (au + i av)(bu − i bv) e^{−iω(ta − tb)}, e^{−iωd} = cos dω − i sin dω
+            x = poly_add(poly_mul(au, bu), poly_mul(av, bv))
+            y = poly_add(poly_mul(av, bu), poly_mul(au, bv), -1)
+            d = Fraction(ta) - tb
+            re.append((d, x, y))
+            im.append((d, y, _scale(x, Fraction(-1))))
+    return TrigPolynomial.build(re), TrigPolynomial.build(im)
+
+
+# -- certified real roots ------------------------------------------------------------
+@dataclass(frozen=True)
+class RootBracket:
+    """An interval (lo, hi) holding exactly one root of g, a simple one: g changes sign
+    (``sign_lo`` at lo) and g′ has no zero on it."""
+
+    lo: Fraction
+    hi: Fraction
+    sign_lo: int
+
+
+def point_sign(g: TrigPolynomial, x: Fraction, bits: int, max_bits: int,
+               use_flint: bool | None = None) -> int:
+    """The certified sign of g at a rational x where g does not vanish, precision raised
+    until the ball excludes zero; PrecisionError at ``max_bits``."""
+    while bits <= max_bits:
+        with backend(bits, use_flint) as B:
+            s = B.sign(g.value(B, B.num(x)))
+        if s:
+            return s
+        bits *= 2
+    raise PrecisionError(f"the sign of a frequency function at ω = {float(x):.6g} stays "
+                         f"undecided at {max_bits} bits", value=float(x))
+
+
+def brackets(g: TrigPolynomial, lo: Fraction, hi: Fraction, *,
+             skip: Callable[[Backend, Fraction, Fraction], bool] | None = None,
+             bits: int = 96, max_bits: int = 2048, max_pieces: int = 200_000,
+             use_flint: bool | None = None) -> list[RootBracket]:
+    """Every root of g in (lo, hi], each in a :class:`RootBracket`, ascending — except on
+    pieces where ``skip(B, a, b)`` certifies that no root there matters.
+
+    g must have no root at a rational point of (lo, hi] (the quotient g̃ of the module
+    notes) and none at ``hi``; at ``lo`` it may vanish (0 is a root of every odd g): the
+    first piece (lo, lo + h] is cleared by the sign of the first derivative of g that
+    does not vanish at lo (exact rationals at lo = 0)."""
+    d1 = g.derivative()
+    out: list[RootBracket] = []
+    pieces = 0
+    start = _first_piece(g, lo, hi, bits, use_flint) if g.at_zero() == 0 and lo == 0 \
+        else lo
+    with backend(bits, use_flint) as B:
+        todo = [(start, hi)] if start < hi else []  # popped from the end: ascending
+        while todo:
+            a, b = todo.pop()
+            pieces += 1
+            if pieces > max_pieces:
+                raise PrecisionError(f"frequency roots not separated after {max_pieces} "
+                                     f"pieces (a tangential or multiple root near ω = "
+                                     f"{float(a):.6g}?)", value=float(a))
+            if skip is not None and skip(B, a, b):
+                continue
+            if B.sign(g.enclose(B, a, b, d1)):
+                continue
+            if B.sign(d1.range(B, a, b)):
+                sa = point_sign(g, a, bits, max_bits, use_flint)
+                sb = point_sign(g, b, bits, max_bits, use_flint)
+                if sa != sb:
+                    out.append(RootBracket(a, b, sa))
+                continue
+            if b - a < Fraction(1, 2 ** (max_bits // 4)) * max(1, abs(a)):
+                raise PrecisionError(f"a root of a frequency function near ω = "
+                                     f"{float(a):.12g} where its derivative vanishes too "
+                                     "(tangential or multiple): not certified",
+                                     value=float(a))
+            m = _split(a, b)
+            todo.append((m, b))
+            todo.append((a, m))
+    return out
+
+
+def _split(a: Fraction, b: Fraction) -> Fraction:
+    """A short dyadic point near the middle of (a, b)."""
+    mid = (a + b) / 2
+    w = b - a
+    k = max(0, -(w.numerator.bit_length() - w.denominator.bit_length()) + 3)
+    q = Fraction(round(mid * 2 ** k), 2 ** k)
+    return q if a < q < b else mid
+
+
+def _first_piece(g: TrigPolynomial, lo: Fraction, hi: Fraction, bits: int,
+                 use_flint) -> Fraction | None:
+    """h with no root of g in (0, h]: the first derivative g^(k) not vanishing at 0 has
+    one sign on [0, h], so do g^(k−1), …, g there (each vanishes at 0)."""
+    d = g
+    for _ in range(g.degree_count() + 1):
+        if d.at_zero() != 0:
+            break
+        d = d.derivative()
+    else:  # pragma: no cover - an analytic g ≢ 0 has a zero of finite order
+        raise PrecisionError("the frequency function vanishes to every order at 0")
+    h = hi
+    with backend(bits, use_flint) as B:
+        for _ in range(400):
+            if B.sign(d.range(B, Fraction(0), h)):
+                return h
+            h /= 2
+    raise PrecisionError("the frequency function's zero at ω = 0 is not separated")
+
+
+def refine(g: TrigPolynomial, r: RootBracket, width: Fraction, bits: int = 96,
+           max_bits: int = 2048, use_flint: bool | None = None) -> RootBracket:
+    """The bracket halved (certified signs) until it is at most ``width`` wide."""
+    lo, hi, s = r.lo, r.hi, r.sign_lo
+    while hi - lo > width:
+        m = _split(lo, hi)
+        sm = point_sign(g, m, bits, max_bits, use_flint)
+        lo, hi = (m, hi) if sm == s else (lo, m)
+    return RootBracket(lo, hi, s)
