@@ -3,10 +3,11 @@ printed.
 
 Run:  python benchmarks/bench_scale.py [--quick] [--only NAME ...]
 
-Sections: delay switches, Floquet in n and the Mathieu chart, one-parameter regions,
-charpoly, certified frequency criteria, Routh tables, inertia with axis roots, start-up,
-the paper job.  Absolute times vary by machine and load; the ratios are the figures to
-read.  Figures of the last run are in benchmarks/README.md.
+Sections: delay switches, a delay equation's region in a gain, Floquet in n and the
+Mathieu chart, one-parameter regions, charpoly, certified frequency criteria, Routh
+tables, inertia with axis roots, start-up, the paper job.  Absolute times vary by
+machine and load; the ratios are the figures to read.  Figures of the last run are in
+benchmarks/README.md.
 """
 
 from __future__ import annotations
@@ -584,7 +585,32 @@ def bench_locus(quick: bool) -> None:
               f"whole ratio {t / t_c:.1f}x")
 
 
-SECTIONS = {"delay": bench_delay, "pid": bench_pid, "mimo": bench_mimo, "jury": bench_jury,
+def bench_parameter(quick: bool) -> None:
+    """region of a delay equation in one gain (every crossing value in the window,
+    certified counts per interval) against the sweep a user would otherwise run: the
+    rightmost roots by Chebyshev collocation (numpy, uncertified, N = 40) at 200 gains of
+    the window — which can miss an interval narrower than the grid step."""
+    cases = [("s + 1 + K exp(-s)", [1.0, 1.0], 1.0, (-10, 10)),
+             ("s^2 + 0.1 s + 1 + K exp(-5 s)", [1.0, 0.1, 1.0], 5.0, (-3, 3)),
+             ("s^3 + 3 s^2 + 3 s + 1 + K exp(-10 s)", [1.0, 3.0, 3.0, 1.0], 10.0, (-50, 50))]
+    print("\n## region of a delay equation in one gain vs a 200-point collocation sweep")
+    for text, p0, tau, window in cases[:2] if quick else cases:
+        t = best(lambda text=text, window=window: symstab.region(text, "s", "K",
+                                                                    bounds=window), 3)
+        r = symstab.region(text, "s", "K", bounds=window)
+        grid = np.linspace(window[0], window[1], 200)
+
+        def sweep(grid=grid, p0=p0, tau=tau):
+            return [int(np.sum(spectral_roots([(0.0, p0), (tau, [float(k)])], N=40).real
+                               > 0)) for k in grid]
+        t_s = best(sweep, 1)
+        print(f"{text}: symstab.region {ms(t)} ({len(r.ends)} crossing values, "
+              f"{len(r.intervals)} certified counts) | collocation sweep {ms(t_s)} | "
+              f"ratio {t / t_s:.2f}x")
+
+
+SECTIONS = {"delay": bench_delay, "parameter": bench_parameter, "pid": bench_pid,
+            "mimo": bench_mimo, "jury": bench_jury,
             "locus": bench_locus,
             "margin": bench_margin,
             "floquet": bench_floquet,
