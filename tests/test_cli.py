@@ -222,3 +222,25 @@ def test_certificate_internals_only_with_verbose(capsys):
     import symstab  # the Python text view keeps every detail
 
     assert "enclosures" in str(symstab.nyquist("2 exp(-10 s)/(s + 1)"))
+
+
+def test_region_of_a_delay_equation(capsys):
+    code, out, _ = run(capsys, "region", "s + 1 + b exp(-s)", "--var", "s", "--param", "b",
+                       "--bounds=-5,5")
+    assert code == 0 and "2.26182633411" in out and "stable" in out and "exact" in out
+    code, out, _ = run(capsys, "region", "s + 1 + b exp(-s)", "--param", "b", "--latex")
+    assert code == 0 and "\\toprule" in out
+    code, _, err = run(capsys, "region", "s + 1 + b exp(-s)", "--param", "b",
+                       "--bounds=1,2,3")
+    assert code == 2 and "LO,HI" in err
+    code, _, err = run(capsys, "region", "s + b^2 + b exp(-s)", "--param", "b")
+    assert code == 2 and "nonlinearly" in err and "Traceback" not in err
+    code, _, err = run(capsys, "region", "s^2 + K s + 1", "--param", "K", "--bounds=0,1")
+    assert code == 2 and "whole line" in err
+
+
+def test_region_of_a_delay_equation_in_two_gains(capsys, tmp_path):
+    out_png = tmp_path / "hayes.png"
+    code, out, _ = run(capsys, "region", "s + a + b exp(-s)", "--var", "s", "--param", "a,b",
+                       "--bounds=-3,3,-3,3", "--plot", str(out_png))
+    assert code == 0 and "crossing line" in out and out_png.stat().st_size > 1000

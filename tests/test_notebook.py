@@ -41,6 +41,8 @@ def every_result():
         symstab.routh([1.0, 0.1, 0.3, 0.2]),                   # floats, shown as typed
         symstab.delay_intervals("s^2 + 0.5 s + 1 + 0.6 exp(-s tau)", "tau", "s", tau_max=14),
         symstab.region("s + 1 + b exp(-s)", "s", "b", bounds=(-5, 5)),
+        symstab.region("s + a + b exp(-s)", "s", ("a", "b"), bounds=((-3, 3), (-3, 3)),
+                       resolution=60),
         symstab.delay_margin("s^2 + 0.5 s + 1 + 0.6 exp(-s tau)", "tau", "s"),
         symstab.delay_margin("s + 2 + exp(-s tau)", "tau", "s"),
         symstab.delay_region("s^2 + s + 2 + exp(-s tau1) + exp(-s tau2)", var="s",

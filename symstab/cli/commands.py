@@ -16,6 +16,7 @@ import sympy as sp
 
 from ..algebraic import criteria as algebraic
 from ..delay import parameters as delay_parameters
+from ..delay import regions as delay_regions
 from ..errors import InputError, SymstabError, shown
 from ..exact.balls import HAVE_FLINT
 from ..frequency import hodograph as frequency
@@ -135,8 +136,8 @@ def _run(args) -> None:
                     raise InputError("--bounds takes four numbers LO1,HI1,LO2,HI2, got "
                                      f"{shown(args.bounds)}", value=args.bounds)
                 bounds = ((ends[0], ends[1]), (ends[2], ends[3]))
-            result = algebraic.region(args.input, args.var, params, at=at, bounds=bounds,
-                                      sense=_sense(args))
+            result = delay_regions.region(args.input, args.var, params, at=at, bounds=bounds,
+                                          sense=_sense(args))
             _emit(result, args)
             if args.plot:
                 _save_plot(result, args.plot)
@@ -154,7 +155,7 @@ def _run(args) -> None:
                                  f"window of a delay equation), got {shown(args.bounds)}",
                                  value=args.bounds)
             window = (ends[0], ends[1])
-        result = delay_parameters.region(args.input, args.var, params[0] if params else None,
+        result = delay_regions.region(args.input, args.var, params[0] if params else None,
                                          at=at, bounds=window, sense=_sense(args))
         if args.plot:
             raise InputError("--plot: a one-parameter region is an interval, with no figure; "

@@ -20,34 +20,26 @@ sample point of each interval.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any
 
 import sympy as sp
 
-from ..algebraic.criteria import region as polynomial_region
-from ..errors import InputError, PrecisionError, VariableError, shown
+from ..errors import InputError, PrecisionError, shown
 from ..exact.realroots import real_roots, refine_interval, simplest_between
-from ..frequency.axis import certified_right, has_exp, quasi_count
+from ..frequency.axis import certified_right, quasi_count
 from ..input.limits import MAX_INTERVALS, check_magnitude
 from ..input.models import QuasiPolynomial, as_fraction
-from ..input.numbers import reading_floats
-from ..input.parse import as_quasi_polynomial, as_symbol
 from ..numeric.argument import axis_parts
 from ..numeric.intervals import backend
 from ..numeric.trig import RootBracket, TrigPolynomial, brackets, product, refine
-from ..options import checked
 from ..results import Rendered
 
-Values = Mapping[object, object] | None
+__all__ = ["parameter_intervals", "ParameterIntervals", "CrossingValue",
+           "affine_split", "affine_parts", "count_at", "bound_frequency", "terms_expr"]
 
-__all__ = ["region", "parameter_intervals", "ParameterIntervals", "CrossingValue",
-           "affine_split"]
-
-#: the window of a delay equation's parameter when none is given
-DEFAULT_WINDOW = (-10, 10)
 
 BITS, MAX_BITS = 96, 4096
 
@@ -139,113 +131,48 @@ class ParameterIntervals(Rendered):
         return f"ParameterIntervals({self.quasi}, {self.param}, stable={self.stable})"
 
 
-@checked
-def region(p: object, var: str | sp.Symbol | None = None,
-           param: str | sp.Symbol | Sequence[str | sp.Symbol] | None = None, *,
-           at: Values = None, bounds: Sequence[object] | None = None,
-           sense: str | None = None, floats: str = "binary"
-           ) -> sp.Set | Any:
-    """The exact set of parameter values giving asymptotic stability — of a polynomial
-    (a ``sympy.Set``, or a :class:`Region2D` in two parameters), or of a delay equation
-    in one parameter (a :class:`ParameterIntervals`).
-
-    Parameters
-    ----------
-    p, var, at
-        As for :func:`routh`; or a retarded quasi-polynomial with fixed delays,
-        ``"s + a + b exp(-s)"`` (the parameter a gain: it enters affinely, and never the
-        highest power).
-    param : name, or a pair of names
-        One parameter: a ``sympy.Set`` (unions of open intervals with exact algebraic
-        endpoints) for a polynomial, a :class:`ParameterIntervals` for a delay equation.
-        Two parameters (polynomials): a :class:`Region2D`.
-    bounds
-        Two parameters: the box ((lo, hi), (lo, hi)) (default ((-10, 10), (-10, 10))).
-        A delay equation: the window (lo, hi) searched (default (-10, 10)); every
-        crossing value inside it is found.
-    sense : {"continuous", "discrete"}, optional
-        ``"discrete"``: the region of Schur stability (see :func:`conditions`).
-    floats : {"binary", "decimal"}
-        How float input is read: ``"binary"`` (default) the exact value the float holds,
-        ``"decimal"`` the decimal it prints as (0.1 → 1/10, as the string "0.1" is).
-
-    Returns
-    -------
-    sympy.Set, Region2D or ParameterIntervals
-
-    Examples
-    --------
-    >>> region("s^3 + 3s^2 + 3s + 1 + K", "s", "K")
-    Interval.open(-1, 8)
-    >>> region("s^2 + K s + K - 2", "s", "K")
-    Interval.open(2, oo)
-    >>> region("z^2 - z + K", "z", "K", sense="discrete")
-    Interval.open(0, 1)
-
-    Hayes' equation λ + a + b e^{−λ} at a = 1: stable for −1 < b < 2.2618…, the end a
-    root of b = √(a² + ω²) with ω = −a tan ω, certified (the end at ω = 0 is exact):
-
-    >>> r = region("s + 1 + b exp(-s)", "s", "b")
-    >>> r.stable
-    ((-1.0, 2.2618263341146516),)
-    >>> [(c.exact, c.evalf(25)) for c in r.ends if -1 <= c.value <= 3]
-    [(-1, -1.000000000000000000000000), (None, 2.261826334114651437542574)]
-    """
-    with reading_floats(floats):
-        if not (isinstance(p, QuasiPolynomial) or has_exp(p)):
-            return polynomial_region(p, var, param, at=at, bounds=bounds, sense=sense)
-        q = as_quasi_polynomial(p, var, at=at)
-        if all(c == 0 for _, cs in q.terms[1:] for c in cs):  # no delay after all
-            return polynomial_region(q.delay_free(), q.var, param, bounds=bounds, sense=sense)
-        if sense not in (None, "continuous"):
-            raise InputError("a delay equation is continuous-time: sense='discrete' does "
-                             "not apply", value=sense)
-        symbols = {s.name: s for _, cs in q.terms for c in cs for s in c.free_symbols}
-        if param is None:
-            if len(symbols) != 1:
-                raise VariableError("name the parameter of the region", value=p)
-            a = next(iter(symbols.values()))
-        elif isinstance(param, str | sp.Symbol):
-            a = as_symbol(param)
-            a = symbols.get(a.name, a)
-        else:
-            raise InputError("the region of a delay equation takes one parameter (the "
-                             "(K, tau) and coefficient planes are delay_region's and "
-                             "chart's)", value=param)
-        window = DEFAULT_WINDOW if bounds is None else bounds
-        if not isinstance(window, Sequence) or isinstance(window, str) or len(window) != 2:
-            raise InputError(f"bounds must be a pair (lo, hi), got {shown(bounds)}",
-                             value=bounds)
-        return parameter_intervals(q, a, tuple(window), chosen=bounds is None)
-
-
 def affine_split(q: QuasiPolynomial, a: sp.Symbol) -> tuple[list, list]:
     """f = A + a·B: the terms (coefficients highest degree first, delay) of A and B, as
     Fractions; InputError unless a enters affinely and the rest is numeric."""
-    A, B = [], []
+    A, (B,) = affine_parts(q, (a,))
+    return A, B
+
+
+def affine_parts(q: QuasiPolynomial, params: Sequence[sp.Symbol]) -> tuple[list, list]:
+    """f = A + Σ_k p_k·B_k: the terms (coefficients highest degree first, delay) of A and
+    of every B_k, as Fractions; InputError unless every p_k enters affinely (no products
+    of parameters) and the rest is numeric."""
+    A: list = []
+    Bs: list[list] = [[] for _ in params]
     for tau, cs in q.terms:
         if sp.sympify(tau).free_symbols:
             raise InputError(f"the delay {tau} has a symbol: give its value with at= (or "
                              "use delay_intervals for the delay as the parameter)", value=q)
-        ca, cb = [], []
+        ca, cbs = [], [[] for _ in params]
         for c in cs:
             c = sp.expand(c)
-            other = c.free_symbols - {a}
+            other = c.free_symbols - set(params)
             if other:
                 names = ", ".join(sorted(s.name for s in other))
-                raise InputError(f"the coefficients have parameters other than {a} "
+                mine = ", ".join(str(p) for p in params)
+                raise InputError(f"the coefficients have parameters other than {mine} "
                                  f"({names}): give their values with at=", value=q)
-            poly = sp.Poly(c, a)
-            if poly.degree() > 1:
-                raise InputError(f"{a} enters the coefficient {c} nonlinearly: the region "
-                                 f"in one parameter of a delay equation needs a gain "
-                                 f"(f = A + {a}·B); substitute a new parameter for the "
-                                 "expression", value=q)
+            poly = sp.Poly(c, *params)
+            if poly.total_degree() > 1:
+                which = next(p for p in params if poly.degree(p) > 1) if any(
+                    poly.degree(p) > 1 for p in params) else params[0]
+                raise InputError(f"{which} enters the coefficient {c} nonlinearly: the "
+                                 "region of a delay equation needs gains (f = A + "
+                                 f"{' + '.join(f'{p}·B' for p in params)}); substitute a "
+                                 "new parameter for the expression", value=q)
             ca.append(as_fraction(poly.coeff_monomial(1)))
-            cb.append(as_fraction(poly.coeff_monomial(a)))
+            for k, p in enumerate(params):
+                cbs[k].append(as_fraction(poly.coeff_monomial(p)))
         A.append((_stripped(ca), as_fraction(tau)))
-        B.append((_stripped(cb), as_fraction(tau)))
-    return ([(c, t) for c, t in A if any(c)], [(c, t) for c, t in B if any(c)])
+        for k in range(len(params)):
+            Bs[k].append((_stripped(cbs[k]), as_fraction(tau)))
+    return ([(c, t) for c, t in A if any(c)],
+            [[(c, t) for c, t in B if any(c)] for B in Bs])
 
 
 def _stripped(cs: list[Fraction]) -> list[Fraction]:
@@ -275,7 +202,7 @@ def _axis_gcd(terms) -> sp.Poly:
     return _gcd([p for c, _ in terms for p in axis_parts(c) if any(p)])
 
 
-def _bound_frequency(A, B, M: Fraction, n: int) -> Fraction:
+def bound_frequency(A, B, M: Fraction, n: int) -> Fraction:
     """W with |A(iω)| > M·|B(iω)| for every ω ≥ W (deg B < n = deg A's delay-free part):
     |lead|·ω^n − Σ_{k<n} (c_k + M·b_k) ω^k is positive at W and increasing past it."""
     lead = abs(A[0][0][0]) if A[0][1] == 0 else None
@@ -331,20 +258,19 @@ def parameter_intervals(q: QuasiPolynomial, a: sp.Symbol, bounds: tuple[object, 
         raise InputError(f"{len(ends)} crossing values in the window: the documented limit "
                          f"is {MAX_INTERVALS} intervals (narrow the window)", value=bounds)
     intervals, samples = [], []
-    P0 = list(A[0][0])
     for k in range(len(ends) + 1):
         x, y = cuts[2 * k], cuts[2 * k + 1]
         s = simplest_between(x, y) if x < y else x
-        right = _count(A, B, s, P0, use_flint, q)
+        right = count_at(A, [B], [s], use_flint)
         samples.append(s)
         intervals.append((float(lo) if k == 0 else ends[k - 1].value,
                           float(hi) if k == len(ends) else ends[k].value, right))
-    split = tuple(_expr(t, q.var) for t in (A, B))
+    split = tuple(terms_expr(t, q.var) for t in (A, B))
     return ParameterIntervals(q, a, (float(lo), float(hi)), tuple(ends), tuple(intervals),
                               tuple(samples), chosen, split)
 
 
-def _expr(terms, x: sp.Symbol) -> sp.Expr:
+def terms_expr(terms, x: sp.Symbol) -> sp.Expr:
     out = sp.S.Zero
     for cs, t in terms:
         p = sp.Add(*[sp.Rational(c.numerator, c.denominator) * x ** (len(cs) - 1 - k)
@@ -353,19 +279,22 @@ def _expr(terms, x: sp.Symbol) -> sp.Expr:
     return out
 
 
-def _count(A, B, s: Fraction, P0: list[Fraction], use_flint, q) -> int:
-    """The certified number of right-half-plane roots at a = s."""
+def count_at(A, Bs, values: Sequence[Fraction], use_flint=None) -> int:
+    """The certified number of right-half-plane roots of A + Σ_k values_k·B_k (terms as
+    :func:`affine_parts` gives them); a module-level function, so that it pickles for a
+    process pool."""
     terms: dict[Fraction, list[Fraction]] = {}
     for cs, t in A:
         terms[t] = _padd(terms.get(t, [Fraction(0)]), cs)
-    for cs, t in B:
-        terms[t] = _padd(terms.get(t, [Fraction(0)]), [s * x for x in cs])
+    for B, v in zip(Bs, values, strict=True):
+        for cs, t in B:
+            terms[t] = _padd(terms.get(t, [Fraction(0)]), [v * x for x in cs])
     P0 = _stripped(terms.pop(Fraction(0)))
     delayed = [(_stripped(cs), t) for t, cs in sorted(terms.items()) if any(cs)]
-    if not delayed:  # every delayed term vanishes at this value
+    if not delayed:  # every delayed term vanishes at these values
         delayed = [([Fraction(0)], Fraction(1))]
     cert, _ = quasi_count(P0, delayed, use_flint)
-    return certified_right(cert, len(P0) - 1, q)
+    return certified_right(cert, len(P0) - 1, values)
 
 
 def _padd(p: list[Fraction], r: list[Fraction]) -> list[Fraction]:
@@ -402,7 +331,7 @@ def _crossing_values(A, B, M: Fraction, n: int, lo: Fraction, hi: Fraction,
         [(d, tuple(x for x in R), S) for d, R, S in aa.terms] +
         [(d, tuple(-M * M * x for x in R), tuple(-M * M * x for x in S)) for d, R, S in bb.terms])
     d_out = outside.derivative()
-    W = _bound_frequency(A, B, M, n)
+    W = bound_frequency(A, B, M, n)
     span = max(d for d, _, _ in im.terms)  # g's zeros: about span/π per unit of ω
     if float(W * span) / math.pi > 4 * MAX_INTERVALS:
         raise InputError(f"the window (|value| ≤ {float(M):g}) reaches crossing frequencies "

@@ -22,7 +22,6 @@ count of the argument principle at a sample point deep inside it.
 from __future__ import annotations
 
 import math
-from collections import deque
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
@@ -31,12 +30,20 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from ..errors import DegenerateError, InputError, PrecisionError
+from ..errors import DegenerateError, InputError
 from ..exact.realroots import refine_interval, sign_at, simplest_between
 from ..frequency.axis import abs2, certified_right, integer_poly, nonnegative_roots, quasi_count
 from ..input.limits import check_count
 from ..input.models import as_fraction
 from ..input.parse import as_quasi_polynomial, as_symbol
+from ..numeric.raster import (
+    Cell,
+    blocked_pixels,
+    cell_candidates,
+    count_cells,
+    label_cells,
+    pixel_depth,
+)
 from ..options import checked
 from ..results import Rendered
 
@@ -60,14 +67,8 @@ class CrossingCurve:
     tau2: np.ndarray = field(repr=False)
 
 
-@dataclass(frozen=True)
-class DelayCell:
-    """A cell cut out by the curves: its certified right-half-plane count at the
-    rational sample point (τ1, τ2), and its share of the box (from the pixel grid)."""
-
-    sample: tuple[Fraction, Fraction]
-    right: int
-    area: float
+#: a cell of the plane with its certified count (the raster module's :class:`Cell`)
+DelayCell = Cell
 
 
 @dataclass(frozen=True, repr=False)
@@ -225,36 +226,16 @@ def delay_region(f: object, taus: Sequence[str | sp.Symbol] = ("tau1", "tau2"),
                               value=q)
     heron, omega_set = _crossing_set(P)
     curves = _curves(P, ratios, omega_set, box, resolution)
-    blocked = _raster(curves, box, resolution)
-    labels, count = _label(~blocked)
-    depth = _depth(~blocked)
+    blocked = blocked_pixels(((cu.tau1, cu.tau2) for cu in curves), box, resolution)
+    labels, count = label_cells(~blocked)
+    candidates = cell_candidates(labels, count, pixel_depth(~blocked), box, min_pixels)
     n = len(P[0]) - 1
-    cells, counts = [], np.full(labels.shape, -1, dtype=int)
-    sizes = np.bincount(labels.ravel(), minlength=count + 1)
-    (a, b), (c, d) = box
-    hx, hy = (b - a) / resolution, (d - c) / resolution
-    for label in range(1, count + 1):
-        if sizes[label] < min_pixels:
-            continue
-        where = np.flatnonzero(labels.ravel() == label)
-        order = where[np.argsort(-depth.ravel()[where], kind="stable")]
-        right = None
-        for flat in order[:5]:  # the deepest pixels first: far from every curve
-            i, j = divmod(int(flat), resolution)
-            x = simplest_between(Fraction(a + i * hx), Fraction(a + (i + 1) * hx))
-            y = simplest_between(Fraction(c + j * hy), Fraction(c + (j + 1) * hy))
-            try:
-                cert, _ = quasi_count(P[0], [(P[1], ratios[0] * x), (P[2], ratios[1] * y)],
-                                      None)
-                right = certified_right(cert, n, q)
-                break
-            except PrecisionError:
-                continue
-        if right is None:
-            raise PrecisionError(f"no certified count in the cell around ({x}, {y})",
-                                 value=(x, y))
-        cells.append(DelayCell((x, y), right, sizes[label] / resolution**2))
-        counts[labels == label] = right
+
+    def right(x: Fraction, y: Fraction) -> int:
+        cert, _ = quasi_count(P[0], [(P[1], ratios[0] * x), (P[2], ratios[1] * y)], None)
+        return certified_right(cert, n, q)
+
+    cells, counts = count_cells(candidates, right, labels)
     return DelayRegion(q, (t1, t2), box, omega_set, heron, tuple(curves), tuple(cells),
                        resolution, labels, counts)
 
@@ -367,62 +348,3 @@ def _curves(P, ratios, omega_set, box, resolution) -> list[CrossingCurve]:
                         np.where(keep & ~jump, y, np.nan), np.where(keep & ~jump, w, np.nan)
                     out.append(CrossingCurve(branch, u, v, ws, xs, ys))
     return out
-
-
-def _raster(curves, box, n: int) -> np.ndarray:
-    """The pixels the curves pass through (an 8-connected barrier: steps < ½ pixel)."""
-    (a, b), (c, d) = box
-    blocked = np.zeros((n, n), dtype=bool)
-    for cu in curves:
-        ok = np.isfinite(cu.tau1) & np.isfinite(cu.tau2)
-        i = np.floor((cu.tau1[ok] - a) / (b - a) * n).astype(int)
-        j = np.floor((cu.tau2[ok] - c) / (d - c) * n).astype(int)
-        inside = (i >= 0) & (i < n) & (j >= 0) & (j < n)
-        blocked[i[inside], j[inside]] = True
-    return blocked
-
-
-def _label(free: np.ndarray) -> tuple[np.ndarray, int]:
-    """4-connected components of the free pixels (scipy's when installed)."""
-    try:
-        from scipy import ndimage
-    except ImportError:  # pragma: no cover - exercised in the no-extras CI job
-        ndimage = None
-    if ndimage is not None:
-        labels, count = ndimage.label(free)
-        return labels, int(count)
-    n, m = free.shape
-    labels = np.zeros((n, m), dtype=int)
-    count = 0
-    for i0, j0 in zip(*np.nonzero(free), strict=True):
-        if labels[i0, j0]:
-            continue
-        count += 1
-        labels[i0, j0] = count
-        queue = deque([(i0, j0)])
-        while queue:
-            i, j = queue.popleft()
-            for di, dj in ((1, 0), (-1, 0), (0, 1), (0, -1)):
-                a, b = i + di, j + dj
-                if 0 <= a < n and 0 <= b < m and free[a, b] and not labels[a, b]:
-                    labels[a, b] = count
-                    queue.append((a, b))
-    return labels, count
-
-
-def _depth(free: np.ndarray) -> np.ndarray:
-    """How many erosions each free pixel survives (its distance, in pixels, to a curve
-    or to the edge of the box)."""
-    depth = np.zeros(free.shape, dtype=int)
-    cur = np.pad(free, 1)
-    k = 0
-    while cur.any() and k < max(free.shape):
-        k += 1
-        depth[cur[1:-1, 1:-1]] = k
-        nxt = cur.copy()
-        nxt[1:, :] &= cur[:-1, :]
-        nxt[:-1, :] &= cur[1:, :]
-        nxt[:, 1:] &= cur[:, :-1]
-        nxt[:, :-1] &= cur[:, 1:]
-        cur = nxt
-    return depth

@@ -257,7 +257,11 @@ def _from_expression(expr: sp.Expr, var, at, floats: bool) -> Polynomial:
     probe = substitute(expr, at)[0] if at else expr
     v = _choose_var(probe, var)
     if not expr.is_polynomial(v):
-        raise NotPolynomialError(f"{expr} is not a polynomial in {v}", value=expr)
+        hint = ""
+        if expr.has(sp.exp):
+            hint = (" (a delay equation: mikhailov, delay_intervals or roots decide it, and "
+                    "region(f, var, param, at=...) gives its stable set in one gain)")
+        raise NotPolynomialError(f"{expr} is not a polynomial in {v}{hint}", value=expr)
     try:
         coeffs = structural_poly(expr, v).all_coeffs()
     except sp.PolynomialError as exc:  # pragma: no cover - guarded by is_polynomial

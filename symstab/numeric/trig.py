@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 
 import numpy as np
+import sympy as sp
 
 from ..errors import PrecisionError
 from .argument import axis_parts
@@ -109,6 +110,25 @@ class TrigPolynomial:
         """g/G for a polynomial G dividing every R_d and S_d (exact division)."""
         return TrigPolynomial(tuple((d, _exact_quotient(R, G), _exact_quotient(S, G))
                                     for d, R, S in self.terms))
+
+    def algebraic_part(self) -> tuple[Poly, TrigPolynomial]:
+        """(G, g/G): G the gcd of every R_d and S_d (lowest degree first, monic; its real
+        roots are g's algebraic roots), g/G a function with none but perhaps 0."""
+        w = sp.Symbol("omega")
+
+        def poly(p):
+            return sp.Poly.from_list([sp.QQ(c.numerator, c.denominator) for c in reversed(p)]
+                                     or [0], w, domain=sp.QQ)
+        G = poly(())
+        for p in self.coefficient_polynomials():
+            G = G.gcd(poly(p))
+            if G.degree() == 0:
+                return (Fraction(1),), self
+        if G.is_zero or G.degree() <= 0:
+            return (Fraction(1),), self
+        coeffs = tuple(Fraction(int(c.numerator), int(c.denominator))
+                       for c in reversed(G.monic().all_coeffs()))
+        return coeffs, self.quotient(coeffs)
 
     def at_zero(self) -> Fraction:
         """g(0) exactly (cos 0 = 1, sin 0 = 0)."""

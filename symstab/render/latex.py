@@ -274,6 +274,16 @@ def _parameter_intervals(r) -> Fragment:
                                                   "right-half-plane roots"])])
 
 
+def _coefficient_region(r) -> Fragment:
+    p, q = r.params
+    rows = [[Num(float(cell.sample[0]), 6), Num(float(cell.sample[1]), 6),
+             (Num(cell.right), " (stable)" if cell.right == 0 else ""),
+             Num(100 * cell.area, fmt=".1f", unit=" %")]
+            for cell in sorted(r.cells, key=lambda x: (x.right, -x.area))[:40]]
+    return Fragment([Table("rrrr", rows, header=[m(p), m(q), "right-half-plane roots",
+                                                   "area"])])
+
+
 def _delay_region(r) -> Fragment:
     t1, t2 = r.taus
     rows = [[Num(float(cell.sample[0]), 6), Num(float(cell.sample[1]), 6),

@@ -483,11 +483,10 @@ def characteristic_loci(r, ax=None, **kwargs):
     return ax
 
 
-def delay_region(r, ax=None, **kwargs):
-    """The (τ1, τ2) plane: crossing curves, stable cells shaded, counts in the cells."""
+def _cells(ax, r, polylines, names, title, **kwargs):
+    """A parameter plane: stable cells shaded, the curves, each cell's count."""
     import numpy as np
 
-    ax = _axes(ax)
     (a, b), (c, d) = r.bounds
     zero = r.counts == 0
     near = zero.copy()  # the pixels of a curve take the shade of a stable neighbour
@@ -498,9 +497,9 @@ def delay_region(r, ax=None, **kwargs):
     ax.imshow(stable.T, origin="lower", extent=(a, b, c, d), aspect="auto", cmap="Greens",
               alpha=0.45, vmin=0, vmax=1.4, interpolation="nearest")
     style = {"color": "k", "lw": 0.8, **kwargs}
-    for k, cu in enumerate(r.curves):
-        ax.plot(cu.tau1, cu.tau2, **({**style, "label": style.get("label")} if k == 0
-                                     else {**style, "label": None}))
+    for k, (x, y) in enumerate(polylines):
+        ax.plot(x, y, **({**style, "label": style.get("label")} if k == 0
+                         else {**style, "label": None}))
     for cell in r.cells:
         if cell.area >= 0.004:
             x, y = (float(v) for v in cell.sample)
@@ -508,11 +507,30 @@ def delay_region(r, ax=None, **kwargs):
                         color="darkgreen" if cell.right == 0 else "darkred")
     ax.set_xlim(a, b)
     ax.set_ylim(c, d)
-    ax.set_xlabel(f"${latex.math(r.taus[0])}$")
-    ax.set_ylabel(f"${latex.math(r.taus[1])}$")
-    ax.set_title("stability crossing curves; right-half-plane roots per cell (0: stable)",
-                 fontsize=9)
+    ax.set_xlabel(f"${latex.math(names[0])}$")
+    ax.set_ylabel(f"${latex.math(names[1])}$")
+    ax.set_title(title, fontsize=9)
     return ax
+
+
+def delay_region(r, ax=None, **kwargs):
+    """The (τ1, τ2) plane: crossing curves, stable cells shaded, counts in the cells."""
+    return _cells(_axes(ax), r, [(cu.tau1, cu.tau2) for cu in r.curves], r.taus,
+                  "stability crossing curves; right-half-plane roots per cell (0: stable)",
+                  **kwargs)
+
+
+def coefficient_region(r, ax=None, **kwargs):
+    """The D-subdivision of two gains: the crossing curve and lines, stable cells shaded,
+    counts in the cells."""
+    from ..numeric.raster import line_points
+
+    _, x, y = r.curve
+    lines = [line_points(ln.alpha, ln.beta, ln.gamma, r.bounds, r.resolution)
+             for ln in r.lines]
+    return _cells(_axes(ax), r, [(x, y), *lines], r.params,
+                  "D-subdivision: crossing curve and lines; right-half-plane roots per "
+                  "cell (0: stable)", **kwargs)
 
 
 def floquet(f, ax=None, *, three_d: bool = False):

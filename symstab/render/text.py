@@ -434,6 +434,27 @@ def _parameter_intervals(r) -> str:
     return "\n".join(out)
 
 
+def _coefficient_region(r) -> str:
+    (a, b), (c, d) = r.bounds
+    p, q = r.params
+    A, B1, B2 = r.split
+    out = [f"stability in the parameters ({p}, {q}) of {r.quasi}: f = A + {p}·B1 + {q}·B2, "
+           f"A = {_s(A)}, B1 = {_s(B1)}, B2 = {_s(B2)}",
+           f"box: {p} in [{a:g}, {b:g}], {q} in [{c:g}, {d:g}]; {r.resolution}² pixels"]
+    for ln in r.lines:
+        where = "λ = 0 a root" if ln.omega == 0 else f"±iω a root, ω = {ln.omega:.12g}"
+        out.append(f"crossing line {ln.alpha:.12g}·{p} + {ln.beta:.12g}·{q} + "
+                   f"{ln.gamma:.12g} = 0 ({where})")
+    out.append(f"crossing curve: ω ↦ ({p}, {q}) solving {p}·B1(iω) + {q}·B2(iω) = −A(iω)")
+    rows = [[f"{float(cell.sample[0]):.6g}", f"{float(cell.sample[1]):.6g}", str(cell.right),
+             f"{100 * cell.area:.1f} %", "stable" if cell.right == 0 else ""]
+            for cell in sorted(r.cells, key=lambda x: (x.right, -x.area))[:40]]
+    out.append(table([f"{p} sample", f"{q} sample", "right", "area", ""], rows))
+    out.append(f"stable share of the box: {100 * r.stable_area:.1f} %; every count certified "
+               "by the argument principle at its rational sample point")
+    return "\n".join(out)
+
+
 def _delay_region(r) -> str:
     (a, b), (c, d) = r.bounds
     t1, t2 = r.taus

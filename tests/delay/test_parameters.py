@@ -192,3 +192,9 @@ def test_trig_roots_are_certified_brackets():
         w = mpmath.findroot(lambda w: w * mpmath.cos(w) + mpmath.sin(w), guess)
         assert mpmath.mpf(br.lo.numerator) / br.lo.denominator < w < \
             mpmath.mpf(br.hi.numerator) / br.hi.denominator
+
+
+def test_naming_the_parameter_names_the_variable():
+    r = symstab.region("s + 1 + b exp(-s)", param="b", bounds=(-5, 5))
+    assert r.stable == ((-1.0, 2.2618263341146516),)
+    assert symstab.region("s^2 + K s + 1", param="K") == sp.Interval.open(0, sp.oo)

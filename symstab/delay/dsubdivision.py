@@ -1,0 +1,299 @@
+"""D-subdivision of a coefficient plane: f(λ; p, q) = A(λ) + p·B1(λ) + q·B2(λ) with fixed
+delays (Neimark's D-partition; Stépán's charts; Hayes' theorem for λ + a + b e^{−λ}).
+
+A root reaches the imaginary axis only on
+
+* the line A(0) + p·B1(0) + q·B2(0) = 0 (a real root through λ = 0), and
+* the crossing curve ω ↦ (p(ω), q(ω)), ω > 0, solving p·B1(iω) + q·B2(iω) = −A(iω) —
+  two real equations, by Cramer's rule with the determinant
+  D(ω) = Im conj B1(iω)·B2(iω) (a real exponential polynomial);
+* at a root ω_k of D where the system is still consistent, the whole line
+  Re ū·(A + p·B1 + q·B2)(iω_k) = 0 (ū the common direction of B1, B2 there) — the
+  straight lines of Stépán's charts for λ² + a + b e^{−λτ} at ω_k = kπ/τ.  A root of D
+  is broken out of the curve and, unless certified inconsistent (|Im ū·A| > 0 on its
+  bracket), drawn as its line: a line too many only splits a cell, never changes a count.
+
+The curve is drawn from floats refined below half a pixel; the box's cells are the
+components of the pixels it leaves free, and every cell's count is the certified count
+of the argument principle at a rational sample point (:mod:`symstab.numeric.raster`);
+the counts run on an ``executor`` (a process pool, a dask cluster) when given.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import Any
+
+import numpy as np
+import sympy as sp
+
+from ..errors import DegenerateError, InputError
+from ..exact.realroots import real_roots, refine_interval
+from ..input.limits import MAX_INTERVALS, check_count
+from ..input.models import QuasiPolynomial
+from ..numeric.argument import QuasiAxisPath
+from ..numeric.intervals import backend
+from ..numeric.raster import (
+    Box,
+    Cell,
+    blocked_pixels,
+    cell_candidates,
+    count_cells,
+    label_cells,
+    line_points,
+    pixel_depth,
+)
+from ..numeric.trig import RootBracket, brackets, point_sign, product, refine
+from ..results import Rendered
+from .parameters import affine_parts, bound_frequency, count_at, terms_expr
+
+__all__ = ["coefficient_region", "CoefficientRegion", "CrossingLine"]
+
+#: most ω nodes on the crossing curve (refinement stops there)
+MAX_NODES = 400_000
+
+
+@dataclass(frozen=True)
+class CrossingLine:
+    """A straight line α·p + β·q + γ = 0 of parameter values with a root ±iω on the axis
+    for every point of it (ω = 0: a real root through λ = 0, exact coefficients)."""
+
+    omega: float
+    alpha: float
+    beta: float
+    gamma: float
+
+
+@dataclass(frozen=True, repr=False)
+class CoefficientRegion(Rendered):
+    """Right-half-plane counts in the plane of two gains of a delay equation.
+
+    Attributes
+    ----------
+    quasi : QuasiPolynomial
+    params : (Symbol, Symbol)
+    bounds : ((lo, hi), (lo, hi))
+    lines : tuple of CrossingLine
+        The ω = 0 line and the lines at the roots of D(ω).
+    cells : tuple of Cell
+        Every cell of at least ``min_pixels`` pixels with its certified count.
+    resolution : int
+        Pixels per side of the grid the cells were found on.
+    split : (A, B1, B2)
+        f = A + p·B1 + q·B2, as expressions.
+    """
+
+    quasi: Any
+    params: tuple[sp.Symbol, sp.Symbol]
+    bounds: tuple[tuple[float, float], tuple[float, float]]
+    lines: tuple[CrossingLine, ...]
+    cells: tuple[Cell, ...]
+    resolution: int
+    split: tuple[sp.Expr, sp.Expr, sp.Expr]
+    curve: Any = field(default=None, repr=False, compare=False, metadata={"json": False})
+    counts: Any = field(default=None, repr=False, compare=False, metadata={"json": False})
+
+    @property
+    def stable_area(self) -> float:
+        """The share of the box where the equation is asymptotically stable."""
+        return sum(c.area for c in self.cells if c.right == 0)
+
+    def right_at(self, p: float, q: float) -> int | None:
+        """The count of the cell holding (p, q) on the grid (None on a curve)."""
+        (a, b), (c, d) = self.bounds
+        n = self.resolution
+        i = min(n - 1, max(0, int((p - a) / (b - a) * n)))
+        j = min(n - 1, max(0, int((q - c) / (d - c) * n)))
+        value = self.counts[i, j]
+        return None if value < 0 else int(value)
+
+    def plot(self, ax=None, **kwargs):
+        """The crossing curve and lines, stable cells shaded, each cell's count."""
+        from ..render import plots
+
+        return plots.coefficient_region(self, ax=ax, **kwargs)
+
+    def __repr__(self) -> str:
+        return (f"CoefficientRegion({self.quasi}, {self.params}, {len(self.cells)} cells, "
+                f"stable area {self.stable_area:.3g})")
+
+
+def _box(bounds) -> Box:
+    try:
+        (a, b), (c, d) = bounds
+        out = ((float(a), float(b)), (float(c), float(d)))
+    except (TypeError, ValueError, OverflowError) as e:
+        raise InputError("bounds are ((p_lo, p_hi), (q_lo, q_hi)) of finite numbers",
+                         value=bounds) from e
+    for lo, hi in out:
+        if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+            raise InputError("each parameter's bounds must be finite with lo < hi",
+                             value=bounds)
+    return out
+
+
+def coefficient_region(q: QuasiPolynomial, params: tuple[sp.Symbol, sp.Symbol], bounds,
+                       *, resolution: int = 300, min_pixels: int = 6,
+                       executor=None) -> CoefficientRegion:
+    """The D-subdivision of the module notes on the box ``bounds``.
+
+    >>> from symstab.input.parse import as_quasi_polynomial
+    >>> q = as_quasi_polynomial("s + a + b exp(-s)", "s")
+    >>> r = coefficient_region(q, sp.symbols("a b"), ((-3, 3), (-3, 3)), resolution=120)
+    >>> r.right_at(1, 0.5), r.right_at(1, 2.5), r.right_at(-2, 0)  # Hayes: b < 2.26 at a = 1
+    (0, 2, 1)
+    """
+    resolution = check_count(resolution, "resolution", 2000)
+    if resolution < 20:
+        raise InputError("resolution must be at least 20", value=resolution)
+    min_pixels = check_count(min_pixels, "min_pixels", resolution * resolution)
+    if executor is not None and not callable(getattr(executor, "map", None)):
+        raise InputError("executor must be a concurrent.futures.Executor (with .map), such "
+                         "as ProcessPoolExecutor or a dask client's get_executor()",
+                         value=executor)
+    box = _box(bounds)
+    A, (B1, B2) = affine_parts(q, params)
+    for p, B in zip(params, (B1, B2), strict=True):
+        if not B:
+            raise InputError(f"{p} does not occur in {q}", value=q)
+    if not A or A[0][1] != 0 or not q.is_retarded:
+        raise InputError("the equation must be retarded: a delay-free term of the highest "
+                         "degree, every delayed term of lower degree", value=q)
+    n = len(A[0][0]) - 1
+    if max(len(c) - 1 for c, _ in B1 + B2) >= n:
+        raise InputError("a parameter multiplies the highest power of the equation: the "
+                         "region of a delay equation needs gains on lower terms", value=q)
+    lines = _zero_line(A, B1, B2)
+    M = Fraction(max(abs(x) for pair in box for x in pair)).limit_denominator(10**6) + 1
+    W = bound_frequency(A, B1 + B2, M, n)
+    det = product(B2, B1)[1]  # Im B2·conj B1 = Im conj B1·B2
+    if det.is_zero:
+        raise InputError(f"{params[0]} and {params[1]} enter as one combination (B1/B2 real "
+                         "on the axis): the plane has no D-subdivision; use one parameter",
+                         value=q)
+    paths = [QuasiAxisPath(T) for T in (A, B1, B2)]
+    singular = _singular(det, A, B1, B2, W)
+    lines += [_line(paths, w) for w, consistent in singular if consistent]
+    cuts = [0.0] + [w for w, _ in singular] + [float(W)]
+    curve = _curve(paths, cuts, box, resolution)
+    polylines = [(curve[1], curve[2])] + [line_points(ln.alpha, ln.beta, ln.gamma, box,
+                                                       resolution) for ln in lines]
+    blocked = blocked_pixels(polylines, box, resolution)
+    labels, count = label_cells(~blocked)
+    candidates = cell_candidates(labels, count, pixel_depth(~blocked), box, min_pixels)
+    counter = functools.partial(_count_cell, A, B1, B2)
+    cells, counts = count_cells(candidates, counter, labels, executor)
+    split = tuple(terms_expr(t, q.var) for t in (A, B1, B2))
+    return CoefficientRegion(q, tuple(params), box, tuple(lines), tuple(cells), resolution,
+                             split, curve, counts)
+
+
+def _count_cell(A, B1, B2, x: Fraction, y: Fraction) -> int:
+    return count_at(A, [B1, B2], [x, y])
+
+
+def _zero_line(A, B1, B2) -> list[CrossingLine]:
+    a0, b1, b2 = (sum(c[-1] for c, _ in T) for T in (A, B1, B2))
+    if b1 == 0 and b2 == 0:
+        if a0 == 0:
+            raise DegenerateError("f(0) = 0 for all parameter values: lambda = 0 is a root "
+                                  "on the axis", value=0)
+        return []
+    return [CrossingLine(0.0, float(b1), float(b2), float(a0))]
+
+
+def _singular(det, A, B1, B2, W: Fraction) -> list[tuple[float, bool]]:
+    """The roots ω ∈ (0, W] of D, each with whether the system may be consistent there
+    (not certified inconsistent: then it is drawn as a line)."""
+    G, quotient = det.algebraic_part()
+    span = max(d for d, _, _ in det.terms)
+    if float(W * span) / math.pi > 4 * MAX_INTERVALS:
+        raise InputError(f"the box reaches frequencies up to ω ≈ {float(W):.3g}: about "
+                         f"{int(float(W * span) / math.pi)} singular frequencies, beyond the "
+                         f"documented {MAX_INTERVALS} (narrow the box)", value=float(W))
+    pieces = [(r.lo, r.hi) for r in brackets(quotient, Fraction(0), W)]
+    pieces = [(x, y) if y - x < Fraction(1, 2**40) else _narrow(quotient, x, y)
+              for x, y in pieces]
+    if len(G) > 1:
+        coeffs = [int(c * math.lcm(*(x.denominator for x in G))) for c in reversed(G)]
+        poly = sp.Poly(coeffs, sp.Symbol("omega"))
+        for r in real_roots(poly):
+            if r.hi > 0 and not r.is_zero and r.lo <= W:
+                pieces.append(refine_interval(coeffs, r.lo, r.hi, 48) if r.lo != r.hi
+                              else (r.lo, r.hi))
+    tests = [product(A, B)[1] for B in (B1, B2)]  # Im A·conj B_k: 0 where consistent
+    out = []
+    for x, y in sorted(pieces):
+        with backend(96) as Bk:
+            inconsistent = any(Bk.sign(e.range(Bk, x, y)) for e in tests)
+        out.append((float((x + y) / 2), not inconsistent))
+    return out
+
+
+def _narrow(g, x: Fraction, y: Fraction) -> tuple[Fraction, Fraction]:
+    r = refine(g, RootBracket(x, y, point_sign(g, x, 96, 4096)), Fraction(1, 2**40))
+    return r.lo, r.hi
+
+
+def _line(paths, w: float) -> CrossingLine:
+    """The line Re ū·(A + p·B1 + q·B2)(iω) = 0 at a root ω of D (ū the larger of B1, B2)."""
+    a, b1, b2 = (complex(pth.floats(np.array([w]))[0]) for pth in paths)
+    u = b1 if abs(b1) >= abs(b2) else b2
+    u = u.conjugate() / abs(u)
+    return CrossingLine(w, (u * b1).real, (u * b2).real, (u * a).real)
+
+
+def _curve(paths, cuts: list[float], box: Box, n: int):
+    """(ω, p, q) arrays of the crossing curve on each piece between consecutive cuts
+    (NaN between pieces), nodes refined until each step inside the box is below half a
+    pixel."""
+    (a, b), (c, d) = box
+    px, py = (b - a) / n, (d - c) / n
+    out_w, out_x, out_y = [], [], []
+    for lo, hi in zip(cuts, cuts[1:], strict=False):
+        if not hi > lo:
+            continue
+        eps = (hi - lo) * 1e-9
+        t = np.linspace(0.0, 1.0, 257)
+        w = (lo + eps) + (hi - lo - 2 * eps) * (1 - np.cos(np.pi * t)) / 2
+        for _ in range(40):
+            x, y = _points(paths, w)
+            inside = (x >= a) & (x <= b) & (y >= c) & (y <= d)
+            near = inside[:-1] | inside[1:] | _crosses(x, y, box)
+            step = np.maximum(np.abs(np.diff(x)) / px, np.abs(np.diff(y)) / py)
+            bad = near & ~(step <= 0.5)
+            if not bad.any() or len(w) > MAX_NODES:
+                break
+            w = np.sort(np.concatenate([w, (w[:-1][bad] + w[1:][bad]) / 2]))
+        x, y = _points(paths, w)
+        out_w += [w, [np.nan]]
+        out_x += [x, [np.nan]]
+        out_y += [y, [np.nan]]
+    if not out_w:
+        return np.array([]), np.array([]), np.array([])
+    return np.concatenate(out_w), np.concatenate(out_x), np.concatenate(out_y)
+
+
+def _crosses(x: np.ndarray, y: np.ndarray, box: Box) -> np.ndarray:
+    """Segments whose ends are on different sides of the box (they may pass through)."""
+    (a, b), (c, d) = box
+
+    def side(v, lo, hi):
+        return np.where(v < lo, -1, np.where(v > hi, 1, 0))
+    sx, sy = side(x, a, b), side(y, c, d)
+    same_out = ((sx[:-1] == sx[1:]) & (sx[:-1] != 0)) | ((sy[:-1] == sy[1:]) & (sy[:-1] != 0))
+    return ~same_out
+
+
+def _points(paths, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(p, q) with p·B1 + q·B2 = −A at iω (Cramer's rule)."""
+    a, b1, b2 = (pth.floats(w) for pth in paths)
+    det = b1.real * b2.imag - b1.imag * b2.real
+    with np.errstate(divide="ignore", invalid="ignore"):
+        p = (-a.real * b2.imag + a.imag * b2.real) / det
+        q = (-b1.real * a.imag + b1.imag * a.real) / det
+    return p, q
+

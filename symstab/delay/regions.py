@@ -1,0 +1,147 @@
+"""The door of ``symstab.region``: a polynomial's exact set (``algebraic``), or a delay
+equation's — the intervals of one gain (:mod:`symstab.delay.parameters`) or the
+D-subdivision of the plane of two (:mod:`symstab.delay.dsubdivision`)."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import sympy as sp
+
+from ..algebraic.criteria import region as polynomial_region
+from ..errors import InputError, VariableError, shown
+from ..frequency.axis import has_exp
+from ..input.models import QuasiPolynomial
+from ..input.numbers import reading_floats
+from ..input.parse import as_quasi_polynomial, as_symbol, parse_expr
+from ..options import checked
+from .dsubdivision import coefficient_region
+from .parameters import parameter_intervals
+
+__all__ = ["region"]
+
+Values = Mapping[object, object] | None
+
+#: the window of a delay equation's parameter when none is given
+DEFAULT_WINDOW = (-10, 10)
+#: the box of a delay equation's two parameters when none is given
+DEFAULT_BOX = ((-10, 10), (-10, 10))
+
+
+@checked
+def region(p: object, var: str | sp.Symbol | None = None,
+           param: str | sp.Symbol | Sequence[str | sp.Symbol] | None = None, *,
+           at: Values = None, bounds: Sequence[object] | None = None,
+           sense: str | None = None, floats: str = "binary",
+           resolution: int | None = None, executor: Any = None) -> sp.Set | Any:
+    """The exact set of parameter values giving asymptotic stability — of a polynomial
+    (a ``sympy.Set``, or a :class:`Region2D` in two parameters), or of a delay equation
+    (a :class:`ParameterIntervals` in one gain, a :class:`CoefficientRegion` — the
+    D-subdivision — in two).
+
+    Parameters
+    ----------
+    p, var, at
+        As for :func:`routh`; or a retarded quasi-polynomial with fixed delays,
+        ``"s + a + b exp(-s)"`` (the parameter a gain: it enters affinely, and never the
+        highest power).
+    param : name, or a pair of names
+        One parameter: a ``sympy.Set`` (unions of open intervals with exact algebraic
+        endpoints) for a polynomial, a :class:`ParameterIntervals` for a delay equation.
+        Two parameters: a :class:`Region2D` (polynomials) or a
+        :class:`CoefficientRegion` (delay equations).
+    bounds
+        Two parameters: the box ((lo, hi), (lo, hi)) (default ((-10, 10), (-10, 10))).
+        One parameter of a delay equation: the window (lo, hi) searched (default
+        (-10, 10)); every crossing value inside it is found.
+    sense : {"continuous", "discrete"}, optional
+        ``"discrete"``: the region of Schur stability (see :func:`conditions`).
+    floats : {"binary", "decimal"}
+        How float input is read: ``"binary"`` (default) the exact value the float holds,
+        ``"decimal"`` the decimal it prints as (0.1 → 1/10, as the string "0.1" is).
+    resolution : int, optional
+        Two parameters of a delay equation: pixels per side of the grid the cells are
+        found on (default 300).
+    executor : concurrent.futures.Executor, optional
+        Two parameters of a delay equation: run the cells' certified counts on it (a
+        ``ProcessPoolExecutor``, or a dask client's ``get_executor()``).
+
+    Returns
+    -------
+    sympy.Set, Region2D, ParameterIntervals or CoefficientRegion
+
+    Examples
+    --------
+    >>> region("s^3 + 3s^2 + 3s + 1 + K", "s", "K")
+    Interval.open(-1, 8)
+    >>> region("s^2 + K s + K - 2", "s", "K")
+    Interval.open(2, oo)
+    >>> region("z^2 - z + K", "z", "K", sense="discrete")
+    Interval.open(0, 1)
+
+    Hayes' equation λ + a + b e^{−λ} at a = 1: stable for −1 < b < 2.2618…, the end a
+    root of b = √(a² + ω²) with ω = −a tan ω, certified (the end at ω = 0 is exact):
+
+    >>> r = region("s + 1 + b exp(-s)", "s", "b")
+    >>> r.stable
+    ((-1.0, 2.2618263341146516),)
+    >>> [(c.exact, c.evalf(25)) for c in r.ends if -1 <= c.value <= 3]
+    [(-1, -1.000000000000000000000000), (None, 2.261826334114651437542574)]
+
+    The whole (a, b) plane of Hayes' equation, its cells certified:
+
+    >>> r = region("s + a + b exp(-s)", "s", ("a", "b"), bounds=((-3, 3), (-3, 3)),
+    ...            resolution=120)
+    >>> sorted(c.right for c in r.cells), r.right_at(1, 2)
+    ([0, 1, 2], 0)
+    """
+    with reading_floats(floats):
+        if var is None and isinstance(param, str | sp.Symbol) and isinstance(p, str):
+            names = {x.name for x in parse_expr(p).expr.free_symbols} - \
+                {as_symbol(param).name} - {str(k) for k in (at or {})}
+            var = names.pop() if len(names) == 1 else None  # the other symbol is λ
+        if not (isinstance(p, QuasiPolynomial) or has_exp(p)):
+            _polynomial_options(resolution, executor)
+            return polynomial_region(p, var, param, at=at, bounds=bounds, sense=sense)
+        q = as_quasi_polynomial(p, var, at=at)
+        if all(c == 0 for _, cs in q.terms[1:] for c in cs):  # no delay after all
+            _polynomial_options(resolution, executor)
+            return polynomial_region(q.delay_free(), q.var, param, bounds=bounds, sense=sense)
+        if sense not in (None, "continuous"):
+            raise InputError("a delay equation is continuous-time: sense='discrete' does "
+                             "not apply", value=sense)
+        symbols = {s.name: s for _, cs in q.terms for c in cs for s in c.free_symbols}
+        if param is None:
+            if len(symbols) != 1:
+                raise VariableError("name the parameter of the region", value=p)
+            a = next(iter(symbols.values()))
+        elif isinstance(param, str | sp.Symbol):
+            a = as_symbol(param)
+            a = symbols.get(a.name, a)
+        elif isinstance(param, Sequence) and not isinstance(param, bytes) and \
+                len(param) == 2:
+            pair = tuple(symbols.get(as_symbol(x).name, as_symbol(x)) for x in param)
+            if pair[0] == pair[1]:
+                raise InputError("the two parameters must be different", value=param)
+            box = DEFAULT_BOX if bounds is None else bounds
+            return coefficient_region(q, pair, box, executor=executor,
+                                      resolution=300 if resolution is None else resolution)
+        else:
+            raise InputError(f"param must be a name or a pair of names, got {shown(param)}",
+                             value=param)
+        if resolution is not None or executor is not None:
+            raise InputError("resolution= and executor= are for two parameters (the plane's "
+                             "cells)", value=resolution if executor is None else executor)
+        window = DEFAULT_WINDOW if bounds is None else bounds
+        if not isinstance(window, Sequence) or isinstance(window, str) or len(window) != 2:
+            raise InputError(f"bounds must be a pair (lo, hi), got {shown(bounds)}",
+                             value=bounds)
+        return parameter_intervals(q, a, tuple(window), chosen=bounds is None)
+
+
+def _polynomial_options(resolution, executor) -> None:
+    if resolution is not None or executor is not None:
+        raise InputError("resolution= and executor= are for a delay equation's plane; a "
+                         "polynomial's region is exact (cylindrical cells)",
+                         value=resolution if executor is None else executor)
