@@ -103,7 +103,8 @@ def region(p: object, var: str | sp.Symbol | None = None,
             var = names.pop() if len(names) == 1 else None  # the other symbol is λ
         if not (isinstance(p, QuasiPolynomial) or has_exp(p)):
             _polynomial_options(resolution, executor)
-            return polynomial_region(p, var, param, at=at, bounds=bounds, sense=sense)
+            return polynomial_region(p, var, param, at=at, bounds=bounds, sense=sense,
+                                     floats=floats)
         q = as_quasi_polynomial(p, var, at=at)
         if all(c == 0 for _, cs in q.terms[1:] for c in cs):  # no delay after all
             _polynomial_options(resolution, executor)
