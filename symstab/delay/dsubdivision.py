@@ -50,7 +50,7 @@ from ..numeric.trig import RootBracket, brackets, point_sign, product, refine
 from ..results import Rendered
 from .parameters import affine_parts, bound_frequency, count_at, terms_expr
 
-__all__ = ["coefficient_region", "CoefficientRegion", "CrossingLine"]
+__all__ = ["coefficient_region", "gain_delay_region", "DSubdivision", "CrossingLine"]
 
 #: most ω nodes on the crossing curve (refinement stops there)
 MAX_NODES = 400_000
@@ -68,7 +68,7 @@ class CrossingLine:
 
 
 @dataclass(frozen=True, repr=False)
-class CoefficientRegion(Rendered):
+class DSubdivision(Rendered):
     """Right-half-plane counts in the plane of two gains of a delay equation.
 
     Attributes
@@ -82,8 +82,10 @@ class CoefficientRegion(Rendered):
         Every cell of at least ``min_pixels`` pixels with its certified count.
     resolution : int
         Pixels per side of the grid the cells were found on.
-    split : (A, B1, B2)
-        f = A + p·B1 + q·B2, as expressions.
+    split : tuple of expressions
+        ``kind == "gains"``: (A, B1, B2) of f = A + p·B1 + q·B2; ``kind ==
+        "gain-delay"``: (A0, A1, B0, B1, rτ) of f = A0 + A1 e^{−rλτ} + K (B0 + B1 e^{−rλτ}).
+    kind : {"gains", "gain-delay"}
     """
 
     quasi: Any
@@ -92,7 +94,8 @@ class CoefficientRegion(Rendered):
     lines: tuple[CrossingLine, ...]
     cells: tuple[Cell, ...]
     resolution: int
-    split: tuple[sp.Expr, sp.Expr, sp.Expr]
+    split: tuple[sp.Expr, ...]
+    kind: str = "gains"
     curve: Any = field(default=None, repr=False, compare=False, metadata={"json": False})
     counts: Any = field(default=None, repr=False, compare=False, metadata={"json": False})
 
@@ -117,7 +120,7 @@ class CoefficientRegion(Rendered):
         return plots.coefficient_region(self, ax=ax, **kwargs)
 
     def __repr__(self) -> str:
-        return (f"CoefficientRegion({self.quasi}, {self.params}, {len(self.cells)} cells, "
+        return (f"DSubdivision({self.quasi}, {self.params}, {len(self.cells)} cells, "
                 f"stable area {self.stable_area:.3g})")
 
 
@@ -137,7 +140,7 @@ def _box(bounds) -> Box:
 
 def coefficient_region(q: QuasiPolynomial, params: tuple[sp.Symbol, sp.Symbol], bounds,
                        *, resolution: int = 300, min_pixels: int = 6,
-                       executor=None) -> CoefficientRegion:
+                       executor=None) -> DSubdivision:
     """The D-subdivision of the module notes on the box ``bounds``.
 
     >>> from symstab.input.parse import as_quasi_polynomial
@@ -187,8 +190,8 @@ def coefficient_region(q: QuasiPolynomial, params: tuple[sp.Symbol, sp.Symbol], 
     counter = functools.partial(_count_cell, A, B1, B2)
     cells, counts = count_cells(candidates, counter, labels, executor)
     split = tuple(terms_expr(t, q.var) for t in (A, B1, B2))
-    return CoefficientRegion(q, tuple(params), box, tuple(lines), tuple(cells), resolution,
-                             split, curve, counts)
+    return DSubdivision(q, tuple(params), box, tuple(lines), tuple(cells), resolution,
+                        split, "gains", curve, counts)
 
 
 def _count_cell(A, B1, B2, x: Fraction, y: Fraction) -> int:
@@ -297,3 +300,168 @@ def _points(paths, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         q = (-b1.real * a.imag + b1.imag * a.real) / det
     return p, q
 
+
+
+# -- the plane of a gain and the delay ----------------------------------------------------
+def _gain_delay_parts(q: QuasiPolynomial, K: sp.Symbol, tau: sp.Symbol):
+    """(A0, A1, B0, B1, r): f = A0 + A1 e^{−rλτ} + K (B0 + B1 e^{−rλτ}), Fractions."""
+    r = None
+    rows = {0: [], 1: []}
+    for d, cs in q.terms:
+        d = sp.sympify(d)
+        if d == 0:
+            k = 0
+        else:
+            ratio = sp.simplify(d / tau)
+            if not (ratio.is_Rational and ratio > 0) or (r is not None and ratio != r):
+                raise InputError(f"the (gain, delay) plane takes one delay {tau} (a positive "
+                                 f"multiple of it); this equation has the delays "
+                                 f"{', '.join(map(str, q.delays))}", value=q)
+            r, k = ratio, 1
+        rows[k].append(cs)
+    if r is None:
+        raise InputError(f"{tau} is not a delay of {q}", value=q)
+    fake = QuasiPolynomial(tuple((sp.Integer(k), cs) for k in (0, 1) for cs in rows[k]),
+                           q.var)
+    A, (B,) = affine_parts(fake, (K,))
+    A0 = next((c for c, t in A if t == 0), [Fraction(0)])
+    A1 = next((c for c, t in A if t == 1), [Fraction(0)])
+    B0 = next((c for c, t in B if t == 0), [Fraction(0)])
+    B1 = next((c for c, t in B if t == 1), [Fraction(0)])
+    return A0, A1, B0, B1, Fraction(int(r.p), int(r.q))
+
+
+def gain_delay_region(q: QuasiPolynomial, K: sp.Symbol, tau: sp.Symbol, bounds, *,
+                      resolution: int = 300, min_pixels: int = 6,
+                      executor=None) -> DSubdivision:
+    """The (K, τ) plane of f = A0 + A1 e^{−rλτ} + K (B0 + B1 e^{−rλτ}): at λ = iω the
+    root needs z = e^{−irωτ} = −(A0 + K B0)/(A1 + K B1) on the unit circle, i.e.
+    (|B0|² − |B1|²) K² + 2 Re(A0 B̄0 − A1 B̄1) K + |A0|² − |A1|² = 0 — at most two gains
+    per frequency, each with the delays τ_m = (−arg z + 2πm)/(rω); and the line
+    K = −(A0 + A1)(0)/(B0 + B1)(0) for λ = 0.  Cells are certified as for
+    :func:`coefficient_region`.
+
+    >>> from symstab.input.parse import as_quasi_polynomial
+    >>> q = as_quasi_polynomial("s + 1 + K exp(-s tau)", "s")
+    >>> r = gain_delay_region(q, *sp.symbols("K tau"), ((-3, 3), (0, 3)), resolution=100)
+    >>> r.right_at(0.5, 2), r.right_at(2, 0.2), r.right_at(2, 2), r.right_at(-2, 1)
+    (0, 0, 2, 1)
+    """
+    resolution = check_count(resolution, "resolution", 2000)
+    if resolution < 20:
+        raise InputError("resolution must be at least 20", value=resolution)
+    min_pixels = check_count(min_pixels, "min_pixels", resolution * resolution)
+    if executor is not None and not callable(getattr(executor, "map", None)):
+        raise InputError("executor must be a concurrent.futures.Executor (with .map), such "
+                         "as ProcessPoolExecutor or a dask client's get_executor()",
+                         value=executor)
+    box = _box(bounds)
+    if box[1][0] < 0:
+        raise InputError("the delay's bounds must be >= 0", value=bounds)
+    A0, A1, B0, B1, r = _gain_delay_parts(q, K, tau)
+    n = len(A0) - 1
+    if not q.is_retarded or n < 1 or max(len(A1), len(B0), len(B1)) - 1 >= n:
+        raise InputError("the equation must be retarded with the gain on lower terms: "
+                         "deg A1, deg B0, deg B1 < deg A0", value=q)
+    if not any(B0) and not any(B1):
+        raise InputError(f"{K} does not occur in {q}", value=q)
+    a0, b0 = A0[-1] + A1[-1], B0[-1] + B1[-1]
+    if a0 == 0 and b0 == 0:
+        raise DegenerateError("f(0) = 0 for every gain and delay: lambda = 0 is a root on "
+                              "the axis", value=q)
+    lines = [CrossingLine(0.0, float(b0), 0.0, float(a0))] if b0 else []
+    M = Fraction(max(abs(x) for x in box[0])).limit_denominator(10**6) + 1
+    W = bound_frequency([(A0, Fraction(0)), (A1, Fraction(1))],
+                        [(B0, Fraction(0)), (B1, Fraction(1))], M, n)
+    polys = [np.array([float(c) for c in P]) for P in (A0, A1, B0, B1)]
+    pieces = _gain_delay_curves(polys, float(r), float(W), box, resolution)
+    xs = [x for _, x, _ in pieces]
+    ys = [y for _, _, y in pieces]
+    ws = [w for w, _, _ in pieces]
+    curve = (np.concatenate(ws) if ws else np.array([]),
+             np.concatenate(xs) if xs else np.array([]),
+             np.concatenate(ys) if ys else np.array([]))
+    polylines = [(curve[1], curve[2])] + [line_points(ln.alpha, ln.beta, ln.gamma, box,
+                                                       resolution) for ln in lines]
+    blocked = blocked_pixels(polylines, box, resolution)
+    labels, count = label_cells(~blocked)
+    candidates = cell_candidates(labels, count, pixel_depth(~blocked), box, min_pixels)
+    counter = functools.partial(_count_gain_delay, A0, A1, B0, B1, r)
+    cells, counts = count_cells(candidates, counter, labels, executor)
+    x = q.var
+    split = tuple(terms_expr([(P, Fraction(0))], x) for P in (A0, A1, B0, B1)) + \
+        (sp.Rational(r.numerator, r.denominator) * tau,)
+    return DSubdivision(q, (K, tau), box, tuple(lines), tuple(cells), resolution, split,
+                        "gain-delay", curve, counts)
+
+
+def _count_gain_delay(A0, A1, B0, B1, r, k: Fraction, t: Fraction) -> int:
+    return count_at([(A0, Fraction(0)), (A1, r * t)], [[(B0, Fraction(0)), (B1, r * t)]], [k])
+
+
+def _gain_roots(polys, w: np.ndarray):
+    """The two gains K(ω) (NaN where not real) and z(ω) = −(A0 + K B0)/(A1 + K B1)."""
+    s = 1j * w
+    a0, a1, b0, b1 = (np.polyval(p, s) for p in polys)
+    qa = np.abs(b0) ** 2 - np.abs(b1) ** 2
+    qb = 2 * (a0 * np.conj(b0) - a1 * np.conj(b1)).real
+    qc = np.abs(a0) ** 2 - np.abs(a1) ** 2
+    out = []
+    with np.errstate(divide="ignore", invalid="ignore"):
+        disc = qb * qb - 4 * qa * qc
+        root = np.sqrt(np.where(disc >= 0, disc, np.nan))
+        scale = np.maximum(np.abs(qa), np.abs(qb) + np.abs(qc))
+        linear = np.abs(qa) <= 1e-12 * scale
+        for sign in (1, -1):
+            k = np.where(linear, np.where(sign == 1, -qc / qb, np.nan),
+                         (-qb + sign * root) / (2 * qa))
+            z = -(a0 + k * b0) / (a1 + k * b1)
+            out.append((k, z))
+    return out
+
+
+def _gain_delay_curves(polys, r: float, W: float, box: Box, n: int):
+    """(ω, K, τ) polylines of every branch and copy m meeting the box, nodes refined
+    until every step is below half a pixel (NaN at the breaks: a wrap of the angle, a
+    jump of the gain past the box)."""
+    (a, b), (c, d) = box
+    px, py = (b - a) / n, (d - c) / n
+    t = np.linspace(0.0, 1.0, 513)
+    w = W * 1e-9 + (W - W * 1e-9) * (1 - np.cos(np.pi * t)) / 2
+    for _ in range(40):
+        bad = np.zeros(len(w) - 1, dtype=bool)
+        for k, z in _gain_roots(polys, w):
+            theta = np.mod(-np.angle(z), 2 * np.pi)
+            wmin = np.minimum(w[:-1], w[1:])
+            dtheta = np.abs(np.angle(np.exp(1j * np.diff(theta))))
+            step_t = (dtheta + r * d * np.diff(w)) / (r * wmin) / py
+            step_k = np.abs(np.diff(k)) / px
+            near = ((k[:-1] >= a) & (k[:-1] <= b)) | ((k[1:] >= a) & (k[1:] <= b)) | \
+                ((k[:-1] - a) * (k[1:] - a) < 0) | ((k[:-1] - b) * (k[1:] - b) < 0)
+            reach = np.minimum(theta[:-1], theta[1:]) / (r * np.maximum(w[:-1], w[1:])) <= d
+            bad |= near & reach & ~((step_t <= 0.5) & (step_k <= 0.5))
+        if not bad.any() or len(w) > MAX_NODES:
+            break
+        w = np.sort(np.concatenate([w, (w[:-1][bad] + w[1:][bad]) / 2]))
+    pieces = []
+    for k, z in _gain_roots(polys, w):
+        theta = np.mod(-np.angle(z), 2 * np.pi)
+        ok = np.isfinite(k) & np.isfinite(theta)
+        if not ok.any():
+            continue
+        mmax = int(math.ceil(d * r * float(np.nanmax(np.where(ok, w, np.nan))) /
+                             (2 * math.pi))) + 1
+        jump = np.zeros(len(w), dtype=bool)
+        jump[1:] = (np.abs(np.diff(theta)) > np.pi) | (np.abs(np.diff(k)) > (b - a) / 2)
+        for m in range(mmax + 1):
+            y = (theta + 2 * np.pi * m) / (r * w)
+            inside = ok & (k >= a) & (k <= b) & (y >= c) & (y <= d)
+            if not inside.any():
+                continue
+            keep = inside.copy()
+            keep[1:] |= inside[:-1]
+            keep[:-1] |= inside[1:]
+            keep &= ok & ~jump
+            pieces.append((np.where(keep, w, np.nan), np.where(keep, k, np.nan),
+                           np.where(keep, y, np.nan)))
+    return pieces

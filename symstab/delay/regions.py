@@ -16,7 +16,7 @@ from ..input.models import QuasiPolynomial
 from ..input.numbers import reading_floats
 from ..input.parse import as_quasi_polynomial, as_symbol, parse_expr
 from ..options import checked
-from .dsubdivision import coefficient_region
+from .dsubdivision import coefficient_region, gain_delay_region
 from .parameters import parameter_intervals
 
 __all__ = ["region"]
@@ -27,6 +27,8 @@ Values = Mapping[object, object] | None
 DEFAULT_WINDOW = (-10, 10)
 #: the box of a delay equation's two parameters when none is given
 DEFAULT_BOX = ((-10, 10), (-10, 10))
+#: the box of a gain and a delay when none is given
+DEFAULT_GAIN_DELAY_BOX = ((-10, 10), (0, 10))
 
 
 @checked
@@ -37,7 +39,7 @@ def region(p: object, var: str | sp.Symbol | None = None,
            resolution: int | None = None, executor: Any = None) -> sp.Set | Any:
     """The exact set of parameter values giving asymptotic stability — of a polynomial
     (a ``sympy.Set``, or a :class:`Region2D` in two parameters), or of a delay equation
-    (a :class:`ParameterIntervals` in one gain, a :class:`CoefficientRegion` — the
+    (a :class:`ParameterIntervals` in one gain, a :class:`DSubdivision` — the
     D-subdivision — in two).
 
     Parameters
@@ -50,7 +52,7 @@ def region(p: object, var: str | sp.Symbol | None = None,
         One parameter: a ``sympy.Set`` (unions of open intervals with exact algebraic
         endpoints) for a polynomial, a :class:`ParameterIntervals` for a delay equation.
         Two parameters: a :class:`Region2D` (polynomials) or a
-        :class:`CoefficientRegion` (delay equations).
+        :class:`DSubdivision` (delay equations).
     bounds
         Two parameters: the box ((lo, hi), (lo, hi)) (default ((-10, 10), (-10, 10))).
         One parameter of a delay equation: the window (lo, hi) searched (default
@@ -69,7 +71,7 @@ def region(p: object, var: str | sp.Symbol | None = None,
 
     Returns
     -------
-    sympy.Set, Region2D, ParameterIntervals or CoefficientRegion
+    sympy.Set, Region2D, ParameterIntervals or DSubdivision
 
     Examples
     --------
@@ -122,12 +124,23 @@ def region(p: object, var: str | sp.Symbol | None = None,
             a = symbols.get(a.name, a)
         elif isinstance(param, Sequence) and not isinstance(param, bytes) and \
                 len(param) == 2:
-            pair = tuple(symbols.get(as_symbol(x).name, as_symbol(x)) for x in param)
+            delays = {x.name: x for d in q.delays for x in sp.sympify(d).free_symbols}
+            pair = tuple(symbols.get(as_symbol(x).name, delays.get(as_symbol(x).name,
+                                                                    as_symbol(x)))
+                         for x in param)
             if pair[0] == pair[1]:
                 raise InputError("the two parameters must be different", value=param)
             box = DEFAULT_BOX if bounds is None else bounds
-            return coefficient_region(q, pair, box, executor=executor,
-                                      resolution=300 if resolution is None else resolution)
+            res = 300 if resolution is None else resolution
+            if pair[1] in delays.values() and pair[0] not in delays.values():
+                box = DEFAULT_GAIN_DELAY_BOX if bounds is None else bounds
+                return gain_delay_region(q, pair[0], pair[1], box, executor=executor,
+                                         resolution=res)
+            if pair[0] in delays.values():
+                raise InputError("the (gain, delay) plane takes the gain first and the delay "
+                                 "second: param=('K', 'tau'); for two delays use "
+                                 "delay_region", value=param)
+            return coefficient_region(q, pair, box, executor=executor, resolution=res)
         else:
             raise InputError(f"param must be a name or a pair of names, got {shown(param)}",
                              value=param)

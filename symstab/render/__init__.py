@@ -63,7 +63,7 @@ RENDERERS = {
     "DelayRegion": "_delay_region", "JuryTable": "_jury", "MimoNyquist": "_mimo_nyquist",
     "Robust": "_robust", "RootLocus": "_root_locus", "RobustEdges": "_robust_edges",
     "PidRegion": "_pid_region", "DelayMargin": "_delay_margin", "Bode": "_bode",
-    "ParameterIntervals": "_parameter_intervals", "CoefficientRegion": "_coefficient_region",
+    "ParameterIntervals": "_parameter_intervals", "DSubdivision": "_coefficient_region",
 }
 
 

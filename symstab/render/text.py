@@ -437,15 +437,27 @@ def _parameter_intervals(r) -> str:
 def _coefficient_region(r) -> str:
     (a, b), (c, d) = r.bounds
     p, q = r.params
-    A, B1, B2 = r.split
-    out = [f"stability in the parameters ({p}, {q}) of {r.quasi}: f = A + {p}·B1 + {q}·B2, "
-           f"A = {_s(A)}, B1 = {_s(B1)}, B2 = {_s(B2)}",
+    if r.kind == "gains":
+        A, B1, B2 = r.split
+        head = (f"f = A + {p}·B1 + {q}·B2, A = {_s(A)}, B1 = {_s(B1)}, B2 = {_s(B2)}")
+        curve = f"ω ↦ ({p}, {q}) solving {p}·B1(iω) + {q}·B2(iω) = −A(iω)"
+    else:
+        A0, A1, B0, B1, delay = r.split
+        z = f"e^(-λ·{_s(delay)})"
+        head = (f"f = A0 + A1·{z} + {p}·(B0 + B1·{z}), A0 = {_s(A0)}, A1 = {_s(A1)}, "
+                f"B0 = {_s(B0)}, B1 = {_s(B1)}")
+        curve = (f"ω ↦ ({p}, {q}): |A0 + {p}B0| = |A1 + {p}B1| at iω (two gains per ω), "
+                 f"{_s(delay)} = (−arg z + 2πm)/ω with z = −(A0 + {p}B0)/(A1 + {p}B1)")
+    out = [f"stability in the parameters ({p}, {q}) of {r.quasi}: {head}",
            f"box: {p} in [{a:g}, {b:g}], {q} in [{c:g}, {d:g}]; {r.resolution}² pixels"]
     for ln in r.lines:
         where = "λ = 0 a root" if ln.omega == 0 else f"±iω a root, ω = {ln.omega:.12g}"
-        out.append(f"crossing line {ln.alpha:.12g}·{p} + {ln.beta:.12g}·{q} + "
-                   f"{ln.gamma:.12g} = 0 ({where})")
-    out.append(f"crossing curve: ω ↦ ({p}, {q}) solving {p}·B1(iω) + {q}·B2(iω) = −A(iω)")
+        if ln.beta == 0:
+            out.append(f"crossing line {p} = {-ln.gamma / ln.alpha:.12g} ({where})")
+        else:
+            out.append(f"crossing line {ln.alpha:.12g}·{p} + {ln.beta:.12g}·{q} + "
+                       f"{ln.gamma:.12g} = 0 ({where})")
+    out.append(f"crossing curve: {curve}")
     rows = [[f"{float(cell.sample[0]):.6g}", f"{float(cell.sample[1]):.6g}", str(cell.right),
              f"{100 * cell.area:.1f} %", "stable" if cell.right == 0 else ""]
             for cell in sorted(r.cells, key=lambda x: (x.right, -x.area))[:40]]

@@ -104,7 +104,7 @@ def test_renderings():
     assert "crossing line 1·a + 1·b + 0 = 0 (λ = 0 a root)" in text and "stable" in text
     assert "\\toprule" in r.to_latex()
     d = r.to_dict()
-    assert d["type"] == "CoefficientRegion" and {c["right"] for c in d["cells"]} == {0, 1, 2}
+    assert d["type"] == "DSubdivision" and {c["right"] for c in d["cells"]} == {0, 1, 2}
 
 
 @pytest.mark.parametrize(("kwargs", "message"), [
@@ -126,3 +126,68 @@ def test_one_combination_and_products_are_refused():
         symstab.region("s + a b + exp(-s)", "s", ("a", "b"))
     with pytest.raises(symstab.InputError, match="exact"):
         symstab.region("s^2 + a s + b", "s", ("a", "b"), resolution=50)
+
+
+# -- the (gain, delay) plane ---------------------------------------------------------------
+def _first_order_stable(K: float, tau: float) -> bool | None:
+    """λ + 1 + K e^{−λτ}: stable iff K > −1 and (K ≤ 1 or τ < arccos(−1/K)/√(K² − 1));
+    None within 0.03 of the boundary."""
+    if abs(K + 1) < 0.03:
+        return None
+    if K < -1:
+        return False
+    if K <= 1:
+        return None if K > 0.97 else True
+    bound = np.arccos(-1 / K) / np.sqrt(K * K - 1)
+    return None if abs(tau - bound) < 0.03 else bool(tau < bound)
+
+
+def test_the_gain_delay_plane_of_a_first_order_loop():
+    r = symstab.region("s + 1 + K exp(-s tau)", "s", ("K", "tau"), bounds=((-3, 3), (0, 3)),
+                       resolution=200)
+    assert r.kind == "gain-delay" and r.lines[0].omega == 0
+    rng = np.random.default_rng(2)
+    checked = 0
+    for K, tau in zip(rng.uniform(-3, 3, 300), rng.uniform(0, 3, 300), strict=True):
+        expected, got = _first_order_stable(K, tau), r.right_at(K, tau)
+        if expected is None or got is None:
+            continue
+        assert (got == 0) == expected, (K, tau, got)
+        checked += 1
+    assert checked > 200
+
+
+def test_the_stability_lobes_of_regenerative_chatter():
+    """m x'' + c x' + k x = −w (x(t) − x(t − τ)) (Tobias; Tlusty; Altintas 2012, §3.2):
+    the lobes' lowest points are the absolute limit w_lim = −1/(2 min Re G(iω)), which
+    for G = 1/(k(1 − r² + 2iζr)) is 2kζ(1 + ζ)."""
+    zeta, k = sp.Rational(1, 20), 1
+    r = symstab.region(f"s^2 + {2 * zeta} s + {k} + w (1 - exp(-s tau))", "s", ("w", "tau"),
+                       bounds=((0, 0.6), (0.5, 40)), resolution=300)
+    w_lim = float(2 * k * zeta * (1 + zeta))
+    _, w, tau = r.curve
+    finite = np.isfinite(w)
+    assert abs(np.min(w[finite]) - w_lim) < 1e-3 * w_lim
+    # below the limit stable at every spindle period, above it unstable inside a lobe
+    for t in np.linspace(1, 39, 40):
+        assert r.right_at(0.97 * w_lim, t) == 0
+    lowest = tau[finite][np.argsort(w[finite])[:1]][0]
+    assert r.right_at(1.5 * w_lim, lowest) == 2
+    for cell in r.cells:
+        x, y = (float(v) for v in cell.sample)
+        if cell.area > 0.01:
+            assert _oracle_gain_delay(x, y, float(2 * zeta)) == cell.right
+
+
+def _oracle_gain_delay(w: float, tau: float, c: float) -> int:
+    terms = [(0.0, [1.0, c, 1.0 + w]), (tau, [-w])]
+    return int(np.sum(spectral_roots(terms, 80).real > 1e-7))
+
+
+def test_the_gain_delay_plane_refuses_what_it_cannot_draw():
+    with pytest.raises(symstab.InputError, match="one delay"):
+        symstab.region("s + 1 + K exp(-s tau) + exp(-2 s tau)", "s", ("K", "tau"))
+    with pytest.raises(symstab.InputError, match="gain first"):
+        symstab.region("s + 1 + K exp(-s tau)", "s", ("tau", "K"))
+    with pytest.raises(symstab.InputError, match=">= 0"):
+        symstab.region("s + 1 + K exp(-s tau)", "s", ("K", "tau"), bounds=((0, 1), (-1, 1)))
