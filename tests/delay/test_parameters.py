@@ -171,8 +171,8 @@ def test_windows_are_checked():
         symstab.region("s + 1 + b exp(-s)", "s", "b", bounds=(-1e9, 1e9))
     with pytest.raises(symstab.InputError, match="pair"):
         symstab.region("s + 1 + b exp(-s)", "s", "b", bounds=(1, 2, 3))
-    with pytest.raises(symstab.InputError, match="one parameter"):
-        symstab.region("s + a + b exp(-s)", "s", ("a", "b"))
+    with pytest.raises(symstab.InputError, match="a name or a pair"):
+        symstab.region("s + a + b exp(-s) + c exp(-2 s)", "s", ("a", "b", "c"))
 
 
 def test_a_root_for_every_value_is_reported():
