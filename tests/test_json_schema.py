@@ -27,6 +27,8 @@ COMMANDS = [
     ["region", "s^3 + a s^2 + b s + 1", "--var", "s", "--param", "a,b", "--bounds=-1,4,-1,4"],
     ["region", "s + 1 + b exp(-s)", "--var", "s", "--param", "b", "--bounds=-5,5"],
     ["region", "s + a + b exp(-s)", "--var", "s", "--param", "a,b", "--bounds=-3,3,-3,3"],
+    ["delay", "s^2 + a s + 1 + 0.5 exp(-s tau)", "--var", "s", "--independent"],
+    ["delay", "s + 2 + exp(-s tau)", "--var", "s", "--independent"],
     ["mikhailov", "s^5 + 2s^4 + 3s^3 + 4s^2 + 5s + 6"],
     ["mikhailov", "s^2 + 1"],
     ["interlacing", "s^3 + 2s^2 + 3s + 1"],

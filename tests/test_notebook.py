@@ -41,6 +41,7 @@ def every_result():
         symstab.routh([1.0, 0.1, 0.3, 0.2]),                   # floats, shown as typed
         symstab.delay_intervals("s^2 + 0.5 s + 1 + 0.6 exp(-s tau)", "tau", "s", tau_max=14),
         symstab.region("s + 1 + b exp(-s)", "s", "b", bounds=(-5, 5)),
+        symstab.delay_independent("s^2 + a s + 1 + 0.5 exp(-s tau)", "s"),
         symstab.region("s + a + b exp(-s)", "s", ("a", "b"), bounds=((-3, 3), (-3, 3)),
                        resolution=60),
         symstab.delay_margin("s^2 + 0.5 s + 1 + 0.6 exp(-s tau)", "tau", "s"),

@@ -237,7 +237,12 @@ def _frequency(args, at) -> None:
         if args.tau is not None:
             at = dict(at or {})
             at["tau"] = args.tau
-        if args.region:
+        if args.independent:
+            from ..delay import independent as delay_independent
+
+            result = delay_independent.delay_independent(args.input, args.var, at=at,
+                                                         param=args.param)
+        elif args.region:
             from ..delay import plane as delay_plane
 
             names = [t.strip() for t in args.region.split(",")]
@@ -383,14 +388,16 @@ _HELP = {
                               'symstab margins "0.2/(z - 1)" --dt 0.1',
                               'symstab margins "4/(s+1)^3, 0.5/(s+2); 0, 1/(s+3)" --channel 0']),
     "delay": ("Delay equations: the certified count at fixed delays, the stability intervals in "
-              "one (or commensurate) delay, the plane of two delays, or the rightmost roots.",
+              "one (or commensurate) delay, the plane of two delays, the rightmost roots, or "
+              "stability for every delay.",
               "a quasi-polynomial with the delay(s) as symbols or numbers",
               ['symstab delay "s + exp(-2 s)"',
                'symstab delay "s^2 + 0.5 s + 1 + 0.6 exp(-s tau)" --var s --intervals tau '
                '--tau-max 14',
                'symstab delay "s^2 + s + 2 + exp(-s tau1) + exp(-s tau2)" --var s '
                '--region tau1,tau2',
-               'symstab delay "s + exp(-s)" --roots 6 --dps 25']),
+               'symstab delay "s + exp(-s)" --roots 6 --dps 25',
+               'symstab delay "s^2 + a s + 1 + 0.5 exp(-s tau)" --var s --independent']),
     "floquet": ("Floquet multipliers of a periodic system (monodromy matrix, certified count "
                 "inside the unit circle).", "", ['symstab floquet "s^2 + 0.2 s + 2 - 0.4 cos(2t)" '
                                                  '--period pi --plot fig4.png --three-d']),
@@ -448,6 +455,10 @@ def build_parser() -> argparse.ArgumentParser:
                              "(default 0,10,0,10)")
             cmd.add_argument("--roots", type=int, metavar="N", help="the N rightmost roots")
             cmd.add_argument("--tau", help="value of the delay symbol tau (like --at tau=...)")
+            cmd.add_argument("--independent", action="store_true",
+                             help="stability for every delay tau >= 0: the verdict, the "
+                                  "conditions in the parameters, the exact set in --param")
+            cmd.add_argument("--param", help="the parameter of --independent's exact set")
             cmd.add_argument("--dps", type=int, help="digits of the roots")
         if name in ("nyquist", "margins", "interlacing", "delay"):
             cmd.add_argument("--plot", metavar="FILE", help="save a figure")

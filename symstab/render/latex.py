@@ -274,6 +274,22 @@ def _parameter_intervals(r) -> Fragment:
                                                   "right-half-plane roots"])])
 
 
+def _delay_independent(r) -> Fragment:
+    rows = [[("condition (ii): ", Math("F(y) > 0", "F(y) > 0"), " for ",
+              Math("y > 0", "y > 0")), Math(_l(r.F), plain(r.F))]]
+    if r.stable is not None:
+        rows.append(["stable for every delay", "yes" if r.stable else "no"])
+    else:
+        for c in r.hurwitz.inequalities:
+            rows.append(["condition (i)", Math(_l(c), plain(c))])
+        if r.explicit is not None:
+            rows.append(["condition (ii)", Math(_l(r.explicit), plain(r.explicit))])
+        if r.region is not None:
+            rows.append([("exact set of ", m(r.param)), Math(_l(r.region),
+                                                               plain(r.region))])
+    return Fragment([Table("ll", rows)])
+
+
 def _coefficient_region(r) -> Fragment:
     p, q = r.params
     rows = [[Num(float(cell.sample[0]), 6), Num(float(cell.sample[1]), 6),

@@ -416,8 +416,8 @@ def crossing_value(c) -> str:
 def _parameter_intervals(r) -> str:
     a = r.param
     lo, hi = r.bounds
-    out = [f"stability in the parameter {a} of {r.quasi}: f = A + {a}·B, "
-           f"A = {_s(r.split[0])}, B = {_s(r.split[1])}"]
+    out = [f"stability in the parameter {a} of {r.quasi}",
+           f"f = A + {a}·B, A = {_s(r.split[0])}, B = {_s(r.split[1])}"]
     rows = [[f"{x:.12g}", f"{y:.12g}", str(n), "stable" if n == 0 else ""]
             for x, y, n in r.intervals]
     out.append(table([f"{a} from", "to", "right", ""], rows))
@@ -431,6 +431,27 @@ def _parameter_intervals(r) -> str:
         out.append(table([a.name, "ω", "how"], rows))
     out.append("every count certified by the argument principle at a rational sample "
                "point of its interval")
+    return "\n".join(out)
+
+
+def _delay_independent(r) -> str:
+    out = [f"stability for every delay τ ≥ 0 of {r.quasi}", f"P = {_s(r.P)}, Q = {_s(r.Q)}",
+           "iff (i) P + Q is Hurwitz and (ii) F(y) = |P(i√y)|² − |Q(i√y)|² > 0 for every "
+           "y = ω² > 0",
+           f"F(y) = {_s(r.F)}"]
+    if r.stable is not None:
+        out.append("verdict: stable for every delay" if r.stable else
+                   "verdict: not stable for every delay (P + Q not Hurwitz, or a root "
+                   "reaches the axis at some delay: delay_intervals finds where)")
+        return "\n".join(out)
+    out.append("(i) " + "; ".join(f"{_s(c)}" for c in r.hurwitz.inequalities))
+    if r.explicit is not None:
+        out.append(f"(ii) {_s(r.explicit)}")
+    else:
+        out.append("(ii) F has no root in (0, ∞) and a positive leading coefficient "
+                   "(decided exactly by holds(at=...))")
+    if r.region is not None:
+        out.append(f"exactly for {r.param} in {_s(r.region)}")
     return "\n".join(out)
 
 
@@ -448,7 +469,7 @@ def _coefficient_region(r) -> str:
                 f"B0 = {_s(B0)}, B1 = {_s(B1)}")
         curve = (f"ω ↦ ({p}, {q}): |A0 + {p}B0| = |A1 + {p}B1| at iω (two gains per ω), "
                  f"{_s(delay)} = (−arg z + 2πm)/ω with z = −(A0 + {p}B0)/(A1 + {p}B1)")
-    out = [f"stability in the parameters ({p}, {q}) of {r.quasi}: {head}",
+    out = [f"stability in the parameters ({p}, {q}) of {r.quasi}", head,
            f"box: {p} in [{a:g}, {b:g}], {q} in [{c:g}, {d:g}]; {r.resolution}² pixels"]
     for ln in r.lines:
         where = "λ = 0 a root" if ln.omega == 0 else f"±iω a root, ω = {ln.omega:.12g}"

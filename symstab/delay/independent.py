@@ -1,0 +1,311 @@
+"""Stability for every delay: f = P(λ) + Q(λ) e^{−λτ}, retarded (deg Q < deg P).
+
+f is asymptotically stable for **every** τ ≥ 0 iff
+
+(i)  P + Q is Hurwitz (τ = 0), and
+(ii) F(y) = |P(i√y)|² − |Q(i√y)|² > 0 for every y = ω² > 0
+
+(Hale, Infante and Tsen 1985; Chen and Latchman 1995): a root reaches the axis at some
+delay exactly when |P(iω)| = |Q(iω)| for some ω > 0, and F is a polynomial in y.  With
+parameters, (i) is the Liénard–Chipart list of P + Q and (ii) the statement that F has no
+root in (0, ∞) and a positive leading coefficient; :meth:`DelayIndependent.holds` decides
+both exactly at numbers, and in one parameter the set of delay-independent stability is
+exact: its ends are real roots of a_0, a_n, Δ_{n−1} of P + Q and of F(0), lc F and
+Disc_y F, and every interval *and every end* is decided exactly — the ends in their
+number field (:mod:`symstab.exact.number_field`), so a closed end or an isolated point is
+found where it exists.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Any
+
+import sympy as sp
+
+from ..algebraic.criteria import conditions as polynomial_conditions
+from ..errors import InputError, shown
+from ..exact.algebraic import canonical_algebraic
+from ..exact.cauchy import inertia_of_coefficients
+from ..exact.number_field import AlgebraicPoint, points_of
+from ..exact.realroots import simplest_between
+from ..exact.regions import boundary_polynomials
+from ..input.models import Polynomial, QuasiPolynomial
+from ..input.parse import as_quasi_polynomial, as_symbol
+from ..options import checked
+from ..results import Conditions, Rendered
+
+__all__ = ["delay_independent", "DelayIndependent"]
+
+Y = sp.Symbol("y")
+
+
+@dataclass(frozen=True, repr=False)
+class DelayIndependent(Rendered):
+    """Whether (or where, in the parameters) P + Q e^{−λτ} is stable for every τ ≥ 0.
+
+    Attributes
+    ----------
+    quasi : QuasiPolynomial
+    P, Q : sympy.Expr
+        The delay-free part and the delayed one.
+    F : sympy.Expr
+        |P(i√y)|² − |Q(i√y)|², a polynomial in y = ω² (and the parameters).
+    stable : bool or None
+        For numbers: the exact verdict (stable for every delay); None with parameters.
+    hurwitz : Conditions or None
+        With parameters: condition (i), the Liénard–Chipart list of P + Q.
+    param : Symbol or None
+        The parameter of ``region``.
+    region : sympy.Set or None
+        In one parameter: the exact set of delay-independent stability.
+    explicit : sympy boolean or None
+        With parameters and deg_y F ≤ 2 (P of degree 1 or 2): condition (ii) as
+        polynomial inequalities (given a_n ≠ 0, which (i) requires).
+    """
+
+    quasi: Any
+    P: sp.Expr
+    Q: sp.Expr
+    F: sp.Expr
+    stable: bool | None
+    hurwitz: Conditions | None = None
+    param: sp.Symbol | None = None
+    region: sp.Set | None = None
+    explicit: sp.Basic | None = None
+
+    def holds(self, at: Mapping[object, object]) -> bool:
+        """Whether the equation is stable for every delay at numeric parameter values,
+        exactly.
+
+        >>> r = delay_independent("s^2 + a s + 1 + 0.5 exp(-s tau)", "s")
+        >>> r.holds({"a": 2}), r.holds({"a": 0.1})
+        (True, False)
+        """
+        if not isinstance(at, Mapping):
+            raise InputError(f"holds takes a mapping of parameter values, not {shown(at, 40)}",
+                             value=at)
+        params = _params(self.quasi)
+        names = {p.name: p for p in params}
+        subs = {}
+        for key, value in at.items():
+            sym = names.get(key if isinstance(key, str) else getattr(key, "name", None))
+            if sym is None:
+                raise InputError(f"{shown(key, 40)} is not a parameter ({', '.join(names)})",
+                                 value=key)
+            v = sp.Rational(repr(value)) if isinstance(value, float) else sp.sympify(value)
+            if not (isinstance(v, sp.Expr) and v.is_Rational):
+                raise InputError(f"the value of {sym} must be a rational number, not "
+                                 f"{shown(value, 40)}", value=value)
+            subs[sym] = v
+        missing = [p.name for p in params if p not in subs]
+        if missing:
+            raise InputError(f"holds needs a value for {', '.join(missing)}", value=at)
+        x = self.quasi.var
+        s = sp.Poly(sp.expand((self.P + self.Q).xreplace(subs)), x)
+        F = sp.Poly(sp.expand(self.F.xreplace(subs)), Y)
+        return _hurwitz_at(s) and _positive_on_axis(F.all_coeffs()[::-1], None)
+
+    def __repr__(self) -> str:
+        if self.stable is not None:
+            return f"DelayIndependent({self.quasi}, stable={self.stable})"
+        return f"DelayIndependent({self.quasi}, region={self.region})"
+
+
+def _params(q: QuasiPolynomial) -> list[sp.Symbol]:
+    out = {s for _, cs in q.terms for c in cs for s in sp.sympify(c).free_symbols}
+    return sorted(out, key=lambda s: s.name)
+
+
+def _hurwitz_at(p: sp.Poly) -> bool:
+    coeffs = p.all_coeffs()
+    if len(coeffs) < 2 or coeffs[0] == 0:
+        return False
+    inertia, _ = inertia_of_coefficients(coeffs)
+    return inertia.left == len(coeffs) - 1
+
+
+def _positive_on_axis(coeffs, point: AlgebraicPoint | None) -> bool:
+    """F(y) > 0 for every y > 0 (coefficients lowest degree first; numbers, or
+    polynomials in the generator of ``point``)."""
+    if point is None:
+        point = AlgebraicPoint(sp.Poly(Y, Y), Fraction(0), Fraction(0))
+        coeffs = [sp.Poly(c, Y) for c in coeffs]
+    return point.positive_roots(coeffs) == 0 and point.leading_sign(coeffs) > 0
+
+
+def _axis_square(coeffs: list[sp.Expr], x: sp.Symbol) -> sp.Expr:
+    """|p(iω)|² as a polynomial in y = ω² (coefficients highest degree first, the
+    parameters real): p(iω) = U(ω) + iV(ω) with U even and V odd."""
+    w = sp.Dummy("w")
+    n = len(coeffs) - 1
+    U = sp.Add(*[c * (-1) ** ((n - k) // 2) * w ** (n - k)
+                 for k, c in enumerate(coeffs) if (n - k) % 2 == 0])
+    V = sp.Add(*[c * (-1) ** ((n - k - 1) // 2) * w ** (n - k)
+                 for k, c in enumerate(coeffs) if (n - k) % 2 == 1])
+    square = sp.Poly(sp.expand(U**2 + V**2), w)
+    return sp.Add(*[c * Y ** (m // 2) for (m,), c in square.terms()])
+
+
+@checked
+def delay_independent(f: object, var: str | sp.Symbol | None = None, *,
+                      at: Mapping | None = None,
+                      param: str | sp.Symbol | None = None) -> DelayIndependent:
+    """Stability for every delay τ ≥ 0 of a retarded P(λ) + Q(λ)e^{−λτ}: the exact
+    verdict for numbers, the conditions in the parameters, and in one parameter the
+    exact set.
+
+    Parameters
+    ----------
+    f : str, sympy expression or QuasiPolynomial
+        One delayed term (its delay a number or a symbol — the answer is for every
+        value of it): ``"s^2 + a s + 1 + b exp(-s tau)"``.
+    var : str or Symbol, optional
+    at : mapping, optional
+        Values for parameters.
+    param : str or Symbol, optional
+        The parameter of the exact ``region`` (default: the only one, if there is one).
+
+    Returns
+    -------
+    DelayIndependent
+
+    Examples
+    --------
+    >>> delay_independent("s + 2 + exp(-s tau)", "s").stable       # |iω + 2| > 1
+    True
+    >>> delay_independent("s + 1 + 2 exp(-s tau)", "s").stable     # crosses at ω = √3
+    False
+
+    In a parameter, x″ + a x′ + x = −x(t − τ)/2: F = y² + (a² − 2)y + 3/4, stable for
+    every delay iff a > √(2 − √3), a root of a⁴ − 4a² + 1:
+
+    >>> r = delay_independent("s^2 + a s + 1 + exp(-s tau)/2", "s")
+    >>> r.region
+    Interval.open(CRootOf(x**4 - 4*x**2 + 1, 2), oo)
+    >>> delay_independent("s + a + exp(-s tau)", "s").region   # |iω + a| > 1: a ≥ 1
+    Interval(1, oo)
+    """
+    q = as_quasi_polynomial(f, var, at=at)
+    if len(q.terms) != 2:
+        raise InputError(f"delay_independent takes one delayed term, P + Q e^(-λτ); {q} "
+                         f"has {len(q.terms) - 1}", value=q)
+    x = q.var
+    (_, pc), (_, qc) = q.terms
+    if len(qc) >= len(pc):
+        raise InputError("the equation must be retarded (deg Q < deg P)", value=q)
+    P = sp.Add(*[c * x ** (len(pc) - 1 - k) for k, c in enumerate(pc)])
+    Qe = sp.Add(*[c * x ** (len(qc) - 1 - k) for k, c in enumerate(qc)])
+    F = sp.expand(_axis_square(list(pc), x) - _axis_square(list(qc), x))
+    params = _params(q)
+    total = q.delay_free()
+    if not params:
+        stable = _hurwitz_at(sp.Poly(total.as_expr(), x)) and \
+            _positive_on_axis(sp.Poly(F, Y).all_coeffs()[::-1], None)
+        return DelayIndependent(q, P, Qe, F, bool(stable))
+    hurwitz = polynomial_conditions(total)
+    a = None
+    if param is not None:
+        a = as_symbol(param)
+        a = next((s for s in params if s.name == a.name), None)
+        if a is None:
+            raise InputError(f"{param} is not a parameter of {q}", value=param)
+    elif len(params) == 1:
+        a = params[0]
+    region = None
+    if a is not None and len(params) == 1:
+        region = _region(total, F, a)
+    elif a is not None:
+        raise InputError("the exact region takes one parameter: give the others with at=",
+                         value=param)
+    return DelayIndependent(q, P, Qe, F, None, hurwitz, a, region, _explicit(F))
+
+
+def _explicit(F: sp.Expr) -> sp.Basic | None:
+    """F(y) > 0 for every y > 0 as inequalities, for deg_y F ≤ 2 with a positive leading
+    coefficient: c0 ≥ 0 (degree 1); c0 ≥ 0 and (c1 ≥ 0 or c1² − 4c2c0 < 0) (degree 2)."""
+    Fy = sp.Poly(F, Y)
+    if Fy.degree() == 1:
+        return sp.GreaterThan(Fy.nth(0), 0)
+    if Fy.degree() == 2:
+        c2, c1, c0 = (Fy.nth(k) for k in (2, 1, 0))
+        return sp.And(sp.GreaterThan(c0, 0),
+                      sp.Or(sp.GreaterThan(c1, 0),
+                            sp.StrictLessThan(sp.expand(c1**2 - 4 * c2 * c0), 0)))
+    return None
+
+
+def _region(total: Polynomial, F: sp.Expr, a: sp.Symbol) -> sp.Set:
+    """The exact set of the module notes in the one parameter a."""
+    Fy = sp.Poly(F, Y)
+    coeffs = [sp.Poly(c, a, domain=sp.QQ) for c in Fy.all_coeffs()[::-1]]
+    bounds = boundary_polynomials(total)
+    hurwitz_edges = [sp.Poly(b, a, domain=sp.QQ) for b in bounds.values()]
+    if any(p.is_zero for p in hurwitz_edges):
+        return sp.S.EmptySet  # a root on the axis (or a degree drop) for every value
+    F_sf = Fy
+    g = sp.gcd(Fy, Fy.diff(Y))
+    if g.degree() > 0:
+        F_sf = sp.Poly(sp.quo(Fy, g), Y)
+    edges = hurwitz_edges + [sp.Poly(F_sf.LC(), a, domain=sp.QQ),
+                             sp.Poly(F_sf.eval(0) if F_sf.degree() > 0 else F_sf.LC(), a,
+                                     domain=sp.QQ)]
+    if F_sf.degree() > 1:
+        edges.append(sp.Poly(sp.discriminant(F_sf.as_expr(), Y), a, domain=sp.QQ))
+    if g.degree() > 0:
+        edges.append(sp.Poly(sp.Poly(g, Y).LC(), a, domain=sp.QQ))
+    product = sp.Poly(1, a, domain=sp.QQ)
+    for e in edges:
+        if not e.is_zero and e.degree() > 0:
+            product = product.lcm(e)
+    points = points_of(product) if product.degree() > 0 else []
+    x = total.var
+    P_total = sp.Poly(total.as_expr(), x, a)
+
+    pieces: list[bool] = []  # interval, point, interval, …
+    ends = [None] + [pt for pt, _ in points] + [None]
+    for k in range(len(points) + 1):
+        lo = ends[k].hi if ends[k] is not None else None
+        hi = ends[k + 1].lo if ends[k + 1] is not None else None
+        sample = simplest_between(lo, hi)
+        v = sp.Rational(sample.numerator, sample.denominator)
+        H = _hurwitz_at(sp.Poly(P_total.as_expr().subs(a, v), x))  # constant up to an edge
+        pieces.append(H and _positive_on_axis([c.eval(v) for c in coeffs], None))
+        if k < len(points):
+            pt = points[k][0]
+            on_edge = any(pt.sign(e) == 0 for e in hurwitz_edges)
+            pieces.append(not on_edge and H and
+                          _positive_on_axis([c.as_expr() for c in coeffs], pt))
+    values = [canonical_algebraic(r.value) for _, r in points]
+    return _assemble(pieces, values)
+
+
+def _assemble(pieces: list[bool], values: list[sp.Expr]) -> sp.Set:
+    """The union of the pieces marked True: intervals (even indices) between the points
+    (odd indices) values[k] — runs merged, closed where a point belongs."""
+    out = []
+    k = 0
+    n = len(pieces)
+    while k < n:
+        if not pieces[k]:
+            k += 1
+            continue
+        start = k
+        while k + 1 < n and pieces[k + 1]:
+            k += 1
+        end = k
+
+        def at(i):  # the value at piece i: points are odd
+            return values[(i - 1) // 2]
+
+        if start == end and start % 2 == 1:
+            out.append(sp.FiniteSet(at(start)))
+        else:
+            lo = sp.S.NegativeInfinity if start == 0 else at(start if start % 2 else start - 1)
+            hi = sp.S.Infinity if end == n - 1 else at(end if end % 2 else end + 1)
+            out.append(sp.Interval(lo, hi, left_open=start % 2 == 0,
+                                   right_open=end % 2 == 0))
+        k += 1
+    return sp.Union(*out) if out else sp.S.EmptySet

@@ -1,0 +1,162 @@
+"""Exact computation at a real algebraic number α: the field ℚ(α).
+
+α is given by an irreducible integer polynomial m and an isolating interval (lo, hi).
+An element of ℚ(α) is a polynomial g in α reduced modulo m; g(α) = 0 iff m divides g
+(m irreducible), and otherwise its sign is the sign of g at any point of an isolating
+interval of α narrowed until g has no root in it (exact Sturm counts) — never a float.
+On top: Sturm sequences of polynomials with coefficients in ℚ(α), hence the exact
+number of real roots of f(y; α) on an interval (:meth:`AlgebraicPoint.positive_roots`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from fractions import Fraction
+
+import sympy as sp
+
+from .realroots import RealRoot, real_roots
+
+__all__ = ["AlgebraicPoint", "points_of"]
+
+
+class AlgebraicPoint:
+    """A real algebraic number α = the root of the irreducible ``minimal`` (a sympy Poly
+    over ℤ or ℚ in one generator) isolated by (lo, hi) (lo = hi for a rational)."""
+
+    def __init__(self, minimal: sp.Poly, lo: Fraction, hi: Fraction) -> None:
+        self.m = minimal.monic() if minimal.domain.is_Field else \
+            minimal.set_domain(sp.QQ).monic()
+        self.x = self.m.gen
+        self.lo, self.hi = Fraction(lo), Fraction(hi)
+
+    @property
+    def rational(self) -> Fraction | None:
+        if self.m.degree() == 1:
+            c = -self.m.all_coeffs()[1]
+            return Fraction(int(c.p), int(c.q))
+        return None
+
+    def reduce(self, g: sp.Poly) -> sp.Poly:
+        return g.set_domain(sp.QQ).rem(self.m)
+
+    def sign(self, g: sp.Expr | sp.Poly) -> int:
+        """The exact sign of g(α) for a polynomial g in the same generator."""
+        g = self.reduce(g if isinstance(g, sp.Poly) else sp.Poly(g, self.x, domain=sp.QQ))
+        if g.is_zero:
+            return 0
+        q = self.rational
+        if q is not None:
+            v = g.eval(sp.Rational(q.numerator, q.denominator))
+            return int(sp.sign(v))
+        lo, hi = self.lo, self.hi
+        mz = self.m.clear_denoms()[1]
+        while g.count_roots(_q(lo), _q(hi)) > 0:  # narrow α's interval (exact)
+            mid = (lo + hi) / 2
+            if mz.eval(_q(mid)) == 0:  # pragma: no cover - m irreducible of degree > 1
+                raise ArithmeticError("a rational root of an irreducible polynomial")
+            if mz.count_roots(_q(lo), _q(mid)) > 0:
+                hi = mid
+            else:
+                lo = mid
+        self.lo, self.hi = lo, hi
+        return int(sp.sign(g.eval(_q((lo + hi) / 2))))
+
+    def halve(self) -> None:
+        """Halve the isolating interval (exact signs of m)."""
+        if self.lo == self.hi:
+            return
+        mid = (self.lo + self.hi) / 2
+        mz = self.m.clear_denoms()[1]
+        if mz.eval(_q(mid)) == 0:
+            self.lo = self.hi = mid
+        elif mz.count_roots(_q(self.lo), _q(mid)) > 0:
+            self.hi = mid
+        else:
+            self.lo = mid
+
+    def positive_roots(self, coeffs: Sequence[sp.Expr], y: sp.Symbol | None = None) -> int:
+        """The number of distinct real roots in (0, ∞) of f(y) = Σ coeffs[k](α)·y^k
+        (coefficients lowest degree first, polynomials in the generator), exactly; −1
+        when f(·; α) is identically zero."""
+        f = [self.reduce(sp.Poly(c, self.x, domain=sp.QQ)) for c in coeffs]
+        while f and f[-1].is_zero:
+            f.pop()
+        if not f:
+            return -1
+        while f[0].is_zero:  # a root at 0 is not in (0, ∞)
+            f.pop(0)
+        seq = self._sturm(f)
+        at_zero = [self.sign(p[0]) for p in seq]
+        at_inf = [self.sign(p[-1]) for p in seq]
+        return _variations(at_zero) - _variations(at_inf)
+
+    def leading_sign(self, coeffs: Sequence[sp.Expr]) -> int:
+        """The sign of f(y; α) as y → +∞ (0 for f ≡ 0)."""
+        for c in reversed(coeffs):
+            s = self.sign(sp.Poly(c, self.x, domain=sp.QQ))
+            if s:
+                return s
+        return 0
+
+    # -- polynomials in y over ℚ(α), lowest degree first --------------------------------
+    def _inverse(self, c: sp.Poly) -> sp.Poly:
+        return c.invert(self.m)
+
+    def _rem(self, f: list[sp.Poly], g: list[sp.Poly]) -> list[sp.Poly]:
+        f = list(f)
+        inv = self._inverse(g[-1])
+        while len(f) >= len(g) and f:
+            c = self.reduce(f[-1] * inv)
+            shift = len(f) - len(g)
+            for k, b in enumerate(g):
+                f[shift + k] = self.reduce(f[shift + k] - c * b)
+            f.pop()
+            while f and f[-1].is_zero:
+                f.pop()
+        return f
+
+    def _sturm(self, f: list[sp.Poly]) -> list[list[sp.Poly]]:
+        d = [self.reduce(k * c) for k, c in enumerate(f)][1:]
+        while d and d[-1].is_zero:
+            d.pop()
+        seq = [f] + ([d] if d else [])
+        while len(seq) >= 2 and len(seq[-1]) > 1:
+            r = self._rem(seq[-2], seq[-1])
+            if not r:
+                break
+            seq.append([self.reduce(-c) for c in r])
+        return seq
+
+    def __repr__(self) -> str:
+        return f"AlgebraicPoint({self.m.as_expr()}, {self.lo}, {self.hi})"
+
+
+def _q(x: Fraction) -> sp.Rational:
+    return sp.Rational(x.numerator, x.denominator)
+
+
+def _variations(signs: Sequence[int]) -> int:
+    s = [x for x in signs if x]
+    return sum(1 for a, b in zip(s, s[1:], strict=False) if a != b)
+
+
+def points_of(poly: sp.Poly) -> list[tuple[AlgebraicPoint, RealRoot]]:
+    """Every distinct real root of a polynomial over ℚ, ascending, as an
+    :class:`AlgebraicPoint` of its irreducible factor, with the root."""
+    out = []
+    _, factors = poly.factor_list()
+    for factor, _ in factors:
+        if factor.degree() <= 0:
+            continue
+        fz = factor.clear_denoms()[1].set_domain(sp.ZZ)
+        for r in real_roots(fz):
+            out.append((AlgebraicPoint(fz, r.lo, r.hi), r))
+    while True:  # distinct roots of different factors: halve until the intervals part
+        out.sort(key=lambda pr: pr[0].lo + pr[0].hi)
+        clash = [k for k in range(len(out) - 1) if not out[k][0].hi < out[k + 1][0].lo]
+        if not clash:
+            return out
+        for k in clash:
+            out[k][0].halve()
+            out[k + 1][0].halve()
