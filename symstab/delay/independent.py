@@ -52,7 +52,7 @@ class DelayIndependent(Rendered):
     P, Q : sympy.Expr
         The delay-free part and the delayed one.
     F : sympy.Expr
-        |P(i√y)|² − |Q(i√y)|², a polynomial in y = ω² (and the parameters).
+        ``|P(i√y)|² − |Q(i√y)|²``, a polynomial in y = ω² (and the parameters).
     stable : bool or None
         For numbers: the exact verdict (stable for every delay); None with parameters.
     hurwitz : Conditions or None
