@@ -148,6 +148,10 @@ def affine_parts(q: QuasiPolynomial, params: Sequence[sp.Symbol]) -> tuple[list,
         if sp.sympify(tau).free_symbols:
             raise InputError(f"the delay {tau} has a symbol: give its value with at= (or "
                              "use delay_intervals for the delay as the parameter)", value=q)
+        if not sp.sympify(tau).is_Rational:
+            raise InputError(f"the region of a delay equation takes rational delays (the "
+                             f"crossings' exact frequency equations need them), not {tau}; "
+                             "at a fixed parameter mikhailov and roots take it", value=q)
         ca, cbs = [], [[] for _ in params]
         for c in cs:
             c = sp.expand(c)

@@ -15,6 +15,7 @@ from ..errors import InputError, PrecisionError
 from ..exact.cauchy import inertia_of_coefficients
 from ..frequency.hodograph import mikhailov, roots_right_of
 from ..input.limits import MAX_ROOTS, MAX_ROOTS_DEGREE, check_count, check_dps, check_real
+from ..input.numbers import mp_constant
 from ..input.parse import as_quasi_polynomial
 from ..numeric.spectral import spectral_roots
 from ..options import checked
@@ -134,8 +135,7 @@ def roots(f: object, var: str | sp.Symbol | None = None, *, count: int = 6,
     guesses = spectral_roots(terms, N=N)[: 4 * count + 12]
     ctx = mpmath.mp.clone()
     ctx.dps = dps + 10
-    exact = [(ctx.mpf(sp.Rational(t).p) / sp.Rational(t).q,
-              [ctx.mpf(sp.Rational(c).p) / sp.Rational(c).q for c in cs]) for t, cs in q.terms]
+    exact = [(mp_constant(ctx, t), [mp_constant(ctx, c) for c in cs]) for t, cs in q.terms]
 
     def fn(z):
         return sum(ctx.polyval(c, z) * ctx.exp(-t * z) for t, c in exact)

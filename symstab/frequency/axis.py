@@ -20,12 +20,14 @@ from ..exact.cauchy import inertia_of_coefficients
 from ..exact.realroots import RealRoot, real_roots, refine_interval, refined_midpoints
 from ..input.limits import MAX_DELAY_TURNS, check_magnitude
 from ..input.models import Polynomial, QuasiPolynomial, as_fraction
+from ..input.numbers import mp_constant
 from ..input.parse import as_polynomial
 from ..numeric.argument import (
     Chain,
     QuasiAxisPath,
     argument_increment,
     axis_parts,
+    delay_value,
     finitized_axis,
     imaginary_axis,
     reversed_axis,
@@ -66,7 +68,7 @@ def quasi_fractions(q: QuasiPolynomial):
     """(P0, [(P_j, τ_j), …]) of a numeric quasi-polynomial, as Fractions."""
     P0 = check_magnitude([as_fraction(c) for c in q.terms[0][1]], "coefficient")
     return P0, [(check_magnitude([as_fraction(c) for c in cs], "coefficient"),
-                 as_fraction(t)) for t, cs in q.terms[1:]]
+                 delay_value(t)) for t, cs in q.terms[1:]]
 
 
 def axis_uv(p: Polynomial) -> tuple[sp.Poly, sp.Poly]:
@@ -258,6 +260,14 @@ def exp_upper(x: Fraction) -> Fraction:
     return Fraction(ctx.nstr(v, 25, strip_zeros=False)) * (1 + Fraction(1, 10**18))
 
 
+def _upper(k: Fraction, t) -> Fraction:
+    """A rational upper bound of k·t (t a delay: a Fraction or an exact constant)."""
+    if isinstance(t, Fraction):
+        return k * t
+    with backend(64) as B:
+        return B.exact_bounds(B.num(k) * B.constant(t))[1]
+
+
 def cut_frequency(P0: list[Fraction], delayed: list[list[Fraction]],
                    scales: list[Fraction] | None = None) -> Fraction:
     """A rational Ω ≥ 1 with Σ_j c_j|P_j(iω)| < |P0(iω)| for every ω ≥ Ω (retarded), the
@@ -283,7 +293,7 @@ def quasi_count(P0: list[Fraction], delayed: list[tuple[list[Fraction], Fraction
 
     P0s = shift_poly(P0, sigma) if sigma else P0
     shifted = [shift_poly(p, sigma) if sigma else p for p, _ in delayed]
-    scales = [exp_upper(-2 * sigma * t) for _, t in delayed] if sigma else None
+    scales = [exp_upper(_upper(-2 * sigma, t)) for _, t in delayed] if sigma else None
     omega = cut_frequency(P0s, shifted, scales)
     turns_of_delay = float(omega) * float(max((t for _, t in delayed), default=0)) / (2 * math.pi)
     if turns_of_delay > MAX_DELAY_TURNS:
@@ -386,7 +396,7 @@ def critical_delay_check(M, KN, tau) -> None:
     h = abs2(M) - abs2(KN)
     m_c = [ctx.mpf(c.numerator) / c.denominator for c in M]
     n_c = [ctx.mpf(c.numerator) / c.denominator for c in KN]
-    t = ctx.mpf(tau.numerator) / tau.denominator
+    t = mp_constant(ctx, tau)
     for r in nonnegative_roots(h):
         w = refined_root(h, r, ctx)
         scale = abs(ctx.polyval(m_c, 1j * w))

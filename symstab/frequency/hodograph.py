@@ -18,6 +18,7 @@ from ..errors import InputError, PrecisionError, shown
 from ..exact.cauchy import inertia_of_coefficients, verdict_of
 from ..input.limits import check_dps, check_positive_real
 from ..input.models import Polynomial, QuasiPolynomial
+from ..input.numbers import mp_constant
 from ..input.parse import as_quasi_polynomial
 from ..numeric.argument import (
     QuasiAxisPath,
@@ -225,8 +226,8 @@ def _quasi_ode(P0, delayed, omega: Fraction, dps: int) -> float:
     ctx = mpmath.mp.clone()
     ctx.dps = dps
     terms = [([ctx.mpf(c.numerator) / c.denominator for c in P0], ctx.zero)]
-    terms += [([ctx.mpf(c.numerator) / c.denominator for c in p],
-               ctx.mpf(t.numerator) / t.denominator) for p, t in delayed]
+    terms += [([ctx.mpf(c.numerator) / c.denominator for c in p], mp_constant(ctx, t))
+              for p, t in delayed]
 
     def f_and_df(w):
         z = 1j * w

@@ -15,7 +15,8 @@ builds sympy objects with sympy's constructors only.  The grammar::
 and goes on with letters, ASCII digits, ``_`` and subscript digits; names are compared
 after Unicode NFKC normalisation, as Python compares identifiers (``k₁`` is ``k1``,
 fullwidth ``ｓ`` is ``s``).  Other Unicode digits, fractions (``½``) and number signs are
-refused.  ``FUNC`` is one of exp, sin, cos, sqrt; ``e^(x)`` means exp(x).  Implicit
+refused.  ``FUNC`` is one of exp, sin, cos, sqrt, log (= ln, the natural logarithm);
+``e^(x)`` means exp(x).  Implicit
 multiplication: ``2s``, ``3 s^2``, ``2(s+1)``, ``(s+1)(s+2)``.  Greek λ, τ, ω, ε, μ may be
 typed as ``lambda``, ``tau``, ``omega``, ``epsilon``, ``mu``; ``pi`` is π.
 
@@ -52,7 +53,8 @@ from .limits import (
 __all__ = ["Parsed", "parse_expr", "symbol", "normalize_name", "is_name",
            "fraction_as_typed", "split_delay_factor", "typed_value", "is_typed_zero"]
 
-FUNCTIONS = {"exp": sp.exp, "sin": sp.sin, "cos": sp.cos, "sqrt": sp.sqrt}
+FUNCTIONS = {"exp": sp.exp, "sin": sp.sin, "cos": sp.cos, "sqrt": sp.sqrt, "log": sp.log,
+             "ln": sp.log}
 ALIASES = {"λ": "lambda", "τ": "tau", "ω": "omega", "ε": "epsilon", "μ": "mu"}
 _SUPERSCRIPTS = {"⁰": "0", "¹": "1", "²": "2", "³": "3", "⁴": "4", "⁵": "5", "⁶": "6",
                  "⁷": "7", "⁸": "8", "⁹": "9", "⁻": "-", "⁺": "+"}
@@ -490,6 +492,8 @@ class _Parser:
             a = arg.expr
             if name == "sqrt" and a.is_Number and a < 0:
                 raise self.error("square root of a negative number", tok)
+            if FUNCTIONS[name] is sp.log and a.is_number and not a.is_positive:
+                raise self.error("logarithm of a number that is not positive", tok)
             return _Value(FUNCTIONS[name](a), sp.Integer(1), arg.degree, arg.bits)
         if name == "e":
             return _const(sp.E)

@@ -25,7 +25,7 @@ from ..errors import InputError, MatrixShapeError, shown
 from .grammar import parse_expr
 from .limits import MAX_MAGNITUDE_EXPONENT, MAX_NUMBER_BITS, MAX_NUMBER_DIGITS
 
-__all__ = ["coerce_number", "reading_floats", "from_sympy", "irrational_constant",
+__all__ = ["coerce_number", "reading_floats", "mp_constant", "from_sympy", "irrational_constant",
            "refuse_irrational", "refuse_system_model", "rational_rows", "exact_matrix",
            "float_fraction", "exact_real", "exact_coefficients"]
 
@@ -331,3 +331,17 @@ def exact_coefficients(items, what: str, value) -> tuple[list[sp.Rational], bool
     if not out:
         raise InputError(f"empty {what}", value=value)
     return out, floats
+
+
+def mp_constant(ctx, t) -> object:
+    """The mpmath number (of context ``ctx``) of an exact constant: a Fraction, a sympy
+    Rational, or a vetted real constant such as π (evaluated by sympy to the context's
+    precision and 15 digits more)."""
+    if isinstance(t, int):
+        return ctx.mpf(t)
+    if hasattr(t, "numerator") and hasattr(t, "denominator") and not isinstance(t, sp.Basic):
+        return ctx.mpf(t.numerator) / t.denominator
+    t = sp.sympify(t)
+    if t.is_Rational:
+        return ctx.mpf(int(t.p)) / int(t.q)
+    return ctx.mpf(sp.N(t, ctx.dps + 15))

@@ -291,7 +291,10 @@ def _split_delay(expr: sp.Expr, x: sp.Symbol, value) -> tuple[sp.Expr, sp.Ration
     """expr = rest · e^{−τx} with a numeric τ (see :func:`_exp_split`)."""
     rest, tau = split_delay_factor(expr, x, value)
     if not tau.is_Rational:
-        raise InputError(f"the delay {tau} of {value} is not a number", value=value)
+        what = "a rational number" if tau.is_number else "a number"
+        raise InputError(f"the delay {tau} of {value} is not {what}: loops take rational "
+                         "delays (a float is read exactly); an irrational delay is for the "
+                         "characteristic equation (mikhailov, roots)", value=value)
     return rest, tau
 
 
@@ -342,7 +345,8 @@ def as_transfer_function(W: object, var: str | sp.Symbol | None = None, *,
     """
     extra, floats = coerce_number(delay)
     if not extra.is_Rational or extra < 0:
-        raise InputError(f"delay must be a number >= 0, got {shown(delay)}", value=delay)
+        raise InputError(f"delay must be a rational number >= 0 (a float is read exactly), "
+                         f"got {shown(delay)}", value=delay)
     if isinstance(W, TransferFunction) and W.dt is None:
         if extra == 0:
             return W
@@ -414,6 +418,33 @@ def as_transfer_function(W: object, var: str | sp.Symbol | None = None, *,
     return TransferFunction(tuple(num), tuple(den), x, tau, floats or f1 or f2)
 
 
+#: the functions an irrational delay may be built from (enclosed in balls by the engines)
+CONSTANT_FUNCTIONS = (sp.exp, sp.log, sp.sin, sp.cos)
+
+
+def real_constant(t: sp.Expr, f: object) -> sp.Expr:
+    """An irrational delay, vetted: a real constant of rationals, π, e, +, ×, powers,
+    exp, log, sin and cos (τ = π, √2, log 2, …) — the engines enclose it in balls at
+    rising precision; anything else is refused with the reason."""
+    def ok(e) -> bool:
+        if e.is_Rational or e in (sp.pi, sp.E):
+            return True
+        if e.is_Add or e.is_Mul or (e.is_Pow and e.args[1].is_Rational) or \
+                isinstance(e, CONSTANT_FUNCTIONS):
+            return all(ok(a) for a in e.args)
+        return False
+    if not (t.is_number and ok(t)):
+        raise InputError(f"the delay {t} is not a real constant symstab can enclose "
+                         "(rationals, pi, E, sqrt, exp, log, sin, cos)", value=f)
+    value = sp.N(t, 30)
+    if not (value.is_real and value.is_finite) or value.is_zero:
+        raise InputError(f"the delay {t} is not a finite real number", value=f)
+    if len(str(t)) > 200:
+        raise InputError("a delay expression that long is beyond the documented limit",
+                         value=f)
+    return t
+
+
 @checked
 def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
                         at: Mapping[object, object] | None = None) -> QuasiPolynomial:
@@ -470,11 +501,14 @@ def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
         raise DegenerateError("the zero function has no stability", value=f)
     numeric = all(t.is_number for t in groups)
     if numeric:
-        if any(not t.is_Rational for t in groups):
-            raise InputError("delays must be rational numbers (floats are read exactly)",
-                             value=f)
-        low = min(groups)
+        for t in groups:
+            if not t.is_Rational:
+                real_constant(t, f)
+        low = min(groups, key=lambda t: (sp.N(t, 30), sp.default_sort_key(t)))
         groups = {t - low: p for t, p in groups.items()}
+        if any(t != 0 and abs(sp.N(t, 30)) < 1e-20 for t in groups):
+            raise InputError("two delays are equal but written differently: write them "
+                             "alike", value=f)
         if any(t < 0 for t in groups):  # pragma: no cover - shifted above
             raise InputError("negative delay", value=f)
     if 0 not in groups:

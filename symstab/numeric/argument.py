@@ -28,12 +28,14 @@ from fractions import Fraction
 from math import comb
 
 import numpy as np
+import sympy as sp
 
 from ..errors import PrecisionError
 from ..results import ArgumentCertificate
 from .intervals import Backend, backend
 
-__all__ = ["PolynomialPath", "QuasiAxisPath", "CirclePath", "disc_count", "polyval_exact",
+__all__ = ["PolynomialPath", "QuasiAxisPath", "delay_value", "CirclePath", "disc_count",
+           "polyval_exact",
            "Chain", "FinitizedAxis", "finitized_axis", "imaginary_axis", "reversed_axis",
            "finitized_polynomial", "argument_increment"]
 
@@ -107,6 +109,18 @@ def shift_poly(coeffs: Sequence, sigma: Fraction) -> list[Fraction]:
     return out
 
 
+def delay_value(tau):
+    """A delay as the engines take it: a Fraction when rational, else the exact sympy
+    constant (π, √2, …), enclosed in balls by :meth:`Backend.constant`."""
+    if isinstance(tau, Fraction | int):
+        return Fraction(tau)
+    if isinstance(tau, sp.Basic):
+        if tau.is_Rational:
+            return Fraction(int(tau.p), int(tau.q))
+        return tau
+    return Fraction(tau)
+
+
 class QuasiAxisPath:
     """f(σ + iω) = Σ_j P_j(σ + iω) e^{−στ_j} e^{−iωτ_j} for ω on an interval: exact
     polynomials P_j (coefficients highest degree first), exact delays τ_j ≥ 0 and an
@@ -123,7 +137,7 @@ class QuasiAxisPath:
         for coeffs, tau in terms:
             coeffs = shift_poly(coeffs, self.sigma) if self.sigma else coeffs
             pu, pv = axis_parts(coeffs)
-            tau = Fraction(tau)
+            tau = delay_value(tau)
             du = [k * c for k, c in enumerate(pu)][1:] or [Fraction(0)]
             dv = [k * c for k, c in enumerate(pv)][1:] or [Fraction(0)]
             self.terms.append((pu, pv, du, dv, tau))
@@ -133,8 +147,9 @@ class QuasiAxisPath:
         key = (B.name, B.bits)
         if key not in self._cache:  # e^{−στ} scales the term on the line Re λ = σ
             self._cache[key] = [
-                (tuple(B.poly(c) for c in t[:4]), B.num(t[4]), t[4],
-                 B.exp(B.num(-self.sigma * t[4])) if self.sigma and t[4] else None)
+                (tuple(B.poly(c) for c in t[:4]), B.constant(t[4]), t[4],
+                 B.exp(B.num(-self.sigma) * B.constant(t[4])) if self.sigma and t[4]
+                 else None)
                 for t in self.terms]
         return self._cache[key]
 
@@ -186,7 +201,7 @@ class QuasiAxisPath:
         for pu, pv, _, _, tau in self.terms:
             p = (np.polynomial.polynomial.polyval(w, [float(c) for c in pu])
                  + 1j * np.polynomial.polynomial.polyval(w, [float(c) for c in pv]))
-            out += p * np.exp(-1j * w * float(tau) - float(self.sigma * tau))
+            out += p * np.exp(-1j * w * float(tau) - float(self.sigma) * float(tau))
         return out
 
 

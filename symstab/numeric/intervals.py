@@ -15,6 +15,8 @@ from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from fractions import Fraction
 
+import sympy as sp
+
 from ..exact.realroots import arb_to_fraction
 
 try:  # optional: python-flint
@@ -83,6 +85,17 @@ class Backend:
 
     def exp(self, x):  # pragma: no cover - interface
         raise NotImplementedError
+
+    def log(self, x):  # pragma: no cover - interface
+        raise NotImplementedError
+
+    def constant(self, c):
+        """A ball holding the exact real constant c: a Fraction, or a sympy expression
+        of rationals, π, e, +, ×, powers, exp, log, sin and cos (an irrational delay such
+        as π or √2), evaluated in ball arithmetic — rigorous at this precision."""
+        if isinstance(c, Fraction | int):
+            return self.num(Fraction(c))
+        return _ball_of(self, c)
 
     def sin(self, x):  # pragma: no cover - interface
         raise NotImplementedError
@@ -158,6 +171,9 @@ class _Flint(Backend):
     def exp(self, x):
         return x.exp()
 
+    def log(self, x):
+        return x.log()
+
     def sin(self, x):
         return x.sin()
 
@@ -230,6 +246,9 @@ class _Mpmath(Backend):
     def exp(self, x):
         return self.iv.exp(x)
 
+    def log(self, x):
+        return self.iv.log(x)
+
     def sin(self, x):
         return self.iv.sin(x)
 
@@ -243,6 +262,42 @@ class _Mpmath(Backend):
 
     def exact_bounds(self, x) -> tuple[Fraction, Fraction]:
         return _mpf_fraction(x._mpi_[0]), _mpf_fraction(x._mpi_[1])
+
+
+def _ball_of(B: Backend, e):
+    """The ball of a sympy constant expression (see :meth:`Backend.constant`)."""
+    if e.is_Rational:
+        return B.num(Fraction(int(e.p), int(e.q)))
+    if e is sp.pi:
+        return B.pi()
+    if e is sp.E:
+        return B.exp(B.num(Fraction(1)))
+    if e.is_Add or e.is_Mul:
+        parts = [_ball_of(B, a) for a in e.args]
+        acc = parts[0]
+        for x in parts[1:]:
+            acc = acc + x if e.is_Add else acc * x
+        return acc
+    if e.is_Pow:
+        base, ex = e.args
+        if ex.is_Integer:
+            b, k = _ball_of(B, base), int(ex)
+            acc = B.num(Fraction(1))
+            for _ in range(abs(k)):
+                acc = acc * b
+            return acc if k >= 0 else B.num(Fraction(1)) / acc
+        if ex == sp.S.Half:
+            return B.sqrt(_ball_of(B, base))
+        return B.exp(_ball_of(B, ex) * B.log(_ball_of(B, base)))
+    if isinstance(e, sp.exp):
+        return B.exp(_ball_of(B, e.args[0]))
+    if isinstance(e, sp.log):
+        return B.log(_ball_of(B, e.args[0]))
+    if isinstance(e, sp.sin):
+        return B.sin(_ball_of(B, e.args[0]))
+    if isinstance(e, sp.cos):
+        return B.cos(_ball_of(B, e.args[0]))
+    raise ValueError(f"no ball for the constant {e}")
 
 
 def _arb_fraction(x) -> Fraction:
