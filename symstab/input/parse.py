@@ -127,9 +127,17 @@ def _check_coefficients(coeffs: Sequence[sp.Expr], var: sp.Symbol) -> tuple[sp.S
             raise NotPolynomialError(f"coefficient {c} depends on {var}", value=c)
         refuse_irrational(c, c)
         if not c.is_rational_function():
+            inner = next((e for e in sp.preorder_traversal(c)
+                          if e.free_symbols and not e.is_Symbol and not e.is_Add and
+                          not e.is_Mul and not (e.is_Pow and e.exp.is_Integer)), None)
+            hint = ""
+            if inner is not None:
+                sign = " (m >= 0)" if inner.is_Pow and inner.exp == sp.S.Half else \
+                    " (m > 0)" if isinstance(inner, sp.exp) else ""
+                hint = f"; substitute a new parameter m = {inner}{sign} and ask in m"
             raise NotPolynomialError(
                 f"coefficient {c} is not a rational function of parameters "
-                "(numbers must be rational; floats are read exactly)", value=c)
+                f"(numbers must be rational; floats are read exactly){hint}", value=c)
         params |= _free_symbols(c)
     return tuple(sorted(params, key=lambda s: s.name))
 
