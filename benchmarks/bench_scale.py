@@ -609,8 +609,39 @@ def bench_parameter(quick: bool) -> None:
               f"ratio {t / t_s:.2f}x")
 
 
-SECTIONS = {"delay": bench_delay, "parameter": bench_parameter, "pid": bench_pid,
-            "mimo": bench_mimo, "jury": bench_jury,
+def bench_plane(quick: bool) -> None:
+    """The D-subdivision of two gains (every cell certified) against what one does
+    without it: the rightmost roots by collocation (numpy, uncertified, N = 40) on a
+    grid of the box — 60 × 60 points, far coarser than the 300² pixels of the cells."""
+    cases = [("s + a + b exp(-s)", lambda a, b: [(0.0, [1.0, a]), (1.0, [b])]),
+             ("s^2 + a s + 1 + b exp(-s)", lambda a, b: [(0.0, [1.0, a, 1.0]), (1.0, [b])]),
+             ("s^2 + 0.1 s + 1 + w (1 - exp(-s tau))", None)]
+    print("\n## D-subdivision of two parameters vs a 60 x 60 collocation grid")
+    for text, terms in cases[:1] if quick else cases:
+        if terms is None:  # the (gain, delay) plane of the chatter lobes
+            box = ((0, 0.6), (0.5, 40))
+            t = best(lambda text=text, box=box: symstab.region(text, "s", ("w", "tau"),
+                                                                bounds=box), 1)
+
+            def sweep(box=box):
+                return [int(np.sum(spectral_roots([(0.0, [1.0, 0.1, 1.0 + w]), (tau, [-w])],
+                                                  N=40).real > 0))
+                        for w in np.linspace(*box[0], 60) for tau in np.linspace(*box[1], 60)]
+        else:
+            box = ((-3, 3), (-3, 3))
+            t = best(lambda text=text, box=box: symstab.region(text, "s", ("a", "b"),
+                                                                bounds=box), 1)
+
+            def sweep(terms=terms):
+                return [int(np.sum(spectral_roots(terms(a, b), N=40).real > 0))
+                        for a in np.linspace(-3, 3, 60) for b in np.linspace(-3, 3, 60)]
+        t_s = best(sweep, 1)
+        print(f"{text}: symstab.region (300² pixels, certified cells) {ms(t)} | "
+              f"collocation on 60 x 60 points {ms(t_s)} | ratio {t / t_s:.3f}x")
+
+
+SECTIONS = {"delay": bench_delay, "parameter": bench_parameter, "plane": bench_plane,
+            "pid": bench_pid, "mimo": bench_mimo, "jury": bench_jury,
             "locus": bench_locus,
             "margin": bench_margin,
             "floquet": bench_floquet,
