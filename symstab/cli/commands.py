@@ -15,8 +15,8 @@ import numpy as np
 import sympy as sp
 
 from ..algebraic import criteria as algebraic
+from ..delay import doors as delay_doors
 from ..delay import parameters as delay_parameters
-from ..delay import regions as delay_regions
 from ..errors import InputError, SymstabError, shown
 from ..exact.balls import HAVE_FLINT
 from ..frequency import hodograph as frequency
@@ -114,7 +114,7 @@ def _run(args) -> None:
     if args.command == "stability":
         text = args.input
         system = _matrix(text) if ";" in text or text.strip().startswith("[") else text
-        result = algebraic.stability(system, args.var, at=at, sense=_sense(args))
+        result = delay_doors.stability(system, args.var, at=at, sense=_sense(args))
         if isinstance(result, algebraic.Verdict):
             if args.json:
                 _print_json(jsonable.document("Verdict", verdict=result))
@@ -136,7 +136,7 @@ def _run(args) -> None:
                     raise InputError("--bounds takes four numbers LO1,HI1,LO2,HI2, got "
                                      f"{shown(args.bounds)}", value=args.bounds)
                 bounds = ((ends[0], ends[1]), (ends[2], ends[3]))
-            result = delay_regions.region(args.input, args.var, params, at=at, bounds=bounds,
+            result = delay_doors.region(args.input, args.var, params, at=at, bounds=bounds,
                                           sense=_sense(args))
             _emit(result, args)
             if args.plot:
@@ -155,7 +155,7 @@ def _run(args) -> None:
                                  f"window of a delay equation), got {shown(args.bounds)}",
                                  value=args.bounds)
             window = (ends[0], ends[1])
-        result = delay_regions.region(args.input, args.var, params[0] if params else None,
+        result = delay_doors.region(args.input, args.var, params[0] if params else None,
                                          at=at, bounds=window, sense=_sense(args))
         if args.plot:
             raise InputError("--plot: a one-parameter region is an interval, with no figure; "

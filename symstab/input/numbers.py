@@ -341,7 +341,8 @@ def mp_constant(ctx, t) -> object:
         return ctx.mpf(t)
     if hasattr(t, "numerator") and hasattr(t, "denominator") and not isinstance(t, sp.Basic):
         return ctx.mpf(t.numerator) / t.denominator
-    t = sp.sympify(t)
+    if not isinstance(t, sp.Basic):
+        raise TypeError(f"not an exact constant: {t!r}")
     if t.is_Rational:
         return ctx.mpf(int(t.p)) / int(t.q)
     return ctx.mpf(sp.N(t, ctx.dps + 15))

@@ -75,3 +75,13 @@ def test_where_rational_delays_are_needed_the_refusal_says_so():
         symstab.region("s + 1 + b exp(-pi s)", "s", "b")
     with pytest.raises(symstab.InputError, match="rational"):
         symstab.nyquist("exp(-pi s)/(s + 1)")
+
+
+def test_stability_takes_delay_equations():
+    assert symstab.stability("s + exp(-sqrt(2) s)") is symstab.Verdict.ASYMPTOTICALLY_STABLE
+    assert symstab.stability("s + exp(-pi s)") is symstab.Verdict.UNSTABLE
+    assert symstab.stability("s + 2 + 0 exp(-s)") is symstab.Verdict.ASYMPTOTICALLY_STABLE
+    with pytest.raises(symstab.InputError, match="delay_intervals"):
+        symstab.stability("s + exp(-s tau)")
+    with pytest.raises(symstab.InputError, match="continuous-time"):
+        symstab.stability("s + exp(-s)", sense="discrete")

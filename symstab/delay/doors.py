@@ -1,6 +1,8 @@
-"""The door of ``symstab.region``: a polynomial's exact set (``algebraic``), or a delay
-equation's — the intervals of one gain (:mod:`symstab.delay.parameters`) or the
-D-subdivision of the plane of two (:mod:`symstab.delay.dsubdivision`)."""
+"""The doors of ``symstab.stability`` and ``symstab.region`` that take delay equations
+too: a polynomial, matrix or model goes to the algebraic criteria; a quasi-polynomial to
+the certified count (its verdict), the intervals of one gain
+(:mod:`symstab.delay.parameters`) or the D-subdivision of the plane of two
+(:mod:`symstab.delay.dsubdivision`)."""
 
 from __future__ import annotations
 
@@ -10,8 +12,10 @@ from typing import Any
 import sympy as sp
 
 from ..algebraic.criteria import region as polynomial_region
+from ..algebraic.criteria import stability as polynomial_stability
 from ..errors import InputError, VariableError, shown
 from ..frequency.axis import has_exp
+from ..frequency.hodograph import mikhailov
 from ..input.models import QuasiPolynomial
 from ..input.numbers import reading_floats
 from ..input.parse import as_quasi_polynomial, as_symbol, parse_expr
@@ -19,7 +23,7 @@ from ..options import checked
 from .dsubdivision import coefficient_region, gain_delay_region
 from .parameters import parameter_intervals
 
-__all__ = ["region"]
+__all__ = ["region", "stability"]
 
 Values = Mapping[object, object] | None
 
@@ -29,6 +33,66 @@ DEFAULT_WINDOW = (-10, 10)
 DEFAULT_BOX = ((-10, 10), (-10, 10))
 #: the box of a gain and a delay when none is given
 DEFAULT_GAIN_DELAY_BOX = ((-10, 10), (0, 10))
+
+
+def _is_delay_equation(p: object) -> bool:
+    return isinstance(p, QuasiPolynomial) or (isinstance(p, str | sp.Expr) and has_exp(p))
+
+
+@checked
+def stability(system: object, var: str | sp.Symbol | None = None, *, at: Values = None,
+              sense: str | None = None, floats: str = "binary") -> Any:
+    """The verdict for a polynomial, a square matrix, a system model or a delay equation;
+    conditions if a polynomial has parameters.
+
+    Parameters
+    ----------
+    system : polynomial input (see :func:`routh`), a matrix (nested lists, sympy
+        Matrix, numpy array), a system (:class:`~symstab.StateSpace`, python-control,
+        scipy.signal, sympy.physics.control models, an ``(A, B, C, D)`` tuple), or a
+        retarded delay equation with numeric delays (``"s + exp(-pi s)"``: the verdict
+        of the certified count, :func:`mikhailov`)
+    var, at
+        As for :func:`routh`.
+    sense : {"continuous", "discrete"}, optional
+        Default: the system's own (a sample time makes it discrete: Schur stability,
+        eigenvalues inside the unit circle), else continuous.
+    floats : {"binary", "decimal"}
+        How float input is read: ``"binary"`` (default) the exact value the float holds,
+        ``"decimal"`` the decimal it prints as (0.1 → 1/10, as the string "0.1" is).
+
+    Returns
+    -------
+    Verdict or Conditions
+        For a matrix, ``MARGINALLY_STABLE`` requires semisimple imaginary-axis
+        eigenvalues.
+
+    Examples
+    --------
+    >>> stability([[0, 1], [-1, 0]]).name
+    'MARGINALLY_STABLE'
+    >>> stability([[0, 1], [0, 0]]).name
+    'UNSTABLE'
+    >>> stability("s^2 + a s + 1", var="s")
+    Conditions(a > 0)
+    >>> stability("s + exp(-sqrt(2) s)").name, stability("s + exp(-pi s)").name
+    ('ASYMPTOTICALLY_STABLE', 'UNSTABLE')
+    """
+    with reading_floats(floats):
+        if not _is_delay_equation(system):
+            return polynomial_stability(system, var, at=at, sense=sense, floats=floats)
+        q = as_quasi_polynomial(system, var, at=at)
+        if all(c == 0 for _, cs in q.terms[1:] for c in cs):  # no delay after all
+            return polynomial_stability(q.delay_free(), q.var, sense=sense)
+        if sense not in (None, "continuous"):
+            raise InputError("a delay equation is continuous-time: sense='discrete' does "
+                             "not apply", value=sense)
+        if not q.is_numeric:
+            raise InputError(f"{q} has symbols: a delay equation's stability in its "
+                             "parameters is region(f, var, param) (one gain or two), "
+                             "delay_intervals(f, tau) (the delay), delay_independent(f) (every "
+                             "delay); or give values with at=", value=q)
+        return mikhailov(q).verdict
 
 
 @checked
@@ -103,7 +167,7 @@ def region(p: object, var: str | sp.Symbol | None = None,
             names = {x.name for x in parse_expr(p).expr.free_symbols} - \
                 {as_symbol(param).name} - {str(k) for k in (at or {})}
             var = names.pop() if len(names) == 1 else None  # the other symbol is λ
-        if not (isinstance(p, QuasiPolynomial) or has_exp(p)):
+        if not _is_delay_equation(p):
             _polynomial_options(resolution, executor)
             return polynomial_region(p, var, param, at=at, bounds=bounds, sense=sense,
                                      floats=floats)
