@@ -20,6 +20,7 @@ from ..input.models import QuasiPolynomial
 from ..input.numbers import reading_floats
 from ..input.parse import as_quasi_polynomial, as_symbol, parse_expr
 from ..options import checked
+from ..results import Verdict
 from .dsubdivision import coefficient_region, gain_delay_region
 from .parameters import parameter_intervals
 
@@ -81,7 +82,7 @@ def stability(system: object, var: str | sp.Symbol | None = None, *, at: Values 
     with reading_floats(floats):
         if not _is_delay_equation(system):
             return polynomial_stability(system, var, at=at, sense=sense, floats=floats)
-        q = as_quasi_polynomial(system, var, at=at)
+        q = as_quasi_polynomial(system, var, at=at, neutral=True)
         if all(c == 0 for _, cs in q.terms[1:] for c in cs):  # no delay after all
             return polynomial_stability(q.delay_free(), q.var, sense=sense)
         if sense not in (None, "continuous"):
@@ -92,6 +93,10 @@ def stability(system: object, var: str | sp.Symbol | None = None, *, at: Values 
                              "parameters is region(f, var, param) (one gain or two), "
                              "delay_intervals(f, tau) (the delay), delay_independent(f) (every "
                              "delay); or give values with at=", value=q)
+        if not q.is_retarded and len(q.terms) == 2 and q.is_numeric:
+            (_, pc), (_, qc) = q.terms
+            if len(qc) == len(pc) and abs(qc[0]) > abs(pc[0]):
+                return Verdict.UNSTABLE  # an unstable difference operator: a root chain
         return mikhailov(q).verdict
 
 

@@ -38,7 +38,8 @@ from ..results import ArgumentCertificate
 
 __all__ = [
     "refined_fractions", "values_near",
-    "OMEGA", "Values", "numeric_polynomial", "fraction_coefficients", "quasi_fractions",
+    "OMEGA", "Values", "numeric_polynomial", "neutral_cut", "fraction_coefficients",
+    "quasi_fractions",
     "axis_uv", "integer_poly", "nonnegative_roots", "axis_frequencies", "polynomial_count",
     "exact_count", "has_exp", "poly_of", "padded_sum", "abs2", "exp_upper", "cut_frequency",
     "quasi_count",
@@ -284,8 +285,29 @@ def cut_frequency(P0: list[Fraction], delayed: list[list[Fraction]],
     return max(Fraction(1), Fraction(math.ceil(top * 17) + 1, 16))  # a short rational
 
 
+def neutral_cut(P0: list[Fraction], delayed: list[list[Fraction]]) -> Fraction:
+    """A rational Ω ≥ 1 with Σ_j |P_j(λ)| < |P0(λ)| for **every** |λ| ≥ Ω (not only on the
+    axis): |p_n|Ω^n − Σ_{k<n}|p_k|Ω^k − Σ_j Σ_k |q_jk|Ω^k > 0, increasing past Ω when
+    Σ_j |q_jn| < |p_n| (a neutral equation's strongly stable difference operator)."""
+    n = len(P0) - 1
+    c = [abs(x) for x in reversed(P0)]
+    lead = c[n]
+    bound = [Fraction(0)] * (n + 1)
+    for k in range(n):
+        bound[k] += c[k]
+    for p in delayed:
+        for k, x in enumerate(reversed(p)):
+            bound[k] += abs(x)
+    if bound[n] >= lead:
+        raise ValueError("the difference operator is not strongly stable")
+    W = Fraction(1)
+    while lead * W**n <= sum(b * W**k for k, b in enumerate(bound)):
+        W *= 2
+    return W
+
+
 def quasi_count(P0: list[Fraction], delayed: list[tuple[list[Fraction], Fraction]],
-                 use_flint, sigma: Fraction = Fraction(0)):
+                 use_flint, sigma: Fraction = Fraction(0), cut: Fraction | None = None):
     """Certified m = 2Φ/π of g(iω) = f(σ + iω), ω ∈ [0, ∞), f = P0 + Σ_j P_j e^{−λτ_j}:
     the engine on [0, Ω], then the exact tail: g = P0(σ + iω)(1 + r) with |r| < 1 beyond
     Ω, so the rest is P0's increment (certified, in μ = 1/ω) minus the principal
@@ -294,7 +316,7 @@ def quasi_count(P0: list[Fraction], delayed: list[tuple[list[Fraction], Fraction
     P0s = shift_poly(P0, sigma) if sigma else P0
     shifted = [shift_poly(p, sigma) if sigma else p for p, _ in delayed]
     scales = [exp_upper(_upper(-2 * sigma, t)) for _, t in delayed] if sigma else None
-    omega = cut_frequency(P0s, shifted, scales)
+    omega = cut_frequency(P0s, shifted, scales) if cut is None else cut
     turns_of_delay = float(omega) * float(max((t for _, t in delayed), default=0)) / (2 * math.pi)
     if turns_of_delay > MAX_DELAY_TURNS:
         raise InputError(f"the certified count follows e^(-i omega tau) up to omega = "

@@ -38,6 +38,7 @@ from .axis import (
     exact_count,
     fraction_coefficients,
     has_exp,
+    neutral_cut,
     nonnegative_roots,
     numeric_polynomial,
     polynomial_count,
@@ -171,7 +172,7 @@ def mikhailov(f: object, var: str | sp.Symbol | None = None, *, finitized: bool 
     if eps is not None:
         eps = check_positive_real(eps, "eps", 0.5)
     if isinstance(f, QuasiPolynomial) or (isinstance(f, str | sp.Basic) and has_exp(f)):
-        q = as_quasi_polynomial(f, var, at=at)
+        q = as_quasi_polynomial(f, var, at=at, neutral=True)
         if len(q.terms) > 1:
             return _mikhailov_quasi(q, method, finitized, omega_max, use_flint, dps, eps)
         f = q.delay_free()
@@ -293,6 +294,8 @@ def _mikhailov_quasi(q: QuasiPolynomial, method: str, finitized: bool, omega_max
     if sum(p[-1] for p, _ in delayed) + P0[-1] == 0:
         raise PrecisionError("f(0) = 0: lambda = 0 is a root on the imaginary axis, and the "
                              "count is undefined there", value=q)
+    if not q.is_retarded:
+        return _mikhailov_neutral(q, P0, delayed, method, finitized, omega_max, use_flint)
     if len(delayed) == 1:
         critical_delay_check(P0, delayed[0][0], delayed[0][1])
     n = q.degree
@@ -316,6 +319,45 @@ def _mikhailov_quasi(q: QuasiPolynomial, method: str, finitized: bool, omega_max
     path = QuasiAxisPath([(P0, 0), *delayed])
     top = float(omega_max) if omega_max is not None else 2 * float(omega)
     w = np.linspace(0.0, top, 1600)
+    t = np.linspace(0.0, 1.0, 2001)[:-1]
+    g = (1 - t) ** n * path.floats(t / (1 - t))
+    verdict = Verdict.ASYMPTOTICALLY_STABLE if right == 0 else Verdict.UNSTABLE
+    return Mikhailov(q, n, sp.Integer(m) * sp.pi / 2, m, right, verdict, (), "certified", cert,
+                     finitized, {"omega": w, "f": path.floats(w), "t": t, "g": g})
+
+
+def _mikhailov_neutral(q, P0, delayed, method, finitized, omega_max, use_flint) -> Mikhailov:
+    """A neutral equation (P7 with a delayed top derivative): its roots have Re λ bounded
+    above by the difference operator's: with Σ_j |q_j,n| < |p_n| (strongly stable) the
+    same contour argument holds — f = P0(1 + r) with |r| < 1 on all of Re λ ≥ 0,
+    |λ| ≥ Ω, for Ω from the coefficients — so the certified count with that Ω is exact.
+    With Σ_j |q_j,n| ≥ |p_n| the difference operator is not strongly stable: for one delay
+    |q_n| > |p_n| puts infinitely many roots right of the axis (unstable) and |q_n| = |p_n|
+    chains of roots approaching it; several delays are refused there."""
+    n = q.degree
+    top = [p[0] for p, _ in delayed if len(p) - 1 == n]
+    lead = abs(P0[0])
+    rest = sum(abs(c) for c in top)
+    if method not in ("auto", "certified"):
+        raise InputError("a neutral equation takes method='certified' (the default)",
+                         value=method)
+    if rest >= lead:
+        if len(delayed) == 1 and rest > lead:
+            raise InputError(f"the difference operator of this neutral equation is unstable "
+                             f"(|q_n| = {float(rest):g} > |p_n| = {float(lead):g}): infinitely "
+                             "many roots lie right of the imaginary axis, so the equation is "
+                             "unstable and has no finite count (stability() returns the "
+                             "verdict)", value=q)
+        raise InputError(f"the difference operator of this neutral equation is not strongly "
+                         f"stable (Σ|q_j,n| = {float(rest):g} >= |p_n| = {float(lead):g}): its "
+                         "roots accumulate at or right of the imaginary axis", value=q)
+    omega = neutral_cut(P0, [p for p, _ in delayed])
+    cert, _ = quasi_count(P0, delayed, use_flint, cut=omega)
+    right = certified_right(cert, n, q)
+    m = n - 2 * right
+    path = QuasiAxisPath([(P0, 0), *delayed])
+    top_w = float(omega_max) if omega_max is not None else 2 * float(omega)
+    w = np.linspace(0.0, top_w, 1600)
     t = np.linspace(0.0, 1.0, 2001)[:-1]
     g = (1 - t) ** n * path.floats(t / (1 - t))
     verdict = Verdict.ASYMPTOTICALLY_STABLE if right == 0 else Verdict.UNSTABLE

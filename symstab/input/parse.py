@@ -455,7 +455,8 @@ def real_constant(t: sp.Expr, f: object) -> sp.Expr:
 
 @checked
 def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
-                        at: Mapping[object, object] | None = None) -> QuasiPolynomial:
+                        at: Mapping[object, object] | None = None,
+                        neutral: bool = False) -> QuasiPolynomial:
     """Coerce an expression or string to a :class:`~symstab.input.models.QuasiPolynomial`.
 
     Parameters
@@ -467,6 +468,10 @@ def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
         The variable; inferred when one symbol occurs outside the exponentials.
     at : mapping, optional
         Values for parameters (delays included).
+    neutral : bool
+        Accept a neutral equation (a delayed term of the top degree, as
+        λ(1 + 0.5e^{−λ}) + 1) — for the criteria that decide them (the certified count);
+        refused by default.
 
     Returns
     -------
@@ -475,8 +480,8 @@ def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
     Raises
     ------
     InputError
-        For a neutral equation (a delayed term of the top degree: the argument of
-        f(iω) never settles, as for λ(1 + 0.5e^{−λ}) + 1) or a non-delay exponential.
+        For an advanced equation, a neutral one unless ``neutral=True``, or a non-delay
+        exponential.
 
     Examples
     --------
@@ -537,12 +542,14 @@ def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
         raise DegenerateError("the delay-free part is a constant: no characteristic "
                               "equation of a differential equation", value=f)
     top = max(len(c) - 1 for _, c in terms[1:]) if len(terms) > 1 else -1
-    if top >= n:
+    if top > n or (top == n and not neutral):
+        kind = "advanced" if top > n else "neutral"
         raise InputError(
-            f"neutral (or advanced) equation: a delayed term has degree {top} >= {n}, the "
-            "degree of the undelayed part; the argument of f(i omega) then never settles "
-            "(for lambda (1 + 0.5 e^(-lambda)) + 1 it keeps swinging), so the frequency "
-            "criteria do not apply", value=f)
+            f"{kind} equation: a delayed term has degree {top} >= {n}, the degree of the "
+            "undelayed part; "
+            + ("mikhailov and stability decide a neutral equation (its difference operator "
+               "must be stable); the other delay criteria take retarded ones"
+               if kind == "neutral" else "no frequency criterion applies"), value=f)
     return QuasiPolynomial(tuple(terms), x, floats)
 
 
