@@ -218,18 +218,35 @@ def test_many_unary_signs_do_not_recurse():
 
 @pytest.mark.parametrize("text", ["s^2 + pi s + 1", "s^2 + sqrt(2) s + 1", s + sp.I,
                                   "s + exp(69)", "s^2 + e s + 1"])
-def test_irrational_constants_are_refused_by_every_entry_point(text):
-    for fn in (symstab.stability, symstab.inertia, symstab.routh, symstab.hurwitz,
-               symstab.mikhailov, symstab.conditions):
+def test_irrational_constants_are_refused_by_every_exact_entry_point(text):
+    for fn in (symstab.inertia, symstab.routh, symstab.hurwitz, symstab.conditions):
         with pytest.raises(symstab.InputError, match="constant"):
             fn(text)
+
+
+@pytest.mark.parametrize(("text", "verdict"), [
+    ("s^2 + pi s + 1", "ASYMPTOTICALLY_STABLE"), ("s^2 + sqrt(2) s + 1", "ASYMPTOTICALLY_STABLE"),
+    ("s + exp(69)", "ASYMPTOTICALLY_STABLE"), ("s^2 - e s + 1", "UNSTABLE")])
+def test_real_constants_are_decided_by_the_certified_count(text, verdict):
+    assert symstab.stability(text).name == verdict
+    assert symstab.mikhailov(text).verdict.name == verdict
+
+
+def test_complex_constants_are_refused_by_the_certified_count_too():
+    for fn in (symstab.stability, symstab.mikhailov):
+        with pytest.raises(symstab.InputError, match="constant"):
+            fn(s + sp.I)
 
 
 @pytest.mark.parametrize("text", ["s + (pi/2) exp(-s)", "s + sqrt(2) exp(-s)"])
-def test_irrational_constants_in_delay_equations_are_refused(text):
-    for fn in (symstab.mikhailov, symstab.roots):
-        with pytest.raises(symstab.InputError, match="constant"):
-            fn(text)
+def test_irrational_constants_in_delay_equations(text):
+    with pytest.raises(symstab.InputError, match="constant"):
+        symstab.roots(text)
+    if "pi/2" in text:  # λ + (π/2)e^{−λ}: the roots ±iπ/2 on the axis, said so
+        with pytest.raises(symstab.PrecisionError):
+            symstab.mikhailov(text)
+    else:
+        assert symstab.mikhailov(text).right == 0
 
 
 # -- one bound on precision, digits, counts, grids, workers ---------------------------------

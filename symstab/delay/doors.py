@@ -14,7 +14,7 @@ import sympy as sp
 from ..algebraic.criteria import region as polynomial_region
 from ..algebraic.criteria import stability as polynomial_stability
 from ..errors import InputError, VariableError, shown
-from ..frequency.axis import has_exp
+from ..frequency.axis import has_exp, has_irrational_constant
 from ..frequency.hodograph import mikhailov
 from ..input.models import QuasiPolynomial
 from ..input.numbers import reading_floats
@@ -40,6 +40,13 @@ def _is_delay_equation(p: object) -> bool:
     return isinstance(p, QuasiPolynomial) or (isinstance(p, str | sp.Expr) and has_exp(p))
 
 
+def _certified_only(p: object) -> bool:
+    """A delay equation, or an equation with an irrational constant (√2, π): decided by
+    the certified count."""
+    return _is_delay_equation(p) or (isinstance(p, str | sp.Expr) and
+                                     has_irrational_constant(p))
+
+
 @checked
 def stability(system: object, var: str | sp.Symbol | None = None, *, at: Values = None,
               sense: str | None = None, floats: str = "binary") -> Any:
@@ -51,8 +58,10 @@ def stability(system: object, var: str | sp.Symbol | None = None, *, at: Values 
     system : polynomial input (see :func:`routh`), a matrix (nested lists, sympy
         Matrix, numpy array), a system (:class:`~symstab.StateSpace`, python-control,
         scipy.signal, sympy.physics.control models, an ``(A, B, C, D)`` tuple), or a
-        retarded delay equation with numeric delays (``"s + exp(-pi s)"``: the verdict
-        of the certified count, :func:`mikhailov`)
+        retarded or neutral delay equation with numeric delays (``"s + exp(-pi s)"``),
+        or an equation with irrational constants (``"s^2 + sqrt(2) s + 1"``): the
+        verdict of the certified count (:func:`mikhailov`), the constants enclosed in
+        balls
     var, at
         As for :func:`routh`.
     sense : {"continuous", "discrete"}, optional
@@ -78,13 +87,21 @@ def stability(system: object, var: str | sp.Symbol | None = None, *, at: Values 
     Conditions(a > 0)
     >>> stability("s + exp(-sqrt(2) s)").name, stability("s + exp(-pi s)").name
     ('ASYMPTOTICALLY_STABLE', 'UNSTABLE')
+    >>> stability("s^3 + s^2 + pi s + 1").name             # a1·a2 = π > a0·a3 = 1
+    'ASYMPTOTICALLY_STABLE'
     """
     with reading_floats(floats):
-        if not _is_delay_equation(system):
+        if not _certified_only(system):
             return polynomial_stability(system, var, at=at, sense=sense, floats=floats)
-        q = as_quasi_polynomial(system, var, at=at, neutral=True)
-        if all(c == 0 for _, cs in q.terms[1:] for c in cs):  # no delay after all
+        q = as_quasi_polynomial(system, var, at=at, neutral=True, constants=True)
+        irrational = any(c.is_number and not c.is_Rational for _, cs in q.terms for c in cs)
+        delays = not all(c == 0 for _, cs in q.terms[1:] for c in cs)
+        if not delays and not irrational:
             return polynomial_stability(q.delay_free(), q.var, sense=sense)
+        if irrational and not q.is_numeric:
+            raise InputError("an irrational constant with parameters: conditions are exact in "
+                             "the rationals; make the constant a parameter too (c = sqrt(2), "
+                             "with c > 0) or give the parameters values with at=", value=q)
         if sense not in (None, "continuous"):
             raise InputError("a delay equation is continuous-time: sense='discrete' does "
                              "not apply", value=sense)

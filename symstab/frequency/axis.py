@@ -20,14 +20,15 @@ from ..exact.cauchy import inertia_of_coefficients
 from ..exact.realroots import RealRoot, real_roots, refine_interval, refined_midpoints
 from ..input.limits import MAX_DELAY_TURNS, check_magnitude
 from ..input.models import Polynomial, QuasiPolynomial, as_fraction
-from ..input.numbers import mp_constant
-from ..input.parse import as_polynomial
+from ..input.numbers import irrational_constant, mp_constant
+from ..input.parse import as_polynomial, parse_expr
 from ..numeric.argument import (
     Chain,
     QuasiAxisPath,
     argument_increment,
     axis_parts,
     delay_value,
+    exact_value,
     finitized_axis,
     imaginary_axis,
     reversed_axis,
@@ -38,10 +39,11 @@ from ..results import ArgumentCertificate
 
 __all__ = [
     "refined_fractions", "values_near",
-    "OMEGA", "Values", "numeric_polynomial", "neutral_cut", "fraction_coefficients",
-    "quasi_fractions",
+    "OMEGA", "Values", "numeric_polynomial", "neutral_cut", "bound_cut", "has_constants",
+    "fraction_coefficients", "quasi_fractions",
     "axis_uv", "integer_poly", "nonnegative_roots", "axis_frequencies", "polynomial_count",
-    "exact_count", "has_exp", "poly_of", "padded_sum", "abs2", "exp_upper", "cut_frequency",
+    "exact_count", "has_exp", "has_irrational_constant", "poly_of", "padded_sum", "abs2",
+    "exp_upper", "cut_frequency",
     "quasi_count",
     "qpoly", "refined_root", "refined_roots", "critical_delay_check", "certified_right",
 ]
@@ -66,10 +68,39 @@ def fraction_coefficients(p: Polynomial) -> list[Fraction]:
 
 
 def quasi_fractions(q: QuasiPolynomial):
-    """(P0, [(P_j, τ_j), …]) of a numeric quasi-polynomial, as Fractions."""
-    P0 = check_magnitude([as_fraction(c) for c in q.terms[0][1]], "coefficient")
-    return P0, [(check_magnitude([as_fraction(c) for c in cs], "coefficient"),
-                 delay_value(t)) for t, cs in q.terms[1:]]
+    """(P0, [(P_j, τ_j), …]) of a numeric quasi-polynomial, as Fractions (an irrational
+    coefficient or delay as its exact sympy constant, which the engines enclose)."""
+    def coefficients(cs):
+        values = [exact_value(c) for c in cs]
+        check_magnitude([v for v in values if isinstance(v, Fraction)], "coefficient")
+        return values
+
+    P0 = coefficients(q.terms[0][1])
+    return P0, [(coefficients(cs), delay_value(t)) for t, cs in q.terms[1:]]
+
+
+def has_constants(P0, delayed) -> bool:
+    """Whether a coefficient is an irrational constant (then the cut-off comes from
+    coefficient bounds and the exact checks on |P|² are skipped)."""
+    return any(not isinstance(c, Fraction) for c in P0) or any(
+        not isinstance(c, Fraction) for p, _ in delayed for c in p)
+
+
+def bound_cut(P0, delayed) -> Fraction:
+    """:func:`neutral_cut` for coefficients given as exact constants: rational bounds of
+    their moduli from balls (|p_n| from below, the others from above)."""
+    with backend(64) as B:
+        def upper(c):
+            lo, hi = B.exact_bounds(B.constant(c))
+            return max(abs(lo), abs(hi))
+
+        lo, hi = B.exact_bounds(B.constant(P0[0]))
+        lead = Fraction(0) if lo <= 0 <= hi else min(abs(lo), abs(hi))
+        if lead == 0:
+            raise PrecisionError("the leading coefficient is not certified nonzero",
+                                 value=P0[0])
+        return neutral_cut([lead] + [upper(c) for c in P0[1:]],
+                           [[upper(c) for c in p] for p, _ in delayed])
 
 
 def axis_uv(p: Polynomial) -> tuple[sp.Poly, sp.Poly]:
@@ -230,6 +261,14 @@ def has_exp(f) -> bool:
     return False
 
 
+def has_irrational_constant(f) -> bool:
+    """Whether a typed equation has an irrational constant (√2, π) — for the criteria
+    that take one through the certified count."""
+    if isinstance(f, str):
+        f = parse_expr(f).expr
+    return isinstance(f, sp.Basic) and irrational_constant(f) is not None
+
+
 def poly_of(coeffs, var) -> Polynomial:
     return Polynomial(tuple(sp.Rational(c) for c in coeffs), var)
 
@@ -285,6 +324,12 @@ def cut_frequency(P0: list[Fraction], delayed: list[list[Fraction]],
     return max(Fraction(1), Fraction(math.ceil(top * 17) + 1, 16))  # a short rational
 
 
+def _sqrt_upper(x: Fraction) -> Fraction:
+    """A rational upper bound of √x (x ≥ 0)."""
+    r = Fraction(math.isqrt(x.numerator * x.denominator) + 1, x.denominator)
+    return r
+
+
 def neutral_cut(P0: list[Fraction], delayed: list[list[Fraction]]) -> Fraction:
     """A rational Ω ≥ 1 with Σ_j |P_j(λ)| < |P0(λ)| for **every** |λ| ≥ Ω (not only on the
     axis): |p_n|Ω^n − Σ_{k<n}|p_k|Ω^k − Σ_j Σ_k |q_jk|Ω^k > 0, increasing past Ω when
@@ -316,7 +361,14 @@ def quasi_count(P0: list[Fraction], delayed: list[tuple[list[Fraction], Fraction
     P0s = shift_poly(P0, sigma) if sigma else P0
     shifted = [shift_poly(p, sigma) if sigma else p for p, _ in delayed]
     scales = [exp_upper(_upper(-2 * sigma, t)) for _, t in delayed] if sigma else None
-    omega = cut_frequency(P0s, shifted, scales) if cut is None else cut
+    if cut is not None:
+        omega = cut
+    elif has_constants(P0s, [(p, 0) for p in shifted]):
+        omega = bound_cut(P0s, [(p, 0) for p in shifted]) if not sigma else \
+            bound_cut(P0s, [([c * s for c in p], 0) for p, s in
+                            zip(shifted, [_sqrt_upper(x) for x in scales], strict=True)])
+    else:
+        omega = cut_frequency(P0s, shifted, scales)
     turns_of_delay = float(omega) * float(max((t for _, t in delayed), default=0)) / (2 * math.pi)
     if turns_of_delay > MAX_DELAY_TURNS:
         raise InputError(f"the certified count follows e^(-i omega tau) up to omega = "

@@ -37,7 +37,9 @@ from .axis import (
     critical_delay_check,
     exact_count,
     fraction_coefficients,
+    has_constants,
     has_exp,
+    has_irrational_constant,
     neutral_cut,
     nonnegative_roots,
     numeric_polynomial,
@@ -171,9 +173,11 @@ def mikhailov(f: object, var: str | sp.Symbol | None = None, *, finitized: bool 
         omega_max = check_positive_real(omega_max, "omega_max", 1e12)
     if eps is not None:
         eps = check_positive_real(eps, "eps", 0.5)
-    if isinstance(f, QuasiPolynomial) or (isinstance(f, str | sp.Basic) and has_exp(f)):
-        q = as_quasi_polynomial(f, var, at=at, neutral=True)
-        if len(q.terms) > 1:
+    if isinstance(f, QuasiPolynomial) or (isinstance(f, str | sp.Basic) and
+                                          (has_exp(f) or has_irrational_constant(f))):
+        q = as_quasi_polynomial(f, var, at=at, neutral=True, constants=True)
+        irrational = any(not c.is_Rational for _, cs in q.terms for c in cs if c.is_number)
+        if len(q.terms) > 1 or irrational:
             return _mikhailov_quasi(q, method, finitized, omega_max, use_flint, dps, eps)
         f = q.delay_free()
     p = numeric_polynomial(f, var, at, "mikhailov")
@@ -296,7 +300,7 @@ def _mikhailov_quasi(q: QuasiPolynomial, method: str, finitized: bool, omega_max
                              "count is undefined there", value=q)
     if not q.is_retarded:
         return _mikhailov_neutral(q, P0, delayed, method, finitized, omega_max, use_flint)
-    if len(delayed) == 1:
+    if len(delayed) == 1 and not has_constants(P0, delayed):
         critical_delay_check(P0, delayed[0][0], delayed[0][1])
     n = q.degree
     if method == "epsilon":

@@ -562,6 +562,9 @@ def split_delay_factor(term: sp.Expr, x: sp.Symbol, value: object = None
             f, base, e = sp.exp(f.exp * f.base.args[0]), sp.E, f.exp * f.base.args[0]
         if isinstance(f, sp.exp) or base is sp.E:
             arg = sp.expand(f.args[0] if isinstance(f, sp.exp) else e)
+            if x not in arg.free_symbols:  # a constant such as e = exp(1): a coefficient
+                rest.append(f)
+                continue
             c = arg.coeff(x)
             if x in c.free_symbols or x in sp.expand(arg - c * x).free_symbols:
                 raise InputError(f"{f} is not a delay factor exp(-tau {x})", value=value)

@@ -430,10 +430,10 @@ def as_transfer_function(W: object, var: str | sp.Symbol | None = None, *,
 CONSTANT_FUNCTIONS = (sp.exp, sp.log, sp.sin, sp.cos)
 
 
-def real_constant(t: sp.Expr, f: object) -> sp.Expr:
-    """An irrational delay, vetted: a real constant of rationals, π, e, +, ×, powers,
-    exp, log, sin and cos (τ = π, √2, log 2, …) — the engines enclose it in balls at
-    rising precision; anything else is refused with the reason."""
+def real_constant(t: sp.Expr, f: object, what: str = "delay") -> sp.Expr:
+    """An irrational delay (or coefficient), vetted: a real constant of rationals, π, e,
+    +, ×, powers, exp, log, sin and cos (τ = π, √2, log 2, …) — the engines enclose it in
+    balls at rising precision; anything else is refused with the reason."""
     def ok(e) -> bool:
         if e.is_Rational or e in (sp.pi, sp.E):
             return True
@@ -442,13 +442,13 @@ def real_constant(t: sp.Expr, f: object) -> sp.Expr:
             return all(ok(a) for a in e.args)
         return False
     if not (t.is_number and ok(t)):
-        raise InputError(f"the delay {t} is not a real constant symstab can enclose "
+        raise InputError(f"the {what} {t} is not a real constant symstab can enclose "
                          "(rationals, pi, E, sqrt, exp, log, sin, cos)", value=f)
     value = sp.N(t, 30)
-    if not (value.is_real and value.is_finite) or value.is_zero:
-        raise InputError(f"the delay {t} is not a finite real number", value=f)
+    if not (value.is_real and value.is_finite) or (value.is_zero and what == "delay"):
+        raise InputError(f"the {what} {t} is not a finite real number", value=f)
     if len(str(t)) > 200:
-        raise InputError("a delay expression that long is beyond the documented limit",
+        raise InputError(f"a {what} expression that long is beyond the documented limit",
                          value=f)
     return t
 
@@ -456,7 +456,7 @@ def real_constant(t: sp.Expr, f: object) -> sp.Expr:
 @checked
 def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
                         at: Mapping[object, object] | None = None,
-                        neutral: bool = False) -> QuasiPolynomial:
+                        neutral: bool = False, constants: bool = False) -> QuasiPolynomial:
     """Coerce an expression or string to a :class:`~symstab.input.models.QuasiPolynomial`.
 
     Parameters
@@ -472,6 +472,9 @@ def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
         Accept a neutral equation (a delayed term of the top degree, as
         λ(1 + 0.5e^{−λ}) + 1) — for the criteria that decide them (the certified count);
         refused by default.
+    constants : bool
+        Accept irrational real constants as coefficients (√2, π: enclosed in balls by
+        the certified count); refused by default, since the exact engines count in ℚ.
 
     Returns
     -------
@@ -533,7 +536,10 @@ def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
     for t in order:
         coeffs = sp.Poly(groups[t], x).all_coeffs()
         for c in coeffs:
-            refuse_irrational(c, f)
+            if constants and c.is_number and not c.is_Rational:
+                real_constant(c, f, "coefficient")
+            else:
+                refuse_irrational(c, f)
             if x in c.free_symbols:  # pragma: no cover - Poly guarantees it
                 raise NotPolynomialError(f"{c} depends on {x}", value=f)
         terms.append((t, tuple(coeffs)))

@@ -34,8 +34,8 @@ from ..errors import PrecisionError
 from ..results import ArgumentCertificate
 from .intervals import Backend, backend
 
-__all__ = ["PolynomialPath", "QuasiAxisPath", "delay_value", "CirclePath", "disc_count",
-           "polyval_exact",
+__all__ = ["PolynomialPath", "QuasiAxisPath", "delay_value", "exact_value", "CirclePath",
+           "disc_count", "polyval_exact",
            "Chain", "FinitizedAxis", "finitized_axis", "imaginary_axis", "reversed_axis",
            "finitized_polynomial", "argument_increment"]
 
@@ -45,8 +45,8 @@ class PolynomialPath:
     first).  Boxes by the mean-value form u(c) + u'([lo, hi])·[−r, r]."""
 
     def __init__(self, u: Sequence, v: Sequence) -> None:
-        self.u = [Fraction(c) for c in u] or [Fraction(0)]
-        self.v = [Fraction(c) for c in v] or [Fraction(0)]
+        self.u = [exact_value(c) for c in u] or [Fraction(0)]
+        self.v = [exact_value(c) for c in v] or [Fraction(0)]
         self.du = [k * c for k, c in enumerate(self.u)][1:] or [Fraction(0)]
         self.dv = [k * c for k, c in enumerate(self.v)][1:] or [Fraction(0)]
         self._cache: dict = {}
@@ -85,7 +85,7 @@ class PolynomialPath:
 
 def axis_parts(coeffs: Sequence) -> tuple[list[Fraction], list[Fraction]]:
     """Re and Im of p(iω) as polynomials in ω, lowest degree first (coeffs highest first)."""
-    a = [Fraction(c) for c in reversed(coeffs)]
+    a = [exact_value(c) for c in reversed(coeffs)]
     u, v = [Fraction(0)] * len(a), [Fraction(0)] * len(a)
     for k, c in enumerate(a):
         sign = 1 if k % 4 in (0, 1) else -1
@@ -105,8 +105,18 @@ def shift_poly(coeffs: Sequence, sigma: Fraction) -> list[Fraction]:
         out = [x for x in out] + [Fraction(0)]  # times λ
         for k in range(len(out) - 1, 0, -1):
             out[k] += sigma * out[k - 1]
-        out[-1] += Fraction(a)
+        out[-1] += exact_value(a)
     return out
+
+
+def exact_value(c):
+    """A coefficient as the engines take it: a Fraction when rational, else the exact
+    sympy constant (√2, π, …) that :meth:`Backend.constant` encloses."""
+    if isinstance(c, Fraction | int):
+        return Fraction(c)
+    if isinstance(c, sp.Basic):
+        return Fraction(int(c.p), int(c.q)) if c.is_Rational else c
+    return Fraction(c)
 
 
 def delay_value(tau):
@@ -299,7 +309,7 @@ def reversed_axis(coeffs: Sequence) -> PolynomialPath:
     p beyond ω = 1 as a well-conditioned polynomial in μ ∈ [0, 1]."""
     n = len(coeffs) - 1
     hu, hv = [Fraction(0)] * (n + 1), [Fraction(0)] * (n + 1)
-    for k, c in enumerate(reversed([Fraction(c) for c in coeffs])):  # i^k a_k μ^(n−k)
+    for k, c in enumerate(reversed([exact_value(c) for c in coeffs])):  # i^k a_k μ^(n−k)
         sign = 1 if k % 4 in (0, 1) else -1
         (hu if k % 2 == 0 else hv)[n - k] += sign * c
     return PolynomialPath(hu, hv)

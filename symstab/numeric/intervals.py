@@ -90,10 +90,10 @@ class Backend:
         raise NotImplementedError
 
     def constant(self, c):
-        """A ball holding the exact real constant c: a Fraction, or a sympy expression
+        """A ball holding the exact real constant c: a Fraction, an int, or a sympy expression
         of rationals, π, e, +, ×, powers, exp, log, sin and cos (an irrational delay such
         as π or √2), evaluated in ball arithmetic — rigorous at this precision."""
-        if isinstance(c, Fraction | int):
+        if isinstance(c, Fraction | int | float):
             return self.num(Fraction(c))
         return _ball_of(self, c)
 
@@ -134,7 +134,9 @@ class _Flint(Backend):
         return self.num(lo).union(self.num(hi))
 
     def poly(self, coeffs):
-        return flint.arb_poly([flint.fmpq(c.numerator, c.denominator) for c in coeffs])
+        if all(isinstance(c, Fraction | int) for c in coeffs):
+            return flint.arb_poly([flint.fmpq(c.numerator, c.denominator) for c in coeffs])
+        return flint.arb_poly([self.constant(c) for c in coeffs])  # irrational constants
 
     def peval(self, p, x):
         return p(x)
@@ -208,7 +210,7 @@ class _Mpmath(Backend):
         return self.iv.mpf([a.a, b.b])
 
     def poly(self, coeffs):
-        return [self.num(Fraction(c)) for c in coeffs]
+        return [self.constant(c) for c in coeffs]
 
     def peval(self, p, x):
         acc = p[-1] if p else self.iv.mpf(0)

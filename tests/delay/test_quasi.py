@@ -32,7 +32,7 @@ def test_neutral_equation_is_refused_with_the_reason():
         as_quasi_polynomial("s (1 + 0.5 exp(-s)) + 1")
     with pytest.raises(InputError, match="not a delay factor"):
         as_quasi_polynomial("s + exp(-s^2)")
-    with pytest.raises(InputError, match="constant factor"):
+    with pytest.raises(InputError, match="constant factor|irrational constant E"):
         as_quasi_polynomial("s + exp(-s + 1)")
 
 
