@@ -8,7 +8,7 @@ from typing import Literal
 
 import sympy as sp
 
-from ..errors import InputError, VariableError, shown
+from ..errors import InputError, SymstabError, VariableError, shown
 from ..exact.balls import HAVE_FLINT
 from ..exact.cauchy import inertia_of_coefficients
 from ..exact.charpoly import (
@@ -20,13 +20,22 @@ from ..exact.charpoly import (
 from ..exact.circle import cayley, circle_inertia, circle_verdict, matrix_circle_verdict
 from ..exact.hurwitz import hurwitz_table
 from ..exact.jury import jury_table
+from ..exact.number_field import field_inertia, field_of
 from ..exact.region2d import region_2d
 from ..exact.regions import lienard_chipart, region_1d
 from ..exact.routh import routh_table
 from ..exact.transfer import pole_polynomial
 from ..input.models import Polynomial, StateSpace, TransferFunction, TransferMatrix
-from ..input.numbers import reading_floats
-from ..input.parse import as_matrix, as_polynomial, as_symbol, rational_rows, substitute
+from ..input.numbers import irrational_constant, reading_floats, transcendental_constant
+from ..input.parse import (
+    as_matrix,
+    as_polynomial,
+    as_quasi_polynomial,
+    as_symbol,
+    parse_expr,
+    rational_rows,
+    substitute,
+)
 from ..input.readers import is_model, parametric_denominator, read_model
 from ..options import checked
 from ..results import (
@@ -56,6 +65,33 @@ def _sense(sense: object, own: str | None, what: str) -> str:
         raise InputError(f"a {own}-time system given to {what} with sense={shown(sense)}",
                          value=sense)
     return sense or own or "continuous"
+
+
+def algebraic_coefficients(p: object, var, at: Values) -> list[sp.Expr] | None:
+    """The coefficients (highest first) of a typed numeric polynomial with real algebraic
+    constants (√2, 2^(1/3)), or None when it has none — or a transcendental one, or
+    parameters, or delays (those go elsewhere or are refused as before)."""
+    if not isinstance(p, str | sp.Expr):
+        return None
+    expr = parse_expr(p).expr if isinstance(p, str) else p
+    if irrational_constant(expr) is None or transcendental_constant(expr) is not None or \
+            expr.has(sp.exp):
+        return None
+    try:
+        q = as_quasi_polynomial(expr, var, at=at, constants=True)
+    except SymstabError:
+        return None
+    if len(q.terms) > 1 or not q.is_numeric:
+        return None
+    return list(q.terms[0][1])
+
+
+def _field_inertia(coeffs: list[sp.Expr]) -> tuple[Inertia, bool]:
+    found = field_of(coeffs)
+    if found is None:  # pragma: no cover - algebraic_coefficients checked it
+        raise InputError("the coefficients are not real algebraic numbers", value=coeffs)
+    left, imaginary, right, simple = field_inertia(*found)
+    return Inertia(left, imaginary, right), simple
 
 
 def _characteristic(p: object, var, at: Values, sense: object, what: str
@@ -320,6 +356,9 @@ def inertia(p: object, var: str | sp.Symbol | None = None, *, at: Values = None,
         if method not in ("auto", "cauchy"):
             raise InputError(f"unknown method {shown(method)}; use 'auto' or 'cauchy'",
                              value=method)
+        algebraic = algebraic_coefficients(p, var, at)
+        if algebraic is not None and sense in (None, "continuous"):
+            return _field_inertia(algebraic)[0]
         poly, sense, _ = _characteristic(p, var, at, sense, "inertia")
         poly = _numeric(poly, "inertia")
         if sense == "discrete":
@@ -376,6 +415,10 @@ def stability(system: object, var: str | sp.Symbol | None = None, *, at: Values 
     'ASYMPTOTICALLY_STABLE'
     """
     with reading_floats(floats):
+        algebraic = algebraic_coefficients(system, var, at)
+        if algebraic is not None and sense in (None, "continuous"):
+            inert, simple = _field_inertia(algebraic)
+            return verdict_from_inertia(inert, simple)
         p, sense, M = _characteristic(system, var, at, sense, "stability")
         if p.params:
             return conditions(p, sense=sense)

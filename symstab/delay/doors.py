@@ -11,6 +11,7 @@ from typing import Any
 
 import sympy as sp
 
+from ..algebraic.criteria import algebraic_coefficients
 from ..algebraic.criteria import region as polynomial_region
 from ..algebraic.criteria import stability as polynomial_stability
 from ..errors import InputError, VariableError, shown
@@ -40,11 +41,13 @@ def _is_delay_equation(p: object) -> bool:
     return isinstance(p, QuasiPolynomial) or (isinstance(p, str | sp.Expr) and has_exp(p))
 
 
-def _certified_only(p: object) -> bool:
-    """A delay equation, or an equation with an irrational constant (√2, π): decided by
-    the certified count."""
-    return _is_delay_equation(p) or (isinstance(p, str | sp.Expr) and
-                                     has_irrational_constant(p))
+def _certified_only(p: object, var, at) -> bool:
+    """A delay equation, or a polynomial with a transcendental constant (π, e): decided by
+    the certified count (real algebraic constants are exact in their number field)."""
+    if _is_delay_equation(p):
+        return True
+    return isinstance(p, str | sp.Expr) and has_irrational_constant(p) and \
+        algebraic_coefficients(p, var, at) is None
 
 
 @checked
@@ -91,7 +94,7 @@ def stability(system: object, var: str | sp.Symbol | None = None, *, at: Values 
     'ASYMPTOTICALLY_STABLE'
     """
     with reading_floats(floats):
-        if not _certified_only(system):
+        if not _certified_only(system, var, at):
             return polynomial_stability(system, var, at=at, sense=sense, floats=floats)
         q = as_quasi_polynomial(system, var, at=at, neutral=True, constants=True)
         irrational = any(c.is_number and not c.is_Rational for _, cs in q.terms for c in cs)

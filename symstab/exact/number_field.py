@@ -160,3 +160,150 @@ def points_of(poly: sp.Poly) -> list[tuple[AlgebraicPoint, RealRoot]]:
         for k in clash:
             out[k][0].halve()
             out[k + 1][0].halve()
+
+
+# -- polynomials over ℚ(α): the exact inertia of a polynomial with real algebraic
+# -- coefficients (the rational algorithm of :mod:`symstab.exact.cauchy`, over the field)
+def field_of(values) -> tuple[AlgebraicPoint, list[sp.Poly]] | None:
+    """(θ, [each value as a polynomial in θ]) for real algebraic numbers: θ a primitive
+    element of ℚ(values) (sympy's), isolated exactly among the real roots of its minimal
+    polynomial; None when a value is not known to be algebraic (π, e: the certified
+    engines take those)."""
+    values = [sp.sympify(v) if isinstance(v, int) else v for v in values]
+    gens = []
+    for v in values:
+        for node in sp.preorder_traversal(v):
+            if isinstance(node, sp.Expr) and node.is_number and not node.is_Rational and \
+                    (node.is_Pow or isinstance(node, sp.CRootOf)):
+                gens.append(node)
+        if not (v.is_Rational or v.is_algebraic):
+            return None
+        if v.is_real is not True:
+            return None
+    if not gens:
+        return None
+    K = sp.QQ.algebraic_field(*dict.fromkeys(gens))
+    T = sp.Symbol("theta")
+    mod = sp.Poly(K.mod.to_list(), T, domain=sp.QQ)
+    value = sp.N(K.ext.as_expr(), 60)
+    if not value.is_real:
+        return None
+    v = sp.Rational(value)
+    fz = mod.clear_denoms()[1].set_domain(sp.ZZ)
+    cands = [AlgebraicPoint(fz, r.lo, r.hi) for r in real_roots(fz)]
+    eps = sp.Rational(1, 10**45)
+    while True:
+        near = [c for c in cands if c.lo - eps <= v <= c.hi + eps]
+        if len(near) == 1 and near[0].hi - near[0].lo < sp.Rational(1, 10**30):
+            theta = near[0]
+            break
+        if not near:  # pragma: no cover - θ is one of the real roots
+            raise ArithmeticError("the primitive element is not a real root of its polynomial")
+        for c in near:
+            c.halve()
+    elements = [theta.reduce(sp.Poly(K.from_sympy(x).to_list() or [0], T, domain=sp.QQ))
+                for x in values]
+    return theta, elements
+
+
+def _trim(f: list) -> list:
+    f = list(f)
+    while f and f[-1].is_zero:
+        f.pop()
+    return f
+
+
+def _divmod(pt: AlgebraicPoint, f: list, g: list) -> tuple[list, list]:
+    f = list(f)
+    q = [sp.Poly(0, pt.x, domain=sp.QQ)] * max(1, len(f) - len(g) + 1)
+    inv = g[-1].invert(pt.m)
+    while len(f) >= len(g) and f:
+        c = pt.reduce(f[-1] * inv)
+        shift = len(f) - len(g)
+        q[shift] = c
+        for k, b in enumerate(g):
+            f[shift + k] = pt.reduce(f[shift + k] - c * b)
+        f = _trim(f[:-1])
+    return _trim(q), f
+
+
+def _gcd(pt: AlgebraicPoint, f: list, g: list) -> list:
+    f, g = _trim(f), _trim(g)
+    while g:
+        f, g = g, _divmod(pt, f, g)[1]
+    inv = f[-1].invert(pt.m)
+    return [pt.reduce(c * inv) for c in f]
+
+
+def _deriv(pt: AlgebraicPoint, f: list) -> list:
+    return _trim([pt.reduce(k * c) for k, c in enumerate(f)][1:])
+
+
+def _sign_at_infinity(pt: AlgebraicPoint, f: list, negative: bool) -> int:
+    s = pt.sign(f[-1])
+    return -s if negative and (len(f) - 1) % 2 else s
+
+
+def _cauchy_index(pt: AlgebraicPoint, num: list, den: list) -> int:
+    chain = [_trim(den), _trim(num)]
+    while chain[-1]:
+        r = _divmod(pt, chain[-2], chain[-1])[1]
+        chain.append([pt.reduce(-c) for c in r])
+    chain.pop()
+    low = _variations([_sign_at_infinity(pt, p, True) for p in chain])
+    high = _variations([_sign_at_infinity(pt, p, False) for p in chain])
+    return low - high
+
+
+def _negative_roots_with_multiplicity(pt: AlgebraicPoint, B: list) -> tuple[int, bool]:
+    """Σ multiplicities of the negative real roots of B, and whether they are simple
+    (Musser's square-free decomposition: z_i, the factors of multiplicity exactly i)."""
+    one = [sp.Poly(1, pt.x, domain=sp.QQ)]
+    total, simple = 0, True
+    g = _gcd(pt, B, _deriv(pt, B)) if len(B) > 2 else one
+    w = _divmod(pt, B, g)[0] if len(g) > 1 else B
+    mult = 1
+    while len(w) > 1:
+        y = _gcd(pt, w, g) if len(g) > 1 else one
+        z = _divmod(pt, w, y)[0] if len(y) > 1 else w
+        if len(z) > 1:
+            mirrored = [c if k % 2 == 0 else pt.reduce(-c) for k, c in enumerate(z)]
+            count = pt.positive_roots([c.as_expr() for c in mirrored])
+            total += mult * count
+            if count and mult > 1:
+                simple = False
+        w = y
+        g = _divmod(pt, g, y)[0] if len(y) > 1 else g
+        mult += 1
+    return total, simple
+
+
+def field_inertia(pt: AlgebraicPoint, coeffs: list):
+    """(left, imaginary, right, simple) of the polynomial with coefficients (highest
+    first) in ℚ(θ) — polynomials in θ — exactly: g = gcd(p(λ), p(−λ)) holds the axis roots
+    and the symmetric pairs, the rest is counted by the Cauchy index (as
+    :func:`symstab.exact.cauchy.cauchy_inertia` does over ℚ)."""
+    p = _trim([pt.reduce(c) for c in reversed(coeffs)])  # lowest first
+    mirrored = [c if k % 2 == 0 else pt.reduce(-c) for k, c in enumerate(p)]
+    g = _gcd(pt, p, mirrored)
+    imaginary, pairs, simple = 0, 0, True
+    if len(g) > 1:
+        k0 = 0
+        while g[k0].is_zero:
+            k0 += 1
+        B = g[k0::2]  # g = λ^k0 B(λ²)
+        negative, simple = _negative_roots_with_multiplicity(pt, B)
+        imaginary = k0 + 2 * negative
+        simple = simple and k0 <= 1
+        pairs = (len(B) - 1) - negative
+        p = _divmod(pt, p, g)[0]
+    m = len(p) - 1
+    if m <= 0:
+        return pairs, imaginary, pairs, simple
+    u = [c if k % 4 == 0 else pt.reduce(-c) for k, c in enumerate(p)]
+    u = _trim([c if k % 2 == 0 else sp.Poly(0, pt.x, domain=sp.QQ) for k, c in enumerate(u)])
+    v = [c if k % 4 == 1 else pt.reduce(-c) for k, c in enumerate(p)]
+    v = _trim([c if k % 2 == 1 else sp.Poly(0, pt.x, domain=sp.QQ) for k, c in enumerate(v)])
+    diff = -_cauchy_index(pt, v, u) if m % 2 == 0 else _cauchy_index(pt, u, v)
+    right = (m - diff) // 2
+    return pairs + m - right, imaginary, pairs + right, simple

@@ -25,7 +25,8 @@ from ..errors import InputError, MatrixShapeError, shown
 from .grammar import parse_expr
 from .limits import MAX_MAGNITUDE_EXPONENT, MAX_NUMBER_BITS, MAX_NUMBER_DIGITS
 
-__all__ = ["coerce_number", "reading_floats", "mp_constant", "from_sympy", "irrational_constant",
+__all__ = ["coerce_number", "reading_floats", "mp_constant", "transcendental_constant",
+           "from_sympy", "irrational_constant",
            "refuse_irrational", "refuse_system_model", "rational_rows", "exact_matrix",
            "float_fraction", "exact_real", "exact_coefficients"]
 
@@ -175,6 +176,20 @@ def irrational_constant(c: sp.Expr) -> sp.Expr | None:
     """
     for node in sp.preorder_traversal(c):
         if isinstance(node, sp.Expr) and node.is_number and not node.is_Rational:
+            return node
+    return None
+
+
+def transcendental_constant(c: sp.Expr) -> sp.Expr | None:
+    """The first constant in c not known to be algebraic (π, e, log 2), or None: real
+    algebraic numbers (√2, 2^(1/3), CRootOf) are computed exactly in their number field.
+
+    >>> transcendental_constant(sp.sqrt(2) + 1), transcendental_constant(sp.pi / 2)
+    (None, pi)
+    """
+    for node in sp.preorder_traversal(c):
+        if isinstance(node, sp.Expr) and node.is_number and not node.is_Rational and \
+                node.is_algebraic is not True:
             return node
     return None
 

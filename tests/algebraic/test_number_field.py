@@ -1,0 +1,62 @@
+"""Exact inertia of polynomials with real algebraic coefficients (ℚ(α), Sturm sequences
+over the field, signs from isolating intervals): against the exact rational inertia of
+the norm p·p̄ (the conjugate's counts add up to it), and numpy's roots away from the axis."""
+
+import numpy as np
+import pytest
+import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import symstab
+from symstab.exact.cauchy import inertia_of_coefficients
+from symstab.exact.number_field import AlgebraicPoint, field_inertia, field_of, points_of
+
+R2 = sp.sqrt(2)
+s = sp.Symbol("s")
+
+
+def _inertia(coeffs):
+    left, imaginary, right, simple = field_inertia(*field_of(coeffs))
+    return symstab.Inertia(left, imaginary, right), simple
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.tuples(st.integers(-3, 3), st.integers(-2, 2)), min_size=2, max_size=5))
+def test_the_counts_of_p_and_its_conjugate_add_up_to_the_norms(pairs):
+    coeffs = [sp.Integer(1)] + [a + b * R2 for a, b in pairs]
+    if all(b == 0 for _, b in pairs):
+        return  # rational: nothing to test here
+    conj = [c.subs(R2, -R2) for c in coeffs]
+    p, pbar = sp.Poly(coeffs, s), sp.Poly(conj, s)
+    norm = (p * pbar).all_coeffs()
+    a, _ = _inertia(coeffs)
+    b, _ = _inertia(conj)
+    exact, _ = inertia_of_coefficients([sp.Rational(c) for c in norm])
+    assert (a.left + b.left, a.imaginary + b.imaginary, a.right + b.right) == \
+        (exact.left, exact.imaginary, exact.right), (coeffs, a, b, exact)
+    roots = np.roots([float(c) for c in coeffs])
+    if np.min(np.abs(roots.real)) > 1e-6:
+        assert a.right == int(np.sum(roots.real > 0)) and a.imaginary == 0
+
+
+@pytest.mark.parametrize(("text", "expected", "verdict"), [
+    ("s^2 + sqrt(2) s + 1", (2, 0, 0), "ASYMPTOTICALLY_STABLE"),
+    ("s^2 - sqrt(2) s + 1", (0, 0, 2), "UNSTABLE"),
+    ("s^2 + sqrt(2)", (0, 2, 0), "MARGINALLY_STABLE"),
+    ("s^4 + (2 sqrt(2) - 2) s^2 + 3 - 2 sqrt(2)", (0, 4, 0), "UNSTABLE"),  # double ±i·r
+    ("s^3 + 2^(1/3) s^2 + s + 1", (3, 0, 0), "ASYMPTOTICALLY_STABLE"),
+    ("s^3 + (sqrt(2) + sqrt(3)) s^2 + 5 s + 1", (3, 0, 0), "ASYMPTOTICALLY_STABLE"),
+])
+def test_stability_and_inertia_are_exact_in_the_field(text, expected, verdict):
+    assert tuple(symstab.inertia(text)) == expected
+    assert symstab.stability(text).name == verdict
+
+
+def test_an_algebraic_point_decides_signs_exactly():
+    (pt, _), = [(p, r) for p, r in points_of(sp.Poly(s**2 - 2, s)) if p.lo > 0]
+    x = pt.x
+    assert pt.sign(x - sp.Rational(14142135623730950, 10**16)) == 1
+    assert pt.sign(x - sp.Rational(14142135623730951, 10**16)) == -1
+    assert pt.sign(x**2 - 2) == 0
+    assert isinstance(pt, AlgebraicPoint)
