@@ -20,7 +20,7 @@ from ..exact.charpoly import (
 from ..exact.circle import cayley, circle_inertia, circle_verdict, matrix_circle_verdict
 from ..exact.hurwitz import hurwitz_table
 from ..exact.jury import jury_table
-from ..exact.number_field import field_inertia, field_of
+from ..exact.number_field import field_inertia, field_of, field_routh, generators
 from ..exact.region2d import region_2d
 from ..exact.regions import lienard_chipart, region_1d
 from ..exact.routh import routh_table
@@ -242,7 +242,37 @@ def routh(p: object, var: str | sp.Symbol | None = None, *, at: Values = None,
     taken exactly as ε → 0+ and axis roots counted by Sturm sequences in ω².
     """
     with reading_floats(floats):
+        algebraic = algebraic_coefficients(p, var, at)
+        if algebraic is not None:
+            return _field_routh_table(p, var, algebraic)
         return routh_table(_continuous_only(p, var, at, "routh"))
+
+
+def _field_routh_table(p: object, var, coeffs: list[sp.Expr]) -> RouthTable:
+    """The Routh table of a polynomial with real algebraic coefficients, exact in their
+    number field (a regular table; a zero pivot there is refused with what decides it)."""
+    found = field_of(coeffs)
+    if found is None:  # pragma: no cover - algebraic_coefficients checked it
+        raise InputError("the coefficients are not real algebraic numbers", value=p)
+    pt, elements = found
+    rows, regular = field_routh(pt, elements)
+    if not regular:
+        raise InputError("this Routh table with irrational coefficients meets a zero pivot "
+                         "(the epsilon method is for rational ones); symstab.inertia and "
+                         "symstab.stability decide it exactly in the number field", value=p)
+    theta = sp.Symbol("theta")
+    K = sp.QQ.algebraic_field(*generators(coeffs))
+    def to_expr(e: sp.Poly) -> sp.Expr:
+        return sp.expand(K.to_sympy(K.convert(e.as_expr().subs(theta, K.ext.as_expr()))))
+    table = tuple(tuple(to_expr(e) for e in row) for row in rows)
+    signs = [pt.sign(row[0]) for row in rows]
+    right = sum(1 for a, b in zip(signs, signs[1:], strict=False) if a != b)
+    left, imaginary, right_exact, simple = field_inertia(pt, elements)
+    assert (imaginary, right_exact) == (0, right)
+    x = as_symbol(var) if var is not None else sp.Symbol("s")
+    poly = Polynomial(tuple(coeffs), x)
+    inertia = Inertia(left, 0, right)
+    return RouthTable(poly, table, inertia=inertia, verdict=verdict_from_inertia(inertia, True))
 
 
 @checked

@@ -17,7 +17,8 @@ import sympy as sp
 
 from .realroots import RealRoot, real_roots
 
-__all__ = ["AlgebraicPoint", "points_of"]
+__all__ = ["AlgebraicPoint", "points_of", "field_of", "field_inertia", "field_routh",
+           "generators"]
 
 
 class AlgebraicPoint:
@@ -164,25 +165,30 @@ def points_of(poly: sp.Poly) -> list[tuple[AlgebraicPoint, RealRoot]]:
 
 # -- polynomials over ℚ(α): the exact inertia of a polynomial with real algebraic
 # -- coefficients (the rational algorithm of :mod:`symstab.exact.cauchy`, over the field)
+def generators(values) -> list[sp.Expr]:
+    """The irrational algebraic atoms (radicals, CRootOf) of the values, in order."""
+    gens = []
+    for v in values:
+        for node in sp.preorder_traversal(sp.sympify(v) if isinstance(v, int) else v):
+            if isinstance(node, sp.Expr) and node.is_number and not node.is_Rational and \
+                    (node.is_Pow or isinstance(node, sp.CRootOf)):
+                gens.append(node)
+    return list(dict.fromkeys(gens))
+
+
 def field_of(values) -> tuple[AlgebraicPoint, list[sp.Poly]] | None:
     """(θ, [each value as a polynomial in θ]) for real algebraic numbers: θ a primitive
     element of ℚ(values) (sympy's), isolated exactly among the real roots of its minimal
     polynomial; None when a value is not known to be algebraic (π, e: the certified
     engines take those)."""
     values = [sp.sympify(v) if isinstance(v, int) else v for v in values]
-    gens = []
     for v in values:
-        for node in sp.preorder_traversal(v):
-            if isinstance(node, sp.Expr) and node.is_number and not node.is_Rational and \
-                    (node.is_Pow or isinstance(node, sp.CRootOf)):
-                gens.append(node)
-        if not (v.is_Rational or v.is_algebraic):
+        if not (v.is_Rational or v.is_algebraic) or v.is_real is not True:
             return None
-        if v.is_real is not True:
-            return None
+    gens = generators(values)
     if not gens:
         return None
-    K = sp.QQ.algebraic_field(*dict.fromkeys(gens))
+    K = sp.QQ.algebraic_field(*gens)
     T = sp.Symbol("theta")
     mod = sp.Poly(K.mod.to_list(), T, domain=sp.QQ)
     value = sp.N(K.ext.as_expr(), 60)
@@ -307,3 +313,24 @@ def field_inertia(pt: AlgebraicPoint, coeffs: list):
     diff = -_cauchy_index(pt, v, u) if m % 2 == 0 else _cauchy_index(pt, u, v)
     right = (m - diff) // 2
     return pairs + m - right, imaginary, pairs + right, simple
+
+
+def field_routh(pt: AlgebraicPoint, coeffs: list) -> tuple[list[list], bool]:
+    """The textbook Routh rows (each a list of elements of ℚ(θ), highest power first) of
+    the polynomial with coefficients (highest first) in ℚ(θ), and whether the table is
+    regular (no pivot is zero — decided exactly)."""
+    zero = sp.Poly(0, pt.x, domain=sp.QQ)
+    c = [pt.reduce(x) for x in coeffs]
+    n = len(c) - 1
+    width = n // 2 + 1
+    rows = [c[0::2] + [zero] * (width - len(c[0::2])), c[1::2] + [zero] * (width - len(c[1::2]))]
+    for _ in range(2, n + 1):
+        a, b = rows[-2], rows[-1]
+        if pt.sign(b[0]) == 0:
+            return rows, False
+        inv = b[0].invert(pt.m)
+        row = [pt.reduce((b[0] * a[j + 1] - a[0] * b[j + 1]) * inv) for j in range(width - 1)]
+        rows.append(row + [zero])
+    if pt.sign(rows[-1][0]) == 0 or any(pt.sign(r[0]) == 0 for r in rows):
+        return rows, False
+    return rows, True

@@ -60,3 +60,23 @@ def test_an_algebraic_point_decides_signs_exactly():
     assert pt.sign(x - sp.Rational(14142135623730951, 10**16)) == -1
     assert pt.sign(x**2 - 2) == 0
     assert isinstance(pt, AlgebraicPoint)
+
+
+def test_routh_tables_in_the_number_field_match_the_symbolic_table():
+    """The rows equal the symbolic table of s³ + c s² + d s + 1 at c = √2, d = √3 (the
+    parametric table, substituted), and the verdict agrees with the exact inertia."""
+    t = symstab.routh("s^3 + sqrt(2) s^2 + sqrt(3) s + 1")
+    c, d = sp.symbols("c d")
+    sym = symstab.routh("s^3 + c s^2 + d s + 1", "s")
+    for row, srow in zip(t.rows, sym.rows, strict=True):
+        srow = list(srow) + [0] * (len(row) - len(srow))
+        for x, y in zip(row, srow, strict=True):
+            assert sp.simplify(x - sp.sympify(y).subs({c: R2, d: sp.sqrt(3)})) == 0
+    assert t.inertia == symstab.Inertia(3, 0, 0) and t.verdict.name == "ASYMPTOTICALLY_STABLE"
+    assert "\\sqrt{2}" in t.to_latex()
+
+
+def test_a_zero_pivot_with_irrational_coefficients_says_what_decides_it():
+    with pytest.raises(symstab.InputError, match="inertia and symstab.stability"):
+        symstab.routh("s^3 + sqrt(2) s^2 + 2 s + 2 sqrt(2)")
+    assert symstab.inertia("s^3 + sqrt(2) s^2 + 2 s + 2 sqrt(2)") == symstab.Inertia(1, 2, 0)
