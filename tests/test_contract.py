@@ -218,15 +218,15 @@ def test_many_unary_signs_do_not_recurse():
 
 @pytest.mark.parametrize("text", ["s^2 + pi s + 1", "s^2 + sqrt(2) s + 1", s + sp.I,
                                   "s + exp(69)", "s^2 + e s + 1"])
-def test_irrational_constants_are_refused_by_the_tables_and_conditions(text):
-    for fn in (symstab.hurwitz, symstab.conditions):
-        with pytest.raises(symstab.InputError, match="constant"):
-            fn(text)
+def test_irrational_constants_in_the_exact_entry_points(text):
+    with pytest.raises(symstab.InputError, match="constant"):
+        symstab.conditions(text)
     if text in ("s^2 + sqrt(2) s + 1",):  # real algebraic: exact in ℚ(√2)
         assert symstab.inertia(text) == symstab.Inertia(2, 0, 0)
         assert symstab.routh(text).verdict is symstab.Verdict.ASYMPTOTICALLY_STABLE
-    else:  # transcendental or complex: the exact inertia and table refuse it
-        for fn in (symstab.inertia, symstab.routh):
+        assert symstab.hurwitz(text).verdict is symstab.Verdict.ASYMPTOTICALLY_STABLE
+    else:  # transcendental or complex: the exact inertia and tables refuse it
+        for fn in (symstab.inertia, symstab.routh, symstab.hurwitz):
             with pytest.raises(symstab.InputError, match="constant"):
                 fn(text)
 

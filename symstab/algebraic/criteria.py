@@ -300,7 +300,23 @@ def hurwitz(p: object, var: str | sp.Symbol | None = None, *, at: Values = None,
     ((3, 8, 8), 'ASYMPTOTICALLY_STABLE')
     """
     with reading_floats(floats):
+        algebraic = algebraic_coefficients(p, var, at)
+        if algebraic is not None:
+            return _field_hurwitz(var, algebraic)
         return hurwitz_table(_continuous_only(p, var, at, "hurwitz"))
+
+
+def _field_hurwitz(var, coeffs: list[sp.Expr]) -> HurwitzMatrix:
+    """The Hurwitz matrix and minors of a polynomial with real algebraic coefficients:
+    the minors as radicals, the verdict from the exact inertia in the number field."""
+    n = len(coeffs) - 1
+    H = sp.ImmutableMatrix(n, n, lambda i, j: coeffs[2 * j - i + 1]
+                           if 0 <= 2 * j - i + 1 <= n else 0)
+    minors = tuple(sp.expand(H[:k, :k].det(method="berkowitz")) for k in range(1, n + 1))
+    inertia, simple = _field_inertia(coeffs)
+    x = as_symbol(var) if var is not None else sp.Symbol("s")
+    return HurwitzMatrix(Polynomial(tuple(coeffs), x), H, minors,
+                         verdict_from_inertia(inertia, simple))
 
 
 @checked

@@ -80,3 +80,12 @@ def test_a_zero_pivot_with_irrational_coefficients_says_what_decides_it():
     with pytest.raises(symstab.InputError, match="inertia and symstab.stability"):
         symstab.routh("s^3 + sqrt(2) s^2 + 2 s + 2 sqrt(2)")
     assert symstab.inertia("s^3 + sqrt(2) s^2 + 2 s + 2 sqrt(2)") == symstab.Inertia(1, 2, 0)
+
+
+def test_hurwitz_minors_with_algebraic_coefficients():
+    h = symstab.hurwitz("s^3 + sqrt(2) s^2 + sqrt(3) s + 1")
+    assert h.minors == (R2, sp.sqrt(6) - 1, sp.sqrt(6) - 1)
+    assert h.verdict is symstab.Verdict.ASYMPTOTICALLY_STABLE
+    rational = symstab.hurwitz("s^3 + 2 s^2 + 3 s + 1")
+    same = symstab.hurwitz("s^3 + 2 s^2 + 3 s + 1 + sqrt(2) - sqrt(2)")
+    assert same.minors == rational.minors
