@@ -640,7 +640,28 @@ def bench_plane(quick: bool) -> None:
               f"collocation on 60 x 60 points {ms(t_s)} | ratio {t / t_s:.3f}x")
 
 
+def bench_field(quick: bool) -> None:
+    """Exact inertia with real algebraic coefficients (ℚ(√2, √3), Sturm over the field)
+    against what a user would otherwise run: sympy's numerical roots at 30 digits of the
+    same polynomial (uncertified), and numpy's roots of its float rounding."""
+    x = sp.Symbol("s")
+    r2, r3 = sp.sqrt(2), sp.sqrt(3)
+    print("\n## inertia in a number field vs sympy nroots and numpy roots")
+    for n in (4, 6) if quick else (4, 6, 8):
+        p = sp.expand(sp.prod([x + k * r2 / 3 + (r3 if k % 2 else 1) for k in range(1, n)])
+                      * (x**2 + r2 * x + r3))
+        text = str(p).replace("**", "^")
+        t = best(lambda text=text: symstab.inertia(text), 3)
+        coeffs = sp.Poly(p, x).all_coeffs()
+        t_s = best(lambda coeffs=coeffs: sp.Poly(coeffs, x).nroots(n=30), 3)
+        floats = [float(c) for c in coeffs]
+        t_n = best(lambda floats=floats: np.roots(floats), 3)
+        print(f"degree {n + 1}: symstab.inertia (exact) {ms(t)} | sympy nroots(30) {ms(t_s)} "
+              f"(ratio {t / t_s:.2f}x) | numpy roots {ms(t_n)}")
+
+
 SECTIONS = {"delay": bench_delay, "parameter": bench_parameter, "plane": bench_plane,
+            "field": bench_field,
             "pid": bench_pid, "mimo": bench_mimo, "jury": bench_jury,
             "locus": bench_locus,
             "margin": bench_margin,
