@@ -207,8 +207,24 @@ def field_of(values) -> tuple[AlgebraicPoint, list[sp.Poly]] | None:
             raise ArithmeticError("the primitive element is not a real root of its polynomial")
         for c in near:
             c.halve()
-    elements = [theta.reduce(sp.Poly(K.from_sympy(x).to_list() or [0], T, domain=sp.QQ))
-                for x in values]
+    images = [sp.Poly(K.from_sympy(g).to_list() or [0], T, domain=sp.QQ) for g in gens]
+    dummies = [sp.Dummy() for _ in gens]
+    swap = dict(zip(gens, dummies, strict=True))
+    elements = []
+    for x in values:
+        e = x.xreplace(swap)
+        if e.is_polynomial(*dummies):  # a polynomial in the generators: evaluate in ℚ(θ)
+            acc = sp.Poly(0, T, domain=sp.QQ)
+            for monom, c in sp.Poly(e, *dummies, domain=sp.QQ).terms():
+                term = sp.Poly(c, T, domain=sp.QQ)
+                for img, k in zip(images, monom, strict=True):
+                    for _ in range(k):
+                        term = theta.reduce(term * img)
+                acc = acc + term
+            elements.append(theta.reduce(acc))
+        else:  # anything else through sympy's field isomorphism
+            elements.append(theta.reduce(sp.Poly(K.from_sympy(x).to_list() or [0], T,
+                                                 domain=sp.QQ)))
     return theta, elements
 
 
