@@ -56,4 +56,6 @@ def test_constants_with_parameters_say_what_to_do():
     with pytest.raises(symstab.InputError, match="make the constant a parameter"):
         symstab.stability("s^2 + a s + sqrt(2)", "s")
     with pytest.raises(symstab.InputError, match="irrational constant"):
-        symstab.routh("s^2 + sqrt(2) s + 1")
+        symstab.conditions("s^2 + sqrt(2) s + a", "s")
+    with pytest.raises(symstab.InputError, match="irrational constant"):
+        symstab.routh("s^2 + pi s + 1")  # transcendental: no exact table
