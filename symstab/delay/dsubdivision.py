@@ -124,6 +124,20 @@ class DSubdivision(Rendered):
                 f"stable area {self.stable_area:.3g})")
 
 
+def _grid_options(resolution, min_pixels, executor) -> tuple[int, int]:
+    """The pixel grid's options, checked: resolution ≥ 20, min_pixels within the grid,
+    an executor with ``map``."""
+    resolution = check_count(resolution, "resolution", 2000)
+    if resolution < 20:
+        raise InputError("resolution must be at least 20", value=resolution)
+    min_pixels = check_count(min_pixels, "min_pixels", resolution * resolution)
+    if executor is not None and not callable(getattr(executor, "map", None)):
+        raise InputError("executor must be a concurrent.futures.Executor (with .map), such "
+                         "as ProcessPoolExecutor or a dask client's get_executor()",
+                         value=executor)
+    return resolution, min_pixels
+
+
 def _box(bounds) -> Box:
     try:
         (a, b), (c, d) = bounds
@@ -149,14 +163,7 @@ def coefficient_region(q: QuasiPolynomial, params: tuple[sp.Symbol, sp.Symbol], 
     >>> r.right_at(1, 0.5), r.right_at(1, 2.5), r.right_at(-2, 0)  # Hayes: b < 2.26 at a = 1
     (0, 2, 1)
     """
-    resolution = check_count(resolution, "resolution", 2000)
-    if resolution < 20:
-        raise InputError("resolution must be at least 20", value=resolution)
-    min_pixels = check_count(min_pixels, "min_pixels", resolution * resolution)
-    if executor is not None and not callable(getattr(executor, "map", None)):
-        raise InputError("executor must be a concurrent.futures.Executor (with .map), such "
-                         "as ProcessPoolExecutor or a dask client's get_executor()",
-                         value=executor)
+    resolution, min_pixels = _grid_options(resolution, min_pixels, executor)
     box = _box(bounds)
     A, (B1, B2) = affine_parts(q, params)
     for p, B in zip(params, (B1, B2), strict=True):
@@ -347,14 +354,7 @@ def gain_delay_region(q: QuasiPolynomial, K: sp.Symbol, tau: sp.Symbol, bounds, 
     >>> r.right_at(0.5, 2), r.right_at(2, 0.2), r.right_at(2, 2), r.right_at(-2, 1)
     (0, 0, 2, 1)
     """
-    resolution = check_count(resolution, "resolution", 2000)
-    if resolution < 20:
-        raise InputError("resolution must be at least 20", value=resolution)
-    min_pixels = check_count(min_pixels, "min_pixels", resolution * resolution)
-    if executor is not None and not callable(getattr(executor, "map", None)):
-        raise InputError("executor must be a concurrent.futures.Executor (with .map), such "
-                         "as ProcessPoolExecutor or a dask client's get_executor()",
-                         value=executor)
+    resolution, min_pixels = _grid_options(resolution, min_pixels, executor)
     box = _box(bounds)
     if box[1][0] < 0:
         raise InputError("the delay's bounds must be >= 0", value=bounds)

@@ -302,7 +302,6 @@ def _mikhailov_quasi(q: QuasiPolynomial, method: str, finitized: bool, omega_max
         return _mikhailov_neutral(q, P0, delayed, method, finitized, omega_max, use_flint)
     if len(delayed) == 1 and not has_constants(P0, delayed):
         critical_delay_check(P0, delayed[0][0], delayed[0][1])
-    n = q.degree
     if method == "epsilon":
         return _epsilon_method(q, P0, delayed, eps, use_flint, finitized)
     cert, omega = quasi_count(P0, delayed, use_flint)
@@ -318,6 +317,13 @@ def _mikhailov_quasi(q: QuasiPolynomial, method: str, finitized: bool, omega_max
         if err >= 0.5 or cert.margin <= 0.5:
             raise PrecisionError(f"the ODE method did not settle (m = {ms[1]:.6g} ± {err:.2g})",
                                  value=ms[1])
+    return _quasi_result(q, P0, delayed, cert, omega, omega_max, finitized)
+
+
+def _quasi_result(q, P0, delayed, cert, omega, omega_max, finitized) -> Mikhailov:
+    """The Mikhailov result of a certified quasi-polynomial count, with the samples the
+    figure draws (f(iω) up to 2Ω, and the finite spiral)."""
+    n = q.degree
     right = certified_right(cert, n, q)
     m = n - 2 * right
     path = QuasiAxisPath([(P0, 0), *delayed])
@@ -357,16 +363,7 @@ def _mikhailov_neutral(q, P0, delayed, method, finitized, omega_max, use_flint) 
                          "roots accumulate at or right of the imaginary axis", value=q)
     omega = neutral_cut(P0, [p for p, _ in delayed])
     cert, _ = quasi_count(P0, delayed, use_flint, cut=omega)
-    right = certified_right(cert, n, q)
-    m = n - 2 * right
-    path = QuasiAxisPath([(P0, 0), *delayed])
-    top_w = float(omega_max) if omega_max is not None else 2 * float(omega)
-    w = np.linspace(0.0, top_w, 1600)
-    t = np.linspace(0.0, 1.0, 2001)[:-1]
-    g = (1 - t) ** n * path.floats(t / (1 - t))
-    verdict = Verdict.ASYMPTOTICALLY_STABLE if right == 0 else Verdict.UNSTABLE
-    return Mikhailov(q, n, sp.Integer(m) * sp.pi / 2, m, right, verdict, (), "certified", cert,
-                     finitized, {"omega": w, "f": path.floats(w), "t": t, "g": g})
+    return _quasi_result(q, P0, delayed, cert, omega, omega_max, finitized)
 
 
 @checked
