@@ -185,7 +185,7 @@ def transcendental_constant(c: sp.Expr) -> sp.Expr | None:
     algebraic numbers (√2, 2^(1/3), CRootOf) are computed exactly in their number field.
 
     >>> transcendental_constant(sp.sqrt(2) + 1), transcendental_constant(sp.pi / 2)
-    (None, pi)
+    (None, pi/2)
     """
     for node in sp.preorder_traversal(c):
         if isinstance(node, sp.Expr) and node.is_number and not node.is_Rational and \
