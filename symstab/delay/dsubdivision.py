@@ -48,7 +48,14 @@ from ..numeric.raster import (
 )
 from ..numeric.trig import RootBracket, brackets, point_sign, product, refine
 from ..results import Rendered
-from .parameters import affine_parts, bound_frequency, count_at, terms_expr
+from .parameters import (
+    affine_parts,
+    bound_frequency,
+    check_reach,
+    count_at,
+    terms_expr,
+    window_end,
+)
 
 __all__ = ["coefficient_region", "gain_delay_region", "DSubdivision", "CrossingLine"]
 
@@ -141,10 +148,10 @@ def _grid_options(resolution, min_pixels, executor) -> tuple[int, int]:
 def _box(bounds) -> Box:
     try:
         (a, b), (c, d) = bounds
-        out = ((float(a), float(b)), (float(c), float(d)))
-    except (TypeError, ValueError, OverflowError) as e:
+    except (TypeError, ValueError) as e:
         raise InputError("bounds are ((p_lo, p_hi), (q_lo, q_hi)) of finite numbers",
                          value=bounds) from e
+    out = tuple((float(window_end(lo)), float(window_end(hi))) for lo, hi in ((a, b), (c, d)))
     for lo, hi in out:
         if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
             raise InputError("each parameter's bounds must be finite with lo < hi",
@@ -219,11 +226,7 @@ def _singular(det, A, B1, B2, W: Fraction) -> list[tuple[float, bool]]:
     """The roots ω ∈ (0, W] of D, each with whether the system may be consistent there
     (not certified inconsistent: then it is drawn as a line)."""
     G, quotient = det.algebraic_part()
-    span = max(d for d, _, _ in det.terms)
-    if float(W * span) / math.pi > 4 * MAX_INTERVALS:
-        raise InputError(f"the box reaches frequencies up to ω ≈ {float(W):.3g}: about "
-                         f"{int(float(W * span) / math.pi)} singular frequencies, beyond the "
-                         f"documented {MAX_INTERVALS} (narrow the box)", value=float(W))
+    check_reach(W, det, "the box", "singular frequencies")
     pieces = [(r.lo, r.hi) for r in brackets(quotient, Fraction(0), W)]
     pieces = [(x, y) if y - x < Fraction(1, 2**40) else _narrow(quotient, x, y)
               for x, y in pieces]
@@ -373,6 +376,12 @@ def gain_delay_region(q: QuasiPolynomial, K: sp.Symbol, tau: sp.Symbol, bounds, 
     M = Fraction(max(abs(x) for x in box[0])).limit_denominator(10**6) + 1
     W = bound_frequency([(A0, Fraction(0)), (A1, Fraction(1))],
                         [(B0, Fraction(0)), (B1, Fraction(1))], M, n)
+    copies = Fraction(box[1][1]) * r * W * Fraction(113, 710)  # τ_max·r·W/2π, about
+    if copies > MAX_INTERVALS:
+        raise InputError(f"delays up to {box[1][1]:g} hold about "
+                         f"{sp.Float(sp.Rational(copies.numerator, copies.denominator), 3)} copies "
+                         f"of the crossing curves, beyond the documented {MAX_INTERVALS} "
+                         "(narrow the box)", value=box[1][1])
     polys = [np.array([float(c) for c in P]) for P in (A0, A1, B0, B1)]
     pieces = _gain_delay_curves(polys, float(r), float(W), box, resolution)
     xs = [x for _, x, _ in pieces]

@@ -18,6 +18,7 @@ found where it exists.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from fractions import Fraction
@@ -95,7 +96,11 @@ class DelayIndependent(Rendered):
             if sym is None:
                 raise InputError(f"{shown(key, 40)} is not a parameter ({', '.join(names)})",
                                  value=key)
-            v = sp.Rational(repr(value)) if isinstance(value, float) else sp.sympify(value)
+            if isinstance(value, float) and not math.isfinite(value):
+                raise InputError(f"the value of {sym} must be finite, not {shown(value)}",
+                                 value=value)
+            v = sp.Rational(repr(value)) if isinstance(value, float) else \
+                sp.Rational(value) if isinstance(value, int | Fraction) else value
             if not (isinstance(v, sp.Expr) and v.is_Rational):
                 raise InputError(f"the value of {sym} must be a rational number, not "
                                  f"{shown(value, 40)}", value=value)

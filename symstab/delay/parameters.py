@@ -32,13 +32,15 @@ from ..exact.realroots import real_roots, refine_interval, simplest_between
 from ..frequency.axis import certified_right, quasi_count
 from ..input.limits import MAX_INTERVALS, check_magnitude
 from ..input.models import QuasiPolynomial, as_fraction
+from ..input.parse import parse_expr
 from ..numeric.argument import axis_parts
 from ..numeric.intervals import backend
 from ..numeric.trig import RootBracket, TrigPolynomial, brackets, product, refine
 from ..results import Rendered
 
 __all__ = ["parameter_intervals", "ParameterIntervals", "CrossingValue",
-           "affine_split", "affine_parts", "count_at", "bound_frequency", "terms_expr"]
+           "affine_split", "affine_parts", "count_at", "bound_frequency", "terms_expr",
+           "check_reach", "window_end"]
 
 
 BITS, MAX_BITS = 96, 4096
@@ -115,7 +117,8 @@ class ParameterIntervals(Rendered):
     def holds(self, value: object) -> bool:
         """Whether the equation is asymptotically stable at a parameter value inside the
         window (a value on a crossing is not)."""
-        x = as_fraction(value)
+        x = window_end(parse_expr(value).expr if isinstance(value, str) else value,
+                       "the value")
         for c in self.ends:
             if c.exact is not None and Fraction(c.exact.p, c.exact.q) == x:
                 return False
@@ -206,6 +209,40 @@ def _axis_gcd(terms) -> sp.Poly:
     return _gcd([p for c, _ in terms for p in axis_parts(c) if any(p)])
 
 
+def check_reach(W: Fraction, g: TrigPolynomial, where: str, what: str) -> None:
+    """InputError before any search when the frequencies up to W hold more roots of g
+    (about span·W/π, span its largest delay) than the documented ``MAX_INTERVALS``·4 —
+    in exact arithmetic, so that a window near 1e300 is refused, not overflowed."""
+    span = max(d for d, _, _ in g.terms)
+    estimate = W * span * Fraction(113, 355)  # · 1/π, a rational just below it
+    if estimate > 4 * MAX_INTERVALS:
+        def short(x: Fraction) -> sp.Float:
+            return sp.Float(sp.Rational(x.numerator, x.denominator), 3)
+        raise InputError(f"{where} reaches frequencies up to ω ≈ {short(W)}: about "
+                         f"{short(estimate)} {what}, beyond the documented "
+                         f"{MAX_INTERVALS} intervals (narrow {where})", value=short(W))
+
+
+def window_end(x: object, what: str = "bounds") -> Fraction:
+    """One end of a parameter window: a finite real number read exactly (a float as the
+    value it holds), within 2^±1000; InputError otherwise."""
+    if isinstance(x, bool) or not isinstance(x, int | float | Fraction | sp.Basic):
+        raise InputError(f"{what} must be numbers, got {shown(x)}", value=x)
+    if isinstance(x, float):
+        if not math.isfinite(x):
+            raise InputError(f"{what} must be finite, got {shown(x)}", value=x)
+        v = Fraction(x)
+    elif isinstance(x, sp.Basic):
+        if not (isinstance(x, sp.Expr) and x.is_Rational):
+            raise InputError(f"{what} must be rational numbers (a float is read exactly), "
+                             f"got {shown(x)}", value=x)
+        v = Fraction(int(x.p), int(x.q))
+    else:
+        v = Fraction(x)
+    check_magnitude([v], what)
+    return v
+
+
 def bound_frequency(A, B, M: Fraction, n: int) -> Fraction:
     """W with |A(iω)| > M·|B(iω)| for every ω ≥ W (deg B < n = deg A's delay-free part):
     |lead|·ω^n − Σ_{k<n} (c_k + M·b_k) ω^k is positive at W and increasing past it."""
@@ -237,7 +274,7 @@ def parameter_intervals(q: QuasiPolynomial, a: sp.Symbol, bounds: tuple[object, 
     >>> [(round(x, 6), round(y, 6)) for x, y in r.stable]
     [(-1.0, 2.261826)]
     """
-    lo, hi = (as_fraction(x) for x in bounds)
+    lo, hi = (window_end(x) for x in bounds)
     if not lo < hi:
         raise InputError(f"the window must have lo < hi, got {shown(bounds)}", value=bounds)
     A, B = affine_split(q, a)
@@ -336,12 +373,7 @@ def _crossing_values(A, B, M: Fraction, n: int, lo: Fraction, hi: Fraction,
         [(d, tuple(-M * M * x for x in R), tuple(-M * M * x for x in S)) for d, R, S in bb.terms])
     d_out = outside.derivative()
     W = bound_frequency(A, B, M, n)
-    span = max(d for d, _, _ in im.terms)  # g's zeros: about span/π per unit of ω
-    if float(W * span) / math.pi > 4 * MAX_INTERVALS:
-        raise InputError(f"the window (|value| ≤ {float(M):g}) reaches crossing frequencies "
-                         f"up to ω ≈ {float(W):.3g}: about {int(float(W * span) / math.pi)} "
-                         f"crossings, beyond the documented {MAX_INTERVALS} intervals "
-                         "(narrow the window)", value=float(M))
+    check_reach(W, im, "the window", "crossings")
 
     def skip(Bk, x: Fraction, y: Fraction) -> bool:  # |A|² > M²|B|²: |a| > M there
         return Bk.sign(outside.enclose(Bk, x, y, d_out)) > 0

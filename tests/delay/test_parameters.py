@@ -198,3 +198,29 @@ def test_naming_the_parameter_names_the_variable():
     r = symstab.region("s + 1 + b exp(-s)", param="b", bounds=(-5, 5))
     assert r.stable == ((-1.0, 2.2618263341146516),)
     assert symstab.region("s^2 + K s + 1", param="K") == sp.Interval.open(0, sp.oo)
+
+
+@pytest.mark.parametrize("bounds", [(float("nan"), 1), (-1e308, 1e308), ("x", 1),
+                                    (-10**400, 1), (-1e200, 1e200), (sp.pi, 4)])
+def test_hostile_windows_are_refused_before_any_search(bounds):
+    with pytest.raises(symstab.InputError):
+        symstab.region("s + 1 + b exp(-s)", "s", "b", bounds=bounds)
+
+
+def test_holds_refuses_what_is_not_a_number():
+    r = symstab.region("s + 1 + b exp(-s)", "s", "b", bounds=(-5, 5))
+    for bad in (float("nan"), float("inf"), "x", [1]):
+        with pytest.raises(symstab.InputError):
+            r.holds(bad)
+    d = symstab.delay_independent("s + a + exp(-s tau)", "s")
+    with pytest.raises(symstab.InputError, match="finite"):
+        d.holds({"a": float("nan")})
+
+
+@pytest.mark.parametrize("bounds", [((0, 1), (0, 1e300)), ((-1e300, 1), (0, 1))])
+def test_huge_gain_delay_boxes_are_refused(bounds):
+    with pytest.raises(symstab.InputError, match="copies"):
+        symstab.region("s + 1 + K exp(-s tau)", "s", ("K", "tau"), bounds=bounds)
+    with pytest.raises(symstab.InputError):
+        symstab.region("s + a + b exp(-s)", "s", ("a", "b"),
+                       bounds=((-1e300, 1e300), (0, 1)))
