@@ -32,6 +32,7 @@ import sympy as sp
 
 from ..errors import DegenerateError, InputError
 from ..exact.realroots import real_roots, refine_interval
+from ..frequency.axis import require_strongly_stable
 from ..input.limits import MAX_INTERVALS, check_count
 from ..input.models import QuasiPolynomial
 from ..numeric.argument import QuasiAxisPath
@@ -176,13 +177,15 @@ def coefficient_region(q: QuasiPolynomial, params: tuple[sp.Symbol, sp.Symbol], 
     for p, B in zip(params, (B1, B2), strict=True):
         if not B:
             raise InputError(f"{p} does not occur in {q}", value=q)
-    if not A or A[0][1] != 0 or not q.is_retarded:
-        raise InputError("the equation must be retarded: a delay-free term of the highest "
-                         "degree, every delayed term of lower degree", value=q)
+    if not A or A[0][1] != 0 or max(len(c) for c, _ in A) > len(A[0][0]):
+        raise InputError("the equation must be retarded or neutral: a delay-free term of "
+                         "the highest degree, every delayed term of at most that degree",
+                         value=q)
     n = len(A[0][0]) - 1
     if max(len(c) - 1 for c, _ in B1 + B2) >= n:
         raise InputError("a parameter multiplies the highest power of the equation: the "
                          "region of a delay equation needs gains on lower terms", value=q)
+    require_strongly_stable(q)  # neutral: one difference operator for the whole plane
     lines = _zero_line(A, B1, B2)
     M = Fraction(max(abs(x) for pair in box for x in pair)).limit_denominator(10**6) + 1
     W = bound_frequency(A, B1 + B2, M, n)
@@ -363,9 +366,10 @@ def gain_delay_region(q: QuasiPolynomial, K: sp.Symbol, tau: sp.Symbol, bounds, 
         raise InputError("the delay's bounds must be >= 0", value=bounds)
     A0, A1, B0, B1, r = _gain_delay_parts(q, K, tau)
     n = len(A0) - 1
-    if not q.is_retarded or n < 1 or max(len(A1), len(B0), len(B1)) - 1 >= n:
-        raise InputError("the equation must be retarded with the gain on lower terms: "
-                         "deg A1, deg B0, deg B1 < deg A0", value=q)
+    if n < 1 or max(len(B0), len(B1)) - 1 >= n or len(A1) - 1 > n:
+        raise InputError("the equation must be retarded or neutral with the gain on lower "
+                         "terms: deg B0, deg B1 < deg A0, deg A1 <= deg A0", value=q)
+    require_strongly_stable(q)  # neutral: |b| < 1 keeps the chains left for every delay
     if not any(B0) and not any(B1):
         raise InputError(f"{K} does not occur in {q}", value=q)
     a0, b0 = A0[-1] + A1[-1], B0[-1] + B1[-1]

@@ -23,7 +23,7 @@ import sympy as sp
 from ..errors import InputError, PrecisionError, shown
 from ..exact.cauchy import inertia_of_coefficients
 from ..exact.realroots import simplest_between
-from ..frequency.axis import certified_right, quasi_count
+from ..frequency.axis import certified_right, quasi_count, require_strongly_stable
 from ..input.limits import MAX_INTERVALS, check_digits, check_positive_real
 from ..input.models import as_fraction
 from ..input.parse import as_quasi_polynomial, as_symbol
@@ -311,10 +311,11 @@ def delay_intervals(f: object, tau: str | sp.Symbol = "tau",
     if tau_max is not None:
         tau_max = check_positive_real(tau_max, "tau_max")
     t = as_symbol(tau)
-    q = as_quasi_polynomial(f, var, at=at)
+    q = as_quasi_polynomial(f, var, at=at, neutral=True)
     if not any(t in sp.sympify(d).free_symbols for d in q.delays):
         raise InputError(f"{t} is not the delay of {q}", value=f)
     P, L, ratios = _terms(q, t)
+    require_strongly_stable(q)  # a neutral equation: the chains stay left for every τ
     if sum(p[-1] for p in P) == 0:
         raise PrecisionError("f(0) = 0 for every delay: lambda = 0 is a root on the "
                              "imaginary axis", value=q)

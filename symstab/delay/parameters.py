@@ -29,7 +29,7 @@ import sympy as sp
 
 from ..errors import InputError, PrecisionError, shown
 from ..exact.realroots import real_roots, refine_interval, simplest_between
-from ..frequency.axis import certified_right, quasi_count
+from ..frequency.axis import certified_right, quasi_count, require_strongly_stable
 from ..input.limits import MAX_INTERVALS, check_magnitude
 from ..input.models import QuasiPolynomial, as_fraction
 from ..input.parse import parse_expr
@@ -245,9 +245,13 @@ def window_end(x: object, what: str = "bounds") -> Fraction:
 
 def bound_frequency(A, B, M: Fraction, n: int) -> Fraction:
     """W with |A(iω)| > M·|B(iω)| for every ω ≥ W (deg B < n = deg A's delay-free part):
-    |lead|·ω^n − Σ_{k<n} (c_k + M·b_k) ω^k is positive at W and increasing past it."""
+    (|p_n| − Σ_j|q_j,n|)·ω^n − Σ_{k<n} (c_k + M·b_k) ω^k is positive at W and increasing
+    past it (the q_j,n: the top coefficients of a neutral equation's delayed terms, with
+    Σ_j|q_j,n| < |p_n| checked by the caller)."""
     lead = abs(A[0][0][0]) if A[0][1] == 0 else None
     assert lead
+    lead -= sum(abs(cs[0]) for cs, t in A if t != 0 and len(cs) == n + 1)
+    assert lead > 0
     c = [Fraction(0)] * n
     for cs, _ in A:
         for k, x in enumerate(reversed(cs)):
@@ -280,15 +284,17 @@ def parameter_intervals(q: QuasiPolynomial, a: sp.Symbol, bounds: tuple[object, 
     A, B = affine_split(q, a)
     if not B:
         raise InputError(f"{a} does not occur in {q}", value=q)
-    if not A or A[0][1] != 0 or not q.is_retarded:
-        raise InputError("the equation must be retarded: a delay-free term of the highest "
-                         "degree, every delayed term of lower degree", value=q)
+    if not A or A[0][1] != 0 or max(len(c) for c, _ in A) > len(A[0][0]):
+        raise InputError("the equation must be retarded or neutral: a delay-free term of "
+                         "the highest degree, every delayed term of at most that degree",
+                         value=q)
     n = len(A[0][0]) - 1
     if max(len(c) - 1 for c, _ in B) >= n:
         raise InputError(f"{a} multiplies the highest power of the equation: its leading "
                          "coefficient (or neutrality) would depend on it; the region in a "
                          "parameter of a delay equation needs deg B < deg A for f = A + "
                          f"{a}·B", value=q)
+    require_strongly_stable(q)  # neutral: the same difference operator for every a
     for cs, _ in A + B:
         check_magnitude(cs, "coefficient")
     M = max(abs(lo), abs(hi))

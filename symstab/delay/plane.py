@@ -32,7 +32,14 @@ import sympy as sp
 
 from ..errors import DegenerateError, InputError
 from ..exact.realroots import refine_interval, sign_at, simplest_between
-from ..frequency.axis import abs2, certified_right, integer_poly, nonnegative_roots, quasi_count
+from ..frequency.axis import (
+    abs2,
+    certified_right,
+    integer_poly,
+    nonnegative_roots,
+    quasi_count,
+    require_strongly_stable,
+)
 from ..input.limits import check_count
 from ..input.models import as_fraction
 from ..input.parse import as_quasi_polynomial, as_symbol
@@ -217,9 +224,8 @@ def delay_region(f: object, taus: Sequence[str | sp.Symbol] = ("tau1", "tau2"),
     if t1 == t2:
         raise InputError("the two delays must be different symbols", value=taus)
     box = _bounds(bounds)
-    q = as_quasi_polynomial(f, var, at=at)
-    if not q.is_retarded:  # pragma: no cover - the parser refuses neutral equations
-        raise InputError("delay_region needs a retarded equation", value=q)
+    q = as_quasi_polynomial(f, var, at=at, neutral=True)
+    require_strongly_stable(q)  # a neutral equation: Σ|b_j| < 1, for every pair of delays
     P, ratios = _split(q, (t1, t2))
     if sum(p[-1] for p in P) == 0:
         raise DegenerateError("f(0) = 0 for all delays: lambda = 0 is a root on the axis",

@@ -9,10 +9,13 @@ part ways as for a rational plant, but the kp-only part
 is transcendental, with infinitely many real roots.  Only finitely many of their lines
 meet a bounded window: at a root |c(ω)| = ω·sqrt(|D/N|² − kp²), which outgrows
 max|ki| + max|kd|·ω² beyond a frequency Ω computed exactly (relative degree ≥ 2 for PID
-and PD, ≥ 1 for PI: a retarded closed loop).  The roots of F on [0, Ω] are isolated with
-interval arithmetic (a sign change with a derivative enclosure free of 0: exactly one
-root); each cell of the window is decided by the certified right-half-plane count of the
-quasi-polynomial at a rational interior point (the argument engine).
+and PD, ≥ 1 for PI: a retarded closed loop; relative degree 1 with PID or PD gives a
+neutral loop, whose difference operator 1 + kd(n_m/d_n)e^{−Ls} is strongly stable for
+|kd| < |d_n/n_m| — on such a kd window the same Ω exists and every certified count holds).
+The roots of F on [0, Ω] are isolated with interval arithmetic (a sign change with a
+derivative enclosure free of 0: exactly one root); each cell of the window is decided by
+the certified right-half-plane count of the quasi-polynomial at a rational interior point
+(the argument engine).
 """
 
 from __future__ import annotations
@@ -70,13 +73,24 @@ class DelayedPidPlant(PidPlant):
         self.L = as_fraction(tf.delay)
         self.window = window
         n, m = self.D.degree(), self.N.degree()
-        need = 1 if kind == "PI" else 2
-        if n - m < need:
+        if n - m < 1:
             raise InputError(
                 f"a {kind} loop around a delayed plant of relative degree {n - m} is of "
-                "neutral type (its stability hangs on the high-frequency gain, not on "
-                f"finitely many lines): relative degree >= {need} is needed here",
-                value=tf.as_expr())
+                "neutral type with the difference operator set by kp: relative degree "
+                ">= 1 is needed here", value=tf.as_expr())
+        if n - m == 1 and kind != "PI":
+            # neutral: δ = A0 + kd·C·e^{−Ls} + …, deg C = deg A0, b = kd·n_m/d_n; strongly
+            # stable (the chains of roots left of the axis) iff |kd| < |d_n/n_m|
+            limit = abs(as_fraction(self.D.LC()) / as_fraction(self.N.LC()))
+            top = max(abs(Fraction(v)) for v in window[-1])
+            if top >= limit:
+                raise InputError(
+                    f"a {kind} loop around a delayed plant of relative degree 1 is neutral: "
+                    f"kd·N(s)e^(-Ls) has the degree of s·D(s), and the difference operator "
+                    f"1 + kd·{float(1 / limit):g}·e^(-Ls) is strongly stable only for |kd| < "
+                    f"{float(limit):g} (beyond it the loop is unstable for every kp, ki, or "
+                    f"not exponentially stable at equality); keep the kd window inside it "
+                    f"(it reaches |kd| = {float(top):g})", value=window)
         w = self.w
         if real_roots(self.Q.clear_denoms()[1].set_domain(sp.ZZ)):
             raise InputError("the plant has zeros on the imaginary axis: not handled for "

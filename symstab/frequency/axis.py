@@ -46,6 +46,7 @@ __all__ = [
     "exp_upper", "cut_frequency",
     "quasi_count",
     "qpoly", "refined_root", "refined_roots", "critical_delay_check", "certified_right",
+    "require_strongly_stable", "is_neutral",
 ]
 
 OMEGA = sp.Symbol("omega", real=True)
@@ -351,6 +352,49 @@ def neutral_cut(P0: list[Fraction], delayed: list[list[Fraction]]) -> Fraction:
     return W
 
 
+def is_neutral(P0, delayed) -> bool:
+    """Whether a delayed term has the top degree (a neutral equation)."""
+    return any(len(p) == len(P0) and p[0] != 0 for p, _ in delayed)
+
+
+def require_strongly_stable(q: QuasiPolynomial) -> None:
+    """Refuse a neutral equation whose difference operator 1 + Σ_j b_j e^{−λτ_j}
+    (b_j = q_j,n/p_n) is not strongly stable, Σ_j |b_j| ≥ 1, with the reason and — for
+    one delay with |b| > 1 — the verdict (unstable for every delay: a chain of roots lies
+    right of the axis).  Every certified count of a neutral equation rests on
+    Σ_j |b_j| < 1 (the roots' chains then lie left of the axis, at a positive distance);
+    a retarded equation passes."""
+    ops = q.difference_operator
+    if not ops:
+        return
+    if any(sp.sympify(b).free_symbols for _, b in ops):
+        raise InputError(f"the neutral coefficient(s) {', '.join(str(b) for _, b in ops)} "
+                         "depend on parameters: give them values with at=, or keep the "
+                         "top-degree delayed coefficient a number", value=q)
+    with backend(64) as B:
+        lo = hi = Fraction(0)
+        for _, b in ops:
+            a, c = B.exact_bounds(B.constant(b)) if not b.is_Rational else (as_fraction(b),) * 2
+            lo += min(abs(a), abs(c)) if a * c > 0 else Fraction(0)
+            hi += max(abs(a), abs(c))
+    if hi < 1:
+        return
+    if lo <= 1 <= hi and lo != hi:
+        raise PrecisionError("whether the difference operator is strongly stable "
+                             "(sum |b_j| < 1) is not certain", value=q)
+    total = float(hi)
+    if len(ops) == 1 and lo > 1:
+        raise InputError(f"the difference operator of this neutral equation is unstable "
+                         f"(|b| = |q_n/p_n| = {total:g} > 1): for every delay a chain of "
+                         "infinitely many roots lies right of the imaginary axis, so the "
+                         "equation is unstable (stability() returns the verdict)", value=q)
+    raise InputError(f"the difference operator of this neutral equation is not strongly "
+                     f"stable (sum |b_j| = sum |q_j,n/p_n| = {total:g} >= 1): its roots "
+                     "accumulate at or right of the imaginary axis (at |b| = 1 the chains "
+                     "approach the axis, so no delay gives exponential stability); the "
+                     "certified count needs sum |b_j| < 1", value=q)
+
+
 def quasi_count(P0: list[Fraction], delayed: list[tuple[list[Fraction], Fraction]],
                  use_flint, sigma: Fraction = Fraction(0), cut: Fraction | None = None):
     """Certified m = 2Φ/π of g(iω) = f(σ + iω), ω ∈ [0, ∞), f = P0 + Σ_j P_j e^{−λτ_j}:
@@ -363,6 +407,17 @@ def quasi_count(P0: list[Fraction], delayed: list[tuple[list[Fraction], Fraction
     scales = [exp_upper(_upper(-2 * sigma, t)) for _, t in delayed] if sigma else None
     if cut is not None:
         omega = cut
+    elif is_neutral(P0, delayed) and not has_constants(P0s, [(p, 0) for p in shifted]):
+        # the bound on all of |λ| ≥ Ω, Re λ ≥ σ (not only the axis): the delayed terms
+        # scaled by upper bounds of e^{−στ_j}; the callers checked strong stability
+        factors = [_sqrt_upper(x) for x in scales] if sigma else [Fraction(1)] * len(shifted)
+        try:
+            omega = neutral_cut(P0s, [[c * m for c in p] for p, m in
+                                      zip(shifted, factors, strict=True)])
+        except ValueError:
+            raise InputError(f"the difference operator's root chains reach Re lambda = "
+                             f"{float(sigma):g}: the count right of it is infinite",
+                             value=float(sigma)) from None
     elif has_constants(P0s, [(p, 0) for p in shifted]):
         omega = bound_cut(P0s, [(p, 0) for p in shifted]) if not sigma else \
             bound_cut(P0s, [([c * s for c in p], 0) for p, s in

@@ -40,12 +40,12 @@ from .axis import (
     has_constants,
     has_exp,
     has_irrational_constant,
-    neutral_cut,
     nonnegative_roots,
     numeric_polynomial,
     polynomial_count,
     quasi_count,
     quasi_fractions,
+    require_strongly_stable,
 )
 from .results import ArgumentCertificate, Interlacing, Mikhailov
 
@@ -344,25 +344,11 @@ def _mikhailov_neutral(q, P0, delayed, method, finitized, omega_max, use_flint) 
     With Σ_j |q_j,n| ≥ |p_n| the difference operator is not strongly stable: for one delay
     |q_n| > |p_n| puts infinitely many roots right of the axis (unstable) and |q_n| = |p_n|
     chains of roots approaching it; several delays are refused there."""
-    n = q.degree
-    top = [p[0] for p, _ in delayed if len(p) - 1 == n]
-    lead = abs(P0[0])
-    rest = sum(abs(c) for c in top)
     if method not in ("auto", "certified"):
         raise InputError("a neutral equation takes method='certified' (the default)",
                          value=method)
-    if rest >= lead:
-        if len(delayed) == 1 and rest > lead:
-            raise InputError(f"the difference operator of this neutral equation is unstable "
-                             f"(|q_n| = {float(rest):g} > |p_n| = {float(lead):g}): infinitely "
-                             "many roots lie right of the imaginary axis, so the equation is "
-                             "unstable and has no finite count (stability() returns the "
-                             "verdict)", value=q)
-        raise InputError(f"the difference operator of this neutral equation is not strongly "
-                         f"stable (Σ|q_j,n| = {float(rest):g} >= |p_n| = {float(lead):g}): its "
-                         "roots accumulate at or right of the imaginary axis", value=q)
-    omega = neutral_cut(P0, [p for p, _ in delayed])
-    cert, _ = quasi_count(P0, delayed, use_flint, cut=omega)
+    require_strongly_stable(q)
+    cert, omega = quasi_count(P0, delayed, use_flint)  # the cut bounds all of |λ| ≥ Ω
     return _quasi_result(q, P0, delayed, cert, omega, omega_max, finitized)
 
 
@@ -438,9 +424,12 @@ def roots_right_of(q: QuasiPolynomial, sigma, use_flint: bool | None = None) -> 
     n = q.degree
     if sigma >= 0:  # Cauchy's bound: for Re λ ≥ 0, |e^{−λτ}| ≤ 1, so a root has
         # |λ| ≤ 1 + Σ|coefficients below the top| / |a_n|; right of it there is none
-        lead = abs(P0[0])
-        rest = [abs(c) for c in P0[1:]] + [abs(c) for cs, _ in delayed for c in cs]
-        if lead and sigma > 1 + sum(rest) / lead:
+        # (a neutral equation: |λ|^n (|p_n| − Σ|q_j,n|) against the lower terms)
+        tops = [cs for cs, _ in delayed if len(cs) == len(P0)]
+        lead = abs(P0[0]) - sum(abs(cs[0]) for cs in tops)
+        rest = [abs(c) for c in P0[1:]] + [abs(c) for cs, _ in delayed
+                                           for c in (cs[1:] if len(cs) == len(P0) else cs)]
+        if lead > 0 and sigma > 1 + sum(rest) / lead:
             return 0
     if not delayed:
 

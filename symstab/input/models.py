@@ -593,6 +593,15 @@ class QuasiPolynomial:
         return all(len(c) - 1 < self.degree for _, c in self.terms[1:])
 
     @property
+    def difference_operator(self) -> tuple[tuple[sp.Expr, sp.Expr], ...]:
+        """The neutral part: (τ_j, b_j = q_j,n / p_n) for every delayed term of the top
+        degree n (empty for a retarded equation).  The roots of a neutral equation
+        approach those of the difference operator 1 + Σ_j b_j e^{−λτ_j} as |λ| grows."""
+        lead = self.terms[0][1][0]
+        return tuple((t, c[0] / lead) for t, c in self.terms[1:]
+                     if len(c) - 1 == self.degree and c[0] != 0)
+
+    @property
     def is_numeric(self) -> bool:
         return not any(t.free_symbols or any(c.free_symbols for c in cs)
                        for t, cs in self.terms)

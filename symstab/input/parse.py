@@ -553,8 +553,9 @@ def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
         raise InputError(
             f"{kind} equation: a delayed term has degree {top} >= {n}, the degree of the "
             "undelayed part; "
-            + ("mikhailov and stability decide a neutral equation (its difference operator "
-               "must be stable); the other delay criteria take retarded ones"
+            + ("this criterion takes retarded ones; mikhailov, stability, delay_intervals, "
+               "delay_margin, delay_region, region and pid_region take neutral ones (with a "
+               "strongly stable difference operator)"
                if kind == "neutral" else "no frequency criterion applies"), value=f)
     return QuasiPolynomial(tuple(terms), x, floats)
 

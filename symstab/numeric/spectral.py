@@ -44,18 +44,21 @@ def _lagrange_row(nodes: np.ndarray, t: float) -> np.ndarray:
 
 
 def generator_matrix(A0: np.ndarray, delayed: Sequence[tuple[np.ndarray, float]],
-                     N: int) -> np.ndarray:
-    """The d(N+1) × d(N+1) collocation matrix of x'(t) = A0 x(t) + Σ A_j x(t − τ_j)."""
+                     N: int, derivative: Sequence[tuple[np.ndarray, float]] = ()) -> np.ndarray:
+    """The d(N+1) × d(N+1) collocation matrix of x'(t) = A0 x(t) + Σ A_j x(t − τ_j)
+    (+ Σ B_j x'(t − τ_j), ``derivative``, for a neutral equation: the interpolant's
+    derivative at −τ_j, exact for the degree-N collocation polynomial)."""
     A0 = np.atleast_2d(np.asarray(A0, dtype=float))
     d = A0.shape[0]
-    tmax = max(float(t) for _, t in delayed)
+    tmax = max(float(t) for _, t in [*delayed, *derivative])
     x, D = chebyshev(N)
     theta = tmax * (x - 1) / 2  # 0 = θ_0 > … > θ_N = −τ_max
     Dt = D * 2 / tmax
     M = np.zeros((d * (N + 1), d * (N + 1)))
     M[:d, :d] += A0
-    for A, tau in delayed:
-        row = _lagrange_row(theta, -float(tau))
+    rows = [(_lagrange_row(theta, -float(tau)), A) for A, tau in delayed]
+    rows += [(_lagrange_row(theta, -float(tau)) @ Dt, B) for B, tau in derivative]
+    for row, A in rows:
         for k in range(N + 1):
             M[:d, k * d:(k + 1) * d] += row[k] * np.asarray(A, dtype=float)
     M[d:, :] = np.kron(Dt[1:, :], np.eye(d))
@@ -63,27 +66,33 @@ def generator_matrix(A0: np.ndarray, delayed: Sequence[tuple[np.ndarray, float]]
 
 
 def companion_system(terms: Sequence[tuple[float, Sequence[float]]]):
-    """(A0, [(A_j, τ_j)]) of the first-order system for f = Σ_j P_j(λ)e^{−λτ_j}
-    (τ_0 = 0, deg P_0 = n > deg P_j; coefficients highest degree first)."""
+    """(A0, [(A_j, τ_j)], [(B_j, τ_j)]) of the first-order system
+    X' = A0 X + Σ A_j X(t − τ_j) + Σ B_j X'(t − τ_j) for f = Σ_j P_j(λ)e^{−λτ_j}
+    (τ_0 = 0, deg P_0 = n ≥ deg P_j; coefficients highest degree first): B_j is nonzero
+    only for a delayed term of degree n (a neutral equation)."""
     (_, p0), rest = terms[0], terms[1:]
     p0 = np.asarray(p0, dtype=float)
     n = len(p0) - 1
     A0 = np.eye(n, k=1)
     A0[-1, :] = -p0[::-1][:n] / p0[0]
-    delayed = []
+    delayed, derivative = [], []
     for tau, p in rest:
         A = np.zeros((n, n))
         c = np.asarray(p, dtype=float)[::-1]  # lowest first
-        A[-1, :len(c)] = -c / p0[0]
+        A[-1, :min(len(c), n)] = -c[:n] / p0[0]
         delayed.append((A, float(tau)))
-    return A0, delayed
+        if len(c) > n and c[n] != 0:
+            B = np.zeros((n, n))
+            B[-1, -1] = -c[n] / p0[0]
+            derivative.append((B, float(tau)))
+    return A0, delayed, derivative
 
 
 def spectral_roots(terms, N: int = 40) -> np.ndarray:
     """Eigenvalues of the collocation matrix (approximate characteristic roots), sorted
     by decreasing real part.  The rightmost ones converge spectrally in N."""
-    A0, delayed = companion_system(terms)
+    A0, delayed, derivative = companion_system(terms)
     if not delayed:
         return np.sort_complex(np.linalg.eigvals(A0))[::-1]
-    ev = np.linalg.eigvals(generator_matrix(A0, delayed, N))
+    ev = np.linalg.eigvals(generator_matrix(A0, delayed, N, derivative))
     return ev[np.argsort(-ev.real)]

@@ -7,6 +7,7 @@ import sympy as sp
 
 from .blocks import Fragment, Math, Num, Para, Table, m
 from .latex_math import math
+from .tables import as_typed
 
 __all__ = ["robust", "robust_edges", "root_locus", "pid_region", "caption_PidRegion"]
 
@@ -78,7 +79,8 @@ def caption_PidRegion(r) -> str:  # noqa: N802 - named after the result class
     """The caption of a PID table: the plant and controller in math, the window."""
     names = {"PID": "k_p + k_i/s + k_d s", "PI": "k_p + k_i/s", "PD": "k_p + k_d s"}
     free = ("k_i", "k_d") if r.kind == "PID" else ("k_i",) if r.kind == "PI" else ("k_d",)
-    win = ", ".join(f"${n} \\in [{_l(sp.Rational(lo))}, {_l(sp.Rational(hi))}]$"
+    win = ", ".join(f"${n} \\in [{as_typed(lo) or _l(sp.Rational(lo))}, "
+                    f"{as_typed(hi) or _l(sp.Rational(hi))}]$"
                     for n, (lo, hi) in zip(free, r.window, strict=True))
     how = ("each cell checked by the certified count of the quasi-polynomial"
            if r.plant.delay else "each cell checked by the exact inertia of the closed loop")

@@ -2,7 +2,23 @@
 
 from __future__ import annotations
 
-__all__ = ["table", "polynomial_text"]
+from fractions import Fraction
+
+__all__ = ["table", "polynomial_text", "as_typed"]
+
+
+def as_typed(x) -> str | None:
+    """A bound the user typed as a float, shown as that float: an exact binary value
+    (denominator 2^k, k > 20) that a float holds exactly; None for other numbers.
+
+    >>> as_typed(Fraction(0.9)), as_typed(Fraction(1, 3))
+    ('0.9', None)
+    """
+    q = Fraction(x)
+    d = q.denominator
+    if d > 1 << 20 and d & (d - 1) == 0 and Fraction(float(q)) == q:
+        return repr(float(q))
+    return None
 
 def table(header: list[str] | None, rows: list[list[str]]) -> str:
     """Align string cells in columns (left-aligned, two spaces apart)."""

@@ -378,6 +378,20 @@ def _frequencies(r) -> str:
             f"{polynomial_text(coeffs, terms=6)})")
 
 
+def neutral_note(q) -> str | None:
+    """What a neutral equation's answer rests on: the difference operator and its
+    strong stability (None for a retarded equation)."""
+    ops = q.difference_operator
+    if not ops:
+        return None
+    x = q.var
+    D = " + ".join(f"({_s(b)})·{_s(sp.exp(-t * x))}" for t, b in ops)
+    total = sum(abs(float(b)) for _, b in ops)
+    return (f"neutral: the difference operator 1 + {D} is strongly stable (Σ|b_j| = "
+            f"{total:.6g} < 1), so the roots' chains stay left of the axis; the counts use "
+            "the neutral cut-off")
+
+
 def _delay_intervals(r) -> str:
     out = [f"stability in the delay {r.tau} of {r.quasi}", _frequencies(r)]
     rows = [[f"{lo:.12g}", f"{hi:.12g}", str(n), "stable" if n == 0 else ""]
@@ -395,6 +409,7 @@ def _delay_intervals(r) -> str:
         lo, hi, _ = r.intervals[r.confirmed[-1]]
         out.append(f"counts from the signed switches (exact directions); the count on "
                    f"({lo:.6g}, {hi:.6g}) confirmed by the certified Mikhailov count")
+    out += [note for note in (neutral_note(r.quasi),) if note]
     return "\n".join(out)
 
 
@@ -431,6 +446,7 @@ def _parameter_intervals(r) -> str:
         out.append(table([a.name, "ω", "how"], rows))
     out.append("every count certified by the argument principle at a rational sample "
                "point of its interval")
+    out += [note for note in (neutral_note(r.quasi),) if note]
     return "\n".join(out)
 
 
@@ -485,6 +501,7 @@ def _coefficient_region(r) -> str:
     out.append(table([f"{p} sample", f"{q} sample", "right", "area", ""], rows))
     out.append(f"stable share of the box: {100 * r.stable_area:.1f} %; every count certified "
                "by the argument principle at its rational sample point")
+    out += [note for note in (neutral_note(r.quasi),) if note]
     return "\n".join(out)
 
 
@@ -513,6 +530,7 @@ def _delay_region(r) -> str:
         out.append(f"… and {len(r.cells) - 40} smaller cells")
     out.append(f"asymptotically stable on {100 * r.stable_area:.1f} % of the box; each count "
                f"certified at its sample point ({r.resolution}² grid)")
+    out += [note for note in (neutral_note(r.quasi),) if note]
     return "\n".join(out)
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .tables import polynomial_text, table
+from .tables import as_typed, polynomial_text, table
 
 __all__ = ["robust", "robust_edges", "root_locus", "pid_region"]
 
@@ -81,8 +81,8 @@ def robust_edges(r) -> str:
 def pid_region(r) -> str:
     names = {"PID": "kp + ki/s + kd s", "PI": "kp + ki/s", "PD": "kp + kd s"}
     free = ("ki", "kd") if r.kind == "PID" else ("ki",) if r.kind == "PI" else ("kd",)
-    win = ", ".join(f"{n} in [{_s(lo)}, {_s(hi)}]" for n, (lo, hi) in
-                    zip(free, r.window, strict=True))
+    win = ", ".join(f"{n} in [{as_typed(lo) or _s(lo)}, {as_typed(hi) or _s(hi)}]"
+                    for n, (lo, hi) in zip(free, r.window, strict=True))
     out = [f"{r.kind} gains stabilising {r.plant} in unit negative feedback, "
            f"C = {names[r.kind]}; window {win}"]
     if r.plant.delay:

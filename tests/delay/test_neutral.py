@@ -8,6 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import symstab
+from symstab.numeric.spectral import spectral_roots
 
 
 def winding_right(f, X: float = 30.0, Y: float = 300.0, h: float = 0.002) -> float:
@@ -67,12 +68,142 @@ def test_the_difference_operator_decides_first():
 
 
 @pytest.mark.parametrize("call", [
-    lambda: symstab.delay_intervals("s (1 + 0.5 exp(-s tau)) + 1", "tau", "s"),
     lambda: symstab.roots("s (1 + 0.5 exp(-s)) + 1"),
-    lambda: symstab.region("s (1 + 0.5 exp(-s)) + b", "s", "b"),
     lambda: symstab.delay_independent("s (1 + 0.5 exp(-s tau)) + 1", "s"),
     lambda: symstab.mikhailov("s (1 + 0.5 exp(-s)) + 1", method="ode"),
 ])
 def test_criteria_for_retarded_equations_refuse_neutral_ones_with_the_reason(call):
     with pytest.raises(symstab.InputError, match="neutral"):
         call()
+
+
+# -- the delay switches, planes and regions of neutral equations -----------------------
+
+def rightmost(terms, N: int = 100) -> np.ndarray:
+    """The spectral (Chebyshev collocation) roots: the independent oracle."""
+    return spectral_roots(terms, N=N)
+
+
+def test_collocation_finds_the_chain_of_the_difference_operator():
+    # (λ + 1)(1 + b e^{−λ}): the root −1 and the chain λ = ln b + i(2k + 1)π
+    for b in (0.3, 0.8):
+        ev = rightmost([(0, [1, 1]), (1, [b, b])], N=120)
+        chain = ev[(np.abs(ev + 1) > 1e-6) & (np.abs(ev.imag) < 40)]  # resolved by N
+        assert len(chain) >= 10
+        assert np.allclose(chain.real, np.log(b), atol=1e-8)
+        assert np.allclose(np.sort(np.abs(chain.imag))[:2], np.pi, atol=1e-8)
+        # the unresolved high frequencies stay near the chain: never a false "unstable"
+        assert ev[0].real < np.log(b) / 2
+
+
+def test_neutral_switches_have_the_closed_form():
+    # λ + 1 + (λ/2 + 2)e^{−λτ}: |iω + 1| = |iω/2 + 2| at ω = 2, every crossing
+    # destabilising; e^{−iθ} = −P(2i)/Q(2i), τ_m = (θ + 2πm)/2
+    r = symstab.delay_intervals("s + 1 + 0.5 s exp(-s tau) + 2 exp(-s tau)", "tau", "s",
+                                tau_max=12, check="all")
+    assert [float(c.omega) for c in r.crossings[:2]] == [2.0, 2.0]
+    w = 2.0
+    theta = np.angle(-(1j * w + 1) / (0.5j * w + 2)) % (2 * np.pi)
+    theta = (-theta) % (2 * np.pi)  # e^{−iθ} = −P/Q
+    assert abs(r.crossings[0].value - theta / w) < 1e-12
+    assert [c.direction for c in r.crossings] == [1] * len(r.crossings)
+    assert [n for _, _, n in r.intervals][:3] == [0, 2, 4]
+    assert abs(symstab.delay_margin("s + 1 + 0.5 s exp(-s tau) + 2 exp(-s tau)", "tau",
+                                    "s").value - theta / w) < 1e-12
+
+
+@settings(max_examples=12, deadline=None)
+@given(st.sampled_from([-0.7, -0.4, 0.3, 0.6]), st.integers(1, 4), st.integers(-3, 3),
+       st.integers(1, 3))
+def test_neutral_delay_intervals_against_collocation(b, a, c, d):
+    """x″ + a x′ + d x + b x″(t − τ) + c x(t − τ) = 0: every interval's count (all
+    certified) against the collocation roots at its midpoint."""
+    f = f"s^2 + {a} s + {d} + ({b} s^2 + {c}) exp(-s tau)"
+    try:
+        r = symstab.delay_intervals(f, "tau", "s", tau_max=6, check="all")
+    except symstab.PrecisionError:
+        return  # a root on the axis at τ = 0, or a tangential crossing: reported
+    for lo, hi, count in r.intervals:
+        if hi - lo < 1e-3:
+            continue
+        t = (lo + hi) / 2
+        ev = rightmost([(0, [1, a, d]), (t, [b, 0, c])])
+        near = np.abs(ev.real) < 1e-6
+        if near.any():
+            continue
+        assert int(np.sum(ev.real > 0)) == count, (f, t, ev[:4])
+
+
+def test_commensurate_neutral_switches_against_collocation():
+    f = "s + 1 + 0.3 s exp(-s tau) + 0.2 s exp(-2 s tau) + 1.5 exp(-2 s tau)"
+    r = symstab.delay_intervals(f, "tau", "s", check="all", tau_max=8)
+    assert [n for _, _, n in r.intervals] == [0, 2, 4, 6]
+    for lo, hi, count in r.intervals:
+        t = (lo + hi) / 2
+        ev = rightmost([(0, [1, 1]), (t, [0.3, 0]), (2 * t, [0.2, 1.5])], N=120)
+        assert int(np.sum(ev.real > 0)) == count
+
+
+def test_the_strong_stability_boundary():
+    # |b| < 1 gives intervals; |b| = 1 is refused (chains approach the axis); |b| > 1
+    # is unstable for every delay, and the refusal says so
+    ok = symstab.delay_intervals("s + 2 + 0.99 s exp(-s tau) + exp(-s tau)", "tau", "s")
+    assert ok.stable and ok.stable[0][0] == 0.0
+    with pytest.raises(symstab.InputError, match="not strongly stable"):
+        symstab.delay_intervals("s + 2 + s exp(-s tau) + exp(-s tau)", "tau", "s")
+    with pytest.raises(symstab.InputError, match="unstable for every delay|for every "
+                                                 "delay a chain"):
+        symstab.delay_intervals("s + 2 + 1.01 s exp(-s tau) + exp(-s tau)", "tau", "s")
+    assert symstab.stability("s + 2 + 1.01 s exp(-s) + exp(-s)") is \
+        symstab.Verdict.UNSTABLE
+    with pytest.raises(symstab.InputError, match="depend on parameters"):
+        symstab.delay_region("s + 1 + b s exp(-s tau1) + exp(-s tau2)", var="s",
+                             bounds=((0, 1), (0, 1)))
+
+
+def test_neutral_region_in_one_gain_against_collocation():
+    r = symstab.region("s + 1 + 0.5 s exp(-s) + b exp(-s)", "s", "b", bounds=(-5, 5))
+    (lo, hi), = r.stable
+    assert lo == -1.0  # f(0) = 1 + b
+    for a, z, count in r.intervals:  # every interval's count
+        b = (a + z) / 2
+        ev = rightmost([(0, [1, 1]), (1, [0.5, b])])
+        assert int(np.sum(ev.real > 0)) == count, b
+    for b in (-4.5, -2.0, 0.0, 1.5, 2.3, 2.4, 4.0):
+        ev = rightmost([(0, [1, 1]), (1, [0.5, b])])
+        assert (ev[0].real < 0) == (lo < b < hi), b
+    # the crossing value is where |iω + 1| = |iω/2 + b| meets the phase condition
+    assert 2.33 < hi < 2.34
+
+
+def test_neutral_coefficient_plane_and_gain_delay_plane_against_collocation():
+    r = symstab.region("s + a + 0.5 s exp(-s) + b exp(-s)", "s", ("a", "b"),
+                       bounds=((-3, 3), (-3, 3)), resolution=100)
+    for a, b in [(1, 0.5), (1, 2.5), (-2, 0), (2.5, -2.0), (0.5, -0.2)]:
+        ev = rightmost([(0, [1, a]), (1, [0.5, b])])
+        assert r.right_at(a, b) == int(np.sum(ev.real > 0)), (a, b)
+    r = symstab.region("s + 1 + 0.5 s exp(-s tau) + K exp(-s tau)", "s", ("K", "tau"),
+                       bounds=((-3, 3), (0, 3)), resolution=100)
+    for K, tau in [(0.5, 2), (2, 0.2), (2, 2), (-2, 1), (1.5, 2.8)]:
+        ev = rightmost([(0, [1, 1]), (tau, [0.5, K])])
+        assert r.right_at(K, tau) == int(np.sum(ev.real > 0)), (K, tau)
+
+
+def test_neutral_delay_plane_against_collocation():
+    r = symstab.delay_region("s^2 + s + 2 + exp(-s tau1) + exp(-s tau2) + 0.3 s^2 exp(-s tau1)",
+                             var="s", bounds=((0, 6), (0, 6)), resolution=120)
+    for x, y in [(0.1, 0.1), (5.5, 5.5), (2, 1), (1, 3), (4, 0.5)]:
+        ev = rightmost([(0, [1, 1, 2]), (x, [0.3, 0, 1]), (y, [1])])
+        assert r.right_at(x, y) == int(np.sum(ev.real > 0)), (x, y)
+
+
+def test_pid_on_a_relative_degree_one_plant_with_a_delay():
+    # s(s + 1) + (kd s² + kp s + ki)e^{−s}: neutral with b = kd, strongly stable for |kd| < 1
+    r = symstab.pid_region("exp(-s)/(s + 1)", kp=[0.5], bounds={"ki": (-1, 3),
+                                                               "kd": (-0.9, 0.9)})
+    for ki, kd in [(0.5, 0.5), (0.5, -0.5), (2.5, -0.8), (2.5, 0.8), (1.5, -0.8), (0.1, 0.0)]:
+        ev = rightmost([(0, [1, 1, 0]), (1, [kd, 0.5, ki])])
+        assert r.stable_at(0.5, ki, kd) == bool(ev[0].real < 0), (ki, kd)
+    assert "kd in [-0.9, 0.9]" in str(r)
+    with pytest.raises(symstab.InputError, match=r"strongly stable only for \|kd\| < 2"):
+        symstab.pid_region("exp(-s)/(2 s + 1)", kp=[0.5], bounds={"ki": (0, 1), "kd": (0, 2)})

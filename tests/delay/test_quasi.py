@@ -28,7 +28,7 @@ def test_parse_forms():
 
 
 def test_neutral_equation_is_refused_with_the_reason():
-    with pytest.raises(InputError, match="neutral.*mikhailov and stability decide"):
+    with pytest.raises(InputError, match="neutral.*take neutral ones"):
         as_quasi_polynomial("s (1 + 0.5 exp(-s)) + 1")
     with pytest.raises(InputError, match="not a delay factor"):
         as_quasi_polynomial("s + exp(-s^2)")
