@@ -13,6 +13,7 @@ import sympy as sp
 
 from ..errors import InputError, PrecisionError
 from ..exact.cauchy import inertia_of_coefficients
+from ..frequency.axis import require_strongly_stable
 from ..frequency.hodograph import mikhailov, roots_right_of
 from ..input.limits import MAX_ROOTS, MAX_ROOTS_DEGREE, check_count, check_dps, check_real
 from ..input.numbers import mp_constant
@@ -119,9 +120,10 @@ def roots(f: object, var: str | sp.Symbol | None = None, *, count: int = 6,
     N = check_count(N, "N", 512, low=8)
     if region is not None:
         region = check_real(region, "region")
-    q = as_quasi_polynomial(f, var, at=at)
+    q = as_quasi_polynomial(f, var, at=at, neutral=True)
     if not q.is_numeric:
         raise InputError("roots needs numeric delays and coefficients (use at=)", value=q)
+    require_strongly_stable(q)  # neutral: the certified counts rest on it
     if q.degree > MAX_ROOTS_DEGREE:
         raise InputError(f"roots of an equation of degree {q.degree} are beyond the documented "
                          f"limit {MAX_ROOTS_DEGREE}", value=q.degree)
@@ -150,7 +152,7 @@ def roots(f: object, var: str | sp.Symbol | None = None, *, count: int = 6,
             continue
         if all(abs(z - w) > ctx.mpf(10) ** (-dps // 2) for w in found):
             found.append(z)
-    found.sort(key=lambda z: (-float(z.real), float(z.imag)))
+    found.sort(key=lambda z: (-float(z.real), abs(float(z.imag)), float(z.imag)))
     if region is not None:  # every root right of the given line, however many
         sigma = Fraction(region).limit_denominator(10**9)
         want = roots_right_of(q, sigma)
@@ -164,7 +166,8 @@ def roots(f: object, var: str | sp.Symbol | None = None, *, count: int = 6,
                      sigma)
     # a line Re λ = σ below the roots reported and above the next one found
     keep = found[:count]
-    while len(keep) < len(found) and abs(found[len(keep)].real - keep[-1].real) < 1e-12:
+    while len(keep) < len(found) and abs(found[len(keep)] - keep[-1].conjugate()) < \
+            1e-12 * (1 + abs(keep[-1])):
         keep = found[: len(keep) + 1]  # never split a conjugate pair
     last = float(keep[-1].real) if keep else 0.0
     below = [float(z.real) for z in found[len(keep):] if float(z.real) < last - 1e-9]
@@ -173,7 +176,7 @@ def roots(f: object, var: str | sp.Symbol | None = None, *, count: int = 6,
         sigma = Fraction(0)  # at least the right half-plane
     try:
         certified_sigma = roots_right_of(q, sigma)
-    except PrecisionError:
+    except (PrecisionError, InputError):  # uncertain, or a neutral chain reaches σ
         certified_sigma = None
     if len(q.terms) > 1:
         certified = mikhailov(q).right

@@ -541,6 +541,14 @@ def _roots(r) -> str:
     out = [f"rightmost roots of {r.quasi} ({r.dps} digits)", table(["Re", "Im"], rows),
            f"right-half-plane roots (certified count): {r.right}"
            + ("; all of them found" if r.verified else "; NOT all found: raise count or N")]
+    ops = r.quasi.difference_operator
+    if ops:
+        out.append(neutral_note(r.quasi))
+        if len(ops) == 1 and not r.verified:
+            (t, b), = ops
+            out.append(f"the chain of roots approaches Re λ = ln|b|/τ = "
+                       f"{math.log(abs(float(b))) / float(t):.12g}: infinitely many roots lie "
+                       "right of any line left of it, so no count of them is complete there")
     return "\n".join(out)
 
 

@@ -68,7 +68,6 @@ def test_the_difference_operator_decides_first():
 
 
 @pytest.mark.parametrize("call", [
-    lambda: symstab.roots("s (1 + 0.5 exp(-s)) + 1"),
     lambda: symstab.delay_independent("s (1 + 0.5 exp(-s tau)) + 1", "s"),
     lambda: symstab.mikhailov("s (1 + 0.5 exp(-s)) + 1", method="ode"),
 ])
@@ -207,3 +206,21 @@ def test_pid_on_a_relative_degree_one_plant_with_a_delay():
     assert "kd in [-0.9, 0.9]" in str(r)
     with pytest.raises(symstab.InputError, match=r"strongly stable only for \|kd\| < 2"):
         symstab.pid_region("exp(-s)/(2 s + 1)", kp=[0.5], bounds={"ki": (0, 1), "kd": (0, 2)})
+
+
+def test_rightmost_roots_of_a_neutral_equation():
+    # (λ + 1)(1 + 0.3 e^{−λ}): −1 and the chain ln 0.3 + i(2k + 1)π, listed by frequency
+    r = symstab.roots("(s + 1)(1 + 0.3 exp(-s))", count=3)
+    assert abs(complex(r.roots[0]) + 1) < 1e-14
+    chain = [complex(z) for z in r.roots[1:]]
+    assert all(abs(z.real - np.log(0.3)) < 1e-14 for z in chain)
+    assert sorted(abs(z.imag) for z in chain)[:2] == pytest.approx([np.pi, np.pi])
+    assert not r.verified  # a line left of the chain has infinitely many roots right of it
+    assert "infinitely many roots lie right of any line" in str(r)
+    # a chain approached from the right: the roots right of a line between them, all found
+    r = symstab.roots("s (1 + 0.5 exp(-s)) + 1", count=6)
+    assert r.verified and r.right == 0
+    assert all(z.real > np.log(0.5) for z in r.roots)
+    for z in r.roots:
+        z = complex(z)
+        assert abs(z * (1 + 0.5 * np.exp(-z)) + 1) < 1e-12
