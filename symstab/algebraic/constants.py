@@ -6,14 +6,14 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..errors import InputError, SymstabError, VariableError, shown
-from ..exact.number_field import field_of, generators
+from ..errors import SymstabError, VariableError
+from ..exact.number_field import field_sign, generators
 from ..input.models import Polynomial
 from ..input.numbers import irrational_constant, transcendental_constant
 from ..input.parse import as_symbol, parse_expr
 from ..results import Conditions
 
-__all__ = ["algebraic_in_parameters", "conditions_over_field", "algebraic_sign"]
+__all__ = ["algebraic_in_parameters", "conditions_over_field"]
 
 
 def algebraic_in_parameters(p: object, var) -> list[sp.Expr] | None:
@@ -73,13 +73,4 @@ def conditions_over_field(p, var, params, at, sense, gens, conditions) -> Condit
                             tuple(x for x in src.params if x not in back),
                             src.floats_converted)
     return Conditions(Polynomial(coeffs, poly.var, free, poly.floats_converted), factors,
-                      kinds, inner.sense, source, algebraic_sign)
-
-
-def algebraic_sign(v: sp.Expr) -> int:
-    """The exact sign of a real algebraic number, in its number field."""
-    found = field_of([v])
-    if found is None:
-        raise InputError(f"{shown(v, 40)} is not a real algebraic number", value=v)
-    theta, (element,) = found
-    return theta.sign(element)
+                      kinds, inner.sense, source, field_sign)

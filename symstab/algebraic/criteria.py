@@ -23,7 +23,7 @@ from ..exact.jury import jury_table
 from ..exact.number_field import field_inertia, field_of, field_routh, generators
 from ..exact.region2d import region_2d
 from ..exact.regions import lienard_chipart, region_1d
-from ..exact.routh import routh_table
+from ..exact.routh import field_epsilon_table, routh_table
 from ..exact.transfer import pole_polynomial
 from ..input.models import Polynomial, StateSpace, TransferFunction, TransferMatrix
 from ..input.numbers import irrational_constant, reading_floats, transcendental_constant
@@ -257,11 +257,15 @@ def _field_routh_table(p: object, var, coeffs: list[sp.Expr]) -> RouthTable:
     if found is None:  # pragma: no cover - algebraic_coefficients checked it
         raise InputError("the coefficients are not real algebraic numbers", value=p)
     pt, elements = found
+    x = as_symbol(var) if var is not None else sp.Symbol("s")
+    poly = Polynomial(tuple(coeffs), x)
     rows, regular = field_routh(pt, elements)
-    if not regular:
-        raise InputError("this Routh table with irrational coefficients meets a zero pivot "
-                         "(the epsilon method is for rational ones); symstab.inertia and "
-                         "symstab.stability decide it exactly in the number field", value=p)
+    if not regular:  # the ε-method over ℚ(θ)(ε); the inertia exact in ℚ(θ) itself
+        table, eps, events, _ = field_epsilon_table(coeffs, x)
+        left, imaginary, right, simple = field_inertia(pt, elements)
+        inertia = Inertia(left, imaginary, right)
+        return RouthTable(poly, table, eps, events, inertia,
+                          verdict_from_inertia(inertia, simple))
     theta = sp.Symbol("theta")
     K = sp.QQ.algebraic_field(*generators(coeffs))
     def to_expr(e: sp.Poly) -> sp.Expr:
@@ -271,8 +275,6 @@ def _field_routh_table(p: object, var, coeffs: list[sp.Expr]) -> RouthTable:
     right = sum(1 for a, b in zip(signs, signs[1:], strict=False) if a != b)
     left, imaginary, right_exact, simple = field_inertia(pt, elements)
     assert (imaginary, right_exact) == (0, right)
-    x = as_symbol(var) if var is not None else sp.Symbol("s")
-    poly = Polynomial(tuple(coeffs), x)
     inertia = Inertia(left, 0, right)
     return RouthTable(poly, table, inertia=inertia, verdict=verdict_from_inertia(inertia, True))
 

@@ -63,20 +63,26 @@ def integral_coefficients(p: Polynomial) -> IntegralCoefficients:
     return IntegralCoefficients(ring, tuple(terms), p.params)
 
 
-def limit_sign(x, domain: Domain) -> int:
-    """Sign of a number, or of a rational function of ε as ε → 0+ (QQ(ε) elements)."""
+def limit_sign(x, domain: Domain, sign=None) -> int:
+    """Sign of a number, or of a rational function of ε as ε → 0+ (K(ε) elements); the
+    signs of K's nonzero numbers by ``sign`` (default: comparison, for ℚ)."""
+    sign = sign or _rational_sign
     if domain.is_FractionField:
-        return _lowest_sign(x.numer) * _lowest_sign(x.denom)
+        return _lowest_sign(x.numer, sign) * _lowest_sign(x.denom, sign)
     if domain.is_PolynomialRing:
-        return _lowest_sign(x)
-    return 1 if x > 0 else -1 if x < 0 else 0
+        return _lowest_sign(x, sign)
+    return sign(x) if x else 0
 
 
-def _lowest_sign(poly) -> int:
+def _rational_sign(c) -> int:
+    return 1 if c > 0 else -1
+
+
+def _lowest_sign(poly, sign) -> int:
     if not poly:
         return 0
     monom, coeff = min(poly.terms(), key=lambda t: t[0])
-    return 1 if coeff > 0 else -1
+    return sign(coeff)
 
 
 FACTOR_TERMS = 40

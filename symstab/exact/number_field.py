@@ -15,10 +15,11 @@ from fractions import Fraction
 
 import sympy as sp
 
+from ..errors import InputError, shown
 from .realroots import RealRoot, real_roots
 
 __all__ = ["AlgebraicPoint", "points_of", "field_of", "field_inertia", "field_routh",
-           "generators"]
+           "generators", "field_sign"]
 
 
 class AlgebraicPoint:
@@ -174,6 +175,21 @@ def generators(values) -> list[sp.Expr]:
                     (node.is_Pow or isinstance(node, sp.CRootOf)):
                 gens.append(node)
     return list(dict.fromkeys(gens))
+
+
+def field_sign(v: sp.Expr) -> int:
+    """The exact sign of a real algebraic number, in its number field.
+
+    >>> field_sign(sp.sqrt(2) - sp.Rational(140, 99)), field_sign(sp.sqrt(2) - sp.Rational(99, 70))
+    (1, -1)
+    """
+    if v.is_Rational:
+        return int(sp.sign(v))
+    found = field_of([v])
+    if found is None:
+        raise InputError(f"{shown(v, 40)} is not a real algebraic number", value=v)
+    theta, (element,) = found
+    return theta.sign(element)
 
 
 def field_of(values) -> tuple[AlgebraicPoint, list[sp.Poly]] | None:

@@ -29,9 +29,10 @@ from ..results import Inertia, RouthEvent, RouthTable, verdict_from_inertia
 from .cauchy import symmetric_split
 from .domain import FACTOR_TERMS, expr_of, fast_ring, limit_sign, ring_factors
 from .minors import ff_rows, ring_minors, split_parity
+from .number_field import field_sign, generators
 from .regions import lienard_chipart, real_roots_of
 
-__all__ = ["routh_table"]
+__all__ = ["routh_table", "field_epsilon_table"]
 
 EPSILON = sp.Symbol("epsilon", positive=True)
 
@@ -75,6 +76,31 @@ def _field_routh(coeffs, field: Domain, var: sp.Symbol) -> _FieldTable:
             nxt.append(domain.quo(cur[0] * a - prev[0] * b, cur[0]))
         rows.append(nxt)
     return _FieldTable(rows, domain, events)
+
+
+def field_epsilon_table(coeffs: list[sp.Expr], var: sp.Symbol):
+    """The Routh table of a polynomial with real algebraic coefficients (highest first)
+    that needs the special cases, over K = ℚ(coefficients) — ε adjoined, K(ε), when a
+    pivot vanishes: (rows as sympy expressions, ε or None, events, first-column signs as
+    ε → 0+, each sign decided exactly in the number field).
+
+    >>> rows, eps, events, signs = field_epsilon_table(
+    ...     [1, 1, 2, 2, sp.sqrt(2)], sp.Symbol("s"))
+    >>> rows[2], signs
+    ((epsilon, sqrt(2)), [1, 1, 1, -1, 1])
+    """
+    gens = generators(coeffs)
+    K = sp.QQ.algebraic_field(*gens) if gens else sp.QQ
+    ft = _field_routh([K.from_sympy(sp.sympify(c)) for c in coeffs], K, var)
+
+    def sign(c) -> int:
+        return field_sign(K.to_sympy(c))
+
+    rows = tuple(tuple(sp.expand(ft.domain.to_sympy(c)) if ft.domain is K else
+                       sp.factor_terms(sp.cancel(ft.domain.to_sympy(c))) for c in row)
+                 for row in ft.rows)
+    signs = [limit_sign(row[0], ft.domain, sign) for row in ft.rows]
+    return rows, (EPSILON if ft.domain is not K else None), tuple(ft.events), signs
 
 
 def _right_from_table(ft: _FieldTable) -> int:

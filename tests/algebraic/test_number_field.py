@@ -11,6 +11,7 @@ from hypothesis import strategies as st
 import symstab
 from symstab.exact.cauchy import inertia_of_coefficients
 from symstab.exact.number_field import AlgebraicPoint, field_inertia, field_of, points_of
+from symstab.exact.routh import field_epsilon_table
 
 R2 = sp.sqrt(2)
 s = sp.Symbol("s")
@@ -76,10 +77,45 @@ def test_routh_tables_in_the_number_field_match_the_symbolic_table():
     assert "\\sqrt{2}" in t.to_latex()
 
 
-def test_a_zero_pivot_with_irrational_coefficients_says_what_decides_it():
-    with pytest.raises(symstab.InputError, match="inertia and symstab.stability"):
-        symstab.routh("s^3 + sqrt(2) s^2 + 2 s + 2 sqrt(2)")
-    assert symstab.inertia("s^3 + sqrt(2) s^2 + 2 s + 2 sqrt(2)") == symstab.Inertia(1, 2, 0)
+def test_the_epsilon_method_over_the_number_field():
+    # a row of zeros: the auxiliary polynomial √2 s² + 2√2 holds the axis pair ±i√2
+    t = symstab.routh("s^3 + sqrt(2) s^2 + 2 s + 2 sqrt(2)")
+    assert [e.kind for e in t.special] == ["zero_row"]
+    assert t.inertia == symstab.Inertia(1, 2, 0) == \
+        symstab.inertia("s^3 + sqrt(2) s^2 + 2 s + 2 sqrt(2)")
+    # a zero pivot: ε → 0+, the signs of (2ε − √2)/ε decided in ℚ(√2)
+    t = symstab.routh("s^4 + s^3 + 2 s^2 + 2 s + sqrt(2)")
+    assert t.epsilon is not None and [e.kind for e in t.special] == ["zero_pivot"]
+    assert t.first_column[3] == (2 * t.epsilon - R2) / t.epsilon
+    assert t.inertia == symstab.Inertia(2, 0, 2)
+    assert t.verdict is symstab.Verdict.UNSTABLE
+    rows, eps, events, signs = field_epsilon_table([1, 1, 2, 2, R2], s)
+    assert signs == [1, 1, 1, -1, 1]
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.tuples(st.integers(-3, 3), st.integers(-2, 2)),
+       st.tuples(st.integers(-3, 3), st.integers(-2, 2)),
+       st.tuples(st.integers(-3, 3), st.integers(-2, 2)))
+def test_zero_pivots_in_the_number_field_against_numpy(x, y, z):
+    """s⁴ + x s³ + y s² + x·y s + z: the s² pivot vanishes (x, y, z ∈ ℚ(√2)); the
+    table's inertia against numpy's roots, and the ε-column's sign changes against it
+    when no roots are symmetric about 0 (where the ε-method alone is exact)."""
+    X, Y, Z = (a + b * R2 for a, b in (x, y, z))
+    if X == 0 or Z == 0:
+        return
+    coeffs = [sp.Integer(1), X, Y, sp.expand(X * Y), Z]
+    t = symstab.routh(sp.Add(*[c * s ** (4 - k) for k, c in enumerate(coeffs)]), "s")
+    roots = np.roots([float(c) for c in coeffs])
+    if np.min(np.abs(roots.real)) < 1e-6:
+        assert t.inertia.imaginary > 0 or np.min(np.abs(roots.real)) > 0
+        return
+    assert t.inertia.right == int(np.sum(roots.real > 0))
+    assert t.inertia.left == int(np.sum(roots.real < 0))
+    symmetric = min(abs(a + b) for i, a in enumerate(roots) for b in roots[i + 1:])
+    if symmetric > 1e-6:
+        *_, signs = field_epsilon_table(coeffs, s)
+        assert sum(1 for a, b in zip(signs, signs[1:]) if a != b) == t.inertia.right
 
 
 def test_hurwitz_minors_with_algebraic_coefficients():
