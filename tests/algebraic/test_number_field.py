@@ -115,7 +115,7 @@ def test_zero_pivots_in_the_number_field_against_numpy(x, y, z):
     symmetric = min(abs(a + b) for i, a in enumerate(roots) for b in roots[i + 1:])
     if symmetric > 1e-6:
         *_, signs = field_epsilon_table(coeffs, s)
-        assert sum(1 for a, b in zip(signs, signs[1:]) if a != b) == t.inertia.right
+        assert sum(a != b for a, b in zip(signs, signs[1:], strict=False)) == t.inertia.right
 
 
 def test_hurwitz_minors_with_algebraic_coefficients():
