@@ -50,7 +50,13 @@ from ..results import (
     Verdict,
     verdict_from_inertia,
 )
-from .constants import algebraic_in_parameters, conditions_over_field
+from .constants import (
+    algebraic_in_parameters,
+    conditions_over_field,
+    constant_region_1d,
+    constant_sign,
+    transcendental_in_parameters,
+)
 
 __all__ = ["charpoly", "routh", "hurwitz", "jury", "inertia", "stability", "conditions",
            "region"]
@@ -469,7 +475,8 @@ def stability(system: object, var: str | sp.Symbol | None = None, *, at: Values 
         if algebraic is not None and sense in (None, "continuous"):
             inert, simple = _field_inertia(algebraic)
             return verdict_from_inertia(inert, simple)
-        if algebraic_in_parameters(system, var) is not None:  # √2 and parameters
+        if algebraic_in_parameters(system, var) is not None or \
+                transcendental_in_parameters(system, var) is not None:  # √2, π and parameters
             return conditions(system, var, at=at, sense=sense)
         p, sense, M = _characteristic(system, var, at, sense, "stability")
         if p.params:
@@ -534,6 +541,10 @@ def conditions(p: object, var: str | sp.Symbol | None = None,
         constants = algebraic_in_parameters(p, var)
         if constants is not None:
             return conditions_over_field(p, var, params, at, sense, constants, conditions)
+        constants = transcendental_in_parameters(p, var)
+        if constants is not None:  # π, e: the same conditions, signs certified by balls
+            return conditions_over_field(p, var, params, at, sense, constants, conditions,
+                                         constant_sign)
         poly, sense, _ = _characteristic(p, var, at, sense, "conditions")
         if params is not None:
             if isinstance(params, str | sp.Symbol):
@@ -606,6 +617,19 @@ def region(p: object, var: str | sp.Symbol | None = None,
                                  "in one parameter (give the others with at=)", value=param)
             return field_region_1d(c.polynomial.coeffs if c.source is None else
                                    cayley(c.source).coeffs, names[0], c.factors)
+        constants = transcendental_in_parameters(p, var)
+        if constants is not None:
+            c = conditions_over_field(p, var, None, at, sense, constants, conditions,
+                                      constant_sign)
+            names = c.polynomial.params
+            if param is not None:
+                names = tuple(as_symbol(x) for x in ((param,) if isinstance(
+                    param, str | sp.Symbol) else param))
+            if len(names) != 1 or names[0] not in c.polynomial.params:
+                raise InputError("the region of a polynomial with transcendental constants "
+                                 "is in one parameter (give the others with at=)",
+                                 value=param)
+            return constant_region_1d(c, names[0])
         poly, sense, _ = _characteristic(p, var, at, sense, "region")
         if sense == "discrete":
             poly = cayley(poly)

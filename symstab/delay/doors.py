@@ -11,7 +11,7 @@ from typing import Any
 
 import sympy as sp
 
-from ..algebraic.constants import algebraic_in_parameters
+from ..algebraic.constants import algebraic_in_parameters, transcendental_in_parameters
 from ..algebraic.criteria import algebraic_coefficients
 from ..algebraic.criteria import region as polynomial_region
 from ..algebraic.criteria import stability as polynomial_stability
@@ -49,7 +49,8 @@ def _certified_only(p: object, var, at) -> bool:
         return True
     return isinstance(p, str | sp.Expr) and has_irrational_constant(p) and \
         algebraic_coefficients(p, var, at) is None and \
-        algebraic_in_parameters(p, var) is None  # √2 with parameters: exact conditions
+        algebraic_in_parameters(p, var) is None and \
+        transcendental_in_parameters(p, var) is None  # with parameters: exact conditions
 
 
 @checked
@@ -103,11 +104,6 @@ def stability(system: object, var: str | sp.Symbol | None = None, *, at: Values 
         delays = not all(c == 0 for _, cs in q.terms[1:] for c in cs)
         if not delays and not irrational:
             return polynomial_stability(q.delay_free(), q.var, sense=sense)
-        if irrational and not q.is_numeric:
-            raise InputError("a transcendental constant (pi, e) with parameters: conditions "
-                             "are exact for real algebraic constants only; make the constant "
-                             "a parameter too (c = pi, with c > 0) or give the parameters "
-                             "values with at=", value=q)
         if sense not in (None, "continuous"):
             raise InputError("a delay equation is continuous-time: sense='discrete' does "
                              "not apply", value=sense)

@@ -15,7 +15,7 @@ from fractions import Fraction
 
 import sympy as sp
 
-from ..errors import InputError, PrecisionError
+from ..errors import InputError, PrecisionError, SymstabError
 from ..exact.cauchy import inertia_of_coefficients
 from ..exact.realroots import RealRoot, real_roots, refine_interval, refined_midpoints
 from ..input.limits import MAX_DELAY_TURNS, check_magnitude
@@ -255,10 +255,18 @@ def exact_count(coeffs: list[Fraction], use_flint=None, inertia=None) -> Argumen
 
 
 def has_exp(f) -> bool:
+    """Whether a typed equation has a delay factor: an exponential of an expression in
+    the variables (exp(1) = e is a constant, not a delay)."""
     if isinstance(f, str):
-        return "exp" in f or "e^" in f
+        if "exp" not in f and "e^" not in f and "E" not in f:
+            return False
+        try:
+            f = parse_expr(f).expr
+        except SymstabError:
+            return True  # the delay parser says what is wrong with it
     if isinstance(f, sp.Basic):
-        return f.has(sp.exp) or f.has(sp.E)
+        return any(a.free_symbols for e in f.atoms(sp.exp) for a in e.args) or any(
+            e.base is sp.E and e.exp.free_symbols for e in f.atoms(sp.Pow))
     return False
 
 

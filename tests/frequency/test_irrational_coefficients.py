@@ -59,10 +59,11 @@ def test_constants_with_parameters_say_what_to_do():
     a = sp.Symbol("a")
     assert symstab.stability("s^2 + a s + sqrt(2)", "s").factors == (a,)
     assert symstab.conditions("s^2 + sqrt(2) s + a", "s").factors == (a,)
-    # transcendental ones with parameters: refused with what to do
-    with pytest.raises(symstab.InputError, match="make the constant a parameter"):
-        symstab.stability("s^2 + a s + pi", "s")
-    with pytest.raises(symstab.InputError, match="irrational constant"):
-        symstab.conditions("s^2 + pi s + a", "s")
+    # transcendental ones with parameters: the same conditions, π kept in them
+    assert symstab.stability("s^2 + a s + pi", "s").factors == (a,)
+    assert symstab.conditions("s^2 + pi s + a", "s").factors == (a,)
+    # a delay equation with a constant and parameters: what answers it instead
+    with pytest.raises(symstab.InputError, match="region"):
+        symstab.stability("s + a + pi exp(-s)", "s")
     with pytest.raises(symstab.InputError, match="irrational constant"):
         symstab.routh("s^2 + pi s + 1")  # transcendental: no exact table
