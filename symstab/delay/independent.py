@@ -63,8 +63,9 @@ class DelayIndependent(Rendered):
     region : sympy.Set or None
         In one parameter: the exact set of delay-independent stability.
     explicit : sympy boolean or None
-        With parameters and deg_y F ≤ 2 (P of degree 1 or 2): condition (ii) as
-        polynomial inequalities (given a_n ≠ 0, which (i) requires).
+        With parameters and deg_y F ≤ 3 (P of degree 1, 2 or 3): condition (ii) as
+        polynomial inequalities (given a_n ≠ 0, which (i) requires); None beyond, where
+        :meth:`holds` and the one-parameter ``region`` decide it exactly.
     """
 
     quasi: Any
@@ -228,17 +229,34 @@ def delay_independent(f: object, var: str | sp.Symbol | None = None, *,
     return DelayIndependent(q, P, Qe, F, None, hurwitz, a, region, _explicit(F))
 
 
+def _quadratic(c2, c1, c0) -> sp.Basic:
+    """c2 y² + c1 y + c0 > 0 for every y > 0 (c2 > 0): c0 ≥ 0 and (c1 ≥ 0 or no real
+    root)."""
+    return sp.And(sp.GreaterThan(c0, 0),
+                  sp.Or(sp.GreaterThan(c1, 0),
+                        sp.StrictLessThan(sp.expand(c1**2 - 4 * c2 * c0), 0)))
+
+
 def _explicit(F: sp.Expr) -> sp.Basic | None:
-    """F(y) > 0 for every y > 0 as inequalities, for deg_y F ≤ 2 with a positive leading
-    coefficient: c0 ≥ 0 (degree 1); c0 ≥ 0 and (c1 ≥ 0 or c1² − 4c2c0 < 0) (degree 2)."""
+    """F(y) > 0 for every y > 0 as inequalities, for deg_y F ≤ 3 with a positive leading
+    coefficient.  Degree 1: c0 ≥ 0.  Degree 2: :func:`_quadratic`.  Degree 3 (Descartes'
+    rule and the discriminant, exact): with c0 > 0 the coefficient signs (+, c2, c1, +)
+    change 0 or 2 times — none (c2 ≥ 0, c1 ≥ 0): no positive root; two: the roots'
+    product −c0/c3 < 0 leaves one negative root and a pair that is complex exactly when
+    Disc < 0 (Disc ≥ 0 puts a simple or double root in (0, ∞)); with c0 = 0, F = y·(the
+    quadratic); c0 < 0 fails near 0+."""
     Fy = sp.Poly(F, Y)
     if Fy.degree() == 1:
         return sp.GreaterThan(Fy.nth(0), 0)
     if Fy.degree() == 2:
-        c2, c1, c0 = (Fy.nth(k) for k in (2, 1, 0))
-        return sp.And(sp.GreaterThan(c0, 0),
-                      sp.Or(sp.GreaterThan(c1, 0),
-                            sp.StrictLessThan(sp.expand(c1**2 - 4 * c2 * c0), 0)))
+        return _quadratic(*(Fy.nth(k) for k in (2, 1, 0)))
+    if Fy.degree() == 3:
+        c3, c2, c1, c0 = (Fy.nth(k) for k in (3, 2, 1, 0))
+        disc = sp.expand(sp.discriminant(Fy.as_expr(), Y))
+        return sp.Or(sp.And(sp.StrictGreaterThan(c0, 0),
+                            sp.Or(sp.And(sp.GreaterThan(c2, 0), sp.GreaterThan(c1, 0)),
+                                  sp.StrictLessThan(disc, 0))),
+                     sp.And(sp.Eq(c0, 0), _quadratic(c3, c2, c1)))
     return None
 
 

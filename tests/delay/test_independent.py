@@ -71,6 +71,31 @@ def test_explicit_conditions_agree_with_holds():
         assert both == r.holds({"a": va, "b": vb}), (va, vb)
 
 
+@settings(max_examples=60, deadline=None)
+@given(st.integers(-6, 6), st.integers(-6, 6), st.sampled_from([-2, -1, -1 / 2, 0, 1 / 2, 1,
+                                                                 3 / 2]))
+def test_the_cubic_condition_ii_agrees_with_holds(a, b, c):
+    """P of degree 3, F cubic in y: the closed form of (ii) (Descartes' rule and the
+    discriminant) against the exact Sturm count of holds(), including c = ±1 where
+    F(0) = 0 and points where the discriminant vanishes."""
+    r = delay_independent("s^3 + a s^2 + b s + 1 + c exp(-s tau)", "s")
+    assert r.explicit is not None
+    va, vb, vc = sp.Rational(a, 2), sp.Rational(b, 2), sp.Rational(c)
+    at = {"a": va, "b": vb, "c": vc}
+    ii = bool(r.explicit.subs({sp.Symbol(k): v for k, v in at.items()}))
+    assert (ii and r.hurwitz.holds(at)) == r.holds(at), at
+
+
+def test_the_cubic_condition_ii_at_its_boundaries():
+    # c = 1: F(0) = 0, the case F = y·(quadratic); c = 0: no delay; against F's real roots
+    r = delay_independent("s^3 + a s^2 + b s + 1 + c exp(-s tau)", "s")
+    a, b, c = sp.symbols("a b c")
+    F = sp.Poly(r.F, sp.Symbol("y"))
+    for at in ({a: 3, b: 3, c: 0}, {a: 2, b: 2, c: 1}, {a: 1, b: 1, c: sp.Rational(1, 2)}):
+        want = all(x <= 0 for x in sp.Poly(F.as_expr().subs(at), sp.Symbol("y")).real_roots())
+        assert bool(r.explicit.subs(at)) == want, at
+
+
 @settings(max_examples=30, deadline=None)
 @given(st.integers(0, 5), st.integers(1, 6), st.integers(-4, 4), st.integers(-3, 3))
 def test_the_set_and_holds_agree_everywhere(c1, c0, q1, q0):
