@@ -7,7 +7,9 @@ Random retarded quasi-polynomials of degree ≤ 5 with one to three delays:
 * counting eigenvalues with Re > 0 of a Chebyshev collocation of the delay equation
   (numpy, N = 40 per delay interval): how often it disagrees, and its time;
 * the paper's ODE (3) integrated with mpmath over ω ∈ [0, W] with W large instead of
-  the exact tail (on a few systems: it is slow), and the ε cut-off (P8).
+  the exact tail (on a few systems: it is slow), and the ε cut-off (P8);
+* neutral equations (a delayed top derivative): the τ-intervals and a PID slice of a
+  relative-degree-1 plant against the collocation sweep a user would otherwise run.
 """
 
 from __future__ import annotations
@@ -166,6 +168,44 @@ def delays_at_full_width(quick: bool) -> None:
           f"{ds:.2f} s — {ds / dt:.1f}x the certified cells")
 
 
+def neutral(quick: bool) -> None:
+    """Neutral equations: delay_intervals with every interval certified (check='all')
+    against a 400-point collocation sweep of τ (numpy, uncertified), and a PID slice of
+    e^(-s)/(s + 1) (neutral: kd·s²·e^(-s) has the degree of s(s + 1)) against a grid of
+    collocation verdicts over the same window."""
+    print("\n## Neutral equations: tau-intervals (all certified) vs a 400-point collocation "
+          "sweep")
+    cases = [("s + 1 + 0.5 s exp(-s tau) + 2 exp(-s tau)", [1.0, 1.0], [0.5, 2.0]),
+             ("s^2 + 0.1 s + 1 + (0.3 s^2 + 0.5) exp(-s tau)", [1.0, 0.1, 1.0],
+              [0.3, 0.0, 0.5]),
+             ("s^3 + 2 s^2 + 3 s + 1 + (0.6 s^3 + 0.4 s + 2) exp(-s tau)",
+              [1.0, 2.0, 3.0, 1.0], [0.6, 0.0, 0.4, 2.0])]
+    symstab.delay_intervals(cases[0][0], "tau", "s", tau_max=1)  # imports and caches
+    for text, p0, p1 in cases[:2] if quick else cases:
+        t0 = time.perf_counter()
+        r = symstab.delay_intervals(text, "tau", "s", tau_max=20, check="all")
+        dt = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        for tau in np.linspace(0.05, 20, 400):
+            spectral_roots([(0.0, p0), (tau, p1)], N=40)
+        ds = time.perf_counter() - t0
+        print(f"{text}: {dt:.3f} s, {len(r.intervals)} intervals, every count certified | "
+              f"sweep {ds:.3f} s | sweep/symstab {ds / dt:.1f}x")
+    window = {"ki": (-0.5, 2.0), "kd": (-0.9, 0.9)}
+    t0 = time.perf_counter()
+    symstab.pid_region("exp(-s)/(s + 1)", kp=0.5, bounds=window)
+    dt = time.perf_counter() - t0
+    n = 20 if quick else 40
+    t0 = time.perf_counter()
+    for ki in np.linspace(-0.5, 2.0, n):
+        for kd in np.linspace(-0.9, 0.9, n):
+            spectral_roots([(0.0, [1.0, 1.0, 0.0]), (1.0, [kd, 0.5, ki])], N=40)
+    ds = time.perf_counter() - t0
+    print(f"PID slice kp = 0.5 of e^(-s)/(s + 1) (exact polygon, certified cells): "
+          f"{dt:.3f} s | collocation {n}x{n} grid {ds:.3f} s | grid/symstab {ds / dt:.1f}x")
+
+
 if __name__ == "__main__":
     main()
     delays_at_full_width("--quick" in __import__("sys").argv)
+    neutral("--quick" in __import__("sys").argv)
