@@ -20,7 +20,7 @@ from ..exact.charpoly import (
 from ..exact.circle import cayley, circle_inertia, circle_verdict, matrix_circle_verdict
 from ..exact.hurwitz import hurwitz_table
 from ..exact.jury import jury_table
-from ..exact.number_field import field_inertia, field_of, field_routh, generators
+from ..exact.number_field import field_inertia, field_of, field_routh, field_sign, generators
 from ..exact.region2d import region_2d
 from ..exact.regions import lienard_chipart, region_1d
 from ..exact.routh import field_epsilon_table, routh_table
@@ -605,30 +605,23 @@ def region(p: object, var: str | sp.Symbol | None = None,
     Interval.open(0, 1)
     """
     with reading_floats(floats):
-        constants = algebraic_in_parameters(p, var)
-        if constants is not None:
-            c = conditions_over_field(p, var, None, at, sense, constants, conditions)
+        algebraic = algebraic_in_parameters(p, var)
+        constants = algebraic or transcendental_in_parameters(p, var)
+        if constants is not None:  # √2 or π with the parameter: the conditions' region
+            sign = field_sign if algebraic else constant_sign
+            c = conditions_over_field(p, var, None, at, sense, constants, conditions, sign)
             names = c.polynomial.params
             if param is not None:
                 names = tuple(as_symbol(x) for x in ((param,) if isinstance(
                     param, str | sp.Symbol) else param))
             if len(names) != 1 or names[0] not in c.polynomial.params:
-                raise InputError("the region of a polynomial with algebraic constants is "
-                                 "in one parameter (give the others with at=)", value=param)
-            return field_region_1d(c.polynomial.coeffs if c.source is None else
-                                   cayley(c.source).coeffs, names[0], c.factors)
-        constants = transcendental_in_parameters(p, var)
-        if constants is not None:
-            c = conditions_over_field(p, var, None, at, sense, constants, conditions,
-                                      constant_sign)
-            names = c.polynomial.params
-            if param is not None:
-                names = tuple(as_symbol(x) for x in ((param,) if isinstance(
-                    param, str | sp.Symbol) else param))
-            if len(names) != 1 or names[0] not in c.polynomial.params:
-                raise InputError("the region of a polynomial with transcendental constants "
+                raise InputError(f"the region of a polynomial with "
+                                 f"{'algebraic' if algebraic else 'transcendental'} constants "
                                  "is in one parameter (give the others with at=)",
                                  value=param)
+            if algebraic:
+                return field_region_1d(c.polynomial.coeffs if c.source is None else
+                                       cayley(c.source).coeffs, names[0], c.factors)
             return constant_region_1d(c, names[0])
         poly, sense, _ = _characteristic(p, var, at, sense, "region")
         if sense == "discrete":
