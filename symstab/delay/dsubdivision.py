@@ -54,6 +54,7 @@ from .parameters import (
     bound_frequency,
     check_reach,
     count_at,
+    gain_parts,
     terms_expr,
     window_end,
 )
@@ -173,19 +174,7 @@ def coefficient_region(q: QuasiPolynomial, params: tuple[sp.Symbol, sp.Symbol], 
     """
     resolution, min_pixels = _grid_options(resolution, min_pixels, executor)
     box = _box(bounds)
-    A, (B1, B2) = affine_parts(q, params)
-    for p, B in zip(params, (B1, B2), strict=True):
-        if not B:
-            raise InputError(f"{p} does not occur in {q}", value=q)
-    if not A or A[0][1] != 0 or max(len(c) for c, _ in A) > len(A[0][0]):
-        raise InputError("the equation must be retarded or neutral: a delay-free term of "
-                         "the highest degree, every delayed term of at most that degree",
-                         value=q)
-    n = len(A[0][0]) - 1
-    if max(len(c) - 1 for c, _ in B1 + B2) >= n:
-        raise InputError("a parameter multiplies the highest power of the equation: the "
-                         "region of a delay equation needs gains on lower terms", value=q)
-    require_strongly_stable(q)  # neutral: one difference operator for the whole plane
+    A, (B1, B2), n = gain_parts(q, params)
     lines = _zero_line(A, B1, B2)
     M = Fraction(max(abs(x) for pair in box for x in pair)).limit_denominator(10**6) + 1
     W = bound_frequency(A, B1 + B2, M, n)

@@ -39,8 +39,8 @@ from ..numeric.trig import RootBracket, TrigPolynomial, brackets, product, refin
 from ..results import Rendered
 
 __all__ = ["parameter_intervals", "ParameterIntervals", "CrossingValue",
-           "affine_split", "affine_parts", "count_at", "bound_frequency", "terms_expr",
-           "check_reach", "window_end"]
+           "affine_parts", "gain_parts", "count_at", "bound_frequency",
+           "terms_expr", "check_reach", "window_end"]
 
 
 BITS, MAX_BITS = 96, 4096
@@ -134,11 +134,29 @@ class ParameterIntervals(Rendered):
         return f"ParameterIntervals({self.quasi}, {self.param}, stable={self.stable})"
 
 
-def affine_split(q: QuasiPolynomial, a: sp.Symbol) -> tuple[list, list]:
-    """f = A + a·B: the terms (coefficients highest degree first, delay) of A and B, as
-    Fractions; InputError unless a enters affinely and the rest is numeric."""
-    A, (B,) = affine_parts(q, (a,))
-    return A, B
+def gain_parts(q: QuasiPolynomial, params: Sequence[sp.Symbol]) -> tuple[list, list, int]:
+    """(A, [B_k], n) of f = A + Σ_k p_k·B_k (:func:`affine_parts`) for the regions in
+    gains: every p_k occurs, only on terms below the top degree n (a gain on the top
+    would move the leading coefficient or the neutral difference operator), and a
+    neutral A has a strongly stable difference operator — the same for every gain."""
+    A, Bs = affine_parts(q, params)
+    for p, B in zip(params, Bs, strict=True):
+        if not B:
+            raise InputError(f"{p} does not occur in {q}", value=q)
+    if not A or A[0][1] != 0 or max(len(c) for c, _ in A) > len(A[0][0]):
+        raise InputError("the equation must be retarded or neutral: a delay-free term of "
+                         "the highest degree, every delayed term of at most that degree",
+                         value=q)
+    n = len(A[0][0]) - 1
+    top = [p for p, B in zip(params, Bs, strict=True) if max(len(c) - 1 for c, _ in B) >= n]
+    if top:
+        names = ", ".join(str(p) for p in top)
+        raise InputError(f"{names} multipl{'ies' if len(top) == 1 else 'y'} the highest "
+                         "power of the equation: its leading coefficient (or neutrality) "
+                         "would depend on it; the region of a delay equation needs gains on "
+                         "lower terms (deg B < deg A for f = A + gain·B)", value=q)
+    require_strongly_stable(q)
+    return A, Bs, n
 
 
 def affine_parts(q: QuasiPolynomial, params: Sequence[sp.Symbol]) -> tuple[list, list]:
@@ -281,20 +299,7 @@ def parameter_intervals(q: QuasiPolynomial, a: sp.Symbol, bounds: tuple[object, 
     lo, hi = (window_end(x) for x in bounds)
     if not lo < hi:
         raise InputError(f"the window must have lo < hi, got {shown(bounds)}", value=bounds)
-    A, B = affine_split(q, a)
-    if not B:
-        raise InputError(f"{a} does not occur in {q}", value=q)
-    if not A or A[0][1] != 0 or max(len(c) for c, _ in A) > len(A[0][0]):
-        raise InputError("the equation must be retarded or neutral: a delay-free term of "
-                         "the highest degree, every delayed term of at most that degree",
-                         value=q)
-    n = len(A[0][0]) - 1
-    if max(len(c) - 1 for c, _ in B) >= n:
-        raise InputError(f"{a} multiplies the highest power of the equation: its leading "
-                         "coefficient (or neutrality) would depend on it; the region in a "
-                         "parameter of a delay equation needs deg B < deg A for f = A + "
-                         f"{a}·B", value=q)
-    require_strongly_stable(q)  # neutral: the same difference operator for every a
+    A, (B,), n = gain_parts(q, (a,))
     for cs, _ in A + B:
         check_magnitude(cs, "coefficient")
     M = max(abs(lo), abs(hi))
