@@ -9,7 +9,6 @@ from __future__ import annotations
 import math
 from fractions import Fraction
 
-import mpmath
 import numpy as np
 import sympy as sp
 
@@ -20,7 +19,7 @@ from .exact.transfer import pole_polynomial
 from .frequency.discrete import bilinear_loop, to_frequency
 from .frequency.loops import delayed_min_abs_ratio, margins, min_abs_ratio, nyquist
 from .input.models import StateSpace, TransferMatrix
-from .input.numbers import exact_real
+from .input.numbers import exact_real, mp_context
 from .input.parse import as_transfer_function
 from .input.readers import as_transfer_matrix, is_mimo, is_model, read_model
 from .options import checked
@@ -347,8 +346,7 @@ def disk_margins(L: object, var: str | sp.Symbol | None = None, *, skew: object 
         Q = [(1 + sigma) * m + (sigma - 1) * n for m, n in zip(M, N, strict=True)]
         while len(Q) > 1 and Q[0] == 0:
             Q.pop(0)
-        ctx = mpmath.mp.clone()
-        ctx.dps = 30
+        ctx = mp_context(30)
         alpha, w, _ = min_abs_ratio(P, Q, ctx) if any(Q) else (math.inf, math.nan, ())
     if tf.dt is not None and math.isfinite(w):
         w = to_frequency(w, tf.dt) if w != math.inf else math.pi / float(tf.dt)

@@ -20,7 +20,7 @@ from ..exact.cauchy import inertia_of_coefficients
 from ..exact.realroots import RealRoot, real_roots, refine_interval, refined_midpoints
 from ..input.limits import MAX_DELAY_TURNS, check_magnitude
 from ..input.models import Polynomial, QuasiPolynomial, as_fraction
-from ..input.numbers import irrational_constant, mp_constant
+from ..input.numbers import irrational_constant, mp_constant, mp_context
 from ..input.parse import as_polynomial, parse_expr
 from ..numeric.argument import (
     Chain,
@@ -300,10 +300,8 @@ def abs2(coeffs: list[Fraction]) -> sp.Poly:
 
 def exp_upper(x: Fraction) -> Fraction:
     """A rational upper bound of e^x (for the cut-off on a shifted line)."""
-    import mpmath
 
-    ctx = mpmath.mp.clone()
-    ctx.dps = 30
+    ctx = mp_context(30)
     with ctx.workdps(30):
         v = ctx.exp(ctx.mpf(x.numerator) / x.denominator)
     return Fraction(ctx.nstr(v, 25, strip_zeros=False)) * (1 + Fraction(1, 10**18))
@@ -526,10 +524,8 @@ def refined_root(poly: sp.Poly, r, ctx):
 def critical_delay_check(M, KN, tau) -> None:
     """With a delay, closed-loop roots on the axis can only sit where |M| = |K N|; if
     one is there to 45 digits the count is undefined: say so instead of guessing."""
-    import mpmath
 
-    ctx = mpmath.mp.clone()
-    ctx.dps = 60
+    ctx = mp_context(60)
     h = abs2(M) - abs2(KN)
     m_c = [ctx.mpf(c.numerator) / c.denominator for c in M]
     n_c = [ctx.mpf(c.numerator) / c.denominator for c in KN]

@@ -18,7 +18,7 @@ from ..errors import InputError, PrecisionError, shown
 from ..exact.cauchy import inertia_of_coefficients, verdict_of
 from ..input.limits import check_dps, check_positive_real
 from ..input.models import Polynomial, QuasiPolynomial
-from ..input.numbers import mp_constant
+from ..input.numbers import mp_constant, mp_context
 from ..input.parse import as_quasi_polynomial
 from ..numeric.argument import (
     QuasiAxisPath,
@@ -74,11 +74,9 @@ def _raw_samples(p: Polynomial, omega_max: float | None, count: int = 800):
 def _ode_turns(p: Polynomial, dps: int) -> tuple[float, float]:
     """The paper's ODE (3) on the finitized axis, φ' = (v' cos φ − u' sin φ)/√(u² + v²),
     integrated by mpmath's Taylor method at ``dps`` digits: returns m = 2φ(1)/π."""
-    import mpmath
 
     path = finitized_polynomial(fraction_coefficients(p))
-    ctx = mpmath.mp.clone()
-    ctx.dps = dps
+    ctx = mp_context(dps)
     coeff = [[ctx.mpf(c.numerator) / c.denominator for c in reversed(cs)]
              for cs in (path.u, path.v, path.du, path.dv)]
     u, v, du, dv = coeff
@@ -226,10 +224,8 @@ def mikhailov(f: object, var: str | sp.Symbol | None = None, *, finitized: bool 
 def _quasi_ode(P0, delayed, omega: Fraction, dps: int) -> float:
     """m over ω ∈ [0, Ω] by the paper's ODE (3), φ' = (v' cos φ − u' sin φ)/√(u² + v²),
     integrated by mpmath's Taylor method at ``dps`` digits."""
-    import mpmath
 
-    ctx = mpmath.mp.clone()
-    ctx.dps = dps
+    ctx = mp_context(dps)
     terms = [([ctx.mpf(c.numerator) / c.denominator for c in P0], ctx.zero)]
     terms += [([ctx.mpf(c.numerator) / c.denominator for c in p], mp_constant(ctx, t))
               for p, t in delayed]

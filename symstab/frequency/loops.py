@@ -28,7 +28,7 @@ from ..input.limits import (
     check_magnitude,
 )
 from ..input.models import TransferFunction, as_fraction, sample_time
-from ..input.numbers import exact_real, reading_floats
+from ..input.numbers import exact_real, mp_context, reading_floats
 from ..input.parse import as_transfer_function, coerce_number
 from ..input.readers import is_mimo
 from ..numeric.argument import (
@@ -376,7 +376,6 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
     (2.0, (sqrt(3),))
     """
     with reading_floats(floats):
-        import mpmath
 
         digits = check_digits(digits)
         if channel is not None or is_mimo(W):
@@ -390,8 +389,7 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
         if tf.dt is not None:
             m = margins(bilinear_loop(tf), gain=K, digits=digits, use_flint=use_flint)
             return discrete_result(m, tf, K)
-        ctx = mpmath.mp.clone()
-        ctx.dps = digits + 25
+        ctx = mp_context(digits + 25)
         mu, mv = (qpoly(c) for c in axis_parts(M))
         nu, nv = (qpoly(c) for c in axis_parts(KN))
         mabs, nabs = mu**2 + mv**2, nu**2 + nv**2
@@ -632,9 +630,8 @@ def delayed_min_abs_ratio(num: tuple, den: tuple, M: list[Fraction], KN: list[Fr
     limit = float(tail(0))
     # a loop that stays tiny on the whole axis: the largest |K N/M| (exactly located, as
     # for a rational loop) bounds how far the ratio is from its value at ∞
-    import mpmath
 
-    peak = min_abs_ratio(M, KN, mpmath.mp.clone())[0]  # min |M/(K N)| = 1/max |K N/M|
+    peak = min_abs_ratio(M, KN, mp_context(15))[0]  # min |M/(K N)| = 1/max |K N/M|
     if 0 < peak < math.inf and \
             abs(limit - float(tail(Fraction(1) / Fraction(peak)))) <= 1e-10 * limit:
         return limit, math.inf, ()

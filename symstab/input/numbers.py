@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import contextvars
 import math
+import threading
 from collections.abc import Iterable, Sequence
 from contextlib import contextmanager
 from decimal import Decimal
@@ -25,7 +26,8 @@ from ..errors import InputError, MatrixShapeError, shown
 from .grammar import parse_expr
 from .limits import MAX_MAGNITUDE_EXPONENT, MAX_NUMBER_BITS, MAX_NUMBER_DIGITS
 
-__all__ = ["coerce_number", "reading_floats", "mp_constant", "transcendental_constant",
+__all__ = ["coerce_number", "reading_floats", "mp_constant", "mp_context",
+           "transcendental_constant",
            "from_sympy", "irrational_constant",
            "refuse_irrational", "refuse_system_model", "rational_rows", "exact_matrix",
            "float_fraction", "exact_real", "exact_coefficients"]
@@ -346,6 +348,28 @@ def exact_coefficients(items, what: str, value) -> tuple[list[sp.Rational], bool
     if not out:
         raise InputError(f"empty {what}", value=value)
     return out, floats
+
+
+_CONTEXTS = threading.local()
+
+
+def mp_context(dps: int):
+    """A private mpmath context at ``dps`` digits — one per thread and precision, kept
+    (cloning one costs about 1.5 ms, more than a whole small margins call's arithmetic).
+    Callers must not change its precision (``workdps`` blocks, which restore it, are
+    fine).
+
+    >>> mp_context(30).dps, mp_context(30) is mp_context(30)
+    (30, True)
+    """
+    cache = getattr(_CONTEXTS, "cache", None)
+    if cache is None:
+        cache = _CONTEXTS.cache = {}
+    ctx = cache.get(dps)
+    if ctx is None:
+        ctx = cache[dps] = mpmath.mp.clone()
+        ctx.dps = dps
+    return ctx
 
 
 def mp_constant(ctx, t) -> object:
