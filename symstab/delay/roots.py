@@ -1,8 +1,9 @@
-"""Rightmost characteristic roots of a retarded quasi-polynomial, verified by the
-certified argument principle on a line Re λ = σ (none missed right of it)."""
+"""Rightmost characteristic roots of a retarded or neutral quasi-polynomial, verified by
+the certified argument principle on a line Re λ = σ (none missed right of it)."""
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from fractions import Fraction
@@ -156,6 +157,10 @@ def roots(f: object, var: str | sp.Symbol | None = None, *, count: int = 6,
     if region is not None:  # every root right of the given line, however many
         sigma = Fraction(region).limit_denominator(10**9)
         want = roots_right_of(q, sigma)
+        if want == math.inf:
+            raise InputError(f"a neutral chain of roots lies right of Re lambda = {region:g}: "
+                             "infinitely many roots there (ask for count= of them)",
+                             value=region)
         if want > len(guesses):
             return roots(q, count=want, dps=dps, N=2 * N, region=region)
         keep = [z for z in found if float(z.real) > sigma]

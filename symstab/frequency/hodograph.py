@@ -8,6 +8,7 @@ reported, never turned into a count.
 
 from __future__ import annotations
 
+import math
 from fractions import Fraction
 from typing import Literal
 
@@ -27,6 +28,7 @@ from ..numeric.argument import (
     finitized_polynomial,
     shift_poly,
 )
+from ..numeric.intervals import backend, ball_of
 from ..options import checked
 from ..results import Verdict, verdict_from_inertia
 from .axis import (
@@ -348,6 +350,31 @@ def _mikhailov_neutral(q, P0, delayed, method, finitized, omega_max, use_flint) 
     return _quasi_result(q, P0, delayed, cert, omega, omega_max, finitized)
 
 
+def _chain_right_of(q: QuasiPolynomial, sigma: Fraction) -> bool:
+    """Whether a neutral equation's chain of roots, Re λ → ln|b|/τ, reaches the line
+    Re λ = σ (then infinitely many roots lie right of it): the sign of στ − ln|b|, by
+    balls.  Several top-degree delayed terms are refused (the chains' abscissa is then
+    the difference operator's, which this does not compute)."""
+    ops = q.difference_operator
+    if not ops:
+        return False
+    if len(ops) > 1:
+        raise InputError("several delayed terms of the top degree: the abscissa of the "
+                         "difference operator's root chains is not computed here (one "
+                         "neutral delay is)", value=q)
+    (tau, b), = ops
+    gap = sp.Rational(sigma.numerator, sigma.denominator) * tau - sp.log(sp.Abs(b))
+    for bits in (64, 256, 1024):
+        with backend(bits) as B:
+            lo, hi = B.exact_bounds(ball_of(B, gap))
+        if lo > 0:
+            return False
+        if hi < 0:
+            return True
+    raise PrecisionError(f"Re lambda = {float(sigma):g} is within rounding of the neutral "
+                         f"chain's line ln|b|/tau", value=float(sigma))
+
+
 @checked
 def interlacing(p: object, var: str | sp.Symbol | None = None, *,
                 at: Values = None) -> Interlacing:
@@ -395,9 +422,14 @@ def interlacing(p: object, var: str | sp.Symbol | None = None, *,
                        tuple(r.value for r in vr), alternate, verdict)
 
 
-def roots_right_of(q: QuasiPolynomial, sigma, use_flint: bool | None = None) -> int:
-    """The number of roots with Re λ > σ of a numeric retarded quasi-polynomial (or a
-    polynomial given as one), certified: the argument principle on the line Re λ = σ.
+def roots_right_of(q: QuasiPolynomial, sigma, use_flint: bool | None = None) -> int | float:
+    """The number of roots with Re λ > σ of a numeric quasi-polynomial (or a polynomial
+    given as one), certified: the argument principle on the line Re λ = σ.
+
+    A neutral equation with one top-degree delayed term b·λⁿe^{−λτ} (relative to p_n) has
+    a chain of roots approaching Re λ = ln|b|/τ: on or left of that line infinitely many
+    roots lie right of it, and the answer is ``math.inf`` (decided by balls; a line
+    within rounding of it is a PrecisionError).
 
     Parameters
     ----------
@@ -407,17 +439,22 @@ def roots_right_of(q: QuasiPolynomial, sigma, use_flint: bool | None = None) -> 
 
     Returns
     -------
-    int
+    int, or math.inf
 
     Examples
     --------
     >>> from symstab.input.parse import as_quasi_polynomial
     >>> roots_right_of(as_quasi_polynomial("s + exp(-s)"), -1)   # W_0(−1) pair: Re −0.318
     2
+    >>> q = as_quasi_polynomial("s (1 + 0.5 exp(-s)) + 1", neutral=True)
+    >>> roots_right_of(q, -sp.Rational(69, 100)), roots_right_of(q, -1)   # ln 0.5 = −0.693
+    (3, inf)
     """
     sigma = Fraction(sigma)
     P0, delayed = quasi_fractions(q)
     n = q.degree
+    if _chain_right_of(q, sigma):
+        return math.inf
     if sigma >= 0:  # Cauchy's bound: for Re λ ≥ 0, |e^{−λτ}| ≤ 1, so a root has
         # |λ| ≤ 1 + Σ|coefficients below the top| / |a_n|; right of it there is none
         # (a neutral equation: |λ|^n (|p_n| − Σ|q_j,n|) against the lower terms)

@@ -553,9 +553,9 @@ def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
         raise InputError(
             f"{kind} equation: a delayed term has degree {top} >= {n}, the degree of the "
             "undelayed part; "
-            + ("this criterion takes retarded ones; mikhailov, stability, roots, delay_intervals, "
-               "delay_margin, delay_region, region and pid_region take neutral ones (with a "
-               "strongly stable difference operator)"
+            + ("this criterion takes retarded ones; mikhailov, stability, roots, "
+               "stability_margin, delay_intervals, delay_margin, delay_region, region and "
+               "pid_region take neutral ones (with a strongly stable difference operator)"
                if kind == "neutral" else "no frequency criterion applies"), value=f)
     return QuasiPolynomial(tuple(terms), x, floats)
 

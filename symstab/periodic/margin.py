@@ -31,12 +31,13 @@ from ..delay.roots import roots
 from ..errors import InputError, PrecisionError, VariableError, shown
 from ..exact.cauchy import inertia_of_coefficients
 from ..exact.charpoly import charpoly_coefficients
-from ..frequency.axis import has_exp
+from ..frequency.axis import has_exp, require_strongly_stable
 from ..frequency.hodograph import roots_right_of
 from ..input.limits import MAX_MARGIN_DEGREE, check_magnitude, check_positive_real
 from ..input.models import Polynomial, QuasiPolynomial, as_fraction
 from ..input.parse import as_matrix, as_polynomial, as_quasi_polynomial
 from ..numeric.argument import polyval_exact, shift_poly
+from ..numeric.intervals import backend, ball_of
 from ..options import checked
 from ..results import Rendered, Verdict, verdict_from_inertia
 from .multipliers import Floquet, Monodromy, charpoly_fractions, perturbation
@@ -72,6 +73,10 @@ class Margin(Rendered):
         Certified root counts made by the dichotomy.
     roots : tuple of complex
         Floating-point roots or multipliers, for drawing.
+    chain : float or None
+        A neutral equation: ln|b|/τ, the line its chain of roots approaches — max Re λ is
+        a supremum at least this; when the bracket reaches down to it, the supremum may
+        be the line itself, approached by roots and not attained.
     """
 
     system: str
@@ -85,6 +90,7 @@ class Margin(Rendered):
     input_error: float = 0.0
     counts: int = 0
     roots: tuple[complex, ...] = field(default=(), compare=False)
+    chain: float | None = None
 
     def plot(self, ax=None):
         """The roots (floating point), the unit circle or imaginary axis, and the certified
@@ -187,14 +193,14 @@ class _Counts:
     """A certified root count as a function of r (or σ); None where it cannot be
     certified (a root on, or within rounding of, that circle or line); calls counted."""
 
-    def __init__(self, count) -> None:
-        self.count, self.calls = count, 0
+    def __init__(self, count, uncertain: tuple = (PrecisionError,)) -> None:
+        self.count, self.calls, self.uncertain = count, 0, uncertain
 
     def __call__(self, x: Fraction) -> int | None:
         self.calls += 1
         try:
             return self.count(x)
-        except PrecisionError:
+        except self.uncertain:
             return None
 
 
@@ -219,10 +225,13 @@ def _near(count: _Counts, lo: Fraction, hi: Fraction, tol: Fraction, settled,
 
 
 def _dichotomy(count: _Counts, lo: Fraction, hi: Fraction, tol: Fraction, settled,
-               what: str, estimate: float | None = None) -> tuple[Fraction, Fraction]:
+               what: str, estimate: float | None = None,
+               floor: Fraction | None = None) -> tuple[Fraction, Fraction]:
     """Halve [lo, hi] — ``settled(count(hi))`` holds, at lo it does not — to relative
     width ``tol``, starting near ``estimate`` when it is confirmed (:func:`_near`); a
-    midpoint where the count cannot be certified is stepped aside once."""
+    midpoint where the count cannot be certified is stepped aside once.  ``floor``: a
+    certified lower bound of the answer (a neutral chain's line); where no count can be
+    certified the bracket is [floor, hi], wider than ``tol`` but true."""
     lo, hi = _near(count, lo, hi, tol, settled, estimate)
     while hi - lo > tol * max(abs(hi), abs(lo), 1):
         mid = (lo + hi) / 2
@@ -231,6 +240,8 @@ def _dichotomy(count: _Counts, lo: Fraction, hi: Fraction, tol: Fraction, settle
             mid = lo + (hi - lo) * Fraction(5, 8)
             k = count(mid)
             if k is None:
+                if floor is not None:
+                    return floor, hi
                 raise PrecisionError(f"roots within rounding of {what} = {float(mid):.17g}")
         if settled(k):
             hi = mid
@@ -300,12 +311,39 @@ def _discrete(coeffs: list[Fraction], tol: Fraction, use_flint, estimate=None) -
     return lo, hi, verdict, inside.calls
 
 
+def chain_floor(q: QuasiPolynomial) -> Fraction:
+    """A rational lower bound (within 2^-60 relative) of ln|b|/τ, the line a neutral
+    equation's chain of roots approaches (one top-degree delayed term b·λⁿe^{−λτ}): the
+    spectral abscissa is at least this.
+
+    >>> from symstab.input.parse import as_quasi_polynomial
+    >>> float(chain_floor(as_quasi_polynomial("s + 3 + 0.5 s exp(-s)", neutral=True)))
+    -0.6931471805599453
+    """
+    ops = q.difference_operator
+    if len(ops) > 1:
+        raise InputError("the stability margin of a neutral equation with several delayed "
+                         "terms of the top degree is not computed (the chains' abscissa is "
+                         "the difference operator's; one neutral delay is taken)", value=q)
+    (tau, b), = ops
+    with backend(128) as B:
+        lo, _ = B.exact_bounds(ball_of(B, sp.log(sp.Abs(b)) / tau))
+    return lo
+
+
 def _continuous(q: QuasiPolynomial, tol: Fraction, use_flint, estimate=None) -> tuple[
         Fraction, Fraction, Verdict, int]:
 
+    floor = None
     if not q.delays:  # a polynomial: exact counts right of a line (the shifted inertia)
         poly = [as_fraction(c) for c in q.terms[0][1]]
         right = _Counts(lambda s: shifted_right_count(poly, s))
+    elif q.difference_operator:  # neutral: the chain's line ln|b|/τ bounds the abscissa
+        # from below; near it the cut-off grows without bound, so a count there may not
+        # be certifiable (a PrecisionError or the turns limit): the bracket stops there
+        floor = chain_floor(q)
+        right = _Counts(lambda s: roots_right_of(q, s, use_flint=use_flint),
+                        (PrecisionError, InputError))
     else:
         right = _Counts(lambda s: roots_right_of(q, s, use_flint=use_flint))
     at_zero = right(Fraction(0))
@@ -322,7 +360,9 @@ def _continuous(q: QuasiPolynomial, tol: Fraction, use_flint, estimate=None) -> 
         lo = lo * 2 if k == 0 else lo - Fraction(1, 7)
         if lo < -(2**20):
             raise PrecisionError("no root found right of Re λ = −2^20")
-    lo, hi = _dichotomy(right, lo, hi, tol, lambda k: k == 0, "Re λ", estimate)
+    if floor is not None:
+        lo = max(lo, floor)
+    lo, hi = _dichotomy(right, lo, hi, tol, lambda k: k == 0, "Re λ", estimate, floor)
     if at_zero == 0 and hi <= 0:
         verdict = Verdict.ASYMPTOTICALLY_STABLE
     elif at_zero:
@@ -418,7 +458,8 @@ def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
     if isinstance(system, QuasiPolynomial) or (
             isinstance(system, str | sp.Expr) and has_exp(system)):
         q = system if isinstance(system, QuasiPolynomial) else as_quasi_polynomial(
-            system, var, at=at)
+            system, var, at=at, neutral=True)
+        require_strongly_stable(q)
         if sense == "discrete":
             raise InputError("a quasi-polynomial has infinitely many roots: only the "
                              "continuous sense (sense='continuous')")
@@ -457,7 +498,8 @@ def _continuous_margin(q, description, roots, tol, use_flint) -> Margin:
     guess = float(np.max(np.real(roots))) if len(roots) else None
     lo, hi, verdict, counts = _continuous(q, tol, use_flint, guess)
     estimate = float(np.max(np.real(roots))) if len(roots) else float("nan")
+    chain = float(chain_floor(q)) if q.difference_operator else None
     return Margin(description, "continuous", verdict, None, None, float((lo + hi) / 2),
-                  (lo, hi), estimate, 0.0, counts, tuple(complex(z) for z in roots))
+                  (lo, hi), estimate, 0.0, counts, tuple(complex(z) for z in roots), chain)
 
 

@@ -590,6 +590,11 @@ def _margin(m) -> str:
                f"{m.estimate:.12g}"]
         if m.degree is not None:
             out.append(f"stability degree {m.degree:.12g}")
+        if m.chain is not None:
+            out.append(f"neutral: a chain of roots approaches Re λ = ln|b|/τ = {m.chain:.12g}, "
+                       "so max Re λ is a supremum at least that"
+                       + (" — here the bracket reaches it: the supremum may be that line, "
+                          "approached and not attained" if lo <= m.chain + 1e-15 else ""))
     if m.input_error:
         out.append(f"input error estimate {m.input_error:.2g} (the bracket is for the "
                    "computed matrix)")

@@ -2,6 +2,9 @@
 holds on all of Re λ ≥ 0, against a dense numerical winding number on a large rectangle;
 the difference operator's verdicts; refusals where only retarded equations are taken."""
 
+from fractions import Fraction
+
+import mpmath
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -224,3 +227,42 @@ def test_rightmost_roots_of_a_neutral_equation():
     for z in r.roots:
         z = complex(z)
         assert abs(z * (1 + 0.5 * np.exp(-z)) + 1) < 1e-12
+
+
+def test_the_stability_margin_of_a_neutral_equation():
+    # a real root right of the chain's line ln 0.5: the abscissa is that root, certified
+    m = symstab.stability_margin("s (1 + 0.5 exp(-s)) + 1")
+    root = mpmath.findroot(lambda x: x * (1 + 0.5 * mpmath.exp(-x)) + 1, -0.5)
+    lo, hi = m.bracket
+    assert lo <= Fraction(str(root)) <= hi and hi - lo < 1e-9
+    assert m.chain == pytest.approx(np.log(0.5))
+    # every root left of the chain's line, approaching it: the supremum is the line itself
+    m = symstab.stability_margin("s + 3 + 0.5 s exp(-s)")
+    lo, hi = m.bracket
+    assert float(lo) <= np.log(0.5) <= float(hi)
+    assert "approached and not attained" in str(m)
+    ev = rightmost([(0, [1, 3]), (1, [0.5, 0])], N=120)
+    resolved = ev[np.abs(ev.imag) < 40]  # collocation strays by ~1e-3 at higher frequencies
+    assert np.all(resolved.real < np.log(0.5))
+    with pytest.raises(symstab.InputError, match="several delayed terms of the top degree"):
+        symstab.stability_margin("s + 3 + 0.5 s exp(-s) + 0.3 s exp(-2 s)")
+    with pytest.raises(symstab.InputError, match="infinitely many roots"):
+        symstab.roots("s + 3 + 0.5 s exp(-s)", region=-1)
+
+
+@settings(max_examples=8, deadline=None)
+@given(st.sampled_from([0.2, 0.4, -0.3]), st.integers(1, 4), st.integers(-2, 3))
+def test_neutral_margins_against_collocation(b, a, c):
+    """λ + a + (bλ + c)e^{−λ}: the certified abscissa against the collocation's rightmost
+    root, where that root is well right of the chain (the collocation resolves it)."""
+    f = f"s + {a} + ({b} s + {c}) exp(-s)"
+    ev = rightmost([(0, [1, a]), (1, [b, c])], N=120)
+    chain = np.log(abs(b))
+    if ev[0].real < chain + 0.05:
+        return
+    try:
+        m = symstab.stability_margin(f)
+    except symstab.PrecisionError:
+        return
+    lo, hi = (float(x) for x in m.bracket)
+    assert lo - 1e-8 <= ev[0].real <= hi + 1e-8, (f, ev[0], m.bracket)
