@@ -100,17 +100,21 @@ def pid_region(r) -> str:
             continue
         out.append(head)
         rows = []
+        # a delayed loop has infinitely many roots: its count is the right-half-plane one
+        def count(inert) -> str:
+            return str(inert.right if r.plant.delay else inert.left)
         for k, p in enumerate(sl.polygons):
             verts = "  ".join(f"({float(a):.6g}, {float(b):.6g})" for a, b in p.vertices)
             rows.append([str(k + 1), verts + ("  [clipped]" if p.clipped else ""),
-                         f"({_s(p.sample[0])}, {_s(p.sample[1])})", str(p.inertia.left)])
+                         f"({_s(p.sample[0])}, {_s(p.sample[1])})", count(p.inertia)])
         for k, (lo, hi, t, inert) in enumerate(sl.intervals):
             edge = "  [clipped]" if lo == r.window[0][0] or hi == r.window[0][1] else ""
             rows.append([str(k + 1), f"({float(lo):.10g}, {float(hi):.10g}){edge}", _s(t),
-                         str(inert.left)])
+                         count(inert)])
         header = ["", "stable polygon: vertices (ki, kd)" if r.kind == "PID" else
                   f"stable interval of {free[0]}",
-                  "certified check at" if r.plant.delay else "exact check at", "left roots"]
+                  "certified check at" if r.plant.delay else "exact check at",
+                  "right roots" if r.plant.delay else "left roots"]
         out.append(table(header, rows) if rows else "  no stabilising gains")
         if sl.unresolved:
             out.append(f"  ({sl.unresolved} cells thinner than 2^-40 of the window not "
