@@ -14,7 +14,7 @@ from ..exact.realroots import simplest_between
 from ..input.models import Polynomial
 from ..input.numbers import irrational_constant, transcendental_constant
 from ..input.parse import as_symbol, parse_expr
-from ..numeric.intervals import OutsideDomain, backend, ball_of
+from ..numeric.intervals import OutsideDomain, backend, ball_of, ball_sign
 from ..results import Conditions
 
 __all__ = ["algebraic_in_parameters", "transcendental_in_parameters", "conditions_over_field",
@@ -24,17 +24,23 @@ __all__ = ["algebraic_in_parameters", "transcendental_in_parameters", "condition
 MAX_SIGN_BITS = 4096
 
 
-def algebraic_in_parameters(p: object, var) -> list[sp.Expr] | None:
-    """The real algebraic constants (√2, 2^(1/3)) of a typed polynomial that also has
-    parameters, or None (no constant, a transcendental one, a delay, no parameter)."""
+def _parsed(p: object) -> sp.Expr | None:
+    """The typed polynomial as a sympy expression, or None (another kind of input, or
+    one the grammar refuses: the criterion's own parse reports it)."""
     if not isinstance(p, str | sp.Expr):
         return None
     try:
-        expr = parse_expr(p).expr if isinstance(p, str) else p
+        return parse_expr(p).expr if isinstance(p, str) else p
     except SymstabError:
         return None
-    if irrational_constant(expr) is None or transcendental_constant(expr) is not None or \
-            expr.has(sp.exp) or expr.has(sp.I):
+
+
+def algebraic_in_parameters(p: object, var) -> list[sp.Expr] | None:
+    """The real algebraic constants (√2, 2^(1/3)) of a typed polynomial that also has
+    parameters, or None (no constant, a transcendental one, a delay, no parameter)."""
+    expr = _parsed(p)
+    if expr is None or irrational_constant(expr) is None or \
+            transcendental_constant(expr) is not None or expr.has(sp.exp) or expr.has(sp.I):
         return None
     gens = generators([expr])
     if not gens or any(g.is_real is not True for g in gens):
@@ -46,15 +52,6 @@ def algebraic_in_parameters(p: object, var) -> list[sp.Expr] | None:
     if var is not None:
         names.discard(as_symbol(var))
     return gens if len(names) >= 1 and (var is not None or len(names) >= 2) else None
-
-
-def _parsed(p: object) -> sp.Expr | None:
-    if not isinstance(p, str | sp.Expr):
-        return None
-    try:
-        return parse_expr(p).expr if isinstance(p, str) else p
-    except SymstabError:
-        return None
 
 
 def transcendental_in_parameters(p: object, var) -> list[sp.Expr] | None:
@@ -99,19 +96,13 @@ def constant_sign(v: sp.Expr) -> int:
         return int(sp.sign(v))
     if transcendental_constant(v) is None:
         return field_sign(v)
-    bits = 64
-    while bits <= MAX_SIGN_BITS:
-        with backend(bits) as B:
-            try:
-                lo, hi = B.exact_bounds(ball_of(B, v))
-            except (OutsideDomain, ValueError, TypeError) as exc:
-                raise InputError(f"the constant {shown(v, 40)} is not a real number the "
-                                 "ball arithmetic takes", value=v) from exc
-        if lo > 0:
-            return 1
-        if hi < 0:
-            return -1
-        bits *= 2
+    try:
+        s = ball_sign(v, 64, MAX_SIGN_BITS)
+    except (OutsideDomain, ValueError, TypeError) as exc:
+        raise InputError(f"the constant {shown(v, 40)} is not a real number the ball "
+                         "arithmetic takes", value=v) from exc
+    if s is not None:
+        return s
     raise PrecisionError(f"the sign of {shown(v, 60)} is not decided at {MAX_SIGN_BITS} bits "
                          f"(|value| < 2^-{MAX_SIGN_BITS // 2} or exactly 0, which balls cannot "
                          "tell): give the constant exactly or as a parameter", value=v)

@@ -46,7 +46,7 @@ __all__ = [
     "exp_upper", "cut_frequency",
     "quasi_count",
     "qpoly", "refined_root", "refined_roots", "critical_delay_check", "certified_right",
-    "require_strongly_stable", "is_neutral",
+    "require_strongly_stable", "is_neutral", "chain_line",
 ]
 
 OMEGA = sp.Symbol("omega", real=True)
@@ -399,6 +399,22 @@ def require_strongly_stable(q: QuasiPolynomial) -> None:
                      "accumulate at or right of the imaginary axis (at |b| = 1 the chains "
                      "approach the axis, so no delay gives exponential stability); the "
                      "certified count needs sum |b_j| < 1", value=q)
+
+
+def chain_line(q: QuasiPolynomial) -> sp.Expr | None:
+    """ln|b|/τ, the line Re λ that the chain of roots of a neutral equation with one
+    top-degree delayed term b·p_n·λⁿe^{−λτ} approaches (exact); None for a retarded
+    equation.  Several top-degree delayed terms are refused: the chains' abscissa is then
+    the difference operator's, which is not computed here."""
+    ops = q.difference_operator
+    if not ops:
+        return None
+    if len(ops) > 1:
+        raise InputError("several delayed terms of the top degree: the abscissa of their "
+                         "root chains is the difference operator's, which is not computed "
+                         "here (one neutral delay is taken)", value=q)
+    (tau, b), = ops
+    return sp.log(sp.Abs(b)) / tau
 
 
 def quasi_count(P0: list[Fraction], delayed: list[tuple[list[Fraction], Fraction]],

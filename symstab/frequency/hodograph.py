@@ -28,7 +28,7 @@ from ..numeric.argument import (
     finitized_polynomial,
     shift_poly,
 )
-from ..numeric.intervals import backend, ball_of
+from ..numeric.intervals import ball_sign
 from ..options import checked
 from ..results import Verdict, verdict_from_inertia
 from .axis import (
@@ -36,6 +36,7 @@ from .axis import (
     axis_frequencies,
     axis_uv,
     certified_right,
+    chain_line,
     critical_delay_check,
     exact_count,
     fraction_coefficients,
@@ -351,26 +352,15 @@ def _mikhailov_neutral(q, P0, delayed, method, finitized, omega_max, use_flint) 
 
 
 def _chain_right_of(q: QuasiPolynomial, sigma: Fraction) -> bool:
-    """Whether a neutral equation's chain of roots, Re λ → ln|b|/τ, reaches the line
-    Re λ = σ (then infinitely many roots lie right of it): the sign of στ − ln|b|, by
-    balls.  Several top-degree delayed terms are refused (the chains' abscissa is then
-    the difference operator's, which this does not compute)."""
-    ops = q.difference_operator
-    if not ops:
+    """Whether a neutral equation's chain of roots, Re λ → ln|b|/τ (:func:`chain_line`),
+    reaches the line Re λ = σ (then infinitely many roots lie right of it): the sign of
+    σ − ln|b|/τ, by balls."""
+    line = chain_line(q)
+    if line is None:
         return False
-    if len(ops) > 1:
-        raise InputError("several delayed terms of the top degree: the abscissa of the "
-                         "difference operator's root chains is not computed here (one "
-                         "neutral delay is)", value=q)
-    (tau, b), = ops
-    gap = sp.Rational(sigma.numerator, sigma.denominator) * tau - sp.log(sp.Abs(b))
-    for bits in (64, 256, 1024):
-        with backend(bits) as B:
-            lo, hi = B.exact_bounds(ball_of(B, gap))
-        if lo > 0:
-            return False
-        if hi < 0:
-            return True
+    s = ball_sign(sp.Rational(sigma.numerator, sigma.denominator) - line, 64, 1024)
+    if s is not None:
+        return s < 0
     raise PrecisionError(f"Re lambda = {float(sigma):g} is within rounding of the neutral "
                          f"chain's line ln|b|/tau", value=float(sigma))
 

@@ -21,7 +21,7 @@ import sympy as sp
 from ..exact.cauchy import inertia_of_coefficients
 from ..exact.number_field import field_inertia, field_of
 from ..exact.regions import real_roots_of
-from .intervals import backend, ball_of
+from .intervals import ball_sign
 
 __all__ = ["field_region_1d"]
 
@@ -65,16 +65,7 @@ def _vanishes(g: sp.Expr, param: sp.Symbol, r: sp.Expr, cap: int = 4096) -> bool
     if not num.has(param):
         return num == 0
     e = sp.expand(num).xreplace({param: r})
-    bits = 128
-    while bits <= cap:
-        with backend(bits) as B:
-            try:
-                if B.sign(ball_of(B, e)) != 0:
-                    return False
-            except (ValueError, ArithmeticError, ZeroDivisionError):
-                pass
-        bits *= 2
-    return True
+    return ball_sign(e, 128, cap, (ValueError, ArithmeticError, ZeroDivisionError)) is None
 
 
 def field_region_1d(coeffs: Sequence[sp.Expr], param: sp.Symbol,

@@ -27,7 +27,7 @@ except ImportError:  # pragma: no cover - exercised in the no-flint CI job
     flint = None
     HAVE_FLINT = False
 
-__all__ = ["HAVE_FLINT", "Backend", "backend", "ball_of", "OutsideDomain"]
+__all__ = ["HAVE_FLINT", "Backend", "backend", "ball_of", "ball_sign", "OutsideDomain"]
 
 
 class Backend:
@@ -363,3 +363,25 @@ def backend(bits: int, use_flint: bool | None = None) -> Iterator[Backend]:
             yield _Mpmath(bits)
         finally:
             iv.prec = old
+
+
+def ball_sign(e, bits: int = 64, cap: int = 4096, retry: tuple = ()) -> int | None:
+    """The sign of a real constant expression from its ball (:func:`ball_of`), precision
+    doubled from ``bits`` until the ball excludes 0; None when it still holds 0 at
+    ``cap`` (the value may be exactly 0, which balls cannot tell).  Exceptions in
+    ``retry`` (a division by a ball holding 0) count as undecided at that precision.
+
+    >>> import sympy as sp
+    >>> ball_sign(sp.pi - sp.Rational(22, 7)), ball_sign(sp.log(4) - 2 * sp.log(2), cap=256)
+    (-1, None)
+    """
+    while bits <= cap:
+        with backend(bits) as B:
+            try:
+                s = B.sign(ball_of(B, e))
+            except retry:
+                s = 0
+        if s:
+            return s
+        bits *= 2
+    return None

@@ -31,7 +31,7 @@ from ..delay.roots import roots
 from ..errors import InputError, PrecisionError, VariableError, shown
 from ..exact.cauchy import inertia_of_coefficients
 from ..exact.charpoly import charpoly_coefficients
-from ..frequency.axis import has_exp, require_strongly_stable
+from ..frequency.axis import chain_line, has_exp, require_strongly_stable
 from ..frequency.hodograph import roots_right_of
 from ..input.limits import MAX_MARGIN_DEGREE, check_magnitude, check_positive_real
 from ..input.models import Polynomial, QuasiPolynomial, as_fraction
@@ -320,14 +320,8 @@ def chain_floor(q: QuasiPolynomial) -> Fraction:
     >>> float(chain_floor(as_quasi_polynomial("s + 3 + 0.5 s exp(-s)", neutral=True)))
     -0.6931471805599453
     """
-    ops = q.difference_operator
-    if len(ops) > 1:
-        raise InputError("the stability margin of a neutral equation with several delayed "
-                         "terms of the top degree is not computed (the chains' abscissa is "
-                         "the difference operator's; one neutral delay is taken)", value=q)
-    (tau, b), = ops
     with backend(128) as B:
-        lo, _ = B.exact_bounds(ball_of(B, sp.log(sp.Abs(b)) / tau))
+        lo, _ = B.exact_bounds(ball_of(B, chain_line(q)))
     return lo
 
 
