@@ -181,7 +181,7 @@ def roots(f: object, var: str | sp.Symbol | None = None, *, count: int = 6,
         sigma = Fraction(0)  # at least the right half-plane
     try:
         certified_sigma = roots_right_of(q, sigma)
-    except (PrecisionError, InputError):  # uncertain, or a neutral chain reaches σ
+    except PrecisionError:  # uncertain, or too near a neutral chain's line
         certified_sigma = None
     if len(q.terms) > 1:
         certified = mikhailov(q).right

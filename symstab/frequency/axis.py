@@ -427,6 +427,9 @@ def quasi_count(P0: list[Fraction], delayed: list[tuple[list[Fraction], Fraction
     P0s = shift_poly(P0, sigma) if sigma else P0
     shifted = [shift_poly(p, sigma) if sigma else p for p, _ in delayed]
     scales = [exp_upper(_upper(-2 * sigma, t)) for _, t in delayed] if sigma else None
+    # a neutral equation on a shifted line: near the chains' line the bound Ω grows
+    # without limit, and a count that cannot be reached there is uncertain, not bad input
+    near_chain = bool(sigma) and is_neutral(P0, delayed)
     if cut is not None:
         omega = cut
     elif is_neutral(P0, delayed) and not has_constants(P0s, [(p, 0) for p in shifted]):
@@ -437,9 +440,10 @@ def quasi_count(P0: list[Fraction], delayed: list[tuple[list[Fraction], Fraction
             omega = neutral_cut(P0s, [[c * m for c in p] for p, m in
                                       zip(shifted, factors, strict=True)])
         except ValueError:
-            raise InputError(f"the difference operator's root chains reach Re lambda = "
-                             f"{float(sigma):g}: the count right of it is infinite",
-                             value=float(sigma)) from None
+            error = PrecisionError if near_chain else InputError
+            raise error(f"the difference operator's root chains reach Re lambda = "
+                        f"{float(sigma):g} (within the bounds' rounding): the count right of "
+                        "it is not finite or not certifiable", value=float(sigma)) from None
     elif has_constants(P0s, [(p, 0) for p in shifted]):
         omega = bound_cut(P0s, [(p, 0) for p in shifted]) if not sigma else \
             bound_cut(P0s, [([c * s for c in p], 0) for p, s in
@@ -447,6 +451,11 @@ def quasi_count(P0: list[Fraction], delayed: list[tuple[list[Fraction], Fraction
     else:
         omega = cut_frequency(P0s, shifted, scales)
     turns_of_delay = float(omega) * float(max((t for _, t in delayed), default=0)) / (2 * math.pi)
+    if turns_of_delay > MAX_DELAY_TURNS and near_chain:
+        raise PrecisionError(f"Re lambda = {float(sigma):g} is too near the neutral chains' "
+                             f"line: the certified count would follow {turns_of_delay:.3g} "
+                             f"turns of e^(-i omega tau), beyond the documented "
+                             f"{MAX_DELAY_TURNS}", value=float(sigma))
     if turns_of_delay > MAX_DELAY_TURNS:
         raise InputError(f"the certified count follows e^(-i omega tau) up to omega = "
                          f"{float(omega):.3g}, where the delayed terms stop dominating: "

@@ -193,14 +193,14 @@ class _Counts:
     """A certified root count as a function of r (or σ); None where it cannot be
     certified (a root on, or within rounding of, that circle or line); calls counted."""
 
-    def __init__(self, count, uncertain: tuple = (PrecisionError,)) -> None:
-        self.count, self.calls, self.uncertain = count, 0, uncertain
+    def __init__(self, count) -> None:
+        self.count, self.calls = count, 0
 
     def __call__(self, x: Fraction) -> int | None:
         self.calls += 1
         try:
             return self.count(x)
-        except self.uncertain:
+        except PrecisionError:
             return None
 
 
@@ -334,10 +334,9 @@ def _continuous(q: QuasiPolynomial, tol: Fraction, use_flint, estimate=None) -> 
         right = _Counts(lambda s: shifted_right_count(poly, s))
     elif q.difference_operator:  # neutral: the chain's line ln|b|/τ bounds the abscissa
         # from below; near it the cut-off grows without bound, so a count there may not
-        # be certifiable (a PrecisionError or the turns limit): the bracket stops there
+        # be certifiable (a PrecisionError): the bracket stops there
         floor = chain_floor(q)
-        right = _Counts(lambda s: roots_right_of(q, s, use_flint=use_flint),
-                        (PrecisionError, InputError))
+        right = _Counts(lambda s: roots_right_of(q, s, use_flint=use_flint))
     else:
         right = _Counts(lambda s: roots_right_of(q, s, use_flint=use_flint))
     at_zero = right(Fraction(0))

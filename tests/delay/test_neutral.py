@@ -248,6 +248,9 @@ def test_the_stability_margin_of_a_neutral_equation():
         symstab.stability_margin("s + 3 + 0.5 s exp(-s) + 0.3 s exp(-2 s)")
     with pytest.raises(symstab.InputError, match="infinitely many roots"):
         symstab.roots("s + 3 + 0.5 s exp(-s)", region=-1)
+    # bad input on the neutral path is an error at once, not an uncertain count retried
+    with pytest.raises(symstab.InputError, match="beyond 2"):
+        symstab.stability_margin("s + 1 + 0.5 s exp(-s) + 10^400 exp(-s)")
 
 
 @settings(max_examples=8, deadline=None)
