@@ -18,6 +18,7 @@ from ..algebraic.criteria import stability as polynomial_stability
 from ..errors import InputError, VariableError, shown
 from ..frequency.axis import has_exp, has_irrational_constant
 from ..frequency.hodograph import mikhailov
+from ..frequency.neutral import chain_right_of_axis
 from ..input.models import QuasiPolynomial
 from ..input.numbers import reading_floats
 from ..input.parse import as_quasi_polynomial, as_symbol, parse_expr
@@ -112,10 +113,8 @@ def stability(system: object, var: str | sp.Symbol | None = None, *, at: Values 
                              "parameters is region(f, var, param) (one gain or two), "
                              "delay_intervals(f, tau) (the delay), delay_independent(f) (every "
                              "delay); or give values with at=", value=q)
-        if not q.is_retarded and len(q.terms) == 2 and q.is_numeric:
-            (_, pc), (_, qc) = q.terms
-            if len(qc) == len(pc) and abs(qc[0]) > abs(pc[0]):
-                return Verdict.UNSTABLE  # an unstable difference operator: a root chain
+        if chain_right_of_axis(q):
+            return Verdict.UNSTABLE  # an unstable difference operator: a root chain
         return mikhailov(q).verdict
 
 

@@ -32,7 +32,7 @@ import sympy as sp
 
 from ..errors import DegenerateError, InputError
 from ..exact.realroots import real_roots, refine_interval
-from ..frequency.axis import require_strongly_stable
+from ..frequency.neutral import require_strongly_stable
 from ..input.limits import MAX_INTERVALS, check_count
 from ..input.models import QuasiPolynomial
 from ..numeric.argument import QuasiAxisPath

@@ -23,7 +23,8 @@ import sympy as sp
 from ..errors import InputError, PrecisionError, shown
 from ..exact.cauchy import inertia_of_coefficients
 from ..exact.realroots import simplest_between
-from ..frequency.axis import certified_right, quasi_count, require_strongly_stable
+from ..frequency.axis import certified_right, quasi_count
+from ..frequency.neutral import require_strongly_stable
 from ..input.limits import MAX_INTERVALS, check_digits, check_positive_real
 from ..input.models import as_fraction
 from ..input.parse import as_quasi_polynomial, as_symbol

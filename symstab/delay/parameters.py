@@ -29,7 +29,8 @@ import sympy as sp
 
 from ..errors import InputError, PrecisionError, shown
 from ..exact.realroots import real_roots, refine_interval, simplest_between
-from ..frequency.axis import certified_right, quasi_count, require_strongly_stable
+from ..frequency.axis import certified_right, quasi_count
+from ..frequency.neutral import difference_minimum, require_strongly_stable
 from ..input.limits import MAX_INTERVALS, check_magnitude
 from ..input.models import QuasiPolynomial, as_fraction
 from ..input.parse import parse_expr
@@ -263,12 +264,14 @@ def window_end(x: object, what: str = "bounds") -> Fraction:
 
 def bound_frequency(A, B, M: Fraction, n: int) -> Fraction:
     """W with |A(iω)| > M·|B(iω)| for every ω ≥ W (deg B < n = deg A's delay-free part):
-    (|p_n| − Σ_j|q_j,n|)·ω^n − Σ_{k<n} (c_k + M·b_k) ω^k is positive at W and increasing
-    past it (the q_j,n: the top coefficients of a neutral equation's delayed terms, with
-    Σ_j|q_j,n| < |p_n| checked by the caller)."""
+    |p_n|·m·ω^n − Σ_{k<n} (c_k + M·b_k) ω^k is positive at W and increasing past it, m a
+    lower bound of a neutral equation's difference operator on the axis
+    (:func:`~symstab.frequency.neutral.difference_minimum`, 1 for a retarded one; the
+    caller checked that it is positive)."""
     lead = abs(A[0][0][0]) if A[0][1] == 0 else None
     assert lead
-    lead -= sum(abs(cs[0]) for cs, t in A if t != 0 and len(cs) == n + 1)
+    lead *= difference_minimum([(t, cs[0] / A[0][0][0]) for cs, t in A
+                                if t != 0 and len(cs) == n + 1])
     assert lead > 0
     c = [Fraction(0)] * n
     for cs, _ in A:

@@ -38,8 +38,8 @@ from ..frequency.axis import (
     integer_poly,
     nonnegative_roots,
     quasi_count,
-    require_strongly_stable,
 )
+from ..frequency.neutral import require_strongly_stable
 from ..input.limits import check_count
 from ..input.models import as_fraction
 from ..input.parse import as_quasi_polynomial, as_symbol
@@ -225,7 +225,7 @@ def delay_region(f: object, taus: Sequence[str | sp.Symbol] = ("tau1", "tau2"),
         raise InputError("the two delays must be different symbols", value=taus)
     box = _bounds(bounds)
     q = as_quasi_polynomial(f, var, at=at, neutral=True)
-    require_strongly_stable(q)  # a neutral equation: Σ|b_j| < 1, for every pair of delays
+    require_strongly_stable(q, independent=True)  # neutral: Σ|b_j| < 1, for every pair
     P, ratios = _split(q, (t1, t2))
     if sum(p[-1] for p in P) == 0:
         raise DegenerateError("f(0) = 0 for all delays: lambda = 0 is a root on the axis",

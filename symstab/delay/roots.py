@@ -14,8 +14,8 @@ import sympy as sp
 
 from ..errors import InputError, PrecisionError
 from ..exact.cauchy import inertia_of_coefficients
-from ..frequency.axis import require_strongly_stable
 from ..frequency.hodograph import mikhailov, roots_right_of
+from ..frequency.neutral import require_strongly_stable
 from ..input.limits import MAX_ROOTS, MAX_ROOTS_DEGREE, check_count, check_dps, check_real
 from ..input.numbers import mp_constant
 from ..input.parse import as_quasi_polynomial

@@ -18,7 +18,7 @@ import sympy as sp
 from ..errors import InputError, PrecisionError, SymstabError
 from ..exact.cauchy import inertia_of_coefficients
 from ..exact.realroots import RealRoot, real_roots, refine_interval, refined_midpoints
-from ..input.limits import MAX_DELAY_TURNS, check_magnitude
+from ..input.limits import MAX_CHAIN_TURNS, MAX_DELAY_TURNS, check_magnitude
 from ..input.models import Polynomial, QuasiPolynomial, as_fraction
 from ..input.numbers import irrational_constant, mp_constant, mp_context
 from ..input.parse import as_polynomial, parse_expr
@@ -34,19 +34,19 @@ from ..numeric.argument import (
     reversed_axis,
     shift_poly,
 )
-from ..numeric.intervals import HAVE_FLINT, backend
+from ..numeric.intervals import HAVE_FLINT, backend, exp_upper, product_upper, sqrt_upper
 from ..results import ArgumentCertificate
+from .neutral import is_neutral, neutral_cut, schur_cut
 
 __all__ = [
     "refined_fractions", "values_near",
-    "OMEGA", "Values", "numeric_polynomial", "neutral_cut", "bound_cut", "has_constants",
+    "OMEGA", "Values", "numeric_polynomial", "bound_cut", "has_constants",
     "fraction_coefficients", "quasi_fractions",
     "axis_uv", "integer_poly", "nonnegative_roots", "axis_frequencies", "polynomial_count",
     "exact_count", "has_exp", "has_irrational_constant", "poly_of", "padded_sum", "abs2",
-    "exp_upper", "cut_frequency",
+    "cut_frequency",
     "quasi_count",
     "qpoly", "refined_root", "refined_roots", "critical_delay_check", "certified_right",
-    "require_strongly_stable", "is_neutral", "chain_line",
 ]
 
 OMEGA = sp.Symbol("omega", real=True)
@@ -298,23 +298,6 @@ def abs2(coeffs: list[Fraction]) -> sp.Poly:
     return u**2 + v**2
 
 
-def exp_upper(x: Fraction) -> Fraction:
-    """A rational upper bound of e^x (for the cut-off on a shifted line)."""
-
-    ctx = mp_context(30)
-    with ctx.workdps(30):
-        v = ctx.exp(ctx.mpf(x.numerator) / x.denominator)
-    return Fraction(ctx.nstr(v, 25, strip_zeros=False)) * (1 + Fraction(1, 10**18))
-
-
-def _upper(k: Fraction, t) -> Fraction:
-    """A rational upper bound of k·t (t a delay: a Fraction or an exact constant)."""
-    if isinstance(t, Fraction):
-        return k * t
-    with backend(64) as B:
-        return B.exact_bounds(B.num(k) * B.constant(t))[1]
-
-
 def cut_frequency(P0: list[Fraction], delayed: list[list[Fraction]],
                    scales: list[Fraction] | None = None) -> Fraction:
     """A rational Ω ≥ 1 with Σ_j c_j|P_j(iω)| < |P0(iω)| for every ω ≥ Ω (retarded), the
@@ -331,92 +314,6 @@ def cut_frequency(P0: list[Fraction], delayed: list[list[Fraction]],
     return max(Fraction(1), Fraction(math.ceil(top * 17) + 1, 16))  # a short rational
 
 
-def _sqrt_upper(x: Fraction) -> Fraction:
-    """A rational upper bound of √x (x ≥ 0)."""
-    r = Fraction(math.isqrt(x.numerator * x.denominator) + 1, x.denominator)
-    return r
-
-
-def neutral_cut(P0: list[Fraction], delayed: list[list[Fraction]]) -> Fraction:
-    """A rational Ω ≥ 1 with Σ_j |P_j(λ)| < |P0(λ)| for **every** |λ| ≥ Ω (not only on the
-    axis): |p_n|Ω^n − Σ_{k<n}|p_k|Ω^k − Σ_j Σ_k |q_jk|Ω^k > 0, increasing past Ω when
-    Σ_j |q_jn| < |p_n| (a neutral equation's strongly stable difference operator)."""
-    n = len(P0) - 1
-    c = [abs(x) for x in reversed(P0)]
-    lead = c[n]
-    bound = [Fraction(0)] * (n + 1)
-    for k in range(n):
-        bound[k] += c[k]
-    for p in delayed:
-        for k, x in enumerate(reversed(p)):
-            bound[k] += abs(x)
-    if bound[n] >= lead:
-        raise ValueError("the difference operator is not strongly stable")
-    W = Fraction(1)
-    while lead * W**n <= sum(b * W**k for k, b in enumerate(bound)):
-        W *= 2
-    return W
-
-
-def is_neutral(P0, delayed) -> bool:
-    """Whether a delayed term has the top degree (a neutral equation)."""
-    return any(len(p) == len(P0) and p[0] != 0 for p, _ in delayed)
-
-
-def require_strongly_stable(q: QuasiPolynomial) -> None:
-    """Refuse a neutral equation whose difference operator 1 + Σ_j b_j e^{−λτ_j}
-    (b_j = q_j,n/p_n) is not strongly stable, Σ_j |b_j| ≥ 1, with the reason and — for
-    one delay with |b| > 1 — the verdict (unstable for every delay: a chain of roots lies
-    right of the axis).  Every certified count of a neutral equation rests on
-    Σ_j |b_j| < 1 (the roots' chains then lie left of the axis, at a positive distance);
-    a retarded equation passes."""
-    ops = q.difference_operator
-    if not ops:
-        return
-    if any(sp.sympify(b).free_symbols for _, b in ops):
-        raise InputError(f"the neutral coefficient(s) {', '.join(str(b) for _, b in ops)} "
-                         "depend on parameters: give them values with at=, or keep the "
-                         "top-degree delayed coefficient a number", value=q)
-    with backend(64) as B:
-        lo = hi = Fraction(0)
-        for _, b in ops:
-            a, c = B.exact_bounds(B.constant(b)) if not b.is_Rational else (as_fraction(b),) * 2
-            lo += min(abs(a), abs(c)) if a * c > 0 else Fraction(0)
-            hi += max(abs(a), abs(c))
-    if hi < 1:
-        return
-    if lo <= 1 <= hi and lo != hi:
-        raise PrecisionError("whether the difference operator is strongly stable "
-                             "(sum |b_j| < 1) is not certain", value=q)
-    total = float(hi)
-    if len(ops) == 1 and lo > 1:
-        raise InputError(f"the difference operator of this neutral equation is unstable "
-                         f"(|b| = |q_n/p_n| = {total:g} > 1): for every delay a chain of "
-                         "infinitely many roots lies right of the imaginary axis, so the "
-                         "equation is unstable (stability() returns the verdict)", value=q)
-    raise InputError(f"the difference operator of this neutral equation is not strongly "
-                     f"stable (sum |b_j| = sum |q_j,n/p_n| = {total:g} >= 1): its roots "
-                     "accumulate at or right of the imaginary axis (at |b| = 1 the chains "
-                     "approach the axis, so no delay gives exponential stability); the "
-                     "certified count needs sum |b_j| < 1", value=q)
-
-
-def chain_line(q: QuasiPolynomial) -> sp.Expr | None:
-    """ln|b|/τ, the line Re λ that the chain of roots of a neutral equation with one
-    top-degree delayed term b·p_n·λⁿe^{−λτ} approaches (exact); None for a retarded
-    equation.  Several top-degree delayed terms are refused: the chains' abscissa is then
-    the difference operator's, which is not computed here."""
-    ops = q.difference_operator
-    if not ops:
-        return None
-    if len(ops) > 1:
-        raise InputError("several delayed terms of the top degree: the abscissa of their "
-                         "root chains is the difference operator's, which is not computed "
-                         "here (one neutral delay is taken)", value=q)
-    (tau, b), = ops
-    return sp.log(sp.Abs(b)) / tau
-
-
 def quasi_count(P0: list[Fraction], delayed: list[tuple[list[Fraction], Fraction]],
                  use_flint, sigma: Fraction = Fraction(0), cut: Fraction | None = None):
     """Certified m = 2Φ/π of g(iω) = f(σ + iω), ω ∈ [0, ∞), f = P0 + Σ_j P_j e^{−λτ_j}:
@@ -426,36 +323,42 @@ def quasi_count(P0: list[Fraction], delayed: list[tuple[list[Fraction], Fraction
 
     P0s = shift_poly(P0, sigma) if sigma else P0
     shifted = [shift_poly(p, sigma) if sigma else p for p, _ in delayed]
-    scales = [exp_upper(_upper(-2 * sigma, t)) for _, t in delayed] if sigma else None
+    scales = [exp_upper(product_upper(-2 * sigma, t)) for _, t in delayed] if sigma else None
     # a neutral equation on a shifted line: near the chains' line the bound Ω grows
     # without limit, and a count that cannot be reached there is uncertain, not bad input
     near_chain = bool(sigma) and is_neutral(P0, delayed)
+    schur = None
     if cut is not None:
         omega = cut
     elif is_neutral(P0, delayed) and not has_constants(P0s, [(p, 0) for p in shifted]):
         # the bound on all of |λ| ≥ Ω, Re λ ≥ σ (not only the axis): the delayed terms
-        # scaled by upper bounds of e^{−στ_j}; the callers checked strong stability
-        factors = [_sqrt_upper(x) for x in scales] if sigma else [Fraction(1)] * len(shifted)
+        # scaled by upper bounds of e^{−στ_j}; the callers checked strong stability or a
+        # stable commensurate difference polynomial (then f = P0·D·(1 + e) past Ω)
+        factors = [sqrt_upper(x) for x in scales] if sigma else [Fraction(1)] * len(shifted)
         try:
             omega = neutral_cut(P0s, [[c * m for c in p] for p, m in
                                       zip(shifted, factors, strict=True)])
         except ValueError:
-            error = PrecisionError if near_chain else InputError
-            raise error(f"the difference operator's root chains reach Re lambda = "
-                        f"{float(sigma):g} (within the bounds' rounding): the count right of "
-                        "it is not finite or not certifiable", value=float(sigma)) from None
+            schur = schur_cut(P0, delayed, sigma)
+            if schur is None:
+                error = PrecisionError if near_chain else InputError
+                raise error(f"the difference operator's root chains reach Re lambda = "
+                            f"{float(sigma):g} (within the bounds' rounding): the count "
+                            "right of it is not finite or not certifiable",
+                            value=float(sigma)) from None
+            omega = schur.omega
     elif has_constants(P0s, [(p, 0) for p in shifted]):
         omega = bound_cut(P0s, [(p, 0) for p in shifted]) if not sigma else \
             bound_cut(P0s, [([c * s for c in p], 0) for p, s in
-                            zip(shifted, [_sqrt_upper(x) for x in scales], strict=True)])
+                            zip(shifted, [sqrt_upper(x) for x in scales], strict=True)])
     else:
         omega = cut_frequency(P0s, shifted, scales)
     turns_of_delay = float(omega) * float(max((t for _, t in delayed), default=0)) / (2 * math.pi)
-    if turns_of_delay > MAX_DELAY_TURNS and near_chain:
+    if turns_of_delay > MAX_CHAIN_TURNS and near_chain:
         raise PrecisionError(f"Re lambda = {float(sigma):g} is too near the neutral chains' "
                              f"line: the certified count would follow {turns_of_delay:.3g} "
-                             f"turns of e^(-i omega tau), beyond the documented "
-                             f"{MAX_DELAY_TURNS}", value=float(sigma))
+                             f"turns of e^(-i omega tau) within reach of the chains' roots, "
+                             f"beyond the documented {MAX_CHAIN_TURNS}", value=float(sigma))
     if turns_of_delay > MAX_DELAY_TURNS:
         raise InputError(f"the certified count follows e^(-i omega tau) up to omega = "
                          f"{float(omega):.3g}, where the delayed terms stop dominating: "
@@ -466,19 +369,30 @@ def quasi_count(P0: list[Fraction], delayed: list[tuple[list[Fraction], Fraction
                               use_flint=use_flint)
     tail = argument_increment(Chain([(reversed_axis(P0s), 0, 1 / omega, True)]),
                               use_flint=use_flint)
-    with backend(head.bits, use_flint) as B:  # principal Arg(1 + r), r = Σ P_j e/P0
-        a, b = QuasiAxisPath(delayed, sigma).value(B, omega)
+    parts = [head, tail]
+    if schur is not None:  # the branch of arg D continuous on the disc, D(z) > 0 at z real
+        D = QuasiAxisPath(schur.terms, sigma)
+        parts.append(argument_increment(D, 0, omega, use_flint=use_flint))
+    bits = max(c.bits for c in parts)
+    with backend(bits, use_flint) as B:  # principal Arg(1 + r), r = Σ P_j e/P0, or of
+        a, b = QuasiAxisPath(delayed, sigma).value(B, omega)  # (1 + r)/D
         c, d = imaginary_axis(P0s).value(B, omega)
         den = c * c + d * d
         re, im = 1 + (a * c + b * d) / den, (b * c - a * d) / den
+        if schur is not None:
+            x, y = D.value(B, omega)
+            n2 = x * x + y * y
+            re, im = (re * x + im * y) / n2, (im * x - re * y) / n2
         assert B.sign(re) > 0
         lo, hi = B.bounds(B.atan(im / re) * 2 / B.pi())
-    turns = (math.nextafter(head.turns[0] + tail.turns[0] - hi, -math.inf),
-             math.nextafter(head.turns[1] + tail.turns[1] - lo, math.inf))
-    cert = ArgumentCertificate(quarters=head.quarters + tail.quarters, turns=turns, exact=False,
-                               bits=max(head.bits, tail.bits), backend=head.backend,
-                               pieces=head.pieces + tail.pieces,
-                               evaluations=head.evaluations + tail.evaluations + 1)
+    d_lo, d_hi = parts[2].turns if schur is not None else (0.0, 0.0)
+    turns = (math.nextafter(head.turns[0] + tail.turns[0] - hi - d_hi, -math.inf),
+             math.nextafter(head.turns[1] + tail.turns[1] - lo - d_lo, math.inf))
+    quarters = head.quarters + tail.quarters - (parts[2].quarters if schur is not None else 0)
+    cert = ArgumentCertificate(quarters=quarters, turns=turns,
+                               exact=False, bits=bits, backend=head.backend,
+                               pieces=tuple(x for c in parts for x in c.pieces),
+                               evaluations=sum(c.evaluations for c in parts) + 1)
     return cert, omega
 
 

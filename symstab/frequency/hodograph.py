@@ -36,7 +36,6 @@ from .axis import (
     axis_frequencies,
     axis_uv,
     certified_right,
-    chain_line,
     critical_delay_check,
     exact_count,
     fraction_coefficients,
@@ -48,8 +47,8 @@ from .axis import (
     polynomial_count,
     quasi_count,
     quasi_fractions,
-    require_strongly_stable,
 )
+from .neutral import chain_line, require_strongly_stable
 from .results import ArgumentCertificate, Interlacing, Mikhailov
 
 __all__ = ["mikhailov", "interlacing", "roots_right_of"]

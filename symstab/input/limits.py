@@ -22,7 +22,7 @@ __all__ = [
     "MIN_DPS", "MAX_DPS", "MAX_PERIODIC_DIMENSION", "MAX_ROOTS_DEGREE",
     "MAX_DIGITS", "MAX_ROOTS", "MAX_MIMO_RATIONAL", "MAX_GRID_POINTS", "MAX_GRID_SIDE",
     "MAX_INTERVALS",
-    "MAX_PID_LINES", "MIN_FREQUENCY", "MAX_FREQUENCY",
+    "MAX_PID_LINES", "MIN_FREQUENCY", "MAX_FREQUENCY", "MAX_DIFFERENCE_DEGREE", "MAX_CHAIN_TURNS",
     "max_workers", "check_dps", "check_digits", "check_count", "check_positive_real",
     "check_real", "check_workers", "check_magnitude", "MAX_MAGNITUDE_BITS",
 ]
@@ -56,6 +56,13 @@ turns up to where |K W| < 1e-3, 32 samples per turn)."""
 MAX_DELAY_TURNS = 20_000
 """Turns of e^{−iωτ} the certified count of a delay equation follows (up to the
 frequency past which the delay-free part dominates)."""
+MAX_CHAIN_TURNS = 1_000
+"""The same on a line Re λ = σ ≠ 0 near a neutral equation's chains of roots, whose
+distance from the line shrinks with it (the count's pieces and precision grow with the
+turns there): nearer, the count is a PrecisionError and a margin's bracket stops."""
+MAX_DIFFERENCE_DEGREE = 64
+"""Degree in z = e^{−λh} of a neutral equation's difference polynomial 1 + Σ_j b_j z^{k_j}
+(commensurate delays τ_j = k_j h) whose roots are located exactly."""
 MIN_PERIOD, MAX_PERIOD = 1e-9, 1e4
 """The period of a periodic system: the integration's work grows with T (rescale time
 for a longer one)."""

@@ -15,6 +15,7 @@ from sympy.polys.constructor import construct_domain
 from sympy.polys.domains import Domain
 
 from ..errors import InputError, shown
+from .difference import DifferencePolynomial, difference_polynomial
 from .grammar import fraction_as_typed
 from .numbers import coerce_number, exact_matrix
 
@@ -600,6 +601,12 @@ class QuasiPolynomial:
         lead = self.terms[0][1][0]
         return tuple((t, c[0] / lead) for t, c in self.terms[1:]
                      if len(c) - 1 == self.degree and c[0] != 0)
+
+    @property
+    def difference_polynomial(self) -> DifferencePolynomial | None:
+        """The difference operator as a polynomial in z = e^{−λh} when the neutral delays
+        are commensurate and the b_j rational (:mod:`symstab.input.difference`)."""
+        return difference_polynomial(self.difference_operator)
 
     @property
     def is_numeric(self) -> bool:

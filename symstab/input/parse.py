@@ -555,7 +555,8 @@ def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
             "undelayed part; "
             + ("this criterion takes retarded ones; mikhailov, stability, roots, "
                "stability_margin, delay_intervals, delay_margin, delay_region, region and "
-               "pid_region take neutral ones (with a strongly stable difference operator)"
+               "pid_region take neutral ones (whose difference operator keeps the root "
+               "chains left of the axis)"
                if kind == "neutral" else "no frequency criterion applies"), value=f)
     return QuasiPolynomial(tuple(terms), x, floats)
 

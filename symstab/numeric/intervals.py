@@ -11,6 +11,7 @@ global precision of the library on exit), never left changed.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from fractions import Fraction
@@ -18,6 +19,7 @@ from fractions import Fraction
 import sympy as sp
 
 from ..exact.realroots import arb_to_fraction
+from ..input.numbers import mp_context
 
 try:  # optional: python-flint
     import flint
@@ -27,7 +29,8 @@ except ImportError:  # pragma: no cover - exercised in the no-flint CI job
     flint = None
     HAVE_FLINT = False
 
-__all__ = ["HAVE_FLINT", "Backend", "backend", "ball_of", "ball_sign", "OutsideDomain"]
+__all__ = ["HAVE_FLINT", "Backend", "backend", "ball_of", "ball_sign", "OutsideDomain",
+           "exp_upper", "product_upper", "sqrt_upper", "sqrt_lower"]
 
 
 class Backend:
@@ -385,3 +388,32 @@ def ball_sign(e, bits: int = 64, cap: int = 4096, retry: tuple = ()) -> int | No
             return s
         bits *= 2
     return None
+
+
+def exp_upper(x: Fraction) -> Fraction:
+    """A rational upper bound of e^x (for the cut-off on a shifted line)."""
+
+    ctx = mp_context(30)
+    with ctx.workdps(30):
+        v = ctx.exp(ctx.mpf(x.numerator) / x.denominator)
+    return Fraction(ctx.nstr(v, 25, strip_zeros=False)) * (1 + Fraction(1, 10**18))
+
+
+def product_upper(k: Fraction, t) -> Fraction:
+    """A rational upper bound of k·t (t a delay: a Fraction or an exact constant)."""
+    if isinstance(t, Fraction):
+        return k * t
+    with backend(64) as B:
+        return B.exact_bounds(B.num(k) * B.constant(t))[1]
+
+
+def sqrt_upper(x: Fraction) -> Fraction:
+    """A rational upper bound of √x (x ≥ 0)."""
+    return Fraction(math.isqrt(x.numerator * x.denominator) + 1, x.denominator)
+
+
+def sqrt_lower(x: Fraction, bits: int = 64) -> Fraction:
+    """A rational lower bound of √x (x ≥ 0), within about 2^−bits relatively."""
+    scale = 4 ** (bits + max(0, x.denominator.bit_length() - x.numerator.bit_length()))
+    root = math.isqrt(x.numerator * x.denominator * scale)
+    return Fraction(root, x.denominator * math.isqrt(scale))

@@ -90,9 +90,15 @@ def companion_system(terms: Sequence[tuple[float, Sequence[float]]]):
 
 def spectral_roots(terms, N: int = 40) -> np.ndarray:
     """Eigenvalues of the collocation matrix (approximate characteristic roots), sorted
-    by decreasing real part.  The rightmost ones converge spectrally in N."""
-    A0, delayed, derivative = companion_system(terms)
+    by decreasing real part.  The rightmost ones converge spectrally in N.  Coefficients
+    beyond double precision give no approximation (an empty array): the certified counts
+    decide such equations, or refuse them for their magnitude."""
+    with np.errstate(all="ignore"):
+        A0, delayed, derivative = companion_system(terms)
+        M = A0 if not delayed else generator_matrix(A0, delayed, N, derivative)
+    if not np.all(np.isfinite(M)):
+        return np.array([], dtype=complex)
     if not delayed:
-        return np.sort_complex(np.linalg.eigvals(A0))[::-1]
-    ev = np.linalg.eigvals(generator_matrix(A0, delayed, N, derivative))
+        return np.sort_complex(np.linalg.eigvals(M))[::-1]
+    ev = np.linalg.eigvals(M)
     return ev[np.argsort(-ev.real)]

@@ -31,8 +31,9 @@ from ..delay.roots import roots
 from ..errors import InputError, PrecisionError, VariableError, shown
 from ..exact.cauchy import inertia_of_coefficients
 from ..exact.charpoly import charpoly_coefficients
-from ..frequency.axis import chain_line, has_exp, require_strongly_stable
+from ..frequency.axis import has_exp
 from ..frequency.hodograph import roots_right_of
+from ..frequency.neutral import chain_line, require_strongly_stable
 from ..input.limits import MAX_MARGIN_DEGREE, check_magnitude, check_positive_real
 from ..input.models import Polynomial, QuasiPolynomial, as_fraction
 from ..input.parse import as_matrix, as_polynomial, as_quasi_polynomial
@@ -74,7 +75,9 @@ class Margin(Rendered):
     roots : tuple of complex
         Floating-point roots or multipliers, for drawing.
     chain : float or None
-        A neutral equation: ln|b|/τ, the line its chain of roots approaches — max Re λ is
+        A neutral equation: the line its rightmost chain of roots approaches (ln|b|/τ for
+        one neutral delay, −ln min|z_k|/h over the roots of the difference polynomial for
+        commensurate ones, :func:`~symstab.frequency.neutral.chain_line`) — max Re λ is
         a supremum at least this; when the bracket reaches down to it, the supremum may
         be the line itself, approached by roots and not attained.
     """
@@ -312,9 +315,10 @@ def _discrete(coeffs: list[Fraction], tol: Fraction, use_flint, estimate=None) -
 
 
 def chain_floor(q: QuasiPolynomial) -> Fraction:
-    """A rational lower bound (within 2^-60 relative) of ln|b|/τ, the line a neutral
-    equation's chain of roots approaches (one top-degree delayed term b·λⁿe^{−λτ}): the
-    spectral abscissa is at least this.
+    """A rational lower bound (within 2^-60 relative) of the line a neutral equation's
+    rightmost chain of roots approaches (ln|b|/τ for one top-degree delayed term
+    b·λⁿe^{−λτ}; :func:`~symstab.frequency.neutral.chain_line`): the spectral abscissa is
+    at least this.
 
     >>> from symstab.input.parse import as_quasi_polynomial
     >>> float(chain_floor(as_quasi_polynomial("s + 3 + 0.5 s exp(-s)", neutral=True)))
@@ -332,7 +336,7 @@ def _continuous(q: QuasiPolynomial, tol: Fraction, use_flint, estimate=None) -> 
     if not q.delays:  # a polynomial: exact counts right of a line (the shifted inertia)
         poly = [as_fraction(c) for c in q.terms[0][1]]
         right = _Counts(lambda s: shifted_right_count(poly, s))
-    elif q.difference_operator:  # neutral: the chain's line ln|b|/τ bounds the abscissa
+    elif q.difference_operator:  # neutral: the chains' line bounds the abscissa
         # from below; near it the cut-off grows without bound, so a count there may not
         # be certifiable (a PrecisionError): the bracket stops there
         floor = chain_floor(q)

@@ -379,17 +379,23 @@ def _frequencies(r) -> str:
 
 
 def neutral_note(q) -> str | None:
-    """What a neutral equation's answer rests on: the difference operator and its
-    strong stability (None for a retarded equation)."""
+    """What a neutral equation's answer rests on: the difference operator and why its
+    chains stay left (None for a retarded equation)."""
     ops = q.difference_operator
     if not ops:
         return None
     x = q.var
     D = " + ".join(f"({_s(b)})·{_s(sp.exp(-t * x))}" for t, b in ops)
     total = sum(abs(float(b)) for _, b in ops)
-    return (f"neutral: the difference operator 1 + {D} is strongly stable (Σ|b_j| = "
-            f"{total:.6g} < 1), so the roots' chains stay left of the axis; the counts use "
-            "the neutral cut-off")
+    if total < 1:
+        return (f"neutral: the difference operator 1 + {D} is strongly stable (Σ|b_j| = "
+                f"{total:.6g} < 1), so the roots' chains stay left of the axis; the counts "
+                "use the neutral cut-off")
+    dp = q.difference_polynomial  # the doors accept Σ|b_j| ≥ 1 only for a stable one
+    return (f"neutral: the difference polynomial {dp.text(x)} has every root outside the "
+            "unit circle (exact count), so the roots' chains stay left of the axis at these "
+            f"delays' ratios; it is not strongly stable (Σ|b_j| = {total:.6g} ≥ 1): a small "
+            "change of the ratio of the delays can move a chain right")
 
 
 def _delay_intervals(r) -> str:
@@ -591,7 +597,8 @@ def _margin(m) -> str:
         if m.degree is not None:
             out.append(f"stability degree {m.degree:.12g}")
         if m.chain is not None:
-            out.append(f"neutral: a chain of roots approaches Re λ = ln|b|/τ = {m.chain:.12g}, "
+            out.append(f"neutral: a chain of roots approaches the difference operator's line "
+                       f"Re λ = {m.chain:.12g}, "
                        "so max Re λ is a supremum at least that"
                        + (" — here the bracket reaches it: the supremum may be that line, "
                           "approached and not attained" if lo <= m.chain + 1e-15 else ""))

@@ -244,8 +244,12 @@ def test_the_stability_margin_of_a_neutral_equation():
     ev = rightmost([(0, [1, 3]), (1, [0.5, 0])], N=120)
     resolved = ev[np.abs(ev.imag) < 40]  # collocation strays by ~1e-3 at higher frequencies
     assert np.all(resolved.real < np.log(0.5))
-    with pytest.raises(symstab.InputError, match="several delayed terms of the top degree"):
-        symstab.stability_margin("s + 3 + 0.5 s exp(-s) + 0.3 s exp(-2 s)")
+    with pytest.raises(symstab.InputError, match="ratios are irrational"):
+        symstab.stability_margin("s + 3 + 0.5 s exp(-s) + 0.3 s exp(-pi s)")
+    # commensurate ones: the chains' line −ln(min|z_k|) of D = 1 + 0.5z + 0.3z²
+    two = symstab.stability_margin("s + 3 + 0.5 s exp(-s) + 0.3 s exp(-2 s)")
+    assert abs(two.chain + np.log(min(abs(np.roots([0.3, 0.5, 1]))))) < 1e-12
+    assert float(two.bracket[0]) >= two.chain - 1e-12
     with pytest.raises(symstab.InputError, match="infinitely many roots"):
         symstab.roots("s + 3 + 0.5 s exp(-s)", region=-1)
     # bad input on the neutral path is an error at once, not an uncertain count retried
@@ -269,3 +273,121 @@ def test_neutral_margins_against_collocation(b, a, c):
         return
     lo, hi = (float(x) for x in m.bracket)
     assert lo - 1e-8 <= ev[0].real <= hi + 1e-8, (f, ev[0], m.bracket)
+
+
+# ---- commensurate delays: a stable difference polynomial that is not strongly stable ----
+# D(z) = 1 + b1 z + b2 z² with Σ|b| ≥ 1 and every root outside the unit circle: the
+# chains lie at Re λ → −ln|z_k| < 0, the count adds the branch of arg D continuous on
+# the disc (Hale & Verduyn Lunel §9.6: stable at these ratios, not strongly stable)
+
+SCHUR = [(-1.5, 0.9), (1.5, 0.9), (-1.2, 0.5), (0.8, 0.7)]
+
+
+@pytest.mark.parametrize(("b1", "b2"), SCHUR)
+@pytest.mark.parametrize(("a0", "q0", "c0"), [(1, -0.5, 0), (2, -1, 0), (1, 0.3, 0.2),
+                                              (3, -1, -0.5)])
+def test_stable_difference_polynomials_against_the_winding_number(b1, b2, a0, q0, c0):
+    assert abs(b1) + abs(b2) >= 1 and min(abs(np.roots([b2, b1, 1]))) > 1
+    text = f"s + {a0} + ({q0} + {b1} s) exp(-s) + ({c0} + {b2} s) exp(-2 s)"
+
+    def f(s):
+        return s + a0 + (q0 + b1 * s) * np.exp(-s) + (c0 + b2 * s) * np.exp(-2 * s)
+    right = symstab.mikhailov(text).right
+    assert right == round(winding_right(f, X=20.0, Y=200.0, h=0.004)), text
+    assert (symstab.stability(text) is symstab.Verdict.ASYMPTOTICALLY_STABLE) == (right == 0)
+
+
+@settings(max_examples=15, deadline=None)
+@given(st.integers(-19, 19), st.integers(-19, 19), st.integers(1, 9), st.integers(-9, 9),
+       st.integers(-9, 9))
+def test_random_commensurate_neutral_equations(k1, k2, a0, q0, c0):
+    """s + a0/2 + (q0/4 + b1 s) e^{−s} + (c0/4 + b2 s) e^{−2s}, b = k/10: a root of D inside
+    the circle is the verdict unstable; outside, the count agrees with the winding number;
+    on it, a refusal."""
+    b1, b2 = k1 / 10, k2 / 10
+    text = f"s + {a0 / 2} + ({q0 / 4} + {b1} s) exp(-s) + ({c0 / 4} + {b2} s) exp(-2 s)"
+    radii = abs(np.roots([b2, b1, 1])) if b2 else abs(np.roots([b1, 1])) if b1 else [np.inf]
+    if abs(min(radii) - 1) < 1e-9:
+        with pytest.raises(symstab.InputError, match="on the unit circle|not strongly"):
+            symstab.mikhailov(text)
+        return
+    if min(radii) < 1:
+        assert symstab.stability(text) is symstab.Verdict.UNSTABLE
+        with pytest.raises(symstab.InputError, match="inside the unit circle|infinitely"):
+            symstab.mikhailov(text)
+        return
+
+    def f(s):
+        return (s + a0 / 2 + (q0 / 4 + b1 * s) * np.exp(-s)
+                + (c0 / 4 + b2 * s) * np.exp(-2 * s))
+    try:
+        m = symstab.mikhailov(text)
+    except symstab.PrecisionError:  # a root on (or too near) the axis
+        return
+    chain = -np.log(min(radii))
+    if m.on_axis or chain > -0.02:  # the rectangle's edge too near the roots
+        return
+    w = winding_right(f, X=20.0, Y=200.0, h=0.004)
+    if abs(w - round(w)) < 0.05:
+        assert m.right == round(w), (text, m.right, w)
+
+
+@settings(max_examples=20, deadline=None)
+@given(st.lists(st.integers(-12, 12), min_size=2, max_size=4))
+def test_the_chains_line_is_the_least_root_modulus(ks):
+    """chain_line(q) = −ln(min |z_k|)/h exactly, against numpy's roots of D."""
+    from symstab.frequency.neutral import chain_line
+    from symstab.input.parse import as_quasi_polynomial
+
+    bs = [k / 8 for k in ks]
+    if not bs[-1]:
+        return
+    text = "s + 1 + " + " + ".join(f"({b}) s exp(-{j + 1} s)" for j, b in enumerate(bs))
+    q = as_quasi_polynomial(text, "s", neutral=True)
+    radii = abs(np.roots([*reversed(bs), 1]))
+    assert abs(float(chain_line(q)) + np.log(min(radii))) < 1e-9, text
+
+
+def test_the_lower_bound_of_the_difference_polynomial_on_the_circle():
+    from symstab.frequency.neutral import difference_minimum
+
+    for b1, b2 in SCHUR:
+        ops = [(Fraction(1), Fraction(b1).limit_denominator()),
+               (Fraction(2), Fraction(b2).limit_denominator())]
+        m = difference_minimum(ops)
+        z = np.exp(1j * np.linspace(0, 2 * np.pi, 100_001))
+        true = np.abs(1 + b1 * z + b2 * z * z).min()
+        assert 0 < m <= true and m > true / 8, (b1, b2, float(m), true)
+    with pytest.raises(ValueError, match="closed unit disc"):
+        difference_minimum([(Fraction(1), Fraction(-2)), (Fraction(2), Fraction(1))])
+
+
+def test_commensurate_neutral_doors_against_collocation():
+    """τ-intervals, the one-gain region and the margin of a stable difference polynomial
+    1 − 1.5z + 0.9z² (Σ|b| = 2.4), every count against the collocation."""
+    f = "s + 1 + (-0.5 - 1.5 s) exp(-s tau) + 0.9 s exp(-2 s tau)"
+    r = symstab.delay_intervals(f, "tau", "s", tau_max=4)
+    for lo, hi, count in r.intervals:
+        t = (lo + hi) / 2
+        ev = rightmost([(0, [1, 1]), (t, [-1.5, -0.5]), (2 * t, [0.9, 0])], N=120)
+        assert int(np.sum(ev.real > 0)) == count
+    assert "not strongly stable" in str(r) and "outside the unit circle" in str(r)
+    g = "s + a + (-0.5 - 1.5 s) exp(-s) + 0.9 s exp(-2 s)"
+    reg = symstab.region(g, "s", "a", bounds=(-1, 3))
+    (lo, hi), = reg.stable
+    assert lo == 0.5  # f(0) = a − 1/2
+    for x, y, count in reg.intervals:
+        a = (x + y) / 2
+        ev = rightmost([(0, [1, a]), (1, [-1.5, -0.5]), (2, [0.9, 0])], N=120)
+        assert int(np.sum(ev.real > 0)) == count, a
+    m = symstab.stability_margin("s + 1 + (-0.5 - 1.5 s) exp(-s) + 0.9 s exp(-2 s)")
+    ev = rightmost([(0, [1, 1]), (1, [-1.5, -0.5]), (2, [0.9, 0])], N=120)
+    lo, hi = (float(x) for x in m.bracket)
+    assert lo - 1e-8 <= ev[0].real <= hi + 1e-8
+    assert abs(m.chain - 0.5 * np.log(0.9)) < 1e-12  # −ln|z| with |z|² = 1/0.9
+
+
+def test_independent_delays_still_need_strong_stability():
+    with pytest.raises(symstab.InputError, match="vary independently"):
+        symstab.delay_region("s + 1 + (-0.5 - 1.5 s) exp(-s t1) + 0.9 s exp(-s t2)",
+                             ("t1", "t2"), bounds=((0, 2), (0, 2)))

@@ -1,0 +1,291 @@
+"""Neutral equations: the difference operator, and what the certified counts need of it.
+
+f(λ) = P0(λ) + Σ_j P_j(λ) e^{−λτ_j} with deg P_j = deg P0 = n for some j is neutral: its
+roots approach those of the difference operator D(λ) = 1 + Σ_j b_j e^{−λτ_j}
+(b_j = q_j,n/p_n) as |λ| grows.  Two conditions keep the roots' chains left of the axis
+at a positive distance, and each gives the certified count its cut-off:
+
+* Hale's **strong stability** Σ_j |b_j| < 1 — it holds whatever the delays are (what a
+  plane of two independent delays needs): Σ_j |P_j| < |P0| on all of |λ| ≥ Ω
+  (:func:`neutral_cut`);
+* for **commensurate** delays τ_j = k_j h at their given ratios, the difference
+  polynomial D(z) = 1 + Σ_j b_j z^{k_j} (z = e^{−λh}) with every root outside the
+  closed unit disc, decided exactly (:func:`difference_polynomial`,
+  :func:`~symstab.exact.circle.circle_inertia`): then |D| ≥ m > 0 on Re λ ≥ 0, and
+  f = P0·D·(1 + e) with |e| < 1 past a cut-off (:func:`schur_cut`); the count adds the
+  branch of arg D that is continuous on the disc.  This is stability at the given
+  ratios, not strong stability: a small change of the delays' ratio can move a chain
+  right (Hale & Verduyn Lunel 1993, §9.6), and the results say so.
+
+The chains approach the lines Re λ = −ln|z_k|/h, z_k the roots of D
+(:func:`chain_line`: ln|b|/τ for one delay).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+
+import numpy as np
+import sympy as sp
+
+from ..errors import InputError, PrecisionError
+from ..exact.circle import circle_inertia
+from ..input.difference import DifferencePolynomial, difference_polynomial
+from ..input.models import Polynomial, QuasiPolynomial, as_fraction
+from ..numeric.argument import shift_poly
+from ..numeric.intervals import backend, ball_sign, exp_upper, product_upper, sqrt_lower
+
+__all__ = ["neutral_cut", "is_neutral", "require_strongly_stable", "chain_line",
+           "difference_polynomial", "DifferencePolynomial", "SchurBound", "schur_cut",
+           "chain_right_of_axis", "difference_minimum"]
+
+_Z = sp.Symbol("z")
+
+
+def _disc_counts(coeffs: list[Fraction]):
+    """Exact (inside, on, outside) of the unit circle for a polynomial with D(0) = 1."""
+    p = list(coeffs)
+    while p[0] == 0:
+        p.pop(0)
+    counts, _ = circle_inertia(Polynomial(tuple(sp.Rational(c) for c in p), _Z))
+    return counts
+
+
+def _disc_minimum(coeffs: list[Fraction]) -> Fraction:
+    """A rational m > 0 with |D(z)| ≥ m on |z| ≤ 1, for D with every root outside the
+    closed disc (the minimum of |D| on the disc is on the circle): r with
+    z^K(|D|² − r) = D(z)·z^K D(1/z) − r z^K free of roots on the circle (exact count) and
+    D(1)² > r, then m = a lower bound of √r."""
+    K = len(coeffs) - 1
+    theta = np.linspace(0, 2 * np.pi, 64 * K + 257)
+    values = np.abs(np.polyval([float(c) for c in coeffs], np.exp(1j * theta))) ** 2
+    r = Fraction(float(values.min()) / 2).limit_denominator(2**40) or Fraction(1, 2**60)
+    D1 = sum(coeffs)
+    rev = list(reversed(coeffs))
+    prod = [Fraction(0)] * (2 * K + 1)
+    for i, a in enumerate(coeffs):
+        for j, b in enumerate(rev):
+            prod[i + j] += a * b
+    for _ in range(60):
+        H = list(prod)
+        H[K] -= r
+        if D1 * D1 > r and _disc_counts(H).on == 0:
+            return sqrt_lower(r)
+        r /= 16
+    raise PrecisionError("no lower bound of the difference polynomial on the unit circle "
+                         "was found (a root too near the circle)", value=coeffs)
+
+
+def difference_minimum(ops) -> Fraction:
+    """A rational m > 0 with |1 + Σ_j b_j e^{−iωτ_j}| ≥ m for every real ω (and on all of
+    Re λ ≥ 0) for rational b_j: 1 − Σ_j|b_j| when that is positive (strong stability),
+    else the bound of the stable commensurate difference polynomial; ValueError when
+    neither holds.
+
+    >>> difference_minimum([(Fraction(1), Fraction(1, 2))])
+    Fraction(1, 2)
+    """
+    if not ops:
+        return Fraction(1)
+    bs = [as_fraction(sp.sympify(b)) if not isinstance(b, Fraction) else b for _, b in ops]
+    total = sum(abs(b) for b in bs)
+    if total < 1:
+        return 1 - total
+    dp = difference_polynomial(ops)
+    if dp is None:
+        raise ValueError("the difference operator is not strongly stable")
+    counts = _disc_counts(list(dp.coeffs))
+    if counts.inside or counts.on:
+        raise ValueError("the difference polynomial has a root in the closed unit disc")
+    return _disc_minimum(list(dp.coeffs))
+
+
+@dataclass(frozen=True)
+class SchurBound:
+    """The cut-off of a neutral equation with a stable commensurate difference
+    polynomial: f = P0·D·(1 + e) with |e| < 1 on Re λ ≥ σ, |λ − σ| ≥ ``omega``; ``terms``
+    is D as a quasi-polynomial (((1,), 0), ((b_j,), τ_j), …) and ``minimum`` the lower
+    bound of |D| used."""
+
+    omega: Fraction
+    terms: tuple
+    minimum: Fraction
+
+
+def schur_cut(P0: list[Fraction], delayed: list[tuple[list[Fraction], object]],
+              sigma: Fraction = Fraction(0)) -> SchurBound | None:
+    """The cut-off of :class:`SchurBound` when the neutral terms' delays are commensurate
+    and D(z) has no root in |z| ≤ ρ, ρ ≥ e^{−σh} a rational bound; None otherwise."""
+    n = len(P0) - 1
+    lead = P0[0]
+    ops = [(t, p[0] / lead) for p, t in delayed if len(p) == len(P0) and p[0] != 0]
+    dp = difference_polynomial(ops)
+    if dp is None:
+        return None
+    h = as_fraction(dp.h) if dp.h.is_Rational else dp.h
+    rho = exp_upper(product_upper(-sigma, h)) if sigma else Fraction(1)
+    D = dp.scaled(rho)
+    counts = _disc_counts(D)
+    if counts.inside or counts.on:
+        return None
+    m = _disc_minimum(D)
+    P0s = shift_poly(P0, sigma) if sigma else list(P0)
+    ratio = {t: b for t, b in ops}
+    bound = [Fraction(0)] * n  # Σ_j e^{−στ_j}|P_j − b_j P0| (degree < n), lowest first
+    for p, t in delayed:
+        ps = shift_poly(p, sigma) if sigma else list(p)
+        ps = [Fraction(0)] * (len(P0s) - len(ps)) + list(ps)
+        b = ratio.get(t, Fraction(0)) if len(p) == len(P0) else Fraction(0)
+        rest = [x - b * y for x, y in zip(ps, P0s, strict=True)]
+        assert rest[0] == 0
+        weight = exp_upper(product_upper(-sigma, t)) if sigma else Fraction(1)
+        for k, x in enumerate(reversed(rest[1:])):
+            bound[k] += weight * abs(x)
+    c = [abs(x) for x in reversed(P0s)]
+    W = Fraction(1)
+    while m * (c[n] * W**n - sum(c[k] * W**k for k in range(n))) <= \
+            sum(x * W**k for k, x in enumerate(bound)):
+        W *= 2
+    terms = (([Fraction(1)], Fraction(0)), *(([b], t) for t, b in ops))
+    return SchurBound(W, terms, m)
+
+
+def neutral_cut(P0: list[Fraction], delayed: list[list[Fraction]]) -> Fraction:
+    """A rational Ω ≥ 1 with Σ_j |P_j(λ)| < |P0(λ)| for **every** |λ| ≥ Ω (not only on the
+    axis): |p_n|Ω^n − Σ_{k<n}|p_k|Ω^k − Σ_j Σ_k |q_jk|Ω^k > 0, increasing past Ω when
+    Σ_j |q_jn| < |p_n| (a neutral equation's strongly stable difference operator)."""
+    n = len(P0) - 1
+    c = [abs(x) for x in reversed(P0)]
+    lead = c[n]
+    bound = [Fraction(0)] * (n + 1)
+    for k in range(n):
+        bound[k] += c[k]
+    for p in delayed:
+        for k, x in enumerate(reversed(p)):
+            bound[k] += abs(x)
+    if bound[n] >= lead:
+        raise ValueError("the difference operator is not strongly stable")
+    W = Fraction(1)
+    while lead * W**n <= sum(b * W**k for k, b in enumerate(bound)):
+        W *= 2
+    return W
+
+
+def is_neutral(P0, delayed) -> bool:
+    """Whether a delayed term has the top degree (a neutral equation)."""
+    return any(len(p) == len(P0) and p[0] != 0 for p, _ in delayed)
+
+
+def require_strongly_stable(q: QuasiPolynomial, independent: bool = False) -> None:
+    """Refuse a neutral equation whose difference operator 1 + Σ_j b_j e^{−λτ_j}
+    (b_j = q_j,n/p_n) lets the roots' chains reach the axis, with the reason and — when a
+    chain lies right of it — the verdict (unstable).  Passes a retarded equation, Hale's
+    strong stability Σ_j |b_j| < 1, and (unless the delays vary ``independent``-ly, as in
+    a plane of two delays) commensurate delays whose difference polynomial has every root
+    outside the closed unit disc."""
+    ops = q.difference_operator
+    if not ops:
+        return
+    if any(sp.sympify(b).free_symbols for _, b in ops):
+        raise InputError(f"the neutral coefficient(s) {', '.join(str(b) for _, b in ops)} "
+                         "depend on parameters: give them values with at=, or keep the "
+                         "top-degree delayed coefficient a number", value=q)
+    with backend(64) as B:
+        lo = hi = Fraction(0)
+        for _, b in ops:
+            a, c = B.exact_bounds(B.constant(b)) if not b.is_Rational else (as_fraction(b),) * 2
+            lo += min(abs(a), abs(c)) if a * c > 0 else Fraction(0)
+            hi += max(abs(a), abs(c))
+    if hi < 1:
+        return
+    total = float(hi)
+    dp = difference_polynomial(ops) if len(ops) > 1 and not independent else None
+    if dp is not None:
+        counts = _disc_counts(list(dp.coeffs))
+        D = dp.text(q.var)
+        if not counts.inside and not counts.on:
+            return
+        if counts.inside:
+            raise InputError(f"the difference polynomial {D} of this neutral equation has "
+                             f"{counts.inside} root(s) z inside the unit circle: a chain of "
+                             "infinitely many roots approaches Re lambda = -ln|z|/h > 0, so "
+                             "the equation is unstable at these delays", value=q)
+        raise InputError(f"the difference polynomial {D} of this neutral equation has a "
+                         "root on the unit circle: a chain of roots approaches the "
+                         "imaginary axis, so no delay gives exponential stability", value=q)
+    if lo <= 1 <= hi and lo != hi:
+        raise PrecisionError("whether the difference operator is strongly stable "
+                             "(sum |b_j| < 1) is not certain", value=q)
+    if len(ops) == 1 and lo > 1:
+        raise InputError(f"the difference operator of this neutral equation is unstable "
+                         f"(|b| = |q_n/p_n| = {total:g} > 1): for every delay a chain of "
+                         "infinitely many roots lies right of the imaginary axis, so the "
+                         "equation is unstable (stability() returns the verdict)", value=q)
+    why = ("the delays vary independently here, so the chains must stay left for every "
+           "ratio of them (Hale's strong stability)" if independent and len(ops) > 1 else
+           "the delays' ratios are irrational or the difference polynomial is out of reach"
+           if len(ops) > 1 else "at |b| = 1 the chains approach the axis, so no delay gives "
+           "exponential stability")
+    raise InputError(f"the difference operator of this neutral equation is not strongly "
+                     f"stable (sum |b_j| = sum |q_j,n/p_n| = {total:g} >= 1): its roots "
+                     f"may accumulate at or right of the imaginary axis ({why}); the "
+                     "certified count needs sum |b_j| < 1", value=q)
+
+
+def chain_right_of_axis(q: QuasiPolynomial) -> bool:
+    """Whether a chain of infinitely many roots of a numeric neutral equation certainly
+    lies right of the imaginary axis: one delay with |b| > 1, or commensurate delays whose
+    difference polynomial has a root inside the unit circle (then the equation is
+    unstable, and no certified count is needed to say so).
+
+    >>> from symstab.input.parse import as_quasi_polynomial
+    >>> chain_right_of_axis(as_quasi_polynomial("s + 1 + 2 s exp(-s)", "s", neutral=True))
+    True
+    """
+    ops = q.difference_operator
+    if not ops or any(sp.sympify(b).free_symbols for _, b in ops):
+        return False
+    if len(ops) == 1:
+        return ball_sign(sp.Abs(sp.sympify(ops[0][1])) - 1) == 1
+    dp = difference_polynomial(ops)
+    return dp is not None and _disc_counts(list(dp.coeffs)).inside > 0
+
+
+def chain_line(q: QuasiPolynomial) -> sp.Expr | None:
+    """The line Re λ that the rightmost chain of roots of a neutral equation approaches
+    (exact); None for a retarded equation.  One top-degree delayed term b·p_n·λⁿe^{−λτ}:
+    ln|b|/τ.  Commensurate ones τ_j = k_j h: −ln(min_k |z_k|)/h over the roots z_k of the
+    difference polynomial, min |z_k|² the least positive root of
+    Res_z(D(z), z^K D(y/z)) (its roots are the products z_i z_j, none of modulus below
+    min |z_k|², and |z_k|² among them).
+
+    >>> from symstab.input.parse import as_quasi_polynomial
+    >>> chain_line(as_quasi_polynomial("s + 1 + (1/2) s exp(-s)", "s", neutral=True))
+    -log(2)
+    """
+    ops = q.difference_operator
+    if not ops:
+        return None
+    if len(ops) == 1:
+        (tau, b), = ops
+        return sp.log(sp.Abs(b)) / tau
+    dp = difference_polynomial(ops)
+    if dp is None or len(dp.coeffs) - 1 > MAX_CHAIN_DEGREE:
+        raise InputError("several delayed terms of the top degree whose delays' ratios are "
+                         "irrational (or whose difference polynomial passes degree "
+                         f"{MAX_CHAIN_DEGREE}): the abscissa of their root chains is not "
+                         "computed here", value=q)
+    y = sp.Symbol("y")
+    K = len(dp.coeffs) - 1
+    D = sp.Poly([sp.Rational(c) for c in dp.coeffs], _Z)
+    E = sp.Poly(sum(sp.Rational(c) * y ** (K - i) * _Z ** i for i, c in enumerate(dp.coeffs)),
+                _Z, y)
+    R = sp.Poly(sp.resultant(D, E, _Z), y).sqf_part()
+    r2 = sp.CRootOf(R, R.count_roots(None, 0))
+    return -sp.log(r2) / (2 * dp.h)
+
+
+#: the degree of a difference polynomial whose chains' abscissa is computed exactly
+#: (a resultant of that degree in one variable)
+MAX_CHAIN_DEGREE = 16
