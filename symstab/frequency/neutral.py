@@ -1,24 +1,24 @@
-"""Neutral equations: the difference operator, and what the certified counts need of it.
+r"""Neutral equations: the difference operator, and what the certified counts need of it.
 
 f(λ) = P0(λ) + Σ_j P_j(λ) e^{−λτ_j} with deg P_j = deg P0 = n for some j is neutral: its
 roots approach those of the difference operator D(λ) = 1 + Σ_j b_j e^{−λτ_j}
-(b_j = q_j,n/p_n) as |λ| grows.  Two conditions keep the roots' chains left of the axis
+(b_j = q_j,n/p_n) as \|λ\| grows.  Two conditions keep the roots' chains left of the axis
 at a positive distance, and each gives the certified count its cut-off:
 
-* Hale's **strong stability** Σ_j |b_j| < 1 — it holds whatever the delays are (what a
-  plane of two independent delays needs): Σ_j |P_j| < |P0| on all of |λ| ≥ Ω
+* Hale's **strong stability** Σ_j \|b_j\| < 1 — it holds whatever the delays are (what a
+  plane of two independent delays needs): Σ_j \|P_j\| < \|P0\| on all of \|λ\| ≥ Ω
   (:func:`neutral_cut`);
 * for **commensurate** delays τ_j = k_j h at their given ratios, the difference
   polynomial D(z) = 1 + Σ_j b_j z^{k_j} (z = e^{−λh}) with every root outside the
   closed unit disc, decided exactly (:func:`difference_polynomial`,
-  :func:`~symstab.exact.circle.circle_inertia`): then |D| ≥ m > 0 on Re λ ≥ 0, and
-  f = P0·D·(1 + e) with |e| < 1 past a cut-off (:func:`schur_cut`); the count adds the
+  :func:`~symstab.exact.circle.circle_inertia`): then \|D\| ≥ m > 0 on Re λ ≥ 0, and
+  f = P0·D·(1 + e) with \|e\| < 1 past a cut-off (:func:`schur_cut`); the count adds the
   branch of arg D that is continuous on the disc.  This is stability at the given
   ratios, not strong stability: a small change of the delays' ratio can move a chain
   right (Hale & Verduyn Lunel 1993, §9.6), and the results say so.
 
-The chains approach the lines Re λ = −ln|z_k|/h, z_k the roots of D
-(:func:`chain_line`: ln|b|/τ for one delay).
+The chains approach the lines Re λ = −ln\|z_k\|/h, z_k the roots of D
+(:func:`chain_line`: ln\|b\|/τ for one delay).
 """
 
 from __future__ import annotations
@@ -53,9 +53,9 @@ def _disc_counts(coeffs: list[Fraction]):
 
 
 def _disc_minimum(coeffs: list[Fraction]) -> Fraction:
-    """A rational m > 0 with |D(z)| ≥ m on |z| ≤ 1, for D with every root outside the
-    closed disc (the minimum of |D| on the disc is on the circle): r with
-    z^K(|D|² − r) = D(z)·z^K D(1/z) − r z^K free of roots on the circle (exact count) and
+    r"""A rational m > 0 with \|D(z)\| ≥ m on \|z\| ≤ 1, for D with every root outside the
+    closed disc (the minimum of \|D\| on the disc is on the circle): r with
+    z^K(\|D\|² − r) = D(z)·z^K D(1/z) − r z^K free of roots on the circle (exact count) and
     D(1)² > r, then m = a lower bound of √r."""
     K = len(coeffs) - 1
     theta = np.linspace(0, 2 * np.pi, 64 * K + 257)
@@ -78,8 +78,8 @@ def _disc_minimum(coeffs: list[Fraction]) -> Fraction:
 
 
 def difference_minimum(ops) -> Fraction:
-    """A rational m > 0 with |1 + Σ_j b_j e^{−iωτ_j}| ≥ m for every real ω (and on all of
-    Re λ ≥ 0) for rational b_j: 1 − Σ_j|b_j| when that is positive (strong stability),
+    r"""A rational m > 0 with \|1 + Σ_j b_j e^{−iωτ_j}\| ≥ m for every real ω (and on all of
+    Re λ ≥ 0) for rational b_j: 1 − Σ_j\|b_j\| when that is positive (strong stability),
     else the bound of the stable commensurate difference polynomial; ValueError when
     neither holds.
 
@@ -103,10 +103,10 @@ def difference_minimum(ops) -> Fraction:
 
 @dataclass(frozen=True)
 class SchurBound:
-    """The cut-off of a neutral equation with a stable commensurate difference
-    polynomial: f = P0·D·(1 + e) with |e| < 1 on Re λ ≥ σ, |λ − σ| ≥ ``omega``; ``terms``
+    r"""The cut-off of a neutral equation with a stable commensurate difference
+    polynomial: f = P0·D·(1 + e) with \|e\| < 1 on Re λ ≥ σ, \|λ − σ\| ≥ ``omega``; ``terms``
     is D as a quasi-polynomial (((1,), 0), ((b_j,), τ_j), …) and ``minimum`` the lower
-    bound of |D| used."""
+    bound of \|D\| used."""
 
     omega: Fraction
     terms: tuple
@@ -115,8 +115,8 @@ class SchurBound:
 
 def schur_cut(P0: list[Fraction], delayed: list[tuple[list[Fraction], object]],
               sigma: Fraction = Fraction(0)) -> SchurBound | None:
-    """The cut-off of :class:`SchurBound` when the neutral terms' delays are commensurate
-    and D(z) has no root in |z| ≤ ρ, ρ ≥ e^{−σh} a rational bound; None otherwise."""
+    r"""The cut-off of :class:`SchurBound` when the neutral terms' delays are commensurate
+    and D(z) has no root in \|z\| ≤ ρ, ρ ≥ e^{−σh} a rational bound; None otherwise."""
     n = len(P0) - 1
     lead = P0[0]
     ops = [(t, p[0] / lead) for p, t in delayed if len(p) == len(P0) and p[0] != 0]
@@ -152,9 +152,9 @@ def schur_cut(P0: list[Fraction], delayed: list[tuple[list[Fraction], object]],
 
 
 def neutral_cut(P0: list[Fraction], delayed: list[list[Fraction]]) -> Fraction:
-    """A rational Ω ≥ 1 with Σ_j |P_j(λ)| < |P0(λ)| for **every** |λ| ≥ Ω (not only on the
-    axis): |p_n|Ω^n − Σ_{k<n}|p_k|Ω^k − Σ_j Σ_k |q_jk|Ω^k > 0, increasing past Ω when
-    Σ_j |q_jn| < |p_n| (a neutral equation's strongly stable difference operator)."""
+    r"""A rational Ω ≥ 1 with Σ_j \|P_j(λ)\| < \|P0(λ)\| for **every** \|λ\| ≥ Ω (not only on the
+    axis): \|p_n\|Ω^n − Σ_{k<n}\|p_k\|Ω^k − Σ_j Σ_k \|q_jk\|Ω^k > 0, increasing past Ω when
+    Σ_j \|q_jn\| < \|p_n\| (a neutral equation's strongly stable difference operator)."""
     n = len(P0) - 1
     c = [abs(x) for x in reversed(P0)]
     lead = c[n]
@@ -178,10 +178,10 @@ def is_neutral(P0, delayed) -> bool:
 
 
 def require_strongly_stable(q: QuasiPolynomial, independent: bool = False) -> None:
-    """Refuse a neutral equation whose difference operator 1 + Σ_j b_j e^{−λτ_j}
+    r"""Refuse a neutral equation whose difference operator 1 + Σ_j b_j e^{−λτ_j}
     (b_j = q_j,n/p_n) lets the roots' chains reach the axis, with the reason and — when a
     chain lies right of it — the verdict (unstable).  Passes a retarded equation, Hale's
-    strong stability Σ_j |b_j| < 1, and (unless the delays vary ``independent``-ly, as in
+    strong stability Σ_j \|b_j\| < 1, and (unless the delays vary ``independent``-ly, as in
     a plane of two delays) commensurate delays whose difference polynomial has every root
     outside the closed unit disc."""
     ops = q.difference_operator
@@ -234,8 +234,8 @@ def require_strongly_stable(q: QuasiPolynomial, independent: bool = False) -> No
 
 
 def chain_right_of_axis(q: QuasiPolynomial) -> bool:
-    """Whether a chain of infinitely many roots of a numeric neutral equation certainly
-    lies right of the imaginary axis: one delay with |b| > 1, or commensurate delays whose
+    r"""Whether a chain of infinitely many roots of a numeric neutral equation certainly
+    lies right of the imaginary axis: one delay with \|b\| > 1, or commensurate delays whose
     difference polynomial has a root inside the unit circle (then the equation is
     unstable, and no certified count is needed to say so).
 
@@ -253,12 +253,12 @@ def chain_right_of_axis(q: QuasiPolynomial) -> bool:
 
 
 def chain_line(q: QuasiPolynomial) -> sp.Expr | None:
-    """The line Re λ that the rightmost chain of roots of a neutral equation approaches
+    r"""The line Re λ that the rightmost chain of roots of a neutral equation approaches
     (exact); None for a retarded equation.  One top-degree delayed term b·p_n·λⁿe^{−λτ}:
-    ln|b|/τ.  Commensurate ones τ_j = k_j h: −ln(min_k |z_k|)/h over the roots z_k of the
-    difference polynomial, min |z_k|² the least positive root of
+    ln\|b\|/τ.  Commensurate ones τ_j = k_j h: −ln(min_k \|z_k\|)/h over the roots z_k of the
+    difference polynomial, min \|z_k\|² the least positive root of
     Res_z(D(z), z^K D(y/z)) (its roots are the products z_i z_j, none of modulus below
-    min |z_k|², and |z_k|² among them).
+    min \|z_k\|², and \|z_k\|² among them).
 
     >>> from symstab.input.parse import as_quasi_polynomial
     >>> chain_line(as_quasi_polynomial("s + 1 + (1/2) s exp(-s)", "s", neutral=True))

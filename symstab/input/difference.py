@@ -1,9 +1,9 @@
-"""The difference polynomial of a neutral equation with commensurate delays.
+r"""The difference polynomial of a neutral equation with commensurate delays.
 
 The roots of f(λ) = P0(λ) + Σ_j P_j(λ) e^{−λτ_j} with deg P_j = deg P0 approach those of
 the difference operator 1 + Σ_j b_j e^{−λτ_j} (b_j = q_j,n/p_n); when the delays are
 commensurate, τ_j = k_j·h, it is the polynomial D(z) = 1 + Σ_j b_j z^{k_j} in
-z = e^{−λh}, whose roots z_k put the chains at Re λ → −ln|z_k|/h.  Structure only: the
+z = e^{−λh}, whose roots z_k put the chains at Re λ → −ln\|z_k\|/h.  Structure only: the
 criteria locate the roots (:mod:`symstab.frequency.neutral`).
 """
 
