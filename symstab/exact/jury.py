@@ -80,8 +80,9 @@ def _rows_fraction_free(coeffs: list, F) -> tuple[list[tuple[list, object]], int
         if F.is_zero(Rk[-1]):
             return rows, k, "zero_constant"
         a, b = Rk1[-1], Rk[-1]
-        num = [a * x - b * y
-               for x, y in zip(_times_one_plus_z(Rk, F.zero), Rk1, strict=True)][1:-1]
+        # every row is symmetric (x_i = x_{k−i}): half of it computed, then mirrored
+        wide, half = _times_one_plus_z(Rk, F.zero), (k + 2) // 2
+        num = [a * wide[i] - b * Rk1[i] for i in range(1, half + 1)]
         den = sk1 * b
         g = den
         for x in num:
@@ -90,8 +91,13 @@ def _rows_fraction_free(coeffs: list, F) -> tuple[list[tuple[list, object]], int
             g = F.gcd(g, x)
         if not (g == F.one or F.is_zero(g)):
             num, den = [F.exquo(x, g) for x in num], F.exquo(den, g)
-        rows.append((num, den))
+        rows.append((_mirrored(num, k), den))
     return rows, None, None
+
+
+def _mirrored(half: list, k: int) -> list:
+    """The symmetric row of length k (T_{k−1}, degree k − 1) from its first ⌈k/2⌉ entries."""
+    return half[:(k + 1) // 2] + half[:k // 2][::-1]
 
 
 def _symbolic_table(p: Polynomial) -> JuryTable | None:
@@ -116,7 +122,8 @@ def _symbolic_table(p: Polynomial) -> JuryTable | None:
             num, den = F.exquo(num, g), F.exquo(den, g)
         return expr(num) / (expr(den) * scale)
 
-    as_expr = tuple(tuple(ratio(x, s) for x in r) for r, s in rows)
+    as_expr = tuple(tuple(_mirrored([ratio(x, s) for x in r[:(len(r) + 1) // 2]], len(r)))
+                    for r, s in rows)
     at_one = []
     for r, s in rows:
         total = F.zero

@@ -273,6 +273,13 @@ class _Phase:
         pu, pv = qpoly(u), qpoly(v)
         G = pu.gcd(pv) if not (pu.is_zero or pv.is_zero) else (pv if pu.is_zero else pu)
         d = G.degree()
+        if d == 0:  # no root on the axis (the usual case): P0 = P/G, no jumps
+            g = as_fraction(G.LC())
+            self.p0 = [c / g for c in coeffs]
+            self.start = (0 if g > 0 else 2) + (0 if self.p0[-1] > 0 else 2)
+            self.jumps = []
+            self.path = imaginary_axis(self.p0)
+            return
         x = sp.Dummy("x")
         P = sp.Poly([sp.Rational(c.numerator, c.denominator) for c in coeffs], x, domain=sp.QQ)
         A = sp.Poly(sp.expand(sp.I**d * G.as_expr().subs(OMEGA, -sp.I * x)), x)
