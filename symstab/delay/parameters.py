@@ -34,9 +34,9 @@ from ..frequency.neutral import difference_minimum, require_strongly_stable
 from ..input.limits import MAX_INTERVALS, check_magnitude
 from ..input.models import QuasiPolynomial, as_fraction
 from ..input.parse import parse_expr
-from ..numeric.argument import axis_parts
+from ..numeric.argument import axis_parts, delay_value
 from ..numeric.intervals import backend
-from ..numeric.trig import RootBracket, TrigPolynomial, brackets, product, refine
+from ..numeric.trig import RootBracket, TrigPolynomial, brackets, off_grid, product, refine
 from ..results import Rendered
 
 __all__ = ["parameter_intervals", "ParameterIntervals", "CrossingValue",
@@ -135,12 +135,13 @@ class ParameterIntervals(Rendered):
         return f"ParameterIntervals({self.quasi}, {self.param}, stable={self.stable})"
 
 
-def gain_parts(q: QuasiPolynomial, params: Sequence[sp.Symbol]) -> tuple[list, list, int]:
+def gain_parts(q: QuasiPolynomial, params: Sequence[sp.Symbol],
+               irrational_delays: bool = False) -> tuple[list, list, int]:
     """(A, [B_k], n) of f = A + Σ_k p_k·B_k (:func:`affine_parts`) for the regions in
     gains: every p_k occurs, only on terms below the top degree n (a gain on the top
     would move the leading coefficient or the neutral difference operator), and a
     neutral A has a strongly stable difference operator — the same for every gain."""
-    A, Bs = affine_parts(q, params)
+    A, Bs = affine_parts(q, params, irrational_delays)
     for p, B in zip(params, Bs, strict=True):
         if not B:
             raise InputError(f"{p} does not occur in {q}", value=q)
@@ -160,20 +161,23 @@ def gain_parts(q: QuasiPolynomial, params: Sequence[sp.Symbol]) -> tuple[list, l
     return A, Bs, n
 
 
-def affine_parts(q: QuasiPolynomial, params: Sequence[sp.Symbol]) -> tuple[list, list]:
+def affine_parts(q: QuasiPolynomial, params: Sequence[sp.Symbol],
+                 irrational_delays: bool = False) -> tuple[list, list]:
     """f = A + Σ_k p_k·B_k: the terms (coefficients highest degree first, delay) of A and
-    of every B_k, as Fractions; InputError unless every p_k enters affinely (no products
-    of parameters) and the rest is numeric."""
+    of every B_k, coefficients as Fractions, delays exact (Fractions; with
+    ``irrational_delays`` also constants such as π); InputError unless every p_k enters
+    affinely (no products of parameters) and the rest is numeric."""
     A: list = []
     Bs: list[list] = [[] for _ in params]
     for tau, cs in q.terms:
         if sp.sympify(tau).free_symbols:
             raise InputError(f"the delay {tau} has a symbol: give its value with at= (or "
                              "use delay_intervals for the delay as the parameter)", value=q)
-        if not sp.sympify(tau).is_Rational:
-            raise InputError(f"the region of a delay equation takes rational delays (the "
-                             f"crossings' exact frequency equations need them), not {tau}; "
-                             "at a fixed parameter mikhailov and roots take it", value=q)
+        if not sp.sympify(tau).is_Rational and not irrational_delays:
+            raise InputError(f"this region of a delay equation takes rational delays (the "
+                             f"crossing curves' exact frequency equations need them), not "
+                             f"{tau}; the region in one parameter, and mikhailov and roots "
+                             "at fixed values, take it", value=q)
         ca, cbs = [], [[] for _ in params]
         for c in cs:
             c = sp.expand(c)
@@ -194,9 +198,9 @@ def affine_parts(q: QuasiPolynomial, params: Sequence[sp.Symbol]) -> tuple[list,
             ca.append(as_fraction(poly.coeff_monomial(1)))
             for k, p in enumerate(params):
                 cbs[k].append(as_fraction(poly.coeff_monomial(p)))
-        A.append((_stripped(ca), as_fraction(tau)))
+        A.append((_stripped(ca), delay_value(tau)))
         for k in range(len(params)):
-            Bs[k].append((_stripped(cbs[k]), as_fraction(tau)))
+            Bs[k].append((_stripped(cbs[k]), delay_value(tau)))
     return ([(c, t) for c, t in A if any(c)],
             [[(c, t) for c, t in B if any(c)] for B in Bs])
 
@@ -232,7 +236,7 @@ def check_reach(W: Fraction, g: TrigPolynomial, where: str, what: str) -> None:
     """InputError before any search when the frequencies up to W hold more roots of g
     (about span·W/π, span its largest delay) than the documented ``MAX_INTERVALS``·4 —
     in exact arithmetic, so that a window near 1e300 is refused, not overflowed."""
-    span = max(d for d, _, _ in g.terms)
+    span = Fraction(max(float(d) for d in g.frequencies))
     estimate = W * span * Fraction(113, 355)  # · 1/π, a rational just below it
     if estimate > 4 * MAX_INTERVALS:
         def short(x: Fraction) -> sp.Float:
@@ -302,7 +306,7 @@ def parameter_intervals(q: QuasiPolynomial, a: sp.Symbol, bounds: tuple[object, 
     lo, hi = (window_end(x) for x in bounds)
     if not lo < hi:
         raise InputError(f"the window must have lo < hi, got {shown(bounds)}", value=bounds)
-    A, (B,), n = gain_parts(q, (a,))
+    A, (B,), n = gain_parts(q, (a,), irrational_delays=True)
     for cs, _ in A + B:
         check_magnitude(cs, "coefficient")
     M = max(abs(lo), abs(hi))
@@ -330,7 +334,8 @@ def terms_expr(terms, x: sp.Symbol) -> sp.Expr:
     for cs, t in terms:
         p = sp.Add(*[sp.Rational(c.numerator, c.denominator) * x ** (len(cs) - 1 - k)
                      for k, c in enumerate(cs)])
-        out += p * sp.exp(-sp.Rational(t.numerator, t.denominator) * x) if t else p
+        tau = sp.Rational(t.numerator, t.denominator) if isinstance(t, Fraction) else t
+        out += p * sp.exp(-tau * x) if t else p
     return out
 
 
@@ -345,7 +350,8 @@ def count_at(A, Bs, values: Sequence[Fraction], use_flint=None) -> int:
         for cs, t in B:
             terms[t] = _padd(terms.get(t, [Fraction(0)]), [v * x for x in cs])
     P0 = _stripped(terms.pop(Fraction(0)))
-    delayed = [(_stripped(cs), t) for t, cs in sorted(terms.items()) if any(cs)]
+    delayed = [(_stripped(cs), t) for t, cs in sorted(terms.items(), key=lambda kv: float(kv[0]))
+               if any(cs)]
     if not delayed:  # every delayed term vanishes at these values
         delayed = [([Fraction(0)], Fraction(1))]
     cert, _ = quasi_count(P0, delayed, use_flint)
@@ -383,10 +389,13 @@ def _crossing_values(A, B, M: Fraction, n: int, lo: Fraction, hi: Fraction,
             raise PrecisionError(f"f(iω) = 0 at ω = {float(r.value):.12g} for every value of "
                                  "the parameter: a root on the imaginary axis", value=r.value)
     outside = TrigPolynomial.build(
-        [(d, tuple(x for x in R), S) for d, R, S in aa.terms] +
-        [(d, tuple(-M * M * x for x in R), tuple(-M * M * x for x in S)) for d, R, S in bb.terms])
+        [(d, R, S, c) for d, R, S, c in aa.terms] +
+        [(d, tuple(-M * M * x for x in R), tuple(-M * M * x for x in S), c)
+         for d, R, S, c in bb.terms])
     d_out = outside.derivative()
     W = bound_frequency(A, B, M, n)
+    if im.irrational:  # an irrational delay: no end on a rational of small denominator
+        W = off_grid(W)
     check_reach(W, im, "the window", "crossings")
 
     def skip(Bk, x: Fraction, y: Fraction) -> bool:  # |A|² > M²|B|²: |a| > M there

@@ -28,10 +28,10 @@ import numpy as np
 import sympy as sp
 
 from ..errors import PrecisionError
-from .argument import axis_parts
-from .intervals import Backend, backend
+from .argument import axis_parts, delay_value
+from .intervals import Backend, backend, ball_sign
 
-__all__ = ["TrigPolynomial", "product", "poly_add", "poly_mul", "poly_trim"]
+__all__ = ["TrigPolynomial", "product", "poly_add", "poly_mul", "poly_trim", "off_grid"]
 
 Poly = tuple[Fraction, ...]  # coefficients lowest degree first
 
@@ -68,52 +68,99 @@ def _scale(p: Sequence[Fraction], c: Fraction) -> Poly:
     return poly_trim(c * x for x in p)
 
 
+Exact = Fraction | sp.Expr  # an exact real: a rational, or an irrational constant (π, √2)
+
+
+def _sym(x: Exact) -> sp.Expr:
+    return sp.Rational(x.numerator, x.denominator) if isinstance(x, Fraction) else x
+
+
+def _times(a: Exact, b: Exact) -> Exact:
+    if isinstance(a, Fraction) and isinstance(b, Fraction):
+        return a * b
+    return delay_value(sp.expand(_sym(a) * _sym(b)))
+
+
+def _minus(a: Exact, b: Exact) -> Exact:
+    if isinstance(a, Fraction) and isinstance(b, Fraction):
+        return a - b
+    return delay_value(sp.expand(_sym(a) - _sym(b)))
+
+
+def _negative(d: Exact) -> bool:
+    if isinstance(d, Fraction):
+        return d < 0
+    s = ball_sign(d)
+    if s is None:
+        raise PrecisionError(f"the sign of the frequency {d} is not decided (is it 0?)",
+                             value=d)
+    return s < 0
+
+
 @dataclass(frozen=True)
 class TrigPolynomial:
-    """g(ω) = Σ R_d(ω) cos(dω) + S_d(ω) sin(dω): ``terms`` (d, R, S), d ≥ 0 distinct and
-    ascending, R and S exact and lowest degree first (S = () for d = 0)."""
+    """g(ω) = Σ c·(R_d(ω) cos(dω) + S_d(ω) sin(dω)): ``terms`` (d, R, S, c), d ≥ 0 exact
+    (rational, or an irrational constant such as π for irrational delays), R and S
+    rational and lowest degree first (S = () for d = 0), c an exact scale — 1 except for
+    the derivatives' factors d of an irrational d (a rational scale is folded into R, S)."""
 
-    terms: tuple[tuple[Fraction, Poly, Poly], ...]
+    terms: tuple[tuple[Exact, Poly, Poly, Exact], ...]
     _balls: dict = field(default_factory=dict, compare=False, repr=False)
 
     @classmethod
-    def build(cls, items: Iterable[tuple[Fraction, Sequence[Fraction], Sequence[Fraction]]]
-              ) -> TrigPolynomial:
-        """Normalised: a negative d folded onto −d (cos even, sin odd), equal d merged,
-        zero terms dropped."""
-        acc: dict[Fraction, tuple[Poly, Poly]] = {}
-        for d, R, S in items:
-            d = Fraction(d)
+    def build(cls, items: Iterable[tuple]) -> TrigPolynomial:
+        """Normalised from (d, R, S) or (d, R, S, c): a negative d folded onto −d (cos even,
+        sin odd), a rational c folded into R and S, equal (d, c) merged, zero terms
+        dropped."""
+        acc: dict[tuple, tuple[Poly, Poly]] = {}
+        for d, R, S, *c in items:
+            d, c = delay_value(d), delay_value(c[0] if c else 1)
             R, S = poly_trim(Fraction(x) for x in R), poly_trim(Fraction(x) for x in S)
-            if d < 0:
-                d, S = -d, _scale(S, Fraction(-1))
+            if isinstance(c, Fraction):
+                R, S, c = _scale(R, c), _scale(S, c), Fraction(1)
+            if _negative(d):
+                d, S = _times(d, Fraction(-1)), _scale(S, Fraction(-1))
             if d == 0:
                 S = ()
-            r0, s0 = acc.get(d, ((), ()))
-            acc[d] = (poly_add(r0, R), poly_add(s0, S))
-        return cls(tuple((d, R, S) for d, (R, S) in sorted(acc.items()) if R or S))
+            r0, s0 = acc.get((d, c), ((), ()))
+            acc[(d, c)] = (poly_add(r0, R), poly_add(s0, S))
+        ordered = sorted(acc.items(), key=lambda kv: (float(kv[0][0]), float(kv[0][1]),
+                                                      str(kv[0])))
+        return cls(tuple((d, R, S, c) for (d, c), (R, S) in ordered if R or S))
 
     @property
     def is_zero(self) -> bool:
         return not self.terms
 
+    @property
+    def irrational(self) -> bool:
+        """Whether a frequency is irrational (then g may vanish at a rational ω ≠ 0 where
+        not every R_d, S_d does: cos(πω) at ω = 1/2)."""
+        return any(not isinstance(d, Fraction) for d, *_ in self.terms)
+
+    @property
+    def frequencies(self) -> list[Exact]:
+        return [d for d, *_ in self.terms]
+
     def coefficient_polynomials(self) -> list[Poly]:
-        return [p for _, R, S in self.terms for p in (R, S) if p]
+        return [p for _, R, S, _ in self.terms for p in (R, S) if p]
 
     def derivative(self) -> TrigPolynomial:
-        """(R cos dω + S sin dω)′ = (R′ + dS) cos dω + (S′ − dR) sin dω."""
+        """c(R cos dω + S sin dω)′ = c(R′ cos dω + S′ sin dω) + c·d(S cos dω − R sin dω)."""
         return TrigPolynomial.build(
-            (d, poly_add(_deriv(R), _scale(S, d)), poly_add(_deriv(S), _scale(R, -d)))
-            for d, R, S in self.terms)
+            [(d, _deriv(R), _deriv(S), c) for d, R, S, c in self.terms] +
+            [(d, S, _scale(R, Fraction(-1)), _times(c, d)) for d, R, S, c in self.terms
+             if d != 0])
 
     def quotient(self, G: Sequence[Fraction]) -> TrigPolynomial:
         """g/G for a polynomial G dividing every R_d and S_d (exact division)."""
-        return TrigPolynomial(tuple((d, _exact_quotient(R, G), _exact_quotient(S, G))
-                                    for d, R, S in self.terms))
+        return TrigPolynomial(tuple((d, _exact_quotient(R, G), _exact_quotient(S, G), c)
+                                    for d, R, S, c in self.terms))
 
     def algebraic_part(self) -> tuple[Poly, TrigPolynomial]:
         """(G, g/G): G the gcd of every R_d and S_d (lowest degree first, monic; its real
-        roots are g's algebraic roots), g/G a function with none but perhaps 0."""
+        roots are roots of g, and for rational frequencies g's only algebraic ones), g/G
+        a function with none of G's roots but perhaps 0."""
         w = sp.Symbol("omega")
 
         def poly(p):
@@ -130,14 +177,19 @@ class TrigPolynomial:
                        for c in reversed(G.monic().all_coeffs()))
         return coeffs, self.quotient(coeffs)
 
-    def at_zero(self) -> Fraction:
+    def at_zero(self) -> Exact:
         """g(0) exactly (cos 0 = 1, sin 0 = 0)."""
-        return sum((R[0] for _, R, _ in self.terms if R), Fraction(0))
+        total: Exact = Fraction(0)
+        for _, R, _, c in self.terms:
+            if R:
+                total = total + R[0] if isinstance(c, Fraction) else \
+                    _sym(total) + _sym(c) * _sym(R[0])
+        return delay_value(sp.expand(total)) if not isinstance(total, Fraction) else total
 
     def degree_count(self) -> int:
         """The number of functions ω^k cos dω, ω^k sin dω spanned (bounds the order of a
         zero, Pólya–Szegő)."""
-        return sum(len(R) + len(S) for _, R, S in self.terms)
+        return sum(len(R) + len(S) for _, R, S, _ in self.terms)
 
     # -- balls -----------------------------------------------------------------------
     def _polys(self, B: Backend):
@@ -145,19 +197,21 @@ class TrigPolynomial:
         cached = self._balls.get(key)
         if cached is None:  # a cache of the ball polynomials, not state
             cached = self._balls[key] = [
-                (B.num(d), d, B.poly(R or (Fraction(0),)), B.poly(S or (Fraction(0),)))
-                for d, R, S in self.terms]
+                (B.constant(d), d, B.poly(R or (Fraction(0),)), B.poly(S or (Fraction(0),)),
+                 None if c == 1 else B.constant(c))
+                for d, R, S, c in self.terms]
         return cached
 
     def value(self, B: Backend, x) -> object:
         """g at a ball x (Horner on the polynomial parts)."""
         acc = B.num(Fraction(0))
-        for dball, d, R, S in self._polys(B):
+        for dball, d, R, S, cball in self._polys(B):
             if d == 0:
-                acc = acc + B.peval(R, x)
+                term = B.peval(R, x)
             else:
                 t = x * dball
-                acc = acc + B.peval(R, x) * B.cos(t) + B.peval(S, x) * B.sin(t)
+                term = B.peval(R, x) * B.cos(t) + B.peval(S, x) * B.sin(t)
+            acc = acc + (term if cball is None else cball * term)
         return acc
 
     def range(self, B: Backend, lo: Fraction, hi: Fraction):
@@ -166,13 +220,13 @@ class TrigPolynomial:
         c, r = (lo + hi) / 2, (hi - lo) / 2
         x = B.hull(lo, hi)
         acc = B.num(Fraction(0))
-        for dball, d, R, S in self._polys(B):
+        for dball, d, R, S, cball in self._polys(B):
             if d == 0:
-                acc = acc + B.taylor_range(R, c, r)
+                term = B.taylor_range(R, c, r)
             else:
                 t = x * dball
-                acc = acc + B.taylor_range(R, c, r) * B.cos(t) + \
-                    B.taylor_range(S, c, r) * B.sin(t)
+                term = B.taylor_range(R, c, r) * B.cos(t) + B.taylor_range(S, c, r) * B.sin(t)
+            acc = acc + (term if cball is None else cball * term)
         return acc
 
     def enclose(self, B: Backend, lo: Fraction, hi: Fraction, derivative: TrigPolynomial):
@@ -182,10 +236,10 @@ class TrigPolynomial:
 
     def floats(self, w: np.ndarray) -> np.ndarray:
         out = np.zeros_like(w, dtype=float)
-        for d, R, S in self.terms:
+        for d, R, S, c in self.terms:
             pr = np.polynomial.polynomial.polyval(w, [float(x) for x in R] or [0.0])
             ps = np.polynomial.polynomial.polyval(w, [float(x) for x in S] or [0.0])
-            out += pr * np.cos(float(d) * w) + ps * np.sin(float(d) * w)
+            out += float(c) * (pr * np.cos(float(d) * w) + ps * np.sin(float(d) * w))
         return out
 
 
@@ -210,14 +264,14 @@ def product(A: Sequence[tuple[Sequence, Fraction]], B: Sequence[tuple[Sequence, 
     """Re and Im of A(iω)·conj B(iω) for A = Σ_j A_j(λ) e^{−λτ_j}, B = Σ_k B_k(λ)
     e^{−λσ_k} (coefficients highest degree first, delays exact)."""
     re, im = [], []
-    parts_b = [(axis_parts(c), Fraction(t)) for c, t in B]
+    parts_b = [(axis_parts(c), delay_value(t)) for c, t in B]
     for ca, ta in A:
         au, av = axis_parts(ca)
         for (bu, bv), tb in parts_b:
             # (au + i av)(bu − i bv) e^{−iω(ta − tb)}, e^{−iωd} = cos dω − i sin dω
             x = poly_add(poly_mul(au, bu), poly_mul(av, bv))
             y = poly_add(poly_mul(av, bu), poly_mul(au, bv), -1)
-            d = Fraction(ta) - tb
+            d = _minus(delay_value(ta), tb)
             re.append((d, x, y))
             im.append((d, y, _scale(x, Fraction(-1))))
     return TrigPolynomial.build(re), TrigPolynomial.build(im)
@@ -258,8 +312,11 @@ def brackets(g: TrigPolynomial, lo: Fraction, hi: Fraction, *,
     g must have no root at a rational point of (lo, hi] (the quotient g̃ of the module
     notes) and none at ``hi``; at ``lo`` it may vanish (0 is a root of every odd g): the
     first piece (lo, lo + h] is cleared by the sign of the first derivative of g that
-    does not vanish at lo (exact rationals at lo = 0)."""
+    does not vanish at lo (exact rationals at lo = 0).  With an irrational frequency g
+    may vanish at rationals of small denominator: every split point then carries a large
+    prime in its denominator (:func:`off_grid`; ``hi`` is the caller's to choose so)."""
     d1 = g.derivative()
+    odd = g.irrational
     out: list[RootBracket] = []
     pieces = 0
     start = _first_piece(g, lo, hi, bits, use_flint) if g.at_zero() == 0 and lo == 0 \
@@ -288,17 +345,39 @@ def brackets(g: TrigPolynomial, lo: Fraction, hi: Fraction, *,
                                      f"{float(a):.12g} where its derivative vanishes too "
                                      "(tangential or multiple): not certified",
                                      value=float(a))
-            m = _split(a, b)
+            m = _split(a, b, odd)
             todo.append((m, b))
             todo.append((a, m))
     return out
 
 
-def _split(a: Fraction, b: Fraction) -> Fraction:
-    """A short dyadic point near the middle of (a, b)."""
+#: a large prime: the split points of a function with an irrational frequency carry it
+#: in their denominators, so that they avoid the rationals of small denominator where such
+#: a function may vanish exactly (ω·cos πω at ω = 1/2, sin πω at the integers)
+OFF_GRID_PRIME = 2**31 - 1
+
+
+def off_grid(x: Fraction) -> Fraction:
+    """x + 1/(den·P): just right of x, with the prime P in its reduced denominator.
+
+    >>> off_grid(Fraction(8)).denominator == OFF_GRID_PRIME
+    True
+    """
+    return Fraction(x.numerator * OFF_GRID_PRIME + 1, x.denominator * OFF_GRID_PRIME)
+
+
+def _split(a: Fraction, b: Fraction, odd: bool = False) -> Fraction:
+    """A short dyadic point near the middle of (a, b) — or, ``odd``, one with the prime
+    P in its denominator (:data:`OFF_GRID_PRIME`)."""
     mid = (a + b) / 2
     w = b - a
     k = max(0, -(w.numerator.bit_length() - w.denominator.bit_length()) + 3)
+    if odd:
+        scale = 2**k * OFF_GRID_PRIME
+        n = round(mid * scale)
+        n += n % OFF_GRID_PRIME == 0
+        q = Fraction(n, scale)
+        return q if a < q < b else mid
     q = Fraction(round(mid * 2 ** k), 2 ** k)
     return q if a < q < b else mid
 
@@ -328,7 +407,7 @@ def refine(g: TrigPolynomial, r: RootBracket, width: Fraction, bits: int = 96,
     """The bracket halved (certified signs) until it is at most ``width`` wide."""
     lo, hi, s = r.lo, r.hi, r.sign_lo
     while hi - lo > width:
-        m = _split(lo, hi)
+        m = _split(lo, hi, g.irrational)
         sm = point_sign(g, m, bits, max_bits, use_flint)
         lo, hi = (m, hi) if sm == s else (lo, m)
     return RootBracket(lo, hi, s)

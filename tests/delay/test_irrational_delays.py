@@ -72,7 +72,7 @@ def test_bad_constants_are_refused(text, match):
 
 def test_where_rational_delays_are_needed_the_refusal_says_so():
     with pytest.raises(symstab.InputError, match="rational delays"):
-        symstab.region("s + 1 + b exp(-pi s)", "s", "b")
+        symstab.region("s + a + b exp(-pi s)", "s", ("a", "b"), bounds=((-2, 2), (-2, 2)))
     with pytest.raises(symstab.InputError, match="rational"):
         symstab.nyquist("exp(-pi s)/(s + 1)")
 
@@ -85,3 +85,61 @@ def test_stability_takes_delay_equations():
         symstab.stability("s + exp(-s tau)")
     with pytest.raises(symstab.InputError, match="continuous-time"):
         symstab.stability("s + exp(-s)", sense="discrete")
+
+
+# ---- the region in one parameter at an irrational delay ----------------------------
+# the crossing frequencies are roots of Im A(iω)·conj B(iω), an exponential polynomial
+# with irrational frequencies: it may vanish at rationals of small denominator (ω cos πω
+# at ω = 1/2), which the bisection's split points avoid (a large prime in their
+# denominators); the counts between crossings are the certified ones
+
+
+def test_the_textbook_region_at_delay_pi():
+    """λ + a e^{−πλ}: stable iff 0 < a < π/(2τ) = 1/2, roots crossing at ω = k + 1/2
+    (rational: the exponential polynomial ω cos πω vanishes there exactly) at the values
+    a = ±(k + 1/2)."""
+    r = symstab.region("s + a exp(-pi s)", "s", "a", bounds=(-5, 5))
+    (lo, hi), = r.stable
+    assert lo == 0.0 and abs(hi - 0.5) < 1e-15
+    for c in r.ends:
+        if c.omega:
+            k = round(c.omega - 0.5)
+            assert c.omega_bounds[0] <= k + 0.5 <= c.omega_bounds[1]
+            assert c.bounds[0] <= (-1) ** k * (k + 0.5) <= c.bounds[1]
+    assert [n for *_, n in r.intervals] == [5, 3, 1, 0, 2, 4, 6]
+
+
+def test_a_crossing_value_at_delay_pi_to_fifty_digits():
+    """λ + a + e^{−πλ} crosses at iω with ω = sin πω, a = −cos πω (Hayes' boundary at
+    τ = π, b = 1): the certified crossing value against mpmath at 50 digits."""
+    import mpmath
+
+    r = symstab.region("s + a + exp(-pi s)", "s", "a", bounds=(-5, 5))
+    mpmath.mp.dps = 60
+    w = mpmath.findroot(lambda x: x - mpmath.sin(mpmath.pi * x), 0.74)
+    exact = -mpmath.cos(mpmath.pi * w)
+    c, = [c for c in r.ends if c.omega]
+    assert abs(mpmath.mpf(str(c.evalf(50))) - exact) < mpmath.mpf(10) ** -48
+    assert r.stable[0][0] == pytest.approx(float(exact), abs=1e-15)
+    mpmath.mp.dps = 15
+
+
+@pytest.mark.parametrize(("text", "delay", "window"), [
+    ("s + 1 + a exp(-sqrt(2) s)", math.sqrt(2), (-5, 5)),
+    ("s^2 + s + 2 + a exp(-pi s)", math.pi, (-4, 4)),
+    ("s^2 + 0.5 s + 1 + a s exp(-s pi/3)", math.pi / 3, (-3, 3)),
+    ("s + 2 + (a - 1) exp(-log(3) s)", math.log(3), (-6, 6)),
+])
+def test_regions_at_irrational_delays_against_collocation(text, delay, window):
+    r = symstab.region(text, "s", "a", bounds=window)
+    f = symstab.region  # noqa: F841 - the same call, for the failure message
+    q_terms = {
+        "s + 1 + a exp(-sqrt(2) s)": lambda a: [(0, [1, 1]), (delay, [a])],
+        "s^2 + s + 2 + a exp(-pi s)": lambda a: [(0, [1, 1, 2]), (delay, [a])],
+        "s^2 + 0.5 s + 1 + a s exp(-s pi/3)": lambda a: [(0, [1, 0.5, 1]), (delay, [a, 0])],
+        "s + 2 + (a - 1) exp(-log(3) s)": lambda a: [(0, [1, 2]), (delay, [a - 1])],
+    }[text]
+    for x, y, count in r.intervals:
+        a = (x + y) / 2
+        ev = spectral_roots(q_terms(a), N=80)
+        assert int(np.sum(ev.real > 0)) == count, (text, a)
