@@ -47,7 +47,7 @@ from ..numeric.raster import (
     line_points,
     pixel_depth,
 )
-from ..numeric.trig import RootBracket, brackets, point_sign, product, refine
+from ..numeric.trig import RootBracket, brackets, off_grid, point_sign, product, refine
 from ..results import Rendered
 from .parameters import (
     affine_parts,
@@ -174,7 +174,7 @@ def coefficient_region(q: QuasiPolynomial, params: tuple[sp.Symbol, sp.Symbol], 
     """
     resolution, min_pixels = _grid_options(resolution, min_pixels, executor)
     box = _box(bounds)
-    A, (B1, B2), n = gain_parts(q, params)
+    A, (B1, B2), n = gain_parts(q, params, irrational_delays=True)
     lines = _zero_line(A, B1, B2)
     M = Fraction(max(abs(x) for pair in box for x in pair)).limit_denominator(10**6) + 1
     W = bound_frequency(A, B1 + B2, M, n)
@@ -184,6 +184,8 @@ def coefficient_region(q: QuasiPolynomial, params: tuple[sp.Symbol, sp.Symbol], 
                          "on the axis): the plane has no D-subdivision; use one parameter",
                          value=q)
     paths = [QuasiAxisPath(T) for T in (A, B1, B2)]
+    if det.irrational:  # no end on a rational of small denominator
+        W = off_grid(W)
     singular = _singular(det, A, B1, B2, W)
     lines += [_line(paths, w) for w, consistent in singular if consistent]
     cuts = [0.0] + [w for w, _ in singular] + [float(W)]

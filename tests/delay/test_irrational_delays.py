@@ -71,8 +71,8 @@ def test_bad_constants_are_refused(text, match):
 
 
 def test_where_rational_delays_are_needed_the_refusal_says_so():
-    with pytest.raises(symstab.InputError, match="rational delays"):
-        symstab.region("s + a + b exp(-pi s)", "s", ("a", "b"), bounds=((-2, 2), (-2, 2)))
+    with pytest.raises(symstab.InputError, match="rational multiples of one symbol"):
+        symstab.delay_intervals("s + 1 + exp(-s tau) + 0.5 exp(-pi s)", "tau", "s")
     with pytest.raises(symstab.InputError, match="rational"):
         symstab.nyquist("exp(-pi s)/(s + 1)")
 
@@ -143,3 +143,46 @@ def test_regions_at_irrational_delays_against_collocation(text, delay, window):
         a = (x + y) / 2
         ev = spectral_roots(q_terms(a), N=80)
         assert int(np.sum(ev.real > 0)) == count, (text, a)
+
+
+def _hayes_stable(a: float, b: float, tau: float) -> bool | None:
+    """Hayes' theorem (Hale & Verduyn Lunel, Thm A.5) for λ + a + b e^{−λτ}; None within
+    1e-6 of the boundary (the oracle does not decide there)."""
+    import mpmath
+
+    at = a * tau
+    if at <= -1 or a + b <= 0:
+        return None if abs(at + 1) < 1e-6 or abs(a + b) < 1e-6 else False
+    if a == 0:
+        xi = mpmath.pi / 2
+    else:  # ξ ∈ (0, π) with ξ = −aτ tan ξ, i.e. ξ cos ξ + aτ sin ξ = 0
+        g = lambda x: x * mpmath.cos(x) + at * mpmath.sin(x)  # noqa: E731
+        lo, hi = (mpmath.mpf(1e-12), mpmath.pi / 2) if at < 0 else (mpmath.pi / 2,
+                                                                     mpmath.pi - 1e-12)
+        xi = mpmath.findroot(g, (lo, hi), solver="bisect")
+    bound = float(xi * mpmath.sin(xi) - at * mpmath.cos(xi))
+    margin = bound - b * tau
+    return None if abs(margin) < 1e-6 else margin > 0
+
+
+@pytest.mark.parametrize(("tau", "text"), [(math.pi, "pi"), (math.sqrt(2), "sqrt(2)")])
+def test_the_coefficient_plane_at_an_irrational_delay_is_hayes_region(tau, text):
+    r = symstab.region(f"s + a + b exp(-{text} s)", "s", ("a", "b"),
+                       bounds=((-2, 2), (-2, 2)), resolution=120)
+    rng = np.random.default_rng(7)
+    checked = 0
+    for a, b in rng.uniform(-1.9, 1.9, size=(60, 2)):
+        want = _hayes_stable(a, b, tau)
+        try:
+            right = r.right_at(a, b)
+        except symstab.SymstabError:  # within a pixel of a curve: no cell
+            continue
+        if want is None or right is None:
+            continue
+        assert (right == 0) == want, (a, b, right)
+        checked += 1
+    assert checked > 40
+    for cell in r.cells:  # every cell's count against the collocation at its sample
+        a, b = cell.sample
+        ev = spectral_roots([(0, [1, float(a)]), (tau, [float(b)])], N=80)
+        assert int(np.sum(ev.real > 0)) == cell.right
