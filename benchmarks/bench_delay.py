@@ -203,6 +203,18 @@ def neutral(quick: bool) -> None:
     ds = time.perf_counter() - t0
     print(f"PID slice kp = 0.5 of e^(-s)/(s + 1) (exact polygon, certified cells): "
           f"{dt:.3f} s | collocation {n}x{n} grid {ds:.3f} s | grid/symstab {ds / dt:.1f}x")
+    # commensurate delays beyond strong stability: D(z) = 1 - 1.5z + 0.9z², Σ|b| = 2.4
+    text = "s + 1 + (-0.5 - 1.5 s) exp(-s tau) + 0.9 s exp(-2 s tau)"
+    t0 = time.perf_counter()
+    r = symstab.delay_intervals(text, "tau", "s", tau_max=20, check="all")
+    dt = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    for tau in np.linspace(0.05, 20, 400):
+        spectral_roots([(0.0, [1.0, 1.0]), (tau, [-1.5, -0.5]), (2 * tau, [0.9, 0.0])], N=40)
+    ds = time.perf_counter() - t0
+    print(f"{text} (stable difference polynomial, not strongly stable): {dt:.3f} s, "
+          f"{len(r.intervals)} intervals, every count certified | sweep {ds:.3f} s | "
+          f"sweep/symstab {ds / dt:.1f}x")
 
 
 if __name__ == "__main__":

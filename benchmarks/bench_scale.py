@@ -592,9 +592,12 @@ def bench_parameter(quick: bool) -> None:
     the window — which can miss an interval narrower than the grid step."""
     cases = [("s + 1 + K exp(-s)", [1.0, 1.0], 1.0, (-10, 10)),
              ("s^2 + 0.1 s + 1 + K exp(-5 s)", [1.0, 0.1, 1.0], 5.0, (-3, 3)),
-             ("s^3 + 3 s^2 + 3 s + 1 + K exp(-10 s)", [1.0, 3.0, 3.0, 1.0], 10.0, (-50, 50))]
+             ("s^3 + 3 s^2 + 3 s + 1 + K exp(-10 s)", [1.0, 3.0, 3.0, 1.0], 10.0, (-50, 50)),
+             # irrational delays: exponential polynomials with irrational frequencies
+             ("s + K exp(-pi s)", [1.0, 0.0], float(np.pi), (-10, 10)),
+             ("s^2 + s + 2 + K exp(-sqrt(2) s)", [1.0, 1.0, 2.0], float(np.sqrt(2)), (-10, 10))]
     print("\n## region of a delay equation in one gain vs a 200-point collocation sweep")
-    for text, p0, tau, window in cases[:2] if quick else cases:
+    for text, p0, tau, window in cases[:2] + cases[3:4] if quick else cases:
         t = best(lambda text=text, window=window: symstab.region(text, "s", "K",
                                                                     bounds=window), 3)
         r = symstab.region(text, "s", "K", bounds=window)
@@ -615,7 +618,9 @@ def bench_plane(quick: bool) -> None:
     grid of the box — 60 × 60 points, far coarser than the 300² pixels of the cells."""
     cases = [("s + a + b exp(-s)", lambda a, b: [(0.0, [1.0, a]), (1.0, [b])]),
              ("s^2 + a s + 1 + b exp(-s)", lambda a, b: [(0.0, [1.0, a, 1.0]), (1.0, [b])]),
-             ("s^2 + 0.1 s + 1 + w (1 - exp(-s tau))", None)]
+             ("s^2 + 0.1 s + 1 + w (1 - exp(-s tau))", None),
+             ("s + a + b exp(-pi s)",  # Hayes' region at an irrational delay
+              lambda a, b: [(0.0, [1.0, a]), (float(np.pi), [b])])]
     print("\n## D-subdivision of two parameters vs a 60 x 60 collocation grid")
     for text, terms in cases[:1] if quick else cases:
         if terms is None:  # the (gain, delay) plane of the chatter lobes
