@@ -194,7 +194,7 @@ def region(p: object, var: str | sp.Symbol | None = None,
             _polynomial_options(resolution, executor)
             return polynomial_region(p, var, param, at=at, bounds=bounds, sense=sense,
                                      floats=floats)
-        q = as_quasi_polynomial(p, var, at=at, neutral=True)
+        q = as_quasi_polynomial(p, var, at=at, neutral=True, constants=True)
         if all(c == 0 for _, cs in q.terms[1:] for c in cs):  # no delay after all
             _polynomial_options(resolution, executor)
             return polynomial_region(q.delay_free(), q.var, param, bounds=bounds, sense=sense)

@@ -35,8 +35,16 @@ from ..input.limits import MAX_INTERVALS, check_magnitude
 from ..input.models import QuasiPolynomial, as_fraction
 from ..input.parse import parse_expr
 from ..numeric.argument import axis_parts, delay_value
-from ..numeric.intervals import backend
-from ..numeric.trig import RootBracket, TrigPolynomial, brackets, off_grid, product, refine
+from ..numeric.intervals import backend, ball_sign
+from ..numeric.trig import (
+    RootBracket,
+    TrigPolynomial,
+    brackets,
+    components,
+    off_grid,
+    product,
+    refine,
+)
 from ..results import Rendered
 
 __all__ = ["parameter_intervals", "ParameterIntervals", "CrossingValue",
@@ -136,12 +144,13 @@ class ParameterIntervals(Rendered):
 
 
 def gain_parts(q: QuasiPolynomial, params: Sequence[sp.Symbol],
-               irrational_delays: bool = False) -> tuple[list, list, int]:
+               irrational_delays: bool = False, constants: bool = False
+               ) -> tuple[list, list, int]:
     """(A, [B_k], n) of f = A + Σ_k p_k·B_k (:func:`affine_parts`) for the regions in
     gains: every p_k occurs, only on terms below the top degree n (a gain on the top
     would move the leading coefficient or the neutral difference operator), and a
     neutral A has a strongly stable difference operator — the same for every gain."""
-    A, Bs = affine_parts(q, params, irrational_delays)
+    A, Bs = affine_parts(q, params, irrational_delays, constants)
     for p, B in zip(params, Bs, strict=True):
         if not B:
             raise InputError(f"{p} does not occur in {q}", value=q)
@@ -162,11 +171,15 @@ def gain_parts(q: QuasiPolynomial, params: Sequence[sp.Symbol],
 
 
 def affine_parts(q: QuasiPolynomial, params: Sequence[sp.Symbol],
-                 irrational_delays: bool = False) -> tuple[list, list]:
+                 irrational_delays: bool = False, constants: bool = False
+                 ) -> tuple[list, list]:
     """f = A + Σ_k p_k·B_k: the terms (coefficients highest degree first, delay) of A and
     of every B_k, coefficients as Fractions, delays exact (Fractions; with
-    ``irrational_delays`` also constants such as π); InputError unless every p_k enters
-    affinely (no products of parameters) and the rest is numeric."""
+    ``irrational_delays`` also constants such as π), coefficients with ``constants`` also
+    exact real constants (√2, π: :func:`~symstab.numeric.trig.components` splits them);
+    InputError unless every p_k enters affinely (no products of parameters) and the rest
+    is numeric."""
+    number = delay_value if constants else _rational
     A: list = []
     Bs: list[list] = [[] for _ in params]
     for tau, cs in q.terms:
@@ -187,7 +200,12 @@ def affine_parts(q: QuasiPolynomial, params: Sequence[sp.Symbol],
                 mine = ", ".join(str(p) for p in params)
                 raise InputError(f"the coefficients have parameters other than {mine} "
                                  f"({names}): give their values with at=", value=q)
-            poly = sp.Poly(c, *params)
+            try:
+                poly = sp.Poly(c, *params)
+            except sp.PolynomialError:
+                raise InputError(f"a parameter enters the coefficient {c} in a non-polynomial "
+                                 "position: substitute a new parameter for the expression "
+                                 "in it", value=q) from None
             if poly.total_degree() > 1:
                 which = next(p for p in params if poly.degree(p) > 1) if any(
                     poly.degree(p) > 1 for p in params) else params[0]
@@ -195,14 +213,22 @@ def affine_parts(q: QuasiPolynomial, params: Sequence[sp.Symbol],
                                  "region of a delay equation needs gains (f = A + "
                                  f"{' + '.join(f'{p}·B' for p in params)}); substitute a "
                                  "new parameter for the expression", value=q)
-            ca.append(as_fraction(poly.coeff_monomial(1)))
+            ca.append(number(poly.coeff_monomial(1)))
             for k, p in enumerate(params):
-                cbs[k].append(as_fraction(poly.coeff_monomial(p)))
+                cbs[k].append(number(poly.coeff_monomial(p)))
         A.append((_stripped(ca), delay_value(tau)))
         for k in range(len(params)):
             Bs[k].append((_stripped(cbs[k]), delay_value(tau)))
     return ([(c, t) for c, t in A if any(c)],
             [[(c, t) for c, t in B if any(c)] for B in Bs])
+
+
+def _rational(x: sp.Expr) -> Fraction:
+    if not x.is_Rational:
+        raise InputError(f"the coefficient {x} is an irrational constant: the region of a "
+                         "delay equation takes them in one parameter; in two, give a "
+                         "rational value (a float is read exactly)", value=x)
+    return as_fraction(x)
 
 
 def _stripped(cs: list[Fraction]) -> list[Fraction]:
@@ -229,7 +255,8 @@ def _gcd(polys: Sequence[Sequence[Fraction]]) -> sp.Poly:
 def _axis_gcd(terms) -> sp.Poly:
     """gcd of the real and imaginary axis parts of every term: its positive roots are
     the ω where every term vanishes at iω."""
-    return _gcd([p for c, _ in terms for p in axis_parts(c) if any(p)])
+    return _gcd([p for c, _ in terms for part in components(c).values()
+                 for p in axis_parts(part) if any(p)])
 
 
 def check_reach(W: Fraction, g: TrigPolynomial, where: str, what: str) -> None:
@@ -266,13 +293,23 @@ def window_end(x: object, what: str = "bounds") -> Fraction:
     return v
 
 
+def abs_bounds(x) -> tuple[Fraction, Fraction]:
+    """Rational bounds lo ≤ |x| ≤ hi of a rational or an exact real constant (lo = 0 when
+    its ball holds 0)."""
+    if isinstance(x, Fraction):
+        return abs(x), abs(x)
+    with backend(64) as B:
+        lo, hi = B.exact_bounds(B.constant(x))
+    return (Fraction(0) if lo <= 0 <= hi else min(abs(lo), abs(hi))), max(abs(lo), abs(hi))
+
+
 def bound_frequency(A, B, M: Fraction, n: int) -> Fraction:
     """W with |A(iω)| > M·|B(iω)| for every ω ≥ W (deg B < n = deg A's delay-free part):
     |p_n|·m·ω^n − Σ_{k<n} (c_k + M·b_k) ω^k is positive at W and increasing past it, m a
     lower bound of a neutral equation's difference operator on the axis
     (:func:`~symstab.frequency.neutral.difference_minimum`, 1 for a retarded one; the
     caller checked that it is positive)."""
-    lead = abs(A[0][0][0]) if A[0][1] == 0 else None
+    lead = abs_bounds(A[0][0][0])[0] if A[0][1] == 0 else None
     assert lead
     lead *= difference_minimum([(t, cs[0] / A[0][0][0]) for cs, t in A
                                 if t != 0 and len(cs) == n + 1])
@@ -281,10 +318,10 @@ def bound_frequency(A, B, M: Fraction, n: int) -> Fraction:
     for cs, _ in A:
         for k, x in enumerate(reversed(cs)):
             if k < n:
-                c[k] += abs(x)
+                c[k] += abs_bounds(x)[1]
     for cs, _ in B:
         for k, x in enumerate(reversed(cs)):
-            c[k] += M * abs(x)
+            c[k] += M * abs_bounds(x)[1]
     W = Fraction(1)
     while lead * W ** n <= sum(ck * W ** k for k, ck in enumerate(c)):
         W *= 2
@@ -306,9 +343,10 @@ def parameter_intervals(q: QuasiPolynomial, a: sp.Symbol, bounds: tuple[object, 
     lo, hi = (window_end(x) for x in bounds)
     if not lo < hi:
         raise InputError(f"the window must have lo < hi, got {shown(bounds)}", value=bounds)
-    A, (B,), n = gain_parts(q, (a,), irrational_delays=True)
+    A, (B,), n = gain_parts(q, (a,), irrational_delays=True, constants=True)
     for cs, _ in A + B:
-        check_magnitude(cs, "coefficient")
+        check_magnitude([x for x in cs if isinstance(x, Fraction)] or [Fraction(0)],
+                        "coefficient")
     M = max(abs(lo), abs(hi))
     ends = _crossing_values(A, B, M, n, lo, hi, use_flint)
     cuts = [lo] + [x for c in ends for x in (Fraction(c.bounds[0]), Fraction(c.bounds[1]))] \
@@ -332,8 +370,8 @@ def parameter_intervals(q: QuasiPolynomial, a: sp.Symbol, bounds: tuple[object, 
 def terms_expr(terms, x: sp.Symbol) -> sp.Expr:
     out = sp.S.Zero
     for cs, t in terms:
-        p = sp.Add(*[sp.Rational(c.numerator, c.denominator) * x ** (len(cs) - 1 - k)
-                     for k, c in enumerate(cs)])
+        p = sp.Add(*[(sp.Rational(c.numerator, c.denominator) if isinstance(c, Fraction)
+                      else c) * x ** (len(cs) - 1 - k) for k, c in enumerate(cs)])
         tau = sp.Rational(t.numerator, t.denominator) if isinstance(t, Fraction) else t
         out += p * sp.exp(-tau * x) if t else p
     return out
@@ -349,9 +387,9 @@ def count_at(A, Bs, values: Sequence[Fraction], use_flint=None) -> int:
     for B, v in zip(Bs, values, strict=True):
         for cs, t in B:
             terms[t] = _padd(terms.get(t, [Fraction(0)]), [v * x for x in cs])
-    P0 = _stripped(terms.pop(Fraction(0)))
-    delayed = [(_stripped(cs), t) for t, cs in sorted(terms.items(), key=lambda kv: float(kv[0]))
-               if any(cs)]
+    P0 = _stripped([delay_value(c) for c in terms.pop(Fraction(0))])
+    delayed = [(_stripped([delay_value(c) for c in cs]), t)
+               for t, cs in sorted(terms.items(), key=lambda kv: float(kv[0])) if any(cs)]
     if not delayed:  # every delayed term vanishes at these values
         delayed = [([Fraction(0)], Fraction(1))]
     cert, _ = quasi_count(P0, delayed, use_flint)
@@ -367,15 +405,15 @@ def _padd(p: list[Fraction], r: list[Fraction]) -> list[Fraction]:
 def _crossing_values(A, B, M: Fraction, n: int, lo: Fraction, hi: Fraction,
                      use_flint) -> list[CrossingValue]:
     out = []
-    a0, b0 = sum(c[-1] for c, _ in A), sum(c[-1] for c, _ in B)
+    a0, b0 = (delay_value(sp.expand(sum((_sym(c[-1]) for c, _ in T), sp.S.Zero)))
+              for T in (A, B))
     if b0 == 0 and a0 == 0:
         raise PrecisionError("f(0) = 0 for every value of the parameter: lambda = 0 is a "
                              "root on the imaginary axis", value=0)
     if b0 != 0:
-        v = -a0 / b0
-        if lo <= v <= hi:
-            out.append(CrossingValue(0.0, float(v), (float(v), float(v)), (0.0, 0.0),
-                                     sp.Rational(v.numerator, v.denominator)))
+        zero = _zero_crossing(a0, b0, lo, hi)
+        if zero is not None:
+            out.append(zero)
     re, im = product(A, B)
     if im.is_zero:
         raise InputError("-A(iω)/B(iω) is real at every frequency (f = A + a·B with A/B "
@@ -434,6 +472,34 @@ def _crossing_values(A, B, M: Fraction, n: int, lo: Fraction, hi: Fraction,
             raise PrecisionError(f"two crossing values at {u.value:.12g} are not separated "
                                  "(two pairs of roots crossing at one value?)", value=u.value)
     return out
+
+
+def _sym(x) -> sp.Expr:
+    return sp.Rational(x.numerator, x.denominator) if isinstance(x, Fraction) else x
+
+
+def _zero_crossing(a0, b0, lo: Fraction, hi: Fraction) -> CrossingValue | None:
+    """The crossing through λ = 0, f(0) = a0 + a·b0 = 0 at a = −a0/b0 (exact: a rational,
+    or an exact constant whose place in the window is decided by balls), None outside."""
+    if isinstance(a0, Fraction) and isinstance(b0, Fraction):
+        v = -a0 / b0
+        if not lo <= v <= hi:
+            return None
+        return CrossingValue(0.0, float(v), (float(v), float(v)), (0.0, 0.0),
+                             sp.Rational(v.numerator, v.denominator))
+    if ball_sign(_sym(b0), 64, MAX_BITS) is None:
+        raise PrecisionError(f"whether B(0) = {b0} is 0 is not decided (a constant that "
+                             "may vanish exactly)", value=b0)
+    v = sp.expand(-_sym(a0) / _sym(b0))
+    signs = [ball_sign(v - _sym(end), 64, MAX_BITS) for end in (lo, hi)]
+    if None in signs:
+        raise PrecisionError(f"whether the crossing value {v} (f(0) = 0) is at the window's "
+                             "end is not decided", value=v)
+    if signs[0] < 0 or signs[1] > 0:
+        return None
+    with backend(128) as B:
+        vlo, vhi = B.exact_bounds(B.constant(v))
+    return CrossingValue(0.0, float((vlo + vhi) / 2), (_down(vlo), _up(vhi)), (0.0, 0.0), v)
 
 
 def _bisected(g: TrigPolynomial, br: RootBracket, x: Fraction, y: Fraction, width: Fraction,

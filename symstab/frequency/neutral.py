@@ -88,8 +88,11 @@ def difference_minimum(ops) -> Fraction:
     """
     if not ops:
         return Fraction(1)
-    bs = [as_fraction(sp.sympify(b)) if not isinstance(b, Fraction) else b for _, b in ops]
-    total = sum(abs(b) for b in bs)
+    total = Fraction(0)
+    with backend(64) as B:  # an upper bound of Σ|b_j| (exact for rationals)
+        for _, b in ops:
+            lo, hi = (b, b) if isinstance(b, Fraction) else B.exact_bounds(B.constant(b))
+            total += max(abs(lo), abs(hi))
     if total < 1:
         return 1 - total
     dp = difference_polynomial(ops)

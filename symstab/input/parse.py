@@ -454,6 +454,16 @@ def real_constant(t: sp.Expr, f: object, what: str = "delay") -> sp.Expr:
 
 
 @checked
+def _constant_times_parameters(c: sp.Expr) -> bool:
+    """Whether c is a polynomial in its parameters with number coefficients (√2·a + π:
+    the constants are then taken where ``constants`` allows them; √k is not)."""
+    try:
+        poly = sp.Poly(c, *sorted(c.free_symbols, key=str))
+    except sp.PolynomialError:
+        return False
+    return all(k.is_number for k in poly.coeffs())
+
+
 def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
                         at: Mapping[object, object] | None = None,
                         neutral: bool = False, constants: bool = False) -> QuasiPolynomial:
@@ -538,6 +548,10 @@ def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
         for c in coeffs:
             if constants and c.is_number and not c.is_Rational:
                 real_constant(c, f, "coefficient")
+            elif constants and c.free_symbols and _constant_times_parameters(c):
+                for k in sp.Poly(c, *sorted(c.free_symbols, key=str)).coeffs():
+                    if not k.is_Rational:
+                        real_constant(k, f, "coefficient")
             else:
                 refuse_irrational(c, f)
             if x in c.free_symbols:  # pragma: no cover - Poly guarantees it

@@ -31,7 +31,8 @@ from ..errors import PrecisionError
 from .argument import axis_parts, delay_value
 from .intervals import Backend, backend, ball_sign
 
-__all__ = ["TrigPolynomial", "product", "poly_add", "poly_mul", "poly_trim", "off_grid"]
+__all__ = ["TrigPolynomial", "product", "components", "poly_add", "poly_mul", "poly_trim",
+           "off_grid"]
 
 Poly = tuple[Fraction, ...]  # coefficients lowest degree first
 
@@ -259,21 +260,51 @@ def _exact_quotient(p: Sequence[Fraction], g: Sequence[Fraction]) -> Poly:
     return poly_trim(q)
 
 
-def product(A: Sequence[tuple[Sequence, Fraction]], B: Sequence[tuple[Sequence, Fraction]]
+def components(coeffs: Sequence) -> dict:
+    """A coefficient list (highest degree first) whose entries are rationals or exact real
+    constants, as Σ_κ κ·(a rational list): the constants κ are the monomials sympy's
+    expanded sum of each entry keeps apart (π, √2, π√2, …; Fraction(1) for the rational
+    part), so that a product's real and imaginary parts are exponential polynomials with
+    rational polynomial parts and exact scales.
+
+    >>> components([Fraction(1), sp.pi + 2])
+    {Fraction(1, 1): [Fraction(1, 1), Fraction(2, 1)], pi: [Fraction(0, 1), Fraction(1, 1)]}
+    """
+    out: dict = {}
+    n = len(coeffs)
+    for k, c in enumerate(coeffs):
+        if isinstance(c, Fraction | int):
+            parts = [(Fraction(c), Fraction(1))]
+        else:
+            parts = []
+            for t in sp.Add.make_args(sp.expand(c)):
+                r, rest = t.as_coeff_Mul()
+                parts.append((Fraction(int(r.p), int(r.q)),
+                              Fraction(1) if rest == 1 else rest))
+        for r, kappa in parts:
+            out.setdefault(kappa, [Fraction(0)] * n)[k] += r
+    return out
+
+
+def product(A: Sequence[tuple[Sequence, object]], B: Sequence[tuple[Sequence, object]]
             ) -> tuple[TrigPolynomial, TrigPolynomial]:
     """Re and Im of A(iω)·conj B(iω) for A = Σ_j A_j(λ) e^{−λτ_j}, B = Σ_k B_k(λ)
-    e^{−λσ_k} (coefficients highest degree first, delays exact)."""
+    e^{−λσ_k} (coefficients highest degree first, rationals or exact constants — split
+    by :func:`components` into exact scales; delays exact)."""
     re, im = [], []
-    parts_b = [(axis_parts(c), delay_value(t)) for c, t in B]
-    for ca, ta in A:
-        au, av = axis_parts(ca)
-        for (bu, bv), tb in parts_b:
-            # (au + i av)(bu − i bv) e^{−iω(ta − tb)}, e^{−iωd} = cos dω − i sin dω
-            x = poly_add(poly_mul(au, bu), poly_mul(av, bv))
-            y = poly_add(poly_mul(av, bu), poly_mul(au, bv), -1)
-            d = _minus(delay_value(ta), tb)
-            re.append((d, x, y))
-            im.append((d, y, _scale(x, Fraction(-1))))
+    parts_b = [(axis_parts(cb), kb, delay_value(t)) for c, t in B
+               for kb, cb in components(c).items()]
+    for c, ta in A:
+        for ka, ca in components(c).items():
+            au, av = axis_parts(ca)
+            for (bu, bv), kb, tb in parts_b:
+                # (au + i av)(bu − i bv) e^{−iω(ta − tb)}, e^{−iωd} = cos dω − i sin dω
+                x = poly_add(poly_mul(au, bu), poly_mul(av, bv))
+                y = poly_add(poly_mul(av, bu), poly_mul(au, bv), -1)
+                d = _minus(delay_value(ta), tb)
+                scale = _times(ka, kb)
+                re.append((d, x, y, scale))
+                im.append((d, y, _scale(x, Fraction(-1)), scale))
     return TrigPolynomial.build(re), TrigPolynomial.build(im)
 
 

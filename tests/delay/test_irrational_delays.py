@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+import sympy as sp
 
 import symstab
 from symstab.numeric.intervals import backend
@@ -186,3 +187,56 @@ def test_the_coefficient_plane_at_an_irrational_delay_is_hayes_region(tau, text)
         a, b = cell.sample
         ev = spectral_roots([(0, [1, float(a)]), (tau, [float(b)])], N=80)
         assert int(np.sum(ev.real > 0)) == cell.right
+
+
+# ---- irrational and transcendental coefficients in the one-parameter region -------------
+# a coefficient c = Σ_κ r_κ·κ (κ the constants sympy keeps apart: π, √2, e, …) makes the
+# crossing functions exponential polynomials with exact scales κ_a·κ_b; the ω = 0 end is
+# exact, −A(0)/B(0), placed in the window by balls
+
+HAYES_B = 2.26182633411  # s + 1 + b e^{−s}: stable for −1 < b < 2.2618…
+
+
+def test_a_shifted_gain_has_the_shifted_interval():
+    r = symstab.region("s + 1 + (a + pi) exp(-s)", "s", "a", bounds=(-5, 5))
+    (lo, hi), = r.stable
+    zero, = [c for c in r.ends if c.omega == 0]
+    assert zero.exact == -sp.pi - 1 and lo == pytest.approx(-1 - math.pi, abs=1e-15)
+    assert hi == pytest.approx(HAYES_B - math.pi, abs=1e-10)
+    r = symstab.region("s + 1 + a sqrt(2) exp(-s)", "s", "a", bounds=(-5, 5))
+    (lo, hi), = r.stable
+    zero, = [c for c in r.ends if c.omega == 0]
+    assert zero.exact == -sp.sqrt(2) / 2
+    assert hi == pytest.approx(HAYES_B / math.sqrt(2), abs=1e-10)
+
+
+@pytest.mark.parametrize(("text", "terms", "window"), [
+    ("s + a + pi exp(-s)", lambda a: [(0, [1, a]), (1, [math.pi])], (-5, 5)),
+    ("s^2 + sqrt(2) s + a + exp(-pi s)", lambda a: [(0, [1, math.sqrt(2), a]),
+                                                    (math.pi, [1])], (-3, 3)),
+    ("s + a + exp(-s) + exp(1) exp(-2 s)", lambda a: [(0, [1, a]), (1, [1]), (2, [math.e])],
+     (-5, 5)),
+    ("s^2 + s + 1 + a log(2) s exp(-s)", lambda a: [(0, [1, 1, 1]),
+                                                   (1, [a * math.log(2), 0])], (-4, 4)),
+])
+def test_constant_coefficients_against_collocation(text, terms, window):
+    r = symstab.region(text, "s", "a", bounds=window)
+    for x, y, count in r.intervals:
+        ev = spectral_roots(terms((x + y) / 2), N=80)
+        assert int(np.sum(ev.real > 0)) == count, (text, (x + y) / 2)
+
+
+def test_a_constant_that_is_zero_written_transcendentally():
+    # 1 + log 4 − 2 log 2 = 1: inside the window it is decided; at the window's end a
+    # PrecisionError, never a guessed side
+    r = symstab.region("s + 1 + (a + log(4) - 2 log(2)) exp(-s)", "s", "a", bounds=(-5, 5))
+    assert r.stable[0][0] == pytest.approx(-1.0, abs=1e-15)
+    with pytest.raises(symstab.PrecisionError):
+        symstab.region("s + 1 + (a + log(4) - 2 log(2)) exp(-s)", "s", "a", bounds=(-1, 5))
+
+
+def test_constants_where_the_region_does_not_take_them():
+    with pytest.raises(symstab.InputError, match="in one parameter"):
+        symstab.region("s + a + pi b exp(-s)", "s", ("a", "b"), bounds=((-2, 2), (-2, 2)))
+    with pytest.raises(symstab.InputError, match="non-polynomial position"):
+        symstab.region("s + 1 + sqrt(a) exp(-s)", "s", "a", bounds=(-5, 5))
