@@ -174,7 +174,7 @@ def coefficient_region(q: QuasiPolynomial, params: tuple[sp.Symbol, sp.Symbol], 
     """
     resolution, min_pixels = _grid_options(resolution, min_pixels, executor)
     box = _box(bounds)
-    A, (B1, B2), n = gain_parts(q, params, irrational_delays=True)
+    A, (B1, B2), n = gain_parts(q, params, irrational_delays=True, constants=True)
     lines = _zero_line(A, B1, B2)
     M = Fraction(max(abs(x) for pair in box for x in pair)).limit_denominator(10**6) + 1
     W = bound_frequency(A, B1 + B2, M, n)

@@ -225,9 +225,10 @@ def affine_parts(q: QuasiPolynomial, params: Sequence[sp.Symbol],
 
 def _rational(x: sp.Expr) -> Fraction:
     if not x.is_Rational:
-        raise InputError(f"the coefficient {x} is an irrational constant: the region of a "
-                         "delay equation takes them in one parameter; in two, give a "
-                         "rational value (a float is read exactly)", value=x)
+        raise InputError(f"the coefficient {x} is an irrational constant: this region of a "
+                         "delay equation takes rational coefficients (the regions in one "
+                         "or two gains take constants); give a rational value (a float is "
+                         "read exactly)", value=x)
     return as_fraction(x)
 
 

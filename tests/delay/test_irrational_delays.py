@@ -236,7 +236,31 @@ def test_a_constant_that_is_zero_written_transcendentally():
 
 
 def test_constants_where_the_region_does_not_take_them():
-    with pytest.raises(symstab.InputError, match="in one parameter"):
-        symstab.region("s + a + pi b exp(-s)", "s", ("a", "b"), bounds=((-2, 2), (-2, 2)))
+    with pytest.raises(symstab.InputError, match="takes rational coefficients"):
+        symstab.region("s + 1 + pi K exp(-s tau)", "s", ("K", "tau"), bounds=((-2, 2), (0, 2)))
     with pytest.raises(symstab.InputError, match="non-polynomial position"):
         symstab.region("s + 1 + sqrt(a) exp(-s)", "s", "a", bounds=(-5, 5))
+
+
+def test_the_coefficient_plane_with_a_constant_coefficient_is_hayes_region_scaled():
+    """s + a + πb e^{−s}: Hayes' region in (a, πb) at τ = 1; every cell against the
+    collocation."""
+    r = symstab.region("s + a + pi b exp(-s)", "s", ("a", "b"), bounds=((-2, 2), (-2, 2)),
+                       resolution=120)
+    rng = np.random.default_rng(11)
+    checked = 0
+    for a, b in rng.uniform(-1.9, 1.9, size=(60, 2)):
+        want = _hayes_stable(a, math.pi * b, 1.0)
+        try:
+            right = r.right_at(a, b)
+        except symstab.SymstabError:
+            continue
+        if want is None or right is None:
+            continue
+        assert (right == 0) == want, (a, b, right)
+        checked += 1
+    assert checked > 40
+    for cell in r.cells:
+        a, b = (float(x) for x in cell.sample)
+        ev = spectral_roots([(0, [1, a]), (1, [math.pi * b])], N=80)
+        assert int(np.sum(ev.real > 0)) == cell.right
