@@ -126,20 +126,27 @@ def _check_coefficients(coeffs: Sequence[sp.Expr], var: sp.Symbol) -> tuple[sp.S
         if var in c.free_symbols:
             raise NotPolynomialError(f"coefficient {c} depends on {var}", value=c)
         refuse_irrational(c, c)
-        if not c.is_rational_function():
-            inner = next((e for e in sp.preorder_traversal(c)
-                          if e.free_symbols and not e.is_Symbol and not e.is_Add and
-                          not e.is_Mul and not (e.is_Pow and e.exp.is_Integer)), None)
-            hint = ""
-            if inner is not None:
-                sign = " (m >= 0)" if inner.is_Pow and inner.exp == sp.S.Half else \
-                    " (m > 0)" if isinstance(inner, sp.exp) else ""
-                hint = f"; substitute a new parameter m = {inner}{sign} and ask in m"
-            raise NotPolynomialError(
-                f"coefficient {c} is not a rational function of parameters "
-                f"(numbers must be rational; floats are read exactly){hint}", value=c)
+        require_rational_function(c)
         params |= _free_symbols(c)
     return tuple(sorted(params, key=lambda s: s.name))
+
+
+def require_rational_function(c: sp.Expr) -> None:
+    """NotPolynomialError, with the substitution to make, unless the coefficient c is a
+    rational function of its parameters (√k, e^k are not)."""
+    if c.is_rational_function():
+        return
+    inner = next((e for e in sp.preorder_traversal(c)
+                  if e.free_symbols and not e.is_Symbol and not e.is_Add and
+                  not e.is_Mul and not (e.is_Pow and e.exp.is_Integer)), None)
+    hint = ""
+    if inner is not None:
+        sign = " (m >= 0)" if inner.is_Pow and inner.exp == sp.S.Half else \
+            " (m > 0)" if isinstance(inner, sp.exp) else ""
+        hint = f"; substitute a new parameter m = {inner}{sign} and ask in m"
+    raise NotPolynomialError(
+        f"coefficient {c} is not a rational function of parameters "
+        f"(numbers must be rational; floats are read exactly){hint}", value=c)
 
 
 def _lead_trim(coeffs: list[sp.Expr], from_list: bool) -> list[sp.Expr]:
@@ -554,6 +561,8 @@ def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
                         real_constant(k, f, "coefficient")
             else:
                 refuse_irrational(c, f)
+            if c.free_symbols:
+                require_rational_function(c)
             if x in c.free_symbols:  # pragma: no cover - Poly guarantees it
                 raise NotPolynomialError(f"{c} depends on {x}", value=f)
         terms.append((t, tuple(coeffs)))

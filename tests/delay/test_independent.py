@@ -137,3 +137,12 @@ def test_renderings_and_the_command_line(capsys):
     code = main(["delay", "s + 1 + b exp(-s tau)", "--var", "s", "--independent"])
     out = capsys.readouterr().out
     assert code == 0 and "Interval.Lopen(-1, 1)" in out
+
+
+@pytest.mark.parametrize("text", ["s + sqrt(a) + exp(-s tau)", "s + exp(a) + exp(-s tau)"])
+def test_a_parameter_in_a_non_polynomial_position_is_refused_with_the_substitution(text):
+    # the model refuses it (once, in the input layer), not sympy's PolynomialError later
+    with pytest.raises(symstab.NotPolynomialError, match="substitute a new parameter m"):
+        symstab.delay_independent(text, "s")
+    with pytest.raises(symstab.NotPolynomialError, match="substitute a new parameter m"):
+        symstab.region(text.replace(" tau", ""), "s", "a")
