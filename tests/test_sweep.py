@@ -53,6 +53,8 @@ HOSTILE = [
     sp.nan, sp.zoo, sp.Symbol("q"), sp.Symbol(r"\input{x}"), complex(1, 2),
     np.array([np.nan]), np.zeros((2, 2, 2)), lambda x: x, _deep(3000), Fraction(1, 3),
     10**6, -0.0,
+    # a parameter in a non-polynomial position, in a delay equation and a polynomial
+    "s + sqrt(q) + exp(-s tau)", "s^2 + exp(q) s + q",
 ]
 
 
