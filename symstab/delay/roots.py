@@ -121,7 +121,7 @@ def roots(f: object, var: str | sp.Symbol | None = None, *, count: int = 6,
     N = check_count(N, "N", 512, low=8)
     if region is not None:
         region = check_real(region, "region")
-    q = as_quasi_polynomial(f, var, at=at, neutral=True)
+    q = as_quasi_polynomial(f, var, at=at, neutral=True, constants=True)
     if not q.is_numeric:
         raise InputError("roots needs numeric delays and coefficients (use at=)", value=q)
     require_strongly_stable(q)  # neutral: the certified counts rest on it

@@ -455,13 +455,13 @@ def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
     if isinstance(system, QuasiPolynomial) or (
             isinstance(system, str | sp.Expr) and has_exp(system)):
         q = system if isinstance(system, QuasiPolynomial) else as_quasi_polynomial(
-            system, var, at=at, neutral=True)
+            system, var, at=at, neutral=True, constants=True)
         require_strongly_stable(q)
         if sense == "discrete":
             raise InputError("a quasi-polynomial has infinitely many roots: only the "
                              "continuous sense (sense='continuous')")
-        if not q.delays:
-            system = q.delay_free()
+        if not q.delays:  # the delayed terms vanish: still a continuous-time equation
+            system, sense = q.delay_free(), "continuous"
         else:
 
             try:  # the cross-check and the drawing: verified rightmost roots

@@ -238,7 +238,7 @@ def test_a_constant_that_is_zero_written_transcendentally():
 def test_constants_where_the_region_does_not_take_them():
     with pytest.raises(symstab.InputError, match="takes rational coefficients"):
         symstab.region("s + 1 + pi K exp(-s tau)", "s", ("K", "tau"), bounds=((-2, 2), (0, 2)))
-    with pytest.raises(symstab.InputError, match="non-polynomial position"):
+    with pytest.raises(symstab.InputError, match="substitute a new parameter m"):
         symstab.region("s + 1 + sqrt(a) exp(-s)", "s", "a", bounds=(-5, 5))
 
 
@@ -264,3 +264,33 @@ def test_the_coefficient_plane_with_a_constant_coefficient_is_hayes_region_scale
         a, b = (float(x) for x in cell.sample)
         ev = spectral_roots([(0, [1, a]), (1, [math.pi * b])], N=80)
         assert int(np.sum(ev.real > 0)) == cell.right
+
+
+def test_roots_and_margins_with_transcendental_coefficients_against_lambert_w():
+    """λ + 1 + π e^{−πλ}: λ = W_k(−π² e^π)/π − 1; λ + log 2 + e^{−λ}: λ = W_k(−2) − log 2
+    — the rightmost roots at 40 digits and the certified abscissa against mpmath at 50."""
+    import mpmath
+
+    mpmath.mp.dps = 50
+    try:
+        want = mpmath.lambertw(-mpmath.pi**2 * mpmath.e**mpmath.pi) / mpmath.pi - 1
+        r = symstab.roots("s + 1 + pi exp(-pi s)", count=2, dps=40)
+        z = r.roots[0]
+        assert abs(mpmath.mpc(z) - mpmath.mpc(want.real, abs(want.imag))) < 1e-35 or \
+            abs(mpmath.mpc(z) - mpmath.mpc(want.real, -abs(want.imag))) < 1e-35
+        ev = spectral_roots([(0, [1, 1]), (math.pi, [math.pi])], N=80)
+        assert r.right == int(np.sum(ev.real > 0)) == 4
+        m = symstab.stability_margin("s + 1 + pi exp(-pi s)")
+        lo, hi = (mpmath.mpf(x.numerator) / x.denominator for x in m.bracket)
+        assert lo <= want.real <= hi
+        w = mpmath.lambertw(-2) - mpmath.log(2)
+        m = symstab.stability_margin("s + log(2) + exp(-s)")
+        lo, hi = (mpmath.mpf(x.numerator) / x.denominator for x in m.bracket)
+        assert lo <= w.real <= hi and m.verdict.name == "ASYMPTOTICALLY_STABLE"
+    finally:
+        mpmath.mp.dps = 15
+
+
+def test_a_vanishing_delayed_term_keeps_the_continuous_sense():
+    m = symstab.stability_margin("s + 1 + (log(4) - 2 log(2)) exp(-s)")
+    assert m.sense == "continuous" and m.verdict.name == "ASYMPTOTICALLY_STABLE"
