@@ -8,6 +8,7 @@ This module imports no engine.
 from __future__ import annotations
 
 import enum
+import math
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
 from typing import Any, Literal
@@ -22,6 +23,7 @@ __all__ = [
     "ArgumentCertificate",
     "Rendered",
     "verdict_from_inertia",
+    "parameter_value",
     "Verdict",
     "Inertia",
     "CircleInertia",
@@ -268,6 +270,32 @@ class HurwitzMatrix(Rendered):
         return f"HurwitzMatrix({self.polynomial}, verdict={self.verdict})"
 
 
+def parameter_value(value: object, name: object) -> sp.Expr:
+    """A parameter's value for an exact check (``holds``): a float as typed (its shortest
+    decimal, numpy's float64 too), other numpy scalars, ints, Fractions and sympy real
+    numbers exactly; InputError otherwise.
+
+    >>> parameter_value(0.1, "a"), parameter_value(2, "a")
+    (1/10, 2)
+    """
+    v = None
+    if isinstance(value, float):
+        if math.isfinite(value):
+            v = sp.Rational(repr(float(value)))
+    elif not isinstance(value, bool | str | bytes):
+        try:
+            v = sp.sympify(value, strict=True)
+            if isinstance(v, sp.Float) and v.is_finite:  # numpy's float32, longdouble:
+                v = sp.Rational(v)  # the binary value they hold
+        except (sp.SympifyError, TypeError, ValueError):
+            v = None
+    if not isinstance(v, sp.Expr) or not v.is_number or v.is_real is not True or \
+            not v.is_finite:
+        raise InputError(f"the value of {name} must be a finite real number (int, Fraction, "
+                         f"float or sympy number), not {shown(value, 40)}", value=value)
+    return v
+
+
 @dataclass(frozen=True, repr=False)
 class Conditions(Rendered):
     """Necessary and sufficient stability conditions: every factor must be positive.
@@ -331,16 +359,7 @@ class Conditions(Rendered):
             if sym is None:
                 raise InputError(f"{shown(key, 40)} is not a parameter of the conditions "
                                  f"({', '.join(names) or 'none'})", value=key)
-            try:
-                v = sp.Rational(repr(value)) if isinstance(value, float) else \
-                    sp.sympify(value, strict=True)  # a float as typed
-            except (sp.SympifyError, TypeError, ValueError):
-                v = None
-            if not isinstance(v, sp.Expr) or not v.is_number or v.is_real is not True:
-                raise InputError(f"the value of {sym} must be a real number (int, Fraction, "
-                                 f"float or sympy number), not {shown(value, 40)}",
-                                 value=value)
-            subs[sym] = v
+            subs[sym] = parameter_value(value, sym)
         missing = [p.name for p in self.polynomial.params if p not in subs]
         if missing:
             raise InputError(f"holds needs a value for {', '.join(missing)}", value=at)

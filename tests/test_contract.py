@@ -421,3 +421,14 @@ def test_new_entry_points_raise_only_symstab_errors(name):
             NEW_ENTRY_POINTS[name](x)
         except symstab.SymstabError as e:
             assert len(str(e)) < 2000
+
+
+@pytest.mark.parametrize("value", [np.float64(2.0), np.float32(2.0), np.longdouble(2), np.int64(2),
+                                   2.0, fractions.Fraction(2), sp.Integer(2)])
+def test_holds_takes_every_numeric_type(value):
+    """Conditions.holds and DelayIndependent.holds read a value through one helper: numpy's
+    float64 (a float subclass whose repr is 'np.float64(2.0)') was refused."""
+    assert symstab.conditions("s^2 + a s + 1", "s").holds({"a": value})
+    assert symstab.delay_independent("s^2 + a s + 1 + 0.5 exp(-s tau)", "s").holds({"a": value})
+    with pytest.raises(symstab.InputError, match="finite real number"):
+        symstab.conditions("s^2 + a s + 1", "s").holds({"a": np.float64("nan")})

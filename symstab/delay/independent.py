@@ -18,7 +18,6 @@ found where it exists.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from fractions import Fraction
@@ -36,7 +35,7 @@ from ..exact.regions import boundary_polynomials
 from ..input.models import Polynomial, QuasiPolynomial
 from ..input.parse import as_quasi_polynomial, as_symbol
 from ..options import checked
-from ..results import Conditions, Rendered
+from ..results import Conditions, Rendered, parameter_value
 
 __all__ = ["delay_independent", "DelayIndependent"]
 
@@ -97,12 +96,8 @@ class DelayIndependent(Rendered):
             if sym is None:
                 raise InputError(f"{shown(key, 40)} is not a parameter ({', '.join(names)})",
                                  value=key)
-            if isinstance(value, float) and not math.isfinite(value):
-                raise InputError(f"the value of {sym} must be finite, not {shown(value)}",
-                                 value=value)
-            v = sp.Rational(repr(value)) if isinstance(value, float) else \
-                sp.Rational(value) if isinstance(value, int | Fraction) else value
-            if not (isinstance(v, sp.Expr) and v.is_Rational):
+            v = parameter_value(value, sym)
+            if not v.is_Rational:
                 raise InputError(f"the value of {sym} must be a rational number, not "
                                  f"{shown(value, 40)}", value=value)
             subs[sym] = v
