@@ -166,14 +166,13 @@ def _hayes_stable(a: float, b: float, tau: float) -> bool | None:
     return None if abs(margin) < 1e-6 else margin > 0
 
 
-@pytest.mark.parametrize(("tau", "text"), [(math.pi, "pi"), (math.sqrt(2), "sqrt(2)")])
-def test_the_coefficient_plane_at_an_irrational_delay_is_hayes_region(tau, text):
-    r = symstab.region(f"s + a + b exp(-{text} s)", "s", ("a", "b"),
-                       bounds=((-2, 2), (-2, 2)), resolution=120)
+def _check_hayes_plane(r, tau: float, scale: float = 1.0) -> None:
+    """The plane of s + a + scale·b·e^{−τs} against Hayes' theorem at random points, and
+    every cell's count against the collocation at its sample."""
     rng = np.random.default_rng(7)
     checked = 0
     for a, b in rng.uniform(-1.9, 1.9, size=(60, 2)):
-        want = _hayes_stable(a, b, tau)
+        want = _hayes_stable(a, scale * b, tau)
         try:
             right = r.right_at(a, b)
         except symstab.SymstabError:  # within a pixel of a curve: no cell
@@ -183,10 +182,17 @@ def test_the_coefficient_plane_at_an_irrational_delay_is_hayes_region(tau, text)
         assert (right == 0) == want, (a, b, right)
         checked += 1
     assert checked > 40
-    for cell in r.cells:  # every cell's count against the collocation at its sample
-        a, b = cell.sample
-        ev = spectral_roots([(0, [1, float(a)]), (tau, [float(b)])], N=80)
+    for cell in r.cells:
+        a, b = (float(x) for x in cell.sample)
+        ev = spectral_roots([(0, [1, a]), (tau, [scale * b])], N=80)
         assert int(np.sum(ev.real > 0)) == cell.right
+
+
+@pytest.mark.parametrize(("tau", "text"), [(math.pi, "pi"), (math.sqrt(2), "sqrt(2)")])
+def test_the_coefficient_plane_at_an_irrational_delay_is_hayes_region(tau, text):
+    r = symstab.region(f"s + a + b exp(-{text} s)", "s", ("a", "b"),
+                       bounds=((-2, 2), (-2, 2)), resolution=120)
+    _check_hayes_plane(r, tau)
 
 
 # ---- irrational and transcendental coefficients in the one-parameter region -------------
@@ -243,27 +249,10 @@ def test_constants_where_the_region_does_not_take_them():
 
 
 def test_the_coefficient_plane_with_a_constant_coefficient_is_hayes_region_scaled():
-    """s + a + πb e^{−s}: Hayes' region in (a, πb) at τ = 1; every cell against the
-    collocation."""
+    """s + a + πb e^{−s}: Hayes' region in (a, πb) at τ = 1."""
     r = symstab.region("s + a + pi b exp(-s)", "s", ("a", "b"), bounds=((-2, 2), (-2, 2)),
                        resolution=120)
-    rng = np.random.default_rng(11)
-    checked = 0
-    for a, b in rng.uniform(-1.9, 1.9, size=(60, 2)):
-        want = _hayes_stable(a, math.pi * b, 1.0)
-        try:
-            right = r.right_at(a, b)
-        except symstab.SymstabError:
-            continue
-        if want is None or right is None:
-            continue
-        assert (right == 0) == want, (a, b, right)
-        checked += 1
-    assert checked > 40
-    for cell in r.cells:
-        a, b = (float(x) for x in cell.sample)
-        ev = spectral_roots([(0, [1, a]), (1, [math.pi * b])], N=80)
-        assert int(np.sum(ev.real > 0)) == cell.right
+    _check_hayes_plane(r, 1.0, math.pi)
 
 
 def test_roots_and_margins_with_transcendental_coefficients_against_lambert_w():
