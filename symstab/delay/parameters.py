@@ -462,6 +462,8 @@ def _crossing_values(A, B, M: Fraction, n: int, lo: Fraction, hi: Fraction,
                 r.lo, r.hi, lambda x, y, w, c=coeffs: refine_interval(
                     c, x, y, max(8, -math.floor(math.log2(w)) + 2)),
                 sp.Poly(coeffs, sp.Symbol("omega")).as_expr()))
+    if quotient.irrational:
+        roots = _without_shared_zeros(roots, quotient)
     ball = _Ball(re, bb, outside, use_flint)
     for root in roots:
         value = ball.crossing(root, lo, hi)
@@ -501,6 +503,22 @@ def _zero_crossing(a0, b0, lo: Fraction, hi: Fraction) -> CrossingValue | None:
     with backend(128) as B:
         vlo, vhi = B.exact_bounds(B.constant(v))
     return CrossingValue(0.0, float((vlo + vhi) / 2), (_down(vlo), _up(vhi)), (0.0, 0.0), v)
+
+
+def _without_shared_zeros(roots: list[_Frequency], quotient: TrigPolynomial
+                          ) -> list[_Frequency]:
+    """With an irrational delay the quotient g/G may vanish exactly at a rational root ω
+    of G (ω cos πω and ω² − 1 at ω = 1): one crossing frequency, found twice.  The
+    quotient's bracket around such a root is dropped when the quotient is exactly 0
+    there (its exact value at the rational ω)."""
+    exact = [f for f in roots if f.polynomial is not None and f.lo == f.hi]
+    keep = []
+    for f in roots:
+        shared = f.polynomial is None and any(
+            f.lo < g.lo < f.hi and quotient.exact_at(g.lo) == 0 for g in exact)
+        if not shared:
+            keep.append(f)
+    return keep
 
 
 def _bisected(g: TrigPolynomial, br: RootBracket, x: Fraction, y: Fraction, width: Fraction,

@@ -187,6 +187,17 @@ class TrigPolynomial:
                     _sym(total) + _sym(c) * _sym(R[0])
         return delay_value(sp.expand(total)) if not isinstance(total, Fraction) else total
 
+    def exact_at(self, w: Fraction) -> sp.Expr:
+        """g(w) at a rational w as an exact sympy number (cos and sin of rational
+        multiples of π evaluate: for an irrational frequency g may vanish there)."""
+        x = sp.Rational(w.numerator, w.denominator)
+        total = sp.S.Zero
+        for d, R, S, c in self.terms:
+            r = sum((_sym(k) * x**j for j, k in enumerate(R)), sp.S.Zero)
+            t = sum((_sym(k) * x**j for j, k in enumerate(S)), sp.S.Zero)
+            total += _sym(c) * (r * sp.cos(_sym(d) * x) + t * sp.sin(_sym(d) * x))
+        return sp.expand(total)
+
     def degree_count(self) -> int:
         """The number of functions ω^k cos dω, ω^k sin dω spanned (bounds the order of a
         zero, Pólya–Szegő)."""

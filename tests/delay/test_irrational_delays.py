@@ -283,3 +283,14 @@ def test_roots_and_margins_with_transcendental_coefficients_against_lambert_w():
 def test_a_vanishing_delayed_term_keeps_the_continuous_sense():
     m = symstab.stability_margin("s + 1 + (log(4) - 2 log(2)) exp(-s)")
     assert m.sense == "continuous" and m.verdict.name == "ASYMPTOTICALLY_STABLE"
+
+
+def test_a_crossing_frequency_shared_by_the_gcd_and_the_quotient_is_found_once():
+    """s² + 1 + K e^{−πs}: Im A·conj B = (1 − ω²) sin πω, whose quotient by the gcd 1 − ω²
+    also vanishes at ω = 1 (a rational zero of an irrational frequency): one crossing at
+    K = 0, not two that cannot be separated."""
+    r = symstab.region("s^2 + 1 + K exp(-pi s)", "s", "K", bounds=(-4, 4))
+    assert [round(c.omega, 12) for c in r.ends] == [0.0, 1.0, 2.0]
+    for x, y, count in r.intervals:
+        ev = spectral_roots([(0, [1, 0, 1]), (math.pi, [(x + y) / 2])], N=100)
+        assert int(np.sum(ev[np.abs(ev.imag) < 40].real > 1e-9)) == count
