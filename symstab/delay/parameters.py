@@ -464,7 +464,7 @@ def _crossing_values(A, B, M: Fraction, n: int, lo: Fraction, hi: Fraction,
                 sp.Poly(coeffs, sp.Symbol("omega")).as_expr()))
     if quotient.irrational:
         roots = _without_shared_zeros(roots, quotient)
-    ball = _Ball(re, bb, outside, use_flint)
+    ball = _Ball(re, bb, outside, use_flint, quotient if quotient.irrational else None)
     for root in roots:
         value = ball.crossing(root, lo, hi)
         if value is not None:
@@ -483,10 +483,11 @@ def _sym(x) -> sp.Expr:
 
 def _zero_crossing(a0, b0, lo: Fraction, hi: Fraction) -> CrossingValue | None:
     """The crossing through λ = 0, f(0) = a0 + a·b0 = 0 at a = −a0/b0 (exact: a rational,
-    or an exact constant whose place in the window is decided by balls), None outside."""
+    or an exact constant whose place in the window is decided by balls), None outside the
+    open window (at an end, the interval next to it is counted at an inner point)."""
     if isinstance(a0, Fraction) and isinstance(b0, Fraction):
         v = -a0 / b0
-        if not lo <= v <= hi:
+        if not lo < v < hi:  # at an end: the window's open interval there is counted
             return None
         return CrossingValue(0.0, float(v), (float(v), float(v)), (0.0, 0.0),
                              sp.Rational(v.numerator, v.denominator))
@@ -542,8 +543,8 @@ class _Ball:
     """The crossing value a(ω) = −Re A·conj B/|B|² enclosed over a frequency interval."""
 
     def __init__(self, re: TrigPolynomial, bb: TrigPolynomial, outside: TrigPolynomial,
-                 use_flint) -> None:
-        self.re, self.bb, self.outside = re, bb, outside
+                 use_flint, quotient: TrigPolynomial | None = None) -> None:
+        self.re, self.bb, self.outside, self.quotient = re, bb, outside, quotient
         self.d = (re.derivative(), bb.derivative(), outside.derivative())
         self.use_flint = use_flint
 
@@ -576,6 +577,23 @@ class _Ball:
         raise PrecisionError(f"the crossing value at ω ≈ {float(x):.12g} is not certified "
                              f"(|B(iω)| near 0?)", value=float(x))
 
+    def _at_an_end(self, root: _Frequency, x: Fraction, y: Fraction, lo: Fraction,
+                   hi: Fraction) -> bool:
+        """With an irrational delay a crossing may sit exactly at a rational ω with an
+        exactly rational value (s² + 5 + K e^{−πs}: ω = 1, K = ±4): whether the simplest
+        rational of the frequency's bracket is that root (the quotient exactly 0 there,
+        or the exact root of G) and its exact value a window's end."""
+        if self.quotient is None:
+            return False
+        w = root.lo if root.lo == root.hi else simplest_between(x, y)
+        if root.polynomial is None and self.quotient.exact_at(w) != 0:
+            return False
+        den = self.bb.exact_at(w)
+        if den == 0:
+            return False
+        value = sp.expand(-self.re.exact_at(w) / den)
+        return any(value == _sym(end) for end in (lo, hi))
+
     def crossing(self, root: _Frequency, lo: Fraction, hi: Fraction) -> CrossingValue | None:
         rel = Fraction(1, 2 ** 56)
         for _ in range(8):
@@ -586,6 +604,8 @@ class _Ball:
                 break
             rel /= 2 ** 40
         else:
+            if self._at_an_end(root, x, y, lo, hi):
+                return None  # exactly at the end: the open interval next to it counts
             raise PrecisionError(f"a crossing value ≈ {float(vlo):.12g} is not separated "
                                  "from the window's end", value=float(vlo))
 

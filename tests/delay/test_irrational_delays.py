@@ -233,12 +233,16 @@ def test_constant_coefficients_against_collocation(text, terms, window):
 
 
 def test_a_constant_that_is_zero_written_transcendentally():
-    # 1 + log 4 − 2 log 2 = 1: inside the window it is decided; at the window's end a
-    # PrecisionError, never a guessed side
-    r = symstab.region("s + 1 + (a + log(4) - 2 log(2)) exp(-s)", "s", "a", bounds=(-5, 5))
+    # log 4 − 2 log 2 sympy reduces to 0 exactly; 2 sin(π/7) cos(π/7) − sin(2π/7) it does
+    # not: inside the window the end is decided by balls, at the window's end it is a
+    # PrecisionError naming the value, never a guessed side
+    r = symstab.region("s + 1 + (a + log(4) - 2 log(2)) exp(-s)", "s", "a", bounds=(-1, 5))
+    assert [n for *_, n in r.intervals] == [0, 2]
+    zero = "2 sin(pi/7) cos(pi/7) - sin(2 pi/7)"
+    r = symstab.region(f"s + 1 + (a + {zero}) exp(-s)", "s", "a", bounds=(-5, 5))
     assert r.stable[0][0] == pytest.approx(-1.0, abs=1e-15)
-    with pytest.raises(symstab.PrecisionError):
-        symstab.region("s + 1 + (a + log(4) - 2 log(2)) exp(-s)", "s", "a", bounds=(-1, 5))
+    with pytest.raises(symstab.PrecisionError, match="not decided"):
+        symstab.region(f"s + 1 + (a + {zero}) exp(-s)", "s", "a", bounds=(-1, 5))
 
 
 def test_constants_where_the_region_does_not_take_them():
@@ -293,4 +297,14 @@ def test_a_crossing_frequency_shared_by_the_gcd_and_the_quotient_is_found_once()
     assert [round(c.omega, 12) for c in r.ends] == [0.0, 1.0, 2.0]
     for x, y, count in r.intervals:
         ev = spectral_roots([(0, [1, 0, 1]), (math.pi, [(x + y) / 2])], N=100)
+        assert int(np.sum(ev[np.abs(ev.imag) < 40].real > 1e-9)) == count
+
+
+def test_a_crossing_value_exactly_at_the_window_end_at_an_irrational_delay():
+    """s² + 5 + K e^{−πs} crosses at ω = 1 with K = ±4 exactly (cos π = −1): a window
+    ending there counts the open interval next to it instead of refusing."""
+    r = symstab.region("s^2 + 5 + K exp(-pi s)", "s", "K", bounds=(-4, 4))
+    assert [n for *_, n in r.intervals] == [2, 0, 2]
+    for x, y, count in r.intervals:
+        ev = spectral_roots([(0, [1, 0, 5]), (math.pi, [(x + y) / 2])], N=120)
         assert int(np.sum(ev[np.abs(ev.imag) < 40].real > 1e-9)) == count

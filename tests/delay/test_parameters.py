@@ -224,3 +224,12 @@ def test_huge_gain_delay_boxes_are_refused(bounds):
     with pytest.raises(symstab.InputError):
         symstab.region("s + a + b exp(-s)", "s", ("a", "b"),
                        bounds=((-1e300, 1e300), (0, 1)))
+
+
+def test_a_window_ending_at_the_zero_crossing_counts_its_open_interval():
+    # f(0) = 1 + K vanishes at the window's end K = -1: the interval (-1, …) is counted at
+    # an inner point (it was a count at K = -1 itself, a PrecisionError after 1024 bits)
+    r = symstab.region("s + 1 + K exp(-s)", "s", "K", bounds=(-1, 5))
+    assert [n for *_, n in r.intervals] == [0, 2] and r.stable[0][0] == -1.0
+    assert [n for *_, n in symstab.region("s + 1 + K exp(-s)", "s", "K",
+                                          bounds=(-5, -1)).intervals] == [1]
