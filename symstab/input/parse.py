@@ -460,7 +460,6 @@ def real_constant(t: sp.Expr, f: object, what: str = "delay") -> sp.Expr:
     return t
 
 
-@checked
 def _constant_times_parameters(c: sp.Expr) -> bool:
     """Whether c is a polynomial in its parameters with number coefficients (√2·a + π:
     the constants are then taken where ``constants`` allows them; √k is not)."""
@@ -471,6 +470,7 @@ def _constant_times_parameters(c: sp.Expr) -> bool:
     return all(k.is_number for k in poly.coeffs())
 
 
+@checked
 def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
                         at: Mapping[object, object] | None = None,
                         neutral: bool = False, constants: bool = False) -> QuasiPolynomial:
