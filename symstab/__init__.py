@@ -72,8 +72,8 @@ _LAZY = {
     "TransferMatrix": "input.models",
     "as_polynomial": "input.parse",
     "as_quasi_polynomial": "input.parse",
-    "quasi_from_form2": "input.parse",
-    "quasi_from_matrices": "input.parse",
+    "quasi_from_form2": "input.delay_forms",
+    "quasi_from_matrices": "input.delay_forms",
     "as_transfer_function": "input.parse",
     "parse_expr": "input.parse",
     "latex_document": "render.latex",
@@ -222,6 +222,7 @@ if TYPE_CHECKING:  # the same names, for type checkers and IDEs
         Mikhailov,
         Nyquist,
     )
+    from .input.delay_forms import quasi_from_form2, quasi_from_matrices
     from .input.dynamics import Model, model
     from .input.models import (
         Polynomial,
@@ -235,8 +236,6 @@ if TYPE_CHECKING:  # the same names, for type checkers and IDEs
         as_quasi_polynomial,
         as_transfer_function,
         parse_expr,
-        quasi_from_form2,
-        quasi_from_matrices,
     )
     from .periodic.charts import Chart, chart
     from .periodic.delays import (

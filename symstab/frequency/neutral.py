@@ -32,6 +32,7 @@ import sympy as sp
 from ..errors import InputError, PrecisionError
 from ..exact.circle import circle_inertia
 from ..input.difference import DifferencePolynomial, difference_polynomial
+from ..input.limits import MAX_CHAIN_DEGREE
 from ..input.models import Polynomial, QuasiPolynomial, as_fraction
 from ..numeric.argument import shift_poly
 from ..numeric.intervals import backend, ball_sign, exp_upper, product_upper, sqrt_lower
@@ -287,8 +288,3 @@ def chain_line(q: QuasiPolynomial) -> sp.Expr | None:
     R = sp.Poly(sp.resultant(D, E, _Z), y).sqf_part()
     r2 = sp.CRootOf(R, R.count_roots(None, 0))
     return -sp.log(r2) / (2 * dp.h)
-
-
-#: the degree of a difference polynomial whose chains' abscissa is computed exactly
-#: (a resultant of that degree in one variable)
-MAX_CHAIN_DEGREE = 16

@@ -23,6 +23,7 @@ __all__ = [
     "MAX_DIGITS", "MAX_ROOTS", "MAX_MIMO_RATIONAL", "MAX_GRID_POINTS", "MAX_GRID_SIDE",
     "MAX_INTERVALS",
     "MAX_PID_LINES", "MIN_FREQUENCY", "MAX_FREQUENCY", "MAX_DIFFERENCE_DEGREE", "MAX_CHAIN_TURNS",
+    "MAX_CHAIN_DEGREE",
     "max_workers", "check_dps", "check_digits", "check_count", "check_positive_real",
     "check_real", "check_workers", "check_magnitude", "MAX_MAGNITUDE_BITS",
 ]
@@ -60,6 +61,9 @@ MAX_CHAIN_TURNS = 1_000
 """The same on a line Re λ = σ ≠ 0 near a neutral equation's chains of roots, whose
 distance from the line shrinks with it (the count's pieces and precision grow with the
 turns there): nearer, the count is a PrecisionError and a margin's bracket stops."""
+MAX_CHAIN_DEGREE = 16
+"""Degree of a difference polynomial whose chains' line −ln(min|z_k|)/h is computed
+exactly (a resultant of that degree, for stability_margin)."""
 MAX_DIFFERENCE_DEGREE = 64
 """Degree in z = e^{−λh} of a neutral equation's difference polynomial 1 + Σ_j b_j z^{k_j}
 (commensurate delays τ_j = k_j h) whose roots are located exactly."""

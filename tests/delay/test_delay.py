@@ -133,7 +133,7 @@ def test_mikhailov_count_equals_the_verified_roots_in_the_right_half_plane(f):
 def test_roots_in_a_region_and_form_2():
     r = symstab.roots("s + exp(-s)", region=-2.5, dps=20)
     assert len(r.roots) == 4 and r.verified  # W_0, W_-1, W_1, W_-2 of -1
-    from symstab.input.parse import quasi_from_form2
+    from symstab.input.delay_forms import quasi_from_form2
 
     q = quasi_from_form2([1, "0.5"], {0: [("0.6", 2)]})
     assert symstab.mikhailov(q).right == 2  # y'' + 0.5y' + y + 0.6y(t - 2): unstable

@@ -9,7 +9,8 @@ import sympy as sp
 
 import symstab
 from symstab.errors import InputError, PrecisionError
-from symstab.input.parse import as_quasi_polynomial, quasi_from_matrices
+from symstab.input.delay_forms import quasi_from_matrices
+from symstab.input.parse import as_quasi_polynomial
 
 S = sp.Symbol("s")
 
