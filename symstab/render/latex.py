@@ -268,8 +268,13 @@ def _delay_intervals(r) -> Fragment:
 
 
 def _parameter_intervals(r) -> Fragment:
-    rows = [[Num(lo), Num(hi), (Num(n), " (stable)" if n == 0 else "")]
-            for lo, hi, n in r.intervals]
+    def end(value, crossing):  # an exact irrational end as itself (−π − 1), else its float
+        exact = getattr(crossing, "exact", None)
+        return m(exact) if exact is not None and not exact.is_Rational else Num(value)
+    last = len(r.ends)
+    rows = [[end(lo, r.ends[k - 1] if k else None), end(hi, r.ends[k] if k < last else None),
+             (Num(n), " (stable)" if n == 0 else "")]
+            for k, (lo, hi, n) in enumerate(r.intervals)]
     return Fragment([Table("rrl", rows, header=[(m(r.param), " from"), "to",
                                                   "right-half-plane roots"])])
 
