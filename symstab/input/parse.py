@@ -471,7 +471,8 @@ def _constant_times_parameters(c: sp.Expr) -> bool:
 @checked
 def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
                         at: Mapping[object, object] | None = None,
-                        neutral: bool = False, constants: bool = False) -> QuasiPolynomial:
+                        neutral: bool = False, constants: bool = False,
+                        time_varying: bool = False) -> QuasiPolynomial:
     """Coerce an expression or string to a :class:`~symstab.input.models.QuasiPolynomial`.
 
     Parameters
@@ -490,6 +491,10 @@ def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
     constants : bool
         Accept irrational real constants as coefficients (√2, π: enclosed in balls by
         the certified count); refused by default, since the exact engines count in ℚ.
+    time_varying : bool
+        Accept coefficients that are functions of other symbols (cos t: the periodic
+        delay equations); by default a coefficient is a rational function of its
+        parameters, and √k or e^k is refused with the substitution to make.
 
     Returns
     -------
@@ -559,7 +564,7 @@ def as_quasi_polynomial(f: object, var: str | sp.Symbol | None = None, *,
                         real_constant(k, f, "coefficient")
             else:
                 refuse_irrational(c, f)
-            if c.free_symbols:
+            if c.free_symbols and not time_varying:
                 require_rational_function(c)
             if x in c.free_symbols:  # pragma: no cover - Poly guarantees it
                 raise NotPolynomialError(f"{c} depends on {x}", value=f)

@@ -244,7 +244,7 @@ def _split(f, var, delay, at) -> tuple[QuasiPolynomial, list, list]:
     """The quasi-polynomial and the coefficient lists of P0 and P1 (P1 = [0] when the
     delayed term vanishes, e.g. b = 0 on a chart)."""
     dsym = as_symbol(delay)
-    q = as_quasi_polynomial(f, var, at=at)
+    q = as_quasi_polynomial(f, var, at=at, time_varying=True)  # coefficients in t
     if len(q.terms) == 1:
         return q, list(q.terms[0][1]), [sp.Integer(0)]
     if len(q.terms) != 2 or q.terms[1][0] != dsym:
