@@ -247,13 +247,15 @@ def test_complex_constants_are_refused_by_the_certified_count_too():
 
 @pytest.mark.parametrize("text", ["s + (pi/2) exp(-s)", "s + sqrt(2) exp(-s)"])
 def test_irrational_constants_in_delay_equations(text):
-    with pytest.raises(symstab.InputError, match="constant"):
-        symstab.roots(text)
     if "pi/2" in text:  # λ + (π/2)e^{−λ}: the roots ±iπ/2 on the axis, said so
-        with pytest.raises(symstab.PrecisionError):
-            symstab.mikhailov(text)
-    else:
+        for call in (symstab.mikhailov, symstab.roots):
+            with pytest.raises(symstab.PrecisionError):
+                call(text)
+    else:  # λ + √2 e^{−λ}: the rightmost roots W_0(−√2) and its conjugate
         assert symstab.mikhailov(text).right == 0
+        r = symstab.roots(text, count=2)
+        w = complex(mpmath.lambertw(-mpmath.sqrt(2)))
+        assert r.right == 0 and min(abs(complex(z) - w) for z in r.roots) < 1e-12
 
 
 # -- one bound on precision, digits, counts, grids, workers ---------------------------------
