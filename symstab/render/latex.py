@@ -355,6 +355,9 @@ def _margin(r) -> Fragment:
                 ["certified bracket", bracket]]
         if r.degree is not None:
             rows.append(["stability degree", Num(r.degree, 12)])
+        if r.chain is not None:  # a neutral equation: the supremum is at least this line
+            rows.append([("neutral root chains' line ",
+                          Math(r"\operatorname{Re}\lambda", "Re λ")), Num(r.chain, 12)])
     rows.append(["verdict", str(r.verdict)])
     return Fragment([_two_column(rows)])
 
