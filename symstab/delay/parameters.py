@@ -34,7 +34,7 @@ from ..frequency.neutral import difference_minimum, require_strongly_stable
 from ..input.limits import MAX_INTERVALS, check_magnitude
 from ..input.models import QuasiPolynomial, as_fraction
 from ..input.parse import parse_expr
-from ..numeric.argument import axis_parts, delay_value
+from ..numeric.argument import axis_parts, delay_value, exact_sympy
 from ..numeric.intervals import backend, ball_sign
 from ..numeric.trig import (
     RootBracket,
@@ -371,10 +371,8 @@ def parameter_intervals(q: QuasiPolynomial, a: sp.Symbol, bounds: tuple[object, 
 def terms_expr(terms, x: sp.Symbol) -> sp.Expr:
     out = sp.S.Zero
     for cs, t in terms:
-        p = sp.Add(*[(sp.Rational(c.numerator, c.denominator) if isinstance(c, Fraction)
-                      else c) * x ** (len(cs) - 1 - k) for k, c in enumerate(cs)])
-        tau = sp.Rational(t.numerator, t.denominator) if isinstance(t, Fraction) else t
-        out += p * sp.exp(-tau * x) if t else p
+        p = sp.Add(*[exact_sympy(c) * x ** (len(cs) - 1 - k) for k, c in enumerate(cs)])
+        out += p * sp.exp(-exact_sympy(t) * x) if t else p
     return out
 
 
@@ -406,7 +404,7 @@ def _padd(p: list[Fraction], r: list[Fraction]) -> list[Fraction]:
 def _crossing_values(A, B, M: Fraction, n: int, lo: Fraction, hi: Fraction,
                      use_flint) -> list[CrossingValue]:
     out = []
-    a0, b0 = (delay_value(sp.expand(sum((_sym(c[-1]) for c, _ in T), sp.S.Zero)))
+    a0, b0 = (delay_value(sp.expand(sum((exact_sympy(c[-1]) for c, _ in T), sp.S.Zero)))
               for T in (A, B))
     if b0 == 0 and a0 == 0:
         raise PrecisionError("f(0) = 0 for every value of the parameter: lambda = 0 is a "
@@ -477,10 +475,6 @@ def _crossing_values(A, B, M: Fraction, n: int, lo: Fraction, hi: Fraction,
     return out
 
 
-def _sym(x) -> sp.Expr:
-    return sp.Rational(x.numerator, x.denominator) if isinstance(x, Fraction) else x
-
-
 def _zero_crossing(a0, b0, lo: Fraction, hi: Fraction) -> CrossingValue | None:
     """The crossing through λ = 0, f(0) = a0 + a·b0 = 0 at a = −a0/b0 (exact: a rational,
     or an exact constant whose place in the window is decided by balls), None outside the
@@ -491,11 +485,11 @@ def _zero_crossing(a0, b0, lo: Fraction, hi: Fraction) -> CrossingValue | None:
             return None
         return CrossingValue(0.0, float(v), (float(v), float(v)), (0.0, 0.0),
                              sp.Rational(v.numerator, v.denominator))
-    if ball_sign(_sym(b0), 64, MAX_BITS) is None:
+    if ball_sign(exact_sympy(b0), 64, MAX_BITS) is None:
         raise PrecisionError(f"whether B(0) = {b0} is 0 is not decided (a constant that "
                              "may vanish exactly)", value=b0)
-    v = sp.expand(-_sym(a0) / _sym(b0))
-    signs = [ball_sign(v - _sym(end), 64, MAX_BITS) for end in (lo, hi)]
+    v = sp.expand(-exact_sympy(a0) / exact_sympy(b0))
+    signs = [ball_sign(v - exact_sympy(end), 64, MAX_BITS) for end in (lo, hi)]
     if None in signs:
         raise PrecisionError(f"whether the crossing value {v} (f(0) = 0) is at the window's "
                              "end is not decided", value=v)
@@ -592,7 +586,7 @@ class _Ball:
         if den == 0:
             return False
         value = sp.expand(-self.re.exact_at(w) / den)
-        return any(value == _sym(end) for end in (lo, hi))
+        return any(value == exact_sympy(end) for end in (lo, hi))
 
     def crossing(self, root: _Frequency, lo: Fraction, hi: Fraction) -> CrossingValue | None:
         rel = Fraction(1, 2 ** 56)

@@ -34,7 +34,8 @@ from ..errors import PrecisionError
 from ..results import ArgumentCertificate
 from .intervals import Backend, backend
 
-__all__ = ["PolynomialPath", "QuasiAxisPath", "delay_value", "exact_value", "CirclePath",
+__all__ = ["PolynomialPath", "QuasiAxisPath", "delay_value", "exact_sympy", "exact_value",
+           "CirclePath",
            "disc_count", "polyval_exact",
            "Chain", "FinitizedAxis", "finitized_axis", "imaginary_axis", "reversed_axis",
            "finitized_polynomial", "argument_increment"]
@@ -117,6 +118,12 @@ def exact_value(c):
     if isinstance(c, sp.Basic):
         return Fraction(int(c.p), int(c.q)) if c.is_Rational else c
     return Fraction(c)
+
+
+def exact_sympy(x) -> sp.Expr:
+    """The inverse of :func:`delay_value`: a Fraction as a sympy Rational, a sympy
+    number as it is."""
+    return sp.Rational(x.numerator, x.denominator) if isinstance(x, Fraction) else x
 
 
 def delay_value(tau):

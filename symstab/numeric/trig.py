@@ -28,7 +28,7 @@ import numpy as np
 import sympy as sp
 
 from ..errors import PrecisionError
-from .argument import axis_parts, delay_value
+from .argument import axis_parts, delay_value, exact_sympy
 from .intervals import Backend, backend, ball_sign
 
 __all__ = ["TrigPolynomial", "product", "components", "poly_add", "poly_mul", "poly_trim",
@@ -72,20 +72,16 @@ def _scale(p: Sequence[Fraction], c: Fraction) -> Poly:
 Exact = Fraction | sp.Expr  # an exact real: a rational, or an irrational constant (π, √2)
 
 
-def _sym(x: Exact) -> sp.Expr:
-    return sp.Rational(x.numerator, x.denominator) if isinstance(x, Fraction) else x
-
-
 def _times(a: Exact, b: Exact) -> Exact:
     if isinstance(a, Fraction) and isinstance(b, Fraction):
         return a * b
-    return delay_value(sp.expand(_sym(a) * _sym(b)))
+    return delay_value(sp.expand(exact_sympy(a) * exact_sympy(b)))
 
 
 def _minus(a: Exact, b: Exact) -> Exact:
     if isinstance(a, Fraction) and isinstance(b, Fraction):
         return a - b
-    return delay_value(sp.expand(_sym(a) - _sym(b)))
+    return delay_value(sp.expand(exact_sympy(a) - exact_sympy(b)))
 
 
 def _negative(d: Exact) -> bool:
@@ -184,7 +180,7 @@ class TrigPolynomial:
         for _, R, _, c in self.terms:
             if R:
                 total = total + R[0] if isinstance(c, Fraction) else \
-                    _sym(total) + _sym(c) * _sym(R[0])
+                    exact_sympy(total) + exact_sympy(c) * exact_sympy(R[0])
         return delay_value(sp.expand(total)) if not isinstance(total, Fraction) else total
 
     def exact_at(self, w: Fraction) -> sp.Expr:
@@ -193,9 +189,10 @@ class TrigPolynomial:
         x = sp.Rational(w.numerator, w.denominator)
         total = sp.S.Zero
         for d, R, S, c in self.terms:
-            r = sum((_sym(k) * x**j for j, k in enumerate(R)), sp.S.Zero)
-            t = sum((_sym(k) * x**j for j, k in enumerate(S)), sp.S.Zero)
-            total += _sym(c) * (r * sp.cos(_sym(d) * x) + t * sp.sin(_sym(d) * x))
+            r = sum((exact_sympy(k) * x**j for j, k in enumerate(R)), sp.S.Zero)
+            t = sum((exact_sympy(k) * x**j for j, k in enumerate(S)), sp.S.Zero)
+            dx = exact_sympy(d) * x
+            total += exact_sympy(c) * (r * sp.cos(dx) + t * sp.sin(dx))
         return sp.expand(total)
 
     def degree_count(self) -> int:
