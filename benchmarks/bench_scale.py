@@ -155,21 +155,40 @@ def bare_chart(size: int) -> float:
 def bench_floquet(quick: bool) -> None:
     from symstab.numeric.monodromy import monodromy_matrix
 
-    print("\n## Floquet in n: collocation monodromy vs scipy DOP853 (rtol 1e-12), "
-          "random n x n, T = 2 pi")
+    print("\n## Floquet in n: collocation and extrapolation monodromy vs scipy DOP853 "
+          "(rtol 1e-12), random n x n, T = 2 pi; errors against DOP853 at rtol 1e-13")
     T = 2 * np.pi
-    for n in (2, 8, 16, 32):
+    for n in (2, 8, 16, 32, 48, 64):
         A = random_periodic(n)
         ref = dop853(A, n, T, 1e-13)
         scale = np.max(np.abs(ref))
         tc = best(lambda A=A, n=n: monodromy_matrix(A, T, n), 3)
+        te = best(lambda A=A, n=n: monodromy_matrix(A, T, n, method="extrapolation"), 3)
         td = best(lambda A=A, n=n: dop853(A, n, T, 1e-12), 3)
-        X, est = monodromy_matrix(A, T, n)
+        X, _ = monodromy_matrix(A, T, n)
+        Z, _ = monodromy_matrix(A, T, n, method="extrapolation")
         Y = dop853(A, n, T, 1e-12)
-        print(f"n = {n:2d}: collocation {ms(tc)} (error {np.max(np.abs(X - ref)) / scale:.1e},"
-              f" estimate {est / scale:.1e}) | DOP853 {ms(td)} "
-              f"(error {np.max(np.abs(Y - ref)) / scale:.1e}) | DOP853/collocation "
-              f"{td / tc:.2f}x")
+
+        def err(M, ref=ref, scale=scale):
+            return f"{np.max(np.abs(M - ref)) / scale:.1e}"
+        print(f"n = {n:2d}: collocation {ms(tc)} ({err(X)}) | extrapolation {ms(te)} "
+              f"({err(Z)}) | DOP853 {ms(td)} ({err(Y)}) | collocation/DOP853 {tc / td:.2f}x, "
+              f"extrapolation/DOP853 {te / td:.2f}x")
+    import sympy as sp
+
+    tsym = sp.Symbol("t")
+    rng = np.random.default_rng(0)
+    big = sp.Matrix(64, 64, lambda i, j: sp.Rational(int(rng.integers(-99, 100)), 800)
+                    * (1 + sp.cos(tsym) * int(rng.integers(-1, 2)))
+                    - (1 if i == j else 0))
+    t0 = time.perf_counter()
+    S = symstab.periodic_system(big, tsym, 2 * sp.pi)
+    t1 = time.perf_counter()
+    F = symstab.floquet(S)
+    t2 = time.perf_counter()
+    print(f"floquet of a symbolic 64x64 A(t) (limit now 128): compile {ms(t1 - t0)}, "
+          f"monodromy ({F.monodromy.method}) + exact count of the multipliers {ms(t2 - t1)}; "
+          f"{F.verdict.name}, {F.winding} inside")
     system = symstab.periodic_system("s^2 + 0.2 s + 2 - 0.4 cos(2t)", "t", "pi")
     t = best(lambda: symstab.floquet(system, winding=False), 5)
     tp = best(lambda: symstab.floquet("s^2 + 0.2 s + 2 - 0.4 cos(2t)", "t", "pi",

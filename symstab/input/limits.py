@@ -19,7 +19,8 @@ __all__ = [
     "MAX_LENGTH", "MAX_NESTING", "MAX_EXPONENT", "MAX_DEGREE", "MAX_TABLE_DEGREE",
     "MAX_EXPANDED_TERMS",
     "MAX_EPSILON_DEGREE", "MAX_MARGIN_DEGREE", "MAX_NUMBER_DIGITS", "MAX_NUMBER_BITS",
-    "MIN_DPS", "MAX_DPS", "MAX_PERIODIC_DIMENSION", "MAX_ROOTS_DEGREE",
+    "MIN_DPS", "MAX_DPS", "MAX_PERIODIC_DIMENSION", "MAX_ESCALATION_DIMENSION",
+    "MAX_TAYLOR_ORDER", "MAX_ROOTS_DEGREE",
     "MAX_DIGITS", "MAX_ROOTS", "MAX_MIMO_RATIONAL", "MAX_GRID_POINTS", "MAX_GRID_SIDE",
     "MAX_INTERVALS",
     "MAX_PID_LINES", "MIN_FREQUENCY", "MAX_FREQUENCY", "MAX_DIFFERENCE_DEGREE", "MAX_CHAIN_TURNS",
@@ -46,8 +47,16 @@ MAX_EXPANDED_TERMS = 40_000
 MAX_EPSILON_DEGREE = 60
 """Degree of a polynomial whose Routh table needs the ε-method (entries are rational
 functions of ε whose size grows with every special row)."""
-MAX_PERIODIC_DIMENSION = 32
-"""Dimension n of a periodic system x' = A(t)x (an equation of order n)."""
+MAX_PERIODIC_DIMENSION = 128
+"""Dimension n of a periodic system x' = A(t)x (an equation of order n): at n = 128
+compiling A(t), the monodromy matrix and the exact count of its multipliers take about
+5 s together."""
+MAX_ESCALATION_DIMENSION = 4
+"""Dimension up to which :func:`symstab.floquet` recomputes an undecided monodromy matrix
+with mpmath by itself (about 20 s at n = 4, 2 minutes at n = 8: larger systems get a
+PrecisionError that says to ask for ``dps=``)."""
+MAX_TAYLOR_ORDER = 32
+"""Taylor order of :func:`symstab.periodic_delay` (the reduced equation's order)."""
 MAX_SEMIDISCRETE_SIZE = 2_000
 """Rows of the semi-discretisation monodromy matrix of a periodic delay equation (the
 state times the steps the delay spans)."""

@@ -250,11 +250,14 @@ class CirclePath:
     def exact(self, rho: Fraction) -> Fraction:
         return polyval_exact(self.coeffs, rho)
 
-    def _horner(self, B: Backend, coeffs, x, y):
-        U, V = B.num(coeffs[0]), B.num(Fraction(0))
-        for c in coeffs[1:]:
-            U, V = U * x - V * y + B.num(c), U * y + V * x
-        return U, V
+    def _horner(self, B: Backend, which: str, x, y):
+        """f (``which`` "f") or f' ("df") at x + iy; the coefficients are read into B's
+        balls once per precision (a degree-64 multiplier polynomial has 3,000-bit
+        rationals: converting them at every Horner step was most of the count)."""
+        key = (B.name, B.bits, which)
+        if key not in self._cache:
+            self._cache[key] = B.complex_poly(self.coeffs if which == "f" else self.dcoeffs)
+        return B.complex_eval(self._cache[key], x, y)
 
     def _point(self, B: Backend, s):
         angle = B.pi() * s
@@ -265,13 +268,13 @@ class CirclePath:
         if t == 0 or t == 1:
             return B.num(self.exact(self.r if t == 0 else -self.r)), B.num(Fraction(0))
         x, y = self._point(B, B.num(t))
-        return self._horner(B, self.coeffs, x, y)
+        return self._horner(B, "f", x, y)
 
     def enclose(self, B: Backend, lo: Fraction, hi: Fraction):
         c, h = (lo + hi) / 2, (hi - lo) / 2
         u0, v0 = self.value(B, c)
         x, y = self._point(B, B.hull(lo, hi))
-        P, Q = self._horner(B, self.dcoeffs, x, y)
+        P, Q = self._horner(B, "df", x, y)
         pi = B.pi()
         du, dv = -pi * (x * Q + y * P), pi * (x * P - y * Q)   # iπρ f'(ρ)
         dev = B.hull(-h, h)

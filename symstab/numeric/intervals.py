@@ -55,6 +55,18 @@ class Backend:
     def peval(self, p, x):  # pragma: no cover - interface
         raise NotImplementedError
 
+    def complex_poly(self, coeffs: Sequence[Fraction]):
+        """A real polynomial to evaluate at complex balls (:meth:`complex_eval`), from
+        exact coefficients **highest degree first**."""
+        return [self.num(c) for c in coeffs]
+
+    def complex_eval(self, p, x, y):
+        """(Re, Im) of p(x + iy) for real balls x, y, by complex Horner."""
+        U, V = p[0], self.num(Fraction(0))
+        for c in p[1:]:
+            U, V = U * x - V * y + c, U * y + V * x
+        return U, V
+
     def taylor(self, p, c) -> list:  # pragma: no cover - interface
         """Balls of p^(j)(c)/j!, j = 0 … deg p (the coefficients of p(c + h) in h)."""
         raise NotImplementedError
@@ -143,6 +155,13 @@ class _Flint(Backend):
 
     def peval(self, p, x):
         return p(x)
+
+    def complex_poly(self, coeffs):
+        return flint.acb_poly([flint.fmpq(c.numerator, c.denominator) for c in coeffs[::-1]])
+
+    def complex_eval(self, p, x, y):
+        z = p(flint.acb(x, y))
+        return z.real, z.imag
 
     def taylor(self, p, c) -> list:
         return p(flint.arb_poly([c, 1])).coeffs()

@@ -1,24 +1,29 @@
 """Monodromy matrices of periodic linear systems dx/dt = A(t)x (P10).
 
-Gauss–Legendre collocation (the default: on each piece of [0, T] the solution is the
-polynomial through the 8 Gauss points that satisfies the equation there — an implicit
-Runge–Kutta step of order 16, one linear system of size 8n — computed as one step and
-as two half steps; pieces are halved until Richardson's estimate of the half steps'
-error is below the tolerance), the paper's fixed-step methods (Euler, classical
-Runge–Kutta), scipy's DOP853 (optional), and mpmath's Taylor integrator at ``dps``
-digits for verification.  Every method returns an error estimate: Richardson's, or the
-difference of two resolutions (or two tolerances).
-"""
+Gauss–Legendre collocation (on each piece of [0, T] the solution is the polynomial
+through the 8 Gauss points that satisfies the equation there — an implicit Runge–Kutta
+step of order 16, one linear system of size 8n), Gragg–Bulirsch–Stoer extrapolation
+(the explicit midpoint rule at 2, 4, 6, 8, 12, 16 and 24 steps extrapolated in h² to
+order 14: products of n × n matrices only, the cheaper one for large n), both computed
+as one step and as two half steps with pieces halved until Richardson's estimate of the
+half steps' error is below the tolerance; the paper's fixed-step methods (Euler,
+classical Runge–Kutta), scipy's DOP853 (optional), and mpmath's Taylor integrator at
+``dps`` digits for verification.  Every method returns an error estimate: Richardson's,
+or the difference of two resolutions (or two tolerances)."""
 
 from __future__ import annotations
 
 from collections.abc import Callable
+from fractions import Fraction
 
 import numpy as np
 
 from ..errors import shown
 
-__all__ = ["monodromy_matrix", "monodromy_batch", "sample"]
+__all__ = ["monodromy_matrix", "monodromy_batch", "sample", "EXTRAPOLATION_FROM"]
+
+EXTRAPOLATION_FROM = 16  # "auto": extrapolation from this dimension (collocation's dense
+# stage solves of size 8n cost 3·(8n)³/3 a piece, extrapolation's products 72·2n³)
 
 
 def sample(A: Callable, ts: np.ndarray, n: int) -> np.ndarray:
@@ -54,21 +59,23 @@ def _gauss(s: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 _GAUSS: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
 
 
-def _step(At: np.ndarray, h: float, n: int) -> np.ndarray:
+def _step(At: np.ndarray, h: float | np.ndarray, n: int) -> np.ndarray:
     """Propagators P with X(t + h) = P X(t) by s-stage Gauss–Legendre collocation, for a
     stack of systems: ``At`` of shape (count, s, n, n) holds A at the nodes.  The stage
     derivatives K_i = A_i (E + h Σ_j a_ij K_j) are one linear system of size s·n with n
     right-hand sides; P = E + h Σ_i b_i K_i.  Cost s³n³ per step — linear in the number
-    of steps, cubic in n (a dense collocation over a whole piece is (N n)³)."""
+    of steps, cubic in n (a dense collocation over a whole piece is (N n)³).  ``h`` is
+    one step length, or one per system."""
     count, s = At.shape[:2]
     _, b, a = _gauss(s)
     eye = np.eye(n)
+    h = np.reshape(np.asarray(h, dtype=float), (-1, 1, 1, 1, 1))
     # (E_sn − h·blockdiag(A_i)·(a ⊗ E)) K = [A_i]
     M = -h * a[None, :, None, :, None] * At[:, :, :, None, :]      # (count, s, n, s, n)
     M = M.reshape(count, s * n, s * n)
     M[:, np.arange(s * n), np.arange(s * n)] += 1.0
     K = np.linalg.solve(M, At.reshape(count, s * n, n)).reshape(count, s, n, n)
-    return eye + h * np.einsum("i,kijl->kjl", b, K)
+    return eye + h[:, :, :, 0, 0] * np.einsum("i,kijl->kjl", b, K)
 
 
 def _solve_pieces(A_at: Callable, a: float, b: float, n: int, count: int,
@@ -100,11 +107,56 @@ def _solve_pieces(A_at: Callable, a: float, b: float, n: int, count: int,
     return P2, est + ROUNDING * n * np.finfo(float).eps, scale, (left, right)
 
 
-def _piece(A: Callable, a: float, b: float, n: int, full: np.ndarray | None = None):
-    """One system on one piece: see :func:`_solve_pieces`."""
-    X, est, scale, halves = _solve_pieces(lambda ts: sample(A, ts, n)[None], a, b, n, 1,
-                                          None if full is None else full[None])
-    return X[0], float(est[0]), float(scale[0]), halves
+BATCH_FLOATS = 1 << 22  # floats per batched call (32 MB): pieces are cut into chunks
+
+
+def _chunks(count: int, per_piece: int) -> list[slice]:
+    size = max(1, BATCH_FLOATS // max(per_piece, 1))
+    return [slice(k, min(k + size, count)) for k in range(0, count, size)]
+
+
+def _collocation_pieces(A: Callable, spans: np.ndarray, n: int) -> np.ndarray:
+    """Gauss–Legendre propagators over the pieces ``spans`` (shape (P, 2)) of one
+    system, all at once: A sampled once for every node, the stage systems solved as one
+    stack (in chunks of ``BATCH_FLOATS``)."""
+    s = STAGES
+    c = _gauss(s)[0]
+    a, h = spans[:, 0], spans[:, 1] - spans[:, 0]
+    out = np.empty((len(spans), n, n))
+    for part in _chunks(len(spans), (s * n) ** 2):
+        ts = (a[part, None] + h[part, None] * c[None, :]).ravel()
+        At = sample(A, ts, n).reshape(-1, s, n, n)
+        out[part] = _step(At, h[part], n)
+    return out
+
+
+def _richardson(propagate: Callable, A: Callable, spans: np.ndarray, fulls: list, n: int,
+                order: int, rounding: float):
+    """Every piece as one step and two half steps (``propagate(A, spans, n)`` computes
+    the steps of many pieces at once; a full step already known from a split is in
+    ``fulls``).  Returns the two-half-step propagators, Richardson's estimate of their
+    error relative to max |X| — |P2 − P1|/(2^order − 1) plus ``rounding``·n·eps — the
+    growth max |X| (at least 1), and the half steps (the full steps of the halves,
+    should a piece be split).  A difference above ``ASYMPTOTIC`` (the step clearly too
+    long, outside the asymptotic range) is returned as it is, so that the piece is
+    split."""
+    mid = (spans[:, 0] + spans[:, 1]) / 2
+    need = [k for k, f in enumerate(fulls) if f is None]
+    halves = np.concatenate([np.stack([spans[:, 0], mid], 1), np.stack([mid, spans[:, 1]], 1),
+                             spans[need]])
+    steps = propagate(A, halves, n)
+    count = len(spans)
+    left, right = steps[:count], steps[count:2 * count]
+    P1 = np.empty_like(left)
+    P1[need] = steps[2 * count:]
+    for k, f in enumerate(fulls):
+        if f is not None:
+            P1[k] = f
+    P2 = right @ left
+    scale = np.maximum(np.max(np.abs(P2), axis=(1, 2)), 1.0)
+    diff = np.max(np.abs(P2 - P1), axis=(1, 2)) / scale
+    est = np.where(diff <= ASYMPTOTIC, diff / (2.0 ** order - 1), diff)
+    return P2, est + rounding * n * np.finfo(float).eps, scale, (left, right)
 
 
 def _propagate(done: list[tuple[np.ndarray, np.ndarray]], n: int
@@ -153,33 +205,106 @@ def _limit(tol: float, n: int) -> float:
     return max(tol * PIECE_MARGIN, 2 * ROUNDING * n * float(np.finfo(float).eps))
 
 
-def _collocation(A: Callable, T: float, n: int, tol: float, pieces_hint: int | None,
-                 max_pieces: int = 1 << 16) -> tuple[np.ndarray, float]:
+def _adaptive(A: Callable, T: float, n: int, tol: float, pieces_hint: int | None,
+              propagate: Callable, order: int, rounding: float,
+              max_pieces: int = 1 << 16) -> tuple[np.ndarray, float]:
+    """Pieces of [0, T] halved until Richardson's estimate (:func:`_richardson`) meets
+    the limit and the growth on every piece is at most ``GROWTH``; the product and its
+    propagated error.  The pieces of one halving level are computed together (one
+    batched call), so the cost is the arithmetic, not a Python loop per piece."""
     tol = max(tol, TOL_FLOOR)
     count = pieces_hint or 4
-    first = float(T) / count
-    # (a, b, the full-step propagator over [a, b] when a split already computed it)
-    stack: list[tuple[float, float, np.ndarray | None]] = \
-        [(k * first, (k + 1) * first, None) for k in range(count)][::-1]
-    done: list[tuple[np.ndarray, np.ndarray]] = []  # pieces in time order, absolute errors
+    level = [(k * T / count, (k + 1) * T / count, None) for k in range(count)]
+    done: list[tuple[float, np.ndarray, float]] = []  # (start, propagator, absolute error)
     splits = 0
-    while stack:
-        a, b, full = stack.pop()
-        Xp, est, growth, (left, right) = _piece(A, a, b, n, full)
-        # a piece whose solution grows a lot is ill-conditioned: the product of short,
-        # well-conditioned pieces is accurate instead
-        too_big = growth > GROWTH and (b - a) > T / 2**20
-        if (not est <= _limit(tol, n) or too_big) and pieces_hint is None:
-            splits += 1
-            if splits > max_pieces:
-                raise ValueError("collocation does not converge: A(t) is not smooth enough, "
-                                 "or the tolerance is below rounding")
-            mid = (a + b) / 2
-            stack += [(mid, b, right[0]), (a, mid, left[0])]
-            continue
-        done.append((Xp[None], np.array([est * growth])))
-    X, err = _propagate(done, n)
+    limit = max(tol * PIECE_MARGIN, 2 * rounding * n * float(np.finfo(float).eps))
+    while level:
+        spans = np.array([(a, b) for a, b, _ in level], dtype=float)
+        X, est, growth, (left, right) = _richardson(propagate, A, spans,
+                                                    [f for *_, f in level], n, order,
+                                                    rounding)
+        following = []
+        for k, (a, b, _) in enumerate(level):
+            # a piece whose solution grows a lot is ill-conditioned: the product of short,
+            # well-conditioned pieces is accurate instead
+            too_big = growth[k] > GROWTH and (b - a) > T / 2**20
+            if (not est[k] <= limit or too_big) and pieces_hint is None:
+                splits += 1
+                if splits > max_pieces:
+                    raise ValueError("the integration does not converge: A(t) is not "
+                                     "smooth enough, or the tolerance is below rounding")
+                mid = (a + b) / 2
+                following += [(a, mid, left[k]), (mid, b, right[k])]
+            else:
+                done.append((a, X[k], float(est[k] * growth[k])))
+        level = following
+    done.sort(key=lambda d: d[0])
+    X, err = _propagate([(x[None], np.array([e])) for _, x, e in done], n)
     return X[0], float(err[0])
+
+
+def _collocation(A: Callable, T: float, n: int, tol: float, pieces_hint: int | None
+                 ) -> tuple[np.ndarray, float]:
+    return _adaptive(A, T, n, tol, pieces_hint, _collocation_pieces, 2 * STAGES, ROUNDING)
+
+
+# Bulirsch's step numbers: the extrapolated value has order 14 from 72 evaluations of
+# A(t)·X per piece, and its Lagrange weights at h² = 0 sum in modulus to 7.4 (the
+# harmonic 2, 4, …, 16 reaches order 16 with 72 but amplifies rounding by 119)
+BULIRSCH = (2, 4, 6, 8, 12, 16, 24)
+
+
+def _weights(steps: tuple[int, ...]) -> np.ndarray:
+    """Lagrange weights at h² = 0 for the nodes h_j² = (1/m_j)²: Σ_j w_j T_j is the
+    polynomial extrapolation (Aitken–Neville) of the values T_j."""
+    x = [Fraction(1, m * m) for m in steps]
+    w = []
+    for j, xj in enumerate(x):
+        p = Fraction(1)
+        for i, xi in enumerate(x):
+            if i != j:
+                p *= xi / (xi - xj)
+        w.append(float(p))
+    return np.array(w)
+
+
+_W_FULL = _weights(BULIRSCH)
+LEBESGUE = float(np.sum(np.abs(_W_FULL)))  # rounding amplification of the extrapolation
+
+
+def _gragg(A: Callable, spans: np.ndarray, n: int) -> np.ndarray:
+    """X(b) with X(a) = E over every piece (a, b) of ``spans`` by Gragg's explicit
+    midpoint rule at the step numbers ``BULIRSCH``, extrapolated in h² (Bulirsch–Stoer
+    without smoothing: the midpoint rule's error has an expansion in even powers of h
+    for an even number of steps).  All pieces and all step numbers run in lockstep, one
+    stacked product A(t)·z per substep, A sampled once: 72 products n×n·n×n per piece,
+    against collocation's dense solve of size 8n."""
+    steps = np.array(BULIRSCH)
+    K, total = len(steps), int(np.sum(steps))
+    offsets = np.concatenate(([0], np.cumsum(steps)))[:K]
+    frac = np.concatenate([np.arange(m) / m for m in steps])  # every substep's start
+    out = np.empty((len(spans), n, n))
+    for part in _chunks(len(spans), total * n * n):
+        a, H = spans[part, 0], spans[part, 1] - spans[part, 0]
+        P = len(a)
+        As = sample(A, (a[:, None] + H[:, None] * frac[None, :]).ravel(), n)
+        As = As.reshape(P, total, n, n)
+        h = (H[:, None] / steps[None, :])[:, :, None, None]
+        prev = np.broadcast_to(np.eye(n), (P, K, n, n)).copy()
+        z = prev + h * As[:, :1]  # every sequence starts at t = a: A(a)·E
+        for i in range(1, int(steps[-1])):
+            j0 = int(np.searchsorted(steps, i, side="right"))  # the sequences still running
+            new = prev[:, j0:] + 2 * h[:, j0:] * (As[:, offsets[j0:] + i] @ z[:, j0:])
+            prev[:, j0:] = z[:, j0:]
+            z[:, j0:] = new
+        out[part] = np.einsum("j,pjkl->pkl", _W_FULL, z)
+    return out
+
+
+def _extrapolation(A: Callable, T: float, n: int, tol: float, pieces_hint: int | None
+                   ) -> tuple[np.ndarray, float]:
+    return _adaptive(A, T, n, tol, pieces_hint, _gragg, 2 * len(BULIRSCH),
+                     LEBESGUE * ROUNDING)
 
 
 def monodromy_batch(A_batch: Callable, T: float, n: int, count: int, *, pieces: int = 8,
@@ -258,7 +383,7 @@ def monodromy_matrix(A: Callable, T: float, n: int, *, method: str = "collocatio
     [0, T], halving pieces until Richardson's estimate (one step against two half steps)
     is below 1 % of ``rtol`` and the growth on a piece is at most 8 (``nodes``: exactly
     that many uniform pieces, no splitting); the estimate is propagated through the
-    product.  ``euler``
+    product.  ``extrapolation`` does the same with Gragg–Bulirsch–Stoer steps (order 14).  ``euler``
     and ``rk4`` compare ``steps`` with ``2·steps`` (the estimate is the
     difference scaled by the method's order); ``dop853`` compares 100·rtol with rtol;
     ``mp`` integrates at ``dps`` and ``dps + 10`` digits (``A_mp(ctx, t)`` an mpmath
@@ -266,6 +391,8 @@ def monodromy_matrix(A: Callable, T: float, n: int, *, method: str = "collocatio
     """
     if method == "collocation":
         return _collocation(A, T, n, rtol, nodes)
+    if method == "extrapolation":
+        return _extrapolation(A, T, n, rtol, nodes)
     if method in ("euler", "rk4"):
         X1 = _fixed(A, T, n, steps, method)
         X2 = _fixed(A, T, n, 2 * steps, method)

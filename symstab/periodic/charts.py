@@ -27,13 +27,10 @@ from ..input.parse import as_symbol, parse_expr
 from ..numeric.monodromy import monodromy_batch
 from ..options import checked
 from ..results import Rendered, Verdict
-from .multipliers import (
-    Monodromy,
+from .multipliers import Monodromy, floquet_from_monodromy, monodromy, perturbation_batch
+from .system import (
     PeriodicSystem,
     exact_trace_integral,
-    floquet_from_monodromy,
-    monodromy,
-    perturbation_batch,
     read_period,
     stack_entries,
     symbolic_matrix,

@@ -26,14 +26,15 @@ import numpy as np
 import sympy as sp
 
 from ..errors import InputError, SymstabError, VariableError, shown
-from ..input.limits import MAX_GRID_SIDE, MAX_PERIODIC_DIMENSION, MAX_SEMIDISCRETE_SIZE
+from ..input.limits import MAX_GRID_SIDE, MAX_SEMIDISCRETE_SIZE, MAX_TAYLOR_ORDER
 from ..input.models import QuasiPolynomial
 from ..input.numbers import exact_real
 from ..input.parse import as_quasi_polynomial, as_symbol, coerce_number
 from ..numeric.semidiscretization import semidiscrete_monodromy
 from ..options import checked
 from ..results import Rendered, Verdict
-from .multipliers import Floquet, check_period, companion_matrix, floquet, multiplier_verdict
+from .multipliers import Floquet, floquet, multiplier_verdict
+from .system import check_period, companion_matrix
 
 __all__ = ["PeriodicReduction", "DelayCheck", "DelayFloquet", "periodic_delay",
            "delay_floquet"]
@@ -179,8 +180,8 @@ def periodic_delay(f: object, tau0: object, a: object = 0, omega: object = 1,
     0.18
     """
     if not isinstance(order, int) or isinstance(order, bool) or not \
-            1 <= order <= MAX_PERIODIC_DIMENSION:
-        raise InputError(f"order must be an integer between 1 and {MAX_PERIODIC_DIMENSION} "
+            1 <= order <= MAX_TAYLOR_ORDER:
+        raise InputError(f"order must be an integer between 1 and {MAX_TAYLOR_ORDER} "
                          f"(the documented limit), got {shown(order)}", value=order)
     tsym = as_symbol(t)
     q, P0c, P1c = _split(f, var, delay, at)

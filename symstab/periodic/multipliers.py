@@ -9,12 +9,13 @@ estimate.  The exception is structural: when ∫₀ᵀ tr A(t) dt = 0 exactly (u
 equations), det B = 1, and a 2×2 real B with a non-real pair of multipliers has both of
 them *exactly* on the circle (ρ₂ = ρ̄₁, ρ₁ρ₂ = 1): bounded, marginally stable solutions.
 The paper's alternative, the argument principle for det(B − ρE) along ``|ρ|`` = 1, is run
-with the certified engine on the exact characteristic polynomial of the computed B.
+with the certified engine on the exact characteristic polynomial of the computed B (an
+exact count through the bilinear map above degree 16).  Reading the system:
+:mod:`symstab.periodic.system`.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 from fractions import Fraction
 from typing import Any
@@ -22,269 +23,24 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from ..errors import InputError, MatrixShapeError, PrecisionError, VariableError, shown
-from ..input.limits import MAX_PERIOD, MAX_PERIODIC_DIMENSION, MIN_PERIOD, check_dps
-from ..input.parse import (
-    as_matrix,
-    as_symbol,
-    coerce_number,
-    parse_expr,
-    refuse_system_model,
-    substitute,
+from ..errors import InputError, PrecisionError, shown
+from ..exact.circle import circle_inertia
+from ..input.limits import (
+    MAX_ESCALATION_DIMENSION,
+    check_dps,
 )
+from ..input.models import Polynomial
 from ..numeric.argument import disc_count
 from ..numeric.intervals import HAVE_FLINT
-from ..numeric.monodromy import monodromy_matrix, mp_monodromy
+from ..numeric.monodromy import EXTRAPOLATION_FROM, monodromy_matrix, mp_monodromy
 from ..options import checked
 from ..results import ArgumentCertificate, Rendered, Verdict
+from .system import PeriodicSystem, companion_matrix, periodic_system
 
 __all__ = ["Monodromy", "Floquet", "PeriodicSystem", "periodic_system", "monodromy",
            "floquet", "companion_matrix", "multiplier_verdict"]
 
-METHODS = ("collocation", "euler", "rk4", "dop853", "mp")
-
-
-def stack_entries(vals: list, shape: tuple[int, ...], n: int) -> np.ndarray:
-    """The n² lambdified entries (arrays broadcastable to ``shape``, or scalars for
-    constant entries) as one array of shape (*shape, n, n)."""
-    out = np.empty((*shape, n * n))
-    for k, v in enumerate(vals):
-        out[..., k] = np.broadcast_to(np.asarray(v, dtype=float), shape)
-    return out.reshape(*shape, n, n)
-
-
-class _Compiled:
-    """A(t) from a sympy matrix: scalar calls and a vectorised ``batch(ts)``."""
-
-    def __init__(self, M: sp.Matrix, t: sp.Symbol) -> None:
-        self.n, self._M, self._t = M.rows, M, t
-        self._f = sp.lambdify(t, list(M), "numpy")
-        self._mp = None  # compiled for mpmath only when asked (dps=, escalation)
-
-    def __call__(self, t: float) -> np.ndarray:
-        return np.array(self._f(t), dtype=float).reshape(self.n, self.n)
-
-    def batch(self, ts: np.ndarray) -> np.ndarray:
-        return stack_entries(self._f(ts), ts.shape, self.n)
-
-    def mp(self, ctx, t):
-        """A(t) as an mpmath matrix (``ctx`` gives the precision)."""
-        if self._mp is None:
-            self._mp = sp.lambdify(self._t, list(self._M), "mpmath")
-        vals = self._mp(t)  # mpmath's functions at the caller's working precision
-        n = self.n
-        return ctx.matrix([[ctx.mpf(v) if not isinstance(v, ctx.mpc) else v
-                            for v in vals[i * n:(i + 1) * n]] for i in range(n)])
-
-
-@dataclass(frozen=True)
-class PeriodicSystem:
-    """dx/dt = A(t)x with period T, ready to integrate.
-
-    Attributes
-    ----------
-    A : callable
-        t ↦ A(t) as an n×n float array (with ``batch`` when vectorised).
-    n : int
-    period : float
-    matrix : sympy.Matrix or None
-        The exact A(t) when given symbolically.
-    t : sympy.Symbol or None
-    trace_integral : sympy.Expr or None
-        ∫₀ᵀ tr A(t) dt when known exactly (det B = e^{that}, Liouville).
-    description : str
-    """
-
-    A: Callable
-    n: int
-    period: float
-    matrix: sp.Matrix | None = None
-    t: sp.Symbol | None = None
-    period_exact: sp.Expr | None = None
-    trace_integral: sp.Expr | None = None
-    description: str = ""
-
-
-def companion_matrix(coeffs: Sequence[sp.Expr]) -> sp.Matrix:
-    """The companion system of y^(n) + c_{n−1}y^(n−1) + … + c_0 y = 0 with x = (y, y', …):
-    coefficients highest first, the leading one divided out.
-
-    >>> import sympy as sp
-    >>> t = sp.Symbol("t")
-    >>> companion_matrix([1, 0, 2 - 2 * sp.cos(2 * t)])
-    Matrix([
-    [               0, 1],
-    [2*cos(2*t) - 2, 0]])
-    """
-    lead = coeffs[0]
-    n = len(coeffs) - 1
-    if n < 1:
-        raise InputError("a periodic equation needs order at least 1", value=coeffs)
-    M = sp.zeros(n, n)
-    for i in range(n - 1):
-        M[i, i + 1] = 1
-    for j in range(n):
-        M[n - 1, j] = sp.cancel(-coeffs[n - j] / lead)
-    return M
-
-
-def read_period(T: object) -> tuple[float, sp.Expr]:
-    if T is None:
-        raise InputError("the period T is required")
-    if isinstance(T, bool):
-        raise InputError(f"the period must be a positive number, got {shown(T)}", value=T)
-    value, _ = coerce_number(T)
-    if value.free_symbols or not value.is_real or not value.is_positive:
-        raise InputError(f"the period must be a positive number, got {shown(value)}",
-                         value=T)
-    f = float(value)
-    if not MIN_PERIOD <= f <= MAX_PERIOD:
-        raise InputError(f"the period T = {shown(value)} is outside [{MIN_PERIOD:g}, "
-                         f"{MAX_PERIOD:g}], the documented range (rescale time)", value=T)
-    return f, value
-
-
-def exact_trace_integral(M: sp.Matrix, t: sp.Symbol, T: sp.Expr) -> sp.Expr | None:
-    """∫₀ᵀ tr A dt exactly when tr A is a constant or a trigonometric polynomial."""
-    tr = sp.expand(M.trace())
-    if t not in tr.free_symbols:
-        return sp.nsimplify(tr * T) if tr.is_Float else tr * T
-    try:
-        terms = sp.Add.make_args(tr)
-        if all(t not in a.free_symbols or isinstance(a.as_independent(t)[1], sp.cos | sp.sin)
-               for a in terms):
-            value = sp.integrate(tr, (t, 0, T))
-            return sp.simplify(value)
-    except Exception:  # pragma: no cover - sympy cannot integrate: no exact Liouville value
-        return None
-    return None
-
-
-def check_period(A: Callable, T: float) -> None:
-    """A(t + T) = A(t) at a few points (a wrong period gives meaningless multipliers)."""
-    with np.errstate(all="ignore"):
-        for t0 in (0.1234567 * T, 0.5 * T, 0.87654321 * T):
-            a, b = (np.asarray(A(x), dtype=float) for x in (t0, t0 + T))
-            scale = max(1.0, float(np.max(np.abs(a))))
-            if np.all(np.isfinite(a)) and np.max(np.abs(a - b)) > 1e-8 * scale:
-                raise InputError(f"A(t) is not periodic with period T = {T:.12g}: "
-                                 f"A({t0:.6g}) ≠ A({t0 + T:.6g})", value=T)
-
-
-def symbolic_matrix(A: object, tsym: sp.Symbol, *, var: str | sp.Symbol | None = None,
-                    at: dict | None = None, period: float | None = None,
-                    keep: tuple[sp.Symbol, ...] = ()) -> tuple[sp.Matrix, str]:
-    """A(t) as an exact sympy matrix (a scalar equation becomes its companion system);
-    parameters in ``keep`` may stay free (charts)."""
-    if isinstance(A, str | sp.Expr) and not isinstance(A, sp.MatrixBase):
-        expr = parse_expr(A).expr if isinstance(A, str) else A
-        expr, _ = substitute(expr, at)
-        others = sorted((s for s in expr.free_symbols if s != tsym and s not in keep),
-                        key=str)
-        if var is not None:
-            x = as_symbol(var)
-        elif len(others) == 1:
-            x = others[0]
-        else:
-            found = ", ".join(map(str, others)) or "none besides " + str(tsym)
-            raise VariableError(f"say which symbol is the derivative (var=); the equation "
-                                f"has {found}", value=expr)
-        try:
-            P = sp.Poly(sp.expand(expr), x)
-        except sp.PolynomialError:
-            raise InputError(f"the equation must be a polynomial in the derivative {x}",
-                             value=expr) from None
-        coeffs = P.all_coeffs()
-        M = companion_matrix(coeffs)
-        if coeffs[0].free_symbols - {tsym}:
-            samples = np.ones(1)  # parametric: not checked before the values are known
-        else:
-            lead = sp.lambdify(tsym, coeffs[0], "numpy")
-            samples = np.broadcast_to(np.asarray(lead(np.linspace(0, period or 1, 257)),
-                                                 dtype=float), 257)
-        if not (np.all(samples > 0) or np.all(samples < 0)):
-            raise InputError(f"the leading coefficient {coeffs[0]} vanishes on [0, T]",
-                             value=expr)
-        description = f"{sp.sstr(expr)} = 0 (companion system)"
-    else:
-        M, _ = as_matrix(A)
-        M, _ = substitute(M, at) if at else (M, False)
-        text = sp.sstr(M.tolist())
-        description = (f"A({tsym}) = {text}" if len(text) <= 100 else
-                       f"a {M.rows}×{M.rows} A({tsym})")
-    return M, description
-
-
-def _check_dimension(n: int) -> None:
-    if n > MAX_PERIODIC_DIMENSION:
-        raise InputError(f"a periodic system of dimension {n} is beyond the documented limit "
-                         f"{MAX_PERIODIC_DIMENSION} (the monodromy matrix would take minutes)",
-                         value=n)
-
-
-@checked
-def periodic_system(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
-                    var: str | sp.Symbol | None = None,
-                    at: dict | None = None) -> PeriodicSystem:
-    """Read dx/dt = A(t)x: a sympy/nested-list matrix in ``t``, a callable t ↦ A(t), or a
-    scalar equation y^(n) + c_{n−1}(t)y^(n−1) + … + c_0(t)y = 0 written as a polynomial in
-    the derivative ``var`` (``"s^2 + 0.2 s + 2 - 2 cos(2t)"``), turned into its companion
-    system.
-
-    Parameters
-    ----------
-    A : sympy Matrix, nested lists, callable, string or sympy expression
-        The system matrix, or the scalar equation.
-    t : str or sympy.Symbol, optional
-        The time variable (default ``t``).
-    T : number, sympy expression or string
-        The period.
-    var : str or sympy.Symbol, optional
-        The derivative symbol of a scalar equation (found when it is the only other one).
-    at : dict, optional
-        Parameter values.
-
-    Returns
-    -------
-    PeriodicSystem
-
-    Examples
-    --------
-    >>> sys = periodic_system("s^2 + 2 - 2*cos(2t)", "t", "pi")
-    >>> sys.n, sys.period_exact, sys.trace_integral
-    (2, pi, 0)
-    """
-    if isinstance(A, PeriodicSystem):
-        return A
-    Tf, Te = read_period(T)
-    refuse_system_model(A)
-    if callable(A) and not isinstance(A, sp.Basic):
-        try:
-            A0 = np.asarray(A(0.0), dtype=float)
-        except Exception as exc:
-            raise InputError(f"A(t) could not be evaluated at t = 0: {exc}") from None
-        if A0.ndim != 2 or A0.shape[0] != A0.shape[1]:
-            raise MatrixShapeError(f"A(0) must be a square matrix, got shape {A0.shape}")
-        _check_dimension(A0.shape[0])
-        check_period(A, Tf)
-        return PeriodicSystem(A, A0.shape[0], Tf, period_exact=Te, description="A(t)")
-    tsym = as_symbol(t) if t is not None else sp.Symbol("t")
-    M, description = symbolic_matrix(A, tsym, var=var, at=at, period=Tf)
-    _check_dimension(M.rows)
-    free = sorted((s for s in M.free_symbols if s != tsym), key=str)
-    if free:
-        raise VariableError(f"A({tsym}) has free parameters {', '.join(map(str, free))}: "
-                            f"give their values with at=", value=M)
-    compiled = _Compiled(M, tsym)
-    try:
-        with np.errstate(all="ignore"):
-            compiled(0.0)
-    except Exception as exc:
-        raise InputError(f"A({tsym}) cannot be evaluated numerically: {exc}") from None
-    check_period(compiled, Tf)
-    return PeriodicSystem(compiled, M.rows, Tf, matrix=M, t=tsym, period_exact=Te,
-                          trace_integral=exact_trace_integral(M, tsym, Te),
-                          description=description)
+METHODS = ("auto", "collocation", "extrapolation", "euler", "rk4", "dop853", "mp")
 
 
 @dataclass(frozen=True, repr=False)
@@ -333,7 +89,7 @@ class Monodromy(Rendered):
 
 @checked
 def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
-              method: str = "collocation", dps: int | None = None, steps: int = 1000,
+              method: str = "auto", dps: int | None = None, steps: int = 1000,
               rtol: float = 1e-12, var: str | sp.Symbol | None = None,
               at: dict | None = None) -> Monodromy:
     """The monodromy matrix of dx/dt = A(t)x over one period (P10), with an error estimate.
@@ -346,17 +102,19 @@ def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
         The time variable of a symbolic A (default ``t``).
     T : number, sympy expression or string
         The period (``"pi"``, ``2*sp.pi``, ``6.28``).
-    method : {"collocation", "euler", "rk4", "dop853", "mp"}
-        Gauss–Legendre collocation (default; order 16, adaptive pieces), the paper's fixed-step
-        Euler and Runge–Kutta (``steps``), scipy's DOP853 (``rtol``), or mpmath's Taylor
-        integrator (symbolic A only).
+    method : {"auto", "collocation", "extrapolation", "euler", "rk4", "dop853", "mp"}
+        Gauss–Legendre collocation (order 16, adaptive pieces), Gragg–Bulirsch–Stoer
+        extrapolation (order 14, adaptive pieces: explicit, cheaper for large n), the
+        paper's fixed-step Euler and Runge–Kutta (``steps``), scipy's DOP853 (``rtol``), or
+        mpmath's Taylor integrator (symbolic A only).  ``"auto"`` (default) takes
+        collocation below n = 16 and extrapolation from there.
     dps : int, optional
         Digits for ``"mp"`` (giving it implies that method); the estimate compares
         ``dps`` with ``dps + 10``.
     steps : int
         Fixed steps of ``euler`` and ``rk4``.
     rtol : float
-        Tolerance of collocation and DOP853.
+        Tolerance of collocation, extrapolation and DOP853.
     var : str or sympy.Symbol, optional
         The derivative symbol of a scalar equation.
     at : dict, optional
@@ -365,8 +123,9 @@ def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
     Returns
     -------
     Monodromy
-        ``matrix`` and ``error``: for collocation Richardson's estimate and rounding, for the
-        others the difference of two resolutions.
+        ``matrix`` and ``error``: for collocation and extrapolation Richardson's estimate and
+        rounding, for the others the difference of two resolutions; ``method`` is the one
+        used (``"auto"`` resolved).
 
     Examples
     --------
@@ -383,6 +142,8 @@ def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
     if method not in METHODS:
         raise InputError(f"unknown method {shown(method)}; choose one of {', '.join(METHODS)}",
                          value=method)
+    if method == "auto":
+        method = "extrapolation" if system.n >= EXTRAPOLATION_FROM else "collocation"
     if not isinstance(steps, int) or isinstance(steps, bool) or steps < 1:
         raise InputError(f"steps must be a positive integer, got {shown(steps)}", value=steps)
     if not (isinstance(rtol, float | int) and 0 < rtol < 1):
@@ -416,7 +177,7 @@ def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
         with np.errstate(all="ignore"):
             X, err = monodromy_matrix(system.A, T_arg, system.n, method=method, steps=steps,
                                       rtol=rtol)
-    except ValueError as exc:  # collocation did not converge
+    except ValueError as exc:  # collocation or extrapolation did not converge
         raise InputError(f"{exc} (is A(t) finite and smooth on [0, T]?)") from None
     if not (np.isfinite(X).all() and np.isfinite(err)):
         raise InputError("the fundamental matrix is not finite: A(t) is singular or "
@@ -517,9 +278,13 @@ class Floquet(Rendered):
     reason : str
         Why the verdict holds (which margin, or the exact structure).
     winding : int or None
-        Roots of det(B − ρE) inside ``|ρ|`` < 1 by the certified argument principle along
-        ``|ρ|`` = 1 (the paper's alternative; ``n`` means stable), for the computed B.
+        Roots of det(B − ρE) inside ``|ρ|`` < 1 for the computed B (``n`` means stable):
+        by the certified argument principle along ``|ρ|`` = 1 (the paper's alternative)
+        up to n = ``WINDING_UP_TO``, exactly by the bilinear map and Cauchy indices above
+        (the winding of a degree-48 polynomial needs thousands of bits; the exact count
+        takes 0.1 s).
     certificate : ArgumentCertificate or None
+        The argument principle's pieces (None for the exact count).
     """
 
     monodromy: Monodromy
@@ -601,6 +366,26 @@ def _decide(rho, dist, delta, det_one: bool) -> tuple[Verdict | None, str]:
     return None, "a multiplier is within its error estimate of |ρ| = 1"
 
 
+WINDING_UP_TO = 16  # the argument principle's degree; above, the exact count
+
+
+def winding_count(coeffs: list[Fraction]) -> tuple[int | None, ArgumentCertificate | None]:
+    """Roots inside ``|ρ|`` < 1 of a real polynomial with exact coefficients (highest
+    first) and the argument principle's certificate: the certified winding along
+    ``|ρ|`` = 1 up to degree ``WINDING_UP_TO`` (None when a root is within rounding of the
+    circle), the exact count through the bilinear map above (no certificate; a root on
+    the circle is counted as not inside)."""
+    if len(coeffs) - 1 <= WINDING_UP_TO:
+        try:
+            return disc_count(coeffs)
+        except PrecisionError:
+            return None, None  # a multiplier within rounding of the circle
+    rho = sp.Dummy("rho")
+    counts, _ = circle_inertia(Polynomial(tuple(sp.Rational(c.numerator, c.denominator)
+                                                for c in coeffs), rho))
+    return counts.inside, None
+
+
 def floquet_from_monodromy(M: Monodromy, *, winding: bool = True,
                            escalate: bool = True,
                            multipliers: tuple[np.ndarray, np.ndarray] | None = None
@@ -623,20 +408,23 @@ def floquet_from_monodromy(M: Monodromy, *, winding: bool = True,
     rho, dist, delta = rho[order], dist[order], delta[order]
     verdict, reason = _decide(rho, dist, delta, det_one)
     nxt = 30 if M.dps is None else 60 if M.dps < 60 else None
-    if verdict is None and escalate and M.system.matrix is not None and nxt is not None:
+    if verdict is None and escalate and M.system.matrix is not None and nxt is not None \
+            and M.system.n <= MAX_ESCALATION_DIMENSION:
         finer = monodromy(M.system, dps=nxt)
         F = floquet_from_monodromy(finer, winding=winding)
         return replace(F, reason=F.reason + f" (raised to {nxt} digits: B to {finer.error:.1e})")
     count = cert = None
     if winding:
-        try:
-            count, cert = disc_count(charpoly_fractions(B if M.mp is None else M.mp))
-        except PrecisionError:
-            count = cert = None  # a multiplier within rounding of the circle
+        count, cert = winding_count(charpoly_fractions(B if M.mp is None else M.mp))
     if verdict is None:
+        shown_rho = np.round(rho[:8], 12).tolist()
+        more = f" and {len(rho) - 8} more" if len(rho) > 8 else ""
+        slow = ("" if M.system.n <= MAX_ESCALATION_DIMENSION else
+                f" (not raised by itself above n = {MAX_ESCALATION_DIMENSION}: mpmath's "
+                f"integration takes minutes from n = 8)")
         raise PrecisionError(
-            f"cannot decide: {reason} (multipliers {np.round(rho, 12).tolist()}, error "
-            f"estimates {[float(f'{d:.2g}') for d in delta]}); tighten rtol or use dps=",
+            f"cannot decide: {reason} (multipliers {shown_rho}{more}, error estimates "
+            f"{[float(f'{d:.2g}') for d in delta[:8]]}); tighten rtol or use dps={slow}",
             value=float(np.abs(rho).max()))
     if count is not None and verdict is not Verdict.MARGINALLY_STABLE:
         eig_inside = int(np.sum(dist < 0))
@@ -649,7 +437,7 @@ def floquet_from_monodromy(M: Monodromy, *, winding: bool = True,
 
 @checked
 def floquet(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
-            method: str = "collocation", dps: int | None = None, steps: int = 1000,
+            method: str = "auto", dps: int | None = None, steps: int = 1000,
             rtol: float = 1e-12, var: str | sp.Symbol | None = None,
             at: dict | None = None, winding: bool = True,
             escalate: bool = True) -> Floquet:
@@ -663,7 +451,8 @@ def floquet(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
         Also run the certified argument principle for det(B − ρE) on ``|ρ|`` = 1.
     escalate : bool
         When a multiplier is within its error estimate of the circle and A(t) is
-        symbolic, recompute B with mpmath at 30, then 60 digits.
+        symbolic, recompute B with mpmath at 30, then 60 digits (up to n =
+        ``MAX_ESCALATION_DIMENSION``; larger systems raise the PrecisionError at once).
 
     Returns
     -------

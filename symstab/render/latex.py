@@ -334,7 +334,8 @@ def _floquet(f) -> Fragment:
             for r, d in zip(f.multipliers, f.errors, strict=True)]
     rows.append(RULE)
     if f.winding is not None:
-        rows.append([("roots inside ", Math(r"|\rho| = 1", "|ρ| = 1"), " (winding)"),
+        how = " (winding)" if f.certificate is not None else " (exact count)"
+        rows.append([("roots inside ", Math(r"|\rho| = 1", "|ρ| = 1"), how),
                      Num(f.winding), ""])
     rows.append(["verdict", Span(str(f.verdict), 2, "r")])
     return Fragment([Table("lrr", rows, header=[("multiplier ", Math(r"\rho", "ρ")),

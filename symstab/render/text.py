@@ -574,8 +574,10 @@ def _floquet(f) -> str:
            table(["multiplier", "|ρ|", "error est."], rows),
            f"spectral radius: {f.spectral_radius:.12g}"]
     if f.winding is not None:
-        out.append(f"winding of det(B − ρE) on |ρ| = 1: {f.winding} of {len(f.multipliers)} "
-                   f"roots inside (certified, {f.certificate.pieces.__len__()} pieces)")
+        how = (f"the winding on |ρ| = 1, certified, {len(f.certificate.pieces)} pieces"
+               if f.certificate is not None else "an exact count through the bilinear map")
+        out.append(f"det(B − ρE): {f.winding} of {len(f.multipliers)} roots inside |ρ| = 1 "
+                   f"({how})")
     out.append(f"verdict: {f.verdict} — {f.reason}")
     return "\n".join(out)
 

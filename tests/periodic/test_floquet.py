@@ -130,7 +130,8 @@ def test_collocation_error_estimate_is_honest():
     M = monodromy(A, t, sp.pi)
     err = np.max(np.abs(M.matrix - ref.matrix))
     scale = np.max(np.abs(ref.matrix))
-    assert err / scale < 1e-14          # the matrix: near rounding
+    assert err / scale < 2e-14          # the matrix: near rounding (5e-15 to 1.1e-14
+    #                                     as the nodes round; growth 1e3 × eps is 2e-13)
     assert err <= M.error               # the estimate: never below the error,
     assert M.error / scale < 1e-10      # first-order propagation through the partial
     #                                     products, conservative on oscillating growth
