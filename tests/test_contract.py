@@ -287,7 +287,7 @@ LIMIT_CALLS = [
     lambda: symstab.conditions("s^400 + 1"),
     lambda: symstab.stability_margin("s^1239 + 1"),
     lambda: symstab.roots("s^1010 + 1"),
-    lambda: symstab.floquet("s^100 + s + 1", "t", "pi"),
+    lambda: symstab.floquet("s^129 + s + 1", "t", "pi"),
     lambda: symstab.nyquist("; ".join(", ".join(f"1/(s + {i + j + 1})" for j in range(17))
                                       for i in range(17))),
 ]

@@ -304,3 +304,148 @@ def test_perturbation_batch_equals_one_by_one(monkeypatch):
             order, mine = np.argsort(r), np.argsort(rho[k])
             assert np.allclose(r[order], rho[k][mine])
             assert np.allclose(d[order], delta[k][mine])
+
+
+# ---------------------------------------------------------------- Descartes isolation
+# (issue 24: margins of large loops; real roots of irreducible factors from degree 16)
+
+def _complex_roots_real(f):
+    """The oracle: flint's certified complex roots, the real ones as (lo, hi)."""
+    from symstab.exact.realroots import arb_to_fraction
+
+    out = []
+    for r, _ in f.complex_roots():
+        if r.imag == 0:
+            m, d = arb_to_fraction(r.real.mid()), arb_to_fraction(r.real.rad())
+            out.append((m - d, m + d))
+    return sorted(out)
+
+
+def _check_isolation(f, intervals):
+    from symstab.exact.realroots import sign_at
+
+    coeffs = [int(c) for c in f.coeffs()][::-1]
+    truth = _complex_roots_real(f)
+    assert len(intervals) == len(truth)
+    for (lo, hi), (a, b) in zip(intervals, truth, strict=True):
+        assert sign_at(coeffs, lo) * sign_at(coeffs, hi) < 0  # a root inside, exactly
+        assert lo <= b and a <= hi  # the oracle's root is that one
+    for (_, hi), (lo, _) in zip(intervals, intervals[1:], strict=False):
+        assert hi < lo
+
+
+@needs_flint
+@settings(max_examples=60, deadline=None)
+@given(st.integers(16, 40), st.integers(0, 10**6), st.sampled_from([3, 30, 300]))
+def test_descartes_intervals_equal_complex_roots(n, seed, size):
+    import random
+
+    import flint
+
+    from symstab.exact.realroots import _real_intervals
+
+    rng = random.Random(seed)
+    coeffs = [rng.randint(-size, size) for _ in range(n)] + [rng.randint(1, size)]
+    _, factors = flint.fmpz_poly(coeffs).factor()
+    for f, _ in factors:
+        if f.degree() >= 2:
+            _check_isolation(f, _real_intervals(f))
+
+
+@needs_flint
+@pytest.mark.parametrize("kind", ["mignotte", "chebyshev", "wilkinson_shift", "sparse"])
+def test_descartes_on_hard_polynomials(kind):
+    """Close roots (Mignotte: two roots 2·a^−(n+2)/2 apart), all roots real
+    (Chebyshev + 1/3), many real roots (∏(x − k) + 1), a sparse x^n − 3x + 1: isolated
+    exactly, through Descartes or its fallback."""
+    import flint
+
+    from symstab.exact.realroots import _real_intervals
+
+    x = flint.fmpz_poly([0, 1])
+    if kind == "mignotte":
+        f = x**20 - 2 * (50 * x - 1) ** 2
+    elif kind == "chebyshev":
+        T = [flint.fmpz_poly([1]), x]
+        for _ in range(23):
+            T.append(2 * x * T[-1] - T[-2])
+        f = 3 * T[-1] + 1
+    elif kind == "wilkinson_shift":
+        f = flint.fmpz_poly([1])
+        for k in range(1, 21):
+            f *= x - k
+        f += 1
+    else:
+        f = x**31 - 3 * x + 1
+    for g, _ in f.factor()[1]:
+        if g.degree() >= 2:
+            _check_isolation(g, _real_intervals(g))
+
+
+@needs_flint
+def test_refinement_at_the_coefficients_precision():
+    """Interval Newton near a root of a polynomial with large coefficients needs their
+    bits on top of the target: every root converges, none falls back."""
+    import random
+
+    import flint
+
+    from symstab.exact import realroots
+    from symstab.exact.realroots import _real_intervals, refined_midpoints
+
+    rng = random.Random(7)
+    f = flint.fmpz_poly([1])
+    for _ in range(30):  # real roots 0.1 … 5 with 60-bit rational approximations
+        q = Fraction(rng.randint(1, 50), 10) + Fraction(rng.randint(1, 2**40), 2**60)
+        f *= flint.fmpz_poly([-q.numerator, q.denominator])
+    f += 1  # irreducible, coefficients of a few hundred bits
+    g = f.factor()[1][0][0]
+    coeffs = [int(c) for c in g.coeffs()][::-1]
+    ivs = _real_intervals(g)
+    calls = []
+    real_newton = realroots._interval_newton
+
+    def spy(*args):
+        calls.append(real_newton(*args))
+        return calls[-1]
+
+    realroots._interval_newton = spy
+    try:
+        xs = refined_midpoints(coeffs, ivs, 144)
+    finally:
+        realroots._interval_newton = real_newton
+    assert calls and all(c is not None for c in calls)
+    for x, (lo, hi) in zip(xs, ivs, strict=True):
+        assert lo <= x <= hi
+
+
+@needs_flint
+def test_phase_crossovers_dropped_by_sign_equal_the_refined_ones():
+    """margins drops roots of Im(K N conj M) where Re > 0 before refining them; the
+    phase crossovers are those of the check at the refined points."""
+    import random
+
+    import numpy as np
+
+    import symstab
+    from symstab.frequency.axis import axis_parts, nonnegative_roots, qpoly, signs_on
+
+    rng = random.Random(11)
+    decided = 0
+    for _ in range(6):
+        poles = [-rng.uniform(0.2, 4) for _ in range(12)]
+        den = [Fraction(float(c)) for c in np.real(np.poly(poles))]
+        num = [Fraction(rng.randint(1, 9))]
+        mu, mv = (qpoly(c) for c in axis_parts(den))
+        nu, nv = (qpoly(c) for c in axis_parts(num))
+        im, re = nv * mu - nu * mv, nu * mu + nv * mv
+        roots = [r for r in nonnegative_roots(im) if r.hi > 0 and not r.is_zero]
+        signs = signs_on(re, [r.tight or (r.lo, r.hi) for r in roots])
+        for r, s in zip(roots, signs, strict=True):
+            exact = sp.sign(re.as_expr().subs(re.gens[0], r.value).evalf(60))
+            assert s == 0 or s == exact
+            decided += s != 0
+        m = symstab.margins((num, den), "s")
+        negative = [r for r, s in zip(roots, signs, strict=True) if s < 0]
+        assert len(m.phase_crossovers) == len(negative) + (1 if num[-1] * den[-1] < 0 else 0)
+    assert decided > 20  # the filter decides, not only passes everything on

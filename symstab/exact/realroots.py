@@ -261,12 +261,16 @@ def refined_midpoints(coeffs: list[int], intervals: list[tuple[Fraction, Fractio
         import flint
 
         old = flint.ctx.prec
-        flint.ctx.prec = bits + 32
+        # Newton's values near a root cancel the coefficients' own bits: evaluate with
+        # them on top of the target (at bits + 32 alone, 19 of 24 roots of a degree-99
+        # polynomial with 265-bit coefficients fell back to complex_roots)
+        flint.ctx.prec = bits + 32 + max(abs(c).bit_length() for c in coeffs)
         try:
             f = flint.fmpz_poly(coeffs[::-1])
             for i, (lo, hi) in enumerate(intervals):
                 if out[i] is None:
                     out[i] = _interval_newton(f, lo, hi, bits)
+            flint.ctx.prec = bits + 32
             balls = [] if all(x is not None for x in out) else \
                 [b.real for b, _ in f.complex_roots() if b.imag == 0]
         finally:
@@ -284,7 +288,36 @@ def refined_midpoints(coeffs: list[int], intervals: list[tuple[Fraction, Fractio
 def _interval_newton(f, lo: Fraction, hi: Fraction, bits: int) -> Fraction | None:
     """Interval Newton in arb on [lo, hi] (isolating a simple root of the fmpz_poly f):
     N(X) = m − f(m)/f'(X) ∩ X until the width is below 2^−bits·max(1, |x|); None when
-    f'(X) contains 0 (the caller falls back).  Certified: the root stays in every X."""
+    f'(X) contains 0 (the caller falls back).  Certified: the root stays in every X.
+    Runs at flint's current precision."""
+    X = _newton_ball(f, lo, hi, bits)
+    return X if X is None or isinstance(X, Fraction) else arb_to_fraction(X.mid())
+
+
+def newton_enclosure(f, lo: Fraction, hi: Fraction, bits: int
+                     ) -> tuple[Fraction, Fraction] | None:
+    """A rational interval inside [lo, hi], of relative width at most 2^−bits, holding
+    the simple root of the fmpz_poly f that [lo, hi] isolates (interval Newton at the
+    coefficients' bits plus ``bits``); None when it does not converge."""
+    import flint
+
+    old = flint.ctx.prec
+    flint.ctx.prec = bits + 32 + max(abs(int(c)).bit_length() for c in f.coeffs())
+    try:
+        X = _newton_ball(f, lo, hi, bits)
+    finally:
+        flint.ctx.prec = old
+    if X is None:
+        return None
+    if isinstance(X, Fraction):
+        return X, X
+    mid, rad = arb_to_fraction(X.mid()), arb_to_fraction(X.rad())
+    return max(lo, mid - rad), min(hi, mid + rad)
+
+
+def _newton_ball(f, lo: Fraction, hi: Fraction, bits: int):
+    """The arb ball of :func:`_interval_newton` (a Fraction when a bisection point is
+    the root itself), or None."""
     import flint
 
     df = f.derivative()
@@ -316,7 +349,7 @@ def _interval_newton(f, lo: Fraction, hi: Fraction, bits: int) -> Fraction | Non
             return None  # cannot happen for an isolating interval; be safe
         X = N.intersection(X)
         if 2 * arb_to_fraction(X.rad()) <= target:
-            return arb_to_fraction(X.mid())
+            return X
     return None
 
 
@@ -397,6 +430,110 @@ def _crootof(coeffs: list[int], x: sp.Symbol, index: int) -> sp.Expr:
         return sp.CRootOf(poly.as_expr(), x, index)
 
 
+def _variations(values) -> int:
+    """Sign changes of a sequence, zeros skipped."""
+    count, last = 0, 0
+    for v in values:
+        if v:
+            sign = 1 if v > 0 else -1
+            if last and sign != last:
+                count += 1
+            last = sign
+    return count
+
+
+DESCARTES_BUDGET = 8  # nodes per degree before the bisection gives way to complex_roots
+
+
+def descartes_intervals(f, max_roots: int | None = None
+                        ) -> list[tuple[Fraction, Fraction]] | None:
+    """Isolating intervals (ascending) of the positive real roots of an irreducible
+    python-flint ``fmpz_poly`` of degree ≥ 2 (so no rational root, none at an end),
+    by Descartes' rule of signs and bisection (Collins–Akritas): on (0, 1) the number
+    of sign changes of (x + 1)ⁿ p(1/(x + 1)) bounds the roots and is exact when 0 or 1.
+    Exact integer arithmetic throughout; the cost follows the real roots and the complex
+    ones near them, not the degree (the positive roots of a degree-100 crossover
+    polynomial: 5–12 ms against 60–130 ms for all its complex roots).  None when the work
+    exceeds ``DESCARTES_BUDGET`` nodes per degree (clustered roots) or more than
+    ``max_roots`` roots are found: the caller isolates all complex roots instead."""
+    import flint
+
+    coeffs = [int(c) for c in f.coeffs()]  # lowest first
+    n = len(coeffs) - 1
+    lead = abs(coeffs[-1]).bit_length()
+    # Fujiwara: every root below 2·max_k |a_{n−k}/a_n|^{1/k}; a power of two above it
+    e = 1 + max((-(-(abs(c).bit_length() - lead + 1) // k) for k, c in
+                 enumerate(reversed(coeffs[:-1]), start=1) if c), default=0)
+    e = max(e, 0)
+    p = flint.fmpz_poly([c << (e * i) for i, c in enumerate(coeffs)])  # f(2^e x)
+    shift = flint.fmpz_poly([1, 1])
+    out: list[tuple[int, int]] = []  # (c, d): the root in (c/2^d, (c + 1)/2^d) of (0, 1)
+    stack = [(p, 0, 0)]
+    nodes = 0
+    while stack:
+        q, c, d = stack.pop()
+        nodes += 1
+        if nodes > DESCARTES_BUDGET * n:
+            return None
+        qc = [int(x) for x in q.coeffs()]
+        v = _variations(int(x) for x in flint.fmpz_poly(qc[::-1])(shift).coeffs())
+        if v == 0:
+            continue
+        if v == 1:
+            out.append((c, d))
+            if max_roots is not None and len(out) > max_roots:
+                return None
+            continue
+        m = len(qc) - 1
+        left = flint.fmpz_poly([x << (m - i) for i, x in enumerate(qc)])  # 2^m q(x/2)
+        stack.append((left(shift), 2 * c + 1, d + 1))
+        stack.append((left, 2 * c, d + 1))
+    scale = Fraction(2**e)
+    return sorted((scale * Fraction(c, 2**d), scale * Fraction(c + 1, 2**d)) for c, d in out)
+
+
+def _apart(intervals: list[tuple[Fraction, Fraction]], coeffs: list[int]
+           ) -> list[tuple[Fraction, Fraction]]:
+    """Ascending isolating intervals that may share an end (Descartes' dyadics; the end
+    is no root) bisected, by exact signs, until each is strictly apart from the next."""
+    out = list(intervals)
+    for i in range(len(out)):
+        lo, hi = out[i]
+        s_lo = sign_at(coeffs, lo)
+        while (i and lo <= out[i - 1][1]) or (i + 1 < len(out) and hi >= out[i + 1][0]):
+            mid = (lo + hi) / 2
+            if s_lo * sign_at(coeffs, mid) < 0:
+                hi = mid
+            else:
+                lo = mid
+        out[i] = (lo, hi)
+    return out
+
+
+def _real_intervals(f) -> list[tuple[Fraction, Fraction]]:
+    """Isolating intervals of every real root of an irreducible fmpz_poly of degree ≥ 2:
+    from degree 16 Descartes bisection on both half-lines (within its budget), narrowed
+    by interval Newton — when the real roots are at most a quarter of the degree — else
+    flint's certified complex roots (which find all n roots: 60–130 ms for a degree-100
+    crossover polynomial whose 6 real roots take 10–25 ms; but with 46 real roots of 49
+    its tight balls beat 46 Newton refinements)."""
+    coeffs = [int(c) for c in f.coeffs()]
+    n = len(coeffs) - 1
+    if n >= 16:
+        import flint
+
+        mirrored = [c if i % 2 == 0 else -c for i, c in enumerate(coeffs)]  # f(−x)
+        pos = descartes_intervals(f, n // 4)
+        neg = None if pos is None else \
+            descartes_intervals(flint.fmpz_poly(mirrored), n // 4 - len(pos))
+        if pos is not None and neg is not None:
+            ivs = _apart([(-hi, -lo) for lo, hi in reversed(neg)] + pos, coeffs[::-1])
+            # narrowed to 64 bits as flint's balls are (the start of later refinements)
+            return [newton_enclosure(f, lo, hi, 64) or (lo, hi) for lo, hi in ivs]
+    balls = [r for r, _ in f.complex_roots() if r.imag == 0]
+    return sorted(_interval_from_ball(b.real, f) for b in balls)
+
+
 def _flint_roots(poly: sp.Poly) -> list[RealRoot]:
     import flint
 
@@ -412,8 +549,7 @@ def _flint_roots(poly: sp.Poly) -> list[RealRoot]:
             r = Fraction(-coeffs[1], coeffs[0])
             out.append(RealRoot(sp.Rational(r.numerator, r.denominator), r, r))
             continue
-        balls = [r for r, _ in f.complex_roots() if r.imag == 0]
-        tight = sorted(_interval_from_ball(b.real, f) for b in balls)
+        tight = _real_intervals(f)
         intervals = _coarsened(tight, coeffs)
         if len(coeffs) == 3:  # radicals, as sympy writes them (built on first use)
             out.extend(RealRoot(LazyQuadratic(coeffs, x, i), lo, hi)

@@ -39,7 +39,7 @@ from ..results import ArgumentCertificate
 from .neutral import is_neutral, neutral_cut, schur_cut
 
 __all__ = [
-    "refined_fractions", "values_near",
+    "refined_fractions", "values_near", "signs_on",
     "OMEGA", "Values", "numeric_polynomial", "bound_cut", "has_constants",
     "fraction_coefficients", "quasi_fractions",
     "axis_uv", "integer_poly", "nonnegative_roots", "axis_frequencies", "polynomial_count",
@@ -450,6 +450,40 @@ def values_near(polys: Sequence[sp.Poly], xs: Sequence[Fraction], bits: int) -> 
             rad = Fraction(max(1, abs(x))) / 2**bits
             ball = flint.arb(fq(x)).union(flint.arb(fq(x + rad))).union(flint.arb(fq(x - rad)))
             out.append([f(ball) for f in balls])
+        return out
+    finally:
+        flint.ctx.prec = old
+
+
+def signs_on(poly: sp.Poly, intervals: Sequence[tuple[Fraction, Fraction]]
+             ) -> list[int] | None:
+    """The sign of a rational polynomial on each closed interval where flint's balls make
+    it certain (the mean-value form p(m) + p'(X)·(X − m)), 0 where they do not; None
+    without flint.  Used to drop roots before refining them: a root of Im(K N conj M)
+    where Re > 0 is no phase crossover."""
+    if not HAVE_FLINT or poly.is_zero:
+        return None
+    import flint
+
+    coeffs = [Fraction(int(c.p), int(c.q)) for c in poly.all_coeffs()]
+    bits = max((max(abs(c.numerator), c.denominator).bit_length() for c in coeffs),
+               default=0)
+    old = flint.ctx.prec
+    flint.ctx.prec = bits + 64
+    try:
+        f = flint.arb_poly([flint.arb(flint.fmpq(c.numerator, c.denominator))
+                            for c in reversed(coeffs)])
+        df = f.derivative()
+        out = []
+        for lo, hi in intervals:
+            m = (lo + hi) / 2
+            mid = flint.arb(flint.fmpq(m.numerator, m.denominator))
+            r = (hi - lo) / 2
+            dev = flint.arb(0, flint.arb(flint.fmpq(r.numerator, r.denominator)).upper())
+            X = flint.arb(flint.fmpq(lo.numerator, lo.denominator)).union(
+                flint.arb(flint.fmpq(hi.numerator, hi.denominator)))
+            v = f(mid) + df(X) * dev
+            out.append(1 if v > 0 else -1 if v < 0 else 0)
         return out
     finally:
         flint.ctx.prec = old

@@ -53,6 +53,7 @@ from .axis import (
     quasi_count,
     refined_fractions,
     refined_roots,
+    signs_on,
     values_near,
 )
 from .discrete import bilinear_loop, discrete_result
@@ -432,6 +433,9 @@ def margins(W: object, var: str | sp.Symbol | None = None, *, gain: object = 1,
             # there K W(iω) is real, of the sign of Re(K N · conj M), and 1/|K W| = |M|/|K N|:
             # real polynomials in ω (no complex evaluation of the loop)
             re_poly = nu * mu + nv * mv
+            signs = signs_on(re_poly, [r.tight or (r.lo, r.hi) for r in roots])
+            if signs is not None:  # where Re > 0 for certain: no phase crossover to refine
+                roots = [r for r, sign in zip(roots, signs, strict=True) if sign <= 0]
             re = [ctx.mpf(c.p) / c.q for c in re_poly.all_coeffs()]
             m2 = [ctx.mpf(c.p) / c.q for c in mabs.all_coeffs()]
             n2 = [ctx.mpf(c.p) / c.q for c in nabs.all_coeffs()]
