@@ -240,21 +240,23 @@ def test_routh_rows_in_lowest_terms_equal_cancel(n, data):
 @settings(max_examples=20, deadline=None)
 @given(st.integers(10, 13), st.data())
 def test_lienard_minors_equal_the_table(n, data):
-    """Δ_{n−1} from the fmpz_mpoly resultant and Δ_{n−3}, … from the truncated table
-    equal the full fraction-free table's pivots, in two or three parameters (zero
-    leading coefficients included: then the table)."""
-    from symstab.exact.minors import lienard_minors
+    """Δ_{n−1} from the fmpz_mpoly resultant (four parameters) or the table's last rows
+    (two), Δ_{n−3}, … from the truncated table, equal the full fraction-free table's
+    pivots (zero leading coefficients included: then the table)."""
+    from symstab.exact.minors import RESULTANT_PARAMETERS, lienard_minors
 
-    R3 = sp.ZZ[sp.symbols("a b c")]
-    a, b, c = R3.gens
-    coeff = st.builds(lambda i, j, k, m: R3(i) + j * a + k * b + m * c * a,
+    names = data.draw(st.sampled_from(["a b", "a b c d"]))
+    R = sp.ZZ[sp.symbols(names)]
+    g = R.gens
+    assert (len(g) >= RESULTANT_PARAMETERS) == (len(g) == 4)
+    coeff = st.builds(lambda i, j, k, m: R(i) + j * g[0] + k * g[1] + m * g[-1] * g[0],
                       st.integers(-3, 3), st.integers(-1, 1), st.integers(-1, 1),
                       st.integers(-1, 1))
     coeffs = data.draw(st.lists(coeff, min_size=n + 1, max_size=n + 1))
     if not coeffs[0]:
-        coeffs[0] = R3(1)
-    slow = ring_minors(coeffs, R3)
-    fast = lienard_minors(coeffs, R3)
+        coeffs[0] = R(1)
+    slow = ring_minors(coeffs, R)
+    fast = lienard_minors(coeffs, R)
     assert sorted(fast) == list(range(1 if n % 2 == 0 else 2, n, 2))
     for k, v in fast.items():
         assert v == slow[k - 1]

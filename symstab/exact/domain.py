@@ -266,6 +266,10 @@ class _FlintPolyRing:
     def convert(self, x):
         return self.ctx.from_dict({m: int(c) for m, c in x.items()})
 
+    def terms(self, x):
+        """(exponents, integer coefficient) of x, without a sympy element."""
+        return x.to_dict().items()
+
     def back(self, x):
         ring = self.sympy_ring.ring
         return ring.from_dict({m: ring.domain(int(c)) for m, c in x.to_dict().items()})
@@ -286,6 +290,9 @@ class _FlintUniRing(_FlintPolyRing):
     def exquo(self, a, b):
         return a / b  # flint raises DomainError if the division is not exact
 
+    def terms(self, x):
+        return (((k,), int(c)) for k, c in enumerate(x.coeffs()) if c)
+
     def convert(self, x):
         if not x:
             return self.zero
@@ -298,6 +305,27 @@ class _FlintUniRing(_FlintPolyRing):
         ring = self.sympy_ring.ring
         zz = ring.domain
         return ring.from_dict({(k,): zz(int(c)) for k, c in enumerate(x.coeffs()) if c})
+
+
+def _not_exact() -> tuple[type[Exception], ...]:
+    errors: tuple[type[Exception], ...] = (sp.polys.polyerrors.ExactQuotientFailed,)
+    if HAVE_FLINT:
+        from flint.utils.flint_exceptions import DomainError
+
+        errors += (DomainError,)
+    return errors
+
+
+NOT_EXACT = _not_exact()
+"""What a ring's ``exquo`` raises when the division is not exact (sympy's and flint's)."""
+
+
+def exact_quotients(F, xs: list, g) -> list | None:
+    """[x/g for x in xs] in the ring F when g divides every x exactly, else None."""
+    try:
+        return [F.exquo(x, g) for x in xs]
+    except NOT_EXACT:
+        return None
 
 
 def fast_ring(ring: Domain):

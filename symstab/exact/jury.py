@@ -21,7 +21,7 @@ import sympy as sp
 from ..input.models import Polynomial
 from ..results import JuryTable
 from .circle import circle_inertia, circle_verdict
-from .domain import fast_ring, integral_coefficients, poly_expr
+from .domain import exact_quotients, fast_ring, integral_coefficients, poly_expr
 
 __all__ = ["jury_table"]
 
@@ -83,16 +83,36 @@ def _rows_fraction_free(coeffs: list, F) -> tuple[list[tuple[list, object]], int
         # every row is symmetric (x_i = x_{k−i}): half of it computed, then mirrored
         wide, half = _times_one_plus_z(Rk, F.zero), (k + 2) // 2
         num = [a * wide[i] - b * Rk1[i] for i in range(1, half + 1)]
-        den = sk1 * b
-        g = den
-        for x in num:
-            if F.is_zero(g) or g == F.one:
-                break
-            g = F.gcd(g, x)
-        if not (g == F.one or F.is_zero(g)):
-            num, den = [F.exquo(x, g) for x in num], F.exquo(den, g)
+        # the previous row's denominator divides the new numerator in the tables seen
+        # (as Bareiss' pivots do); dividing it out first leaves a gcd with b alone
+        if sk1 != F.one and (quotients := exact_quotients(F, num, sk1)) is not None:
+            num, den = _reduced(F, quotients, b)
+        else:
+            num, den = _reduced(F, num, sk1 * b)
         rows.append((_mirrored(num, k), den))
     return rows, None, None
+
+
+def _reduced(F, num: list, den) -> tuple[list, object]:
+    """(num, den) divided by g = gcd(den, every entry of num).  One gcd, with the first
+    non-zero entry, and exact division of the others by it: when every division is
+    exact that gcd is g (it divides den and every entry, and g divides it); otherwise the
+    gcd chain over the entries.  (The chain took 12 gcds a row at degree 24, where the
+    first one already was g.)"""
+    first = next((x for x in num if not F.is_zero(x)), None)
+    if first is None:
+        return num, den
+    g = F.gcd(den, first)
+    if g == F.one:
+        return num, den
+    quotients = exact_quotients(F, num, g)
+    if quotients is None:
+        for x in num:
+            if g == F.one:
+                return num, den
+            g = F.gcd(g, x)
+        quotients = [F.exquo(x, g) for x in num]
+    return quotients, F.exquo(den, g)
 
 
 def _mirrored(half: list, k: int) -> list:
@@ -111,8 +131,14 @@ def _symbolic_table(p: Polynomial) -> JuryTable | None:
     rows, stop, kind = _rows_fraction_free([to(c) for c in ic.coeffs], F)
     gens, ground = ic.ring.symbols, ic.ring.domain
 
+    terms = getattr(F, "terms", None)  # flint's rings give their terms directly
+
     def expr(x) -> sp.Expr:
+        if terms is not None:
+            return poly_expr(gens, terms(x), sp.ZZ)
         return poly_expr(gens, back(x).items(), ground)
+
+    inverses: dict[int, sp.Expr] = {}  # 1/(den·scale) of each row, built once
 
     def ratio(num, den) -> sp.Expr:  # num/(den·scale) in lowest terms
         if F.is_zero(num):
@@ -120,7 +146,10 @@ def _symbolic_table(p: Polynomial) -> JuryTable | None:
         g = F.gcd(num, den)
         if g != F.one:
             num, den = F.exquo(num, g), F.exquo(den, g)
-        return expr(num) / (expr(den) * scale)
+            return expr(num) / (expr(den) * scale)
+        if id(den) not in inverses:
+            inverses[id(den)] = sp.Pow(expr(den) * scale, -1)
+        return sp.Mul(expr(num), inverses[id(den)])
 
     as_expr = tuple(tuple(_mirrored([ratio(x, s) for x in r[:(len(r) + 1) // 2]], len(r)))
                     for r, s in rows)

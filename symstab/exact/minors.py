@@ -157,6 +157,11 @@ def last_minor(coeffs, ring):
 #: from this degree on, the Liénard–Chipart minors of a multivariate ring take
 #: Δ_{n−1} from a resultant and stop the table at Δ_{n−3}
 RESULTANT_FROM = 10
+#: ... when the ring has at least this many parameters: with fewer, the table's last two
+#: rows cost less than the resultant (0.26 s against 0.59 s for the degree-24 Cayley
+#: polynomial of a Jury test in two parameters; the generic degree-13 polynomial, 14
+#: parameters: 5.8 s against 2.7 s)
+RESULTANT_PARAMETERS = 4
 
 
 def lienard_minors(coeffs, ring, max_terms: int | None = None) -> dict[int, object]:
@@ -168,9 +173,10 @@ def lienard_minors(coeffs, ring, max_terms: int | None = None) -> dict[int, obje
     two minors below it, passes this.
 
     The table's last two rows are its largest (Δ_{n−1} of the generic polynomial has
-    14,869 terms at n = 13); with python-flint and several parameters, the table stops at
-    Δ_{n−3} and Δ_{n−1} comes from Orlando's identity (−1)^⌊n/4⌋ Res_x(e, o), one
-    ``fmpz_mpoly`` resultant — 4× faster at n = 12–13.  Otherwise the full table.
+    14,869 terms at n = 13); with python-flint and at least ``RESULTANT_PARAMETERS``
+    parameters, the table stops at Δ_{n−3} and Δ_{n−1} comes from Orlando's identity
+    (−1)^⌊n/4⌋ Res_x(e, o), one ``fmpz_mpoly`` resultant — 4× faster at n = 12–13.
+    Otherwise the full table.
 
     Examples
     --------
@@ -185,11 +191,14 @@ def lienard_minors(coeffs, ring, max_terms: int | None = None) -> dict[int, obje
     n = len(coeffs) - 1
     wanted = list(range(n - 1, 0, -2))
     multi = (HAVE_FLINT and ring.is_PolynomialRing and ring.domain.is_ZZ
-             and len(ring.symbols) > 1)
+             and len(ring.symbols) >= RESULTANT_PARAMETERS)
+    fast, to, back = fast_ring(ring)
     if n < RESULTANT_FROM or not multi:
+        rows, regular = ff_rows([to(c) for c in coeffs], fast, stop=n - 1)
+        if regular and len(rows) > n - 1:  # only the wanted pivots leave the fast ring
+            return {k: back(rows[k][0]) for k in wanted}
         minors = ring_minors(coeffs, ring)
         return {k: minors[k - 1] for k in wanted}
-    fast, to, back = fast_ring(ring)
     a = [to(c) for c in reversed(coeffs)]  # a_0 … a_n
     even, odd = a[0::2], a[1::2]
     rows, regular = ff_rows([to(c) for c in coeffs], fast, stop=n - 3)
