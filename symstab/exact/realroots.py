@@ -19,6 +19,7 @@ from ..errors import shown
 from .balls import HAVE_FLINT
 
 __all__ = ["RealRoot", "real_roots", "roots_inside", "gaps", "refine_interval",
+           "square_free_coefficients", "descartes_intervals", "newton_enclosure", "coprime",
            "refined_midpoints", "sign_at", "defining_coefficients", "simplest_between",
            "bisect_sign", "LazyRoot", "injected_interval",
            "LazyQuadratic", "arb_to_fraction"]
@@ -88,6 +89,35 @@ def sign_at(coeffs: list[int], x: Fraction) -> int:
         acc = acc * num + c * scale
         scale *= den
     return (acc > 0) - (acc < 0)
+
+
+def coprime(u: list[Fraction], v: list[Fraction]) -> bool:
+    """Whether two rational polynomials (coefficients lowest first) have no common root:
+    by flint's gcd when installed; False without flint (the caller computes the gcd)."""
+    if not HAVE_FLINT:
+        return False
+    import flint
+
+    fu, fv = (flint.fmpq_poly([flint.fmpq(c.numerator, c.denominator) for c in p])
+              for p in (u, v))
+    if fu.is_zero() or fv.is_zero():
+        return False
+    return fu.gcd(fv).degree() == 0
+
+
+def square_free_coefficients(coeffs: list[int]) -> list[int]:
+    """The square-free part of an integer polynomial (coefficients highest first; the
+    same roots, each simple), by flint's square-free factorisation when installed."""
+    if HAVE_FLINT and len(coeffs) > 2:
+        import flint
+
+        _, factors = flint.fmpz_poly(coeffs[::-1]).factor_squarefree()
+        part = flint.fmpz_poly([1])
+        for f, _ in factors:
+            part *= f
+        return [int(c) for c in part.coeffs()][::-1]
+    x = sp.Dummy("x")
+    return [int(c) for c in sp.Poly(coeffs, x, domain=sp.ZZ).sqf_part().all_coeffs()]
 
 
 def flint_sign(f, x: Fraction) -> int:

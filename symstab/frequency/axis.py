@@ -17,7 +17,13 @@ import sympy as sp
 
 from ..errors import InputError, PrecisionError, SymstabError
 from ..exact.cauchy import inertia_of_coefficients
-from ..exact.realroots import RealRoot, real_roots, refine_interval, refined_midpoints
+from ..exact.realroots import (
+    RealRoot,
+    real_roots,
+    refine_interval,
+    refined_midpoints,
+    square_free_coefficients,
+)
 from ..input.limits import MAX_CHAIN_TURNS, MAX_DELAY_TURNS, check_magnitude
 from ..input.models import Polynomial, QuasiPolynomial, as_fraction
 from ..input.numbers import irrational_constant, mp_constant, mp_context
@@ -39,7 +45,7 @@ from ..results import ArgumentCertificate
 from .neutral import is_neutral, neutral_cut, schur_cut
 
 __all__ = [
-    "refined_fractions", "values_near", "signs_on",
+    "refined_fractions", "values_near", "signs_on", "integer_coefficients",
     "OMEGA", "Values", "numeric_polynomial", "bound_cut", "has_constants",
     "fraction_coefficients", "quasi_fractions",
     "axis_uv", "integer_poly", "nonnegative_roots", "axis_frequencies", "polynomial_count",
@@ -114,6 +120,15 @@ def integer_poly(q: sp.Poly) -> sp.Poly:
     return q.clear_denoms()[1].set_domain(sp.ZZ) if q.degree() > 0 else q
 
 
+def integer_coefficients(q: sp.Poly) -> list[int]:
+    """The coefficients of :func:`integer_poly` (highest first) as Python integers,
+    without building the sympy polynomial (a sixth of a small margins call went to
+    sympy's option processing there)."""
+    cs = [as_fraction(c) for c in q.all_coeffs()]
+    den = math.lcm(*(c.denominator for c in cs))
+    return [c.numerator * (den // c.denominator) for c in cs]
+
+
 def nonnegative_roots(q: sp.Poly) -> list:
     """The roots ω ≥ 0 of a real polynomial, exactly (RealRoots, ascending).
 
@@ -123,13 +138,13 @@ def nonnegative_roots(q: sp.Poly) -> list:
     margins at n = 40)."""
     if q.is_zero or q.degree() <= 0:
         return []
-    qi = integer_poly(q)
-    coeffs = [int(c) for c in qi.all_coeffs()]
+    coeffs = integer_coefficients(q)
     n = len(coeffs) - 1
     parity = {(n - k) % 2 for k, c in enumerate(coeffs) if c}
     if len(parity) == 1 and n >= 4:
         return _square_roots(coeffs, parity.pop())
-    return [r for r in real_roots(qi) if r.lo >= 0 or (r.hi >= 0 and bool(r.value >= 0))]
+    return [r for r in real_roots(integer_poly(q))
+            if r.lo >= 0 or (r.hi >= 0 and bool(r.value >= 0))]
 
 
 def _square_roots(coeffs: list[int], odd: int) -> list:
@@ -424,7 +439,7 @@ def refined_fractions(poly: sp.Poly, roots: list, bits: int) -> list[Fraction]:
     """The rationals of :func:`refined_roots`: within 2^−bits·max(1, |x|) of each root."""
     if not roots:
         return []
-    coeffs = [int(c) for c in integer_poly(poly).sqf_part().all_coeffs()]
+    coeffs = square_free_coefficients(integer_coefficients(poly))
     return refined_midpoints(coeffs, [r.tight or (r.lo, r.hi) for r in roots], bits)
 
 

@@ -17,7 +17,7 @@ import sympy as sp
 
 from ..errors import DegenerateError, InputError, PrecisionError, shown
 from ..exact.cauchy import inertia_of_coefficients
-from ..exact.realroots import arb_to_fraction
+from ..exact.realroots import arb_to_fraction, coprime
 from ..input.limits import (
     MAX_FREQUENCY,
     MAX_GRID_POINTS,
@@ -271,6 +271,12 @@ class _Phase:
     def __init__(self, coeffs: list[Fraction], use_flint) -> None:
         self.use_flint = use_flint
         u, v = axis_parts(coeffs)
+        if coprime(u, v):  # no root on the axis (the usual case): no jumps
+            self.p0 = list(coeffs)
+            self.start = 0 if self.p0[-1] > 0 else 2
+            self.jumps = []
+            self.path = imaginary_axis(self.p0)
+            return
         pu, pv = qpoly(u), qpoly(v)
         G = pu.gcd(pv) if not (pu.is_zero or pv.is_zero) else (pv if pu.is_zero else pu)
         d = G.degree()
