@@ -107,9 +107,15 @@ def bench_delay(quick: bool) -> None:
 
 # ------------------------------------------------------------------ Floquet
 
-def random_periodic(n: int, seed: int = 0):
+def random_periodic(n: int, seed: int = 0, symbolic: bool = False):
+    """A0 + A1 cos t + A2 sin 2t, random: a vectorised callable, or (``symbolic``) the
+    same matrix as symstab compiles a sympy A(t) (its Taylor engine needs that form)."""
     rng = np.random.default_rng(seed)
     A0, A1, A2 = (rng.normal(size=(n, n)) / np.sqrt(n) for _ in range(3))
+    if symbolic:
+        t = sp.Symbol("t")
+        M = sp.Matrix(A0) + sp.Matrix(A1) * sp.cos(t) + sp.Matrix(A2) * sp.sin(2 * t)
+        return symstab.periodic_system(M, t, 2 * sp.pi).A
 
     def A(t):
         return A0 + A1 * np.cos(t) + A2 * np.sin(2 * t)
@@ -155,8 +161,8 @@ def bare_chart(size: int) -> float:
 def bench_floquet(quick: bool) -> None:
     from symstab.numeric.monodromy import monodromy_matrix
 
-    print("\n## Floquet in n: collocation and extrapolation monodromy vs scipy DOP853 "
-          "(rtol 1e-12), random n x n, T = 2 pi; errors against DOP853 at rtol 1e-13")
+    print("\n## Floquet in n: collocation, extrapolation and Taylor monodromy vs scipy "
+          "DOP853 (rtol 1e-12), random n x n, T = 2 pi; errors against DOP853 at rtol 1e-13")
     T = 2 * np.pi
     for n in (2, 8, 16, 32, 48, 64):
         A = random_periodic(n)
@@ -164,16 +170,20 @@ def bench_floquet(quick: bool) -> None:
         scale = np.max(np.abs(ref))
         tc = best(lambda A=A, n=n: monodromy_matrix(A, T, n), 3)
         te = best(lambda A=A, n=n: monodromy_matrix(A, T, n, method="extrapolation"), 3)
+        S = random_periodic(n, symbolic=True)
+        tt = best(lambda S=S, n=n: monodromy_matrix(S, T, n, method="taylor"), 3)
         td = best(lambda A=A, n=n: dop853(A, n, T, 1e-12), 3)
         X, _ = monodromy_matrix(A, T, n)
         Z, _ = monodromy_matrix(A, T, n, method="extrapolation")
+        W, _ = monodromy_matrix(S, T, n, method="taylor")
         Y = dop853(A, n, T, 1e-12)
 
         def err(M, ref=ref, scale=scale):
             return f"{np.max(np.abs(M - ref)) / scale:.1e}"
         print(f"n = {n:2d}: collocation {ms(tc)} ({err(X)}) | extrapolation {ms(te)} "
-              f"({err(Z)}) | DOP853 {ms(td)} ({err(Y)}) | collocation/DOP853 {tc / td:.2f}x, "
-              f"extrapolation/DOP853 {te / td:.2f}x")
+              f"({err(Z)}) | taylor (symbolic A) {ms(tt)} ({err(W)}) | DOP853 {ms(td)} "
+              f"({err(Y)}) | /DOP853: collocation {tc / td:.2f}x, extrapolation "
+              f"{te / td:.2f}x, taylor {tt / td:.2f}x")
     import sympy as sp
 
     tsym = sp.Symbol("t")

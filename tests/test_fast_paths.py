@@ -344,14 +344,14 @@ def test_descartes_intervals_equal_complex_roots(n, seed, size):
 
     import flint
 
-    from symstab.exact.realroots import _real_intervals
+    from symstab.exact.isolation import real_intervals
 
     rng = random.Random(seed)
     coeffs = [rng.randint(-size, size) for _ in range(n)] + [rng.randint(1, size)]
     _, factors = flint.fmpz_poly(coeffs).factor()
     for f, _ in factors:
         if f.degree() >= 2:
-            _check_isolation(f, _real_intervals(f))
+            _check_isolation(f, real_intervals(f))
 
 
 @needs_flint
@@ -362,7 +362,7 @@ def test_descartes_on_hard_polynomials(kind):
     exactly, through Descartes or its fallback."""
     import flint
 
-    from symstab.exact.realroots import _real_intervals
+    from symstab.exact.isolation import real_intervals
 
     x = flint.fmpz_poly([0, 1])
     if kind == "mignotte":
@@ -381,7 +381,7 @@ def test_descartes_on_hard_polynomials(kind):
         f = x**31 - 3 * x + 1
     for g, _ in f.factor()[1]:
         if g.degree() >= 2:
-            _check_isolation(g, _real_intervals(g))
+            _check_isolation(g, real_intervals(g))
 
 
 @needs_flint
@@ -392,8 +392,8 @@ def test_refinement_at_the_coefficients_precision():
 
     import flint
 
-    from symstab.exact import realroots
-    from symstab.exact.realroots import _real_intervals, refined_midpoints
+    from symstab.exact import isolation
+    from symstab.exact.isolation import real_intervals, refined_midpoints
 
     rng = random.Random(7)
     f = flint.fmpz_poly([1])
@@ -403,19 +403,19 @@ def test_refinement_at_the_coefficients_precision():
     f += 1  # irreducible, coefficients of a few hundred bits
     g = f.factor()[1][0][0]
     coeffs = [int(c) for c in g.coeffs()][::-1]
-    ivs = _real_intervals(g)
+    ivs = real_intervals(g)
     calls = []
-    real_newton = realroots._interval_newton
+    real_newton = isolation._interval_newton
 
     def spy(*args):
         calls.append(real_newton(*args))
         return calls[-1]
 
-    realroots._interval_newton = spy
+    isolation._interval_newton = spy
     try:
         xs = refined_midpoints(coeffs, ivs, 144)
     finally:
-        realroots._interval_newton = real_newton
+        isolation._interval_newton = real_newton
     assert calls and all(c is not None for c in calls)
     for x, (lo, hi) in zip(xs, ivs, strict=True):
         assert lo <= x <= hi

@@ -482,8 +482,8 @@ def build_parser() -> argparse.ArgumentParser:
         cmd.add_argument("--period", help="the period T (periodic systems)")
         if name == "floquet":
             cmd.add_argument("--method", default="auto",
-                             choices=("auto", "collocation", "extrapolation", "euler", "rk4",
-                                      "dop853", "mp"))
+                             choices=("auto", "collocation", "extrapolation", "taylor",
+                                      "euler", "rk4", "dop853", "mp"))
             cmd.add_argument("--dps", type=int, help="digits (method mp)")
             cmd.add_argument("--three-d", action="store_true", help="3-D hodograph (Fig. 4)")
         if name == "margin":

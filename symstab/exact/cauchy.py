@@ -23,6 +23,7 @@ import sympy as sp
 
 from ..results import Inertia, Verdict, verdict_from_inertia
 from .balls import HAVE_FLINT, routh_right_count
+from .isolation import sign_variations
 
 __all__ = ["complex_inertia", "inertia_of_coefficients", "axis_roots", "cauchy_inertia"]
 
@@ -33,11 +34,6 @@ def _sign_at_infinity(p: sp.Poly, negative: bool) -> int:
     lc = p.LC()
     s = 1 if lc > 0 else -1
     return -s if negative and p.degree() % 2 else s
-
-
-def _variations(signs: Sequence[int]) -> int:
-    nz = [s for s in signs if s]
-    return sum(1 for a, b in zip(nz, nz[1:], strict=False) if a != b)
 
 
 def cauchy_index(num: sp.Poly, den: sp.Poly) -> int:
@@ -53,8 +49,8 @@ def cauchy_index(num: sp.Poly, den: sp.Poly) -> int:
     while not chain[-1].is_zero:
         chain.append(-chain[-2].rem(chain[-1]))
     chain.pop()
-    low = _variations([_sign_at_infinity(p, True) for p in chain])
-    high = _variations([_sign_at_infinity(p, False) for p in chain])
+    low = sign_variations([_sign_at_infinity(p, True) for p in chain])
+    high = sign_variations([_sign_at_infinity(p, False) for p in chain])
     return low - high
 
 

@@ -16,6 +16,7 @@ from fractions import Fraction
 import sympy as sp
 
 from ..errors import InputError, shown
+from .isolation import sign_variations
 from .realroots import RealRoot, real_roots
 
 __all__ = ["AlgebraicPoint", "points_of", "field_of", "field_inertia", "field_routh",
@@ -91,7 +92,7 @@ class AlgebraicPoint:
         seq = self._sturm(f)
         at_zero = [self.sign(p[0]) for p in seq]
         at_inf = [self.sign(p[-1]) for p in seq]
-        return _variations(at_zero) - _variations(at_inf)
+        return sign_variations(at_zero) - sign_variations(at_inf)
 
     def leading_sign(self, coeffs: Sequence[sp.Expr]) -> int:
         """The sign of f(y; α) as y → +∞ (0 for f ≡ 0)."""
@@ -136,11 +137,6 @@ class AlgebraicPoint:
 
 def _q(x: Fraction) -> sp.Rational:
     return sp.Rational(x.numerator, x.denominator)
-
-
-def _variations(signs: Sequence[int]) -> int:
-    s = [x for x in signs if x]
-    return sum(1 for a, b in zip(s, s[1:], strict=False) if a != b)
 
 
 def points_of(poly: sp.Poly) -> list[tuple[AlgebraicPoint, RealRoot]]:
@@ -288,8 +284,8 @@ def _cauchy_index(pt: AlgebraicPoint, num: list, den: list) -> int:
         r = _divmod(pt, chain[-2], chain[-1])[1]
         chain.append([pt.reduce(-c) for c in r])
     chain.pop()
-    low = _variations([_sign_at_infinity(pt, p, True) for p in chain])
-    high = _variations([_sign_at_infinity(pt, p, False) for p in chain])
+    low = sign_variations([_sign_at_infinity(pt, p, True) for p in chain])
+    high = sign_variations([_sign_at_infinity(pt, p, False) for p in chain])
     return low - high
 
 

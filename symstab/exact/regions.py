@@ -38,12 +38,12 @@ from ..results import Conditions, Verdict
 from .balls import HAVE_FLINT
 from .cauchy import inertia_of_coefficients, verdict_of
 from .domain import integral_coefficients, simplified
+from .isolation import flint_sign
 from .minors import estimated_terms, hurwitz_matrix, last_minor, lienard_minors
 from .realroots import (
     LazyQuadratic,
     LazyRoot,
     arb_to_fraction,
-    flint_sign,
     gaps,
     real_roots,
     sign_at,

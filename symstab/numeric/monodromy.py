@@ -20,7 +20,8 @@ import numpy as np
 
 from ..errors import shown
 
-__all__ = ["monodromy_matrix", "monodromy_batch", "sample", "EXTRAPOLATION_FROM"]
+__all__ = ["monodromy_matrix", "monodromy_batch", "sample", "EXTRAPOLATION_FROM",
+           "NotAnalytic"]
 
 EXTRAPOLATION_FROM = 16  # "auto": extrapolation from this dimension (collocation's dense
 # stage solves of size 8n cost 3·(8n)³/3 a piece, extrapolation's products 72·2n³)
@@ -301,6 +302,120 @@ def _gragg(A: Callable, spans: np.ndarray, n: int) -> np.ndarray:
     return out
 
 
+class NotAnalytic(ValueError):
+    """The structured A(t) is not analytic near the real axis (the Taylor engine's
+    circle samples say so): the caller integrates it otherwise."""
+
+
+TAYLOR_NODES = 64  # samples of each φ_k on a circle: its Taylor coefficients by FFT
+TAYLOR_USED = 40  # coefficients of φ_k taken (the rest, with aliasing, is the tail)
+TAYLOR_TERMS = 80  # at most this many terms of the solution's series on a piece
+
+
+def _taylor_piece(structure, a: float, b: float, n: int):
+    """The propagator over [a, b] of X' = A(t)X for A(t) = C₀ + Σ_k φ_k(t) C_k
+    (``structure`` = (φ, C₀, C): φ evaluates the φ_k at complex points), by the Taylor
+    series of the fundamental matrix at the midpoint.
+
+    With t = c + hτ/2: the Taylor coefficients of each φ_k in τ come from its values on
+    |τ| = 1 by one FFT; then (m + 1)X_{m+1} = (h/2)(C₀X_m + Σ_k C_k Σ_j a_kj X_{m−j}),
+    one product of n × (K+1)n by (K+1)n × n per term — (K + 1) matrix products a term
+    where a Runge–Kutta stage costs one, but the series converges in 20–40 terms over a
+    piece a Runge–Kutta method takes 10–30 steps of 12 stages for.  X(τ = ±1) are the
+    sums with signs; the propagator is X(1)X(−1)^{−1}.
+
+    Returns (P, estimate relative to max |P|, growth) — the estimate being the series'
+    remainder (the last terms, where they decrease), the coefficients' tail times the
+    matrices C_k, and rounding — or None when the series does not converge on the piece
+    (it is then split).  Raises :class:`NotAnalytic` when the φ_k are not real-analytic
+    there."""
+    phi, C0, C = structure
+    K = C.shape[0]
+    c, half = (a + b) / 2, (b - a) / 2
+    theta = 2 * np.pi * np.arange(TAYLOR_NODES) / TAYLOR_NODES
+    with np.errstate(all="ignore"):
+        vals = phi(c + half * np.exp(1j * theta)).reshape(K, TAYLOR_NODES)
+    if not np.all(np.isfinite(vals)):
+        raise NotAnalytic("A(t) is not finite near the real axis")
+    coef = np.fft.fft(vals, axis=1) / TAYLOR_NODES  # a_j, j < TAYLOR_NODES (aliased)
+    size = np.maximum(np.max(np.abs(vals), axis=1), 1e-300)
+    if np.any(np.max(np.abs(coef.imag), axis=1) > 1e-9 * size):
+        raise NotAnalytic("A(t) is not real on the real axis, or not analytic there")
+    used = coef.real[:, :TAYLOR_USED]
+    tail = np.max(np.abs(coef[:, TAYLOR_USED:]), axis=1)  # the dropped ones, aliases in
+    # at a few real points the used coefficients must give the function back
+    taus = np.array([-1.0, -0.5, 0.0, 0.5, 1.0])
+    back = np.polynomial.polynomial.polyval(taus, used.T) if K else np.zeros((0, 5))
+    with np.errstate(all="ignore"):
+        real = phi(c + half * taus).reshape(K, len(taus)).real
+    if np.any(np.abs(back - real) > 1e-10 * size[:, None]):
+        raise NotAnalytic("the Taylor coefficients of A(t) do not reproduce it")
+    stacked = np.concatenate([C0[None], C], axis=0).transpose(1, 0, 2).reshape(n, (K + 1) * n)
+    terms = np.empty((TAYLOR_TERMS + 1, n, n))
+    terms[0] = np.eye(n)
+    right = np.empty((K + 1, n, n))
+    plus, minus = np.eye(n), np.eye(n)
+    small = 0
+    for m in range(TAYLOR_TERMS):
+        j = min(m + 1, TAYLOR_USED)
+        right[0] = terms[m]
+        if K:  # Σ_j a_kj X_{m−j}: the stored terms X_m … X_{m−j+1}, a view
+            right[1:] = np.einsum("kj,jab->kab", used[:, :j], terms[m - j + 1:m + 1][::-1])
+        nxt = (half / (m + 1)) * (stacked @ right.reshape((K + 1) * n, n))
+        terms[m + 1] = nxt
+        plus = plus + nxt
+        minus = minus + (nxt if m % 2 else -nxt)
+        scale = max(float(np.max(np.abs(plus))), float(np.max(np.abs(minus))), 1.0)
+        last = float(np.max(np.abs(nxt))) / scale
+        small = small + 1 if last < 1e-18 else 0
+        if small >= 2 and m >= 4:
+            break
+    else:
+        return None
+    try:
+        P = np.linalg.solve(minus.T, plus.T).T
+    except np.linalg.LinAlgError:
+        return None
+    growth = max(scale, float(np.max(np.abs(P))), 1.0)
+    cond = float(np.linalg.cond(minus))
+    Cmax = np.max(np.abs(C), axis=(1, 2)) if K else np.zeros(0)
+    coefficient = float(np.sum(tail * Cmax)) * n * 2 * half * growth
+    remainder = float(np.sum(np.max(np.abs(terms[m - 1:m + 2]), axis=(1, 2)))) / scale
+    rounding = ROUNDING * n * float(np.finfo(float).eps) * cond
+    return P, remainder + coefficient + rounding, growth
+
+
+def _taylor(structure, T: float, n: int, tol: float, pieces_hint: int | None,
+            max_pieces: int = 1 << 12) -> tuple[np.ndarray, float]:
+    """Pieces of [0, T] halved until the Taylor engine's estimate meets the limit and the
+    growth is at most ``GROWTH``; the product and its propagated error."""
+    tol = max(tol, TOL_FLOOR)
+    count = pieces_hint or 4
+    stack = [(k * T / count, (k + 1) * T / count) for k in range(count)][::-1]
+    done: list[tuple[np.ndarray, np.ndarray]] = []
+    splits = 0
+    # the rounding of X(1)X(−1)^{−1} (n·eps times the condition of X(−1), at most about
+    # GROWTH²) is carried in the estimate, not a reason to split: the limit is above it
+    limit = max(tol * PIECE_MARGIN, 2 * ROUNDING * n * float(np.finfo(float).eps) * GROWTH**2)
+    while stack:
+        a, b = stack.pop()
+        got = _taylor_piece(structure, a, b, n)
+        long = (b - a) > T / 2**20
+        if got is None or ((not got[1] <= limit or got[2] > GROWTH) and long
+                           and pieces_hint is None):
+            splits += 1
+            if splits > max_pieces or not long:
+                raise ValueError("the Taylor series does not converge: A(t) is not smooth "
+                                 "enough, or the tolerance is below rounding")
+            mid = (a + b) / 2
+            stack += [(mid, b), (a, mid)]
+            continue
+        P, est, growth = got
+        done.append((P[None], np.array([est * growth])))
+    X, err = _propagate(done, n)
+    return X[0], float(err[0])
+
+
 def _extrapolation(A: Callable, T: float, n: int, tol: float, pieces_hint: int | None
                    ) -> tuple[np.ndarray, float]:
     return _adaptive(A, T, n, tol, pieces_hint, _gragg, 2 * len(BULIRSCH),
@@ -393,6 +508,12 @@ def monodromy_matrix(A: Callable, T: float, n: int, *, method: str = "collocatio
         return _collocation(A, T, n, rtol, nodes)
     if method == "extrapolation":
         return _extrapolation(A, T, n, rtol, nodes)
+    if method == "taylor":
+        structure = getattr(A, "structure", None)
+        if structure is None:
+            raise ValueError("method 'taylor' needs A(t) as C0 + sum of f_k(t) C_k "
+                             "(a symbolic A with few distinct functions of t)")
+        return _taylor(structure, T, n, rtol, nodes)
     if method in ("euler", "rk4"):
         X1 = _fixed(A, T, n, steps, method)
         X2 = _fixed(A, T, n, 2 * steps, method)

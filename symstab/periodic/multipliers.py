@@ -40,7 +40,7 @@ from .system import PeriodicSystem, companion_matrix, periodic_system
 __all__ = ["Monodromy", "Floquet", "PeriodicSystem", "periodic_system", "monodromy",
            "floquet", "companion_matrix", "multiplier_verdict"]
 
-METHODS = ("auto", "collocation", "extrapolation", "euler", "rk4", "dop853", "mp")
+METHODS = ("auto", "collocation", "extrapolation", "taylor", "euler", "rk4", "dop853", "mp")
 
 
 @dataclass(frozen=True, repr=False)
@@ -102,19 +102,22 @@ def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
         The time variable of a symbolic A (default ``t``).
     T : number, sympy expression or string
         The period (``"pi"``, ``2*sp.pi``, ``6.28``).
-    method : {"auto", "collocation", "extrapolation", "euler", "rk4", "dop853", "mp"}
+    method : {"auto", "collocation", "extrapolation", "taylor", "euler", "rk4", "dop853", "mp"}
         Gauss–Legendre collocation (order 16, adaptive pieces), Gragg–Bulirsch–Stoer
         extrapolation (order 14, adaptive pieces: explicit, cheaper for large n), the
-        paper's fixed-step Euler and Runge–Kutta (``steps``), scipy's DOP853 (``rtol``), or
-        mpmath's Taylor integrator (symbolic A only).  ``"auto"`` (default) takes
-        collocation below n = 16 and extrapolation from there.
+        Taylor series of the fundamental matrix (symbolic A(t) = C₀ + Σ φ_k(t) C_k with
+        few distinct analytic φ_k: the fastest for large n), the paper's fixed-step Euler
+        and Runge–Kutta (``steps``), scipy's DOP853 (``rtol``), or mpmath's Taylor
+        integrator (symbolic A only).  ``"auto"`` (default) takes collocation below
+        n = 16, and from there the Taylor series for a symbolic A(t) (extrapolation when
+        its functions are not analytic) and extrapolation for a callable.
     dps : int, optional
         Digits for ``"mp"`` (giving it implies that method); the estimate compares
         ``dps`` with ``dps + 10``.
     steps : int
         Fixed steps of ``euler`` and ``rk4``.
     rtol : float
-        Tolerance of collocation, extrapolation and DOP853.
+        Tolerance of collocation, extrapolation, the Taylor series and DOP853.
     var : str or sympy.Symbol, optional
         The derivative symbol of a scalar equation.
     at : dict, optional
@@ -124,8 +127,9 @@ def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
     -------
     Monodromy
         ``matrix`` and ``error``: for collocation and extrapolation Richardson's estimate and
-        rounding, for the others the difference of two resolutions; ``method`` is the one
-        used (``"auto"`` resolved).
+        rounding, for the Taylor series its remainder, the functions' coefficient tails
+        and rounding, for the others the difference of two resolutions; ``method`` is the
+        one used (``"auto"`` resolved).
 
     Examples
     --------
@@ -142,8 +146,14 @@ def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
     if method not in METHODS:
         raise InputError(f"unknown method {shown(method)}; choose one of {', '.join(METHODS)}",
                          value=method)
-    if method == "auto":
-        method = "extrapolation" if system.n >= EXTRAPOLATION_FROM else "collocation"
+    auto = method == "auto"
+    if auto:
+        method = ("collocation" if system.n < EXTRAPOLATION_FROM else
+                  "taylor" if getattr(system.A, "structure", None) is not None else
+                  "extrapolation")
+    if method == "taylor" and getattr(system.A, "structure", None) is None:
+        raise InputError("method 'taylor' needs a symbolic A(t) (it reads A as C0 + Σ "
+                         "f_k(t) C_k over its distinct functions of t)", value=method)
     if not isinstance(steps, int) or isinstance(steps, bool) or steps < 1:
         raise InputError(f"steps must be a positive integer, got {shown(steps)}", value=steps)
     if not (isinstance(rtol, float | int) and 0 < rtol < 1):
@@ -175,9 +185,16 @@ def monodromy(A: object, t: str | sp.Symbol | None = None, T: object = None, *,
         return Monodromy(X, float(err), method, system.period, system, mp=mpB, dps=digits)
     try:
         with np.errstate(all="ignore"):
-            X, err = monodromy_matrix(system.A, T_arg, system.n, method=method, steps=steps,
-                                      rtol=rtol)
-    except ValueError as exc:  # collocation or extrapolation did not converge
+            try:
+                X, err = monodromy_matrix(system.A, T_arg, system.n, method=method,
+                                          steps=steps, rtol=rtol)
+            except ValueError:  # not analytic, or the series does not converge
+                if not (auto and method == "taylor"):
+                    raise
+                method = "extrapolation"
+                X, err = monodromy_matrix(system.A, T_arg, system.n, method=method,
+                                          steps=steps, rtol=rtol)
+    except ValueError as exc:  # the integration did not converge
         raise InputError(f"{exc} (is A(t) finite and smooth on [0, T]?)") from None
     if not (np.isfinite(X).all() and np.isfinite(err)):
         raise InputError("the fundamental matrix is not finite: A(t) is singular or "

@@ -107,6 +107,24 @@ class _Compiled:
             out += vals.T @ W
         return out.reshape(*ts.shape, self.n, self.n)
 
+    @property
+    def structure(self):
+        """(φ, C₀, C) with A(t) = C₀ + Σ_k φ_k(t) C_k — φ evaluates the distinct functions
+        of t at an array of (complex) points, shape (K, points) — for the Taylor engine;
+        None when A(t) was compiled entry by entry."""
+        if self._parts is None:
+            return None
+        f, C0, W = self._parts
+        n, K = self.n, W.shape[0]
+
+        def phi(ts):
+            ts = np.asarray(ts)
+            if f is None:
+                return np.zeros((0, ts.size))
+            return np.array([np.broadcast_to(np.asarray(v, dtype=complex), ts.shape)
+                             for v in f(ts)])
+        return phi, C0.reshape(n, n), W.reshape(K, n, n)
+
     def mp(self, ctx, t):
         """A(t) as an mpmath matrix (``ctx`` gives the precision)."""
         if self._mp is None:

@@ -1,6 +1,6 @@
 """Large periodic systems (issue 24): the shared-function compile of A(t), the
-Gragg–Bulirsch–Stoer engine against collocation and exact families, the exact count of
-the multipliers above the argument principle's degree, and the limits."""
+Gragg–Bulirsch–Stoer and Taylor engines against collocation and exact families, the exact
+count of the multipliers above the argument principle's degree, and the limits."""
 
 import numpy as np
 import pytest
@@ -104,8 +104,10 @@ def test_extrapolation_agrees_with_collocation(n, seed):
     diff = np.max(np.abs(C.matrix - E.matrix))
     assert diff / scale < 1e-12
     assert diff <= C.error + E.error  # both estimates hold the other's value
-    assert monodromy(S).method == ("extrapolation" if n >= EXTRAPOLATION_FROM
-                                   else "collocation")
+    assert monodromy(S).method == ("taylor" if n >= EXTRAPOLATION_FROM else "collocation")
+    T = monodromy(S, method="taylor")
+    assert np.max(np.abs(C.matrix - T.matrix)) <= C.error + T.error
+    assert np.max(np.abs(C.matrix - T.matrix)) / scale < 1e-12
 
 
 def test_extrapolation_weights_amplify_rounding_little():
@@ -116,7 +118,7 @@ def test_extrapolation_weights_amplify_rounding_little():
 def test_floquet_of_a_64_dimensional_system(shift):
     F = floquet(random_matrix(64, 5, shift), t, 2 * sp.pi)
     rho = np.linalg.eigvals(F.monodromy.matrix)
-    assert F.monodromy.method == "extrapolation"
+    assert F.monodromy.method == "taylor"
     assert F.certificate is None  # counted exactly: the degree is above WINDING_UP_TO
     assert F.winding == int(np.sum(np.abs(rho) < 1))
     expected = (Verdict.ASYMPTOTICALLY_STABLE if np.all(np.abs(rho) < 1)
@@ -170,3 +172,51 @@ def test_no_silent_mpmath_escalation_above_its_dimension():
         M[k, k] = -1 + sp.cos(3 * t) / 4
     with pytest.raises(PrecisionError, match="not raised by itself"):
         floquet(M, t, 2 * sp.pi / 3)
+
+
+def test_taylor_error_estimate_is_honest_at_large_growth():
+    A = sp.Matrix([[0, 1], [-(2 - 40 * sp.cos(2 * t)), 0]])  # q = 20: growth ~1e3
+    ref = monodromy(A, t, sp.pi, dps=30)
+    M = monodromy(A, t, sp.pi, method="taylor")
+    err = np.max(np.abs(M.matrix - ref.matrix))
+    scale = np.max(np.abs(ref.matrix))
+    assert err / scale < 2e-14 and err <= M.error and M.error / scale < 1e-10
+
+
+def test_taylor_of_a_constant_matrix_is_its_exponential():
+    pytest.importorskip("scipy")
+    from scipy.linalg import expm
+
+    B = sp.Matrix([[-1, 2, 0], [0, -sp.Rational(1, 2), 1], [1, 0, -2]])
+    M = monodromy(B, t, 3, method="taylor")
+    exact = expm(3 * np.array(B.tolist(), dtype=float))
+    err = np.max(np.abs(M.matrix - exact))
+    assert err < 1e-13 and err <= M.error
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.integers(2, 6), st.integers(0, 10**6),
+       st.sampled_from(["cos(t)", "sin(2*t)", "cos(t)**2", "exp(sin(t))", "cos(3*t)/(2 + cos(t))"]))
+def test_taylor_against_collocation(n, seed, g):
+    rng = np.random.default_rng(seed)
+    A0, A1 = (rng.integers(-4, 5, (n, n)) / 4 for _ in range(2))
+    A = sp.Matrix(A0) - sp.eye(n) / 2 + sp.Matrix(A1) * sp.sympify(g, locals={"t": t})
+    S = periodic_system(A, t, 2 * sp.pi)
+    C = monodromy(S, method="collocation")
+    T = monodromy(S, method="taylor")
+    scale = max(1.0, np.max(np.abs(C.matrix)))
+    assert np.max(np.abs(C.matrix - T.matrix)) <= C.error + T.error + 1e-14 * scale
+
+
+def test_functions_that_are_not_analytic_fall_back_to_extrapolation():
+    n = 16
+    A = -sp.eye(n) + sp.Matrix(n, n, lambda i, j: sp.Rational(i - j, 4 * n)) * sp.Abs(sp.sin(t))
+    S = periodic_system(A, t, sp.pi)
+    auto = monodromy(S)
+    assert auto.method == "extrapolation"
+    C = monodromy(S, method="collocation")
+    assert np.max(np.abs(auto.matrix - C.matrix)) <= 1e-9
+    with pytest.raises(InputError, match="smooth"):
+        monodromy(S, method="taylor")
+    with pytest.raises(InputError, match="symbolic"):
+        monodromy(lambda s: -np.eye(2), T=1.0, method="taylor")
