@@ -127,3 +127,22 @@ def test_fraction_free_rows_equal_the_field_rows(p):
             assert sp.cancel(x - K.to_sympy(y)) == 0
     for x, r in zip(table.values_at_one, rows, strict=True):
         assert sp.cancel(x - K.to_sympy(sum(r, K.zero))) == 0
+
+
+@settings(max_examples=25, deadline=None)
+@given(parametric())
+def test_rows_without_the_exact_division_shortcut_are_the_same(p):
+    """Each row's numerator is divided by the previous denominator when that division is
+    exact, then by one gcd with the pivot; with every division refused (the general gcd
+    chain) the table is the same, entry by entry."""
+    from unittest import mock
+
+    from symstab.exact import jury as jury_module
+
+    fast = symstab.jury(p, "z")
+    with mock.patch.object(jury_module, "exact_quotients", lambda F, xs, g: None):
+        slow = symstab.jury(p, "z")
+    for got, want in zip(fast.rows, slow.rows, strict=True):
+        for x, y in zip(got, want, strict=True):
+            assert sp.cancel(x - y) == 0
+    assert fast.conditions == slow.conditions
