@@ -85,13 +85,21 @@ def test_extrapolation_on_the_rotating_frame_family():
     assert err < 1e-13 and err <= est < 1e-10
 
 
-def test_extrapolation_error_estimate_is_honest_at_large_growth():
-    A = sp.Matrix([[0, 1], [-(2 - 40 * sp.cos(2 * t)), 0]])  # q = 20: growth ~1e3
-    ref = monodromy(A, t, sp.pi, dps=30)
-    M = monodromy(A, t, sp.pi, method="extrapolation")
+MATHIEU_Q20 = sp.Matrix([[0, 1], [-(2 - 40 * sp.cos(2 * t)), 0]])  # growth ~1e3
+
+
+@pytest.fixture(scope="module")
+def mathieu_q20_reference():
+    return monodromy(MATHIEU_Q20, t, sp.pi, dps=30)
+
+
+@pytest.mark.parametrize("method", ["extrapolation", "taylor"])
+def test_error_estimate_is_honest_at_large_growth(method, mathieu_q20_reference):
+    ref = mathieu_q20_reference
+    M = monodromy(MATHIEU_Q20, t, sp.pi, method=method)
     err = np.max(np.abs(M.matrix - ref.matrix))
     scale = np.max(np.abs(ref.matrix))
-    assert M.method == "extrapolation"
+    assert M.method == method
     assert err / scale < 2e-14 and err <= M.error and M.error / scale < 1e-10
 
 
@@ -172,15 +180,6 @@ def test_no_silent_mpmath_escalation_above_its_dimension():
         M[k, k] = -1 + sp.cos(3 * t) / 4
     with pytest.raises(PrecisionError, match="not raised by itself"):
         floquet(M, t, 2 * sp.pi / 3)
-
-
-def test_taylor_error_estimate_is_honest_at_large_growth():
-    A = sp.Matrix([[0, 1], [-(2 - 40 * sp.cos(2 * t)), 0]])  # q = 20: growth ~1e3
-    ref = monodromy(A, t, sp.pi, dps=30)
-    M = monodromy(A, t, sp.pi, method="taylor")
-    err = np.max(np.abs(M.matrix - ref.matrix))
-    scale = np.max(np.abs(ref.matrix))
-    assert err / scale < 2e-14 and err <= M.error and M.error / scale < 1e-10
 
 
 def test_taylor_of_a_constant_matrix_is_its_exponential():
