@@ -308,7 +308,8 @@ def _points(paths, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 # -- the plane of a gain and the delay ----------------------------------------------------
 def _gain_delay_parts(q: QuasiPolynomial, K: sp.Symbol, tau: sp.Symbol):
-    """(A0, A1, B0, B1, r): f = A0 + A1 e^{−rλτ} + K (B0 + B1 e^{−rλτ}), Fractions."""
+    """(A0, A1, B0, B1, r): f = A0 + A1 e^{−rλτ} + K (B0 + B1 e^{−rλτ}), coefficients
+    Fractions or exact constants (π, √2), r a Fraction."""
     r = None
     rows = {0: [], 1: []}
     for d, cs in q.terms:
@@ -327,7 +328,7 @@ def _gain_delay_parts(q: QuasiPolynomial, K: sp.Symbol, tau: sp.Symbol):
         raise InputError(f"{tau} is not a delay of {q}", value=q)
     fake = QuasiPolynomial(tuple((sp.Integer(k), cs) for k in (0, 1) for cs in rows[k]),
                            q.var)
-    A, (B,) = affine_parts(fake, (K,))
+    A, (B,) = affine_parts(fake, (K,), constants=True)
     A0 = next((c for c, t in A if t == 0), [Fraction(0)])
     A1 = next((c for c, t in A if t == 1), [Fraction(0)])
     B0 = next((c for c, t in B if t == 0), [Fraction(0)])

@@ -129,16 +129,16 @@ def test_one_combination_and_products_are_refused():
 
 
 # -- the (gain, delay) plane ---------------------------------------------------------------
-def _first_order_stable(K: float, tau: float) -> bool | None:
-    """λ + 1 + K e^{−λτ}: stable iff K > −1 and (K ≤ 1 or τ < arccos(−1/K)/√(K² − 1));
-    None within 0.03 of the boundary."""
-    if abs(K + 1) < 0.03:
+def _first_order_stable(K: float, tau: float, a: float = 1.0) -> bool | None:
+    """λ + a + K e^{−λτ} (a > 0): stable iff K > −a and (K ≤ a or
+    τ < arccos(−a/K)/√(K² − a²)); None within 0.03 of the boundary."""
+    if abs(K + a) < 0.03:
         return None
-    if K < -1:
+    if K < -a:
         return False
-    if K <= 1:
-        return None if K > 0.97 else True
-    bound = np.arccos(-1 / K) / np.sqrt(K * K - 1)
+    if K <= a:
+        return None if K > a - 0.03 else True
+    bound = np.arccos(-a / K) / np.sqrt(K * K - a * a)
     return None if abs(tau - bound) < 0.03 else bool(tau < bound)
 
 
@@ -155,6 +155,39 @@ def test_the_gain_delay_plane_of_a_first_order_loop():
         assert (got == 0) == expected, (K, tau, got)
         checked += 1
     assert checked > 200
+
+
+@pytest.mark.parametrize("a,text", [(np.pi, "pi"), (np.sqrt(2), "sqrt(2)"),
+                                    (np.e - 1, "exp(1) - 1")])
+def test_the_gain_delay_plane_with_an_irrational_coefficient(a, text):
+    """Issue 25: the (K, τ) plane takes exact constants as coefficients (the gains per
+    frequency come from ball evaluation; the cells from the certified count)."""
+    r = symstab.region(f"s + {text} + K exp(-s tau)", "s", ("K", "tau"),
+                       bounds=((-6, 6), (0, 3)), resolution=160)
+    assert abs(r.lines[0].gamma / r.lines[0].alpha - a) < 1e-12  # the line K = −a
+    rng = np.random.default_rng(5)
+    checked = 0
+    for K, tau in zip(rng.uniform(-6, 6, 300), rng.uniform(0, 3, 300), strict=True):
+        expected, got = _first_order_stable(K, tau, a), r.right_at(K, tau)
+        if expected is None or got is None:
+            continue
+        assert (got == 0) == expected, (K, tau, got)
+        checked += 1
+    assert checked > 200
+
+
+def test_a_second_order_gain_delay_plane_with_constants_against_spectral_roots():
+    r = symstab.region("s^2 + pi/4 s + sqrt(2) + K exp(-s tau)", "s", ("K", "tau"),
+                       bounds=((-2, 3), (0, 6)), resolution=150)
+    checked = 0
+    for cell in r.cells:
+        if cell.area < 0.01:
+            continue
+        K, tau = (float(v) for v in cell.sample)
+        terms = [(0.0, [1.0, np.pi / 4, np.sqrt(2)]), (tau, [K])]
+        assert int(np.sum(spectral_roots(terms, 80).real > 1e-7)) == cell.right, (K, tau)
+        checked += 1
+    assert checked >= 4
 
 
 def test_the_stability_lobes_of_regenerative_chatter():
