@@ -35,7 +35,7 @@ from ..exact.realroots import real_roots, refine_interval
 from ..frequency.neutral import require_strongly_stable
 from ..input.limits import MAX_INTERVALS, check_count
 from ..input.models import QuasiPolynomial
-from ..numeric.argument import QuasiAxisPath
+from ..numeric.argument import QuasiAxisPath, delay_value, exact_sympy
 from ..numeric.intervals import backend
 from ..numeric.raster import (
     Box,
@@ -309,7 +309,7 @@ def _points(paths, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 # -- the plane of a gain and the delay ----------------------------------------------------
 def _gain_delay_parts(q: QuasiPolynomial, K: sp.Symbol, tau: sp.Symbol):
     """(A0, A1, B0, B1, r): f = A0 + A1 e^{−rλτ} + K (B0 + B1 e^{−rλτ}), coefficients
-    Fractions or exact constants (π, √2), r a Fraction."""
+    Fractions or exact constants (π, √2), r a Fraction or an exact constant (√2·τ)."""
     r = None
     rows = {0: [], 1: []}
     for d, cs in q.terms:
@@ -318,7 +318,8 @@ def _gain_delay_parts(q: QuasiPolynomial, K: sp.Symbol, tau: sp.Symbol):
             k = 0
         else:
             ratio = sp.simplify(d / tau)
-            if not (ratio.is_Rational and ratio > 0) or (r is not None and ratio != r):
+            exact = not ratio.free_symbols and bool(ratio.is_positive)  # √2·τ, πτ too
+            if not exact or (r is not None and sp.simplify(ratio - r) != 0):
                 raise InputError(f"the (gain, delay) plane takes one delay {tau} (a positive "
                                  f"multiple of it); this equation has the delays "
                                  f"{', '.join(map(str, q.delays))}", value=q)
@@ -333,7 +334,7 @@ def _gain_delay_parts(q: QuasiPolynomial, K: sp.Symbol, tau: sp.Symbol):
     A1 = next((c for c, t in A if t == 1), [Fraction(0)])
     B0 = next((c for c, t in B if t == 0), [Fraction(0)])
     B1 = next((c for c, t in B if t == 1), [Fraction(0)])
-    return A0, A1, B0, B1, Fraction(int(r.p), int(r.q))
+    return A0, A1, B0, B1, delay_value(r)
 
 
 def gain_delay_region(q: QuasiPolynomial, K: sp.Symbol, tau: sp.Symbol, bounds, *,
@@ -372,10 +373,9 @@ def gain_delay_region(q: QuasiPolynomial, K: sp.Symbol, tau: sp.Symbol, bounds, 
     M = Fraction(max(abs(x) for x in box[0])).limit_denominator(10**6) + 1
     W = bound_frequency([(A0, Fraction(0)), (A1, Fraction(1))],
                         [(B0, Fraction(0)), (B1, Fraction(1))], M, n)
-    copies = Fraction(box[1][1]) * r * W * Fraction(113, 710)  # τ_max·r·W/2π, about
+    copies = box[1][1] * float(r) * float(W) / (2 * math.pi)  # τ_max·r·W/2π
     if copies > MAX_INTERVALS:
-        raise InputError(f"delays up to {box[1][1]:g} hold about "
-                         f"{sp.Float(sp.Rational(copies.numerator, copies.denominator), 3)} copies "
+        raise InputError(f"delays up to {box[1][1]:g} hold about {copies:.3g} copies "
                          f"of the crossing curves, beyond the documented {MAX_INTERVALS} "
                          "(narrow the box)", value=box[1][1])
     polys = [np.array([float(c) for c in P]) for P in (A0, A1, B0, B1)]
@@ -395,7 +395,7 @@ def gain_delay_region(q: QuasiPolynomial, K: sp.Symbol, tau: sp.Symbol, bounds, 
     cells, counts = count_cells(candidates, counter, labels, executor)
     x = q.var
     split = tuple(terms_expr([(P, Fraction(0))], x) for P in (A0, A1, B0, B1)) + \
-        (sp.Rational(r.numerator, r.denominator) * tau,)
+        (exact_sympy(r) * tau,)
     return DSubdivision(q, (K, tau), box, tuple(lines), tuple(cells), resolution, split,
                         "gain-delay", curve, counts)
 

@@ -176,6 +176,23 @@ def test_the_gain_delay_plane_with_an_irrational_coefficient(a, text):
     assert checked > 200
 
 
+@pytest.mark.parametrize("text,r", [("sqrt(2)", np.sqrt(2)), ("pi", np.pi)])
+def test_the_gain_delay_plane_with_an_irrational_multiple_of_the_delay(text, r):
+    """e^{−rλτ} with r = √2 or π: the plane of λ + 1 + K e^{−λτ'} with τ' = rτ."""
+    R = symstab.region(f"s + 1 + K exp(-{text} s tau)", "s", ("K", "tau"),
+                       bounds=((-3, 3), (0, 3)), resolution=160)
+    rng = np.random.default_rng(4)
+    checked = 0
+    for K, tau in zip(rng.uniform(-3, 3, 300), rng.uniform(0, 3, 300), strict=True):
+        expected, got = _first_order_stable(K, r * tau), R.right_at(K, tau)
+        if expected is None or got is None:
+            continue
+        assert (got == 0) == expected, (K, tau, got)
+        checked += 1
+    assert checked > 200
+    assert str(R.split[-1]) == f"{text}*tau"
+
+
 def test_a_second_order_gain_delay_plane_with_constants_against_spectral_roots():
     r = symstab.region("s^2 + pi/4 s + sqrt(2) + K exp(-s tau)", "s", ("K", "tau"),
                        bounds=((-2, 3), (0, 6)), resolution=150)

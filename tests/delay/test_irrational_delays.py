@@ -246,10 +246,25 @@ def test_a_constant_that_is_zero_written_transcendentally():
 
 
 def test_constants_where_the_region_does_not_take_them():
-    with pytest.raises(symstab.InputError, match="takes rational coefficients"):
-        symstab.region("s + 1 + pi K exp(-s tau)", "s", ("K", "tau"), bounds=((-2, 2), (0, 2)))
     with pytest.raises(symstab.InputError, match="substitute a new parameter m"):
         symstab.region("s + 1 + sqrt(a) exp(-s)", "s", "a", bounds=(-5, 5))
+
+
+def test_a_constant_times_the_gain_in_the_gain_delay_plane():
+    """s + 1 + πK e^{−sτ} (refused before this round): the plane of s + 1 + K' e^{−sτ}
+    with K' = πK, the same counts at every sample."""
+    r = symstab.region("s + 1 + pi K exp(-s tau)", "s", ("K", "tau"),
+                       bounds=((-2 / math.pi, 2 / math.pi), (0, 2)), resolution=120)
+    plain = symstab.region("s + 1 + K exp(-s tau)", "s", ("K", "tau"),
+                           bounds=((-2, 2), (0, 2)), resolution=120)
+    checked = 0
+    for cell in r.cells:
+        K, tau = (float(v) for v in cell.sample)
+        other = plain.right_at(math.pi * K, tau)
+        if other is not None:
+            assert other == cell.right, (K, tau)
+            checked += 1
+    assert checked >= 2
 
 
 def test_the_coefficient_plane_with_a_constant_coefficient_is_hayes_region_scaled():
