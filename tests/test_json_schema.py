@@ -117,8 +117,20 @@ def test_infinite_and_exact_numbers_are_structured(capsys):
                               "hi_open": True}
 
 
+def _large_floquet():
+    """A 20-dimensional Floquet result: multipliers counted exactly, no certificate."""
+    import sympy as sp
+
+    t = sp.Symbol("t")
+    n = 20
+    A = -sp.eye(n) + sp.Matrix(n, n, lambda i, j: sp.Rational((i * 7 + j * 3) % 5 - 2, 4 * n)
+                                * (1 + sp.cos(t)))
+    return symstab.floquet(A, t, 2 * sp.pi)
+
+
 PYTHON_RESULTS = [
     lambda: symstab.monodromy("s^2 + 2 - 0.4 cos(2t)", "t", "pi"),
+    _large_floquet,
     lambda: symstab.periodic_delay("s + exp(-s tau)", "1.2", order=2, var="s"),
     lambda: symstab.periodic_delay("s + exp(-s tau)", "1.2", order=2, var="s").check(),
     lambda: symstab.delay_floquet("s + exp(-s tau)", "1.2", var="s"),
