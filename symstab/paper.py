@@ -200,7 +200,9 @@ def run(out: str | Path = "paper-output", *, echo=print,
     fig1 = []
     for i, coeffs in enumerate(FIG1):
         r = frequency.mikhailov(coeffs)
-        ode = frequency.mikhailov(coeffs, method="ode")
+        # the paper's rule at 10 against 20 digits (the m's are integers to 1e-9 there;
+        # 15 against 25, the library's default, took 2.4 s of the job)
+        ode = frequency.mikhailov(coeffs, method="ode", dps=10)
         echo(f"\n-- Fig. 1{'ab'[i]}: a_5 = {coeffs[0]}")
         echo(str(r))
         echo(f"ODE (3): m = {ode.certificate.turns[0]:.9f} .. {ode.certificate.turns[1]:.9f}"
