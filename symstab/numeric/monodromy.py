@@ -200,10 +200,10 @@ ROUNDING = 8  # rounding of one piece, in units of n·eps (the stage systems are
 TOL_FLOOR = 1e-14  # tolerances are not below rounding
 
 
-def _limit(tol: float, n: int) -> float:
+def _limit(tol: float, n: int, rounding: float = ROUNDING) -> float:
     """The estimate a piece must meet: 1 % of the tolerance, but not below twice its
-    rounding."""
-    return max(tol * PIECE_MARGIN, 2 * ROUNDING * n * float(np.finfo(float).eps))
+    rounding (``rounding`` units of n·eps)."""
+    return max(tol * PIECE_MARGIN, 2 * rounding * n * float(np.finfo(float).eps))
 
 
 def _adaptive(A: Callable, T: float, n: int, tol: float, pieces_hint: int | None,
@@ -218,7 +218,7 @@ def _adaptive(A: Callable, T: float, n: int, tol: float, pieces_hint: int | None
     level = [(k * T / count, (k + 1) * T / count, None) for k in range(count)]
     done: list[tuple[float, np.ndarray, float]] = []  # (start, propagator, absolute error)
     splits = 0
-    limit = max(tol * PIECE_MARGIN, 2 * rounding * n * float(np.finfo(float).eps))
+    limit = _limit(tol, n, rounding)
     while level:
         spans = np.array([(a, b) for a, b, _ in level], dtype=float)
         X, est, growth, (left, right) = _richardson(propagate, A, spans,
@@ -396,7 +396,7 @@ def _taylor(structure, T: float, n: int, tol: float, pieces_hint: int | None,
     splits = 0
     # the rounding of X(1)X(−1)^{−1} (n·eps times the condition of X(−1), at most about
     # GROWTH²) is carried in the estimate, not a reason to split: the limit is above it
-    limit = max(tol * PIECE_MARGIN, 2 * ROUNDING * n * float(np.finfo(float).eps) * GROWTH**2)
+    limit = _limit(tol, n, ROUNDING * GROWTH**2)
     while stack:
         a, b = stack.pop()
         got = _taylor_piece(structure, a, b, n)
@@ -498,7 +498,9 @@ def monodromy_matrix(A: Callable, T: float, n: int, *, method: str = "collocatio
     [0, T], halving pieces until Richardson's estimate (one step against two half steps)
     is below 1 % of ``rtol`` and the growth on a piece is at most 8 (``nodes``: exactly
     that many uniform pieces, no splitting); the estimate is propagated through the
-    product.  ``extrapolation`` does the same with Gragg–Bulirsch–Stoer steps (order 14).  ``euler``
+    product.  ``extrapolation`` does the same with Gragg–Bulirsch–Stoer steps (order 14);
+    ``taylor`` sums the Taylor series of a structured A (``A.structure``, see
+    :func:`_taylor_piece`) on pieces halved until its estimate meets the limit.  ``euler``
     and ``rk4`` compare ``steps`` with ``2·steps`` (the estimate is the
     difference scaled by the method's order); ``dop853`` compares 100·rtol with rtol;
     ``mp`` integrates at ``dps`` and ``dps + 10`` digits (``A_mp(ctx, t)`` an mpmath
