@@ -33,7 +33,7 @@ import sympy as sp
 from ..errors import DegenerateError, InputError
 from ..exact.realroots import real_roots, refine_interval
 from ..frequency.neutral import require_strongly_stable
-from ..input.limits import MAX_INTERVALS, check_count
+from ..input.limits import MAX_INTERVALS, check_count, check_magnitude
 from ..input.models import QuasiPolynomial
 from ..numeric.argument import QuasiAxisPath, delay_value, exact_sympy
 from ..numeric.intervals import backend
@@ -334,7 +334,10 @@ def _gain_delay_parts(q: QuasiPolynomial, K: sp.Symbol, tau: sp.Symbol):
     A1 = next((c for c, t in A if t == 1), [Fraction(0)])
     B0 = next((c for c, t in B if t == 0), [Fraction(0)])
     B1 = next((c for c, t in B if t == 1), [Fraction(0)])
-    return A0, A1, B0, B1, delay_value(r)
+    r = delay_value(r)
+    if isinstance(r, Fraction):
+        check_magnitude([r], f"the multiple of {tau} in the delay")
+    return A0, A1, B0, B1, r
 
 
 def gain_delay_region(q: QuasiPolynomial, K: sp.Symbol, tau: sp.Symbol, bounds, *,

@@ -216,6 +216,8 @@ def affine_parts(q: QuasiPolynomial, params: Sequence[sp.Symbol],
             ca.append(number(poly.coeff_monomial(1)))
             for k, p in enumerate(params):
                 cbs[k].append(number(poly.coeff_monomial(p)))
+        numbers = [x for x in ca + [y for cb in cbs for y in cb] if isinstance(x, Fraction)]
+        check_magnitude(numbers or [Fraction(0)], "coefficient")  # floats draw the curves
         A.append((_stripped(ca), delay_value(tau)))
         for k in range(len(params)):
             Bs[k].append((_stripped(cbs[k]), delay_value(tau)))

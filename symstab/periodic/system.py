@@ -102,8 +102,10 @@ class _Compiled:
         flat = ts.ravel()
         out = np.broadcast_to(C0, (flat.size, C0.size)).copy()
         if f is not None:
-            vals = np.array([np.broadcast_to(np.asarray(v, dtype=float), flat.shape)
-                             for v in f(flat)])
+            raw = [np.asarray(v) for v in f(flat)]
+            if any(np.iscomplexobj(v) for v in raw):  # never drop an imaginary part
+                raise TypeError("A(t) has complex values")
+            vals = np.array([np.broadcast_to(v.astype(float), flat.shape) for v in raw])
             out += vals.T @ W
         return out.reshape(*ts.shape, self.n, self.n)
 

@@ -241,3 +241,13 @@ def test_the_gain_delay_plane_refuses_what_it_cannot_draw():
         symstab.region("s + 1 + K exp(-s tau)", "s", ("tau", "K"))
     with pytest.raises(symstab.InputError, match=">= 0"):
         symstab.region("s + 1 + K exp(-s tau)", "s", ("K", "tau"), bounds=((0, 1), (-1, 1)))
+
+
+@pytest.mark.parametrize("text,params", [("s + a + 10^400 b exp(-s)", ("a", "b")),
+                                         ("s + 10^400 + K exp(-s tau)", ("K", "tau")),
+                                         ("s + 1 + K exp(-1e-400 s tau)", ("K", "tau"))])
+def test_the_planes_refuse_numbers_beyond_double_range(text, params):
+    """A coefficient or delay multiple past 2^±1000 is an InputError (was OverflowError
+    and a divide-by-zero grid): the curves are drawn in floats."""
+    with pytest.raises(symstab.InputError, match="beyond"):
+        symstab.region(text, "s", params)

@@ -219,3 +219,10 @@ def test_functions_that_are_not_analytic_fall_back_to_extrapolation():
         monodromy(S, method="taylor")
     with pytest.raises(InputError, match="symbolic"):
         monodromy(lambda s: -np.eye(2), T=1.0, method="taylor")
+
+
+def test_a_complex_matrix_is_refused_not_cast():
+    """The shared-function compile must not drop an imaginary part (I·cos t)."""
+    A = -sp.eye(20) + sp.ones(20, 20) * sp.I * sp.cos(t) / 40
+    with pytest.raises(InputError, match="complex"):
+        floquet(A, t, 2 * sp.pi)
