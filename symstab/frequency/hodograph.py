@@ -28,7 +28,6 @@ from ..numeric.argument import (
     finitized_polynomial,
     shift_poly,
 )
-from ..numeric.intervals import ball_sign
 from ..options import checked
 from ..results import Verdict, verdict_from_inertia
 from .axis import (
@@ -48,7 +47,7 @@ from .axis import (
     quasi_count,
     quasi_fractions,
 )
-from .neutral import chain_line, require_strongly_stable
+from .neutral import chain_abscissa, require_strongly_stable
 from .results import ArgumentCertificate, Interlacing, Mikhailov
 
 __all__ = ["mikhailov", "interlacing", "roots_right_of"]
@@ -351,17 +350,20 @@ def _mikhailov_neutral(q, P0, delayed, method, finitized, omega_max, use_flint) 
 
 
 def _chain_right_of(q: QuasiPolynomial, sigma: Fraction) -> bool:
-    """Whether a neutral equation's chain of roots, Re λ → ln|b|/τ (:func:`chain_line`),
-    reaches the line Re λ = σ (then infinitely many roots lie right of it): the sign of
-    σ − ln|b|/τ, by balls."""
-    line = chain_line(q)
-    if line is None:
+    """Whether a neutral equation's chains of roots reach right of the line Re λ = σ
+    (then infinitely many roots lie right of it): the sign of σ − γ for the chains' line
+    γ (:func:`chain_abscissa`), by balls.  Left of a γ that only bounds the chains from
+    above the count is not decided: an InputError."""
+    line = chain_abscissa(q)
+    if line is None or line.side(sigma) > 0:
         return False
-    s = ball_sign(sp.Rational(sigma.numerator, sigma.denominator) - line, 64, 1024)
-    if s is not None:
-        return s < 0
-    raise PrecisionError(f"Re lambda = {float(sigma):g} is within rounding of the neutral "
-                         f"chain's line ln|b|/tau", value=float(sigma))
+    if line.supremum:
+        return True
+    raise InputError(f"Re lambda = {float(sigma):g} is left of {float(line):.12g}, the root "
+                     "of sum |b_j| exp(-gamma tau_j) = 1 that bounds the neutral chains from "
+                     "above; the neutral delays are neither commensurate nor proved "
+                     "rationally independent, so whether chains reach the line is not "
+                     "decided", value=float(sigma))
 
 
 @checked

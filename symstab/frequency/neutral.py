@@ -18,7 +18,12 @@ at a positive distance, and each gives the certified count its cut-off:
   right (Hale & Verduyn Lunel 1993, §9.6), and the results say so.
 
 The chains approach the lines Re λ = −ln\|z_k\|/h, z_k the roots of D
-(:func:`chain_line`: ln\|b\|/τ for one delay).
+(:func:`chain_line`: ln\|b\|/τ for one delay).  For delays that are **rationally
+independent** (τ_1/τ_2 irrational, …) the phases ωτ_j fill the torus (Kronecker), so the
+real parts of D's roots are dense in the γ where the moduli 1, \|b_j\|e^{−γτ_j} close a
+polygon (Henry 1974; Avellar and Hale 1980): their supremum is the root γ* of
+Σ_j \|b_j\|e^{−γτ_j} = 1, which is always an upper bound of the chains
+(:func:`chain_abscissa`).
 """
 
 from __future__ import annotations
@@ -28,6 +33,7 @@ from fractions import Fraction
 
 import numpy as np
 import sympy as sp
+from sympy.polys.numberfields import primitive_element, to_number_field
 
 from ..errors import InputError, PrecisionError
 from ..exact.circle import circle_inertia
@@ -35,9 +41,17 @@ from ..input.difference import DifferencePolynomial, difference_polynomial
 from ..input.limits import MAX_CHAIN_DEGREE
 from ..input.models import Polynomial, QuasiPolynomial, as_fraction
 from ..numeric.argument import shift_poly
-from ..numeric.intervals import backend, ball_sign, exp_upper, product_upper, sqrt_lower
+from ..numeric.intervals import (
+    backend,
+    ball_of,
+    ball_sign,
+    exp_upper,
+    product_upper,
+    sqrt_lower,
+)
 
 __all__ = ["neutral_cut", "is_neutral", "require_strongly_stable", "chain_line",
+           "chain_abscissa", "ChainLine", "rationally_independent",
            "difference_polynomial", "DifferencePolynomial", "SchurBound", "schur_cut",
            "chain_right_of_axis", "difference_minimum"]
 
@@ -218,6 +232,12 @@ def require_strongly_stable(q: QuasiPolynomial, independent: bool = False) -> No
         raise InputError(f"the difference polynomial {D} of this neutral equation has a "
                          "root on the unit circle: a chain of roots approaches the "
                          "imaginary axis, so no delay gives exponential stability", value=q)
+    if len(ops) > 1 and not independent and lo > 1 and chain_abscissa(q).supremum:
+        raise InputError(f"the difference operator of this neutral equation has "
+                         f"rationally independent delays and sum |b_j| = {total:g} > 1: its "
+                         "root chains fill the strip up to Re lambda = gamma* > 0, the root of "
+                         "sum |b_j| exp(-gamma tau_j) = 1, so the equation is unstable "
+                         "(stability() returns the verdict)", value=q)
     if lo <= 1 <= hi and lo != hi:
         raise PrecisionError("whether the difference operator is strongly stable "
                              "(sum |b_j| < 1) is not certain", value=q)
@@ -226,9 +246,13 @@ def require_strongly_stable(q: QuasiPolynomial, independent: bool = False) -> No
                          f"(|b| = |q_n/p_n| = {total:g} > 1): for every delay a chain of "
                          "infinitely many roots lies right of the imaginary axis, so the "
                          "equation is unstable (stability() returns the verdict)", value=q)
+    fill = len(ops) > 1 and not independent and lo == hi and chain_abscissa(q).supremum
     why = ("the delays vary independently here, so the chains must stay left for every "
            "ratio of them (Hale's strong stability)" if independent and len(ops) > 1 else
-           "the delays' ratios are irrational or the difference polynomial is out of reach"
+           "the delays are rationally independent, so at sum |b_j| = 1 the chains approach "
+           "the axis and no delay gives exponential stability" if fill else
+           "the delays' ratios are irrational, and neither commensurate nor proved "
+           "independent, or the difference polynomial is out of reach"
            if len(ops) > 1 else "at |b| = 1 the chains approach the axis, so no delay gives "
            "exponential stability")
     raise InputError(f"the difference operator of this neutral equation is not strongly "
@@ -253,7 +277,10 @@ def chain_right_of_axis(q: QuasiPolynomial) -> bool:
     if len(ops) == 1:
         return ball_sign(sp.Abs(sp.sympify(ops[0][1])) - 1) == 1
     dp = difference_polynomial(ops)
-    return dp is not None and _disc_counts(list(dp.coeffs)).inside > 0
+    if dp is not None:
+        return _disc_counts(list(dp.coeffs)).inside > 0
+    line = chain_abscissa(q)  # independent delays: the chains fill up to γ* > 0
+    return line.supremum and ball_sign(-line.excess(sp.Integer(0)), 64, 1024) == 1
 
 
 def chain_line(q: QuasiPolynomial) -> sp.Expr | None:
@@ -288,3 +315,137 @@ def chain_line(q: QuasiPolynomial) -> sp.Expr | None:
     R = sp.Poly(sp.resultant(D, E, _Z), y).sqf_part()
     r2 = sp.CRootOf(R, R.count_roots(None, 0))
     return -sp.log(r2) / (2 * dp.h)
+
+
+_MAX_INDEPENDENT = 6  # delays whose rational independence is decided (number fields)
+
+
+def rationally_independent(numbers) -> bool | None:
+    r"""Whether positive exact numbers are linearly independent over ℚ, when that can be
+    proved: their ratios to the first algebraic — the rank of their coordinates in one
+    number field (sympy's primitive element); two numbers with a ratio sympy knows to be
+    transcendental (π, e^{1/3}) — independent; None when neither applies (e/π: open).
+
+    >>> rationally_independent([1, sp.sqrt(2), sp.sqrt(3)])
+    True
+    >>> rationally_independent([1, sp.sqrt(2), 1 + sp.sqrt(2)]), rationally_independent([1, sp.pi])
+    (False, True)
+    """
+    gens = [sp.sympify(g) for g in numbers]
+    if len(gens) <= 1:
+        return True
+    ratios = [g / gens[0] for g in gens]
+    if any(r.is_Rational for r in ratios[1:]):
+        return False
+    if all(r.is_algebraic for r in ratios):
+        if len(gens) > _MAX_INDEPENDENT:
+            return None
+        x = sp.Dummy("x")
+        try:
+            minimal, weights = primitive_element(ratios, x)
+            theta = sp.Add(*[c * r for c, r in zip(weights, ratios, strict=True)])
+            d = sp.degree(minimal, x)
+            rows = [list(to_number_field(r, theta).coeffs()) for r in ratios]
+        except (NotImplementedError, ValueError, sp.polys.polyerrors.PolynomialError):
+            return None
+        M = sp.Matrix([[0] * (d - len(row)) + row for row in rows])
+        return M.rank() == len(gens)
+    if len(gens) == 2 and ratios[1].is_transcendental:
+        return True
+    return None
+
+
+@dataclass(frozen=True)
+class ChainLine:
+    r"""The line Re λ = γ that a neutral equation's rightmost chain of roots approaches.
+
+    ``value`` is γ in closed form (one neutral delay: ln\|b\|/τ; commensurate ones:
+    :func:`chain_line`); otherwise γ is the root γ* of Σ_j \|b_j\|e^{−γτ_j} = 1, with
+    ``moduli`` = ((τ_j, \|b_j\|), …) — right of it \|D\| ≥ 1 − Σ_j\|b_j\|e^{−στ_j} > 0, so γ*
+    bounds the chains from above, and for rationally independent delays (one term of
+    each) it is their supremum.  ``supremum``: γ is the chains' supremum (False: only an
+    upper bound — commensurate groups of incommensurate delays, or independence not
+    proved).
+    """
+
+    value: sp.Expr | None
+    moduli: tuple = ()
+    supremum: bool = True
+
+    def excess(self, sigma: sp.Expr) -> sp.Expr:
+        r"""An exact expression with the sign of σ − γ (for γ*: 1 − Σ_j\|b_j\|e^{−στ_j},
+        decreasing in γ)."""
+        if self.value is not None:
+            return sigma - self.value
+        return 1 - sp.Add(*[m * sp.exp(-sigma * t) for t, m in self.moduli])
+
+    def side(self, sigma: Fraction) -> int:
+        """The sign of σ − γ, decided by balls; a PrecisionError within rounding."""
+        s = ball_sign(self.excess(sp.Rational(sigma.numerator, sigma.denominator)), 64, 1024)
+        if s is None:
+            raise PrecisionError(f"Re lambda = {float(sigma):g} is within rounding of the "
+                                 "neutral chains' line", value=float(sigma))
+        return s
+
+    def bounds(self) -> tuple[Fraction, Fraction]:
+        """Rational lo < γ < hi, within about 2^-60 relative."""
+        if self.value is not None:
+            with backend(128) as B:
+                return B.exact_bounds(ball_of(B, self.value))
+        taus = [float(t) for t, _ in self.moduli]
+        ms = [float(m) for _, m in self.moduli]
+
+        def g(x):
+            return sum(m * np.exp(-x * t) for t, m in zip(taus, ms, strict=True)) - 1
+
+        lo, hi = -1.0, 1.0
+        while g(lo) < 0:
+            lo *= 2
+        while g(hi) > 0:
+            hi *= 2
+        for _ in range(200):
+            mid = (lo + hi) / 2
+            lo, hi = (mid, hi) if g(mid) > 0 else (lo, mid)
+        w = Fraction(2) ** -50 * max(1, abs(Fraction(lo)))
+        a, b = Fraction(lo) - w, Fraction(hi) + w
+        while self.side(a) >= 0:
+            a -= 1024 * w
+        while self.side(b) <= 0:
+            b += 1024 * w
+        return a, b
+
+    def __float__(self) -> float:
+        lo, hi = self.bounds()
+        return float((lo + hi) / 2)
+
+
+def chain_abscissa(q: QuasiPolynomial) -> ChainLine | None:
+    r"""The chains' line of a numeric neutral equation (:class:`ChainLine`); None for a
+    retarded one.  Closed forms where :func:`chain_line` has one; for delays that are not
+    commensurate (or coefficients b_j that are not rational) the root γ* of
+    Σ_j \|b_j\|e^{−γτ_j} = 1, the supremum when the neutral delays are rationally
+    independent (:func:`rationally_independent`).
+
+    >>> from symstab.input.parse import as_quasi_polynomial
+    >>> q = as_quasi_polynomial("s + 1 + s exp(-s)/2 + s exp(-pi s)/4", neutral=True,
+    ...                         constants=True)
+    >>> line = chain_abscissa(q)
+    >>> line.supremum, round(float(line), 12)      # e^{-γ}/2 + e^{-πγ}/4 = 1
+    (True, -0.159983303761)
+    """
+    ops = q.difference_operator
+    if not ops:
+        return None
+    if len(ops) == 1 or difference_polynomial(ops) is not None:
+        return ChainLine(chain_line(q))
+    classes: list[list] = []
+    for t, b in ops:
+        for c in classes:
+            if (t / c[0][0]).is_Rational:
+                c.append((t, b))
+                break
+        else:
+            classes.append([(t, b)])
+    single = all(len(c) == 1 for c in classes)
+    independent = single and rationally_independent([c[0][0] for c in classes]) is True
+    return ChainLine(None, tuple((t, sp.Abs(b)) for t, b in ops), independent)

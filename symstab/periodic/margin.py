@@ -33,12 +33,11 @@ from ..exact.cauchy import inertia_of_coefficients
 from ..exact.charpoly import charpoly_coefficients
 from ..frequency.axis import has_exp
 from ..frequency.hodograph import roots_right_of
-from ..frequency.neutral import chain_line, require_strongly_stable
+from ..frequency.neutral import chain_abscissa, require_strongly_stable
 from ..input.limits import MAX_MARGIN_DEGREE, check_magnitude, check_positive_real
 from ..input.models import Polynomial, QuasiPolynomial, as_fraction
 from ..input.parse import as_matrix, as_polynomial, as_quasi_polynomial
 from ..numeric.argument import polyval_exact, shift_poly
-from ..numeric.intervals import backend, ball_of
 from ..options import checked
 from ..results import Rendered, Verdict, verdict_from_inertia
 from .multipliers import Floquet, Monodromy, charpoly_fractions, perturbation
@@ -77,9 +76,12 @@ class Margin(Rendered):
     chain : float or None
         A neutral equation: the line its rightmost chain of roots approaches (ln|b|/τ for
         one neutral delay, −ln min|z_k|/h over the roots of the difference polynomial for
-        commensurate ones, :func:`~symstab.frequency.neutral.chain_line`) — max Re λ is
-        a supremum at least this; when the bracket reaches down to it, the supremum may
-        be the line itself, approached by roots and not attained.
+        commensurate ones, the root of Σ|b_j|e^{−γτ_j} = 1 for rationally independent
+        ones, :func:`~symstab.frequency.neutral.chain_abscissa`) — max Re λ is a
+        supremum at least this; when the bracket reaches down to it, the supremum may be
+        the line itself, approached by roots and not attained.  None also when that root
+        only bounds the chains from above (groups of commensurate delays among
+        incommensurate ones) and a root right of it is the abscissa.
     """
 
     system: str
@@ -314,25 +316,44 @@ def _discrete(coeffs: list[Fraction], tol: Fraction, use_flint, estimate=None) -
     return lo, hi, verdict, inside.calls
 
 
-def chain_floor(q: QuasiPolynomial) -> Fraction:
+def chain_floor(q: QuasiPolynomial) -> Fraction | None:
     """A rational lower bound (within 2^-60 relative) of the line a neutral equation's
     rightmost chain of roots approaches (ln|b|/τ for one top-degree delayed term
-    b·λⁿe^{−λτ}; :func:`~symstab.frequency.neutral.chain_line`): the spectral abscissa is
-    at least this.
+    b·λⁿe^{−λτ}; :func:`~symstab.frequency.neutral.chain_abscissa`): the spectral
+    abscissa is at least this.  None when the line only bounds the chains from above.
 
     >>> from symstab.input.parse import as_quasi_polynomial
     >>> float(chain_floor(as_quasi_polynomial("s + 3 + 0.5 s exp(-s)", neutral=True)))
     -0.6931471805599453
     """
-    with backend(128) as B:
-        lo, _ = B.exact_bounds(ball_of(B, chain_line(q)))
-    return lo
+    line = chain_abscissa(q)
+    return line.bounds()[0] if line.supremum else None
+
+
+def _above_bound(right: _Counts, line) -> Fraction:
+    """A line Re λ = σ just right of γ*, which bounds the chains of a neutral equation
+    from above but is not proved their supremum, with a finite root right of σ: the
+    dichotomy's lower end (then the abscissa is that root's real part, attained)."""
+    _, top = line.bounds()
+    for w in (Fraction(1, 2**40), Fraction(1, 2**20), Fraction(1, 2**10), Fraction(1, 16)):
+        sigma = top + w * max(1, abs(top))
+        k = right(sigma)
+        if k is None:
+            continue
+        if k:
+            return sigma
+        break
+    raise InputError(f"no root lies right of Re lambda = {float(top):.12g}, the root of "
+                     "sum |b_j| exp(-gamma tau_j) = 1 that bounds the neutral chains from "
+                     "above; the neutral delays are neither commensurate nor proved "
+                     "rationally independent, so the chains' supremum, the spectral "
+                     "abscissa, is not computed here", value=float(top))
 
 
 def _continuous(q: QuasiPolynomial, tol: Fraction, use_flint, estimate=None) -> tuple[
         Fraction, Fraction, Verdict, int]:
 
-    floor = None
+    floor = lo = None
     if not q.delays:  # a polynomial: exact counts right of a line (the shifted inertia)
         poly = [as_fraction(c) for c in q.terms[0][1]]
         right = _Counts(lambda s: shifted_right_count(poly, s))
@@ -341,6 +362,8 @@ def _continuous(q: QuasiPolynomial, tol: Fraction, use_flint, estimate=None) -> 
         # be certifiable (a PrecisionError): the bracket stops there
         floor = chain_floor(q)
         right = _Counts(lambda s: roots_right_of(q, s, use_flint=use_flint))
+        if floor is None:
+            lo = _above_bound(right, chain_abscissa(q))
     else:
         right = _Counts(lambda s: roots_right_of(q, s, use_flint=use_flint))
     at_zero = right(Fraction(0))
@@ -352,11 +375,12 @@ def _continuous(q: QuasiPolynomial, tol: Fraction, use_flint, estimate=None) -> 
         hi *= 2
         if hi > 2**40:
             raise PrecisionError("no line Re λ = σ with every root to its left was found")
-    lo = Fraction(-1)
-    while (k := right(lo)) in (0, None):
-        lo = lo * 2 if k == 0 else lo - Fraction(1, 7)
-        if lo < -(2**20):
-            raise PrecisionError("no root found right of Re λ = −2^20")
+    if lo is None:  # else a certified count with a root right of it (_above_bound)
+        lo = Fraction(-1)
+        while (k := right(lo)) in (0, None):
+            lo = lo * 2 if k == 0 else lo - Fraction(1, 7)
+            if lo < -(2**20):
+                raise PrecisionError("no root found right of Re λ = −2^20")
     if floor is not None:
         lo = max(lo, floor)
     lo, hi = _dichotomy(right, lo, hi, tol, lambda k: k == 0, "Re λ", estimate, floor)
@@ -495,7 +519,8 @@ def _continuous_margin(q, description, roots, tol, use_flint) -> Margin:
     guess = float(np.max(np.real(roots))) if len(roots) else None
     lo, hi, verdict, counts = _continuous(q, tol, use_flint, guess)
     estimate = float(np.max(np.real(roots))) if len(roots) else float("nan")
-    chain = float(chain_floor(q)) if q.difference_operator else None
+    floor = chain_floor(q) if q.difference_operator else None
+    chain = float(floor) if floor is not None else None
     return Margin(description, "continuous", verdict, None, None, float((lo + hi) / 2),
                   (lo, hi), estimate, 0.0, counts, tuple(complex(z) for z in roots), chain)
 

@@ -244,8 +244,13 @@ def test_the_stability_margin_of_a_neutral_equation():
     ev = rightmost([(0, [1, 3]), (1, [0.5, 0])], N=120)
     resolved = ev[np.abs(ev.imag) < 40]  # collocation strays by ~1e-3 at higher frequencies
     assert np.all(resolved.real < np.log(0.5))
-    with pytest.raises(symstab.InputError, match="ratios are irrational"):
-        symstab.stability_margin("s + 3 + 0.5 s exp(-s) + 0.3 s exp(-pi s)")
+    # rationally independent ones (1 and π): the root of 0.5e^{−γ} + 0.3e^{−πγ} = 1
+    # (tests/delay/test_incommensurate_neutral.py against the difference operator's roots)
+    m = symstab.stability_margin("s + 3 + 0.5 s exp(-s) + 0.3 s exp(-pi s)")
+    gamma = mpmath.findroot(lambda x: 0.5 * mpmath.exp(-x) + 0.3 * mpmath.exp(-mpmath.pi * x)
+                            - 1, 0)
+    assert m.chain == pytest.approx(float(gamma), abs=1e-14)
+    assert float(m.bracket[0]) >= m.chain - 1e-14
     # commensurate ones: the chains' line −ln(min|z_k|) of D = 1 + 0.5z + 0.3z²
     two = symstab.stability_margin("s + 3 + 0.5 s exp(-s) + 0.3 s exp(-2 s)")
     assert abs(two.chain + np.log(min(abs(np.roots([0.3, 0.5, 1]))))) < 1e-12
