@@ -308,47 +308,60 @@ def _points(paths, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 # -- the plane of a gain and the delay ----------------------------------------------------
 def _gain_delay_parts(q: QuasiPolynomial, K: sp.Symbol, tau: sp.Symbol):
-    """(A0, A1, B0, B1, r): f = A0 + A1 e^{−rλτ} + K (B0 + B1 e^{−rλτ}), coefficients
-    Fractions or exact constants (π, √2), r a Fraction or an exact constant (√2·τ)."""
+    """(A0, A1, B0, B1, r): f = A0 + A1 e^{−rλτ} + K (B0 + B1 e^{−rλτ}), each part a list
+    of terms (coefficients, fixed delay h) — a second, independent delay h ≥ 0 may sit
+    in any of them (e^{−λh}, e^{−λ(rτ + h)}); coefficients and h Fractions or exact
+    constants (π, √2), r a Fraction or an exact constant (√2·τ)."""
     r = None
-    rows = {0: [], 1: []}
+    rows: dict[int, list] = {0: [], 1: []}
     for d, cs in q.terms:
         d = sp.sympify(d)
-        if d == 0:
-            k = 0
-        else:
-            ratio = sp.simplify(d / tau)
-            exact = not ratio.free_symbols and bool(ratio.is_positive)  # √2·τ, πτ too
-            if not exact or (r is not None and sp.simplify(ratio - r) != 0):
-                raise InputError(f"the (gain, delay) plane takes one delay {tau} (a positive "
-                                 f"multiple of it); this equation has the delays "
-                                 f"{', '.join(map(str, q.delays))}", value=q)
-            r, k = ratio, 1
-        rows[k].append(cs)
+        ratio = sp.simplify(sp.diff(d, tau))
+        h = sp.simplify(d - ratio * tau)
+        fixed = not h.free_symbols and not ratio.free_symbols and bool(h >= 0)
+        if not fixed or (ratio != 0 and not ratio.is_positive) or \
+                (ratio != 0 and r is not None and sp.simplify(ratio - r) != 0):
+            raise InputError(f"the (gain, delay) plane takes one delay {tau} (a positive "
+                             f"multiple of it, plus fixed delays); this equation has the "
+                             f"delays {', '.join(map(str, q.delays))}", value=q)
+        if ratio != 0:
+            r = ratio
+        rows[0 if ratio == 0 else 1].append((h, cs))
     if r is None:
         raise InputError(f"{tau} is not a delay of {q}", value=q)
-    fake = QuasiPolynomial(tuple((sp.Integer(k), cs) for k in (0, 1) for cs in rows[k]),
-                           q.var)
-    A, (B,) = affine_parts(fake, (K,), constants=True)
-    A0 = next((c for c, t in A if t == 0), [Fraction(0)])
-    A1 = next((c for c, t in A if t == 1), [Fraction(0)])
-    B0 = next((c for c, t in B if t == 0), [Fraction(0)])
-    B1 = next((c for c, t in B if t == 1), [Fraction(0)])
+    parts = []
+    for k in (0, 1):
+        fake = QuasiPolynomial(tuple(rows[k]), q.var)
+        A, (B,) = affine_parts(fake, (K,), irrational_delays=True, constants=True)
+        parts.append((A, B))
+    (A0, B0), (A1, B1) = parts
     r = delay_value(r)
     if isinstance(r, Fraction):
         check_magnitude([r], f"the multiple of {tau} in the delay")
     return A0, A1, B0, B1, r
 
 
+def _later(t, h):
+    """The delay t + h, exact (a Fraction when both are)."""
+    if isinstance(t, Fraction) and isinstance(h, Fraction):
+        return t + h
+    return delay_value(exact_sympy(t) + exact_sympy(h))
+
+
+def _degree(terms) -> int:
+    return max((len(c) - 1 for c, _ in terms), default=-1)
+
+
 def gain_delay_region(q: QuasiPolynomial, K: sp.Symbol, tau: sp.Symbol, bounds, *,
                       resolution: int = 300, min_pixels: int = 6,
                       executor=None) -> DSubdivision:
-    """The (K, τ) plane of f = A0 + A1 e^{−rλτ} + K (B0 + B1 e^{−rλτ}): at λ = iω the
-    root needs z = e^{−irωτ} = −(A0 + K B0)/(A1 + K B1) on the unit circle, i.e.
-    (|B0|² − |B1|²) K² + 2 Re(A0 B̄0 − A1 B̄1) K + |A0|² − |A1|² = 0 — at most two gains
-    per frequency, each with the delays τ_m = (−arg z + 2πm)/(rω); and the line
-    K = −(A0 + A1)(0)/(B0 + B1)(0) for λ = 0.  Cells are certified as for
-    :func:`coefficient_region`.
+    """The (K, τ) plane of f = A0 + A1 e^{−rλτ} + K (B0 + B1 e^{−rλτ}), the parts
+    quasi-polynomials in fixed delays (a second, independent delay h: e^{−λh},
+    e^{−λ(rτ + h)}): at λ = iω the root needs z = e^{−irωτ} = −(A0 + K B0)/(A1 + K B1)
+    on the unit circle, i.e. (|B0|² − |B1|²) K² + 2 Re(A0 B̄0 − A1 B̄1) K + |A0|² − |A1|²
+    = 0 — at most two gains per frequency, each with the delays
+    τ_m = (−arg z + 2πm)/(rω); and the line K = −(A0 + A1)(0)/(B0 + B1)(0) for λ = 0.
+    Cells are certified as for :func:`coefficient_region`.
 
     >>> from symstab.input.parse import as_quasi_polynomial
     >>> q = as_quasi_polynomial("s + 1 + K exp(-s tau)", "s")
@@ -361,27 +374,32 @@ def gain_delay_region(q: QuasiPolynomial, K: sp.Symbol, tau: sp.Symbol, bounds, 
     if box[1][0] < 0:
         raise InputError("the delay's bounds must be >= 0", value=bounds)
     A0, A1, B0, B1, r = _gain_delay_parts(q, K, tau)
-    n = len(A0) - 1
-    if n < 1 or max(len(B0), len(B1)) - 1 >= n or len(A1) - 1 > n:
+    n = next((len(c) - 1 for c, h in A0 if h == 0), -1)
+    if n < 1 or max(_degree(B0), _degree(B1)) >= n or max(_degree(A0), _degree(A1)) > n:
         raise InputError("the equation must be retarded or neutral with the gain on lower "
                          "terms: deg B0, deg B1 < deg A0, deg A1 <= deg A0", value=q)
-    require_strongly_stable(q)  # neutral: |b| < 1 keeps the chains left for every delay
-    if not any(B0) and not any(B1):
+    # neutral: Σ|b_j| < 1 keeps the chains left for every delay
+    require_strongly_stable(q, independent=len(q.difference_operator) > 1)
+    if not B0 and not B1:
         raise InputError(f"{K} does not occur in {q}", value=q)
-    a0, b0 = A0[-1] + A1[-1], B0[-1] + B1[-1]
+    a0, b0 = (delay_value(sp.expand(sum((exact_sympy(c[-1]) for c, _ in T), sp.S.Zero)))
+              for T in (A0 + A1, B0 + B1))
     if a0 == 0 and b0 == 0:
         raise DegenerateError("f(0) = 0 for every gain and delay: lambda = 0 is a root on "
                               "the axis", value=q)
     lines = [CrossingLine(0.0, float(b0), 0.0, float(a0))] if b0 else []
     M = Fraction(max(abs(x) for x in box[0])).limit_denominator(10**6) + 1
-    W = bound_frequency([(A0, Fraction(0)), (A1, Fraction(1))],
-                        [(B0, Fraction(0)), (B1, Fraction(1))], M, n)
+    head = sorted(A0, key=lambda ch: float(ch[1]))  # the delay-free term first
+    one = Fraction(1)
+    W = bound_frequency(head + [(c, _later(one, h)) for c, h in A1],
+                        B0 + [(c, _later(one, h)) for c, h in B1], M, n)
     copies = box[1][1] * float(r) * float(W) / (2 * math.pi)  # τ_max·r·W/2π
     if copies > MAX_INTERVALS:
         raise InputError(f"delays up to {box[1][1]:g} hold about {copies:.3g} copies "
                          f"of the crossing curves, beyond the documented {MAX_INTERVALS} "
                          "(narrow the box)", value=box[1][1])
-    polys = [np.array([float(c) for c in P]) for P in (A0, A1, B0, B1)]
+    polys = [[(np.array([float(c) for c in P]), float(h)) for P, h in T]
+             for T in (A0, A1, B0, B1)]
     pieces = _gain_delay_curves(polys, float(r), float(W), box, resolution)
     xs = [x for _, x, _ in pieces]
     ys = [y for _, _, y in pieces]
@@ -397,20 +415,29 @@ def gain_delay_region(q: QuasiPolynomial, K: sp.Symbol, tau: sp.Symbol, bounds, 
     counter = functools.partial(_count_gain_delay, A0, A1, B0, B1, r)
     cells, counts = count_cells(candidates, counter, labels, executor)
     x = q.var
-    split = tuple(terms_expr([(P, Fraction(0))], x) for P in (A0, A1, B0, B1)) + \
-        (exact_sympy(r) * tau,)
+    split = tuple(terms_expr(T, x) for T in (A0, A1, B0, B1)) + (exact_sympy(r) * tau,)
     return DSubdivision(q, (K, tau), box, tuple(lines), tuple(cells), resolution, split,
                         "gain-delay", curve, counts)
 
 
 def _count_gain_delay(A0, A1, B0, B1, r, k: Fraction, t: Fraction) -> int:
-    return count_at([(A0, Fraction(0)), (A1, r * t)], [[(B0, Fraction(0)), (B1, r * t)]], [k])
+    rt = r * t if isinstance(r, Fraction) else delay_value(exact_sympy(r) * exact_sympy(t))
+    return count_at(A0 + [(c, _later(rt, h)) for c, h in A1],
+                    [B0 + [(c, _later(rt, h)) for c, h in B1]], [k])
+
+
+def _at(terms, s: np.ndarray) -> np.ndarray:
+    """Σ P(s) e^{−s h} over the terms (coefficients, h) — floats, for the curves."""
+    out = np.zeros_like(s, dtype=complex)
+    for c, h in terms:
+        out = out + np.polyval(c, s) * (np.exp(-s * h) if h else 1)
+    return out
 
 
 def _gain_roots(polys, w: np.ndarray):
     """The two gains K(ω) (NaN where not real) and z(ω) = −(A0 + K B0)/(A1 + K B1)."""
     s = 1j * w
-    a0, a1, b0, b1 = (np.polyval(p, s) for p in polys)
+    a0, a1, b0, b1 = (_at(p, s) for p in polys)
     qa = np.abs(b0) ** 2 - np.abs(b1) ** 2
     qb = 2 * (a0 * np.conj(b0) - a1 * np.conj(b1)).real
     qc = np.abs(a0) ** 2 - np.abs(a1) ** 2

@@ -251,3 +251,59 @@ def test_the_planes_refuse_numbers_beyond_double_range(text, params):
     and a divide-by-zero grid): the curves are drawn in floats."""
     with pytest.raises(symstab.InputError, match="beyond"):
         symstab.region(text, "s", params)
+
+
+def _oracle_at(text: str, K: float, tau: float) -> tuple[int, float]:
+    """Right-half-plane roots of f at (K, τ) by collocation, and the distance of the
+    rightmost root from the axis (the oracle is trusted only away from it)."""
+    q = symstab.as_quasi_polynomial(text, "s", at={"K": sp.Rational(K), "tau": sp.Rational(tau)},
+                                    constants=True, neutral=True)
+    terms = [(float(t), [float(c) for c in cs]) for t, cs in q.terms]
+    ev = spectral_roots(terms, 80)
+    return int(np.sum(ev.real > 0)), float(np.min(np.abs(ev.real[:6])))
+
+
+@pytest.mark.parametrize("text", [
+    "s + 1 + 0.5 exp(-pi s) + K exp(-s tau)",              # an irrational second delay
+    "s^2 + 0.5 s + 1 + 0.4 exp(-s) + K s exp(-s tau)",
+    "s + 1 + K exp(-s tau) + 0.5 K exp(-s (tau + 1))",      # delays τ and τ + 1
+    "s + 1 + 0.3 s exp(-s) + K exp(-s tau)",                # neutral in the fixed delay
+])
+def test_the_gain_delay_plane_with_a_second_independent_delay(text):
+    """Cells and random points against collocation: a fixed delay h sits in the parts
+    A0, A1, B0, B1 of f = A0 + A1 e^{−λτ} + K (B0 + B1 e^{−λτ}) as e^{−λh}."""
+    r = symstab.region(text, "s", ("K", "tau"), bounds=((-3, 3), (0, 4)), resolution=150)
+    for cell in r.cells:
+        if cell.area < 0.005:
+            continue
+        K, tau = (float(v) for v in cell.sample)
+        assert _oracle_at(text, K, tau)[0] == cell.right, (text, cell)
+    rng = np.random.default_rng(7)
+    checked = 0
+    for K, tau in zip(rng.uniform(-3, 3, 60), rng.uniform(0.05, 4, 60), strict=True):
+        K, tau = round(K, 3), round(tau, 3)
+        right, gap = _oracle_at(text, K, tau)
+        got = r.right_at(K, tau)
+        if gap < 1e-3 or got is None:
+            continue
+        assert got == right, (text, K, tau)
+        checked += 1
+    assert checked > 40
+
+
+def test_a_fixed_delay_added_to_tau_shifts_the_plane():
+    """s + 2 + K e^{−λ(τ + 1)} is the plane of s + 2 + K e^{−λτ'} moved down by 1."""
+    shifted = symstab.region("s + 2 + K exp(-s (tau + 1))", "s", ("K", "tau"),
+                             bounds=((-4, 4), (0, 3)), resolution=150)
+    plain = symstab.region("s + 2 + K exp(-s tau)", "s", ("K", "tau"),
+                           bounds=((-4, 4), (0, 4)), resolution=150)
+    rng = np.random.default_rng(3)
+    checked = 0
+    for K, tau in zip(rng.uniform(-4, 4, 300), rng.uniform(0, 3, 300), strict=True):
+        a, b = shifted.right_at(K, tau), plain.right_at(K, tau + 1)
+        if a is None or b is None:
+            continue
+        assert a == b, (K, tau)
+        checked += 1
+    assert checked > 250
+    assert "exp(-s)" in str(shifted.split[3]) and shifted.split[1] == 0  # B1 = e^{−λ}
