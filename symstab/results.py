@@ -554,6 +554,19 @@ class Region2D(Rendered):
 
         return plots.region2d(self, ax=ax, n=n)
 
+    #: what a cell's count is, in tables, and the figure's title
+    count_label = "right"
+    figure_title = "right-half-plane roots per cell (0: stable)"
+
+    def cell_label(self, cell: RegionCell) -> str:
+        """A cell's label in the figure."""
+        return str(cell.right)
+
+    @property
+    def heading(self) -> str:
+        """The first line of the text view."""
+        return f"stability region of {self.polynomial}"
+
     def __repr__(self) -> str:
         return f"Region2D({self.polynomial}, params={self.params}, cells={len(self.cells)})"
 

@@ -44,6 +44,15 @@ FREQUENCY_COMMANDS = ("mikhailov", "interlacing", "nyquist", "margins", "delay")
 PERIODIC_COMMANDS = ("floquet", "margin", "chart")
 
 
+
+def _four_bounds(text: str):
+    """--bounds LO1,HI1,LO2,HI2 as ((LO1, HI1), (LO2, HI2)), exact real numbers."""
+    ends = [parse_expr(b).expr for b in text.split(",")]
+    if len(ends) != 4 or not all(e.is_number and e.is_extended_real for e in ends):
+        raise InputError("--bounds takes four numbers LO1,HI1,LO2,HI2, got "
+                         f"{shown(text)}", value=text)
+    return (ends[0], ends[1]), (ends[2], ends[3])
+
 def _matrix(text: str) -> list[list[sp.Expr]]:
     """Rows separated by ';', entries by ',' (or blanks when no comma): '0 1; -2 -3'."""
     body = text.strip().removeprefix("[").removesuffix("]")
@@ -132,14 +141,7 @@ def _run(args) -> None:
     if args.command == "region":
         params = args.param.split(",") if args.param else None
         if params and len(params) == 2:
-            bounds = None
-            if args.bounds:
-                ends = [parse_expr(b).expr for b in args.bounds.split(",")]
-                if len(ends) != 4 or not all(e.is_number and e.is_extended_real
-                                             for e in ends):
-                    raise InputError("--bounds takes four numbers LO1,HI1,LO2,HI2, got "
-                                     f"{shown(args.bounds)}", value=args.bounds)
-                bounds = ((ends[0], ends[1]), (ends[2], ends[3]))
+            bounds = _four_bounds(args.bounds) if args.bounds else None
             result = delay_doors.region(args.input, args.var, params, at=at, bounds=bounds,
                                           sense=_sense(args))
             _emit(result, args)
@@ -244,8 +246,11 @@ def _frequency(args, at) -> None:
         if args.independent:
             from ..delay import independent as delay_independent
 
-            result = delay_independent.delay_independent(args.input, args.var, at=at,
-                                                         param=args.param)
+            names = [p.strip() for p in args.param.split(",")] if args.param else None
+            result = delay_independent.delay_independent(
+                args.input, args.var, at=at,
+                param=names if names and len(names) > 1 else args.param,
+                bounds=_four_bounds(args.bounds) if args.bounds else None)
         elif args.region:
             from ..delay import plane as delay_plane
 
@@ -253,13 +258,7 @@ def _frequency(args, at) -> None:
             if len(names) != 2:
                 raise InputError(f"--region takes two delay symbols TAU1,TAU2, got "
                                  f"{shown(args.region)}", value=args.region)
-            box = ((0, 10), (0, 10))
-            if args.bounds:
-                ends = [parse_expr(b).expr for b in args.bounds.split(",")]
-                if len(ends) != 4 or not all(e.is_number for e in ends):
-                    raise InputError("--bounds takes four numbers LO1,HI1,LO2,HI2, got "
-                                     f"{shown(args.bounds)}", value=args.bounds)
-                box = ((ends[0], ends[1]), (ends[2], ends[3]))
+            box = _four_bounds(args.bounds) if args.bounds else ((0, 10), (0, 10))
             result = delay_plane.delay_region(args.input, names, box, args.var, at=at)
         elif args.intervals:
             result = delay.delay_intervals(args.input, args.intervals, args.var, at=at,
@@ -456,13 +455,15 @@ def build_parser() -> argparse.ArgumentParser:
             cmd.add_argument("--region", metavar="TAU1,TAU2",
                              help="cells and crossing curves in the plane of two delays")
             cmd.add_argument("--bounds", help="tau1lo,tau1hi,tau2lo,tau2hi for --region "
-                             "(default 0,10,0,10)")
+                             "(default 0,10,0,10); alo,ahi,blo,bhi for the plane of "
+                             "--independent --param a,b (default -10,10,-10,10)")
             cmd.add_argument("--roots", type=int, metavar="N", help="the N rightmost roots")
             cmd.add_argument("--tau", help="value of the delay symbol tau (like --at tau=...)")
             cmd.add_argument("--independent", action="store_true",
                              help="stability for every delay tau >= 0: the verdict, the "
                                   "conditions in the parameters, the exact set in --param")
-            cmd.add_argument("--param", help="the parameter of --independent's exact set")
+            cmd.add_argument("--param", help="the parameter of --independent's exact set, or "
+                                              "two (a,b) for its exact plane")
             cmd.add_argument("--dps", type=int, help="digits of the roots")
         if name in ("nyquist", "margins", "interlacing", "delay"):
             cmd.add_argument("--plot", metavar="FILE", help="save a figure")

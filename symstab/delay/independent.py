@@ -13,14 +13,18 @@ both exactly at numbers, and in one parameter the set of delay-independent stabi
 exact: its ends are real roots of a_0, a_n, Δ_{n−1} of P + Q and of F(0), lc F and
 Disc_y F, and every interval *and every end* is decided exactly — the ends in their
 number field (:mod:`symstab.exact.number_field`), so a closed end or an isolated point is
-found where it exists.
+found where it exists.  In two parameters the same curves split the plane
+cylindrically (:func:`~symstab.exact.region2d.cylindrical_cells`): neither condition
+changes inside a cell, so each open cell is decided exactly at its rational sample
+point (:class:`IndependentPlane`), whatever the degree of F.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
+from functools import partial
 from typing import Any
 
 import sympy as sp
@@ -31,13 +35,14 @@ from ..exact.algebraic import canonical_algebraic
 from ..exact.cauchy import inertia_of_coefficients
 from ..exact.number_field import AlgebraicPoint, points_of
 from ..exact.realroots import simplest_between
+from ..exact.region2d import cell_position, cylindrical_cells, inertia_at, plane_box
 from ..exact.regions import boundary_polynomials
 from ..input.models import Polynomial, QuasiPolynomial
 from ..input.parse import as_quasi_polynomial, as_symbol
 from ..options import checked
-from ..results import Conditions, Rendered, parameter_value
+from ..results import Conditions, Region2D, RegionCell, Rendered, parameter_value
 
-__all__ = ["delay_independent", "DelayIndependent"]
+__all__ = ["delay_independent", "DelayIndependent", "IndependentPlane"]
 
 Y = sp.Symbol("y")
 
@@ -64,7 +69,11 @@ class DelayIndependent(Rendered):
     explicit : sympy boolean or None
         With parameters and deg_y F ≤ 3 (P of degree 1, 2 or 3): condition (ii) as
         polynomial inequalities (given a_n ≠ 0, which (i) requires); None beyond, where
-        :meth:`holds` and the one-parameter ``region`` decide it exactly.
+        :meth:`holds`, the one-parameter ``region`` and the two-parameter ``plane``
+        decide it exactly.
+    plane : IndependentPlane or None
+        In two parameters (``param=(a, b)``): the exact cells of delay-independent
+        stability in the box ``bounds``.
     """
 
     quasi: Any
@@ -76,6 +85,7 @@ class DelayIndependent(Rendered):
     param: sp.Symbol | None = None
     region: sp.Set | None = None
     explicit: sp.Basic | None = None
+    plane: IndependentPlane | None = None
 
     def holds(self, at: Mapping[object, object]) -> bool:
         """Whether the equation is stable for every delay at numeric parameter values,
@@ -104,15 +114,140 @@ class DelayIndependent(Rendered):
         missing = [p.name for p in params if p not in subs]
         if missing:
             raise InputError(f"holds needs a value for {', '.join(missing)}", value=at)
-        x = self.quasi.var
-        s = sp.Poly(sp.expand((self.P + self.Q).xreplace(subs)), x)
-        F = sp.Poly(sp.expand(self.F.xreplace(subs)), Y)
-        return _hurwitz_at(s) and _positive_on_axis(F.all_coeffs()[::-1], None)
+        return _holds_at(self.P + self.Q, self.F, self.quasi.var, subs)
+
+    def plot(self, ax=None, n: int = 200):
+        """The plane's figure (two parameters): shaded where stable for every delay,
+        the curves, a mark per cell."""
+        if self.plane is None:
+            raise InputError("a figure needs the plane in two parameters "
+                             "(param=(a, b))", value=self.quasi)
+        return self.plane.plot(ax=ax, n=n)
 
     def __repr__(self) -> str:
+        if self.plane is not None:
+            return f"DelayIndependent({self.quasi}, plane={self.plane!r})"
         if self.stable is not None:
             return f"DelayIndependent({self.quasi}, stable={self.stable})"
         return f"DelayIndependent({self.quasi}, region={self.region})"
+
+
+def _holds_at(total: sp.Expr, F: sp.Expr, x: sp.Symbol, subs: dict) -> bool:
+    """(i) and (ii) at rational values of every parameter, exactly."""
+    s = sp.Poly(sp.expand(total.xreplace(subs)), x)
+    Fy = sp.Poly(sp.expand(F.xreplace(subs)), Y)
+    return _hurwitz_at(s) and _positive_on_axis(Fy.all_coeffs()[::-1], None)
+
+
+@dataclass(frozen=True, repr=False)
+class IndependentPlane(Region2D):
+    """Delay-independent stability in two parameters: the box split cylindrically along
+    the curves a_0, Δ_{n−1}, a_n of P + Q and F(0), lc F, Disc_y F, every open cell decided
+    exactly at its rational sample point.  A cell's ``right`` is the number of
+    right-half-plane roots at τ = 0 (of P + Q), its ``stable`` whether the equation is
+    stable for every delay there; :meth:`stable_at` decides any rational point exactly,
+    on the curves too.
+
+    >>> r = delay_independent("s + a + b exp(-s tau)", "s", param=("a", "b"),
+    ...                       bounds=((-2, 2), (-2, 2)))
+    >>> r.plane.stable_at(1, 0.5), r.plane.stable_at(1, 1), r.plane.stable_at(1, -1)
+    (True, True, False)
+    """
+
+    quasi: Any = None
+    F: sp.Expr | None = None
+    count_label = "right at τ = 0"
+    figure_title = "stable for every delay τ ≥ 0 (✓) or not (×), cell by cell"
+
+    @property
+    def heading(self) -> str:
+        return f"stability for every delay τ ≥ 0 of {self.quasi}"
+
+    def cell_label(self, cell: RegionCell) -> str:
+        return "✓" if cell.stable else "×"
+
+    def stable_at(self, k1: object, k2: object) -> bool:
+        """Whether the equation is stable for every delay at (k1, k2), exactly."""
+        x, y = self._point(k1, k2)
+        a, b = self.params
+        return _holds_at(self.polynomial.as_expr(), self.F, self.polynomial.var,
+                         {a: x, b: y})
+
+    def grid(self, n: int = 200):
+        """A stable mask on an n × n grid for drawing (floats: the Liénard–Chipart
+        factors of P + Q positive and F with a positive leading coefficient and no
+        root in (0, ∞) by companion eigenvalues); the cells are the certified answer."""
+        import numpy as np
+
+        k1, k2, stable = super().grid(n)
+        coeffs = sp.Poly(self.F, Y).all_coeffs()
+        values = [np.broadcast_to(np.asarray(sp.lambdify(self.params, c, "numpy")(k1, k2),
+                                             dtype=float), k1.shape) for c in coeffs]
+        lead, rest = values[0], values[1:]
+        ok = stable & (lead > 0)
+        if rest:
+            d = len(rest)
+            flat = ok.ravel()
+            C = np.zeros((int(flat.sum()), d, d))
+            idx = np.flatnonzero(flat)
+            for j, v in enumerate(rest):
+                C[:, 0, j] = -v.ravel()[idx] / lead.ravel()[idx]
+            if d > 1:
+                C[:, np.arange(1, d), np.arange(d - 1)] = 1
+            roots = np.linalg.eigvals(C) if len(idx) else np.zeros((0, d))
+            real_positive = (np.abs(roots.imag) <= 1e-9 * (1 + np.abs(roots))) & \
+                (roots.real > 0)
+            bad = real_positive.any(axis=1) | (rest[-1].ravel()[idx] <= 0)
+            flat = flat.copy()
+            flat[idx[bad]] = False
+            ok = flat.reshape(ok.shape)
+        return k1, k2, ok
+
+    def __repr__(self) -> str:
+        return f"IndependentPlane({self.quasi}, params={self.params}, cells={len(self.cells)})"
+
+
+def _f_edges(F: sp.Expr, params) -> list[tuple[str, sp.Expr]]:
+    """The curves where condition (ii) can change: the leading coefficient, the value at
+    0 and the discriminant of the square-free part of F in y (and the leading
+    coefficient of the repeated part)."""
+    Fy = sp.Poly(F, Y)
+    g = sp.gcd(Fy, Fy.diff(Y))
+    F_sf = sp.Poly(sp.quo(Fy, g), Y) if g.degree() > 0 else Fy
+    edges = [("lc F", F_sf.LC()), ("F(0)", F_sf.eval(0) if F_sf.degree() > 0 else F_sf.LC())]
+    if F_sf.degree() > 1:
+        edges.append(("disc F", sp.discriminant(F_sf.as_expr(), Y)))
+    if g.degree() > 0:
+        edges.append(("lc gcd(F, F')", sp.Poly(g, Y).LC()))
+    return [(name, sp.expand(e)) for name, e in edges
+            if sp.sympify(e).free_symbols & set(params)]
+
+
+def _plane(q: QuasiPolynomial, total: Polynomial, F: sp.Expr, P: sp.Expr, Q: sp.Expr,
+           params: tuple[sp.Symbol, sp.Symbol], bounds) -> IndependentPlane:
+    box = plane_box(bounds)
+    curves = boundary_polynomials(total)
+    if any(sp.expand(c) == 0 for c in curves.values()):
+        raise InputError("P + Q has a root on the axis (or drops degree) for every value "
+                         "of the parameters: nothing is stable", value=q)
+    named = [(name, e) for name, e in curves.items() if sp.sympify(e).free_symbols]
+    named += _f_edges(F, params)
+    x = total.var
+    expr = total.as_expr()
+
+    def decide(at):
+        inertia = inertia_at(total, at)
+        if inertia is None:  # pragma: no cover - a_n is a curve
+            return None
+        return inertia.right, _holds_at(expr, F, x, at)
+
+    critical, factors, cells = cylindrical_cells([e for _, e in named], params, box, decide)
+    plane = IndependentPlane(total, params, box, tuple(named), cells,
+                             polynomial_conditions(total), critical, factors, quasi=q, F=F)
+    object.__setattr__(plane, "locator", partial(cell_position, plane))
+    object.__setattr__(plane, "inertia_at",
+                       lambda u, v: inertia_at(total, {params[0]: u, params[1]: v}))
+    return plane
 
 
 def _params(q: QuasiPolynomial) -> list[sp.Symbol]:
@@ -153,7 +288,8 @@ def _axis_square(coeffs: list[sp.Expr], x: sp.Symbol) -> sp.Expr:
 @checked
 def delay_independent(f: object, var: str | sp.Symbol | None = None, *,
                       at: Mapping | None = None,
-                      param: str | sp.Symbol | None = None) -> DelayIndependent:
+                      param: str | sp.Symbol | Sequence[str | sp.Symbol] | None = None,
+                      bounds: Sequence[object] | None = None) -> DelayIndependent:
     """Stability for every delay τ ≥ 0 of a retarded P(λ) + Q(λ)e^{−λτ}: the exact
     verdict for numbers, the conditions in the parameters, and in one parameter the
     exact set.
@@ -166,8 +302,11 @@ def delay_independent(f: object, var: str | sp.Symbol | None = None, *,
     var : str or Symbol, optional
     at : mapping, optional
         Values for parameters.
-    param : str or Symbol, optional
-        The parameter of the exact ``region`` (default: the only one, if there is one).
+    param : str or Symbol, or two of them, optional
+        The parameter of the exact ``region`` (default: the only one, if there is one);
+        two names give the exact ``plane`` in them.
+    bounds : ((lo1, hi1), (lo2, hi2)), optional
+        The plane's box (default ±10); giving it with two parameters asks for the plane.
 
     Returns
     -------
@@ -207,6 +346,27 @@ def delay_independent(f: object, var: str | sp.Symbol | None = None, *,
             _positive_on_axis(sp.Poly(F, Y).all_coeffs()[::-1], None)
         return DelayIndependent(q, P, Qe, F, bool(stable))
     hurwitz = polynomial_conditions(total)
+    pair = None
+    if param is not None and not isinstance(param, str | sp.Symbol):
+        names = [as_symbol(p) for p in param] if isinstance(param, Sequence) else []
+        if len(names) != 2:
+            raise InputError(f"param takes one parameter or two, got {shown(param, 60)}",
+                             value=param)
+        pair = tuple(next((s for s in params if s.name == n.name), None) for n in names)
+        if None in pair or pair[0] == pair[1]:
+            raise InputError(f"{shown(param, 60)} are not two parameters of {q}", value=param)
+        param = None
+    elif param is None and bounds is not None and len(params) == 2:
+        pair = tuple(params)
+    if pair is not None:
+        if len(params) != 2:
+            raise InputError("the plane takes two parameters: give the others with at=",
+                             value=params)
+        plane = _plane(q, total, F, P, Qe, pair, bounds)
+        return DelayIndependent(q, P, Qe, F, None, hurwitz, None, None, _explicit(F), plane)
+    if bounds is not None:
+        raise InputError("bounds= is the box of the plane in two parameters "
+                         "(param=(a, b))", value=bounds)
     a = None
     if param is not None:
         a = as_symbol(param)

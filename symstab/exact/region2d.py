@@ -28,7 +28,7 @@ from .cauchy import inertia_of_coefficients
 from .realroots import gaps, real_roots, roots_inside, sign_at
 from .regions import boundary_polynomials, lienard_chipart
 
-__all__ = ["region_2d", "cell_position"]
+__all__ = ["region_2d", "cell_position", "cylindrical_cells", "plane_box", "inertia_at"]
 
 
 def _rational(x) -> sp.Rational:
@@ -149,20 +149,16 @@ def _sqrt_on_strip(D: sp.Expr, k1: sp.Symbol, sample: sp.Rational) -> sp.Expr:
     return outside * sp.sqrt(inside)
 
 
-def _inertia_at(p: Polynomial, at: dict):
+def inertia_at(p: Polynomial, at: dict):
+    """The exact inertia of p at rational parameter values; None when the degree drops."""
     coeffs = [sp.Rational(c.xreplace(at)) for c in p.coeffs]
     if coeffs[0] == 0:
         return None
     return inertia_of_coefficients(coeffs)[0]
 
 
-def region_2d(p: Polynomial, params: tuple[sp.Symbol, sp.Symbol], bounds=None) -> Region2D:
-    """The two-parameter region of p; see :func:`symstab.region`."""
-    k1, k2 = params
-    others = [s for s in p.params if s not in params]
-    if others:
-        raise InputError("fix the other parameters with at=: "
-                         + ", ".join(s.name for s in others), value=p)
+def plane_box(bounds) -> tuple[tuple[sp.Rational, sp.Rational], tuple[sp.Rational, sp.Rational]]:
+    """((lo1, hi1), (lo2, hi2)) as exact rationals, checked (default ±10)."""
     if bounds is None:
         bounds = ((-10, 10), (-10, 10))
     try:
@@ -172,9 +168,19 @@ def region_2d(p: Polynomial, params: tuple[sp.Symbol, sp.Symbol], bounds=None) -
     box = ((_rational(a), _rational(b)), (_rational(c), _rational(d)))
     if not (box[0][0] < box[0][1] and box[1][0] < box[1][1]):
         raise InputError("each bound must be (lo, hi) with lo < hi", value=bounds)
+    return box
+
+
+def cylindrical_cells(curves, params: tuple[sp.Symbol, sp.Symbol], box, decide
+                      ) -> tuple[tuple, tuple, tuple[RegionCell, ...]]:
+    """(critical k1 values, irreducible factors, cells) of the cylindrical decomposition
+    of ``box`` along the curves (polynomials in the two parameters, exact) — on each
+    cell every statement whose truth changes only across the curves has the truth of
+    its sample point; ``decide({k1: x, k2: y})`` gives ``(right, stable)`` there (None:
+    the cell is skipped)."""
+    k1, k2 = params
     (lo1, hi1), (lo2, hi2) = box
-    curves = boundary_polynomials(p)
-    factors = _irreducible_factors(curves.values(), (k1, k2))
+    factors = _irreducible_factors(curves, (k1, k2))
     projection = []
     for f in factors:
         g = sp.Poly(f.as_expr(), k2)
@@ -193,18 +199,35 @@ def region_2d(p: Polynomial, params: tuple[sp.Symbol, sp.Symbol], bounds=None) -
         bounds_of = [None] + [_section(factors[i], j, k1, k2, s1) for _, i, j in sections] + \
             [None]
         for pos, (low, high, s2) in enumerate(gaps([r for r, _, _ in sections], lo2, hi2)):
-            inertia = _inertia_at(p, {k1: s1, k2: s2})
-            if inertia is None:  # pragma: no cover - the leading coefficient is a curve
+            verdict = decide({k1: s1, k2: s2})
+            if verdict is None:  # pragma: no cover - the leading coefficient is a curve
                 continue
-            cells.append(RegionCell((left, right), (low, high), (s1, s2), inertia.right,
-                                    inertia.left == p.degree, bounds_of[pos],
-                                    bounds_of[pos + 1], strip, pos))
+            cells.append(RegionCell((left, right), (low, high), (s1, s2), verdict[0],
+                                    verdict[1], bounds_of[pos], bounds_of[pos + 1], strip,
+                                    pos))
+    return tuple(critical), tuple(factors), tuple(cells)
+
+
+def region_2d(p: Polynomial, params: tuple[sp.Symbol, sp.Symbol], bounds=None) -> Region2D:
+    """The two-parameter region of p; see :func:`symstab.region`."""
+    k1, k2 = params
+    others = [s for s in p.params if s not in params]
+    if others:
+        raise InputError("fix the other parameters with at=: "
+                         + ", ".join(s.name for s in others), value=p)
+    box = plane_box(bounds)
+    curves = boundary_polynomials(p)
+
+    def decide(at):
+        inertia = inertia_at(p, at)
+        return None if inertia is None else (inertia.right, inertia.left == p.degree)
+
+    critical, factors, cells = cylindrical_cells(curves.values(), (k1, k2), box, decide)
     conds = lienard_chipart(p)
     named = tuple((name, expr) for name, expr in curves.items() if sp.sympify(expr).free_symbols)
-    region = Region2D(p, (k1, k2), box, named, tuple(cells), conds, tuple(critical),
-                      tuple(factors))
+    region = Region2D(p, (k1, k2), box, named, cells, conds, critical, factors)
     object.__setattr__(region, "locator", partial(cell_position, region))
-    object.__setattr__(region, "inertia_at", lambda x, y: _inertia_at(p, {k1: x, k2: y}))
+    object.__setattr__(region, "inertia_at", lambda x, y: inertia_at(p, {k1: x, k2: y}))
     return region
 
 

@@ -64,7 +64,7 @@ RENDERERS = {
     "Robust": "_robust", "RootLocus": "_root_locus", "RobustEdges": "_robust_edges",
     "PidRegion": "_pid_region", "DelayMargin": "_delay_margin", "Bode": "_bode",
     "ParameterIntervals": "_parameter_intervals", "DSubdivision": "_coefficient_region",
-    "DelayIndependent": "_delay_independent",
+    "DelayIndependent": "_delay_independent", "IndependentPlane": "_region2d",
     "Model": "_model", "Equilibrium": "_equilibrium", "Equilibria": "_equilibria",
     "Linearization": "_linearization", "Bifurcations": "_bifurcations",
     "HopfPoint": "_hopf_point",

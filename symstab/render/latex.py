@@ -134,8 +134,8 @@ def _region2d(r) -> Fragment:
                      Math(f"{lo} < {_l(k2)} < {hi}", f"{lo_t} < {k2} < {hi_t}"),
                      Math(f"({_l(cell.sample[0])}, {_l(cell.sample[1])})",
                           f"({cell.sample[0]}, {cell.sample[1]})"),
-                     Num(cell.right)])
-    return Fragment([Table("lllr", rows, header=[m(k1), m(k2), "sample", "right"])])
+                     (Num(cell.right), " (stable)" if cell.stable else "")])
+    return Fragment([Table("lllr", rows, header=[m(k1), m(k2), "sample", r.count_label])])
 
 
 def _verification(c) -> Para:
@@ -292,7 +292,8 @@ def _delay_independent(r) -> Fragment:
         if r.region is not None:
             rows.append([("exact set of ", m(r.param)), Math(_l(r.region),
                                                                plain(r.region))])
-    return Fragment([Table("ll", rows)])
+    out = Fragment([Table("ll", rows)])
+    return out + _region2d(r.plane) if r.plane is not None else out
 
 
 def _coefficient_region(r) -> Fragment:

@@ -97,11 +97,11 @@ def region2d(r, ax=None, n: int = 200):
         ax.plot([], [], "k-", label=f"{name} = 0")
     for cell in r.cells:
         x, y = (float(v) for v in cell.sample)
-        ax.annotate(str(cell.right), (x, y), ha="center", va="center", fontsize=8,
+        ax.annotate(r.cell_label(cell), (x, y), ha="center", va="center", fontsize=8,
                     color="darkgreen" if cell.stable else "darkred")
     ax.set_xlabel(f"${latex.math(r.params[0])}$")
     ax.set_ylabel(f"${latex.math(r.params[1])}$")
-    ax.set_title("right-half-plane roots per cell (0: stable)")
+    ax.set_title(r.figure_title)
     return ax
 
 

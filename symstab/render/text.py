@@ -177,7 +177,7 @@ def section_text(sec, k2, edge, latex: bool = False) -> str:
 def _region2d(r) -> str:
     k1, k2 = r.params
     (a, b), (c, d) = r.bounds
-    lines = [f"stability region of {r.polynomial} in ({k1}, {k2}) over the box "
+    lines = [f"{r.heading} in ({k1}, {k2}) over the box "
              f"{_s(a)} < {k1} < {_s(b)}, {_s(c)} < {k2} < {_s(d)}",
              "boundary curves:"]
     lines += [f"  {name}: {_s(f)} = 0" for name, f in r.boundaries]
@@ -187,7 +187,7 @@ def _region2d(r) -> str:
              "stable" if cell.stable else ""] for cell in r.cells]
     lines.append(f"cells (cylindrical: {k1} in an open strip, {k2} between the curves over "
                  f"that {k1}; every point of a cell has its sample's count):")
-    lines.append(table([str(k1), str(k2), "sample", "right", ""], rows))
+    lines.append(table([str(k1), str(k2), "sample", r.count_label, ""], rows))
     bounding = r.stable_boundaries
     if not any(cell.stable for cell in r.cells):
         lines.append("no stable point in the box")
@@ -196,7 +196,8 @@ def _region2d(r) -> str:
                      + ", ".join(f"{_s(f)} = 0" for f in bounding) + " and the box")
     else:
         lines.append("the whole box is stable")
-    lines.append(f"ask a point with stable_at({k1}, {k2}) / right_at({k1}, {k2})")
+    lines.append(f"the cells are open; a point on a curve: stable_at({k1}, {k2}) decides it "
+                 f"exactly (right_at({k1}, {k2}): the count)")
     return "\n".join(lines)
 
 
@@ -474,6 +475,8 @@ def _delay_independent(r) -> str:
                    "(decided exactly by holds(at=...))")
     if r.region is not None:
         out.append(f"exactly for {r.param} in {_s(r.region)}")
+    if r.plane is not None:
+        out += ["exactly, in the plane:", _region2d(r.plane)]
     return "\n".join(out)
 
 
