@@ -9,7 +9,10 @@ Random retarded quasi-polynomials of degree ≤ 5 with one to three delays:
 * the paper's ODE (3) integrated with mpmath over ω ∈ [0, W] with W large instead of
   the exact tail (on a few systems: it is slow), and the ε cut-off (P8);
 * neutral equations (a delayed top derivative): the τ-intervals and a PID slice of a
-  relative-degree-1 plant against the collocation sweep a user would otherwise run.
+  relative-degree-1 plant against the collocation sweep a user would otherwise run;
+* conditions in parameters: the margin of a neutral equation with incommensurate delays,
+  the (K, τ) plane with a second fixed delay and the delay-independent plane, against
+  the collocation (or numpy root) grids a user would otherwise run.
 """
 
 from __future__ import annotations
@@ -20,6 +23,7 @@ import time
 from fractions import Fraction
 
 import numpy as np
+import sympy as sp
 
 import symstab
 from symstab.errors import PrecisionError
@@ -217,7 +221,61 @@ def neutral(quick: bool) -> None:
           f"sweep/symstab {ds / dt:.1f}x")
 
 
+def parameters(quick: bool) -> None:
+    """Issue 25's last parts, each against what a user would otherwise compute."""
+    print("\n## Conditions in parameters")
+    # the spectral abscissa of neutral equations with incommensurate delays
+    for text, terms in [
+            ("s + 1 + 3/10 s exp(-s) + 1/5 s exp(-sqrt(2) s)",
+             [(0.0, [1.0, 1.0]), (1.0, [0.3, 0.0]), (float(np.sqrt(2)), [0.2, 0.0])]),
+            ("s - 1/10 + s exp(-s)/2 + s exp(-pi s)/4",
+             [(0.0, [1.0, -0.1]), (1.0, [0.5, 0.0]), (float(np.pi), [0.25, 0.0])])]:
+        t0 = time.perf_counter()
+        m = symstab.stability_margin(text)
+        dt = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        ev = spectral_roots(terms, N=120)
+        ds = time.perf_counter() - t0
+        lo, hi = (float(x) for x in m.bracket)
+        print(f"stability_margin of {text}: {dt:.3f} s, max Re in [{lo:.12f}, {hi:.12f}] | "
+              f"collocation N = 120 {ds:.3f} s, rightmost {ev[0].real:.12f} (uncertified) | "
+              f"symstab/collocation {dt / ds:.1f}x")
+    # the (K, tau) plane with a second, fixed delay
+    text = "s + 1 + 0.5 exp(-pi s) + K exp(-s tau)"
+    t0 = time.perf_counter()
+    r = symstab.region(text, "s", ("K", "tau"), bounds=((-3, 3), (0, 4)), resolution=300)
+    dt = time.perf_counter() - t0
+    n = 20 if quick else 40
+    t0 = time.perf_counter()
+    for K in np.linspace(-2.95, 2.95, n):
+        for tau in np.linspace(0.05, 3.95, n):
+            spectral_roots([(0.0, [1.0, 1.0]), (float(np.pi), [0.5]), (tau, [K])], N=40)
+    ds = time.perf_counter() - t0
+    print(f"(K, tau) plane of {text}, 300^2: {dt:.2f} s, {len(r.cells)} certified cells | "
+          f"collocation {n}x{n} grid {ds:.2f} s | grid/symstab {ds / dt:.1f}x")
+    # delay-independent stability in two parameters
+    for text, box in [("s + a + b exp(-s tau)", ((-2, 2), (-2, 2))),
+                      ("s^4 + a s^3 + 3 s^2 + b s + 1 + 0.2 exp(-s tau)", ((0, 4), (0, 4)))]:
+        t0 = time.perf_counter()
+        r = symstab.delay_independent(text, "s", param=("a", "b"), bounds=box)
+        dt = time.perf_counter() - t0
+        y, a, b = sp.symbols("y a b")
+        Fc = [sp.lambdify((a, b), c) for c in sp.Poly(r.F, y).all_coeffs()]
+        PQ = [sp.lambdify((a, b), c) for c in sp.Poly(r.P + r.Q, r.quasi.var).all_coeffs()]
+        n = 60 if quick else 200
+        t0 = time.perf_counter()
+        for x in np.linspace(float(box[0][0]), float(box[0][1]), n):
+            for z in np.linspace(float(box[1][0]), float(box[1][1]), n):
+                np.roots([f(x, z) for f in PQ])
+                np.roots([f(x, z) for f in Fc])
+        ds = time.perf_counter() - t0
+        print(f"delay-independent plane of {text}: {dt:.2f} s, {len(r.plane.cells)} exact "
+              f"cells | numpy roots on a {n}x{n} grid {ds:.2f} s (floats) | "
+              f"grid/symstab {ds / dt:.1f}x")
+
+
 if __name__ == "__main__":
     main()
     delays_at_full_width("--quick" in __import__("sys").argv)
     neutral("--quick" in __import__("sys").argv)
+    parameters("--quick" in __import__("sys").argv)

@@ -23,7 +23,6 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from fractions import Fraction
 from functools import partial
 from typing import Any
 
@@ -139,6 +138,29 @@ def _holds_at(total: sp.Expr, F: sp.Expr, x: sp.Symbol, subs: dict) -> bool:
     return _hurwitz_at(s) and _positive_on_axis(Fy.all_coeffs()[::-1], None)
 
 
+class _Conditions:
+    """(i) and (ii) compiled for many points: the coefficients of P + Q and of F as
+    polynomials in the parameters, evaluated exactly at each point."""
+
+    def __init__(self, total: sp.Expr, F: sp.Expr, x: sp.Symbol, params) -> None:
+        self.params = tuple(params)
+        self.pq = [sp.Poly(c, *params, domain=sp.QQ)
+                   for c in sp.Poly(total, x).all_coeffs()]
+        self.f = [sp.Poly(c, *params, domain=sp.QQ) for c in sp.Poly(F, Y).all_coeffs()]
+
+    def __call__(self, at: dict) -> bool:
+        values = [at[p] for p in self.params]
+        pq = [c(*values) for c in self.pq]
+        while pq and pq[0] == 0:
+            pq.pop(0)
+        if len(pq) < 2:
+            return False
+        inertia, _ = inertia_of_coefficients(pq)
+        if inertia.left != len(pq) - 1:
+            return False
+        return _positive_on_axis([c(*values) for c in reversed(self.f)], None)
+
+
 @dataclass(frozen=True, repr=False)
 class IndependentPlane(Region2D):
     """Delay-independent stability in two parameters: the box split cylindrically along
@@ -232,14 +254,13 @@ def _plane(q: QuasiPolynomial, total: Polynomial, F: sp.Expr, P: sp.Expr, Q: sp.
                          "of the parameters: nothing is stable", value=q)
     named = [(name, e) for name, e in curves.items() if sp.sympify(e).free_symbols]
     named += _f_edges(F, params)
-    x = total.var
-    expr = total.as_expr()
+    holds = _Conditions(total.as_expr(), F, total.var, params)
 
     def decide(at):
         inertia = inertia_at(total, at)
         if inertia is None:  # pragma: no cover - a_n is a curve
             return None
-        return inertia.right, _holds_at(expr, F, x, at)
+        return inertia.right, holds(at)
 
     critical, factors, cells = cylindrical_cells([e for _, e in named], params, box, decide)
     plane = IndependentPlane(total, params, box, tuple(named), cells,
@@ -266,9 +287,14 @@ def _hurwitz_at(p: sp.Poly) -> bool:
 def _positive_on_axis(coeffs, point: AlgebraicPoint | None) -> bool:
     """F(y) > 0 for every y > 0 (coefficients lowest degree first; numbers, or
     polynomials in the generator of ``point``)."""
-    if point is None:
-        point = AlgebraicPoint(sp.Poly(Y, Y), Fraction(0), Fraction(0))
-        coeffs = [sp.Poly(c, Y) for c in coeffs]
+    if point is None:  # rationals: Sturm's count on [0, ∞) (sympy), the root 0 aside
+        p = sp.Poly(list(reversed(coeffs)), Y, domain=sp.QQ)
+        if p.is_zero:
+            return False
+        if p.degree() == 0:
+            return bool(p.LC() > 0)
+        positive = p.count_roots(0, None) - (1 if p.eval(0) == 0 else 0)
+        return positive == 0 and bool(p.LC() > 0)
     return point.positive_roots(coeffs) == 0 and point.leading_sign(coeffs) > 0
 
 

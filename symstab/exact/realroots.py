@@ -283,7 +283,17 @@ def _sympy_roots(poly: sp.Poly) -> list[RealRoot]:
 
 
 def _separate(roots: list[RealRoot], coeffs_of) -> list[RealRoot]:
-    """Sort and bisect until consecutive intervals are disjoint."""
+    """Sort and bisect until consecutive intervals are disjoint (each root's defining
+    polynomial computed once: a radical's is a minimal polynomial)."""
+    known: dict = {}
+
+    def cached(root: RealRoot):
+        if isinstance(root._value, LazyRoot | LazyQuadratic):  # flint's factor: no sympy
+            return root._value.coeffs
+        if root.value not in known:
+            known[root.value] = coeffs_of(root.value)
+        return known[root.value]
+
     roots = sorted(roots, key=lambda r: r.lo)
     changed = True
     while changed:
@@ -291,16 +301,17 @@ def _separate(roots: list[RealRoot], coeffs_of) -> list[RealRoot]:
         for i in range(len(roots) - 1):
             a, b = roots[i], roots[i + 1]
             if a.hi >= b.lo:
-                roots[i], roots[i + 1] = _halve(a, coeffs_of), _halve(b, coeffs_of)
+                roots[i], roots[i + 1] = _halve(a, cached), _halve(b, cached)
                 changed = True
         roots.sort(key=lambda r: r.lo)
     return roots
 
 
 def _halve(r: RealRoot, coeffs_of) -> RealRoot:
+    """One bisection of r's interval; ``coeffs_of(r)``: its defining polynomial."""
     if r.lo == r.hi:
         return r
-    coeffs = coeffs_of(r.value)
+    coeffs = coeffs_of(r)
     mid = (r.lo + r.hi) / 2
     s = sign_at(coeffs, mid)
     if s == 0:
