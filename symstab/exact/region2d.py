@@ -34,9 +34,12 @@ __all__ = ["region_2d", "cell_position", "cylindrical_cells", "plane_box", "iner
 def _rational(x) -> sp.Rational:
     if isinstance(x, Fraction):
         return sp.Rational(x.numerator, x.denominator)
-    value, _ = coerce_number(x)
-    if not value.is_Rational:
-        raise InputError(f"bounds must be rational numbers, got {shown(x)}", value=x)
+    try:
+        value, _ = coerce_number(x)
+    except InputError:
+        value = None
+    if value is None or not value.is_Rational:
+        raise InputError(f"bounds must be finite rational numbers, got {shown(x)}", value=x)
     return value
 
 

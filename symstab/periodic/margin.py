@@ -480,6 +480,12 @@ def stability_margin(system: object, var: str | sp.Symbol | None = None, *,
             isinstance(system, str | sp.Expr) and has_exp(system)):
         q = system if isinstance(system, QuasiPolynomial) else as_quasi_polynomial(
             system, var, at=at, neutral=True, constants=True)
+        if not q.is_numeric:
+            names = sorted({str(x) for t, cs in q.terms
+                            for x in sp.sympify(t).free_symbols.union(
+                                *(c.free_symbols for c in cs))})
+            raise VariableError(f"the quasi-polynomial has parameters {', '.join(names)}: "
+                                "give their values with at=", value=q)
         require_strongly_stable(q)
         if sense == "discrete":
             raise InputError("a quasi-polynomial has infinitely many roots: only the "

@@ -175,3 +175,13 @@ def test_margins_against_collocation(bs, tau, a, c):
     assert lo >= m.chain - 1e-12
     if ev[0].real > m.chain + 0.05:
         assert lo - 1e-8 <= ev[0].real <= hi + 1e-8, (text, ev[0], m.bracket)
+
+
+@pytest.mark.parametrize("text", ["s + 1 + 0.3 s exp(-s) + 0.2 s exp(-E s)",   # E: a symbol
+                                  "s + 1 + 0.3 s exp(-s) + 0.2 s exp(-h s)",
+                                  "s + 1 + a s exp(-s) + 0.2 s exp(-pi s)"])
+def test_a_margin_with_symbols_asks_for_their_values(text):
+    """A symbol in a delay reached the chains' line as a float conversion (a TypeError
+    from deep inside); it is a one-line error naming the symbols."""
+    with pytest.raises(symstab.VariableError, match="give their values"):
+        symstab.stability_margin(text, "s")
