@@ -434,16 +434,45 @@ def _at(terms, s: np.ndarray) -> np.ndarray:
     return out
 
 
-def _gain_roots(polys, w: np.ndarray):
-    """The two gains K(ω) (NaN where not real) and z(ω) = −(A0 + K B0)/(A1 + K B1)."""
+def _quadratic(polys, w: np.ndarray):
+    """The parts at iω and the quadratic (qa, qb, qc) in K with its discriminant."""
     s = 1j * w
     a0, a1, b0, b1 = (_at(p, s) for p in polys)
     qa = np.abs(b0) ** 2 - np.abs(b1) ** 2
     qb = 2 * (a0 * np.conj(b0) - a1 * np.conj(b1)).real
     qc = np.abs(a0) ** 2 - np.abs(a1) ** 2
+    return (a0, a1, b0, b1), (qa, qb, qc), qb * qb - 4 * qa * qc
+
+
+def _folds(polys, w: np.ndarray) -> np.ndarray:
+    """Where the two gain branches meet (the discriminant changes sign between nodes):
+    each bracket halved in floats to its end with discriminant ≥ 0, so that both
+    branches end at the same point of the plane — without it the curve had a gap at the
+    fold and two cells merged (s + a + e^{−sτ}: a stable cell leaked into an unstable
+    one through K = 0, ω = 1)."""
+    _, _, disc = _quadratic(polys, w)
+    ok = disc >= 0
+    change = np.flatnonzero(ok[:-1] != ok[1:])
+    out = []
+    for i in change:
+        good, bad = (w[i], w[i + 1]) if ok[i] else (w[i + 1], w[i])
+        for _ in range(60):
+            mid = (good + bad) / 2
+            if mid in (good, bad):
+                break
+            if _quadratic(polys, np.array([mid]))[2][0] >= 0:
+                good = mid
+            else:
+                bad = mid
+        out.append(good)
+    return np.array(out)
+
+
+def _gain_roots(polys, w: np.ndarray):
+    """The two gains K(ω) (NaN where not real) and z(ω) = −(A0 + K B0)/(A1 + K B1)."""
+    (a0, a1, b0, b1), (qa, qb, qc), disc = _quadratic(polys, w)
     out = []
     with np.errstate(divide="ignore", invalid="ignore"):
-        disc = qb * qb - 4 * qa * qc
         root = np.sqrt(np.where(disc >= 0, disc, np.nan))
         scale = np.maximum(np.abs(qa), np.abs(qb) + np.abs(qc))
         linear = np.abs(qa) <= 1e-12 * scale
@@ -464,6 +493,7 @@ def _gain_delay_curves(polys, r: float, W: float, box: Box, n: int):
     t = np.linspace(0.0, 1.0, 513)
     w = W * 1e-9 + (W - W * 1e-9) * (1 - np.cos(np.pi * t)) / 2
     for _ in range(40):
+        w = np.unique(np.concatenate([w, _folds(polys, w)]))  # the branches meet there
         bad = np.zeros(len(w) - 1, dtype=bool)
         for k, z in _gain_roots(polys, w):
             theta = np.mod(-np.angle(z), 2 * np.pi)

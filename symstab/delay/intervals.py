@@ -219,10 +219,14 @@ def _terms(q, tau: sp.Symbol) -> tuple[list[list[Fraction]], Fraction, list[Frac
         if not (r.is_Rational and r > 0):
             raise InputError(_several_delays(q, tau), value=q)
         ratios.append(Fraction(int(r.p), int(r.q)))
-    for _, cs in q.terms:
-        if any(sp.sympify(c).free_symbols for c in cs):
-            raise InputError("the coefficients must be numbers (give values with at=)",
-                             value=q)
+    names = sorted({x.name for _, cs in q.terms for c in cs
+                    for x in sp.sympify(c).free_symbols})
+    if names:
+        plane = f"({names[0]!r}, {tau.name!r})"
+        raise InputError(f"the coefficients must be numbers: give a value to "
+                         f"{', '.join(names)} with at=, or ask region(f, var, {plane}) for "
+                         "the stable cells of the plane of a gain and the delay, or "
+                         "delay_independent(f) for every delay", value=q)
     den = math.lcm(*(r.denominator for r in ratios))
     ks = [int(r * den) for r in ratios]
     g = math.gcd(*ks)

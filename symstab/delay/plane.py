@@ -153,9 +153,10 @@ def _split(q, taus: tuple[sp.Symbol, sp.Symbol]):
         ratios.append(Fraction(int(r.p), int(r.q)))
     P = []
     for cs in out:
-        if any(sp.sympify(c).free_symbols for c in cs):
-            raise InputError("the coefficients must be numbers (give values with at=)",
-                             value=q)
+        names = sorted(x.name for c in cs for x in sp.sympify(c).free_symbols)
+        if names:
+            raise InputError(f"the coefficients must be numbers: give a value to "
+                             f"{', '.join(names)} with at=", value=q)
         P.append([as_fraction(c) for c in cs])
     return P, ratios
 

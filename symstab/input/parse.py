@@ -272,8 +272,10 @@ def _from_expression(expr: sp.Expr, var, at, floats: bool) -> Polynomial:
     if not expr.is_polynomial(v):
         hint = ""
         if expr.has(sp.exp):
-            hint = (" (a delay equation: mikhailov, delay_intervals or roots decide it, and "
-                    "region(f, var, param, at=...) gives its stable set in one gain)")
+            hint = (" (a delay equation: mikhailov, delay_intervals or roots decide it; "
+                    "region(f, var, param) gives its stable set in one gain, two gains, or "
+                    "a gain and the delay, and delay_independent(f) the conditions for "
+                    "every delay)")
         raise NotPolynomialError(f"{expr} is not a polynomial in {v}{hint}", value=expr)
     try:
         coeffs = structural_poly(expr, v).all_coeffs()

@@ -20,7 +20,7 @@ from ..errors import PrecisionError
 from ..exact.realroots import simplest_between
 
 __all__ = ["Box", "blocked_pixels", "line_points", "label_cells", "pixel_depth",
-           "cell_candidates", "Cell", "count_cells"]
+           "cell_candidates", "Cell", "count_cells", "checked_cell"]
 
 Box = tuple[tuple[float, float], tuple[float, float]]
 
@@ -101,9 +101,10 @@ def pixel_depth(free: np.ndarray) -> np.ndarray:
 
 def cell_candidates(labels: np.ndarray, count: int, depth: np.ndarray, box: Box,
                     min_pixels: int, tries: int = 5
-                    ) -> list[tuple[int, int, list[tuple[Fraction, Fraction]]]]:
-    """(label, pixels, sample points) of every cell of at least ``min_pixels`` pixels:
-    the simplest rationals inside its ``tries`` deepest pixels, deepest first."""
+                    ) -> list[tuple[int, int, list, list]]:
+    """(label, pixels, sample points, probes) of every cell of at least ``min_pixels``
+    pixels: the simplest rationals inside its ``tries`` deepest pixels, deepest first,
+    and inside the ``tries`` pixels at least 2 deep farthest from the deepest."""
     (a, b), (c, d) = box
     n = labels.shape[0]
     hx, hy = (b - a) / n, (d - c) / n
@@ -112,15 +113,27 @@ def cell_candidates(labels: np.ndarray, count: int, depth: np.ndarray, box: Box,
     order = np.lexsort((-flat_depth, flat_labels))  # by label, deepest first
     starts = np.searchsorted(flat_labels[order], np.arange(count + 2))
     out = []
+
+    def point(flat):
+        i, j = divmod(int(flat), n)
+        return (simplest_between(Fraction(a + i * hx), Fraction(a + (i + 1) * hx)),
+                simplest_between(Fraction(c + j * hy), Fraction(c + (j + 1) * hy)))
+
     for label in range(1, count + 1):
         if sizes[label] < min_pixels:
             continue
-        points = []
-        for flat in order[starts[label]:starts[label] + tries]:
-            i, j = divmod(int(flat), n)
-            points.append((simplest_between(Fraction(a + i * hx), Fraction(a + (i + 1) * hx)),
-                           simplest_between(Fraction(c + j * hy), Fraction(c + (j + 1) * hy))))
-        out.append((label, int(sizes[label]), points))
+        mine = order[starts[label]:starts[label + 1]]
+        points = [point(flat) for flat in mine[:tries]]
+        # probes: the pixels at least 2 deep farthest from the sample, a second count
+        # that a gap in the curves (two regions merged into one cell) cannot pass
+        deep = mine[flat_depth[mine] >= 2]
+        probes = []
+        if len(deep) > 1:
+            i0, j0 = divmod(int(mine[0]), n)
+            i, j = np.divmod(deep, n)
+            far = deep[np.argsort(-((i - i0) ** 2 + (j - j0) ** 2))[:tries]]
+            probes = [point(flat) for flat in far]
+        out.append((label, int(sizes[label]), points, probes))
     return out
 
 
@@ -144,18 +157,42 @@ def _first_certified(count: Callable, points: Sequence[tuple[Fraction, Fraction]
     raise PrecisionError(f"no certified count in the cell around ({x}, {y})", value=(x, y))
 
 
+def checked_cell(count: Callable, points, probes):
+    """The first certified count among ``points``, confirmed by the first certified one
+    among ``probes`` (far across the cell): a different count there means the drawn
+    curves left a gap and two regions became one cell — a PrecisionError, never a
+    count for the wrong region."""
+    sample, right = _first_certified(count, points)
+    for x, y in probes:
+        try:
+            other = count(x, y)
+        except PrecisionError:
+            continue
+        if other != right:
+            raise PrecisionError(
+                f"the cell around ({float(sample[0]):.6g}, {float(sample[1]):.6g}) has "
+                f"{right} roots right of the axis there and {other} at ({float(x):.6g}, "
+                f"{float(y):.6g}): the drawn crossing curves leave a gap between them "
+                "(a finer resolution may close it)", value=(sample, (x, y)))
+        break
+    return sample, right
+
+
 def count_cells(candidates, count: Callable[[Fraction, Fraction], int], labels: np.ndarray,
                 executor=None) -> tuple[list[Cell], np.ndarray]:
-    """The certified count of every candidate cell (``count(x, y)``; mapped over
-    ``executor`` when given, so ``count`` must then pickle) and the grid of counts (−1 on
-    the curves and in cells too small to sample)."""
+    """The certified count of every candidate cell (``count(x, y)``, confirmed at a probe
+    across the cell: :func:`checked_cell`; mapped over ``executor`` when given, so
+    ``count`` must then pickle) and the grid of counts (−1 on the curves and in cells too
+    small to sample)."""
     n = labels.shape[0]
-    jobs = [points for _, _, points in candidates]
-    results = list(map(_first_certified, [count] * len(jobs), jobs)) if executor is None \
-        else list(executor.map(_first_certified, [count] * len(jobs), jobs))
+    jobs = [points for _, _, points, _ in candidates]
+    probes = [p for _, _, _, p in candidates]
+    results = list(map(checked_cell, [count] * len(jobs), jobs, probes)) \
+        if executor is None else \
+        list(executor.map(checked_cell, [count] * len(jobs), jobs, probes))
     counts = np.full(labels.shape, -1, dtype=int)
     cells = []
-    for (label, size, _), (sample, right) in zip(candidates, results, strict=True):
+    for (label, size, _, _), (sample, right) in zip(candidates, results, strict=True):
         cells.append(Cell(sample, right, size / n**2))
         counts[labels == label] = right
     return cells, counts

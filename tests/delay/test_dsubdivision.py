@@ -307,3 +307,59 @@ def test_a_fixed_delay_added_to_tau_shifts_the_plane():
         checked += 1
     assert checked > 250
     assert "exp(-s)" in str(shifted.split[3]) and shifted.split[1] == 0  # B1 = e^{−λ}
+
+
+def test_a_parameter_in_delay_intervals_names_the_plane_that_answers():
+    """The issue's first example: delay_intervals with a free coefficient refuses, and the
+    call it names gives the (a, τ) plane (Hayes: λ + a + e^{−λτ} is stable for every τ
+    when a ≥ 1, for no τ when a ≤ −1)."""
+    with pytest.raises(symstab.InputError, match=r"region\(f, var, \('a', 'tau'\)\)"):
+        symstab.delay_intervals("s + a + exp(-s tau)", "tau", "s", tau_max=5)
+    r = symstab.region("s + a + exp(-s tau)", "s", ("a", "tau"), bounds=((-2, 3), (0, 5)),
+                       resolution=120)
+    assert r.right_at(2, 4) == 0 and r.right_at(-1.5, 1) == 1
+    assert r.right_at(0.5, 0.5) == 0 and r.right_at(0.5, 4.5) == 2
+
+
+def _tau_star(a: float) -> float:
+    """λ + a + e^{−λτ}, |a| < 1: the first crossing delay arccos(−a)/√(1 − a²)."""
+    return float(np.arccos(-a) / np.sqrt(1 - a * a))
+
+
+def test_the_gain_on_the_undelayed_part_closes_the_fold():
+    """(a, τ) plane of λ + a + e^{−λτ}: the two gain branches a = ±√(1 − ω²) meet at
+    ω = 1, a = 0.  The drawn curve had a gap there, the stable cell leaked into the
+    unstable one, and (0.5, 4.5) — two roots right — read as stable."""
+    r = symstab.region("s + a + exp(-s tau)", "s", ("a", "tau"), bounds=((-2, 3), (0, 5)),
+                       resolution=120)
+    assert sorted(c.right for c in r.cells) == [0, 1, 2]
+    assert r.right_at(0.5, 4.5) == 2 and r.right_at(0, 1) == 0 and r.right_at(0, 2) == 2
+    rng = np.random.default_rng(2)
+    checked = 0
+    for a, tau in zip(rng.uniform(-2, 3, 400), rng.uniform(0, 5, 400), strict=True):
+        if a <= -1:
+            want = 1 if abs(a + 1) > 0.03 else None
+        elif a >= 1:
+            want = 0
+        else:
+            star = _tau_star(a)
+            want = None if abs(tau - star) < 0.05 else (0 if tau < star else None)
+            if tau > star + 0.05 and tau < 2 * np.pi / np.sqrt(1 - a * a) + star - 0.05:
+                want = 2  # before the second crossing of the same frequency
+        got = r.right_at(a, tau)
+        if want is None or got is None:
+            continue
+        assert got == want, (a, tau, got)
+        checked += 1
+    assert checked > 300
+
+
+def test_a_gap_in_the_curves_is_an_error_not_a_merged_cell(monkeypatch):
+    """The safeguard behind every plane: each cell's count is confirmed at a probe far
+    across it.  With the fold points removed the gap reopens, and the probe refuses."""
+    from symstab.delay import dsubdivision
+
+    monkeypatch.setattr(dsubdivision, "_folds", lambda polys, w: np.array([]))
+    with pytest.raises(symstab.PrecisionError, match="leave a gap"):
+        symstab.region("s + a + exp(-s tau)", "s", ("a", "tau"), bounds=((-2, 3), (0, 5)),
+                       resolution=120)
