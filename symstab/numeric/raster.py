@@ -4,7 +4,9 @@ The curves are drawn from floats, refined until every step is below half a pixel
 the pixels they pass through form an 8-connected barrier; the cells are the 4-connected
 components of the remaining pixels, and each cell is sampled at its deepest pixels —
 those farthest from every curve and from the box's edge — where the domain decides the
-count *certified*.  The curves only say where to look; no count comes from them.
+count *certified*.  The curves only say where to look; no count comes from them.  Each
+count is confirmed at a probe far across its cell (:func:`checked_cell`): curves drawn
+with a gap would join two regions into one cell, and the disagreement is then an error.
 """
 
 from __future__ import annotations
