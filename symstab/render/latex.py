@@ -527,8 +527,23 @@ def latex_document(*results: object, title: str | None = None,
     return paper_document(parts, head)
 
 
+def caption_DelayIndependent(r) -> str:  # noqa: N802 - named after the result class
+    """The caption of delay-independent stability: the equation in math."""
+    return rf"Stability for every delay $\tau \ge 0$ of ${_l(r.quasi.as_expr())}$"
+
+
+def caption_IndependentPlane(r) -> str:  # noqa: N802 - named after the result class
+    """The plane's caption: the equation and the box in math."""
+    (a, b), (c, d) = r.bounds
+    k1, k2 = r.params
+    return (rf"Stability for every delay $\tau \ge 0$ of ${_l(r.quasi.as_expr())}$: exact "
+            rf"cells of $({_l(k1)}, {_l(k2)})$ in ${_l(a)} < {_l(k1)} < {_l(b)}$, "
+            rf"${_l(c)} < {_l(k2)} < {_l(d)}$")
+
+
 def _default_caption(result) -> str:
-    own = getattr(latex_design, "caption_" + type(result).__name__, None)
+    own = globals().get("caption_" + type(result).__name__) or \
+        getattr(latex_design, "caption_" + type(result).__name__, None)
     if own is not None:
         return own(result)
     return text_to_latex(text.render(result).split("\n", 1)[0])
