@@ -56,6 +56,7 @@ from .parameters import (
     count_at,
     gain_parts,
     terms_expr,
+    value_at_zero,
     window_end,
 )
 
@@ -382,8 +383,7 @@ def gain_delay_region(q: QuasiPolynomial, K: sp.Symbol, tau: sp.Symbol, bounds, 
     require_strongly_stable(q, independent=len(q.difference_operator) > 1)
     if not B0 and not B1:
         raise InputError(f"{K} does not occur in {q}", value=q)
-    a0, b0 = (delay_value(sp.expand(sum((exact_sympy(c[-1]) for c, _ in T), sp.S.Zero)))
-              for T in (A0 + A1, B0 + B1))
+    a0, b0 = value_at_zero(A0 + A1), value_at_zero(B0 + B1)
     if a0 == 0 and b0 == 0:
         raise DegenerateError("f(0) = 0 for every gain and delay: lambda = 0 is a root on "
                               "the axis", value=q)

@@ -133,9 +133,7 @@ class DelayIndependent(Rendered):
 
 def _holds_at(total: sp.Expr, F: sp.Expr, x: sp.Symbol, subs: dict) -> bool:
     """(i) and (ii) at rational values of every parameter, exactly."""
-    s = sp.Poly(sp.expand(total.xreplace(subs)), x)
-    Fy = sp.Poly(sp.expand(F.xreplace(subs)), Y)
-    return _hurwitz_at(s) and _positive_on_axis(Fy.all_coeffs()[::-1], None)
+    return _Conditions(total, F, x, tuple(subs))(subs)
 
 
 class _Conditions:
@@ -144,21 +142,22 @@ class _Conditions:
 
     def __init__(self, total: sp.Expr, F: sp.Expr, x: sp.Symbol, params) -> None:
         self.params = tuple(params)
-        self.pq = [sp.Poly(c, *params, domain=sp.QQ)
-                   for c in sp.Poly(total, x).all_coeffs()]
-        self.f = [sp.Poly(c, *params, domain=sp.QQ) for c in sp.Poly(F, Y).all_coeffs()]
+        self.pq = [self._compiled(c) for c in sp.Poly(total, x).all_coeffs()]
+        self.f = [self._compiled(c) for c in sp.Poly(F, Y).all_coeffs()]
+
+    def _compiled(self, c: sp.Expr):
+        return sp.Poly(c, *self.params, domain=sp.QQ) if self.params else sp.Rational(c)
+
+    def _value(self, c, values):
+        return c(*values) if self.params else c
 
     def __call__(self, at: dict) -> bool:
         values = [at[p] for p in self.params]
-        pq = [c(*values) for c in self.pq]
-        while pq and pq[0] == 0:
+        pq = [self._value(c, values) for c in self.pq]
+        while pq and pq[0] == 0:  # a degree drop: the lower-degree equation, as typed
             pq.pop(0)
-        if len(pq) < 2:
-            return False
-        inertia, _ = inertia_of_coefficients(pq)
-        if inertia.left != len(pq) - 1:
-            return False
-        return _positive_on_axis([c(*values) for c in reversed(self.f)], None)
+        f = [self._value(c, values) for c in reversed(self.f)]
+        return _hurwitz_coeffs(pq) and _positive_on_axis(f, None)
 
 
 @dataclass(frozen=True, repr=False)
@@ -277,7 +276,11 @@ def _params(q: QuasiPolynomial) -> list[sp.Symbol]:
 
 
 def _hurwitz_at(p: sp.Poly) -> bool:
-    coeffs = p.all_coeffs()
+    return _hurwitz_coeffs(p.all_coeffs())
+
+
+def _hurwitz_coeffs(coeffs: list) -> bool:
+    """Every root of the polynomial (coefficients highest degree first) in Re < 0."""
     if len(coeffs) < 2 or coeffs[0] == 0:
         return False
     inertia, _ = inertia_of_coefficients(coeffs)
@@ -449,17 +452,7 @@ def _region(total: Polynomial, F: sp.Expr, a: sp.Symbol) -> sp.Set:
     hurwitz_edges = [sp.Poly(b, a, domain=sp.QQ) for b in bounds.values()]
     if any(p.is_zero for p in hurwitz_edges):
         return sp.S.EmptySet  # a root on the axis (or a degree drop) for every value
-    F_sf = Fy
-    g = sp.gcd(Fy, Fy.diff(Y))
-    if g.degree() > 0:
-        F_sf = sp.Poly(sp.quo(Fy, g), Y)
-    edges = hurwitz_edges + [sp.Poly(F_sf.LC(), a, domain=sp.QQ),
-                             sp.Poly(F_sf.eval(0) if F_sf.degree() > 0 else F_sf.LC(), a,
-                                     domain=sp.QQ)]
-    if F_sf.degree() > 1:
-        edges.append(sp.Poly(sp.discriminant(F_sf.as_expr(), Y), a, domain=sp.QQ))
-    if g.degree() > 0:
-        edges.append(sp.Poly(sp.Poly(g, Y).LC(), a, domain=sp.QQ))
+    edges = hurwitz_edges + [sp.Poly(e, a, domain=sp.QQ) for _, e in _f_edges(F, [a])]
     product = sp.Poly(1, a, domain=sp.QQ)
     for e in edges:
         if not e.is_zero and e.degree() > 0:

@@ -49,7 +49,7 @@ from ..results import Rendered
 
 __all__ = ["parameter_intervals", "ParameterIntervals", "CrossingValue",
            "affine_parts", "gain_parts", "count_at", "bound_frequency",
-           "terms_expr", "check_reach", "window_end"]
+           "terms_expr", "check_reach", "window_end", "value_at_zero"]
 
 
 BITS, MAX_BITS = 96, 4096
@@ -403,11 +403,16 @@ def _padd(p: list[Fraction], r: list[Fraction]) -> list[Fraction]:
     return [x + y for x, y in zip(p, r, strict=True)]
 
 
+def value_at_zero(terms):
+    """Σ P_j(0) of terms (coefficients, delay) — f at λ = 0, exact (a Fraction when
+    rational, else the sympy constant)."""
+    return delay_value(sp.expand(sum((exact_sympy(c[-1]) for c, _ in terms), sp.S.Zero)))
+
+
 def _crossing_values(A, B, M: Fraction, n: int, lo: Fraction, hi: Fraction,
                      use_flint) -> list[CrossingValue]:
     out = []
-    a0, b0 = (delay_value(sp.expand(sum((exact_sympy(c[-1]) for c, _ in T), sp.S.Zero)))
-              for T in (A, B))
+    a0, b0 = value_at_zero(A), value_at_zero(B)
     if b0 == 0 and a0 == 0:
         raise PrecisionError("f(0) = 0 for every value of the parameter: lambda = 0 is a "
                              "root on the imaginary axis", value=0)

@@ -28,6 +28,7 @@ polygon (Henry 1974; Avellar and Hale 1980): their supremum is the root γ* of
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -389,6 +390,10 @@ class ChainLine:
 
     def bounds(self) -> tuple[Fraction, Fraction]:
         """Rational lo < γ < hi, within about 2^-60 relative."""
+        return self._enclosure
+
+    @functools.cached_property
+    def _enclosure(self) -> tuple[Fraction, Fraction]:
         if self.value is not None:
             with backend(128) as B:
                 return B.exact_bounds(ball_of(B, self.value))
@@ -419,6 +424,7 @@ class ChainLine:
         return float((lo + hi) / 2)
 
 
+@functools.lru_cache(maxsize=64)  # every certified count of a margin asks it again
 def chain_abscissa(q: QuasiPolynomial) -> ChainLine | None:
     r"""The chains' line of a numeric neutral equation (:class:`ChainLine`); None for a
     retarded one.  Closed forms where :func:`chain_line` has one; for delays that are not
